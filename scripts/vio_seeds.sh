@@ -7,7 +7,8 @@
 #
 #   scripts/vio_seeds.sh [--build DIR] [--data DIR] [--out DIR]
 #                        [--presets "easy medium difficult"] [--seeds "1 2 3 4 5"]
-#                        [--duration 60] [--delete] [-- extra navion run options]
+#                        [--duration 60] [--modes "stereo mono"] [--delete]
+#                        [-- extra navion run options, e.g. --vfe csim]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(dirname "$here")"
@@ -17,6 +18,7 @@ out="$root/out/seeds"
 presets="easy medium difficult"
 seeds="1 2 3 4 5"
 duration=60
+modes="stereo mono"
 delete=0
 extra=()
 while [[ $# -gt 0 ]]; do
@@ -27,6 +29,7 @@ while [[ $# -gt 0 ]]; do
     --presets) presets="$2"; shift 2 ;;
     --seeds) seeds="$2"; shift 2 ;;
     --duration) duration="$2"; shift 2 ;;
+    --modes) modes="$2"; shift 2 ;;
     --delete) delete=1; shift ;;
     --) shift; extra=("$@"); break ;;
     *) echo "vio_seeds.sh: unknown option '$1'" >&2; exit 2 ;;
@@ -47,7 +50,7 @@ for p in $presets; do
       "$navion" synth --preset "$p" --duration "$duration" --seed "$s" --out "$d" >/dev/null
       touch "$d/.complete"
     fi
-    for mode in stereo mono; do
+    for mode in $modes; do
       o="$out/runs/$p-${duration}s-seed$s-$mode"
       if [[ -f "$o/metrics.json" ]]; then continue; fi
       flag=()
