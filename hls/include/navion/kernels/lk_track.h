@@ -15,10 +15,12 @@
 // Initial positions (e.g. the gyro prediction) come in next_x/next_y; the
 // prediction itself is the camera model's job outside this kernel.
 //
-// Hardware structure: one feature at a time, each pass streaming one pixel
-// per iteration from a pyramid level (at level 0 one 26-bit compressed word
-// read per pixel); the template (WIN^2 x (12 + 13 + 13) bits) and a (WIN + 3)^2 patch
-// are the local memories; the solve is two 63/50-bit divides per iteration.
+// Hardware structure: one feature at a time, each pass one loop streaming one
+// pixel per iteration from a pyramid level (at level 0 one 26-bit compressed
+// word read per pixel): the template pass over (WIN + 3)^2 pixels, each
+// Gauss-Newton pass over (WIN + 1)^2. The template (WIN^2 x (12 + 13 + 13)
+// bits, three memories) and line buffers of a patch row are the local memories; the solve
+// is two 63/50-bit divides per iteration.
 #pragma once
 
 #include <cmath>
@@ -64,34 +66,40 @@ struct match {
 };
 
 // One pass over the next frame under the window at `s`: b = sum (T - J) g and
-// sum |T - J|. A one-row buffer and two registers give each bilinear sample
-// its four pixels from one read per iteration.
+// sum |T - J|. The (WIN + 1)^2 pixels stream in raster order as one loop, one
+// read per iteration; a one-row buffer (read and rewritten at the same column)
+// and two registers give each bilinear sample its four pixels, and the
+// template memory is read once per window pixel.
 template <int ROWS, int COLS, int WIN>
 match match_window(const fc::word l0[], const std::uint8_t l1[], const std::uint8_t l2[], int level,
-                   const sample& s, const window<WIN>& w) {
-  pixel prow[WIN + 1];
+                   const sample& s, const inten wt[WIN * WIN], const grad wgx[WIN * WIN],
+                   const grad wgy[WIN * WIN]) {
+  constexpr int S = WIN + 1;
+  pixel prow[S];
   pixel left = 0, upleft = 0;
   bsum bx = 0, by = 0;
   sad_t sad = 0;
-match_rows:
-  for (int i = 0; i <= WIN; ++i) {
-  match_cols:
-    NAVION_PIPELINE(1)
-    for (int j = 0; j <= WIN; ++j) {
-      const pixel p = level_pixel<ROWS, COLS>(l0, l1, l2, level, s.iy + i, s.ix + j);
-      const pixel up = i > 0 ? prow[j] : pixel(0);
-      if (i > 0 && j > 0) {
-        const inten jv = interp_pixel(s, upleft, up, left, p);
-        const int k = (i - 1) * WIN + (j - 1);
-        const idiff d = idiff(w.t[k] - jv);
-        bx = bsum(bx + d * w.gx[k]);
-        by = bsum(by + d * w.gy[k]);
-        sad = sad_t(sad + (d < idiff(0) ? idiff(-d) : d));
-      }
-      if (j > 0) prow[j - 1] = left;
-      if (j == WIN) prow[WIN] = p;
-      upleft = up;
-      left = p;
+  int i = 0, j = 0, k = 0;
+match_pixels:
+  NAVION_PIPELINE(1)
+  for (int n = 0; n < S * S; ++n) {
+    const pixel p = level_pixel<ROWS, COLS>(l0, l1, l2, level, s.iy + i, s.ix + j);
+    const pixel up = i > 0 ? pixel(prow[j]) : pixel(0);
+    prow[j] = p;
+    if (i > 0 && j > 0) {
+      const inten jv = interp_pixel(s, upleft, up, left, p);
+      const idiff d = idiff(wt[k] - jv);
+      bx = bsum(bx + d * wgx[k]);
+      by = bsum(by + d * wgy[k]);
+      ++k;
+      sad = sad_t(sad + (d < idiff(0) ? idiff(-d) : d));
+    }
+    upleft = up;
+    left = p;
+    ++j;
+    if (j == S) {
+      j = 0;
+      ++i;
     }
   }
   return {bx, by, sad};
@@ -126,7 +134,9 @@ track_features:
     pos qx = pos(next_x[k].template slc<20>(0)) >> kTop;
     pos qy = pos(next_y[k].template slc<20>(0)) >> kTop;
     std::uint8_t st = kTracked;
-    window<WIN> w;
+    inten wt[WIN * WIN];
+    grad wgx[WIN * WIN];
+    grad wgy[WIN * WIN];
   track_levels:
     for (int level = kTop; level >= 0; --level) {
       if (level != kTop) {
@@ -140,7 +150,8 @@ track_features:
         if (level == 0) st = kOutOfBounds;
         continue;
       }
-      const gmatrix g = load_template<ROWS, COLS, WIN>(p0, p1, p2, level, sp, w);
+      const gmatrix g =
+          load_template<ROWS, COLS, WIN>(p0, p1, p2, level, sp, tmpl_ref<WIN>{wt, wgx, wgy});
       const solver sv = make_solver(g.gxx, g.gxy, g.gyy, prm.min_eig2);
       if (!sv.textured) {
         if (level == 0) st = kLowTexture;
@@ -155,7 +166,7 @@ track_features:
           if (level == 0) st = kOutOfBounds;
           break;
         }
-        const match m = match_window<ROWS, COLS, WIN>(n0, n1, n2, level, sq, w);
+        const match m = match_window<ROWS, COLS, WIN>(n0, n1, n2, level, sq, wt, wgx, wgy);
         const step_t sx = solve_step(sv, m.bx, m.by, false);
         const step_t sy = solve_step(sv, m.bx, m.by, true);
         qx = pos(qx + sx);
@@ -178,7 +189,7 @@ track_features:
         if (!inside<WIN>(sq, lrows, lcols)) {
           st = kOutOfBounds;
         } else if (prm.max_sad > 0) {
-          const match m = match_window<ROWS, COLS, WIN>(n0, n1, n2, level, sq, w);
+          const match m = match_window<ROWS, COLS, WIN>(n0, n1, n2, level, sq, wt, wgx, wgy);
           if (m.sad > sad_t(prm.max_sad)) st = kMismatch;
         }
       }

@@ -142,13 +142,14 @@ NAVION_INLINE pixel level_pixel(const fc::word l0[], const std::uint8_t l1[],
 // Reflect (101) an index that is at most one outside [0, n).
 NAVION_INLINE int reflect1(int i, int n) { return i < 0 ? 1 : (i >= n ? n - 2 : i); }
 
-// The template of one level: window intensities and gradients at the
-// bilinear position `s` of the previous frame (three local memories).
+// The template of one level: per window pixel its intensity and gradients at
+// the bilinear position of the previous frame, three local memories (one
+// read each per pixel of a tracking pass).
 template <int WIN>
-struct window {
-  inten t[WIN * WIN];
-  grad gx[WIN * WIN];
-  grad gy[WIN * WIN];
+struct tmpl_ref {
+  inten* t;
+  grad* gx;
+  grad* gy;
 };
 
 // G summed over the template window.
@@ -158,70 +159,91 @@ struct gmatrix {
   gsq gyy;
 };
 
-// Reads the (WIN + 3)^2 pixels around the window (one row and column beyond
-// each side for the Scharr taps), forms the Scharr gradients at the
-// (WIN + 1)^2 integer positions the bilinear samples need, and interpolates.
+// One pass over the (WIN + 3)^2 pixels around the window (one row and column
+// beyond each side for the Scharr taps), in raster order, one pixel read per
+// iteration: two patch line buffers and a 3 x 3 tap register window give the
+// Scharr gradients of the (WIN + 1)^2 integer positions the bilinear samples
+// need, one per iteration two rows and columns behind the read; a line buffer
+// of the previous gradient row and two registers give each window pixel its
+// 2 x 2 gradients and pixels one row and column later, so the template entry
+// of window pixel (i - 3, j - 3) is written at patch pixel (i, j).
 template <int ROWS, int COLS, int WIN>
 gmatrix load_template(const fc::word l0[], const std::uint8_t l1[], const std::uint8_t l2[],
-                      int level, const sample& s, window<WIN>& w) {
+                      int level, const sample& s, const tmpl_ref<WIN>& w) {
   constexpr int P = WIN + 3;  // patch side
-  constexpr int Q = WIN + 1;  // integer gradient grid side
   const int lrows = ROWS >> level;
   const int lcols = COLS >> level;
-  pixel patch[P * P];
-tmpl_patch_rows:
-  for (int i = 0; i < P; ++i) {
-  tmpl_patch_cols:
-    NAVION_PIPELINE(1)
-    for (int j = 0; j < P; ++j) {
-      const int r = reflect1(s.iy - 1 + i, lrows);
-      const int c = reflect1(s.ix - 1 + j, lcols);
-      patch[i * P + j] = level_pixel<ROWS, COLS>(l0, l1, l2, level, r, c);
-    }
-  }
-  grad qx[Q * Q];
-  grad qy[Q * Q];
-tmpl_grad_rows:
-  for (int i = 0; i < Q; ++i) {
-  tmpl_grad_cols:
-    NAVION_PIPELINE(1)
-    for (int j = 0; j < Q; ++j) {
-      const int u = i * P + j;          // patch index of the top-left tap
-      using t3 = integer<10, false>;    // 3 p <= 765
-      using side = integer<12, false>;  // 3 p + 10 q + 3 r <= 4080
-      const side lx = side(t3(patch[u] * pixel(3)) + side(patch[u + P] * integer<4, false>(10)) +
-                           t3(patch[u + 2 * P] * pixel(3)));
-      const side rx =
-          side(t3(patch[u + 2] * pixel(3)) + side(patch[u + P + 2] * integer<4, false>(10)) +
-               t3(patch[u + 2 * P + 2] * pixel(3)));
-      const side ty = side(t3(patch[u] * pixel(3)) + side(patch[u + 1] * integer<4, false>(10)) +
-                           t3(patch[u + 2] * pixel(3)));
-      const side by = side(t3(patch[u + 2 * P] * pixel(3)) +
-                           side(patch[u + 2 * P + 1] * integer<4, false>(10)) +
-                           t3(patch[u + 2 * P + 2] * pixel(3)));
-      qx[i * Q + j] = grad(rx - lx);
-      qy[i * Q + j] = grad(by - ty);
-    }
-  }
+  using gpair = integer<26, false>;  // qx at [12:0], qy at [25:13]
+  pixel la[P];                       // patch row i - 1
+  pixel lb[P];                       // patch row i - 2
+  gpair lq[WIN + 1];                 // gradient row gi - 1
+  // Taps of rows i - 2 (a), i - 1 (b), i (c) at columns j - 2 (0), j - 1 (1).
+  pixel a0 = 0, a1 = 0, b0 = 0, b1 = 0, c0 = 0, c1 = 0;
+  grad qxl = 0, qyl = 0, qxul = 0, qyul = 0;  // gradients at (gi, gj - 1), (gi - 1, gj - 1)
   gsq axx = 0;
   gcross axy = 0;
   gsq ayy = 0;
-tmpl_rows:
-  for (int i = 0; i < WIN; ++i) {
-  tmpl_cols:
-    NAVION_PIPELINE(1)
-    for (int j = 0; j < WIN; ++j) {
-      const int u = (i + 1) * P + j + 1;  // patch index of window pixel (i, j)
-      const int v = i * Q + j;            // gradient grid index of the same pixel
-      const int k = i * WIN + j;
-      w.t[k] = interp_pixel(s, patch[u], patch[u + 1], patch[u + P], patch[u + P + 1]);
-      const grad dx = interp_grad(s, qx[v], qx[v + 1], qx[v + Q], qx[v + Q + 1]);
-      const grad dy = interp_grad(s, qy[v], qy[v + 1], qy[v + Q], qy[v + Q + 1]);
-      w.gx[k] = dx;
-      w.gy[k] = dy;
-      axx = gsq(axx + dx * dx);
-      axy = gcross(axy + dx * dy);
-      ayy = gsq(ayy + dy * dy);
+  int i = 0, j = 0, k = 0;
+tmpl_pixels:
+  NAVION_PIPELINE(1)
+  for (int n = 0; n < P * P; ++n) {
+    const int r = reflect1(s.iy - 1 + i, lrows);
+    const int c = reflect1(s.ix - 1 + j, lcols);
+    const pixel p = level_pixel<ROWS, COLS>(l0, l1, l2, level, r, c);
+    const pixel up = i > 0 ? pixel(la[j]) : pixel(0);
+    const pixel up2 = i > 1 ? pixel(lb[j]) : pixel(0);
+    lb[j] = up;
+    la[j] = p;
+    if (i >= 2 && j >= 2) {
+      // Scharr sums at grid (i - 2, j - 2): columns j - 2 / j, rows i - 2 / i.
+      using t3 = integer<10, false>;    // 3 p <= 765
+      using side = integer<12, false>;  // 3 p + 10 q + 3 r <= 4080
+      const side lx =
+          side(t3(a0 * pixel(3)) + side(b0 * integer<4, false>(10)) + t3(c0 * pixel(3)));
+      const side rx =
+          side(t3(up2 * pixel(3)) + side(up * integer<4, false>(10)) + t3(p * pixel(3)));
+      const side ty =
+          side(t3(a0 * pixel(3)) + side(a1 * integer<4, false>(10)) + t3(up2 * pixel(3)));
+      const side by = side(t3(c0 * pixel(3)) + side(c1 * integer<4, false>(10)) + t3(p * pixel(3)));
+      const grad qx = grad(rx - lx);
+      const grad qy = grad(by - ty);
+      const int gj = j - 2;
+      const gpair above = i >= 3 ? gpair(lq[gj]) : gpair(0);
+      gpair cur = 0;
+      cur.set_slc(0, qx);
+      cur.set_slc(13, qy);
+      lq[gj] = cur;
+      const grad qxu = grad(above.template slc<13>(0));
+      const grad qyu = grad(above.template slc<13>(13));
+      if (i >= 3 && j >= 3) {
+        // Window pixel (i - 3, j - 3): patch (i - 2 .. i - 1, j - 2 .. j - 1),
+        // gradients (gi - 1 .. gi, gj - 1 .. gj).
+        const inten t = interp_pixel(s, a0, a1, b0, b1);
+        const grad dx = interp_grad(s, qxul, qxu, qxl, qx);
+        const grad dy = interp_grad(s, qyul, qyu, qyl, qy);
+        w.t[k] = t;
+        w.gx[k] = dx;
+        w.gy[k] = dy;
+        ++k;
+        axx = gsq(axx + dx * dx);
+        axy = gcross(axy + dx * dy);
+        ayy = gsq(ayy + dy * dy);
+      }
+      qxul = qxu;
+      qyul = qyu;
+      qxl = qx;
+      qyl = qy;
+    }
+    a0 = a1;
+    a1 = up2;
+    b0 = b1;
+    b1 = up;
+    c0 = c1;
+    c1 = p;
+    ++j;
+    if (j == P) {
+      j = 0;
+      ++i;
     }
   }
   return {axx, axy, ayy};
