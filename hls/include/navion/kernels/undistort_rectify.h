@@ -15,12 +15,12 @@
 // tables (make_remap_table on a frame one pixel larger, so the last node
 // row and column exist); ur::to_node converts.
 //
-// Streaming structure: one rectified pixel per iteration in raster order; at
-// the start of each output row the two node rows around it are read; the
-// four node values around the pixel give its source position by the
-// bilinear weights (r mod 2^G, c mod 2^G), which are shifts; four source
-// pixels are read per output pixel (a 2x2 neighbourhood of the compressed
-// frame: two block words at most per row pair).
+// Streaming structure: one rectified pixel per iteration in raster order; the
+// four nodes around the pixel (registers, each node read once per pixel row
+// that uses it, ahead of its cell) give its source position by the bilinear
+// weights (r mod 2^G, c mod 2^G), small products; four source pixels are read
+// per output pixel (a 2x2 neighbourhood of the compressed frame: up to four
+// block words, one read of the frame port each).
 #pragma once
 
 #include <cmath>
@@ -72,13 +72,25 @@ void undistort_rectify(const fc::word src[fc::grid<ROWS, COLS>::kBlocks],
                        const ur::node map_y[ur::grid_dims<ROWS, COLS, G>::kNodes],
                        std::uint8_t out[ROWS * COLS]) {
   using namespace ur;
+  static_assert(G >= 3, "the node prefetch uses five pixels of a cell");
   constexpr int NC = grid_dims<ROWS, COLS, G>::kCols;
   constexpr int CELL = 1 << G;
+  constexpr int LAST_CELL = COLS / CELL - 1;
   // Interpolated source position: nodes (8 fraction bits) times weights
   // summing to 2^(2G): |.| <= 2^11 * 2^(8 + 2G), 12 + 8 + 2G bits signed.
   using pacc = integer<12 + kNodeFrac + 2 * G, true>;
   using wg = integer<G + 1, false>;                     // 0 .. 2^G
   using acc = integer<8 + 2 * kSampleFrac + 1, false>;  // sum w p <= 4096 * 255
+  // The four nodes of the current cell (x, y each): top row gc, gc + 1 and
+  // bottom row gc, gc + 1. The node column the next cell adds is read during
+  // this cell (top at pixel 1 of the cell, bottom at pixel 2), and the four
+  // nodes the next pixel row starts with during the row's last cell (pixels
+  // 1 to 4), so each map port gives one read per pixel at most.
+  node x00 = 0, x01 = 0, x10 = 0, x11 = 0, y00 = 0, y01 = 0, y10 = 0, y11 = 0;
+  node nxt = 0, nxb = 0, nyt = 0, nyb = 0;  // next cell's new column
+  // Start of the next row; before the loop, of row 0.
+  node sx00 = map_x[0], sx01 = map_x[1], sx10 = map_x[NC], sx11 = map_x[NC + 1];
+  node sy00 = map_y[0], sy01 = map_y[1], sy10 = map_y[NC], sy11 = map_y[NC + 1];
   int r = 0, c = 0;
   int row_base = 0;  // node index of the grid row above the current pixel row
   int oaddr = 0;
@@ -86,15 +98,67 @@ ur_pixels:
   NAVION_PIPELINE(1)
   for (int n = 0; n < ROWS * COLS; ++n) {
     const int gc = c >> G;
+    const int sub = c & (CELL - 1);
+    if (c == 0) {
+      x00 = sx00;
+      x01 = sx01;
+      x10 = sx10;
+      x11 = sx11;
+      y00 = sy00;
+      y01 = sy01;
+      y10 = sy10;
+      y11 = sy11;
+    } else if (sub == 0) {
+      x00 = x01;
+      x01 = nxt;
+      x10 = x11;
+      x11 = nxb;
+      y00 = y01;
+      y01 = nyt;
+      y10 = y11;
+      y11 = nyb;
+    }
+    // Node prefetch: one address per pixel.
+    const bool last_cell = gc == LAST_CELL;
+    const int next_base = row_base + (((r + 1) & (CELL - 1)) == 0 ? NC : 0);
+    int addr = 0;
+    bool fetch = false;
+    if (!last_cell) {
+      addr = row_base + gc + 2 + (sub == 2 ? NC : 0);
+      fetch = sub == 1 || sub == 2;
+    } else {
+      addr = next_base + (sub >= 3 ? NC : 0) + ((sub & 1) == 0 ? 1 : 0);
+      fetch = sub >= 1 && sub <= 4 && r < ROWS - 1;
+    }
+    if (fetch) {
+      const node vx = map_x[addr];
+      const node vy = map_y[addr];
+      if (!last_cell) {
+        if (sub == 1) {
+          nxt = vx;
+          nyt = vy;
+        } else {
+          nxb = vx;
+          nyb = vy;
+        }
+      } else if (sub == 1) {
+        sx00 = vx;
+        sy00 = vy;
+      } else if (sub == 2) {
+        sx01 = vx;
+        sy01 = vy;
+      } else if (sub == 3) {
+        sx10 = vx;
+        sy10 = vy;
+      } else {
+        sx11 = vx;
+        sy11 = vy;
+      }
+    }
     const wg fy = wg(r & (CELL - 1));
-    const wg fx = wg(c & (CELL - 1));
+    const wg fx = wg(sub);
     const wg ny = wg(wg(CELL) - fy);
     const wg nx = wg(wg(CELL) - fx);
-    const int i00 = row_base + gc;
-    const node x00 = map_x[i00], x01 = map_x[i00 + 1], x10 = map_x[i00 + NC],
-               x11 = map_x[i00 + NC + 1];
-    const node y00 = map_y[i00], y01 = map_y[i00 + 1], y10 = map_y[i00 + NC],
-               y11 = map_y[i00 + NC + 1];
     const integer<2 * G + 2, false> w00 = ny * nx, w01 = ny * fx, w10 = fy * nx, w11 = fy * fx;
     const pacc sx = pacc(pacc(x00 * w00) + pacc(x01 * w01) + pacc(x10 * w10) + pacc(x11 * w11));
     const pacc sy = pacc(pacc(y00 * w00) + pacc(y01 * w01) + pacc(y10 * w10) + pacc(y11 * w11));
