@@ -13,7 +13,8 @@ add_library(navion_golden_be
   src/mono_factor.cpp
   src/prior_factor.cpp
   src/marginalization.cpp
-  src/smoother.cpp)
+  src/smoother.cpp
+  src/stage.cpp)
 target_include_directories(navion_golden_be PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(navion_golden_be PUBLIC navion_golden_ife navion_golden_common Eigen3::Eigen)
 target_compile_features(navion_golden_be PUBLIC cxx_std_20)

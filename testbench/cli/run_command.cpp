@@ -67,7 +67,9 @@ std::string selection_string(const navion::golden::vio::StageSelection& sel) {
 
 // metrics.json "stages": the selection of every stage and, per VFE stage,
 // its calls and (rtl) clock cycles: in total, per frame of the run, and the
-// largest of one frame; "rtl_cycles" sums the rtl stages per frame.
+// largest of one frame; "rtl_cycles" sums the rtl VFE stages per frame; "ife"
+// and "be" give the IMU front end's and the back end's implementation, calls
+// and (rtl) cycles.
 nlohmann::json stages_json(const navion::golden::vio::StageSelection& sel,
                            const navion::golden::vio::VioResult& r) {
   nlohmann::json j;
@@ -85,6 +87,17 @@ nlohmann::json stages_json(const navion::golden::vio::StageSelection& sel,
       worst += s.max_cycles;
     }
     j["vfe"][s.stage] = e;
+  }
+  // The IFE (calls: top calls, or keyframe intervals for golden) and the BE
+  // (keyframes); an rtl stage adds its cycles per call.
+  for (const auto* s : {&r.ife_stage, &r.be_stage}) {
+    nlohmann::json e = {{"implementation", s->implementation}, {"calls", s->calls}};
+    if (s->implementation == "rtl") {
+      e["cycles"] = s->cycles;
+      e["cycles_per_call"] = s->calls > 0 ? static_cast<double>(s->cycles) / static_cast<double>(s->calls) : 0.0;
+      e["max_cycles_per_call"] = s->max_cycles;
+    }
+    j[s->stage.empty() ? "ife" : s->stage] = e;
   }
   if (total > 0)
     j["rtl_cycles"] = {{"total", total},
@@ -116,7 +129,7 @@ int run(const RunArgs& a) {
   } catch (const std::invalid_argument& e) {
     throw navion::stages::StageError(std::string("--stage/--vfe: ") + e.what());
   }
-  const golden::vfe::StageFactory factory = stages::make_vfe_stages(cfg.stages);
+  const golden::vio::PipelineStages factory = stages::make_pipeline_stages(cfg.stages);
 
   const fs::path data = a.dataset.empty() ? cached_synthetic(a) : fs::path(a.dataset);
   const dataset::Sequence seq = dataset::read_sequence(data);

@@ -25,12 +25,16 @@ add_library(navion_stages
   src/fd_csim.cpp
   src/ur_csim.cpp
   src/sm_csim.cpp
-  src/gv_csim.cpp)
+  src/gv_csim.cpp
+  src/convert.cpp
+  src/ife_csim.cpp
+  src/be_csim.cpp)
 target_include_directories(navion_stages PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/hls/tests/kernels)
 target_link_libraries(navion_stages PUBLIC navion_golden_vio navion_golden_vfe
   PRIVATE navion_top_lk_track navion_top_frame_compress navion_top_undistort_rectify
-          navion_top_stereo_match navion_top_shi_tomasi_grid navion_top_ransac opencv_core)
+          navion_top_stereo_match navion_top_shi_tomasi_grid navion_top_ransac opencv_core
+          navion_top_ife_preintegration navion_top_be_backend navion_top_be_solver navion_top_be_track_store)
 target_compile_features(navion_stages PUBLIC cxx_std_20)
 
 set(NAVION_STAGES_RTL_GV OFF)
@@ -61,5 +65,15 @@ if(NAVION_RTL_STAGES)
                     "(clang without NAVION_SANITIZE is needed): rtl stages ft, fd, ur, sm, fc are off")
   endif()
 endif()
+# ife=rtl: the IFE top's Verilated model of hls/tests/ife (ife_preint_rtl,
+# built for its cosim test), linked with NAVION_RTL_STAGES.
+set(NAVION_STAGES_RTL_IFE OFF)
+if(NAVION_RTL_STAGES AND TARGET ife_preint_rtl)
+  target_sources(navion_stages PRIVATE src/ife_rtl.cpp)
+  target_link_libraries(navion_stages PRIVATE ife_preint_rtl)
+  target_compile_definitions(navion_stages PRIVATE NAVION_STAGES_RTL_IFE=1)
+  set(NAVION_STAGES_RTL_IFE ON)
+endif()
+set(NAVION_STAGES_RTL_IFE ${NAVION_STAGES_RTL_IFE} PARENT_SCOPE)
 set(NAVION_STAGES_RTL_GV ${NAVION_STAGES_RTL_GV} PARENT_SCOPE)
 set(NAVION_STAGES_RTL_FULL ${NAVION_STAGES_RTL_FULL} PARENT_SCOPE)

@@ -137,14 +137,19 @@ std::string IntegrationReport::describe() const {
   return os.str();
 }
 
-IntegrationReport integrate_interval(Preintegration& pim, std::span<const ImuSample> samples,
-                                     std::int64_t t_begin_ns, std::int64_t t_end_ns) {
+namespace {
+
+// The interval logic of integrate_interval; `hold(h, from, to)` receives
+// every held segment [from, to) of sample h in order.
+template <class Hold>
+IntegrationReport interval(Hold&& hold, double max_gap, std::span<const ImuSample> samples,
+                           std::int64_t t_begin_ns, std::int64_t t_end_ns) {
   IntegrationReport rep;
   if (t_end_ns <= t_begin_ns) {
     rep.issues |= kImuBadInterval;
     return rep;
   }
-  const std::int64_t max_gap_ns = static_cast<std::int64_t>(std::llround(pim.params().max_gap * 1e9));
+  const std::int64_t max_gap_ns = static_cast<std::int64_t>(std::llround(max_gap * 1e9));
   bool have = false;       // a sample is in force
   bool held_used = false;  // it has contributed a segment
   bool have_last = false;  // an accepted sample exists (for ordering)
@@ -158,7 +163,7 @@ IntegrationReport integrate_interval(Preintegration& pim, std::span<const ImuSam
     const std::int64_t stale = h.t_ns <= cursor ? to - h.t_ns : std::max(h.t_ns - cursor, to - h.t_ns);
     rep.largest_hold = std::max(rep.largest_hold, stale * 1e-9);
     if (stale > max_gap_ns) rep.issues |= kImuGap;
-    pim.integrate(h.gyro, h.accel, (to - cursor) * 1e-9);
+    hold(h, cursor, to);
     if (!held_used) ++rep.used;
     held_used = true;
     cursor = to;
@@ -205,6 +210,44 @@ IntegrationReport integrate_interval(Preintegration& pim, std::span<const ImuSam
   }
   segment(t_end_ns);
   return rep;
+}
+
+}  // namespace
+
+IntegrationReport integrate_interval(Preintegration& pim, std::span<const ImuSample> samples,
+                                     std::int64_t t_begin_ns, std::int64_t t_end_ns) {
+  return interval(
+      [&](const ImuSample& h, std::int64_t from, std::int64_t to) {
+        pim.integrate(h.gyro, h.accel, (to - from) * 1e-9);
+      },
+      pim.params().max_gap, samples, t_begin_ns, t_end_ns);
+}
+
+IntegrationReport interval_holds(const ImuParams& params, std::span<const ImuSample> samples,
+                                 std::int64_t t_begin_ns, std::int64_t t_end_ns, std::vector<HeldSample>& out) {
+  return interval(
+      [&](const ImuSample& h, std::int64_t from, std::int64_t to) { out.push_back({h, from, to}); },
+      params.max_gap, samples, t_begin_ns, t_end_ns);
+}
+
+void Preintegration::assign(const Vec3& bias_gyro, const Vec3& bias_accel, const Mat3& dR, const Vec3& dv,
+                            const Vec3& dp, double dt_sum, int steps, const Mat3& dR_dbg, const Mat3& dv_dbg,
+                            const Mat3& dv_dba, const Mat3& dp_dbg, const Mat3& dp_dba, const Mat9& cov9,
+                            const Mat15& cov15) {
+  bg_ = bias_gyro;
+  ba_ = bias_accel;
+  dR_ = dR;
+  dv_ = dv;
+  dp_ = dp;
+  dt_sum_ = dt_sum;
+  steps_ = steps;
+  dR_dbg_ = dR_dbg;
+  dv_dbg_ = dv_dbg;
+  dv_dba_ = dv_dba;
+  dp_dbg_ = dp_dbg;
+  dp_dba_ = dp_dba;
+  cov9_ = cov9;
+  cov15_ = cov15;
 }
 
 }  // namespace navion::golden::ife

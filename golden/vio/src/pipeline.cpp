@@ -92,13 +92,12 @@ PinholeRadtan camera_from_calibration(const dataset::CameraCalibration& cam, con
 }
 
 VioPipeline::VioPipeline(const VioConfig& config, const dataset::Calibration& calibration,
-                         const vfe::StageFactory& stages)
+                         const PipelineStages& stages)
     : config_(config),
       imu_params_(config.imu),
       left_(camera_from_calibration(calibration.cameras[0], calibration.imu)),
       right_(camera_from_calibration(calibration.cameras[1], calibration.imu)),
-      T_B_imu_(iso(calibration.imu.T_B_S)),
-      pim_kf_(config.imu) {
+      T_B_imu_(iso(calibration.imu.T_B_S)) {
   if (config.vio.imu_noise_from_dataset) {
     imu_params_.gyro_noise_density = calibration.imu.gyroscope_noise_density;
     imu_params_.gyro_random_walk = calibration.imu.gyroscope_random_walk;
@@ -106,8 +105,8 @@ VioPipeline::VioPipeline(const VioConfig& config, const dataset::Calibration& ca
     imu_params_.accel_random_walk = calibration.imu.accelerometer_random_walk;
     imu_params_.rate_hz = calibration.imu.rate_hz;
   }
-  pim_kf_ = ife::Preintegration(imu_params_);
-  vfe_ = std::make_unique<vfe::VisionFrontEnd>(config.vfe, left_, right_, stages);
+  ife_ = stages.ife ? stages.ife(imu_params_) : ife::golden_preintegration(imu_params_);
+  vfe_ = std::make_unique<vfe::VisionFrontEnd>(config.vfe, left_, right_, stages.vfe);
   const Eigen::Isometry3d T_c0_b = left_.T_b_c.inverse();
   if (config.stereo()) {
     const vfe::StereoRectification& r = vfe_->rectifier()->rectification();
@@ -123,7 +122,8 @@ VioPipeline::VioPipeline(const VioConfig& config, const dataset::Calibration& ca
     be_camera_.t_c_b = T_c0_b.translation();
     be_camera_.f = 0.5 * (left_.fu + left_.fv);
   }
-  smoother_ = std::make_unique<be::Smoother>(config.be, be_camera_, config.stereo());
+  backend_ = stages.be ? stages.be(config.be, be_camera_, config.stereo())
+                       : be::golden_backend(config.be, be_camera_, config.stereo());
   result_.init_mode = "none";
 }
 
@@ -168,10 +168,10 @@ std::vector<be::FeatureObservation> VioPipeline::features_for_backend(const vfe:
 
 void VioPipeline::start(std::int64_t t_ns, const be::KeyframeState& x, const be::Mat15& prior,
                         const std::vector<be::FeatureObservation>& features) {
-  smoother_->initialize(t_ns, x, prior, features);
+  backend_->initialize(t_ns, x, prior, features);
   smoothed_next_ = 0;
   pending_.clear();
-  pim_kf_.reset(x.bg, x.ba);
+  ife_->reset(x.bg, x.ba);
   result_.init_t_ns = t_ns;
   result_.keyframes.push_back(to_pose(t_ns, x.R_w_b, x.p_w_b));
   result_.tracking.push_back(result_.keyframes.back());
@@ -307,18 +307,20 @@ bool VioPipeline::try_initialize(const vfe::FrameOutput& out, std::span<const if
     // Not enough IMU yet for the rest check; keep the keyframe for motion.
     pending_.clear();
     pending_.push_back({out.timestamp_ns, out.features, ife::Preintegration(imu_params_)});
-    pim_kf_.reset(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+    ife_->reset(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
     return false;
   }
   if (mode != "motion" && initialize_from_rest(out, imu)) return true;
   if (mode == "rest") {
     if (!waiting_reported_) message("initialization from rest: the IMU is not at rest yet, waiting");
     waiting_reported_ = true;
-    pim_kf_.reset(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+    ife_->reset(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
     return false;
   }
-  pending_.push_back({out.timestamp_ns, out.features, pim_kf_});
-  pim_kf_.reset(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  const CpuTimer t_ife;
+  pending_.push_back({out.timestamp_ns, out.features, ife_->keyframe()});
+  result_.times.ife_ms += t_ife.ms();
+  ife_->reset(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
   if (static_cast<int>(pending_.size()) <= config_.vio.motion_keyframes) return false;
   if (config_.stereo()) {
     if (initialize_from_motion()) return true;
@@ -342,8 +344,8 @@ bool VioPipeline::try_initialize(const vfe::FrameOutput& out, std::span<const if
 void VioPipeline::process(std::int64_t t_ns, const cv::Mat& left, const cv::Mat& right,
                           std::span<const ife::ImuSample> imu) {
   const CpuTimer t_ife;
-  const Eigen::Vector3d bg = initialized() ? smoother_->latest().bg : Eigen::Vector3d::Zero();
-  const Eigen::Vector3d ba = initialized() ? smoother_->latest().ba : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d bg = initialized() ? backend_->latest().bg : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d ba = initialized() ? backend_->latest().ba : Eigen::Vector3d::Zero();
   Eigen::Matrix3d R_prev_curr = Eigen::Matrix3d::Identity();
   if (!have_prev_) {
     first_t_ns_ = t_ns;
@@ -351,7 +353,7 @@ void VioPipeline::process(std::int64_t t_ns, const cv::Mat& left, const cv::Mat&
     const auto span = samples_for(imu, prev_t_ns_, t_ns);
     ife::Preintegration step(imu_params_, bg, ba);
     const ife::IntegrationReport rep = ife::integrate_interval(step, span, prev_t_ns_, t_ns);
-    ife::integrate_interval(pim_kf_, span, prev_t_ns_, t_ns);
+    ife_->integrate(span, prev_t_ns_, t_ns);
     if (!rep.ok()) message("IMU between frames at t = " + eval::format_seconds(t_ns) + " s: " + rep.describe());
     if (rep.used > 0) R_prev_curr = step.delta_R();
   }
@@ -374,16 +376,21 @@ void VioPipeline::process(std::int64_t t_ns, const cv::Mat& left, const cv::Mat&
     return;
   }
   if (!out.keyframe) {
-    const be::KeyframeState& x = smoother_->latest();
-    const ife::NavState n = pim_kf_.predict({x.R_w_b, x.v_w_b, x.p_w_b}, x.bg, x.ba);
+    const be::KeyframeState& x = backend_->latest();
+    const CpuTimer t_pred;
+    const ife::NavState n = ife_->current().predict({x.R_w_b, x.v_w_b, x.p_w_b}, x.bg, x.ba);
+    result_.times.ife_ms += t_pred.ms();
     result_.tracking.push_back(to_pose(t_ns, n.R_w_b, n.p_w));
     return;
   }
 
   // A keyframe for the back end.
-  const std::deque<be::KeyframeState> before = smoother_->states();
-  const std::uint64_t first_before = smoother_->first_id();
-  const be::KeyframeReport& rep = smoother_->add_keyframe(t_ns, pim_kf_, features_for_backend(out));
+  const std::deque<be::KeyframeState> before = backend_->states();
+  const std::uint64_t first_before = backend_->first_id();
+  const CpuTimer t_kf_ife;
+  const ife::Preintegration& pim = ife_->keyframe();
+  result_.times.ife_ms += t_kf_ife.ms();
+  const be::KeyframeReport& rep = backend_->add_keyframe(t_ns, pim, features_for_backend(out));
   ++result_.be_keyframes;
   result_.vision_factors += static_cast<std::size_t>(rep.vision_factors);
   result_.h_nonzero_blocks += static_cast<std::size_t>(rep.h_nonzero_blocks);
@@ -405,29 +412,31 @@ void VioPipeline::process(std::int64_t t_ns, const cv::Mat& left, const cv::Mat&
   // States that left the window, as the smoother last estimated them.
   for (std::size_t k = 0; k < before.size(); ++k) {
     const std::uint64_t id = first_before + k;
-    if (id >= smoother_->first_id() || id < smoothed_next_) continue;
+    if (id >= backend_->first_id() || id < smoothed_next_) continue;
     result_.smoothed_keyframes.push_back(to_pose(before[k].t_ns, before[k].R_w_b, before[k].p_w_b));
     smoothed_next_ = id + 1;
   }
-  if (rep.reset) smoothed_next_ = smoother_->first_id();
-  for (auto& p : smoother_->take_finished_points()) result_.map.push_back(p);
+  if (rep.reset) smoothed_next_ = backend_->first_id();
+  for (auto& p : backend_->take_finished_points()) result_.map.push_back(p);
 
-  const be::KeyframeState& x = smoother_->latest();
+  const be::KeyframeState& x = backend_->latest();
   result_.keyframes.push_back(to_pose(t_ns, x.R_w_b, x.p_w_b));
   result_.tracking.push_back(result_.keyframes.back());
-  pim_kf_.reset(x.bg, x.ba);
+  ife_->reset(x.bg, x.ba);
 }
 
 VioResult VioPipeline::finish() {
   if (initialized()) {
-    const auto& s = smoother_->states();
+    const auto& s = backend_->states();
     for (std::size_t k = 0; k < s.size(); ++k)
-      if (smoother_->first_id() + k >= smoothed_next_)
+      if (backend_->first_id() + k >= smoothed_next_)
         result_.smoothed_keyframes.push_back(to_pose(s[k].t_ns, s[k].R_w_b, s[k].p_w_b));
-    for (auto& p : smoother_->take_finished_points()) result_.map.push_back(p);
-    for (auto& p : smoother_->active_points()) result_.map.push_back(p);
+    for (auto& p : backend_->take_finished_points()) result_.map.push_back(p);
+    for (auto& p : backend_->active_points()) result_.map.push_back(p);
   }
   result_.stages = vfe_->stage_stats();
+  result_.ife_stage = ife_->stats();
+  result_.be_stage = backend_->stats();
   result_.vfe_frame_keyframes = vfe_->keyframes();
   const StageTimes& t = result_.times;
   if (result_.be_keyframes > 0)
@@ -439,7 +448,7 @@ VioResult VioPipeline::finish() {
 }
 
 VioResult run_vio(const dataset::Sequence& seq, const VioConfig& config, const ProgressCallback& progress,
-                  const vfe::StageFactory& stages) {
+                  const PipelineStages& stages) {
   const auto t0 = Clock::now();
   const CpuTimer cpu;
   VioPipeline vio(config, seq.calibration, stages);

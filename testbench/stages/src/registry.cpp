@@ -4,6 +4,7 @@
 // Verilated models are linked in.
 #include <sstream>
 
+#include "backend_stages.h"
 #include "kernel_stages.h"
 
 namespace navion::stages {
@@ -19,6 +20,11 @@ constexpr bool kRtlFull = false;
 constexpr bool kRtlGv = true;
 #else
 constexpr bool kRtlGv = false;
+#endif
+#if defined(NAVION_STAGES_RTL_IFE)
+constexpr bool kRtlIfe = true;
+#else
+constexpr bool kRtlIfe = false;
 #endif
 
 bool is_vfe(const std::string& s) {
@@ -52,6 +58,8 @@ const std::uint8_t* raster(const cv::Mat& img8, cv::Mat& scratch) {
 
 bool available(const std::string& stage, const std::string& impl) {
   if (impl == "golden") return is_vfe(stage) || stage == "ife" || stage == "be";
+  if (stage == "ife") return impl == "csim" || (impl == "rtl" && kRtlIfe);
+  if (stage == "be") return impl == "csim";  // the BE tops have no RTL yet
   if (!is_vfe(stage)) return false;
   if (impl == "csim") return true;
   if (impl == "rtl") return stage == "gv" ? kRtlGv : kRtlFull;
@@ -80,6 +88,13 @@ golden::vfe::StageFactory make_vfe_stages(const golden::vio::StageSelection& sel
       throw StageError(std::string("stage ") + stage + ": unknown implementation '" + impl +
                        "' (golden, csim or rtl)");
     if (available(stage, impl)) return;
+    if (std::string(stage) == "be")
+      throw StageError(std::string("stage be=") + impl +
+                       ": not available (the BE tops have no RTL yet; be is golden or csim)");
+    if (std::string(stage) == "ife")
+      throw StageError(std::string("stage ife=") + impl +
+                       ": this navion was built without the IFE's RTL model; reconfigure with "
+                       "-DNAVION_RTL_STAGES=ON (clang, without NAVION_SANITIZE)");
     if (!is_vfe(stage))
       throw StageError(std::string("stage ") + stage + "=" + impl +
                        ": only the golden implementation exists for this stage so far");
@@ -87,7 +102,9 @@ golden::vfe::StageFactory make_vfe_stages(const golden::vio::StageSelection& sel
                      ": this navion was built without RTL stages; reconfigure with "
                      "-DNAVION_RTL_STAGES=ON (clang, without NAVION_SANITIZE)");
   });
-  if (all_golden(sel)) return {};
+  bool vfe_golden = true;
+  for (const char* v : golden::vio::StageSelection::kVfeStages) vfe_golden = vfe_golden && sel.get(v) == "golden";
+  if (vfe_golden) return {};
   return [sel](const StageContext& c) {
     golden::vfe::VfeStages s;
     const bool stereo = c.rectifier != nullptr;
@@ -112,6 +129,14 @@ golden::vfe::StageFactory make_vfe_stages(const golden::vio::StageSelection& sel
     if (fc) s.extra.push_back(fc);
     return s;
   };
+}
+
+golden::vio::PipelineStages make_pipeline_stages(const golden::vio::StageSelection& sel) {
+  golden::vio::PipelineStages s(make_vfe_stages(sel));
+  if (sel.ife == "csim") s.ife = make_ife_csim;
+  if (sel.ife == "rtl") s.ife = make_ife_rtl;
+  if (sel.be == "csim") s.be = make_be_csim;
+  return s;
 }
 
 }  // namespace navion::stages

@@ -9,7 +9,9 @@
 //
 // Stages: ft fd ur sm gv (VisionFrontEnd's stages) and fc, the compression
 // of the frame buffers that the csim/rtl UR and SM read (FT's kernel
-// compresses level 0 of its pyramid itself). ife and be are golden only.
+// compresses level 0 of its pyramid itself), ife (the IFE preintegration
+// top: golden, csim, rtl with the IFE's Verilated model) and be (the BE tops:
+// golden, csim; no RTL yet).
 #pragma once
 
 #include <stdexcept>
@@ -18,6 +20,7 @@
 
 #include "navion/golden/vfe/stages.h"
 #include "navion/golden/vio/config.h"
+#include "navion/golden/vio/pipeline.h"
 
 namespace navion::stages {
 
@@ -38,6 +41,10 @@ std::vector<std::string> available_list();
 // adapters check the VFE parameters against their tops' fixed sizes when the
 // front end is built (StageError naming the parameter).
 golden::vfe::StageFactory make_vfe_stages(const golden::vio::StageSelection& selection);
+
+// make_vfe_stages plus the IFE and BE factories of the selection (null when
+// golden): what VioPipeline / run_vio take.
+golden::vio::PipelineStages make_pipeline_stages(const golden::vio::StageSelection& selection);
 
 // True when every stage of the selection is golden (no factory needed).
 bool all_golden(const golden::vio::StageSelection& selection);

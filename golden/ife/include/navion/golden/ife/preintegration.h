@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -114,6 +115,12 @@ class Preintegration {
 
   const ImuParams& params() const { return params_; }
 
+  // Sets every value at once (an interval preintegrated elsewhere, e.g. by
+  // the IFE kernel; params stay).
+  void assign(const Vec3& bias_gyro, const Vec3& bias_accel, const Mat3& dR, const Vec3& dv, const Vec3& dp,
+              double dt_sum, int steps, const Mat3& dR_dbg, const Mat3& dv_dbg, const Mat3& dv_dba,
+              const Mat3& dp_dbg, const Mat3& dp_dba, const Mat9& cov9, const Mat15& cov15);
+
  private:
   ImuParams params_;
   Vec3 bg_, ba_;
@@ -158,5 +165,16 @@ struct IntegrationReport {
 // goes on across gaps, which are reported.
 IntegrationReport integrate_interval(Preintegration& pim, std::span<const ImuSample> samples,
                                      std::int64_t t_begin_ns, std::int64_t t_end_ns);
+
+// One segment of integrate_interval: sample h held over [from_ns, to_ns).
+struct HeldSample {
+  ImuSample h;
+  std::int64_t from_ns = 0, to_ns = 0;
+};
+
+// The segments integrate_interval would integrate (appended to `out`, in
+// order), with the same report; nothing is integrated.
+IntegrationReport interval_holds(const ImuParams& params, std::span<const ImuSample> samples,
+                                 std::int64_t t_begin_ns, std::int64_t t_end_ns, std::vector<HeldSample>& out);
 
 }  // namespace navion::golden::ife

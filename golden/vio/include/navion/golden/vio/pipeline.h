@@ -34,8 +34,10 @@
 #include "navion/dataset/types.h"
 #include "navion/eval/trajectory.h"
 #include "navion/golden/be/smoother.h"
+#include "navion/golden/be/stage.h"
 #include "navion/golden/common/camera.h"
 #include "navion/golden/ife/preintegration.h"
+#include "navion/golden/ife/stage.h"
 #include "navion/golden/vfe/frontend.h"
 #include "navion/golden/vio/config.h"
 
@@ -83,6 +85,8 @@ struct VioResult {
   double fps_tracking = 0;             // frames / total CPU time (image loading included)
   double ms_per_keyframe = 0;          // (VFE at keyframes + BE) / back-end keyframes
   std::vector<vfe::StageStats> stages; // implementation, calls and RTL cycles of every VFE stage
+  ife::StageStats ife_stage;           // the same for the IFE (calls: keyframe intervals) and the BE (keyframes)
+  ife::StageStats be_stage;
   std::size_t vfe_frame_keyframes = 0; // keyframes among `frames` (for cycles per frame)
   std::vector<std::string> messages;   // first vio.max_messages messages
   std::size_t dropped_messages = 0;
@@ -92,12 +96,22 @@ struct VioResult {
 // the IMU, which is the estimator's body frame).
 PinholeRadtan camera_from_calibration(const dataset::CameraCalibration& cam, const dataset::ImuCalibration& imu);
 
+// The stage implementations of a run: factories for the VFE's stages, the
+// IFE and the BE; a null factory is golden (testbench/stages makes the C-sim
+// and RTL ones).
+struct PipelineStages {
+  vfe::StageFactory vfe;
+  ife::PreintegrationFactory ife;
+  be::BackEndFactory be;
+  PipelineStages() = default;
+  PipelineStages(vfe::StageFactory v) : vfe(std::move(v)) {}  // NOLINT: the VFE's stages only
+};
+
 class VioPipeline {
  public:
-  // `stages` makes the VFE's stage implementations (default: golden; see
-  // testbench/stages for C-sim and RTL).
+  // `stages` makes the stage implementations (default: golden).
   VioPipeline(const VioConfig& config, const dataset::Calibration& calibration,
-              const vfe::StageFactory& stages = {});
+              const PipelineStages& stages = {});
   ~VioPipeline();
 
   // Processes one frame; `imu` holds every IMU sample received so far (at
@@ -110,8 +124,8 @@ class VioPipeline {
   VioResult finish();
 
   VioResult& result() { return result_; }
-  bool initialized() const { return smoother_ && smoother_->initialized(); }
-  const be::Smoother* smoother() const { return smoother_.get(); }
+  bool initialized() const { return backend_ && backend_->initialized(); }
+  const be::BackEnd* backend() const { return backend_.get(); }
   const vfe::VisionFrontEnd& frontend() const { return *vfe_; }
 
  private:
@@ -130,9 +144,9 @@ class VioPipeline {
   PinholeRadtan left_, right_;
   Eigen::Isometry3d T_B_imu_;  // IMU in the dataset's body frame
   std::unique_ptr<vfe::VisionFrontEnd> vfe_;
-  std::unique_ptr<be::Smoother> smoother_;
+  std::unique_ptr<be::BackEnd> backend_;
   be::VisionCamera be_camera_;
-  ife::Preintegration pim_kf_;     // since the last keyframe
+  std::unique_ptr<ife::PreintegrationStage> ife_;  // the IMU since the last keyframe
   bool have_prev_ = false;
   std::int64_t prev_t_ns_ = 0;
   std::int64_t first_t_ns_ = 0;
@@ -144,6 +158,6 @@ class VioPipeline {
 
 // Runs the pipeline over a whole sequence (images read as they are needed).
 VioResult run_vio(const dataset::Sequence& sequence, const VioConfig& config,
-                  const ProgressCallback& progress = {}, const vfe::StageFactory& stages = {});
+                  const ProgressCallback& progress = {}, const PipelineStages& stages = {});
 
 }  // namespace navion::golden::vio

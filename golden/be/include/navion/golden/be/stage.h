@@ -1,0 +1,59 @@
+// The back end as an exchangeable pipeline stage: the public role of the
+// fixed-lag smoother (smoother.h) as the pipeline (golden/vio) uses it:
+// start the window, add a keyframe (marginalize, predict, Gauss-Newton with
+// its safeguards), read the window's states and the keyframe's report, and
+// collect the map points. The golden implementation is Smoother;
+// testbench/stages adds the BE kernels' tops in C simulation.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "navion/golden/be/smoother.h"
+#include "navion/golden/ife/stage.h"
+
+namespace navion::golden::be {
+
+using StageStats = ife::StageStats;
+
+class BackEnd {
+ public:
+  virtual ~BackEnd() = default;
+  virtual bool initialized() const = 0;
+  // Starts the window with the first keyframe and a prior on it.
+  virtual void initialize(std::int64_t t_ns, const KeyframeState& x0, const Mat15& prior_information,
+                          const std::vector<FeatureObservation>& features) = 0;
+  // Adds a keyframe; `pim` integrates from the previous keyframe to this one.
+  virtual const KeyframeReport& add_keyframe(std::int64_t t_ns, const ife::Preintegration& pim,
+                                             const std::vector<FeatureObservation>& features) = 0;
+  virtual const KeyframeState& latest() const = 0;
+  virtual const std::deque<KeyframeState>& states() const = 0;  // oldest first
+  virtual std::uint64_t first_id() const = 0;                    // keyframe id of states()[0]
+  virtual const KeyframeReport& report() const = 0;
+  // Landmarks that left the window since the last call.
+  virtual std::vector<MapPoint> take_finished_points() = 0;
+  // Landmarks of the window with a valid triangulation.
+  virtual std::vector<MapPoint> active_points() const = 0;
+  const StageStats& stats() const { return stats_; }
+
+ protected:
+  explicit BackEnd(const char* implementation) {
+    stats_.stage = "be";
+    stats_.implementation = implementation;
+  }
+  StageStats stats_;
+};
+
+// Builds the back end for the pipeline: parameters, the camera of the
+// vision factors (rectified left with baseline, or undistorted left for
+// mono) and the mode.
+using BackEndFactory =
+    std::function<std::unique_ptr<BackEnd>(const BeParams& params, const VisionCamera& camera, bool stereo)>;
+
+// The Smoother: the golden back end.
+std::unique_ptr<BackEnd> golden_backend(const BeParams& params, const VisionCamera& camera, bool stereo);
+
+}  // namespace navion::golden::be
