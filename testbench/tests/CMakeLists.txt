@@ -35,3 +35,9 @@ navion_add_gtest(NAME navion_run_stages_cli_test SOURCES run_stages_cli_test.cpp
   LIBS navion_stages LABELS unit)
 target_compile_definitions(navion_run_stages_cli_test PRIVATE NAVION_CLI="$<TARGET_FILE:navion>")
 add_dependencies(navion_run_stages_cli_test navion)
+
+# IFE and BE stages (testbench/stages): C-sim against golden, and end to end.
+navion_add_gtest(NAME navion_be_stages_test SOURCES be_stages_test.cpp LIBS navion_stages LABELS unit)
+target_include_directories(navion_be_stages_test PRIVATE ${PROJECT_SOURCE_DIR}/testbench/stages/src
+  ${PROJECT_SOURCE_DIR}/golden/be/tests ${PROJECT_SOURCE_DIR}/hls/tops)
+target_link_libraries(navion_be_stages_test PRIVATE navion_top_be_backend navion_top_ife_preintegration)

@@ -19,6 +19,7 @@
 
 #include <cstdint>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "backend_stages.h"
@@ -52,7 +53,8 @@ class KernelIfe final : public golden::ife::PreintegrationStage {
     return pim_;
   }
   const golden::ife::Preintegration& keyframe() override {
-    if (have_ != kKeyframe) run<Keyframe>(kKeyframe);
+    // The same top computed the interval for current(): no second call.
+    if (have_ != kKeyframe && !(std::is_same_v<Keyframe, Current> && have_ == kCurrent)) run<Keyframe>(kKeyframe);
     return pim_;
   }
 
