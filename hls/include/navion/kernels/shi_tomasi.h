@@ -146,8 +146,17 @@ NAVION_INLINE typename W::smooth smooth121(const typename W::pixel& a, const typ
 // called once per pixel, in raster order, from inside the pixel loop (a
 // consumer such as FD's non-maximum suppression then needs only line
 // buffers, not a score frame).
-template <int ROWS, int COLS, int PIXEL_BITS = 8, class Sink>
-void shi_tomasi_stream(const std::uint8_t in[ROWS * COLS], Sink& sink) {
+//
+// Held iterations: the loop runs EXTRA iterations more than the stream
+// needs, and `hold()` is called first in every iteration; when it returns
+// true the iteration leaves the stream untouched (no pixel read, no score)
+// and the consumer uses it for work of its own (FD writes out a finished
+// band of candidates), still in the one pipelined loop. `hold` must return
+// true exactly EXTRA times, and should decide from its own counters (not
+// from what the sink computed late in the previous iteration), so that the
+// decision is a short recurrence at the start of the pipeline.
+template <int ROWS, int COLS, int EXTRA, int PIXEL_BITS = 8, class Hold, class Sink>
+void shi_tomasi_stream_held(const std::uint8_t in[ROWS * COLS], Hold& hold, Sink& sink) {
   static_assert(ROWS >= 3 && COLS >= 3, "the 3x3 windows need at least 3 rows and columns");
   using W = st::widths<PIXEL_BITS>;
   using pixel = typename W::pixel;
@@ -179,11 +188,15 @@ void shi_tomasi_stream(const std::uint8_t in[ROWS * COLS], Sink& sink) {
 
 score_pixels:
   NAVION_PIPELINE(1)
-  for (int n = 0; n < (ROWS + 2) * (COLS + 2); ++n) {
+  for (int n = 0; n < (ROWS + 2) * (COLS + 2) + EXTRA; ++n) {
+    // Not a `continue`: a skip over the whole body would make every
+    // register's next value wait for the body's last block; gating each
+    // part keeps the merges local, as without held iterations.
+    const bool run = !hold();
     // ---- stage 1: Sobel gradient of pixel (i - 1, j - 1) ----
     bool g_valid = false;
     grad gx = 0, gy = 0;
-    if (i <= ROWS && j <= COLS) {
+    if (run && i <= ROWS && j <= COLS) {
       st::column3<pixel> col;
       if (j < COLS) {
         pixel b = 0;
@@ -231,7 +244,7 @@ score_pixels:
     // ---- stage 2: structure tensor and eigenvalue of pixel (i - 2, j - 2) ----
     const int i2 = i - 1;
     const int j2 = j - 1;
-    if (i2 >= 0 && j2 >= 0) {
+    if (run && i2 >= 0 && j2 >= 0) {
       if (j2 < COLS) {
         grad bx = gx, by = gy;  // g_valid holds exactly when i2 < ROWS here
         grad mx = bx, my = by, tx = bx, ty = by;
@@ -301,12 +314,21 @@ score_pixels:
       }
     }
 
-    ++j;
-    if (j == COLS + 2) {
-      j = 0;
-      ++i;
-    }
+    // Selects, not an if (run): the counters' next values must not wait for
+    // the predicate of the body's last block.
+    const bool wrap = j == COLS + 1;
+    const int j_next = wrap ? 0 : j + 1;
+    const int i_next = wrap ? i + 1 : i;
+    j = run ? j_next : j;
+    i = run ? i_next : i;
   }
+}
+
+// The stream without held iterations.
+template <int ROWS, int COLS, int PIXEL_BITS = 8, class Sink>
+void shi_tomasi_stream(const std::uint8_t in[ROWS * COLS], Sink& sink) {
+  auto never = [] { return false; };
+  shi_tomasi_stream_held<ROWS, COLS, 0, PIXEL_BITS>(in, never, sink);
 }
 
 // Score of every pixel of a ROWS x COLS frame (raster order in and out);
