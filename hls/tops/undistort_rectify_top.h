@@ -21,8 +21,8 @@ inline constexpr int kUrSmallNodes = ur_small_dims::kNodes;  // 221
 }  // namespace navion::tops
 
 // src: compressed raw frame; map_x / map_y: source position of every 8th
-// rectified pixel (raster order of nodes, 8 fraction bits); out: rectified
-// frame, 8 bits, raster order.
+// rectified pixel (raster order of nodes, 20-bit values with 8 fraction bits
+// in 32-bit words); out: rectified frame, 8 bits, raster order.
 extern "C" void navion_ur_top(const navion::kernels::fc::word src[22560],
                               const navion::kernels::ur::node map_x[5795],
                               const navion::kernels::ur::node map_y[5795],
