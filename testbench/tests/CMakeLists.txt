@@ -41,3 +41,5 @@ navion_add_gtest(NAME navion_be_stages_test SOURCES be_stages_test.cpp LIBS navi
 target_include_directories(navion_be_stages_test PRIVATE ${PROJECT_SOURCE_DIR}/testbench/stages/src
   ${PROJECT_SOURCE_DIR}/golden/be/tests ${PROJECT_SOURCE_DIR}/hls/tops)
 target_link_libraries(navion_be_stages_test PRIVATE navion_top_be_backend navion_top_ife_preintegration)
+navion_add_gtest(NAME navion_be_stages_e2e_test SOURCES be_stages_e2e_test.cpp
+  LIBS navion_stages navion_synth LABELS e2e TIMEOUT 300)
