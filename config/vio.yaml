@@ -27,5 +27,5 @@ stages:
   sm: golden                   # stereo matching
   gv: golden                   # RANSAC, mono 2-point and stereo 1-point
   fc: golden                   # frame-buffer compression read by csim/rtl ur and sm
-  ife: golden                  # IMU preintegration (golden only so far)
-  be: golden                   # back end (golden only so far)
+  ife: golden                  # IMU preintegration: golden | csim | rtl (docs/kernels/be_stages.md)
+  be: golden                   # back end: golden | csim (the BE tops have no RTL yet)

@@ -45,10 +45,11 @@ struct VioParams {
 
 // Implementation of every pipeline stage: golden | csim | rtl. The VFE
 // stages (ft, fd, ur, sm, gv and fc, the frame-buffer compression the
-// kernels' FT, UR and SM read) have all three (testbench/stages); the IMU
-// front end (ife) and the back end (be) are golden only for now. Whether an
-// implementation is built into the program is checked where the stages are
-// made (navion::stages::make_vfe_stages).
+// kernels' FT, UR and SM read) and the IMU front end (ife) have all three
+// (testbench/stages); the back end (be) is golden or csim (its tops have no
+// RTL yet). Whether an implementation is built into the program is checked
+// where the stages are made (navion::stages::make_vfe_stages,
+// make_pipeline_stages).
 struct StageSelection {
   std::string ft = "golden";   // pyramid + feature tracking
   std::string fd = "golden";   // feature detection (candidate list + selection)
