@@ -330,36 +330,30 @@ void undistort_rectify(const fc::word src[fc::grid<ROWS, COLS>::kBlocks],
     py = py < 0 ? 0 : (py > ROWS - 1 ? ROWS - 1 : py);
     return py >> 2;
   };
-  node_v lo_y = 0, hi_y = 0;    // extremes of the current node_v row
-  node_v plo_y = 0, phi_y = 0;  // of the previous node_v row
+  node_v plo_y = 0, phi_y = 0;  // extremes of the previous node row
   int need = 0, prev_lo = 0;    // greatest block row needed so far; lo of the previous cell row
   bool fits = true;
-  int col = 0, nrow = 0;
 ur_band_scan:
-  NAVION_PIPELINE(1)
-  for (int k = 0; k < NODES; ++k) {
-    const node_v y = node_v(map_y[k]);
-    const node_v mn = col == 0 || y < lo_y ? node_v(y) : node_v(lo_y);
-    const node_v mx = col == 0 || y > hi_y ? node_v(y) : node_v(hi_y);
-    lo_y = mn;
-    hi_y = mx;
-    if (col == NC - 1) {
-      if (nrow > 0) {
-        const int cr = nrow - 1;  // cell row between node rows nrow - 1 and nrow
-        const int lo = block_row(plo_y < mn ? node_v(plo_y) : node_v(mn), 0);
-        const int hi = block_row(phi_y > mx ? node_v(phi_y) : node_v(mx), 1);
-        need = hi > need ? hi : need;
-        fill[cr] = static_cast<std::uint8_t>(need);
-        if (need - lo >= kBand || (cr > 0 && need - prev_lo >= kBand)) fits = false;
-        prev_lo = lo;
-      }
-      plo_y = mn;
-      phi_y = mx;
-      col = 0;
-      ++nrow;
-    } else {
-      ++col;
+  for (int nrow = 0; nrow <= NR; ++nrow) {
+    node_v lo_y = 0, hi_y = 0;  // extremes of this node row
+  ur_band_scan_row:
+    NAVION_PIPELINE(1)
+    for (int col = 0; col < NC; ++col) {
+      const node_v y = node_v(map_y[nrow * NC + col]);
+      lo_y = col == 0 || y < lo_y ? node_v(y) : node_v(lo_y);
+      hi_y = col == 0 || y > hi_y ? node_v(y) : node_v(hi_y);
     }
+    if (nrow > 0) {
+      const int cr = nrow - 1;  // cell row between node rows nrow - 1 and nrow
+      const int lo = block_row(plo_y < lo_y ? node_v(plo_y) : node_v(lo_y), 0);
+      const int hi = block_row(phi_y > hi_y ? node_v(phi_y) : node_v(hi_y), 1);
+      need = hi > need ? hi : need;
+      fill[cr] = static_cast<std::uint8_t>(need);
+      if (need - lo >= kBand || (cr > 0 && need - prev_lo >= kBand)) fits = false;
+      prev_lo = lo;
+    }
+    plo_y = lo_y;
+    phi_y = hi_y;
   }
   fill[NR] = static_cast<std::uint8_t>(need);
   if (fits) {
