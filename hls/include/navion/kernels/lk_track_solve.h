@@ -298,11 +298,34 @@ NAVION_INLINE step_t solve_step(const solver& s, const bsum& b1, const bsum& b2,
   const wide scaled = wide(num) << (kPosFrac + 1);
   const wide half = wide(s.det >> 1);
   const wide rounded = scaled >= wide(0) ? wide(scaled + half) : wide(scaled - half);
-  integer<64, true> q = rounded / s.det;  // callers divide only when det > 0
-  const integer<64, true> lim = integer<64, true>(1024 << kPosFrac);
-  if (q > lim) q = lim;
-  if (q < -lim) q = -lim;
-  return step_t(q);
+  // Quotient truncated toward zero and clamped, |rounded| / det on magnitudes
+  // (callers divide only when det > 0): a quotient of 2^19 or more clamps
+  // anyway, so one compare decides that and 19 restoring steps give the
+  // rest (a divider of the full 61 bits would take 62 cycles).
+  constexpr int QB = 19;             // 2^19 > 1024 << 8
+  using mag_t = integer<61, false>;  // |rounded| <= 2^60
+  using rem_t = integer<66, false>;  // det << 19 < 2^65
+  using qmag_t = integer<QB, false>;
+  const bool neg = rounded < wide(0);
+  const mag_t a = neg ? mag_t(-rounded) : mag_t(rounded);
+  const rem_t d = rem_t(s.det);
+  const qmag_t lim = qmag_t(1024 << kPosFrac);
+  qmag_t m = lim;
+  if (rem_t(a) < rem_t(d << QB)) {
+    rem_t rem = rem_t(a);
+    qmag_t qa = 0;
+  div_steps:
+    NAVION_UNROLL_FULL
+    for (int k = QB - 1; k >= 0; --k) {
+      const rem_t t = rem_t(d << k);
+      if (rem >= t) {
+        rem = rem_t(rem - t);
+        qa.set_slc(k, integer<1, false>(1));
+      }
+    }
+    if (qa < lim) m = qa;
+  }
+  return neg ? step_t(-m) : step_t(m);
 }
 
 }  // namespace lk
