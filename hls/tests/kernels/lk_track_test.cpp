@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <vector>
 
 #include "frame_compress_top.h"
@@ -231,4 +232,52 @@ TEST(LkTrack, FlatFrameIsLowTexture) {
                       px.data(), py.data(), qx.data(), qy.data(), status.data(), 3,
                       prm.max_iterations, prm.eps2, prm.min_eig2, prm.max_sad);
   for (int i = 0; i < 3; ++i) EXPECT_EQ(status[i], navion::kernels::lk::kLowTexture);
+}
+
+// The Gauss-Newton step (restoring steps with a saturation compare) against
+// exact 128-bit integer arithmetic: round(2 adj(G') b' / det' in 1/256 px),
+// halves away from zero, truncated toward zero, clamped to +-1024 px; random
+// normalized G over the whole 22-bit range and b from tiny to the 29-bit bound.
+TEST(LkSolve, StepEqualsExactDivision) {
+  namespace lk = navion::kernels::lk;
+  std::mt19937_64 g(5);
+  long checked = 0, clamped = 0, bad = 0;
+  for (int it = 0; it < 200000; ++it) {
+    lk::solver s{};
+    s.shift = static_cast<int>(g() % 3);
+    const auto draw = [&](int bits) { return static_cast<long long>(g() % (1ull << bits)); };
+    s.a = lk::gnorm(draw(1 + static_cast<int>(g() % 22)) | 1);
+    s.c = lk::gnorm(draw(1 + static_cast<int>(g() % 22)) | 1);
+    const auto bmax =
+        static_cast<long long>(std::sqrt(double(s.a.to_int64()) * double(s.c.to_int64())));
+    s.b = lk::gnorm_x(static_cast<long long>(g() % static_cast<unsigned long long>(2 * bmax + 1)) -
+                      bmax);
+    s.det = lk::det_t(s.a * s.c - s.b * s.b);
+    if (s.det <= lk::det_t(0)) continue;
+    const int eb = static_cast<int>(g() % 29);
+    const auto bv = [&] { return lk::bsum((draw(eb + 1) - (1ll << eb)) << s.shift); };
+    const lk::bsum b1 = bv(), b2 = bv();
+    for (const bool second : {false, true}) {
+      const __int128 x = b1.to_int64() >> s.shift, y = b2.to_int64() >> s.shift;
+      const __int128 num = second ? __int128(s.a.to_int64()) * y - __int128(s.b.to_int64()) * x
+                                  : __int128(s.c.to_int64()) * x - __int128(s.b.to_int64()) * y;
+      const __int128 det = s.det.to_int64();
+      const __int128 scaled = num * 512;
+      const __int128 rounded = scaled >= 0 ? scaled + det / 2 : scaled - det / 2;
+      __int128 q = rounded / det;
+      const __int128 lim = 1024 * 256;
+      q = q > lim ? lim : (q < -lim ? -lim : q);
+      const long long got = lk::solve_step(s, b1, b2, second).to_int64();
+      ++checked;
+      clamped += (q == lim || q == -lim);
+      if (got != static_cast<long long>(q) && ++bad <= 5)
+        ADD_FAILURE() << "step " << got << " exact " << static_cast<long long>(q) << " (det "
+                      << s.det.to_int64() << ")";
+    }
+  }
+  std::printf("[ measured ] solve: %ld steps checked (%ld clamped), %ld differ\n", checked, clamped,
+              bad);
+  EXPECT_EQ(bad, 0);
+  EXPECT_GT(clamped, 0);
+  EXPECT_GT(checked - clamped, checked / 4);
 }
