@@ -62,7 +62,7 @@ TEST_F(RunStagesCli, UnknownStageValueOrFormIsRefused) {
   EXPECT_NE(d.output.find("--vfe"), std::string::npos) << d.output;
   const Result e = navion(common() + " --stage be=rtl");
   EXPECT_NE(e.status, 0);
-  EXPECT_NE(e.output.find("stage be=rtl: only the golden implementation"), std::string::npos)
+  EXPECT_NE(e.output.find("stage be=rtl: not available"), std::string::npos)
       << e.output;
 }
 

@@ -119,14 +119,15 @@ TEST(StageRegistry, AvailabilityAndErrors) {
   for (const char* s : {"ft", "fd", "ur", "sm", "gv", "fc", "ife", "be"})
     EXPECT_TRUE(stages::available(s, "golden")) << s;
   for (const char* s : StageSelection::kVfeStages) EXPECT_TRUE(stages::available(s, "csim")) << s;
-  EXPECT_FALSE(stages::available("be", "csim"));
-  EXPECT_FALSE(stages::available("ife", "rtl"));
+  EXPECT_TRUE(stages::available("be", "csim"));
+  EXPECT_TRUE(stages::available("ife", "csim"));
+  EXPECT_FALSE(stages::available("be", "rtl"));
 
   StageSelection s;
   EXPECT_FALSE(stages::make_vfe_stages(s)) << "all golden: no factory";
-  s.be = "csim";
+  s.be = "rtl";
   const std::string be = error_of<stages::StageError>([&] { stages::make_vfe_stages(s); });
-  EXPECT_NE(be.find("stage be=csim: only the golden implementation"), std::string::npos) << be;
+  EXPECT_NE(be.find("stage be=rtl: not available"), std::string::npos) << be;
 
   StageSelection r;
   r.ft = "rtl";
