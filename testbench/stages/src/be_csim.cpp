@@ -236,15 +236,10 @@ class KernelBackEnd final : public gb::BackEnd {
   void marginalize() {
     // The landmarks seen from the oldest keyframe go into the prior and
     // leave the window (golden: valid ones go to the map).
-    for (auto it = landmarks_.begin(); it != landmarks_.end();) {
-      const Landmark& l = it->second;
-      if (l.obs.empty() || l.obs.front().kf == first_id_) {
-        double p[3];
-        if (triangulate(l, w_->x, first_id_, w_->n, p)) finished_.push_back({it->first, gb::Vec3(p[0], p[1], p[2]), l.total});
-        ++it;
-      } else {
-        ++it;
-      }
+    for (const auto& [id, l] : landmarks_) {
+      if (l.obs.empty() || l.obs.front().kf != first_id_) continue;
+      double p[3];
+      if (triangulate(l, w_->x, first_id_, w_->n, p)) finished_.push_back({id, gb::Vec3(p[0], p[1], p[2]), l.total});
     }
     int rep[2];
     navion_be_marginalize_top(w_.get(), tracks_.get(), &cam_, &prm_, scratch_.get(), rep);
