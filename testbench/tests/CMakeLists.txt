@@ -43,3 +43,10 @@ target_include_directories(navion_be_stages_test PRIVATE ${PROJECT_SOURCE_DIR}/t
 target_link_libraries(navion_be_stages_test PRIVATE navion_top_be_backend navion_top_ife_preintegration)
 navion_add_gtest(NAME navion_be_stages_e2e_test SOURCES be_stages_e2e_test.cpp
   LIBS navion_stages navion_synth LABELS e2e TIMEOUT 300)
+if(NAVION_STAGES_RTL_IFE)
+  navion_add_gtest(NAME navion_ife_stage_cosim_test SOURCES ife_stage_cosim_test.cpp
+    LIBS navion_stages LABELS cosim TIMEOUT 600)
+  target_include_directories(navion_ife_stage_cosim_test PRIVATE ${PROJECT_SOURCE_DIR}/testbench/stages/src
+    ${PROJECT_SOURCE_DIR}/hls/tops)
+  target_link_libraries(navion_ife_stage_cosim_test PRIVATE navion_top_ife_preintegration)
+endif()
