@@ -4,6 +4,8 @@
 // in the stage's stats. Label cosim (about 48k cycles per IMU step).
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <random>
@@ -48,7 +50,7 @@ TEST(IfeStageCosim, RtlEqualsCsimBitForBit) {
   EXPECT_TRUE(same_bits(pr.delta_R(), pc.delta_R()));
   EXPECT_TRUE(same_bits(pr.delta_v(), pc.delta_v()));
   EXPECT_TRUE(same_bits(pr.delta_p(), pc.delta_p()));
-  EXPECT_EQ(std::memcmp(&pr.delta_t(), &pc.delta_t(), sizeof(double)), 0);
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(pr.delta_t()), std::bit_cast<std::uint64_t>(pc.delta_t()));
   for (const auto& [x, y] : {std::pair{&pr.dR_dbg(), &pc.dR_dbg()}, {&pr.dv_dbg(), &pc.dv_dbg()},
                              {&pr.dv_dba(), &pc.dv_dba()}, {&pr.dp_dbg(), &pc.dp_dbg()}, {&pr.dp_dba(), &pc.dp_dba()}})
     EXPECT_TRUE(same_bits(*x, *y));
