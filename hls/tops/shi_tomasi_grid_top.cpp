@@ -41,3 +41,19 @@ extern "C" int navion_fd_select_small_top(const std::uint16_t cand_x[64],
   return navion::kernels::fd_select<48, 64, 4, 2, 8, 16>(cand_x, cand_y, cand_count, ex_x, ex_y,
                                                          n_existing, needed, out_x, out_y, prm);
 }
+
+extern "C" void navion_fd_refine_top(const std::uint8_t pixels[480 * 752], const std::uint16_t x[200],
+                                     const std::uint16_t y[200], int n, fd_coord out_x[200],
+                                     fd_coord out_y[200], int iterations, int eps2_raw) {
+  const navion::kernels::fd::refine_params prm{iterations, eps2_raw};
+  navion::kernels::fd_refine<480, 752, kFdRefineHalfWindow, 200>(pixels, x, y, n, out_x, out_y,
+                                                                 prm);
+}
+
+extern "C" void navion_fd_refine_small_top(const std::uint8_t pixels[48 * 64],
+                                           const std::uint16_t x[16], const std::uint16_t y[16],
+                                           int n, fd_coord out_x[16], fd_coord out_y[16],
+                                           int iterations, int eps2_raw) {
+  const navion::kernels::fd::refine_params prm{iterations, eps2_raw};
+  navion::kernels::fd_refine<48, 64, kFdRefineHalfWindow, 16>(pixels, x, y, n, out_x, out_y, prm);
+}

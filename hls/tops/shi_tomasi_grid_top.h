@@ -17,6 +17,7 @@ inline constexpr int kFdGridRows = 5;
 inline constexpr int kFdPerCell = 52;                                         // 1824 / 35
 inline constexpr int kFdCandidates = kFdGridCols * kFdGridRows * kFdPerCell;  // 1,820
 inline constexpr int kFdFeatures = 200;
+inline constexpr int kFdRefineHalfWindow = 5;  // golden's subpixel_half_window
 inline constexpr int kFdSmallRows = 48;
 inline constexpr int kFdSmallCols = 64;
 inline constexpr int kFdSmallCandidates = 4 * 2 * 8;
@@ -41,6 +42,20 @@ extern "C" int navion_fd_select_top(const std::uint16_t cand_x[1820],
                                     const navion::tops::fd_coord ex_y[200], int n_existing,
                                     int needed, std::uint16_t out_x[200], std::uint16_t out_y[200],
                                     int min_dist2);
+
+// Subpixel refinement of the n (<= 200) selected corners (x, y) on the
+// frame; positions out at 8 fraction bits. iterations <= 64; eps2_raw is
+// epsilon^2 at 24 fraction bits.
+extern "C" void navion_fd_refine_top(const std::uint8_t pixels[480 * 752], const std::uint16_t x[200],
+                                     const std::uint16_t y[200], int n,
+                                     navion::tops::fd_coord out_x[200],
+                                     navion::tops::fd_coord out_y[200], int iterations,
+                                     int eps2_raw);
+extern "C" void navion_fd_refine_small_top(const std::uint8_t pixels[48 * 64],
+                                           const std::uint16_t x[16], const std::uint16_t y[16],
+                                           int n, navion::tops::fd_coord out_x[16],
+                                           navion::tops::fd_coord out_y[16], int iterations,
+                                           int eps2_raw);
 
 extern "C" int navion_fd_detect_small_top(const std::uint8_t pixels[48 * 64],
                                           std::uint16_t cand_x[64], std::uint16_t cand_y[64],

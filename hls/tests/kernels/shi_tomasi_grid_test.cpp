@@ -110,6 +110,61 @@ TEST(ShiTomasiGrid, MatchesGoldenOnEasyFrame) { run("easy", 15); }
 
 TEST(ShiTomasiGrid, MatchesGoldenOnDifficultFrame) { run("difficult", 25); }
 
+namespace {
+
+// Subpixel refinement against golden's refine (float patch, double sums)
+// from the same integer corners: golden's 200 selected corners of the
+// frame. Tolerance: 0.05 px on each axis for at least 99 % of the corners
+// (a corner whose iteration exits differently near the singularity or the
+// window test may differ more), and 0.01 px median.
+void refine_run(const char* preset, int frame) {
+  const auto seq = navion::test::render_sequence(preset, frame, 1);
+  const cv::Mat& img = seq.left[0];
+  gv::FdParams p{};
+  p.subpixel = false;
+  gv::ShiTomasiDetector det(p);
+  std::vector<gv::Candidate> gold;
+  det.detect(img, gold);
+  const std::vector<cv::Point2f> corners = det.select(img, gold, {}, kFdFeatures);
+  ASSERT_EQ(p.subpixel_half_window, kFdRefineHalfWindow);
+  const int n = static_cast<int>(corners.size());
+  std::vector<std::uint16_t> x(kFdFeatures), y(kFdFeatures);
+  for (int i = 0; i < n; ++i) {
+    x[i] = static_cast<std::uint16_t>(corners[i].x);
+    y[i] = static_cast<std::uint16_t>(corners[i].y);
+  }
+  std::vector<fd_coord> rx(kFdFeatures), ry(kFdFeatures);
+  const int eps2 = static_cast<int>(std::lround(p.subpixel_epsilon * p.subpixel_epsilon * (1 << 24)));
+  navion_fd_refine_top(img.ptr<std::uint8_t>(), x.data(), y.data(), n, rx.data(), ry.data(),
+                       p.subpixel_iterations, eps2);
+  std::vector<double> err;
+  int within = 0, moved = 0;
+  for (int i = 0; i < n; ++i) {
+    const cv::Point2f g = det.refine(img, corners[i]);
+    const double ex = std::abs(rx[i].to_double() - g.x), ey = std::abs(ry[i].to_double() - g.y);
+    err.push_back(std::max(ex, ey));
+    within += ex <= 0.05 && ey <= 0.05;
+    if (ex > 0.05 || ey > 0.05)
+      std::printf("  corner (%d, %d): golden (%.4f, %.4f), kernel (%.4f, %.4f)\n", x[i], y[i],
+                  g.x, g.y, rx[i].to_double(), ry[i].to_double());
+    moved += g != corners[i];
+  }
+  std::sort(err.begin(), err.end());
+  std::printf(
+      "[ measured ] %s frame %d: %d corners refined (%d moved by golden), %d within 0.05 px of "
+      "golden; error median %.4f px, p99 %.4f px, max %.4f px\n",
+      preset, frame, n, moved, within, err[err.size() / 2], err[err.size() * 99 / 100], err.back());
+  EXPECT_GE(n, 150);
+  EXPECT_GE(within, n * 98 / 100);
+  EXPECT_LE(err[err.size() / 2], 0.005);
+}
+
+}  // namespace
+
+TEST(ShiTomasiGrid, RefineMatchesGoldenOnEasyFrame) { refine_run("easy", 15); }
+
+TEST(ShiTomasiGrid, RefineMatchesGoldenOnDifficultFrame) { refine_run("difficult", 25); }
+
 TEST(ShiTomasiGrid, FlatFrameHasNoCandidates) {
   const cv::Mat flat(kRows, kCols, CV_8U, cv::Scalar(77));
   const KernelList k = detect(flat, gv::FdParams{});

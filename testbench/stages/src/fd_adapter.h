@@ -6,8 +6,10 @@
 //        Sobel sums up to 4 x 255 x 3, golden's scale 1 / (4 block 255));
 //        min_dist2 = round(fd.min_distance^2 2^16) (16 fraction bits)
 //   in   existing features -> fd::coord (fixed<20,12> SAT, TRN)
-//   out  integer corners (the kernel has no subpixel refinement: fd.subpixel
-//        applies to golden FD only)
+//   out  with fd.subpixel, the corners refined by navion_fd_refine_top
+//        (fd.subpixel_half_window must be 5, fd.subpixel_iterations <= 64,
+//        eps2_raw = round(fd.subpixel_epsilon^2 2^24)), at 8 fraction bits;
+//        integer corners otherwise
 #pragma once
 
 #include <cmath>
@@ -30,6 +32,17 @@ class KernelFd final : public golden::vfe::DetectStage {
     require(p.block_size == 3, "fd", impl, "fd.block_size must be 3");
     require(c.params.keyframe.max_features <= tops::kFdFeatures, "fd", impl,
             "keyframe.max_features must be <= 200");
+    subpixel_ = p.subpixel;
+    if (subpixel_) {
+      require(p.subpixel_half_window == tops::kFdRefineHalfWindow, "fd", impl,
+              "fd.subpixel_half_window must be 5");
+      require(p.subpixel_iterations >= 0 &&
+                  p.subpixel_iterations <= kernels::fd::kMaxRefineIterations,
+              "fd", impl, "fd.subpixel_iterations must be in [0, 64]");
+      iterations_ = p.subpixel_iterations;
+      eps2_raw_ = static_cast<int>(
+          std::lround(p.subpixel_epsilon * p.subpixel_epsilon * double(1 << 24)));
+    }
     border_ = p.border;
     quality_raw_ = static_cast<int>(std::lround(p.quality_level * (1 << kernels::fd::kQualityFrac)));
     min_score_ = static_cast<int>(std::ceil(2 * p.min_score * 3060.0 * 3060.0));
@@ -52,7 +65,7 @@ class KernelFd final : public golden::vfe::DetectStage {
     return n > 0 ? golden::vfe::DetectStatus::kOk : golden::vfe::DetectStatus::kNoCandidates;
   }
 
-  std::vector<cv::Point2f> select(const cv::Mat&, std::span<const cv::Point2f> existing,
+  std::vector<cv::Point2f> select(const cv::Mat& grey8, std::span<const cv::Point2f> existing,
                                   int needed) override {
     // The kernel takes at most 200 existing features (the front end keeps
     // at most max_features <= 200).
@@ -66,17 +79,30 @@ class KernelFd final : public golden::vfe::DetectStage {
                               ox_.data(), oy_.data(), min_dist2_);
     add_cycles(Top::select_cycles());
     std::vector<cv::Point2f> out;
+    if (subpixel_ && n > 0) {
+      Top::refine(raster(grey8, scratch_), ox_.data(), oy_.data(), n, rx_.data(), ry_.data(),
+                  iterations_, eps2_raw_);
+      add_cycles(Top::refine_cycles());
+      for (int i = 0; i < n; ++i)
+        out.emplace_back(static_cast<float>(rx_[i].to_double()),
+                         static_cast<float>(ry_[i].to_double()));
+      return out;
+    }
     for (int i = 0; i < n; ++i) out.emplace_back(static_cast<float>(ox_[i]), static_cast<float>(oy_[i]));
     return out;
   }
 
  private:
   int border_ = 0, quality_raw_ = 0, min_score_ = 0, min_dist2_ = 0;
+  bool subpixel_ = false;
+  int iterations_ = 0, eps2_raw_ = 0;
   cv::Mat scratch_;
   std::vector<std::uint16_t> cx_, cy_, ox_, oy_;
   std::vector<tops::fd_score> cs_;
   std::vector<std::uint8_t> cc_;
   std::vector<tops::fd_coord> ex_, ey_;
+  std::vector<tops::fd_coord> rx_ = std::vector<tops::fd_coord>(tops::kFdFeatures),
+                              ry_ = std::vector<tops::fd_coord>(tops::kFdFeatures);
 };
 
 }  // namespace navion::stages

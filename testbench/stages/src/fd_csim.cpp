@@ -9,7 +9,10 @@ struct FdCsim {
   static int detect(A... a) { return navion_fd_detect_top(a...); }
   template <class... A>
   static int select(A... a) { return navion_fd_select_top(a...); }
+  template <class... A>
+  static void refine(A... a) { navion_fd_refine_top(a...); }
   static std::uint64_t detect_cycles() { return 0; }
+  static std::uint64_t refine_cycles() { return 0; }
   static std::uint64_t select_cycles() { return 0; }
 };
 }  // namespace

@@ -1,4 +1,6 @@
-// Stage fd, RTL: the Verilated models of the full-size FD tops.
+// Stage fd, RTL: the Verilated models of the full-size FD tops. The
+// subpixel refinement (navion_fd_refine_top) has no Verilated model in the
+// build yet: it runs as C simulation here, and its cycles are not counted.
 #include "fd_adapter.h"
 #include "vfe_full_fd_detect_rtl.h"
 #include "vfe_full_fd_select_rtl.h"
@@ -11,6 +13,9 @@ struct FdRtl {
   static int detect(A... a) { return ::rtl::navion_fd_detect_top(a...); }
   template <class... A>
   static int select(A... a) { return ::rtl::navion_fd_select_top(a...); }
+  template <class... A>
+  static void refine(A... a) { ::navion_fd_refine_top(a...); }
+  static std::uint64_t refine_cycles() { return 0; }
   static std::uint64_t detect_cycles() { return ::rtl::navion_fd_detect_top_cycles(); }
   static std::uint64_t select_cycles() { return ::rtl::navion_fd_select_top_cycles(); }
 };

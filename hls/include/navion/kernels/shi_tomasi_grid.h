@@ -17,8 +17,8 @@
 // fd_select: while features are needed, the cell with the fewest features
 // (existing ones counted) that still has candidates gives its next candidate
 // that keeps min_distance to every existing and every chosen feature.
-// Corners are integer pixels; golden's optional subpixel refinement is not
-// part of the kernel.
+// Corners are integer pixels; fd_refine then refines them to subpixel
+// positions as golden's refine does, in integer arithmetic.
 //
 // Scores are compared as the score kernel's raw integers (2 lambda_min in
 // squared Sobel units); golden's float scores are the same values scaled, so
@@ -342,6 +342,185 @@ fds_choose:
     }
   }
   return chosen;
+}
+
+// ---- Subpixel refinement (golden's ShiTomasiDetector::refine) ----------
+//
+// Per selected corner, up to `iterations` steps of the cornerSubPix-like
+// fixed point: a (2 HW + 3)^2 bilinear patch centred on the estimate p, the
+// central-difference gradients g of its (2 HW + 1)^2 inner pixels weighted by
+// w = exp(-dx^2 / HW^2) exp(-dy^2 / HW^2), the 2x2 system
+//   A = sum w g g^T,  b = sum w g g^T (dx, dy)^T,  p += A^-1 b,
+// stopping when A is singular (det <= 1e-9 trace^2), when the step is below
+// epsilon, or returning the start when p leaves the window. Integer
+// arithmetic throughout; the widths and their reasons:
+namespace fd {
+
+inline constexpr int kRefineFrac = 12;  // position and step: 2^-12 px (0.00024 px),
+                                        // below the 0.001 px epsilon and the
+                                        // output's 2^-8
+inline constexpr int kWeightFrac = 16;  // window weights at 2^-16 (17 bits with 1.0)
+inline constexpr int kGradDrop = 6;     // gradients keep 6 of the patch's 12
+                                        // fraction bits: 1/64 grey level, far
+                                        // below the 8-bit image's own step,
+                                        // and products stay inside 64 bits
+inline constexpr int kNormBits = 24;    // A, b normalised to 24 significant bits
+                                        // before the solve (A^-1 b does not
+                                        // change when A and b scale together)
+
+// exp(-t) for 0 <= t <= 2 at compile time (Taylor series, 40 terms: the
+// remainder is below 2^-60).
+constexpr double exp_neg(double t) {
+  double term = 1.0, sum = 1.0;
+  for (int k = 1; k < 40; ++k) {
+    term *= -t / k;
+    sum += term;
+  }
+  return sum;
+}
+
+template <int HW>
+struct refine_weights {
+  static constexpr int kSide = 2 * HW + 1;
+  // w[dy + HW][dx + HW] = round(2^16 exp(-dy^2/HW^2) exp(-dx^2/HW^2)), in
+  // float first as golden forms each factor.
+  std::uint32_t w[kSide * kSide];
+  constexpr refine_weights() : w{} {
+    for (int dy = -HW; dy <= HW; ++dy)
+      for (int dx = -HW; dx <= HW; ++dx) {
+        const float wy = static_cast<float>(exp_neg(double(dy * dy) / double(HW * HW)));
+        const float wx = static_cast<float>(exp_neg(double(dx * dx) / double(HW * HW)));
+        const double v = double(wy * wx) * double(1 << kWeightFrac) + 0.5;
+        w[(dy + HW) * kSide + dx + HW] = static_cast<std::uint32_t>(v);
+      }
+  }
+};
+
+struct refine_params {
+  int iterations;  // at most kMaxRefineIterations
+  int eps2_raw;    // epsilon^2 at 2 kRefineFrac fraction bits
+};
+inline constexpr int kMaxRefineIterations = 64;
+
+NAVION_INLINE int bit_length(std::uint64_t v) {
+  int n = 0;
+fd_bitlen:
+  NAVION_UNROLL_FULL
+  for (int k = 0; k < 64; ++k) n = (v >> k) != 0 ? k + 1 : n;
+  return n;
+}
+
+}  // namespace fd
+
+// Refines the n (<= MAXF) integer corners (x, y) on the frame `in`;
+// positions out at 8 fraction bits (the FT coordinate format), rounded.
+template <int ROWS, int COLS, int HW, int MAXF>
+void fd_refine(const std::uint8_t in[ROWS * COLS], const std::uint16_t x[MAXF],
+               const std::uint16_t y[MAXF], int n, fd::coord out_x[MAXF], fd::coord out_y[MAXF],
+               const fd::refine_params& prm) {
+  using namespace fd;
+  constexpr int kSide = 2 * HW + 3;  // patch side: the window and one pixel each side
+  constexpr int kWin = kSide + 1;    // pixels the bilinear patch reads per side
+  constexpr int kOne = 1 << kRefineFrac;
+  static constexpr refine_weights<HW> kW{};
+  std::uint8_t win[kWin * kWin];
+  std::uint32_t patch[kSide * kSide];  // pixel at 12 fraction bits: < 255 2^12, 20 bits
+fd_refine_features:
+  for (int f = 0; f < MAXF; ++f) {
+    if (f >= n) break;
+    const std::int32_t x0 = std::int32_t(x[f]) << kRefineFrac;  // 22 bits: 751 2^12
+    const std::int32_t y0 = std::int32_t(y[f]) << kRefineFrac;
+    std::int32_t px = x0, py = y0;
+    bool left = false;
+  fd_refine_iterations:
+    for (int it = 0; it < kMaxRefineIterations; ++it) {
+      if (it >= prm.iterations) break;
+      const int fx = px >> kRefineFrac, fy = py >> kRefineFrac;  // floor (arithmetic shift)
+      const std::uint32_t a = std::uint32_t(px & (kOne - 1)), b = std::uint32_t(py & (kOne - 1));
+      const int ix = fx - HW - 1, iy = fy - HW - 1;
+      // Window of pixels, edge pixels replicated (golden clamps each index).
+    fd_refine_window:
+      for (int k = 0; k < kWin * kWin; ++k) {
+        int r = iy + k / kWin, c = ix + k % kWin;
+        r = r < 0 ? 0 : (r > ROWS - 1 ? ROWS - 1 : r);
+        c = c < 0 ? 0 : (c > COLS - 1 ? COLS - 1 : c);
+        win[k] = in[r * COLS + c];
+      }
+      // Bilinear patch: rows interpolated at 2^-12 (255 2^12 < 2^20), then
+      // columns (255 2^24 < 2^32), truncated back to 12 fraction bits; the
+      // exact weights sum to 1 (2^12 each way).
+    fd_refine_patch:
+      for (int k = 0; k < kSide * kSide; ++k) {
+        const int r = k / kSide, c = k % kSide;
+        const std::uint32_t h0 = std::uint32_t(win[r * kWin + c]) * (kOne - a) +
+                                 std::uint32_t(win[r * kWin + c + 1]) * a;
+        const std::uint32_t h1 = std::uint32_t(win[(r + 1) * kWin + c]) * (kOne - a) +
+                                 std::uint32_t(win[(r + 1) * kWin + c + 1]) * a;
+        const std::uint64_t v = std::uint64_t(h0) * (kOne - b) + std::uint64_t(h1) * b;
+        patch[k] = static_cast<std::uint32_t>(v >> kRefineFrac);
+      }
+      // Sums. Gradients are twice golden's (the difference without the
+      // 1/2: A and b scale by 4 together, A^-1 b does not change), rounded
+      // to 6 fraction bits: |g| < 2^14, g^2 < 2^28, w g^2 < 2^45, 121 terms
+      // < 2^52; b's terms carry |dx|, |dy| <= HW as well: < 2^56.
+      std::int64_t a11 = 0, a12 = 0, a22 = 0, b1 = 0, b2 = 0;
+    fd_refine_sums:
+      for (int k = 0; k < (2 * HW + 1) * (2 * HW + 1); ++k) {
+        const int dy = k / (2 * HW + 1) - HW, dx = k % (2 * HW + 1) - HW;
+        const int pc = (dy + HW + 1) * kSide + dx + HW + 1;
+        const std::int32_t gx =
+            (std::int32_t(patch[pc + 1]) - std::int32_t(patch[pc - 1]) + (1 << (kGradDrop - 1))) >>
+            kGradDrop;
+        const std::int32_t gy = (std::int32_t(patch[pc + kSide]) - std::int32_t(patch[pc - kSide]) +
+                                 (1 << (kGradDrop - 1))) >>
+                                kGradDrop;
+        const std::int64_t w = kW.w[k];
+        const std::int64_t gxx = w * (std::int64_t(gx) * gx);
+        const std::int64_t gxy = w * (std::int64_t(gx) * gy);
+        const std::int64_t gyy = w * (std::int64_t(gy) * gy);
+        a11 += gxx;
+        a12 += gxy;
+        a22 += gyy;
+        b1 += gxx * dx + gxy * dy;
+        b2 += gxy * dx + gyy * dy;
+      }
+      // Normalise to kNormBits significant bits of the larger diagonal
+      // (arithmetic shifts, all five by the same amount).
+      const std::uint64_t big = std::uint64_t(a11 > a22 ? a11 : a22);
+      const int bl = bit_length(big);
+      const int s = bl > kNormBits ? bl - kNormBits : 0;
+      const std::int64_t n11 = a11 >> s, n12 = a12 >> s, n22 = a22 >> s;
+      const std::int64_t m1 = b1 >> s, m2 = b2 >> s;  // |b| < 2^(24 + 5)
+      // det < 2^48; det * 10^9 against trace^2 (< 2^50), exactly.
+      using wide = integer<96, true>;
+      const wide det = wide(wide(wide(n11) * wide(n22)) - wide(wide(n12) * wide(n12)));
+      const wide tr = wide(n11 + n22);
+      if (!(det * wide(1000000000) > tr * tr)) break;  // no corner: keep the estimate
+      // Step at 12 fraction bits, rounded to nearest: numerators < 2^54.
+      const wide nx = wide(wide(wide(wide(n22) * wide(m1)) - wide(wide(n12) * wide(m2))) << kRefineFrac);
+      const wide ny = wide(wide(wide(wide(n11) * wide(m2)) - wide(wide(n12) * wide(m1))) << kRefineFrac);
+      const wide half = wide(det >> 1);
+      const wide qx = wide(wide(nx >= wide(0) ? wide(nx + half) : wide(nx - half)) / det);
+      const wide qy = wide(wide(ny >= wide(0) ? wide(ny + half) : wide(ny - half)) / det);
+      const std::int64_t sx = qx.to_int64(), sy = qy.to_int64();
+      px += static_cast<std::int32_t>(sx);
+      py += static_cast<std::int32_t>(sy);
+      const std::int32_t ex = px - x0, ey = py - y0;
+      if (ex > HW * kOne || -ex > HW * kOne || ey > HW * kOne || -ey > HW * kOne) {
+        left = true;  // a refinement that leaves the window found no corner there
+        break;
+      }
+      if (sx * sx + sy * sy <= std::int64_t(prm.eps2_raw)) break;
+    }
+    if (left) {
+      px = x0;
+      py = y0;
+    }
+    // 12 -> 8 fraction bits, rounded.
+    constexpr int kDrop = kRefineFrac - 8;
+    out_x[f] = coord::from_raw((px + (1 << (kDrop - 1))) >> kDrop);
+    out_y[f] = coord::from_raw((py + (1 << (kDrop - 1))) >> kDrop);
+  }
 }
 
 }  // namespace navion::kernels
