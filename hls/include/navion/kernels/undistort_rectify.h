@@ -312,7 +312,6 @@ void undistort_rectify(const fc::word src[fc::grid<ROWS, COLS>::kBlocks],
                        std::uint8_t out[ROWS * COLS]) {
   using namespace ur;
   constexpr int NC = grid_dims<ROWS, COLS, G>::kCols;
-  constexpr int NODES = grid_dims<ROWS, COLS, G>::kNodes;
   constexpr int NR = ROWS >> G;  // cell rows
   constexpr int BR = fc::grid<ROWS, COLS>::kBlockRows;
   constexpr int BC = fc::grid<ROWS, COLS>::kBlockCols;
