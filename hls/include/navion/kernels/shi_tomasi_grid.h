@@ -502,6 +502,14 @@ fd_refine_features:
       const wide half = wide(det >> 1);
       const wide qx = wide(wide(nx >= wide(0) ? wide(nx + half) : wide(nx - half)) / det);
       const wide qy = wide(wide(ny >= wide(0) ? wide(ny + half) : wide(ny - half)) / det);
+      // A step longer than 2 HW leaves the window whatever p was; tested
+      // here, in the division's width, so that the 64-bit step below never
+      // wraps.
+      const wide lim = wide(std::int64_t(2 * HW) << kRefineFrac);
+      if (qx > lim || qx < wide(-lim) || qy > lim || qy < wide(-lim)) {
+        left = true;
+        break;
+      }
       const std::int64_t sx = qx.to_int64(), sy = qy.to_int64();
       px += static_cast<std::int32_t>(sx);
       py += static_cast<std::int32_t>(sy);
