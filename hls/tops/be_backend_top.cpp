@@ -56,12 +56,22 @@ extern "C" void navion_be_marginalize_top(be_window* w, be_track_store* tracks, 
 
 extern "C" int navion_be_predict_top(be_window* w, const be_preint* pim, const be_params* prm) {
   if (w->n >= kBeHorizon || w->n < 1) return 0;
-  const be_state& i = w->x[w->n - 1];
-  be_state j = i;
-  navion::kernels::ife::preint_predict(*pim, prm->gravity, i.R, i.v, i.p, i.bg, i.ba, j.R, j.v, j.p);
-  w->imu[w->n - 1] = *pim;
-  w->x[w->n] = j;
-  ++w->n;
+  const int n = w->n;
+  const be_state& i = w->x[n - 1];
+  double R[9], v[3], p[3];
+  navion::kernels::ife::preint_predict(*pim, prm->gravity, i.R, i.v, i.p, i.bg, i.ba, R, v, p);
+  // Field by field (the biases carry over): the new state is written in
+  // place rather than built in a local struct and copied.
+  be_state& j = w->x[n];
+  for (int k = 0; k < 9; ++k) j.R[k] = R[k];
+  for (int k = 0; k < 3; ++k) {
+    j.p[k] = p[k];
+    j.v[k] = v[k];
+    j.bg[k] = i.bg[k];
+    j.ba[k] = i.ba[k];
+  }
+  w->imu[n - 1] = *pim;
+  w->n = n + 1;
   return 1;
 }
 

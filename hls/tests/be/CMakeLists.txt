@@ -36,3 +36,64 @@ if(NOT NAVION_SANITIZE)
       LIBS be_track_csim be_track_rtl LABELS cosim)
   endif()
 endif()
+
+# The BE tops' RTL against their C simulation (Verilated, label cosim): the
+# band and dense solvers, the prediction of a keyframe and the retraction of
+# the window; with -DNAVION_BE_FACTOR_RTL=ON also one IMU factor and one
+# vision factor, and the cycle figures (label bench).
+if(NOT NAVION_SANITIZE)
+  set(_be_tops ${PROJECT_SOURCE_DIR}/hls/tops)
+  navion_add_hls_kernel(NAME be_solve TOP navion_be_solve_top
+    SOURCES ${_be_tops}/be_solver_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels)
+  navion_add_hls_kernel(NAME be_dense_solve TOP navion_be_dense_solve_top
+    SOURCES ${_be_tops}/be_solver_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels)
+  # The factor tops' Verilated models are ~40 MB of C++ each and take many
+  # minutes to compile: outside the CI budget, so only on request.
+  option(NAVION_BE_FACTOR_RTL "Verilate the BE IMU and vision factor tops (slow model builds)" OFF)
+  if(NAVION_BE_FACTOR_RTL)
+    navion_add_hls_kernel(NAME be_imu TOP navion_be_imu_factor_top
+      SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels)
+    navion_add_hls_kernel(NAME be_vision TOP navion_be_vision_factor_top
+      SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels)
+  endif()
+  navion_add_hls_kernel(NAME be_predict TOP navion_be_predict_top
+    SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels)
+  navion_add_hls_kernel(NAME be_retract TOP navion_be_retract_top
+    SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels)
+endif()
+if(NOT NAVION_SANITIZE AND be_solve_RTL_AVAILABLE AND be_dense_solve_RTL_AVAILABLE
+   AND EXISTS ${PROJECT_SOURCE_DIR}/golden/be/CMakeLists.txt)
+  navion_add_gtest(NAME hls_be_solver_cosim_test SOURCES solver_cosim_test.cpp
+    LIBS be_solve_csim be_solve_rtl be_dense_solve_rtl navion_top_be_track_store navion_golden_be LABELS cosim)
+  target_include_directories(hls_be_solver_cosim_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+    ${PROJECT_SOURCE_DIR}/golden/be/tests)
+endif()
+if(NOT NAVION_SANITIZE AND be_predict_RTL_AVAILABLE AND be_retract_RTL_AVAILABLE
+   AND EXISTS ${PROJECT_SOURCE_DIR}/golden/be/CMakeLists.txt)
+  navion_add_gtest(NAME hls_be_state_cosim_test SOURCES state_cosim_test.cpp
+    LIBS be_predict_csim be_predict_rtl be_retract_rtl navion_top_be_track_store navion_golden_be LABELS cosim)
+  target_include_directories(hls_be_state_cosim_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+    ${PROJECT_SOURCE_DIR}/golden/be/tests)
+endif()
+if(NOT NAVION_SANITIZE AND be_imu_RTL_AVAILABLE AND be_vision_RTL_AVAILABLE
+   AND EXISTS ${PROJECT_SOURCE_DIR}/golden/be/CMakeLists.txt)
+  navion_add_gtest(NAME hls_be_factor_cosim_test SOURCES factor_cosim_test.cpp
+    LIBS be_imu_csim be_imu_rtl be_vision_rtl navion_top_be_track_store navion_golden_be LABELS cosim)
+  target_include_directories(hls_be_factor_cosim_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+    ${PROJECT_SOURCE_DIR}/golden/be/tests)
+endif()
+# Cycle figures of the same RTL at the maximum configuration (label bench):
+# the solver and the retraction, with NAVION_BE_FACTOR_RTL the factors too.
+if(TARGET hls_be_solver_cosim_test AND TARGET hls_be_state_cosim_test)
+  set(_be_fig_libs be_solve_csim be_predict_csim be_retract_rtl be_solve_rtl be_dense_solve_rtl)
+  if(TARGET hls_be_factor_cosim_test)
+    list(APPEND _be_fig_libs be_imu_rtl be_vision_rtl)
+  endif()
+  navion_add_gtest(NAME hls_be_cosim_figures SOURCES cosim_figures_test.cpp
+    LIBS ${_be_fig_libs} navion_top_be_track_store navion_golden_be LABELS bench)
+  target_include_directories(hls_be_cosim_figures PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+    ${PROJECT_SOURCE_DIR}/golden/be/tests)
+  if(TARGET hls_be_factor_cosim_test)
+    target_compile_definitions(hls_be_cosim_figures PRIVATE NAVION_BE_FACTOR_RTL=1)
+  endif()
+endif()

@@ -73,6 +73,7 @@ chol_columns:
       for (int r = 0; r < rk; ++r)
         for (int c = 0; c <= r; ++c) {
           T acc = D[r * kS + c];
+          NAVION_PIPELINE(1)
           for (int t = 0; t < kS; ++t) acc = acc - s.h[ok + r * kS + t] * s.h[ok + c * kS + t];
           D[r * kS + c] = acc;
         }
@@ -81,12 +82,14 @@ chol_columns:
   chol_diag_factor:
     for (int c = 0; c < kS; ++c) {
       T d = D[c * kS + c];
+      NAVION_PIPELINE(1)
       for (int k = 0; k < c; ++k) d = d - s.h[jj + c * kS + k] * s.h[jj + c * kS + k];
       if (!chol_accept(rep, d, diag0[c], pivot_floor, j * kS + c)) return rep;
       const T l = ksqrt(d);
       s.h[jj + c * kS + c] = l;
       for (int r = c + 1; r < kS; ++r) {
         T acc = D[r * kS + c];
+        NAVION_PIPELINE(1)
         for (int k = 0; k < c; ++k) acc = acc - s.h[jj + r * kS + k] * s.h[jj + c * kS + k];
         s.h[jj + r * kS + c] = acc / l;
       }
@@ -105,6 +108,7 @@ chol_columns:
         for (int r = 0; r < rik; ++r)
           for (int c = 0; c < rjk; ++c) {
             T acc = s.h[oij + r * kS + c];
+            NAVION_PIPELINE(1)
             for (int t = 0; t < kS; ++t) acc = acc - s.h[oik + r * kS + t] * s.h[ojk + c * kS + t];
             s.h[oij + r * kS + c] = acc;
           }
@@ -114,6 +118,7 @@ chol_columns:
       for (int r = 0; r < ri; ++r)
         for (int c = 0; c < kS; ++c) {
           T acc = s.h[oij + r * kS + c];
+          NAVION_PIPELINE(1)
           for (int t = 0; t < c; ++t) acc = acc - s.h[oij + r * kS + t] * s.h[jj + c * kS + t];
           s.h[oij + r * kS + c] = acc / s.h[jj + c * kS + c];
         }
@@ -135,6 +140,7 @@ solve_forward:
       const int rk = L::rows(i, k), ok = L::offset(i, k);
       for (int r = 0; r < rk; ++r) {
         T acc = x[i * kS + r];
+        NAVION_PIPELINE(1)
         for (int t = 0; t < kS; ++t) acc = acc - s.h[ok + r * kS + t] * x[k * kS + t];
         x[i * kS + r] = acc;
       }
@@ -142,6 +148,7 @@ solve_forward:
     const int oi = L::offset(i, i);
     for (int r = 0; r < kS; ++r) {
       T acc = x[i * kS + r];
+      NAVION_PIPELINE(1)
       for (int t = 0; t < r; ++t) acc = acc - s.h[oi + r * kS + t] * x[i * kS + t];
       x[i * kS + r] = acc / s.h[oi + r * kS + r];
     }
@@ -160,6 +167,7 @@ solve_backward:
     const int oi = L::offset(i, i);
     for (int r = kS - 1; r >= 0; --r) {
       T acc = x[i * kS + r];
+      NAVION_PIPELINE(1)
       for (int t = r + 1; t < kS; ++t) acc = acc - s.h[oi + t * kS + r] * x[i * kS + t];
       x[i * kS + r] = acc / s.h[oi + r * kS + r];
     }
@@ -174,12 +182,14 @@ chol_report<T> dense_cholesky(T* H, int m, T pivot_floor, T condition_limit) {
 dense_columns:
   for (int c = 0; c < m; ++c) {
     T d = H[c * m + c];
+    NAVION_PIPELINE(1)
     for (int k = 0; k < c; ++k) d = d - H[c * m + k] * H[c * m + k];
     if (!chol_accept(rep, d, H[c * m + c], pivot_floor, c)) return rep;
     const T l = ksqrt(d);
     H[c * m + c] = l;
     for (int r = c + 1; r < m; ++r) {
       T acc = H[r * m + c];
+      NAVION_PIPELINE(1)
       for (int k = 0; k < c; ++k) acc = acc - H[r * m + k] * H[c * m + k];
       H[r * m + c] = acc / l;
     }
@@ -194,12 +204,14 @@ void dense_solve(const T* L, int m, T* x) {
 dense_forward:
   for (int i = 0; i < m; ++i) {
     T acc = x[i];
+    NAVION_PIPELINE(1)
     for (int k = 0; k < i; ++k) acc = acc - L[i * m + k] * x[k];
     x[i] = acc / L[i * m + i];
   }
 dense_backward:
   for (int i = m - 1; i >= 0; --i) {
     T acc = x[i];
+    NAVION_PIPELINE(1)
     for (int k = i + 1; k < m; ++k) acc = acc - L[k * m + i] * x[k];
     x[i] = acc / L[i * m + i];
   }
