@@ -47,7 +47,7 @@ if(TARGET vfe_gv_stereo_rtl AND TARGET vfe_gv_mono_rtl)
 endif()
 if(NAVION_RTL_STAGES)
   set(_full vfe_full_ft_pyramid_rtl vfe_full_ft_track_rtl vfe_full_fd_detect_rtl
-            vfe_full_fd_select_rtl vfe_full_ur_rtl vfe_full_sm_rtl vfe_full_fc_rtl)
+            vfe_full_fd_select_rtl vfe_full_fd_refine_rtl vfe_full_ur_rtl vfe_full_sm_rtl vfe_full_fc_rtl)
   set(_have ON)
   foreach(t ${_full})
     if(NOT TARGET ${t})

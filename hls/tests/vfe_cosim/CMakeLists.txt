@@ -24,6 +24,8 @@ navion_add_hls_kernel(NAME vfe_fd_detect TOP navion_fd_detect_small_top
   SOURCES ${TOPS}/shi_tomasi_grid_top.cpp INCLUDES ${TOPS} LIBS navion_kernels)
 navion_add_hls_kernel(NAME vfe_fd_select TOP navion_fd_select_small_top
   SOURCES ${TOPS}/shi_tomasi_grid_top.cpp INCLUDES ${TOPS} LIBS navion_kernels)
+navion_add_hls_kernel(NAME vfe_fd_refine TOP navion_fd_refine_small_top
+  SOURCES ${TOPS}/shi_tomasi_grid_top.cpp INCLUDES ${TOPS} LIBS navion_kernels)
 if(NOT vfe_ft_track_RTL_AVAILABLE)
   return()
 endif()
@@ -40,7 +42,8 @@ function(vfe_cosim test)
 endfunction()
 
 # Lint (verilator -Wall) and Yosys coarse synthesis of every generated module.
-foreach(k vfe_ft_pyramid vfe_ft_track vfe_ur vfe_sm vfe_gv_stereo vfe_gv_mono vfe_fd_detect vfe_fd_select)
+foreach(k vfe_ft_pyramid vfe_ft_track vfe_ur vfe_sm vfe_gv_stereo vfe_gv_mono vfe_fd_detect vfe_fd_select
+          vfe_fd_refine)
   get_target_property(flist ${k}_rtl NAVION_RTL_FILELIST)
   add_test(NAME hls_vfe_verilog_${k}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/../../../rtl_gen/tests/check_verilog.sh ${flist} ${k})
@@ -51,7 +54,7 @@ vfe_cosim(hls_vfe_cosim_ft_test KERNELS vfe_ft_pyramid vfe_ft_track CSIM vfe_ft_
 vfe_cosim(hls_vfe_cosim_ur_test KERNELS vfe_ur CSIM vfe_ur_csim navion_top_frame_compress)
 vfe_cosim(hls_vfe_cosim_sm_test KERNELS vfe_sm CSIM vfe_sm_csim)
 vfe_cosim(hls_vfe_cosim_gv_test KERNELS vfe_gv_stereo vfe_gv_mono CSIM vfe_gv_stereo_csim)
-vfe_cosim(hls_vfe_cosim_fd_test KERNELS vfe_fd_detect vfe_fd_select CSIM vfe_fd_detect_csim)
+vfe_cosim(hls_vfe_cosim_fd_test KERNELS vfe_fd_detect vfe_fd_select vfe_fd_refine CSIM vfe_fd_detect_csim)
 
 # Full-size RTL cycle figures (maximum configuration), built on demand only.
 if(EXISTS ${PROJECT_SOURCE_DIR}/golden/vfe/CMakeLists.txt AND
@@ -60,6 +63,7 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/golden/vfe/CMakeLists.txt AND
   foreach(spec "ft_pyramid;navion_ft_pyramid_top;lk_track" "ft_track;navion_ft_track_top;lk_track"
                "ur;navion_ur_top;undistort_rectify" "sm;navion_sm_top;stereo_match"
                "fd_detect;navion_fd_detect_top;shi_tomasi_grid" "fd_select;navion_fd_select_top;shi_tomasi_grid"
+               "fd_refine;navion_fd_refine_top;shi_tomasi_grid"
                "fc;navion_frame_compress_top;frame_compress")
     list(GET spec 0 k)
     list(GET spec 1 top)

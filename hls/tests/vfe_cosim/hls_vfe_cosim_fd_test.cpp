@@ -1,14 +1,18 @@
 // FD in RTL against C simulation, bit-exact: the candidate lists of a
 // 64 x 48 textured frame, then the selection of features
-// around existing ones from that list. Cycles per call reported.
+// around existing ones from that list, then the subpixel refinement of the
+// selected corners (and of corners at the frame's border). Cycles per call
+// reported.
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <utility>
 #include <vector>
 
 #include "shi_tomasi_grid_top.h"
 #include "test_images.h"
 #include "vfe_fd_detect_rtl.h"
+#include "vfe_fd_refine_rtl.h"
 #include "vfe_fd_select_rtl.h"
 
 namespace {
@@ -66,4 +70,53 @@ TEST(CosimFd, DetectAndSelectBitExact) {
         double(dcycles) / (kRows * kCols), sel_a,
         static_cast<unsigned long long>(rtl::navion_fd_select_small_top_cycles()));
   }
+}
+
+// Refinement of the corners selected on two textured frames, plus corners at
+// the border (the window leaves the frame) and on a flat frame (singular
+// structure tensor); iteration limits 40 (golden's default) and 1, epsilon
+// 0.001 px (eps2_raw = round(1e-6 * 2^24) = 17) and 0 (never converges
+// early). Every output word equal.
+TEST(CosimFd, RefineBitExact) {
+  int cases = 0;
+  for (const std::uint64_t seed : {71u, 72u, 0u}) {
+    const cv::Mat img = seed == 0 ? cv::Mat(kRows, kCols, CV_8U, cv::Scalar(128))
+                                  : navion::test::textured_frame(kRows, kCols, seed);
+    std::vector<fd_score> cand(kC);
+    std::vector<std::uint16_t> cx(kC), cy(kC), x(kF), y(kF);
+    std::vector<std::uint8_t> cn(8);
+    navion_fd_detect_small_top(img.ptr<std::uint8_t>(), cx.data(), cy.data(), cand.data(),
+                               cn.data(), 8, 1049, 19);
+    std::vector<fd_coord> ex(kF), ey(kF);
+    int n = seed == 0 ? 0
+                      : navion_fd_select_small_top(cx.data(), cy.data(), cn.data(), ex.data(),
+                                                   ey.data(), 0, kF - 4, x.data(), y.data(),
+                                                   6 * 6 * 65536);
+    for (const auto& [bx, by] : {std::pair{0, 0}, {kCols - 1, kRows - 1}, {3, 40}, {60, 2}})
+      if (n < kF) x[n] = std::uint16_t(bx), y[n] = std::uint16_t(by), ++n;
+    for (const auto& [iters, eps2] : {std::pair{40, 17}, {1, 17}, {40, 0}}) {
+      std::vector<fd_coord> ax(kF), ay(kF), bx(kF), by(kF);
+      navion_fd_refine_small_top(img.ptr<std::uint8_t>(), x.data(), y.data(), n, ax.data(),
+                                 ay.data(), iters, eps2);
+      rtl::navion_fd_refine_small_top(img.ptr<std::uint8_t>(), x.data(), y.data(), n, bx.data(),
+                                      by.data(), iters, eps2);
+      int bad = 0;
+      for (int i = 0; i < n; ++i) {
+        const bool diff = ax[i].to_double() != bx[i].to_double() ||
+                          ay[i].to_double() != by[i].to_double();
+        bad += diff;
+        if (diff)
+          ADD_FAILURE() << "seed " << seed << " iterations " << iters << " corner " << i << " at ("
+                        << x[i] << ", " << y[i] << "): C-sim (" << ax[i].to_double() << ", "
+                        << ay[i].to_double() << "), RTL (" << bx[i].to_double() << ", "
+                        << by[i].to_double() << ")";
+      }
+      EXPECT_EQ(bad, 0);
+      ++cases;
+      std::printf("[ measured ] refine seed %llu, %d corners, %d iterations: %llu cycles\n",
+                  static_cast<unsigned long long>(seed), n, iters,
+                  static_cast<unsigned long long>(rtl::navion_fd_refine_small_top_cycles()));
+    }
+  }
+  EXPECT_EQ(cases, 9);
 }

@@ -1,8 +1,8 @@
-// Stage fd, RTL: the Verilated models of the full-size FD tops. The
-// subpixel refinement (navion_fd_refine_top) has no Verilated model in the
-// build yet: it runs as C simulation here, and its cycles are not counted.
+// Stage fd, RTL: the Verilated models of the full-size FD tops (detection,
+// selection and the subpixel refinement), their cycles counted.
 #include "fd_adapter.h"
 #include "vfe_full_fd_detect_rtl.h"
+#include "vfe_full_fd_refine_rtl.h"
 #include "vfe_full_fd_select_rtl.h"
 
 namespace navion::stages {
@@ -14,8 +14,8 @@ struct FdRtl {
   template <class... A>
   static int select(A... a) { return ::rtl::navion_fd_select_top(a...); }
   template <class... A>
-  static void refine(A... a) { ::navion_fd_refine_top(a...); }
-  static std::uint64_t refine_cycles() { return 0; }
+  static void refine(A... a) { ::rtl::navion_fd_refine_top(a...); }
+  static std::uint64_t refine_cycles() { return ::rtl::navion_fd_refine_top_cycles(); }
   static std::uint64_t detect_cycles() { return ::rtl::navion_fd_detect_top_cycles(); }
   static std::uint64_t select_cycles() { return ::rtl::navion_fd_select_top_cycles(); }
 };
