@@ -21,6 +21,7 @@ set(RTL_GEN_STAGES
   cdfg
   scheduler
   modulo_scheduler
+  unit_binding
   verilog_emitter
   signature
   wrapper_emitter
@@ -46,7 +47,7 @@ target_link_libraries(rtl_gen PRIVATE rtl_gen_core)
 
 # One GoogleTest binary per stage test (label unit).
 foreach(stage naming frontend pass_pipeline legality memory_lowering delay_model cdfg scheduler modulo_scheduler verilog_emitter
-              signature wrapper_emitter)
+              signature wrapper_emitter unit_binding)
   navion_add_gtest(NAME rtl_gen_${stage}_test SOURCES src/${stage}_test.cpp LIBS rtl_gen_core LABELS unit)
 endforeach()
 

@@ -56,6 +56,7 @@ KernelResult compileModule(llvm::Module& module, const KernelOptions& options) {
   for (const LoopPipeline& loop : r.schedule.loops) llvm::errs() << loopNote(loop) << "\n";
   r.qor = analyzeQor(r.cdfg, r.schedule);
   EmitOptions eo;
+  eo.shareUnits = options.shareUnits;
   eo.moduleName = options.name;
   std::string srcs;
   for (const std::string& s : options.sources) {
@@ -116,7 +117,7 @@ void writeOutputs(const KernelResult& r, const KernelOptions& options, const std
      << "  \"clock_ns\": " << options.delay.clockNs << ",\n  \"states\": " << s.states << ",\n"
      << "  \"register_bits\": " << s.registerBits << ",\n  \"memory_bits\": " << s.memoryBits << ",\n"
      << "  \"multipliers\": " << s.multipliers << ",\n  \"dividers\": " << s.dividers << ",\n"
-     << "  \"fp64_units\": " << s.fp64Units << ",\n"
+     << "  \"fp64_units\": " << s.fp64Units << ",\n  \"fp64_operations\": " << s.fp64Operations << ",\n"
      << "  \"critical_path_ns\": " << s.criticalPathNs << ",\n  \"memories\": [";
   for (size_t i = 0; i < r.memories.banks.size(); ++i) {
     const MemoryBank& b = r.memories.banks[i];

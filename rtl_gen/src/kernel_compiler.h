@@ -29,6 +29,7 @@ struct KernelOptions {
   std::string top;   // top function (C++ name)
   DelayModel delay;  // includes the target clock
   std::vector<std::string> sources;  // for the wrapper's includes and the header comment
+  bool shareUnits = true;  // bind operations to shared library units (unit_binding.h)
 };
 
 struct KernelResult {

@@ -18,7 +18,8 @@ namespace {
 
 void usage() {
   std::cerr << "usage: rtl_gen --name NAME --top FUNCTION --out DIR [--clock-ns NS] [-I DIR]... [-D MACRO]...\n"
-               "               [--depfile FILE] [--emit-ir FILE] SOURCE...\n";
+               "               [--depfile FILE] [--emit-ir FILE] [--no-share] SOURCE...\n"
+               "  --no-share  one operator library unit per operation (no binding of operations to shared units)\n";
 }
 
 }  // namespace
@@ -59,6 +60,7 @@ int main(int argc, char** argv) {
     else if (a.rfind("-D", 0) == 0) fe.defines.push_back(a.substr(2));
     else if (a == "--depfile") fe.depFile = value("a file");
     else if (a == "--emit-ir") irFile = value("a file");
+    else if (a == "--no-share") ko.shareUnits = false;
     else if (a == "--help" || a == "-h") {
       usage();
       return 0;

@@ -14,6 +14,7 @@
 
 #include "diagnostics.h"
 #include "naming.h"
+#include "unit_binding.h"
 
 namespace rtlgen {
 
@@ -76,6 +77,7 @@ class Emitter {
     for (size_t k = 0; k < pipes_.size(); ++k)
       for (int b : pipes_[k]->blocks) blockLoop_[size_t(b)] = int(k);
     assignStates();
+    binding_ = bindUnits(g_, s_, model_, o_.shareUnits);
     nameValues();
     namePipelines();
     decideRegisters();
@@ -95,6 +97,8 @@ class Emitter {
     out.stats.multipliers = multipliers_;
     out.stats.dividers = dividers_;
     out.stats.fp64Units = fp64Units_;
+    out.stats.fp64Operations = fp64Operations_;
+    out.binding = binding_;
     out.stats.criticalPathNs = s_.criticalPathNs;
     return out;
   }
@@ -566,6 +570,9 @@ class Emitter {
             }
             wires << "  wire " << range(op.width) << valueName_.at(inst) << " = " << src << ";\n";
           }
+        } else if (sharedUnit(int(b), int(i))) {
+          emitSharedUse(int(b), int(i), wires, units);
+          if (isFp64Kind(op.kind)) ++fp64Operations_;
         } else if (op.kind == OpKind::Mul && op.width >= model_.mulPipelineWidth) {
           unsigned stages = unsigned(os2.endState - os2.state);
           wires << "  wire " << range(op.width) << valueName_.at(inst) << ";\n";
@@ -701,7 +708,7 @@ class Emitter {
     os << units.str() << mems.str() << muxes.str() << logic.str() << rw.str() << fsm.str();
   }
 
-  // One instance of a binary64 operator per operation (no sharing yet).
+  // A binary64 operator with a unit of its own.
   void emitFp64Unit(const CdfgOp& op, int b, int st, const OpSchedule& os2, std::ostream& wires, std::ostream& units) {
     llvm::Instruction* inst = op.inst;
     std::string v = valueName_.at(inst);
@@ -759,6 +766,7 @@ class Emitter {
     units << "\n";
     registerBits_ += uint64_t(cfg.latency) * op.width;
     ++fp64Units_;
+    ++fp64Operations_;
   }
 
   void emitEdge(std::ostream& os, int from, int to, const std::string& indent) {
@@ -774,6 +782,7 @@ class Emitter {
     os << indent << "state <= " << stateOf(to, 0) << ";\n";
   }
 #include "pipeline_emitter.inc"
+#include "shared_unit_emitter.inc"
 
   void emitTerminator(std::ostream& os, int b, const std::string& indent) {
     const CdfgOp& term = g_.blocks[b].ops.back();
@@ -842,7 +851,9 @@ class Emitter {
   std::set<std::string> libs_;
   unsigned returnWidth_ = 0;
   uint64_t registerBits_ = 0;
-  int multipliers_ = 0, dividers_ = 0, fp64Units_ = 0;
+  int multipliers_ = 0, dividers_ = 0, fp64Units_ = 0, fp64Operations_ = 0;
+  UnitBinding binding_;                      // library units shared by several operations
+  std::map<int, std::string> sharedNames_;   // unit index -> signal base name
 };
 
 }  // namespace

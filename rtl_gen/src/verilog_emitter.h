@@ -17,6 +17,7 @@
 #include "delay_model.h"
 #include "memory_lowering.h"
 #include "scheduler.h"
+#include "unit_binding.h"
 
 namespace rtlgen {
 
@@ -40,6 +41,7 @@ struct ModuleStats {
   int multipliers = 0;
   int dividers = 0;
   int fp64Units = 0;   // binary64 operator instances (rtl_gen/lib/fp64)
+  int fp64Operations = 0;  // binary64 operations bound to them (unit_binding.h)
   double criticalPathNs = 0;
 };
 
@@ -48,11 +50,13 @@ struct VerilogModule {
   std::vector<std::string> libraryModules;  // rtl_gen/lib/<name>.v files the module instantiates
   ModuleInterface interface;
   ModuleStats stats;
+  UnitBinding binding;  // library units and the operations bound to each
 };
 
 struct EmitOptions {
   std::string moduleName;
   std::string sourceDescription;  // for the header comment
+  bool shareUnits = true;         // false: one library unit per operation
 };
 
 VerilogModule emitVerilog(const Cdfg& cdfg, const Schedule& schedule, const MemoryMap& memories,
