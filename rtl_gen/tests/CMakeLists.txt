@@ -65,7 +65,7 @@ endif()
 # native build, its achieved II and its cycle count checked against the
 # figures in its stats.json.
 set(PIPE_KERNELS pipe_accumulate pipe_mul_recurrence pipe_histogram pipe_early_exit pipe_mac pipe_unroll pipe_nested
-  pipe_partition div_pow2)
+  pipe_partition div_pow2 pipe_fp_share)
 set(pipe_libs)
 set(pipe_defs)
 foreach(k ${PIPE_KERNELS})

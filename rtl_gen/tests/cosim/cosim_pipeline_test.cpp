@@ -10,7 +10,10 @@
 
 #include <algorithm>
 #include <climits>
+#include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <limits>
 #include <fstream>
 #include <random>
 #include <string>
@@ -19,6 +22,7 @@
 #include "div_pow2_rtl.h"
 #include "pipe_accumulate_rtl.h"
 #include "pipe_early_exit_rtl.h"
+#include "pipe_fp_share_rtl.h"
 #include "pipe_histogram_rtl.h"
 #include "pipe_mac_rtl.h"
 #include "pipe_mul_recurrence_rtl.h"
@@ -261,4 +265,44 @@ TEST(CosimPipeline, NestedLoopFallsBackExactly) {
   }
 }
 
+// Three multiplies of one iteration bound to one fp64_mul unit (offsets 0, 4,
+// 8 at II 3): bit patterns equal to the host's on random and edge operands,
+// II 3 kept, and 2 units (1 mul, 1 add) for the 4 operations.
+TEST(CosimPipeline, FpOperationsShareAUnitAcrossSlotsOfTheII) {
+  const nlohmann::json s = stats(PIPE_FP_SHARE_STATS);
+  const LoopFigures f = loop(s, "share_loop");
+  ASSERT_TRUE(f.found && f.pipelined) << f.reason;
+  EXPECT_EQ(f.ii, 3) << f.reason;
+  EXPECT_EQ(s.value("fp64_operations", 0), 4);
+  EXPECT_EQ(s.value("fp64_units", 0), 2);
+  const double edge[] = {0.0, -0.0, 1.0, -1.5, 4.9e-324, -2.2250738585072014e-308, 1.7976931348623157e308,
+                         std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                         std::numeric_limits<double>::quiet_NaN(), 1e-160, 3e200};
+  std::mt19937_64 rng(75);
+  auto bits = [](double v) { uint64_t u; std::memcpy(&u, &v, 8); return u; };
+  for (int n : {1, 2, 3, 12, 97}) {
+    std::vector<double> x(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) {
+      if (i < 12 && n == 12) x[size_t(i)] = edge[i];
+      else {
+        uint64_t u = rng();
+        u = (u & 0x800fffffffffffffull) | (uint64_t(1023 - 40 + rng() % 80) << 52);  // 2^-40 .. 2^40
+        std::memcpy(&x[size_t(i)], &u, 8);
+      }
+    }
+    for (double c : {0.75, -3.0e-3, 1.0e300}) {
+      std::vector<double> want(x.size()), got(x.size());
+      pipe_fp_share(x.data(), want.data(), n, c);
+      rtl::pipe_fp_share(x.data(), got.data(), n, c);
+      for (int i = 0; i < n; ++i)
+        ASSERT_EQ(bits(got[size_t(i)]), bits(want[size_t(i)]))
+            << "n=" << n << " i=" << i << " x=" << x[size_t(i)] << " c=" << c << ": rtl " << got[size_t(i)] << ", host "
+            << want[size_t(i)];
+      const uint64_t cycles = rtl::pipe_fp_share_cycles();
+      EXPECT_LE(cycles, bound(s, {{f, uint64_t(n)}})) << "n=" << n << ": " << cycles << " cycles";
+    }
+  }
+}
+
 }  // namespace
+
