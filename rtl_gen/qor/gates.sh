@@ -3,7 +3,7 @@
 # standard cells, printed as one JSON object on stdout.
 #
 #   gates.sh --top MODULE [--liberty LIB] [--timeout SECONDS] [--param NAME=VALUE]...
-#            [--filelist FILE.f] [FILE.v...]
+#            [--hier [--cache DIR]] [--blackbox FILE.v]... [--filelist FILE.f] [FILE.v...]
 #
 # Flow: read_verilog; hierarchy -top (with the parameters); synth -flatten up to
 # the fine stage (proc, opt, fsm, wreduce, alumacc, share, memory -nomap), then
@@ -18,23 +18,41 @@
 # --timeout seconds (default 300): {"status": "timeout", ...}. A Yosys error gives
 # {"status": "failed", "error": <last lines of the log>}. Exit code 0 in all three
 # cases (the status says what happened), 2 for bad options.
+#
+# --blackbox: modules of these files are black boxes (no area). --hier counts
+# hierarchically: the file defining MODULE is synthesized with the other files'
+# modules as black boxes, each distinct instantiated module and parameter set
+# (from the instance lines "<module> #(.P(v), ...) <name> (" of the generated
+# Verilog) is synthesized once on its own, flat, with all Verilog files of its
+# directory, and the figures are own + sum(instances x module); with --cache
+# the module figures are kept in DIR, keyed by module, parameters and the hash
+# of those files and the liberty. Constants on a unit's inputs and unused
+# outputs are not propagated into it (flat synthesis does). The result has
+# "method": "hierarchical" and the per-module figures.
 set -uo pipefail
 lib=/usr/share/qflow/tech/osu018/osu018_stdcells.lib
 timeout_s=300
 top=
 files=()
 chparam=()
+param_args=()
+blackbox=()
+hier=0
+cache=
 while (($#)); do
   case $1 in
     --top) top=$2; shift 2 ;;
     --liberty) lib=$2; shift 2 ;;
     --timeout) timeout_s=$2; shift 2 ;;
-    --param) chparam+=(-chparam "${2%%=*}" "${2#*=}"); shift 2 ;;
+    --param) chparam+=(-chparam "${2%%=*}" "${2#*=}"); param_args+=(--param "$2"); shift 2 ;;
+    --blackbox) blackbox+=("$2"); shift 2 ;;
+    --hier) hier=1; shift ;;
+    --cache) cache=$2; shift 2 ;;
     --filelist)
       [[ -f $2 ]] || { echo "gates.sh: file list $2 not found" >&2; exit 2; }
       while IFS= read -r f; do [[ -n $f ]] && files+=("$f"); done < "$2"
       shift 2 ;;
-    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,28p' "$0"; exit 0 ;;
     -*) echo "gates.sh: unknown option $1" >&2; exit 2 ;;
     *) files+=("$1"); shift ;;
   esac
@@ -50,10 +68,77 @@ json_string() {  # JSON string literal of $1
   printf '"%s"' "$s"
 }
 
+# The file defining the top, and the modules the other files define.
+topfile=
+libfiles=()
+if ((hier)); then
+  for f in "${files[@]}"; do
+    if [[ -z $topfile ]] && grep -qE "^module[[:space:]]+$top([[:space:](#]|$)" "$f"; then topfile=$f; else libfiles+=("$f"); fi
+  done
+  # Nothing to count apart (or no file defines the top): the flat flow reports it.
+  ((${#libfiles[@]})) && [[ -n $topfile ]] || hier=0
+fi
+if ((hier)); then
+  libmods=$(cat "${libfiles[@]}" | sed -nE 's/^module[[:space:]]+([A-Za-z_][A-Za-z0-9_$]*).*/\1/p' | sort -u | tr '\n' ' ')
+  # Instances: "<module> [#(<params>)] <name> (" with <module> one of libmods -> "module|P=V P=V".
+  insts=$(LIBMODS=$libmods perl -ne 'BEGIN { %lib = map { $_ => 1 } split " ", $ENV{LIBMODS}; }
+      if (/^\s*([A-Za-z_]\w*)\s+(?:#\((.*)\)\s+)?[A-Za-z_]\w*\s*\(/ && $lib{$1}) {
+      my ($m, $p) = ($1, $2 // ""); my @kv; while ($p =~ /\.(\w+)\s*\(\s*([^()]*?)\s*\)/g) { push @kv, "$1=$2"; }
+      print "$m|", join(" ", @kv), "\n"; }' "$topfile" | sort | uniq -c)
+  [[ -n $cache ]] && mkdir -p "$cache"
+  hwork=$(mktemp -d)
+  trap 'rm -rf "$hwork"' EXIT
+  self=$(readlink -f "$0")
+  common=(--liberty "$lib" --timeout "$timeout_s")
+  start=$(date +%s.%N)
+  # The kernel's own logic, library modules as black boxes.
+  bb=()
+  for f in "${libfiles[@]}"; do bb+=(--blackbox "$f"); done
+  own=$("$self" --top "$top" "${common[@]}" "${param_args[@]}" "${bb[@]}" "$topfile")
+  field() { grep -oE "\"$2\": \"?[^,\"}]*" <<< "$1" | head -1 | sed -E "s/^\"$2\": \"?//"; }
+  status=$(field "$own" status)
+  if [[ $status != ok ]]; then echo "$own"; exit 0; fi
+  total=$(field "$own" nand2_eq); ffs=$(field "$own" flip_flops); cells=$(field "$own" cells)
+  mods_json=
+  sep=
+  while read -r count key; do
+    [[ -n $key ]] || continue
+    mod=${key%%|*}; params=${key#*|}
+    pargs=()
+    for kv in $params; do pargs+=(--param "$kv"); done
+    # A module is synthesized with every Verilog file of its directory (the
+    # same set for every kernel: ABC's result depends on what was read).
+    modfile=$(grep -lE "^module[[:space:]]+$mod([[:space:](#]|$)" "${libfiles[@]}" | head -1)
+    modfiles=("$(dirname "$modfile")"/*.v)
+    modhash=$(cat "${modfiles[@]}" "$lib" | sha1sum | cut -c1-16)
+    tag=$(printf '%s' "$mod ${params}" | tr -c 'A-Za-z0-9_=\n' '_')
+    cfile=${cache:-$hwork}/${tag}_${modhash}.json
+    if [[ ! -s $cfile ]]; then
+      "$self" --top "$mod" "${common[@]}" "${pargs[@]}" "${modfiles[@]}" > "$cfile.tmp" && mv "$cfile.tmp" "$cfile"
+    fi
+    m=$(cat "$cfile")
+    ms=$(field "$m" status)
+    if [[ $ms != ok ]]; then
+      [[ -z $cache ]] || rm -f "$cfile"
+      echo "$m" | sed -E "s/^\{/{\"module\": \"$mod\", /"
+      exit 0
+    fi
+    g=$(field "$m" nand2_eq); mf=$(field "$m" flip_flops); mc=$(field "$m" cells)
+    total=$(echo "$total + $count * $g" | bc -l); ffs=$((ffs + count * mf)); cells=$((cells + count * mc))
+    mods_json+="$sep{\"module\": \"$mod\", \"params\": \"$params\", \"instances\": $count, \"nand2_eq\": $g, \"flip_flops\": $mf, \"seconds\": $(field "$m" seconds)}"
+    sep=", "
+  done <<< "$insts"
+  seconds=$(printf '%.2f' "$(echo "$(date +%s.%N) - $start" | bc -l)")
+  printf '{"status": "ok", "method": "hierarchical", "top": %s, "liberty": %s, "nand2_eq": %s, "cells": %s, "flip_flops": %s, "seconds": %s, "own": %s, "modules": [%s]}\n' \
+    "$(json_string "$top")" "$(json_string "$lib")" "$(printf '%.1f' "$total")" "$cells" "$ffs" "$seconds" "$own" "$mods_json"
+  exit 0
+fi
+
 nand2=$(awk '/cell \(NAND2X1\)/ {f=1} f && /area/ {gsub(/[^0-9.]/, "", $3); print $3; exit}' "$lib")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 {
+  ((${#blackbox[@]})) && { printf 'read_verilog -lib -sv'; printf ' %q' "${blackbox[@]}"; printf '\n'; }
   printf 'read_verilog -sv'; printf ' %q' "${files[@]}"; printf '\n'
   printf 'hierarchy -check -top %q' "$top"; ((${#chparam[@]})) && printf ' %q' "${chparam[@]}"; printf '\n'
   echo "synth -flatten -top $top -run begin:fine"

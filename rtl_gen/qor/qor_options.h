@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -33,6 +34,11 @@ inline std::shared_ptr<CommandLine> addOptions(CLI::App& app) {
                "Run Yosys again even where a cached gate count is up to date");
   app.add_option("-t,--timeout", c->options.timeoutS, "Yosys time limit per kernel, seconds")
       ->default_val(300);
+  app.add_flag("--flat", c->options.flatGates,
+               "Synthesize each kernel flat (default: count hierarchically, each library module and "
+               "parameter set synthesized once, see gates.sh --hier)");
+  app.add_option("--gates-cache", c->options.gatesCache,
+                 "Directory of the library modules' gate counts (default: <first root>/qor/gate_modules)");
   app.add_option("--liberty", c->options.liberty,
                  "Liberty file (default: qflow-tech-osu018 osu018_stdcells.lib)");
   app.add_option("--measured", c->options.measuredDirs,
@@ -49,6 +55,8 @@ inline std::shared_ptr<CommandLine> addOptions(CLI::App& app) {
 // Fills in the defaults that depend on the environment; call before run().
 inline void finishOptions(CommandLine& c) {
   if (c.options.roots.empty()) c.options.roots.push_back(NAVION_QOR_BUILD_DIR);
+  if (c.options.gatesCache.empty() && std::filesystem::is_directory(c.options.roots.front()))
+    c.options.gatesCache = c.options.roots.front() + "/qor/gate_modules";
   if (c.options.measuredDirs.empty()) {
     if (const char* d = std::getenv("NAVION_QOR_DIR"); d && *d) c.options.measuredDirs.push_back(d);
     for (const std::string& r : c.options.roots) c.options.measuredDirs.push_back(r + "/qor");

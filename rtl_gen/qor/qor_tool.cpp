@@ -234,6 +234,10 @@ Json runGates(const fs::path& qorJson, const std::string& module, const Options&
   std::string cmd = shellQuote(o.gatesScript) + " --top " + shellQuote(module) + " --timeout " +
                     fixed(o.timeoutS, 2) + " --filelist " + shellQuote(list.string());
   if (!o.liberty.empty()) cmd += " --liberty " + shellQuote(o.liberty);
+  if (!o.flatGates) {
+    cmd += " --hier";
+    if (!o.gatesCache.empty()) cmd += " --cache " + shellQuote(o.gatesCache);
+  }
   cmd += " 2>&1";
   std::FILE* p = ::popen(cmd.c_str(), "r");
   if (!p) return Json{{"status", "failed"}, {"error", "cannot run " + o.gatesScript}};
@@ -298,7 +302,9 @@ Json loadReport(const fs::path& qorJson, const Options& o, std::ostream& log) {
   bool stale = false;
   if (fs::exists(cache)) {
     Json c = Json::parse(readFile(cache), nullptr, false);
-    if (c.is_object() && c.value("verilog_hash", "") == hash)
+    // A count made with the other method (flat / hierarchical) is stale too.
+    const std::string method = c.is_object() ? c.value("gate_method", "flat") : "";
+    if (c.is_object() && c.value("verilog_hash", "") == hash && method == (o.flatGates ? "flat" : "hierarchical"))
       cached = c;
     else
       stale = c.is_object();
@@ -312,6 +318,7 @@ Json loadReport(const fs::path& qorJson, const Options& o, std::ostream& log) {
         << std::flush;
     gates = runGates(qorJson, module, o);
     gates["verilog_hash"] = hash;
+    gates["gate_method"] = o.flatGates ? "flat" : "hierarchical";  // asked for (a single-file kernel is counted flat either way)
     log << gates.value("status", "?");
     if (gates.contains("seconds")) log << ", " << gates["seconds"] << " s";
     log << "\n";

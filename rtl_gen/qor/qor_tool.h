@@ -28,6 +28,8 @@ struct Options {
   double timeoutS = 300;                  // per kernel
   std::string gatesScript;                // gates.sh
   std::string liberty;                    // "" : gates.sh's default (osu018)
+  bool flatGates = false;                 // flat synthesis of the whole kernel instead of hierarchical counting
+  std::string gatesCache;                 // gate counts of library modules, shared by the kernels ("": none)
   bool detail = false;                    // loops, operators and memories per kernel
 };
 

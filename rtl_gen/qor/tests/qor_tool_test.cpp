@@ -116,6 +116,50 @@ TEST(QorGates, MemoriesAreNotMappedToFlipFlops) {
   EXPECT_LT(g["nand2_eq"].get<double>(), 200) << g.dump(2);
 }
 
+// Hierarchical count: the library module (one file of the .f list) is
+// synthesized once, the top with it as a black box, total = own + 2 x module;
+// with no constant into the instances it agrees with flat synthesis within
+// 15 % (ABC maps the module alone and inside the flat netlist differently:
+// +9.3 % measured at W = 16; real kernels: docs/qor.md).
+TEST(QorGates, HierarchicalCountSumsInstancesAndAgreesWithFlat) {
+  fs::path d = tempDir("hier");
+  fs::create_directories(d / "lib");
+  std::ofstream(d / "lib" / "mac.v")
+      << "module mac #(parameter integer W = 8) (input clk, input [W-1:0] a, input [W-1:0] b, output reg [W-1:0] r);\n"
+         "  always @(posedge clk) r <= a * b + r;\nendmodule\n";
+  fs::path q = kernel(d, "two_macs",
+                      "module two_macs(input clk, input [15:0] a, input [15:0] b, input [15:0] c, output [15:0] s);\n"
+                      "  wire [15:0] p, q;\n"
+                      "  mac #(.W(16)) u_p (.clk(clk), .a(a), .b(b), .r(p));\n"
+                      "  mac #(.W(16)) u_q (.clk(clk), .a(b ^ c), .b(a + c), .r(q));\n"
+                      "  assign s = p ^ q;\nendmodule\n");
+  std::ofstream(d / "two_macs.f") << (d / "lib" / "mac.v").string() << "\n" << (d / "two_macs.v").string() << "\n";
+  Options o = options();
+  o.gatesCache = (d / "cache").string();
+  Json h = runGates(q, "two_macs", o);
+  ASSERT_EQ(h["status"], "ok") << h.dump(2);
+  EXPECT_EQ(h["method"], "hierarchical");
+  ASSERT_EQ(h["modules"].size(), 1u) << h.dump(2);
+  const Json& m = h["modules"][0];
+  EXPECT_EQ(m["module"], "mac");
+  EXPECT_EQ(m["params"], "W=16");
+  EXPECT_EQ(m["instances"], 2);
+  EXPECT_EQ(m["flip_flops"], 16);
+  const double own = h["own"]["nand2_eq"].get<double>(), mod = m["nand2_eq"].get<double>();
+  EXPECT_NEAR(h["nand2_eq"].get<double>(), own + 2 * mod, 0.11) << h.dump(2);
+  EXPECT_EQ(h["flip_flops"], 32);
+  EXPECT_FALSE(fs::is_empty(d / "cache"));  // the module's count is kept for the next kernel
+  o.flatGates = true;
+  Json f = runGates(q, "two_macs", o);
+  ASSERT_EQ(f["status"], "ok") << f.dump(2);
+  EXPECT_FALSE(f.contains("method"));
+  const double flat = f["nand2_eq"].get<double>(), hier = h["nand2_eq"].get<double>();
+  std::printf("two_macs: hierarchical %.1f (own %.1f + 2 x %.1f), flat %.1f NAND2 eq. (%+.1f %%)\n", hier, own, mod,
+              flat, 100 * (hier - flat) / flat);
+  EXPECT_NEAR(hier, flat, 0.15 * flat);
+  EXPECT_EQ(f["flip_flops"], 32);
+}
+
 TEST(QorGates, TimeoutIsReportedNotWaitedFor) {
   fs::path d = tempDir("timeout");
   fs::path q =
