@@ -11,10 +11,13 @@
 #include <cmath>
 #include <cstdio>
 #include <set>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "navion/golden/vfe/shi_tomasi.h"
 #include "shi_tomasi_grid_top.h"
+#include "test_images.h"
 #include "vfe_frames.h"
 
 namespace gv = navion::golden::vfe;
@@ -174,4 +177,253 @@ TEST(ShiTomasiGrid, FlatFrameHasNoCandidates) {
   EXPECT_EQ(navion_fd_select_top(k.x.data(), k.y.data(), k.count.data(), ex.data(), ey.data(), 0,
                                  50, ox.data(), oy.data(), 100 * 65536),
             0);
+}
+
+// ---- Refinement bit for bit against the sequential form ----------------
+//
+// reference_refine is fd_refine as it was before its window loop was
+// pipelined (window copy, patch, sums as three loops over arrays); the
+// kernel's C simulation must give every output word identically (the
+// end-to-end figures were measured with these bits).
+namespace {
+
+template <int ROWS, int COLS, int HW, int MAXF>
+void reference_refine(const std::uint8_t in[ROWS * COLS], const std::uint16_t x[MAXF],
+               const std::uint16_t y[MAXF], int n, navion::kernels::fd::coord out_x[MAXF], navion::kernels::fd::coord out_y[MAXF],
+               const navion::kernels::fd::refine_params& prm) {
+  using namespace navion::kernels::fd;
+  using navion::integer;
+  constexpr int kSide = 2 * HW + 3;  // patch side: the window and one pixel each side
+  constexpr int kWin = kSide + 1;    // pixels the bilinear patch reads per side
+  constexpr int kOne = 1 << kRefineFrac;
+  static constexpr refine_weights<HW> kW{};
+  std::uint8_t win[kWin * kWin];
+  std::uint32_t patch[kSide * kSide];  // pixel at 12 fraction bits: < 255 2^12, 20 bits
+  for (int f = 0; f < MAXF; ++f) {
+    if (f >= n) break;
+    const std::int32_t x0 = std::int32_t(x[f]) << kRefineFrac;  // 22 bits: 751 2^12
+    const std::int32_t y0 = std::int32_t(y[f]) << kRefineFrac;
+    std::int32_t px = x0, py = y0;
+    bool left = false;
+    for (int it = 0; it < kMaxRefineIterations; ++it) {
+      if (it >= prm.iterations) break;
+      const int fx = px >> kRefineFrac, fy = py >> kRefineFrac;  // floor (arithmetic shift)
+      const std::uint32_t a = std::uint32_t(px & (kOne - 1)), b = std::uint32_t(py & (kOne - 1));
+      const int ix = fx - HW - 1, iy = fy - HW - 1;
+      // Window of pixels, edge pixels replicated (golden clamps each index).
+      for (int k = 0; k < kWin * kWin; ++k) {
+        int r = iy + k / kWin, c = ix + k % kWin;
+        r = r < 0 ? 0 : (r > ROWS - 1 ? ROWS - 1 : r);
+        c = c < 0 ? 0 : (c > COLS - 1 ? COLS - 1 : c);
+        win[k] = in[r * COLS + c];
+      }
+      // Bilinear patch: rows interpolated at 2^-12 (255 2^12 < 2^20), then
+      // columns (255 2^24 < 2^32), truncated back to 12 fraction bits; the
+      // exact weights sum to 1 (2^12 each way).
+      for (int k = 0; k < kSide * kSide; ++k) {
+        const int r = k / kSide, c = k % kSide;
+        const std::uint32_t h0 = std::uint32_t(win[r * kWin + c]) * (kOne - a) +
+                                 std::uint32_t(win[r * kWin + c + 1]) * a;
+        const std::uint32_t h1 = std::uint32_t(win[(r + 1) * kWin + c]) * (kOne - a) +
+                                 std::uint32_t(win[(r + 1) * kWin + c + 1]) * a;
+        const std::uint64_t v = std::uint64_t(h0) * (kOne - b) + std::uint64_t(h1) * b;
+        patch[k] = static_cast<std::uint32_t>(v >> kRefineFrac);
+      }
+      // Sums. Gradients are twice golden's (the difference without the
+      // 1/2: A and b scale by 4 together, A^-1 b does not change), rounded
+      // to 6 fraction bits: |g| < 2^14, g^2 < 2^28, w g^2 < 2^45, 121 terms
+      // < 2^52; b's terms carry |dx|, |dy| <= HW as well: < 2^56.
+      std::int64_t a11 = 0, a12 = 0, a22 = 0, b1 = 0, b2 = 0;
+      for (int k = 0; k < (2 * HW + 1) * (2 * HW + 1); ++k) {
+        const int dy = k / (2 * HW + 1) - HW, dx = k % (2 * HW + 1) - HW;
+        const int pc = (dy + HW + 1) * kSide + dx + HW + 1;
+        const std::int32_t gx =
+            (std::int32_t(patch[pc + 1]) - std::int32_t(patch[pc - 1]) + (1 << (kGradDrop - 1))) >>
+            kGradDrop;
+        const std::int32_t gy = (std::int32_t(patch[pc + kSide]) - std::int32_t(patch[pc - kSide]) +
+                                 (1 << (kGradDrop - 1))) >>
+                                kGradDrop;
+        const std::int64_t w = kW.w[k];
+        const std::int64_t gxx = w * (std::int64_t(gx) * gx);
+        const std::int64_t gxy = w * (std::int64_t(gx) * gy);
+        const std::int64_t gyy = w * (std::int64_t(gy) * gy);
+        a11 += gxx;
+        a12 += gxy;
+        a22 += gyy;
+        b1 += gxx * dx + gxy * dy;
+        b2 += gxy * dx + gyy * dy;
+      }
+      // Normalise to kNormBits significant bits of the larger diagonal
+      // (arithmetic shifts, all five by the same amount).
+      const std::uint64_t big = std::uint64_t(a11 > a22 ? a11 : a22);
+      const int bl = bit_length(big);
+      const int s = bl > kNormBits ? bl - kNormBits : 0;
+      const std::int64_t n11 = a11 >> s, n12 = a12 >> s, n22 = a22 >> s;
+      const std::int64_t m1 = b1 >> s, m2 = b2 >> s;  // |b| < 2^(24 + 5)
+      // det < 2^48; det * 10^9 against trace^2 (< 2^50), exactly.
+      using wide = integer<96, true>;
+      const wide det = wide(wide(wide(n11) * wide(n22)) - wide(wide(n12) * wide(n12)));
+      const wide tr = wide(n11 + n22);
+      if (!(det * wide(1000000000) > tr * tr)) break;  // no corner: keep the estimate
+      // Step at 12 fraction bits, rounded to nearest: numerators < 2^54.
+      const wide nx = wide(wide(wide(wide(n22) * wide(m1)) - wide(wide(n12) * wide(m2))) << kRefineFrac);
+      const wide ny = wide(wide(wide(wide(n11) * wide(m2)) - wide(wide(n12) * wide(m1))) << kRefineFrac);
+      const wide half = wide(det >> 1);
+      const wide qx = wide(wide(nx >= wide(0) ? wide(nx + half) : wide(nx - half)) / det);
+      const wide qy = wide(wide(ny >= wide(0) ? wide(ny + half) : wide(ny - half)) / det);
+      // A step longer than 2 HW leaves the window whatever p was; tested
+      // here, in the division's width, so that the 64-bit step below never
+      // wraps.
+      const wide lim = wide(std::int64_t(2 * HW) << kRefineFrac);
+      if (qx > lim || qx < wide(-lim) || qy > lim || qy < wide(-lim)) {
+        left = true;
+        break;
+      }
+      const std::int64_t sx = qx.to_int64(), sy = qy.to_int64();
+      px += static_cast<std::int32_t>(sx);
+      py += static_cast<std::int32_t>(sy);
+      const std::int32_t ex = px - x0, ey = py - y0;
+      if (ex > HW * kOne || -ex > HW * kOne || ey > HW * kOne || -ey > HW * kOne) {
+        left = true;  // a refinement that leaves the window found no corner there
+        break;
+      }
+      if (sx * sx + sy * sy <= std::int64_t(prm.eps2_raw)) break;
+    }
+    if (left) {
+      px = x0;
+      py = y0;
+    }
+    // 12 -> 8 fraction bits, rounded.
+    constexpr int kDrop = kRefineFrac - 8;
+    out_x[f] = coord::from_raw((px + (1 << (kDrop - 1))) >> kDrop);
+    out_y[f] = coord::from_raw((py + (1 << (kDrop - 1))) >> kDrop);
+  }
+}
+
+// One refine call of both on (corners, iterations, eps2); every word equal.
+template <int ROWS, int COLS, int MAXF, typename Top>
+int expect_refine_bit_exact(Top top, const cv::Mat& img, const std::vector<std::uint16_t>& x,
+                            const std::vector<std::uint16_t>& y, int n, int iterations, int eps2,
+                            const char* what) {
+  std::vector<fd_coord> ax(MAXF), ay(MAXF), bx(MAXF), by(MAXF);
+  top(img.ptr<std::uint8_t>(), x.data(), y.data(), n, ax.data(), ay.data(), iterations, eps2);
+  reference_refine<ROWS, COLS, kFdRefineHalfWindow, MAXF>(img.ptr<std::uint8_t>(), x.data(),
+                                                          y.data(), n, bx.data(), by.data(),
+                                                          {iterations, eps2});
+  int bad = 0, moved = 0;
+  for (int i = 0; i < n; ++i) {
+    const bool diff = ax[i].raw() != bx[i].raw() || ay[i].raw() != by[i].raw();
+    moved += ax[i].to_double() != x[i] || ay[i].to_double() != y[i];
+    if (diff && ++bad <= 5)
+      ADD_FAILURE() << what << ", iterations " << iterations << ", eps2 " << eps2 << ", corner "
+                    << i << " at (" << x[i] << ", " << y[i] << "): kernel ("
+                    << ax[i].to_double() << ", " << ay[i].to_double() << "), reference ("
+                    << bx[i].to_double() << ", " << by[i].to_double() << ")";
+  }
+  EXPECT_EQ(bad, 0) << what << ": " << bad << " of " << n << " corners differ";
+  return moved;
+}
+
+// n random corners anywhere on the frame (borders included), the first
+// ones at the four corners and edge midpoints of the frame.
+void random_corners(int rows, int cols, int n, std::uint64_t seed, std::vector<std::uint16_t>& x,
+                    std::vector<std::uint16_t>& y) {
+  cv::RNG rng(seed);
+  const int fixed[][2] = {{0, 0},           {cols - 1, 0}, {0, rows - 1}, {cols - 1, rows - 1},
+                          {cols / 2, 0},    {0, rows / 2}, {cols - 1, rows / 2},
+                          {cols / 2, rows - 1}};
+  for (int i = 0; i < n; ++i) {
+    x[i] = static_cast<std::uint16_t>(i < 8 ? fixed[i][0] : rng.uniform(0, cols));
+    y[i] = static_cast<std::uint16_t>(i < 8 ? fixed[i][1] : rng.uniform(0, rows));
+  }
+}
+
+}  // namespace
+
+// Full-size top: golden's selected corners on two rendered frames, random
+// corners on the same frames, on two random textures, on uniform noise
+// (the largest gradients) and on a flat frame (A singular at once);
+// iterations 40 (golden's), 1 and 64 (the maximum), epsilon 0.001 px
+// (eps2 17) and 0 (no early stop).
+TEST(ShiTomasiGrid, RefineBitExactAgainstSequentialForm) {
+  std::vector<std::pair<std::string, cv::Mat>> frames;
+  for (const auto& [preset, frame] : {std::pair{"easy", 15}, {"difficult", 25}})
+    frames.emplace_back(std::string(preset) + " " + std::to_string(frame),
+                        navion::test::render_sequence(preset, frame, 1).left[0].clone());
+  for (const std::uint64_t seed : {5u, 6u})
+    frames.emplace_back("texture " + std::to_string(seed),
+                        navion::test::textured_frame(kRows, kCols, seed));
+  cv::Mat noise(kRows, kCols, CV_8U);
+  cv::RNG(9).fill(noise, cv::RNG::UNIFORM, 0, 256);
+  frames.emplace_back("uniform noise", noise);
+  frames.emplace_back("flat", cv::Mat(kRows, kCols, CV_8U, cv::Scalar(128)));
+  int calls = 0, moved = 0, corners = 0;
+  for (std::size_t fi = 0; fi < frames.size(); ++fi) {
+    const auto& [name, img] = frames[fi];
+    std::vector<std::uint16_t> x(kFdFeatures), y(kFdFeatures);
+    int n = kFdFeatures;
+    if (fi < 2) {  // golden's selection on the rendered frames
+      gv::FdParams p{};
+      p.subpixel = false;
+      gv::ShiTomasiDetector det(p);
+      std::vector<gv::Candidate> gold;
+      det.detect(img, gold);
+      const auto sel = det.select(img, gold, {}, kFdFeatures);
+      n = static_cast<int>(sel.size());
+      for (int i = 0; i < n; ++i) {
+        x[i] = static_cast<std::uint16_t>(sel[i].x);
+        y[i] = static_cast<std::uint16_t>(sel[i].y);
+      }
+      for (const auto& [it, e2] : {std::pair{40, 17}, {1, 17}, {64, 0}}) {
+        moved += expect_refine_bit_exact<kRows, kCols, kFdFeatures>(
+            navion_fd_refine_top, img, x, y, n, it, e2, (name + ", selected").c_str());
+        corners += n;
+        ++calls;
+      }
+    }
+    random_corners(kRows, kCols, kFdFeatures, 100 + fi, x, y);
+    for (const auto& [it, e2] : {std::pair{40, 17}, {1, 17}, {40, 0}}) {
+      moved += expect_refine_bit_exact<kRows, kCols, kFdFeatures>(
+          navion_fd_refine_top, img, x, y, kFdFeatures, it, e2, (name + ", random").c_str());
+      corners += kFdFeatures;
+      ++calls;
+    }
+  }
+  std::printf("[ measured ] %d refine calls, %d corners (%d moved), all bit-identical\n", calls,
+              corners, moved);
+  EXPECT_EQ(calls, 24);
+  EXPECT_GT(moved, corners / 4);  // the comparison covers moving corners, not only fixed ones
+}
+
+// Small top (the co-simulation size): random corners on 20 random 64 x 48
+// textures, every corner of the frame's border ring on one of them.
+TEST(ShiTomasiGrid, RefineSmallBitExactAgainstSequentialForm) {
+  constexpr int kR = kFdSmallRows, kC = kFdSmallCols, kF = kFdSmallFeatures;
+  int corners = 0, moved = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const cv::Mat img = navion::test::textured_frame(kR, kC, seed);
+    std::vector<std::uint16_t> x(kF), y(kF);
+    random_corners(kR, kC, kF, seed, x, y);
+    for (const auto& [it, e2] : {std::pair{40, 17}, {3, 0}}) {
+      moved += expect_refine_bit_exact<kR, kC, kF>(navion_fd_refine_small_top, img, x, y, kF, it,
+                                                   e2, ("small texture " + std::to_string(seed)).c_str());
+      corners += kF;
+    }
+  }
+  const cv::Mat img = navion::test::textured_frame(kR, kC, 21);
+  std::vector<std::uint16_t> x(kF), y(kF);
+  int n = 0;
+  for (int c = 0; c < kC; ++c)
+    for (const int r : {0, 1, kR - 2, kR - 1}) {
+      x[n] = static_cast<std::uint16_t>(c);
+      y[n] = static_cast<std::uint16_t>(r);
+      if (++n == kF) {
+        moved += expect_refine_bit_exact<kR, kC, kF>(navion_fd_refine_small_top, img, x, y, n, 40,
+                                                     17, "small border ring");
+        corners += n;
+        n = 0;
+      }
+    }
+  std::printf("[ measured ] small top: %d corners (%d moved), all bit-identical\n", corners, moved);
+  EXPECT_GT(moved, corners / 4);
 }

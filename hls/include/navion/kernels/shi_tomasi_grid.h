@@ -396,6 +396,25 @@ struct refine_weights {
   }
 };
 
+// The same weights laid out on the (2 HW + 4)^2 window steps of the
+// streaming loop: the step (r, c) forms the gradient centred on patch pixel
+// (r - 2, c - 2); steps whose centre is outside the inner (2 HW + 1)^2 get
+// 0, so their terms vanish without a branch.
+template <int HW>
+struct refine_stream_weights {
+  static constexpr int kWin = 2 * HW + 4;
+  std::uint32_t w[kWin * kWin];
+  constexpr refine_stream_weights() : w{} {
+    const refine_weights<HW> base{};
+    for (int r = 0; r < kWin; ++r)
+      for (int c = 0; c < kWin; ++c) {
+        const int dy = r - HW - 3, dx = c - HW - 3;
+        const bool inside = dy >= -HW && dy <= HW && dx >= -HW && dx <= HW;
+        w[r * kWin + c] = inside ? base.w[(dy + HW) * (2 * HW + 1) + dx + HW] : 0u;
+      }
+  }
+};
+
 struct refine_params {
   int iterations;  // at most kMaxRefineIterations
   int eps2_raw;    // epsilon^2 at 2 kRefineFrac fraction bits
@@ -422,9 +441,17 @@ void fd_refine(const std::uint8_t in[ROWS * COLS], const std::uint16_t x[MAXF],
   constexpr int kSide = 2 * HW + 3;  // patch side: the window and one pixel each side
   constexpr int kWin = kSide + 1;    // pixels the bilinear patch reads per side
   constexpr int kOne = 1 << kRefineFrac;
-  static constexpr refine_weights<HW> kW{};
-  std::uint8_t win[kWin * kWin];
-  std::uint32_t patch[kSide * kSide];  // pixel at 12 fraction bits: < 255 2^12, 20 bits
+  static constexpr refine_stream_weights<HW> kW{};
+  // Shift registers of the streaming window loop (raster order over the
+  // kWin x kWin window, newest at index 0): the last kWin + 2 pixels (the
+  // bilinear patch pixel needs the one above-left of the newest) and the
+  // last 2 kWin + 2 patch values (one per step; a step in column 0 makes
+  // one that no weighted term uses). Cleared once, so every read is
+  // defined.
+  std::uint8_t sw[kWin + 2] = {};
+  std::uint32_t sp[2 * kWin + 2] = {};  // pixel at 12 fraction bits: < 255 2^12, 20 bits
+  NAVION_ARRAY_PARTITION(sw, complete, 0);
+  NAVION_ARRAY_PARTITION(sp, complete, 0);
 fd_refine_features:
   for (int f = 0; f < MAXF; ++f) {
     if (f >= n) break;
@@ -438,51 +465,62 @@ fd_refine_features:
       const int fx = px >> kRefineFrac, fy = py >> kRefineFrac;  // floor (arithmetic shift)
       const std::uint32_t a = std::uint32_t(px & (kOne - 1)), b = std::uint32_t(py & (kOne - 1));
       const int ix = fx - HW - 1, iy = fy - HW - 1;
-      // Window of pixels, edge pixels replicated (golden clamps each index).
-    fd_refine_window:
-      for (int k = 0; k < kWin * kWin; ++k) {
-        int r = iy + k / kWin, c = ix + k % kWin;
-        r = r < 0 ? 0 : (r > ROWS - 1 ? ROWS - 1 : r);
-        c = c < 0 ? 0 : (c > COLS - 1 ? COLS - 1 : c);
-        win[k] = in[r * COLS + c];
-      }
-      // Bilinear patch: rows interpolated at 2^-12 (255 2^12 < 2^20), then
-      // columns (255 2^24 < 2^32), truncated back to 12 fraction bits; the
-      // exact weights sum to 1 (2^12 each way).
-    fd_refine_patch:
-      for (int k = 0; k < kSide * kSide; ++k) {
-        const int r = k / kSide, c = k % kSide;
-        const std::uint32_t h0 = std::uint32_t(win[r * kWin + c]) * (kOne - a) +
-                                 std::uint32_t(win[r * kWin + c + 1]) * a;
-        const std::uint32_t h1 = std::uint32_t(win[(r + 1) * kWin + c]) * (kOne - a) +
-                                 std::uint32_t(win[(r + 1) * kWin + c + 1]) * a;
-        const std::uint64_t v = std::uint64_t(h0) * (kOne - b) + std::uint64_t(h1) * b;
-        patch[k] = static_cast<std::uint32_t>(v >> kRefineFrac);
-      }
-      // Sums. Gradients are twice golden's (the difference without the
-      // 1/2: A and b scale by 4 together, A^-1 b does not change), rounded
-      // to 6 fraction bits: |g| < 2^14, g^2 < 2^28, w g^2 < 2^45, 121 terms
-      // < 2^52; b's terms carry |dx|, |dy| <= HW as well: < 2^56.
+      // One pipelined loop over the kWin x kWin window of pixels (edge
+      // pixels replicated: golden clamps each index), one pixel per step.
+      // Step (r, c) makes the bilinear patch pixel (r - 1, c - 1): rows
+      // interpolated at 2^-12 (255 2^12 < 2^20), then columns (255 2^24 <
+      // 2^32), truncated back to 12 fraction bits; the exact weights sum to
+      // 1 (2^12 each way). It also forms the gradients centred on patch
+      // pixel (r - 2, c - 2), whose four neighbours are then in sp, and
+      // adds their weighted terms. Gradients are twice golden's (the
+      // difference without the 1/2: A and b scale by 4 together, A^-1 b
+      // does not change), rounded to 6 fraction bits: |g| < 2^14, g^2 <
+      // 2^28, w g^2 < 2^45, 121 terms < 2^52; b's terms carry |dx|, |dy| <=
+      // HW as well: < 2^56. The sums are exact, so their order is free.
       std::int64_t a11 = 0, a12 = 0, a22 = 0, b1 = 0, b2 = 0;
-    fd_refine_sums:
-      for (int k = 0; k < (2 * HW + 1) * (2 * HW + 1); ++k) {
-        const int dy = k / (2 * HW + 1) - HW, dx = k % (2 * HW + 1) - HW;
-        const int pc = (dy + HW + 1) * kSide + dx + HW + 1;
+      int r = 0, c = 0;
+    fd_refine_window:
+      NAVION_PIPELINE(1)
+      for (int k = 0; k < kWin * kWin; ++k) {
+        int rr = iy + r, cc = ix + c;
+        rr = rr < 0 ? 0 : (rr > ROWS - 1 ? ROWS - 1 : rr);
+        cc = cc < 0 ? 0 : (cc > COLS - 1 ? COLS - 1 : cc);
+        const std::uint8_t pix = in[rr * COLS + cc];
+      fd_refine_shift_pixels:
+        NAVION_UNROLL_FULL
+        for (int j = kWin + 1; j > 0; --j) sw[j] = sw[j - 1];
+        sw[0] = pix;
+        const std::uint32_t h0 =
+            std::uint32_t(sw[kWin + 1]) * (kOne - a) + std::uint32_t(sw[kWin]) * a;
+        const std::uint32_t h1 = std::uint32_t(sw[1]) * (kOne - a) + std::uint32_t(sw[0]) * a;
+        const std::uint64_t v = std::uint64_t(h0) * (kOne - b) + std::uint64_t(h1) * b;
+      fd_refine_shift_patch:
+        NAVION_UNROLL_FULL
+        for (int j = 2 * kWin + 1; j > 0; --j) sp[j] = sp[j - 1];
+        sp[0] = static_cast<std::uint32_t>(v >> kRefineFrac);
+        // Centre (r - 2, c - 2): right neighbour one row back (sp[kWin]),
+        // left kWin + 2 back, below one step back, above 2 kWin + 1 back.
         const std::int32_t gx =
-            (std::int32_t(patch[pc + 1]) - std::int32_t(patch[pc - 1]) + (1 << (kGradDrop - 1))) >>
+            (std::int32_t(sp[kWin]) - std::int32_t(sp[kWin + 2]) + (1 << (kGradDrop - 1))) >>
             kGradDrop;
-        const std::int32_t gy = (std::int32_t(patch[pc + kSide]) - std::int32_t(patch[pc - kSide]) +
-                                 (1 << (kGradDrop - 1))) >>
-                                kGradDrop;
+        const std::int32_t gy =
+            (std::int32_t(sp[1]) - std::int32_t(sp[2 * kWin + 1]) + (1 << (kGradDrop - 1))) >>
+            kGradDrop;
+        const int dy = r - HW - 3, dx = c - HW - 3;
         const std::int64_t w = kW.w[k];
         const std::int64_t gxx = w * (std::int64_t(gx) * gx);
         const std::int64_t gxy = w * (std::int64_t(gx) * gy);
         const std::int64_t gyy = w * (std::int64_t(gy) * gy);
+        const std::int64_t t1 = gxx * dx + gxy * dy;
+        const std::int64_t t2 = gxy * dx + gyy * dy;
         a11 += gxx;
         a12 += gxy;
         a22 += gyy;
-        b1 += gxx * dx + gxy * dy;
-        b2 += gxy * dx + gyy * dy;
+        b1 += t1;
+        b2 += t2;
+        const bool eol = c == kWin - 1;
+        c = eol ? 0 : c + 1;
+        r = eol ? r + 1 : r;
       }
       // Normalise to kNormBits significant bits of the larger diagonal
       // (arithmetic shifts, all five by the same amount).
