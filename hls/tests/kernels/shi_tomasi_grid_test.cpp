@@ -182,10 +182,17 @@ TEST(ShiTomasiGrid, FlatFrameHasNoCandidates) {
 // ---- Refinement bit for bit against the sequential form ----------------
 //
 // reference_refine is fd_refine as it was before its window loop was
-// pipelined (window copy, patch, sums as three loops over arrays); the
+// pipelined (window copy, patch, sums as three loops over arrays; the
+// solve in 96 bits with two divisions); the
 // kernel's C simulation must give every output word identically (the
 // end-to-end figures were measured with these bits).
 namespace {
+
+int reference_bit_length(std::uint64_t v) {
+  int n = 0;
+  for (int k = 0; k < 64; ++k) n = (v >> k) != 0 ? k + 1 : n;
+  return n;
+}
 
 template <int ROWS, int COLS, int HW, int MAXF>
 void reference_refine(const std::uint8_t in[ROWS * COLS], const std::uint16_t x[MAXF],
@@ -256,7 +263,7 @@ void reference_refine(const std::uint8_t in[ROWS * COLS], const std::uint16_t x[
       // Normalise to kNormBits significant bits of the larger diagonal
       // (arithmetic shifts, all five by the same amount).
       const std::uint64_t big = std::uint64_t(a11 > a22 ? a11 : a22);
-      const int bl = bit_length(big);
+      const int bl = reference_bit_length(big);
       const int s = bl > kNormBits ? bl - kNormBits : 0;
       const std::int64_t n11 = a11 >> s, n12 = a12 >> s, n22 = a22 >> s;
       const std::int64_t m1 = b1 >> s, m2 = b2 >> s;  // |b| < 2^(24 + 5)

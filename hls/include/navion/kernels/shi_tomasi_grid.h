@@ -421,13 +421,8 @@ struct refine_params {
 };
 inline constexpr int kMaxRefineIterations = 64;
 
-NAVION_INLINE int bit_length(std::uint64_t v) {
-  int n = 0;
-fd_bitlen:
-  NAVION_UNROLL_FULL
-  for (int k = 0; k < 64; ++k) n = (v >> k) != 0 ? k + 1 : n;
-  return n;
-}
+// Bits of v (0 for 0): one count-leading-zeros.
+NAVION_INLINE int bit_length(std::uint64_t v) { return v == 0 ? 0 : 64 - __builtin_clzll(v); }
 
 }  // namespace fd
 
@@ -528,27 +523,50 @@ fd_refine_features:
       const int bl = bit_length(big);
       const int s = bl > kNormBits ? bl - kNormBits : 0;
       const std::int64_t n11 = a11 >> s, n12 = a12 >> s, n22 = a22 >> s;
-      const std::int64_t m1 = b1 >> s, m2 = b2 >> s;  // |b| < 2^(24 + 5)
-      // det < 2^48; det * 10^9 against trace^2 (< 2^50), exactly.
-      using wide = integer<96, true>;
-      const wide det = wide(wide(wide(n11) * wide(n22)) - wide(wide(n12) * wide(n12)));
-      const wide tr = wide(n11 + n22);
-      if (!(det * wide(1000000000) > tr * tr)) break;  // no corner: keep the estimate
-      // Step at 12 fraction bits, rounded to nearest: numerators < 2^54.
-      const wide nx = wide(wide(wide(wide(n22) * wide(m1)) - wide(wide(n12) * wide(m2))) << kRefineFrac);
-      const wide ny = wide(wide(wide(wide(n11) * wide(m2)) - wide(wide(n12) * wide(m1))) << kRefineFrac);
+      const std::int64_t m1 = b1 >> s, m2 = b2 >> s;
+      // Bounds (every value exact, so the widths only need to hold them):
+      // n11, n22 < 2^24; |n12| <= sqrt(n11 n22) + 1 (Cauchy-Schwarz, the
+      // weights are positive); |b| <= HW (a11 + |a12|) <= 2 HW max(a11,
+      // a22), so |m| < 2^28. det, trace^2 < 2^50 (64 bits); det * 10^9 <
+      // 2^78 is compared in 80 bits.
+      const std::int64_t det = n11 * n22 - n12 * n12;
+      const std::int64_t tr = n11 + n22;
+      using det_wide = integer<80, true>;
+      if (!(det_wide(det_wide(det) * det_wide(1000000000)) > det_wide(tr * tr)))
+        break;  // no corner: keep the estimate (det <= 0 too)
+      // Step at 12 fraction bits, rounded to nearest, truncated towards 0
+      // as a division would: q = sign(N) floor(|N| / det), N = (numerator
+      // << 12) +- det / 2, |numerator| < 2^53, |N| < 2^66. A step longer
+      // than 2 HW (|q| > lim, i.e. |N| >= (lim + 1) det) leaves the window
+      // whatever p was; otherwise |q| <= lim < 2^16 and 16 restoring steps
+      // give it (no divider: a 72-bit one takes 73 cycles per division).
+      using wide = integer<72, true>;
+      const wide wdet = wide(det);
       const wide half = wide(det >> 1);
-      const wide qx = wide(wide(nx >= wide(0) ? wide(nx + half) : wide(nx - half)) / det);
-      const wide qy = wide(wide(ny >= wide(0) ? wide(ny + half) : wide(ny - half)) / det);
-      // A step longer than 2 HW leaves the window whatever p was; tested
-      // here, in the division's width, so that the 64-bit step below never
-      // wraps.
-      const wide lim = wide(std::int64_t(2 * HW) << kRefineFrac);
-      if (qx > lim || qx < wide(-lim) || qy > lim || qy < wide(-lim)) {
+      const std::int64_t tx = n22 * m1 - n12 * m2, ty = n11 * m2 - n12 * m1;
+      const wide nx = wide(wide(tx) << kRefineFrac), ny = wide(wide(ty) << kRefineFrac);
+      const bool negx = tx < 0, negy = ty < 0;
+      wide rx = wide(negx ? wide(half - nx) : wide(nx + half));  // |N|
+      wide ry = wide(negy ? wide(half - ny) : wide(ny + half));
+      constexpr std::int64_t lim = std::int64_t(2 * HW) << kRefineFrac;
+      static_assert(lim < (std::int64_t(1) << 16), "the step's restoring division has 16 steps");
+      const wide out_lim = wide(wdet * wide(lim + 1));
+      if (rx >= out_lim || ry >= out_lim) {
         left = true;
         break;
       }
-      const std::int64_t sx = qx.to_int64(), sy = qy.to_int64();
+      std::int64_t ux = 0, uy = 0;
+    fd_refine_divide:
+      NAVION_UNROLL_FULL
+      for (int k = 15; k >= 0; --k) {
+        const wide d = wide(wdet << k);
+        const bool take_x = rx >= d, take_y = ry >= d;
+        rx = take_x ? wide(rx - d) : rx;
+        ry = take_y ? wide(ry - d) : ry;
+        ux |= std::int64_t(take_x) << k;
+        uy |= std::int64_t(take_y) << k;
+      }
+      const std::int64_t sx = negx ? -ux : ux, sy = negy ? -uy : uy;
       px += static_cast<std::int32_t>(sx);
       py += static_cast<std::int32_t>(sy);
       const std::int32_t ex = px - x0, ey = py - y0;
