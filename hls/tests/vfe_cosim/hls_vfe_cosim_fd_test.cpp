@@ -73,27 +73,35 @@ TEST(CosimFd, DetectAndSelectBitExact) {
 }
 
 // Refinement of the corners selected on two textured frames, plus corners at
-// the border (the window leaves the frame) and on a flat frame (singular
-// structure tensor); iteration limits 40 (golden's default) and 1, epsilon
-// 0.001 px (eps2_raw = round(1e-6 * 2^24) = 17) and 0 (never converges
-// early). Every output word equal.
+// the border (the window leaves the frame), on a flat frame (singular
+// structure tensor) and on uniform noise (the largest gradients and sums:
+// the widths of the solve); iteration limits 40 (golden's default) and 1,
+// epsilon 0.001 px (eps2_raw = round(1e-6 * 2^24) = 17) and 0 (never
+// converges early). Every output word equal. Cycles: the window loop at
+// II 1 (196 steps) and the solve per iteration.
 TEST(CosimFd, RefineBitExact) {
   int cases = 0;
-  for (const std::uint64_t seed : {71u, 72u, 0u}) {
-    const cv::Mat img = seed == 0 ? cv::Mat(kRows, kCols, CV_8U, cv::Scalar(128))
-                                  : navion::test::textured_frame(kRows, kCols, seed);
+  for (const std::uint64_t seed : {71u, 72u, 0u, 1u}) {
+    cv::Mat img = seed == 0 ? cv::Mat(kRows, kCols, CV_8U, cv::Scalar(128))
+                            : navion::test::textured_frame(kRows, kCols, seed);
+    if (seed == 1) cv::RNG(7).fill(img, cv::RNG::UNIFORM, 0, 256);  // uniform noise
     std::vector<fd_score> cand(kC);
     std::vector<std::uint16_t> cx(kC), cy(kC), x(kF), y(kF);
     std::vector<std::uint8_t> cn(8);
     navion_fd_detect_small_top(img.ptr<std::uint8_t>(), cx.data(), cy.data(), cand.data(),
                                cn.data(), 8, 1049, 19);
     std::vector<fd_coord> ex(kF), ey(kF);
-    int n = seed == 0 ? 0
+    int n = seed <= 1 ? 0
                       : navion_fd_select_small_top(cx.data(), cy.data(), cn.data(), ex.data(),
                                                    ey.data(), 0, kF - 4, x.data(), y.data(),
                                                    6 * 6 * 65536);
     for (const auto& [bx, by] : {std::pair{0, 0}, {kCols - 1, kRows - 1}, {3, 40}, {60, 2}})
       if (n < kF) x[n] = std::uint16_t(bx), y[n] = std::uint16_t(by), ++n;
+    if (seed == 1) {  // noise: corners spread over the frame
+      cv::RNG rng(11);
+      for (; n < kF; ++n)
+        x[n] = std::uint16_t(rng.uniform(0, kCols)), y[n] = std::uint16_t(rng.uniform(0, kRows));
+    }
     for (const auto& [iters, eps2] : {std::pair{40, 17}, {1, 17}, {40, 0}}) {
       std::vector<fd_coord> ax(kF), ay(kF), bx(kF), by(kF);
       navion_fd_refine_small_top(img.ptr<std::uint8_t>(), x.data(), y.data(), n, ax.data(),
@@ -118,5 +126,5 @@ TEST(CosimFd, RefineBitExact) {
                   static_cast<unsigned long long>(rtl::navion_fd_refine_small_top_cycles()));
     }
   }
-  EXPECT_EQ(cases, 9);
+  EXPECT_EQ(cases, 12);
 }
