@@ -94,8 +94,37 @@ struct widths {
 
 }  // namespace sm
 
+namespace sm {
+
+// Adder tree over v[0 .. 2S): v[0] becomes the sum (levels of S, S/2, .. 1
+// adders, each a constant-index pairwise add).
+template <int S, typename T>
+NAVION_INLINE void tree_sum(T* v) {
+sm_tree_level:
+  NAVION_UNROLL_FULL
+  for (int i = 0; i < S; ++i) v[i] = T(v[i] + v[i + S]);
+  if constexpr (S > 1) tree_sum<S / 2>(v);
+}
+
+constexpr int pow2_at_least(int n) {
+  int p = 1;
+  while (p < n) p *= 2;
+  return p;
+}
+
+}  // namespace sm
+
 // Matches `count` (<= MAXF) features, given at their rectified left
 // positions, between the compressed rectified frames `left` and `right`.
+//
+// Schedule per feature: the template is read column by column (TR pixels
+// per step) into TR shift registers of TC pixels; the search band is read
+// column by column into SR row banks (band[c * SRP + r], cyclic over SRP
+// banks: bank r holds row r); then one pipelined loop per row offset walks
+// the band one column per step, shifts that column into a TR x TC window
+// of registers and, once the window is full, computes the SSD of one
+// candidate in the step: TR * TC squared differences and an adder tree. The
+// running minimum and its neighbours are updated with selects only.
 template <int ROWS, int COLS, int TC, int TR, int SC, int SR, int MAXF>
 void stereo_match(const fc::word left[fc::grid<ROWS, COLS>::kBlocks],
                   const fc::word right[fc::grid<ROWS, COLS>::kBlocks], const sm::coord x[MAXF],
@@ -110,8 +139,15 @@ void stereo_match(const fc::word left[fc::grid<ROWS, COLS>::kBlocks],
   constexpr int HTR = TR / 2;
   constexpr int EXTRA = (SR - TR) / 2;
   constexpr int MAXD = SC - TC;
-  pixel tmpl[TC * TR];
-  pixel band[SR * SC];
+  constexpr int AREA = TC * TR;
+  constexpr int TREE = pow2_at_least(AREA);  // adder-tree leaves (256 for 51 x 5)
+  constexpr int SRP = pow2_at_least(SR);     // band row banks (8 for 5 rows, 5 used)
+  std::uint8_t tmpl[AREA] = {};              // tmpl[r * TC + c]
+  std::uint8_t win[AREA] = {};               // win[r * TC + c]: the candidate's window
+  NAVION_ARRAY_PARTITION(tmpl, complete, 0);
+  NAVION_ARRAY_PARTITION(win, complete, 0);
+  std::uint8_t band[SC * SRP];  // band[c * SRP + r]
+  NAVION_ARRAY_PARTITION(band, cyclic, SRP);
 
 match_features:
   for (int f = 0; f < MAXF; ++f) {
@@ -129,18 +165,25 @@ match_features:
       status[f] = kOutOfImage;
       continue;
     }
-    // Template and its contrast.
+    // Template and its contrast: one column of TR pixels per step, shifted
+    // into the template's row registers.
     typename W::sum s1 = 0;
     typename W::sum2 s2 = 0;
-  sm_template_rows:
-    for (int r = 0; r < TR; ++r) {
-    sm_template_cols:
-      NAVION_PIPELINE(1)
-      for (int c = 0; c < TC; ++c) {
+  sm_template_cols:
+    NAVION_PIPELINE(1)
+    for (int c = 0; c < TC; ++c) {
+    sm_template_shift:
+      NAVION_UNROLL_FULL
+      for (int i = 0; i + 1 < AREA; ++i) tmpl[i] = tmpl[i + 1];
+    sm_template_rows:
+      NAVION_UNROLL_FULL
+      for (int r = 0; r < TR; ++r) {
         const pixel p = fc::read_pixel<ROWS, COLS>(left, yi - HTR + r, xi - HTC + c);
-        tmpl[r * TC + c] = p;
+        // Row r's last register; the shift above moved row r + 1's first
+        // pixel into row r's last slot, which this overwrites.
         s1 = typename W::sum(s1 + p);
         s2 = typename W::sum2(s2 + p * p);
+        tmpl[r * TC + TC - 1] = static_cast<std::uint8_t>(p.to_int64());
       }
     }
     // area * sum2 - sum^2 >= 0 (Cauchy-Schwarz), < 255 * 2^24: 33 bits.
@@ -152,52 +195,80 @@ match_features:
       continue;
     }
     // Search band: rows yi - HTR - EXTRA .., columns x_first - HTC .. x_last + HTC.
-  sm_band_rows:
-    for (int r = 0; r < SR; ++r) {
-    sm_band_cols:
-      NAVION_PIPELINE(1)
-      for (int c = 0; c < SC; ++c) {
-        if (c < n + TC - 1)
-          band[r * SC + c] =
-              fc::read_pixel<ROWS, COLS>(right, yi - HTR - EXTRA + r, x_first - HTC + c);
-      }
+    const int m = n + TC - 1;  // band columns
+  sm_band_cols:
+    NAVION_PIPELINE(1)
+    for (int c = 0; c < m; ++c) {
+    sm_band_rows:
+      NAVION_UNROLL_FULL
+      for (int r = 0; r < SR; ++r)
+        band[c * SRP + r] = static_cast<std::uint8_t>(
+            fc::read_pixel<ROWS, COLS>(right, yi - HTR - EXTRA + r, x_first - HTC + c).to_int64());
     }
     // SSD curve, scanned row offset by row offset: the first minimum, and
     // the values left and right of it.
     ssd best = ssd::max();
     ssd best_m = 0, best_p = 0;
     int best_o = 0, best_k = 0;
-    bool take_next = false;
   sm_offsets:
     for (int o = 0; o <= 2 * EXTRA; ++o) {
       ssd prev = 0;
+      bool take_next = false;
+      // The SSD of step j's window is compared in step j + 1 (from a
+      // register, so the minimum's recurrence is one compare and a select
+      // per step): m + 1 steps, the last one only compares.
+      ssd acc_d = 0;
     sm_candidates:
-      for (int k = 0; k <= MAXD; ++k) {
-        if (k >= n) break;
-        ssd acc = 0;
-      sm_ssd_rows:
+      NAVION_PIPELINE(1)
+      for (int j = 0; j <= m; ++j) {
+        // Column j of the band (the last step re-reads column m - 1), rows
+        // o .. o + TR - 1, into the window.
+        const int jr = j < m ? j : m - 1;
+        std::uint8_t col[SR];
+      sm_col_read:
+        NAVION_UNROLL_FULL
+        for (int r = 0; r < SR; ++r) col[r] = band[jr * SRP + r];
+      sm_win_shift:
+        NAVION_UNROLL_FULL
+        for (int i = 0; i + 1 < AREA; ++i) win[i] = win[i + 1];
+      sm_win_in:
+        NAVION_UNROLL_FULL
         for (int r = 0; r < TR; ++r) {
-        sm_ssd_cols:
-          NAVION_PIPELINE(1)
-          for (int c = 0; c < TC; ++c) {
-            const integer<9, true> d = tmpl[r * TC + c] - band[(o + r) * SC + k + c];
-            acc = ssd(acc + d * d);
+          std::uint8_t p = col[r];
+        sm_row_select:
+          NAVION_UNROLL_FULL
+          for (int e = 1; e <= 2 * EXTRA; ++e) p = o == e ? col[r + e] : p;
+          win[r * TC + TC - 1] = p;
+        }
+        // SSD of the window (columns j - TC + 1 .. j).
+        ssd v[TREE];
+      sm_sq:
+        NAVION_UNROLL_FULL
+        for (int i = 0; i < TREE; ++i) {
+          if (i < AREA) {
+            const integer<9, true> d = integer<9, true>(integer<8, false>(tmpl[i]) -
+                                                        integer<8, false>(win[i]));
+            const integer<8, false> a =
+                d < integer<9, true>(0) ? integer<8, false>(-d) : integer<8, false>(d);
+            v[i] = ssd(a * a);
+          } else {
+            v[i] = 0;
           }
         }
-        if (take_next) {
-          best_p = acc;
-          take_next = false;
-        }
-        if (acc < best) {
-          best = acc;
-          best_o = o;
-          best_k = k;
-          best_m = prev;
-          take_next = true;
-        }
-        prev = acc;
+        tree_sum<TREE / 2>(v);
+        // Candidate k = j - TC: the previous step's window.
+        const int k = j - TC;
+        const bool valid = j >= TC;
+        const bool better = valid & (acc_d < best);
+        best_p = (valid & take_next) ? acc_d : best_p;
+        best = better ? acc_d : best;
+        best_o = better ? o : best_o;
+        best_k = better ? k : best_k;
+        best_m = better ? prev : best_m;
+        take_next = valid ? better : take_next;
+        prev = valid ? acc_d : prev;
+        acc_d = v[0];
       }
-      take_next = false;
     }
     if (best > ssd(prm.max_ssd)) {
       status[f] = kNoMatch;
