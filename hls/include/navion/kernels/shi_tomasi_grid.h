@@ -396,21 +396,28 @@ struct refine_weights {
   }
 };
 
-// The same weights laid out on the (2 HW + 4)^2 window steps of the
-// streaming loop: the step (r, c) forms the gradient centred on patch pixel
-// (r - 2, c - 2); steps whose centre is outside the inner (2 HW + 1)^2 get
-// 0, so their terms vanish without a branch.
-template <int HW>
+// The same weights laid out for the streaming loop: L window pixels per
+// step, kSteps = ceil((2 HW + 4) / L) steps per window row; pixel (r, c)
+// (c = L step + lane) forms the gradient centred on patch pixel (r - 2,
+// c - 2). One word per step holds the L lanes' weights, 17 bits each (one
+// ROM read per step), 0 where that centre is outside the inner
+// (2 HW + 1)^2 (or c is past the window), so those terms vanish without a
+// branch.
+inline constexpr int kWeightBits = kWeightFrac + 1;
+template <int HW, int L>
 struct refine_stream_weights {
   static constexpr int kWin = 2 * HW + 4;
-  std::uint32_t w[kWin * kWin];
+  static constexpr int kSteps = (kWin + L - 1) / L;
+  static_assert(L * kWeightBits <= 64, "the lanes' weights fit one 64-bit word");
+  std::uint64_t w[kWin * kSteps];
   constexpr refine_stream_weights() : w{} {
     const refine_weights<HW> base{};
     for (int r = 0; r < kWin; ++r)
-      for (int c = 0; c < kWin; ++c) {
+      for (int c = 0; c < kSteps * L; ++c) {
         const int dy = r - HW - 3, dx = c - HW - 3;
         const bool inside = dy >= -HW && dy <= HW && dx >= -HW && dx <= HW;
-        w[r * kWin + c] = inside ? base.w[(dy + HW) * (2 * HW + 1) + dx + HW] : 0u;
+        const std::uint64_t v = inside ? base.w[(dy + HW) * (2 * HW + 1) + dx + HW] : 0u;
+        w[r * kSteps + c / L] |= v << (kWeightBits * (c % L));
       }
   }
 };
@@ -436,15 +443,27 @@ void fd_refine(const std::uint8_t in[ROWS * COLS], const std::uint16_t x[MAXF],
   constexpr int kSide = 2 * HW + 3;  // patch side: the window and one pixel each side
   constexpr int kWin = kSide + 1;    // pixels the bilinear patch reads per side
   constexpr int kOne = 1 << kRefineFrac;
-  static constexpr refine_stream_weights<HW> kW{};
-  // Shift registers of the streaming window loop (raster order over the
-  // kWin x kWin window, newest at index 0): the last kWin + 2 pixels (the
-  // bilinear patch pixel needs the one above-left of the newest) and the
-  // last 2 kWin + 2 patch values (one per step; a step in column 0 makes
-  // one that no weighted term uses). Cleared once, so every read is
-  // defined.
-  std::uint8_t sw[kWin + 2] = {};
-  std::uint32_t sp[2 * kWin + 2] = {};  // pixel at 12 fraction bits: < 255 2^12, 20 bits
+  constexpr int kLanes = 2;                          // window pixels per step
+  constexpr int kLaneBits = kLanes == 4 ? 2 : (kLanes == 2 ? 1 : 0);
+  static_assert((1 << kLaneBits) == kLanes, "lanes: 1, 2 or 4");
+  constexpr int kSteps = (kWin + kLanes - 1) / kLanes;  // steps per window row
+  constexpr int kPitch = kSteps * kLanes;  // pixels per row in the shift registers
+  // The estimate stays within HW of the corner (else it has left), so every
+  // window of the corner lies in a (2 HW + kWin) x (2 HW + kPitch) region
+  // around it, loaded once per corner (edge pixels replicated: golden
+  // clamps each index) into kLanes banks by column.
+  constexpr int kRegRows = 2 * HW + kWin;
+  constexpr int kRegCols = (2 * HW + kPitch + kLanes - 1) / kLanes * kLanes;
+  static constexpr refine_stream_weights<HW, kLanes> kW{};
+  std::uint8_t region[kRegRows * kRegCols];
+  NAVION_ARRAY_PARTITION(region, cyclic, kLanes);
+  // Shift registers of the streaming window loop (raster order at kPitch
+  // pixels per row, newest at index 0): the last kPitch + kLanes + 1 pixels
+  // (the bilinear patch pixel needs the one above-left of each new one) and
+  // as many patch values over two rows (a pixel in column 0 makes one that
+  // no weighted term uses). Cleared once, so every read is defined.
+  std::uint8_t sw[kPitch + kLanes + 1] = {};
+  std::uint32_t sp[2 * kPitch + kLanes + 1] = {};  // pixel at 12 fraction bits: < 255 2^12, 20 bits
   NAVION_ARRAY_PARTITION(sw, complete, 0);
   NAVION_ARRAY_PARTITION(sp, complete, 0);
 fd_refine_features:
@@ -454,67 +473,112 @@ fd_refine_features:
     const std::int32_t y0 = std::int32_t(y[f]) << kRefineFrac;
     std::int32_t px = x0, py = y0;
     bool left = false;
+    const int rx0 = int(x[f]) - 2 * HW - 1, ry0 = int(y[f]) - 2 * HW - 1;  // region origin
+    int lr = 0, lc = 0;
+  fd_refine_load:
+    NAVION_PIPELINE(1)
+    for (int k = 0; k < kRegRows * kRegCols; ++k) {
+      int rr = ry0 + lr, cc = rx0 + lc;
+      rr = rr < 0 ? 0 : (rr > ROWS - 1 ? ROWS - 1 : rr);
+      cc = cc < 0 ? 0 : (cc > COLS - 1 ? COLS - 1 : cc);
+      region[k] = in[rr * COLS + cc];
+      const bool eol = lc == kRegCols - 1;
+      lc = eol ? 0 : lc + 1;
+      lr = eol ? lr + 1 : lr;
+    }
   fd_refine_iterations:
     for (int it = 0; it < kMaxRefineIterations; ++it) {
       if (it >= prm.iterations) break;
       const int fx = px >> kRefineFrac, fy = py >> kRefineFrac;  // floor (arithmetic shift)
       const std::uint32_t a = std::uint32_t(px & (kOne - 1)), b = std::uint32_t(py & (kOne - 1));
       const int ix = fx - HW - 1, iy = fy - HW - 1;
-      // One pipelined loop over the kWin x kWin window of pixels (edge
-      // pixels replicated: golden clamps each index), one pixel per step.
-      // Step (r, c) makes the bilinear patch pixel (r - 1, c - 1): rows
-      // interpolated at 2^-12 (255 2^12 < 2^20), then columns (255 2^24 <
-      // 2^32), truncated back to 12 fraction bits; the exact weights sum to
-      // 1 (2^12 each way). It also forms the gradients centred on patch
-      // pixel (r - 2, c - 2), whose four neighbours are then in sp, and
-      // adds their weighted terms. Gradients are twice golden's (the
-      // difference without the 1/2: A and b scale by 4 together, A^-1 b
-      // does not change), rounded to 6 fraction bits: |g| < 2^14, g^2 <
-      // 2^28, w g^2 < 2^45, 121 terms < 2^52; b's terms carry |dx|, |dy| <=
-      // HW as well: < 2^56. The sums are exact, so their order is free.
+      // One pipelined loop over the kWin x kWin window, kLanes pixels per
+      // step (one from each bank of the region). Pixel (r, c) makes the
+      // bilinear patch pixel (r - 1, c - 1): rows interpolated at 2^-12
+      // (255 2^12 < 2^20), then columns (255 2^24 < 2^32), truncated back
+      // to 12 fraction bits; the exact weights sum to 1 (2^12 each way). It
+      // also forms the gradients centred on patch pixel (r - 2, c - 2),
+      // whose four neighbours are then in sp, and adds their weighted
+      // terms. Gradients are twice golden's (the difference without the
+      // 1/2: A and b scale by 4 together, A^-1 b does not change), rounded
+      // to 6 fraction bits: |g| < 2^14, g^2 < 2^28, w g^2 < 2^45, 121 terms
+      // < 2^52; b's terms carry |dx|, |dy| <= HW as well: < 2^56. The sums
+      // are exact, so their order is free.
+      const int ox = ix - rx0, oy = iy - ry0;  // window in the region: 0 .. 2 HW
       std::int64_t a11 = 0, a12 = 0, a22 = 0, b1 = 0, b2 = 0;
-      int r = 0, c = 0;
+      int r = 0, cs = 0;
     fd_refine_window:
       NAVION_PIPELINE(1)
-      for (int k = 0; k < kWin * kWin; ++k) {
-        int rr = iy + r, cc = ix + c;
-        rr = rr < 0 ? 0 : (rr > ROWS - 1 ? ROWS - 1 : rr);
-        cc = cc < 0 ? 0 : (cc > COLS - 1 ? COLS - 1 : cc);
-        const std::uint8_t pix = in[rr * COLS + cc];
+      for (int k = 0; k < kWin * kSteps; ++k) {
+        // Lane t reads region column ox + kLanes cs + t, in bank
+        // (ox + t) % kLanes: bank b serves lane (b - ox) % kLanes.
+        const int base = (oy + r) * kRegCols + (cs << kLaneBits);
+        std::uint8_t v[kLanes];
+      fd_refine_banks:
+        NAVION_UNROLL_FULL
+        for (int bk = 0; bk < kLanes; ++bk) {
+          const int t = (bk - ox) & (kLanes - 1);
+          v[bk] = region[base + (((ox + t) >> kLaneBits) << kLaneBits) + bk];
+        }
       fd_refine_shift_pixels:
         NAVION_UNROLL_FULL
-        for (int j = kWin + 1; j > 0; --j) sw[j] = sw[j - 1];
-        sw[0] = pix;
-        const std::uint32_t h0 =
-            std::uint32_t(sw[kWin + 1]) * (kOne - a) + std::uint32_t(sw[kWin]) * a;
-        const std::uint32_t h1 = std::uint32_t(sw[1]) * (kOne - a) + std::uint32_t(sw[0]) * a;
-        const std::uint64_t v = std::uint64_t(h0) * (kOne - b) + std::uint64_t(h1) * b;
+        for (int j = kPitch + kLanes; j >= kLanes; --j) sw[j] = sw[j - kLanes];
+      fd_refine_lane_pixels:
+        NAVION_UNROLL_FULL
+        for (int t = 0; t < kLanes; ++t) {
+          std::uint8_t pix = v[0];
+        fd_refine_lane_mux:
+          NAVION_UNROLL_FULL
+          for (int bk = 1; bk < kLanes; ++bk) pix = ((ox + t) & (kLanes - 1)) == bk ? v[bk] : pix;
+          sw[kLanes - 1 - t] = pix;
+        }
+        std::uint32_t pv[kLanes];
+      fd_refine_lane_patch:
+        NAVION_UNROLL_FULL
+        for (int t = 0; t < kLanes; ++t) {
+          const int u = kLanes - 1 - t;  // lane t's pixel, u pixels back
+          const std::uint32_t h0 =
+              std::uint32_t(sw[u + kPitch + 1]) * (kOne - a) + std::uint32_t(sw[u + kPitch]) * a;
+          const std::uint32_t h1 = std::uint32_t(sw[u + 1]) * (kOne - a) + std::uint32_t(sw[u]) * a;
+          const std::uint64_t pval = std::uint64_t(h0) * (kOne - b) + std::uint64_t(h1) * b;
+          pv[t] = static_cast<std::uint32_t>(pval >> kRefineFrac);
+        }
       fd_refine_shift_patch:
         NAVION_UNROLL_FULL
-        for (int j = 2 * kWin + 1; j > 0; --j) sp[j] = sp[j - 1];
-        sp[0] = static_cast<std::uint32_t>(v >> kRefineFrac);
-        // Centre (r - 2, c - 2): right neighbour one row back (sp[kWin]),
-        // left kWin + 2 back, below one step back, above 2 kWin + 1 back.
-        const std::int32_t gx =
-            (std::int32_t(sp[kWin]) - std::int32_t(sp[kWin + 2]) + (1 << (kGradDrop - 1))) >>
-            kGradDrop;
-        const std::int32_t gy =
-            (std::int32_t(sp[1]) - std::int32_t(sp[2 * kWin + 1]) + (1 << (kGradDrop - 1))) >>
-            kGradDrop;
-        const int dy = r - HW - 3, dx = c - HW - 3;
-        const std::int64_t w = kW.w[k];
-        const std::int64_t gxx = w * (std::int64_t(gx) * gx);
-        const std::int64_t gxy = w * (std::int64_t(gx) * gy);
-        const std::int64_t gyy = w * (std::int64_t(gy) * gy);
-        const std::int64_t t1 = gxx * dx + gxy * dy;
-        const std::int64_t t2 = gxy * dx + gyy * dy;
-        a11 += gxx;
-        a12 += gxy;
-        a22 += gyy;
-        b1 += t1;
-        b2 += t2;
-        const bool eol = c == kWin - 1;
-        c = eol ? 0 : c + 1;
+        for (int j = 2 * kPitch + kLanes; j >= kLanes; --j) sp[j] = sp[j - kLanes];
+      fd_refine_lane_store:
+        NAVION_UNROLL_FULL
+        for (int t = 0; t < kLanes; ++t) sp[kLanes - 1 - t] = pv[t];
+        const std::uint64_t wstep = kW.w[k];
+      fd_refine_lane_sums:
+        NAVION_UNROLL_FULL
+        for (int t = 0; t < kLanes; ++t) {
+          const int u = kLanes - 1 - t;
+          // Centre (r - 2, c - 2): right neighbour one row back, left two
+          // pixels further, below one pixel back, above two rows and one
+          // pixel back.
+          const std::int32_t gx = (std::int32_t(sp[u + kPitch]) - std::int32_t(sp[u + kPitch + 2]) +
+                                   (1 << (kGradDrop - 1))) >>
+                                  kGradDrop;
+          const std::int32_t gy = (std::int32_t(sp[u + 1]) - std::int32_t(sp[u + 2 * kPitch + 1]) +
+                                   (1 << (kGradDrop - 1))) >>
+                                  kGradDrop;
+          const int dy = r - HW - 3, dx = (cs << kLaneBits) + t - HW - 3;
+          const std::int64_t w =
+              std::int64_t((wstep >> (kWeightBits * t)) & ((std::uint64_t(1) << kWeightBits) - 1));
+          const std::int64_t gxx = w * (std::int64_t(gx) * gx);
+          const std::int64_t gxy = w * (std::int64_t(gx) * gy);
+          const std::int64_t gyy = w * (std::int64_t(gy) * gy);
+          const std::int64_t t1 = gxx * dx + gxy * dy;
+          const std::int64_t t2 = gxy * dx + gyy * dy;
+          a11 += gxx;
+          a12 += gxy;
+          a22 += gyy;
+          b1 += t1;
+          b2 += t2;
+        }
+        const bool eol = cs == kSteps - 1;
+        cs = eol ? 0 : cs + 1;
         r = eol ? r + 1 : r;
       }
       // Normalise to kNormBits significant bits of the larger diagonal
