@@ -11,6 +11,8 @@ set(RTL_GEN_STAGES
   frontend
   pass_pipeline
   aggregate_split
+  struct_copy
+  struct_param_split
   alloca_loads
   legality
   array_partition

@@ -16,6 +16,7 @@
 
 #include "diagnostics.h"
 #include "naming.h"
+#include "struct_param_split.h"
 
 namespace rtlgen {
 namespace {
@@ -59,6 +60,7 @@ class Lowering {
 
   MemoryMap run() {
     stripMarkers();
+    fieldBases_ = splitStructParams(top_);
     collectAccesses();
     for (auto& [obj, info] : objects_) computeStride(obj, info);
     createBanks();
@@ -107,7 +109,8 @@ class Lowering {
     if (auto it = objectCache_.find(p); it != objectCache_.end()) return it->second;
     if (!visiting.insert(p).second) return nullptr;  // a cycle through phis
     const llvm::Value* result = nullptr;
-    if (llvm::isa<llvm::Argument>(p) || llvm::isa<llvm::AllocaInst>(p) || llvm::isa<llvm::GlobalVariable>(p)) {
+    if (llvm::isa<llvm::Argument>(p) || llvm::isa<llvm::AllocaInst>(p) || llvm::isa<llvm::GlobalVariable>(p) ||
+        fieldBases_.count(p)) {
       result = p;
     } else if (auto* gep = llvm::dyn_cast<llvm::GEPOperator>(p)) {
       result = objectOfRec(gep->getPointerOperand(), user, visiting);
@@ -303,8 +306,10 @@ class Lowering {
         fields[0] = llvm::IntegerType::get(ctx_, unsigned(used * 8));
         laneObjects_.insert(obj);
       }
-      std::string base = verilogIdentifier(sourceName(obj), "mem");
-      MemoryKind kind = llvm::isa<llvm::Argument>(obj) ? MemoryKind::Port
+      auto fb = fieldBases_.find(obj);  // one field of a struct parameter
+      const llvm::Value* source = fb != fieldBases_.end() ? fb->second.arg : obj;
+      std::string base = verilogIdentifier(fb != fieldBases_.end() ? fb->second.name : sourceName(obj), "mem");
+      MemoryKind kind = llvm::isa<llvm::Argument>(source) ? MemoryKind::Port
                         : (llvm::isa<llvm::GlobalVariable>(obj) && llvm::cast<llvm::GlobalVariable>(obj)->isConstant())
                             ? MemoryKind::Rom
                             : MemoryKind::Ram;
@@ -321,10 +326,10 @@ class Lowering {
       for (auto& [r, ty] : fields) {
         MemoryBank bank;
         bank.id = unsigned(map_.banks.size());
-        bank.sourceName = sourceName(obj);
+        bank.sourceName = sourceName(source);
         bank.kind = kind;
-        if (auto* arg = llvm::dyn_cast<llvm::Argument>(obj)) bank.argIndex = int(arg->getArgNo());
-        bank.residue = r;
+        if (auto* arg = llvm::dyn_cast<llvm::Argument>(source)) bank.argIndex = int(arg->getArgNo());
+        bank.residue = r + (fb != fieldBases_.end() ? fb->second.offset : 0);
         bank.stride = info.stride;
         bank.width = ty->getIntegerBitWidth();
         bank.storeBytes = dl_.getTypeStoreSize(ty);
@@ -539,6 +544,7 @@ class Lowering {
   std::map<llvm::Value*, PtrIndex> index_;
   std::map<std::pair<const llvm::Value*, uint64_t>, unsigned> bankOf_;
   std::set<const llvm::Value*> laneObjects_;
+  std::map<const llvm::Value*, FieldBase> fieldBases_;
   MemoryMap map_;
 };
 

@@ -20,6 +20,7 @@
 #include "aggregate_split.h"
 #include "alloca_loads.h"
 #include "diagnostics.h"
+#include "struct_copy.h"
 
 namespace rtlgen {
 
@@ -189,7 +190,8 @@ struct LowerMemIntrinsicsPass : llvm::PassInfoMixin<LowerMemIntrinsicsPass> {
     for (llvm::BasicBlock& bb : f)
       for (llvm::Instruction& inst : bb)
         if (auto* mi = llvm::dyn_cast<llvm::MemIntrinsic>(&inst)) work.push_back(mi);
-    for (llvm::MemIntrinsic* mi : work) lowerOne(mi);
+    for (llvm::MemIntrinsic* mi : work)
+      if (!lowerStructCopy(mi)) lowerOne(mi);
     return work.empty() ? llvm::PreservedAnalyses::all() : llvm::PreservedAnalyses::none();
   }
 };

@@ -48,7 +48,7 @@ navion_rtl_cosim_group(cosim_control_test KERNELS
 navion_rtl_cosim_group(cosim_memory_test KERNELS
   struct_array pointer_walk global_rom global_state local_arrays mem_copy unroll_pragma mini_cipher adpcm_codec)
 
-navion_rtl_cosim_group(cosim_regress_test KERNELS mixed_struct wide_bitint mem_move LIBS navion_types)
+navion_rtl_cosim_group(cosim_regress_test KERNELS mixed_struct wide_bitint mem_move struct_copy struct_param LIBS navion_types)
 
 # Double precision through the binary64 library (rtl_gen/lib/fp64).
 navion_rtl_cosim_group(cosim_fp64_test KERNELS fp_matvec fp_newton fp_compare fp_convert fp_imu fp_accum fp_reduce)

@@ -11,6 +11,8 @@
 
 #include "mem_move_rtl.h"
 #include "mixed_struct_rtl.h"
+#include "struct_copy_rtl.h"
+#include "struct_param_rtl.h"
 #include "wide_bitint_rtl.h"
 
 namespace {
@@ -64,6 +66,67 @@ TEST(CosimRegress, MemmoveOverlapsBothWays) {
     const int32_t rg = rtl::mem_move(got.data(), 32, c.from, c.to, c.len);
     ASSERT_EQ(rg, rw) << "from " << c.from << " to " << c.to << " len " << c.len;
     ASSERT_EQ(got, want) << "from " << c.from << " to " << c.to << " len " << c.len;
+  }
+}
+
+// A local copy of a struct inside a pointer parameter, partly rewritten
+// through a call and copied back: every word of the new slot (the fields
+// the call writes and those that carry over) equals the native result.
+TEST(CosimRegress, StructCopyThroughPointer) {
+  std::mt19937_64 rng(64);
+  std::uniform_real_distribution<double> u(-4.0, 4.0);
+  for (int trial = 0; trial < 4; ++trial) {
+    CopyWindow want{};
+    want.n = 1 + trial % 3;
+    want.tag = int32_t(rng() & 0xffff);
+    for (CopyState& s : want.x) {
+      for (double& d : s.R) d = u(rng);
+      for (int k = 0; k < 3; ++k) s.v[k] = u(rng), s.p[k] = u(rng), s.bg[k] = u(rng), s.ba[k] = u(rng);
+      s.id[0] = int32_t(rng()), s.id[1] = int32_t(rng());
+    }
+    CopyWindow got = want;
+    const double dt = 0.005 * (trial + 1);
+    const int32_t rw = struct_copy(&want, &dt);
+    const int32_t rg = rtl::struct_copy(&got, &dt);
+    ASSERT_EQ(rg, rw) << "trial " << trial;
+    ASSERT_EQ(got.n, want.n) << "trial " << trial;
+    for (int s = 0; s < 4; ++s) {
+      const auto* a = reinterpret_cast<const uint64_t*>(&got.x[s]);
+      const auto* b = reinterpret_cast<const uint64_t*>(&want.x[s]);
+      for (size_t k = 0; k < sizeof(CopyState) / 8; ++k)
+        ASSERT_EQ(a[k], b[k]) << "trial " << trial << " slot " << s << " word " << k;
+    }
+  }
+}
+
+// A struct of bool/int/double arrays and scalars behind one pointer
+// parameter, read and written (one port per field): every byte of the
+// struct and the result equal the native build's.
+TEST(CosimRegress, StructParamPortPerField) {
+  std::mt19937_64 rng(65);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  for (int trial = 0; trial < 4; ++trial) {
+    MixSystem want;
+    std::memset(&want, 0, sizeof want);  // padding bytes compared too
+    for (bool& t : want.touched) t = (rng() & 3) == 0;
+    want.count = int32_t(rng() % 5);
+    for (double& d : want.diag) d = u(rng);
+    for (int16_t& c : want.col) c = int16_t(rng());
+    want.scale = 0.25 + 0.125 * trial;
+    want.flag = uint8_t(rng());
+    for (int64_t& b : want.band) b = int64_t(rng());
+    MixSystem got;
+    std::memcpy(&got, &want, sizeof want);
+    const int n = 5 + 7 * trial;
+    std::vector<double> in(static_cast<size_t>(n));
+    for (double& d : in) d = u(rng);
+    const double rw = struct_param(&want, in.data(), n);
+    const double rr = rtl::struct_param(&got, in.data(), n);
+    uint64_t bw, br;
+    std::memcpy(&bw, &rw, 8);
+    std::memcpy(&br, &rr, 8);
+    ASSERT_EQ(br, bw) << "trial " << trial;
+    ASSERT_EQ(std::memcmp(&got, &want, sizeof want), 0) << "trial " << trial;
   }
 }
 
