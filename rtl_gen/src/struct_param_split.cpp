@@ -105,8 +105,13 @@ bool splitPointer(llvm::Function& top, llvm::Value* ptr, llvm::Argument* arg, ui
       llvm::APInt off(64, 0);
       llvm::Type* src = gep->getSourceElementType();
       auto* first = llvm::dyn_cast<llvm::ConstantInt>(gep->getOperand(1));
-      if (!gep->hasAllConstantIndices() && src->isArrayTy() && first && first->isZero() &&
-          dl.getTypeAllocSize(src) <= dl.getTypeAllocSize(st->getElementType(0))) {
+      uint64_t f0 = dl.getTypeAllocSize(st->getElementType(0));
+      // gep [N x T], p, 0, %i or gep T, p, %i (a decayed pointer to field 0's elements)
+      bool walksField0 = (src->isArrayTy() && first && first->isZero() && dl.getTypeAllocSize(src) <= f0) ||
+                         (gep->getNumIndices() == 1 && st->getElementType(0)->isArrayTy() &&
+                          (!src->isAggregateType() || st->getElementType(0)->getArrayElementType() == src) &&
+                          dl.getTypeAllocSize(src) <= f0);
+      if (!gep->hasAllConstantIndices() && walksField0) {
         // gep [N x T], p, 0, %i: walks field 0 (its leading struct index folded away)
         uses.push_back({gep, 0, -2});
         touched[0] = true;
