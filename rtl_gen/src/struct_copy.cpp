@@ -139,7 +139,9 @@ bool lowerStructCopy(llvm::MemIntrinsic* mi) {
   if (llvm::isa<llvm::MemMoveInst>(mi)) return false;  // may overlap: element order matters
   const llvm::DataLayout& dl = mi->getModule()->getDataLayout();
   for (llvm::Value* p : {mi->getDest(), xfer ? xfer->getSource() : nullptr}) {
-    if (!p) continue;
+    // Only where one side is a local struct (which the aggregate split may
+    // divide): a copy between parameters and globals keeps one counted loop.
+    if (!p || !llvm::isa<llvm::AllocaInst>(p->stripPointerCasts())) continue;
     llvm::StructType* st = structAt(p);
     if (!st || st->isOpaque() || dl.getTypeAllocSize(st) != len->getZExtValue()) continue;
     if (st->getNumElements() < 2) return false;

@@ -13,8 +13,8 @@ class MemIntrinsic;
 
 namespace rtlgen {
 
-// Replaces `mi` and returns true when it copies or sets exactly one struct of
-// two or more fields (the dest's or the source's type tells it); false, and
+// Replaces `mi` and returns true when it copies or sets exactly one local
+// struct (an alloca) of two or more fields, the dest or the source; false, and
 // `mi` left alone, otherwise (memmove included: its regions may overlap).
 bool lowerStructCopy(llvm::MemIntrinsic* mi);
 
