@@ -123,5 +123,33 @@ TEST(MemoryLowering, NoPointerIsLeftForTheScheduler) {
   EXPECT_NE(c->result.optimizedIr.find("navion.load.i32"), std::string::npos);
 }
 
+// One struct of bool/int/double arrays behind a pointer: one port per field
+// at the field's byte offset, each with the stride of its own elements.
+TEST(MemoryLowering, StructParameterOfMixedFieldsHasOnePortPerField) {
+  auto c = compileSnippet(
+      "struct S { bool touched[10]; int count; double diag[12]; };\n"
+      "double top(S* s, int i) { if (!s->touched[i]) { s->touched[i] = true; ++s->count; }\n"
+      "  s->diag[i] = s->diag[i] * 2.0; return s->diag[i + 1]; }\n",
+      "top");
+  const MemoryMap& m = c->result.memories;
+  const MemoryBank* t = bank(m, "s_touched");
+  const MemoryBank* n = bank(m, "s_count");
+  const MemoryBank* d = bank(m, "s_diag");
+  ASSERT_TRUE(t && n && d) << "banks: " << m.banks.size();
+  EXPECT_EQ(t->residue, 0u);
+  EXPECT_EQ(t->stride, 1u);
+  EXPECT_EQ(t->width, 8u);
+  EXPECT_EQ(n->residue, 12u);
+  EXPECT_EQ(n->width, 32u);
+  EXPECT_EQ(d->residue, 16u);
+  EXPECT_EQ(d->stride, 8u);
+  EXPECT_EQ(d->width, 64u);
+  for (const MemoryBank* b : {t, n, d}) {
+    EXPECT_EQ(b->kind, MemoryKind::Port);
+    EXPECT_EQ(b->argIndex, 0);
+    EXPECT_TRUE(b->read && b->written) << b->name;
+  }
+}
+
 }  // namespace
 }  // namespace rtlgen
