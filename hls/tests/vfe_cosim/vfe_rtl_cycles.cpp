@@ -21,6 +21,7 @@
 #include "ur_grid.h"
 #include "vfe_frames.h"
 #include "vfe_full_fd_detect_rtl.h"
+#include "vfe_full_fd_refine_rtl.h"
 #include "vfe_full_fd_select_rtl.h"
 #include "vfe_full_ft_pyramid_rtl.h"
 #include "vfe_full_ft_track_rtl.h"
@@ -187,6 +188,26 @@ int main() {
   if (ns != ns2) ++failures;
   same(ox, ox2, "selected x");
   same(oy, oy2, "selected y");
+  // Subpixel refinement at the maximum configuration: 200 corners (a
+  // selection with no tracked features), golden's defaults (40 iterations,
+  // epsilon 0.001 px: eps2_raw = round(1e-6 * 2^24) = 17).
+  std::vector<std::uint16_t> gx(kFdFeatures), gy(kFdFeatures);
+  const int ng = navion_fd_select_top(cx.data(), cy.data(), cc.data(), ex.data(), ey.data(), 0,
+                                      200, gx.data(), gy.data(), 100 * 65536);
+  std::vector<fd_coord> fx(kFdFeatures), fy(kFdFeatures), fx2(kFdFeatures), fy2(kFdFeatures);
+  navion_fd_refine_top(seq.left[1].ptr<std::uint8_t>(), gx.data(), gy.data(), ng, fx.data(),
+                       fy.data(), 40, 17);
+  t0 = std::chrono::steady_clock::now();
+  rtl::navion_fd_refine_top(seq.left[1].ptr<std::uint8_t>(), gx.data(), gy.data(), ng, fx2.data(),
+                            fy2.data(), 40, 17);
+  const auto fdr = rtl::navion_fd_refine_top_cycles();
+  std::printf("(FD refine: %d corners)\n", ng);
+  report("FD refine (subpixel)", fdr, seconds_since(t0));
+  for (int i = 0; i < ng; ++i)
+    if (fx[i].to_double() != fx2[i].to_double() || fy[i].to_double() != fy2[i].to_double()) {
+      std::printf("refined corner %d differs\n", i);
+      ++failures;
+    }
 
   // GV on 200 synthetic matches (the cosim scenes' generator).
   std::vector<gv_point> pa(600), pb(600);
@@ -235,7 +256,7 @@ int main() {
 
   // The rectified right frame and the pyramid of the new frame are the same
   // work as the left ones: counted twice / once.
-  kf = nkf + 2 * urc + smc + fdd + fds + gvs + gvm;
+  kf = nkf + 2 * urc + smc + fdd + fds + fdr + gvs + gvm;
   std::printf("\nnon-keyframe (FT): %llu cycles = %.1f frames/s at 62.5 MHz\n", nkf, 62.5e6 / nkf);
   std::printf(
       "keyframe (whole VFE, kernels one after another): %llu cycles = %.2f frames/s at 62.5 MHz\n",
