@@ -6,11 +6,11 @@
 //  - fd ur sm gv fc in C-sim: at most golden + 0.06 percentage points, the
 //    issue's bound (the degradation the paper reports for fixed point and
 //    compression).
-//  - the whole VFE: FT tracks on the compressed level 0 of its pyramid
-//    (lk_track.md: median 0.24 px, 95th 3 px from golden on the raw frames),
-//    which costs about 0.3 points on this sequence (docs/kernels/vfe_stages.md
-//    has the per-stage and 60 s figures); the bound is golden + 0.45 points,
-//    a regression guard, not the target.
+//  - the whole VFE: FT tracks the compressed level 0 of its pyramid through
+//    a 3x3 smoothing (lk_track.md), which costs about 0.1 points on this
+//    short sequence (2.7 m; 0.28 points without the smoothing); the bound is
+//    golden + 0.2 points, a regression guard. The issue's +0.06 is measured
+//    on the 60 s sequences (docs/results.md), too long for this suite.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -29,7 +29,7 @@ using namespace navion;
 
 constexpr double kDuration = 12.0;
 constexpr double kKernelExtraPct = 0.06;  // fd ur sm gv fc in C-sim, percentage points
-constexpr double kVfeExtraPct = 0.45;     // the whole VFE (FT on compressed frames)
+constexpr double kVfeExtraPct = 0.2;      // the whole VFE (FT on compressed frames)
 
 TEST(VfeStagesE2e, CsimVfeErrorStaysNearGolden) {
   const auto dir =

@@ -2,6 +2,8 @@
 
 #include <cassert>
 
+#include <opencv2/imgproc.hpp>
+
 namespace navion::golden::vfe {
 
 namespace {
@@ -78,14 +80,25 @@ void scharr_gradients(const cv::Mat1f& src, cv::Mat1f& gx, cv::Mat1f& gy) {
   }
 }
 
-void ImagePyramid::build(const cv::Mat& grey8, int levels) {
+void ImagePyramid::build(const cv::Mat& grey8, int levels, bool smooth_level0) {
   assert(grey8.type() == CV_8UC1 && levels >= 1);
   if (static_cast<int>(levels_.size()) < levels) levels_.resize(static_cast<std::size_t>(levels));
   count_ = levels;
-  grey8.convertTo(levels_[0].image, CV_32F);
+  if (smooth_level0) {
+    grey8.convertTo(frame_, CV_32F);
+    const cv::Mat1f k = (cv::Mat1f(3, 1) << 0.25f, 0.5f, 0.25f);
+    cv::sepFilter2D(frame_, levels_[0].image, CV_32F, k, k, cv::Point(-1, -1), 0,
+                    cv::BORDER_REPLICATE);
+  } else {
+    grey8.convertTo(levels_[0].image, CV_32F);
+  }
   for (int i = 0; i < levels; ++i) {
     PyramidLevel& l = levels_[static_cast<std::size_t>(i)];
-    if (i > 0) pyramid_down(levels_[static_cast<std::size_t>(i - 1)].image, l.image, scratch_);
+    if (i > 0) {
+      const cv::Mat1f& src =
+          i == 1 && smooth_level0 ? frame_ : levels_[static_cast<std::size_t>(i - 1)].image;
+      pyramid_down(src, l.image, scratch_);
+    }
     scharr_gradients(l.image, l.grad_x, l.grad_y);
   }
 }

@@ -1,11 +1,12 @@
 // FT in C simulation against the golden tracker (golden/vfe LkTracker) on
 // rendered navion_synth frames.
 //
-// The kernel reads level 0 from the compressed frame buffer and builds its
-// coarse levels from the decompressed level 0; the golden tracker is given
-// the decompressed frames, so both see the same pixels and the comparison
-// measures the fixed-point datapath (and the 8-bit rounding of the coarse
-// levels). Tolerance
+// The kernel reads level 0 from the compressed frame buffer, tracks it
+// through a 3x3 binomial smoothing, and builds its coarse levels from the
+// decompressed level 0; the golden tracker is given the decompressed frames
+// with the same level-0 smoothing (ImagePyramid::build(..., true)), so both
+// see the same pixels and the comparison measures the fixed-point datapath
+// (and the 8-bit rounding of the smoothed level 0 and the coarse levels). Tolerance
 // (issue 9): of the features both track, 95 % within 0.1 px of golden.
 // The distance to golden run on the raw frames (the cost of compression) is
 // reported as well, and bounded loosely.
@@ -16,6 +17,8 @@
 #include <cstdio>
 #include <random>
 #include <vector>
+
+#include <opencv2/imgproc.hpp>
 
 #include "frame_compress_top.h"
 #include "lk_track_top.h"
@@ -90,8 +93,8 @@ void compare_pair(const navion::test::RenderedSequence& seq, int k, Comparison& 
 
   gv::LkTracker lk(ft);
   gv::ImagePyramid g0, g1, r0, r1;
-  g0.build(dec0, ft.levels);
-  g1.build(dec1, ft.levels);
+  g0.build(dec0, ft.levels, true);
+  g1.build(dec1, ft.levels, true);
   r0.build(raw0, ft.levels);
   r1.build(raw1, ft.levels);
   std::vector<cv::Point2f> gout = pred, rout = pred;
@@ -193,6 +196,36 @@ TEST(LkPyramid, SmallFramesAndOddBorders) {
       ASSERT_LE(std::abs(half[i] - dst(i / 6, i % 6)), 0.5 + 1e-3)
           << "seed " << seed << " pixel " << i;
   }
+}
+
+// The smoothing arithmetic of level 0 (smooth_column, smooth_row: integer
+// sums, rounded to 8 bits) against OpenCV's 3x3 Gaussian (sigma 0 is the
+// [1 2 1]/4 binomial) with replicated borders, on a decompressed frame.
+TEST(LkSmooth, EqualsOpenCvBinomial) {
+  namespace lk = navion::kernels::lk;
+  const auto seq = navion::test::render_sequence("easy", 20, 1);
+  const cv::Mat dec = decompressed(kernel_pyramid(seq.left[0]));
+  cv::Mat ref;
+  cv::GaussianBlur(dec, ref, cv::Size(3, 3), 0, 0, cv::BORDER_REPLICATE);
+  const auto at = [&](int r, int c) {
+    r = std::clamp(r, 0, kRows - 1);
+    c = std::clamp(c, 0, kCols - 1);
+    return lk::pixel(dec.at<std::uint8_t>(r, c));
+  };
+  int off = 0, worst = 0;
+  for (int r = 0; r < kRows; ++r)
+    for (int c = 0; c < kCols; ++c) {
+      lk::vsum v[3];
+      for (int d = 0; d < 3; ++d)
+        v[d] = lk::smooth_column(at(r - 1, c - 1 + d), at(r, c - 1 + d), at(r + 1, c - 1 + d));
+      const int got = static_cast<int>(lk::smooth_row(v[0], v[1], v[2]).to_int64());
+      const int diff = std::abs(got - ref.at<std::uint8_t>(r, c));
+      off += diff != 0;
+      worst = std::max(worst, diff);
+    }
+  std::printf("[ measured ] smoothed level 0 against cv::GaussianBlur: %d of %d pixels differ, "
+              "max %d grey\n", off, kRows * kCols, worst);
+  EXPECT_EQ(worst, 0) << off << " pixels differ";
 }
 
 TEST(LkTrack, MatchesGoldenOnEasySequence) { run_preset("easy", 20, 3); }

@@ -18,7 +18,9 @@
 // Hardware structure: one feature at a time, each pass one loop streaming one
 // pixel per iteration from a pyramid level (at level 0 one 26-bit compressed
 // word read per pixel): the template pass over (WIN + 3)^2 pixels, each
-// Gauss-Newton pass over (WIN + 1)^2. The template (WIN^2 x (12 + 13 + 13)
+// Gauss-Newton pass over (WIN + 1)^2; at level 0 two more rows and columns
+// for the 3 x 3 smoothing the passes apply to the compressed level
+// (lk_track_solve.h, kSmoothBorder). The template (WIN^2 x (12 + 13 + 13)
 // bits, three memories) and line buffers of a patch row are the local memories; the solve
 // is two 63/50-bit divides per iteration.
 #pragma once
@@ -69,12 +71,23 @@ struct match {
 // sum |T - J|. The (WIN + 1)^2 pixels stream in raster order as one loop, one
 // read per iteration; a one-row buffer (read and rewritten at the same column)
 // and two registers give each bilinear sample its four pixels, and the
-// template memory is read once per window pixel.
+// template memory is read once per window pixel. At level 0 the stream is
+// (WIN + 3)^2 raw pixels through the 3 x 3 smoothing in front.
 template <int ROWS, int COLS, int WIN>
 match match_window(const fc::word l0[], const std::uint8_t l1[], const std::uint8_t l2[], int level,
                    const sample& s, const inten wt[WIN * WIN], const grad wgx[WIN * WIN],
                    const grad wgy[WIN * WIN]) {
   constexpr int S = WIN + 1;
+  constexpr int E = S + 2 * kSmoothBorder;
+  const bool smooth = level == 0;  // level 0 through the 3 x 3 smoothing (lk_track_solve.h)
+  const int lrows = ROWS >> level;
+  const int lcols = COLS >> level;
+  const int side = smooth ? E : S;
+  const int count = smooth ? E * E : S * S;
+  pixel sa[E];  // raw row ri - 1 (level 0)
+  pixel sb[E];  // raw row ri - 2
+  vsum v1 = 0, v2 = 0;
+  int ri = 0, rj = 0;
   pixel prow[S];
   pixel left = 0, upleft = 0;
   bsum bx = 0, by = 0;
@@ -82,8 +95,25 @@ match match_window(const fc::word l0[], const std::uint8_t l1[], const std::uint
   int i = 0, j = 0, k = 0;
 match_pixels:
   NAVION_PIPELINE(1)
-  for (int n = 0; n < S * S; ++n) {
-    const pixel p = level_pixel<ROWS, COLS>(l0, l1, l2, level, s.iy + i, s.ix + j);
+  for (int n = 0; n < count; ++n) {
+    const int r = smooth ? clamp_index(s.iy - kSmoothBorder + ri, lrows) : s.iy + ri;
+    const int c = smooth ? clamp_index(s.ix - kSmoothBorder + rj, lcols) : s.ix + rj;
+    const pixel raw = level_pixel<ROWS, COLS>(l0, l1, l2, level, r, c);
+    const pixel rup = ri > 0 ? pixel(sa[rj]) : pixel(0);
+    const pixel rup2 = ri > 1 ? pixel(sb[rj]) : pixel(0);
+    sb[rj] = rup;
+    sa[rj] = raw;
+    const vsum v = smooth_column(rup2, rup, raw);
+    const bool valid = !smooth || (ri >= 2 && rj >= 2);
+    const pixel p = smooth ? smooth_row(v2, v1, v) : raw;
+    v2 = v1;
+    v1 = v;
+    ++rj;
+    if (rj == side) {
+      rj = 0;
+      ++ri;
+    }
+    if (!valid) continue;
     const pixel up = i > 0 ? pixel(prow[j]) : pixel(0);
     prow[j] = p;
     if (i > 0 && j > 0) {

@@ -142,6 +142,34 @@ NAVION_INLINE pixel level_pixel(const fc::word l0[], const std::uint8_t l1[],
 // Reflect (101) an index that is at most one outside [0, n).
 NAVION_INLINE int reflect1(int i, int n) { return i < 0 ? 1 : (i >= n ? n - 2 : i); }
 
+// Clamp an index into [0, n) (the smoothing of level 0 replicates the border).
+NAVION_INLINE int clamp_index(int i, int n) { return i < 0 ? 0 : (i >= n ? n - 1 : i); }
+
+// Level 0 is tracked through a 3 x 3 binomial smoothing ([1 2 1] / 4 both
+// ways, rounded to 8 bits, borders replicated) of the decompressed frame
+// buffer: the 1-bit blocks of the compression have edges on a fixed 4-pixel
+// grid that does not move with the scene, and their steps pull the
+// Gauss-Newton estimate towards the grid; smoothing spreads each step over
+// three pixels. Measured on the 60 s easy sequences with FT alone in C-sim:
+// 0.154 -> 0.094 % (seed 3), 0.095 -> 0.060 % (seed 5); a 5 x 5 binomial
+// (0.093 %) gains nothing more, a 2 x 2 box (0.130 %) less
+// (docs/kernels/lk_track.md). In the passes below the smoothing is one more
+// streaming stage in front of the pixel logic: two line buffers of raw
+// pixels give the vertical sums (10 bits: 4 x 255), two registers the
+// horizontal taps (12 bits: 16 x 255), one row and column behind the read.
+inline constexpr int kSmoothBorder = 1;  // raw pixels on each side of a smoothed one
+using vsum = integer<10, false>;         // p(i - 2) + 2 p(i - 1) + p(i) <= 1020
+
+NAVION_INLINE vsum smooth_column(const pixel& up2, const pixel& up, const pixel& p) {
+  return vsum(up2 + vsum(up + up) + p);
+}
+
+NAVION_INLINE pixel smooth_row(const vsum& v2, const vsum& v1, const vsum& v) {
+  using hsum = integer<12, false>;  // <= 4080
+  const hsum h = hsum(v2 + hsum(v1 + v1) + v + hsum(8));
+  return pixel(h >> 4);
+}
+
 // The template of one level: per window pixel its intensity and gradients at
 // the bilinear position of the previous frame, three local memories (one
 // read each per pixel of a tracking pass).
@@ -167,13 +195,25 @@ struct gmatrix {
 // of the previous gradient row and two registers give each window pixel its
 // 2 x 2 gradients and pixels one row and column later, so the template entry
 // of window pixel (i - 3, j - 3) is written at patch pixel (i, j).
+//
+// At level 0 the patch is smoothed on the way in (see kSmoothBorder): the
+// stream covers (P + 2)^2 raw pixels at replicated-border positions, and the
+// pixel logic advances on each smoothed pixel, (P)^2 of them in raster order.
 template <int ROWS, int COLS, int WIN>
 gmatrix load_template(const fc::word l0[], const std::uint8_t l1[], const std::uint8_t l2[],
                       int level, const sample& s, const tmpl_ref<WIN>& w) {
   constexpr int P = WIN + 3;  // patch side
+  constexpr int E = P + 2 * kSmoothBorder;
   const int lrows = ROWS >> level;
   const int lcols = COLS >> level;
+  const bool smooth = level == 0;
+  const int side = smooth ? E : P;
+  const int count = smooth ? E * E : P * P;
   using gpair = integer<26, false>;  // qx at [12:0], qy at [25:13]
+  pixel sa[E];                       // raw row ri - 1 (level 0)
+  pixel sb[E];                       // raw row ri - 2
+  vsum v1 = 0, v2 = 0;               // vertical sums at raw columns rj - 1, rj - 2
+  int ri = 0, rj = 0;
   pixel la[P];                       // patch row i - 1
   pixel lb[P];                       // patch row i - 2
   gpair lq[WIN + 1];                 // gradient row gi - 1
@@ -186,10 +226,27 @@ gmatrix load_template(const fc::word l0[], const std::uint8_t l1[], const std::u
   int i = 0, j = 0, k = 0;
 tmpl_pixels:
   NAVION_PIPELINE(1)
-  for (int n = 0; n < P * P; ++n) {
-    const int r = reflect1(s.iy - 1 + i, lrows);
-    const int c = reflect1(s.ix - 1 + j, lcols);
-    const pixel p = level_pixel<ROWS, COLS>(l0, l1, l2, level, r, c);
+  for (int n = 0; n < count; ++n) {
+    const int r = smooth ? clamp_index(s.iy - 1 - kSmoothBorder + ri, lrows)
+                         : reflect1(s.iy - 1 + ri, lrows);
+    const int c = smooth ? clamp_index(s.ix - 1 - kSmoothBorder + rj, lcols)
+                         : reflect1(s.ix - 1 + rj, lcols);
+    const pixel raw = level_pixel<ROWS, COLS>(l0, l1, l2, level, r, c);
+    const pixel rup = ri > 0 ? pixel(sa[rj]) : pixel(0);
+    const pixel rup2 = ri > 1 ? pixel(sb[rj]) : pixel(0);
+    sb[rj] = rup;
+    sa[rj] = raw;
+    const vsum v = smooth_column(rup2, rup, raw);
+    const bool valid = !smooth || (ri >= 2 && rj >= 2);
+    const pixel p = smooth ? smooth_row(v2, v1, v) : raw;
+    v2 = v1;
+    v1 = v;
+    ++rj;
+    if (rj == side) {
+      rj = 0;
+      ++ri;
+    }
+    if (!valid) continue;
     const pixel up = i > 0 ? pixel(la[j]) : pixel(0);
     const pixel up2 = i > 1 ? pixel(lb[j]) : pixel(0);
     lb[j] = up;

@@ -20,8 +20,12 @@ struct PyramidLevel {
 class ImagePyramid {
  public:
   // Builds `levels` levels from an 8-bit grey frame. Buffers are reused when
-  // the frame size does not change.
-  void build(const cv::Mat& grey8, int levels);
+  // the frame size does not change. With `smooth_level0`, level 0 is the
+  // frame through a 3x3 binomial ([1 2 1]/4 both ways, border replicated)
+  // while the coarse levels are built from the frame itself: the model of the
+  // fixed-point tracker, which tracks level 0 of a compressed frame buffer
+  // through that smoothing (hls lk_track_solve.h).
+  void build(const cv::Mat& grey8, int levels, bool smooth_level0 = false);
 
   int levels() const { return count_; }
   const PyramidLevel& level(int i) const { return levels_[static_cast<std::size_t>(i)]; }
@@ -30,6 +34,7 @@ class ImagePyramid {
  private:
   std::vector<PyramidLevel> levels_;
   cv::Mat1f scratch_;
+  cv::Mat1f frame_;  // the unsmoothed level 0 (smooth_level0)
   int count_ = 0;
 };
 
