@@ -52,12 +52,24 @@ NAVION_INLINE void chol_finish(chol_report<T>& rep, T condition_limit) {
 
 // In place: the first n keyframes of s.h become L. On failure s.h is partly
 // overwritten.
+//
+// Every entry is the dot product of golden's column algorithm, its terms
+// subtracted one by one in the same order (so the bits are those of the
+// plain triple loop); for the hardware the dot products of 3 x 3 (or 3 x 1)
+// neighbouring entries run side by side in one pipelined loop: the loop
+// carries 9 (3) independent sums, each through its own FP64 subtract, at an
+// II of 3 (the subtract's recurrence), so 3 terms start per cycle. One
+// operand of each product comes from s.h (3 reads per iteration on its one
+// port), the other from a local copy of the block row it is multiplied
+// with (B: L_jk; Ljj: the diagonal block being factored).
 template <class T, class Sys>
 chol_report<T> band_cholesky(Sys& s, int n, T pivot_floor, T condition_limit) {
   using L = typename Sys::layout;
   chol_report<T> rep{kCholOk, -1, T(0.0), T(0.0)};
   T D[kS * kS];
   T diag0[kS];
+  T B[kS * kS];
+  T Ljj[kS * kS];
 chol_columns:
   for (int j = 0; j < n; ++j) {
     const int jj = L::offset(j, j);
@@ -65,63 +77,140 @@ chol_columns:
       diag0[r] = s.h[jj + r * kS + r];
       for (int c = 0; c <= r; ++c) D[r * kS + c] = s.h[jj + r * kS + c];
     }
-    // D -= sum_k L_jk L_jk^T over the blocks left of the diagonal.
     const int k0 = j - L::kBand > 0 ? j - L::kBand : 0;
-  chol_diag_update:
+    const int i1 = j + L::kBand < n - 1 ? j + L::kBand : n - 1;
+    // For each block L_jk left of the diagonal: D -= L_jk L_jk^T and, for
+    // every block row i below with L_ik in the pattern, H_ij -= L_ik L_jk^T.
+    // (Per entry the k are visited in ascending order, as golden's.)
+  chol_k:
     for (int k = k0; k < j; ++k) {
-      const int rk = L::rows(j, k), ok = L::offset(j, k);
-      for (int r = 0; r < rk; ++r)
-        for (int c = 0; c <= r; ++c) {
-          T acc = D[r * kS + c];
-          NAVION_PIPELINE(1)
-          for (int t = 0; t < kS; ++t) acc = acc - s.h[ok + r * kS + t] * s.h[ok + c * kS + t];
-          D[r * kS + c] = acc;
+      const int rjk = L::rows(j, k), ojk = L::offset(j, k);
+    chol_copy_b:
+      NAVION_PIPELINE(1)
+      for (int q = 0; q < rjk * kS; ++q) B[q] = s.h[ojk + q];
+    chol_diag_update:
+      for (int r0 = 0; r0 < rjk; r0 += 3) {
+        const int a0 = ojk + r0 * kS, a1 = a0 + kS, a2 = a1 + kS;
+        for (int c0 = 0; c0 < r0; c0 += 3) {
+          const int d0 = r0 * kS + c0, d1 = d0 + kS, d2 = d1 + kS;
+          T s00 = D[d0], s01 = D[d0 + 1], s02 = D[d0 + 2];
+          T s10 = D[d1], s11 = D[d1 + 1], s12 = D[d1 + 2];
+          T s20 = D[d2], s21 = D[d2 + 1], s22 = D[d2 + 2];
+          const int b0 = c0 * kS, b1 = b0 + kS, b2 = b1 + kS;
+        chol_diag_tile:
+          NAVION_PIPELINE(3)
+          for (int t = 0; t < kS; ++t) {
+            const T x0 = s.h[a0 + t], x1 = s.h[a1 + t], x2 = s.h[a2 + t];
+            const T y0 = B[b0 + t], y1 = B[b1 + t], y2 = B[b2 + t];
+            s00 = s00 - x0 * y0, s01 = s01 - x0 * y1, s02 = s02 - x0 * y2;
+            s10 = s10 - x1 * y0, s11 = s11 - x1 * y1, s12 = s12 - x1 * y2;
+            s20 = s20 - x2 * y0, s21 = s21 - x2 * y1, s22 = s22 - x2 * y2;
+          }
+          D[d0] = s00, D[d0 + 1] = s01, D[d0 + 2] = s02;
+          D[d1] = s10, D[d1 + 1] = s11, D[d1 + 2] = s12;
+          D[d2] = s20, D[d2 + 1] = s21, D[d2 + 2] = s22;
         }
+        // The tile on the diagonal: its 6 lower entries.
+        const int d0 = r0 * kS + r0, d1 = d0 + kS, d2 = d1 + kS;
+        T s00 = D[d0], s10 = D[d1], s11 = D[d1 + 1], s20 = D[d2], s21 = D[d2 + 1], s22 = D[d2 + 2];
+        const int b0 = r0 * kS, b1 = b0 + kS, b2 = b1 + kS;
+      chol_diag_tri:
+        NAVION_PIPELINE(3)
+        for (int t = 0; t < kS; ++t) {
+          const T x0 = s.h[a0 + t], x1 = s.h[a1 + t], x2 = s.h[a2 + t];
+          const T y0 = B[b0 + t], y1 = B[b1 + t], y2 = B[b2 + t];
+          s00 = s00 - x0 * y0;
+          s10 = s10 - x1 * y0, s11 = s11 - x1 * y1;
+          s20 = s20 - x2 * y0, s21 = s21 - x2 * y1, s22 = s22 - x2 * y2;
+        }
+        D[d0] = s00, D[d1] = s10, D[d1 + 1] = s11, D[d2] = s20, D[d2 + 1] = s21, D[d2 + 2] = s22;
+      }
+      const int ik1 = k + L::kBand < i1 ? k + L::kBand : i1;
+    chol_offdiag_update:
+      for (int i = j + 1; i <= ik1; ++i) {
+        const int rik = L::rows(i, k), oik = L::offset(i, k), oij = L::offset(i, j);
+        for (int r0 = 0; r0 < rik; r0 += 3) {
+          const int a0 = oik + r0 * kS, a1 = a0 + kS, a2 = a1 + kS;
+          for (int c0 = 0; c0 < rjk; c0 += 3) {
+            const int d0 = oij + r0 * kS + c0, d1 = d0 + kS, d2 = d1 + kS;
+            T s00 = s.h[d0], s01 = s.h[d0 + 1], s02 = s.h[d0 + 2];
+            T s10 = s.h[d1], s11 = s.h[d1 + 1], s12 = s.h[d1 + 2];
+            T s20 = s.h[d2], s21 = s.h[d2 + 1], s22 = s.h[d2 + 2];
+            const int b0 = c0 * kS, b1 = b0 + kS, b2 = b1 + kS;
+          chol_offdiag_tile:
+            NAVION_PIPELINE(3)
+            for (int t = 0; t < kS; ++t) {
+              const T x0 = s.h[a0 + t], x1 = s.h[a1 + t], x2 = s.h[a2 + t];
+              const T y0 = B[b0 + t], y1 = B[b1 + t], y2 = B[b2 + t];
+              s00 = s00 - x0 * y0, s01 = s01 - x0 * y1, s02 = s02 - x0 * y2;
+              s10 = s10 - x1 * y0, s11 = s11 - x1 * y1, s12 = s12 - x1 * y2;
+              s20 = s20 - x2 * y0, s21 = s21 - x2 * y1, s22 = s22 - x2 * y2;
+            }
+            s.h[d0] = s00, s.h[d0 + 1] = s01, s.h[d0 + 2] = s02;
+            s.h[d1] = s10, s.h[d1 + 1] = s11, s.h[d1 + 2] = s12;
+            s.h[d2] = s20, s.h[d2 + 1] = s21, s.h[d2 + 2] = s22;
+          }
+        }
+      }
     }
-    // Dense Cholesky of the diagonal block, into L_jj.
+    // Dense Cholesky of the diagonal block, into L_jj (and its copy Ljj).
   chol_diag_factor:
     for (int c = 0; c < kS; ++c) {
       T d = D[c * kS + c];
       NAVION_PIPELINE(1)
-      for (int k = 0; k < c; ++k) d = d - s.h[jj + c * kS + k] * s.h[jj + c * kS + k];
+      for (int k = 0; k < c; ++k) d = d - Ljj[c * kS + k] * Ljj[c * kS + k];
       if (!chol_accept(rep, d, diag0[c], pivot_floor, j * kS + c)) return rep;
       const T l = ksqrt(d);
       s.h[jj + c * kS + c] = l;
-      for (int r = c + 1; r < kS; ++r) {
+      Ljj[c * kS + c] = l;
+      const int lc = c * kS;
+      int r = c + 1;
+    chol_diag_rows3:
+      for (; r + 2 < kS; r += 3) {
+        const int a0 = jj + r * kS, a1 = a0 + kS, a2 = a1 + kS;
+        T s0 = D[r * kS + c], s1 = D[(r + 1) * kS + c], s2 = D[(r + 2) * kS + c];
+        NAVION_PIPELINE(3)
+        for (int k = 0; k < c; ++k) {
+          const T y = Ljj[lc + k];
+          s0 = s0 - s.h[a0 + k] * y, s1 = s1 - s.h[a1 + k] * y, s2 = s2 - s.h[a2 + k] * y;
+        }
+        const T q0 = s0 / l, q1 = s1 / l, q2 = s2 / l;
+        s.h[a0 + c] = q0, s.h[a1 + c] = q1, s.h[a2 + c] = q2;
+        Ljj[r * kS + c] = q0, Ljj[(r + 1) * kS + c] = q1, Ljj[(r + 2) * kS + c] = q2;
+      }
+    chol_diag_rows1:
+      for (; r < kS; ++r) {
         T acc = D[r * kS + c];
         NAVION_PIPELINE(1)
-        for (int k = 0; k < c; ++k) acc = acc - s.h[jj + r * kS + k] * s.h[jj + c * kS + k];
-        s.h[jj + r * kS + c] = acc / l;
+        for (int k = 0; k < c; ++k) acc = acc - s.h[jj + r * kS + k] * Ljj[lc + k];
+        const T q = acc / l;
+        s.h[jj + r * kS + c] = q;
+        Ljj[r * kS + c] = q;
       }
-      for (int r = 0; r < c; ++r) s.h[jj + r * kS + c] = T(0.0);  // upper part of L_jj
+      for (int u = 0; u < c; ++u) s.h[jj + u * kS + c] = T(0.0);  // upper part of L_jj
     }
-    // Off-diagonal blocks of column j: L_ij = (H_ij - sum_k L_ik L_jk^T) L_jj^-T.
-    const int i1 = j + L::kBand < n - 1 ? j + L::kBand : n - 1;
+    // Off-diagonal blocks of column j: L_ij = S L_jj^-T, row by row
+    // (forward substitution), three rows side by side.
   chol_offdiag:
     for (int i = j + 1; i <= i1; ++i) {
       const int ri = L::rows(i, j), oij = L::offset(i, j);
-      const int kk0 = i - L::kBand > 0 ? i - L::kBand : 0;
-    chol_offdiag_update:
-      for (int k = kk0; k < j; ++k) {
-        const int rik = L::rows(i, k), rjk = L::rows(j, k);
-        const int oik = L::offset(i, k), ojk = L::offset(j, k);
-        for (int r = 0; r < rik; ++r)
-          for (int c = 0; c < rjk; ++c) {
-            T acc = s.h[oij + r * kS + c];
-            NAVION_PIPELINE(1)
-            for (int t = 0; t < kS; ++t) acc = acc - s.h[oik + r * kS + t] * s.h[ojk + c * kS + t];
-            s.h[oij + r * kS + c] = acc;
-          }
-      }
-      // X L_jj^T = S, row by row (forward substitution).
     chol_offdiag_solve:
-      for (int r = 0; r < ri; ++r)
+      for (int r0 = 0; r0 < ri; r0 += 3) {
+        const int a0 = oij + r0 * kS, a1 = a0 + kS, a2 = a1 + kS;
         for (int c = 0; c < kS; ++c) {
-          T acc = s.h[oij + r * kS + c];
-          NAVION_PIPELINE(1)
-          for (int t = 0; t < c; ++t) acc = acc - s.h[oij + r * kS + t] * s.h[jj + c * kS + t];
-          s.h[oij + r * kS + c] = acc / s.h[jj + c * kS + c];
+          T s0 = s.h[a0 + c], s1 = s.h[a1 + c], s2 = s.h[a2 + c];
+          const int lc = c * kS;
+        chol_offdiag_solve_dot:
+          NAVION_PIPELINE(3)
+          for (int t = 0; t < c; ++t) {
+            const T y = Ljj[lc + t];
+            s0 = s0 - s.h[a0 + t] * y, s1 = s1 - s.h[a1 + t] * y, s2 = s2 - s.h[a2 + t] * y;
+          }
+          const T p = Ljj[lc + c];
+          const T q0 = s0 / p, q1 = s1 / p, q2 = s2 / p;
+          s.h[a0 + c] = q0, s.h[a1 + c] = q1, s.h[a2 + c] = q2;
         }
+      }
     }
   }
   chol_finish(rep, condition_limit);
@@ -129,7 +218,9 @@ chol_columns:
 }
 
 // Solves L L^T x = e in place on e (the first 15 n entries) with L from
-// band_cholesky.
+// band_cholesky. The off-diagonal blocks' dot products run three rows
+// (forward) or three columns (backward) side by side, each in its own
+// order of terms as the plain loops.
 template <class T, class Sys>
 void band_solve(const Sys& s, int n, T* x) {
   using L = typename Sys::layout;
@@ -138,11 +229,16 @@ solve_forward:
     const int k0 = i - L::kBand > 0 ? i - L::kBand : 0;
     for (int k = k0; k < i; ++k) {
       const int rk = L::rows(i, k), ok = L::offset(i, k);
-      for (int r = 0; r < rk; ++r) {
-        T acc = x[i * kS + r];
-        NAVION_PIPELINE(1)
-        for (int t = 0; t < kS; ++t) acc = acc - s.h[ok + r * kS + t] * x[k * kS + t];
-        x[i * kS + r] = acc;
+    solve_forward_rows:
+      for (int r = 0; r < rk; r += 3) {
+        const int a0 = ok + r * kS, a1 = a0 + kS, a2 = a1 + kS;
+        T s0 = x[i * kS + r], s1 = x[i * kS + r + 1], s2 = x[i * kS + r + 2];
+        NAVION_PIPELINE(3)
+        for (int t = 0; t < kS; ++t) {
+          const T y = x[k * kS + t];
+          s0 = s0 - s.h[a0 + t] * y, s1 = s1 - s.h[a1 + t] * y, s2 = s2 - s.h[a2 + t] * y;
+        }
+        x[i * kS + r] = s0, x[i * kS + r + 1] = s1, x[i * kS + r + 2] = s2;
       }
     }
     const int oi = L::offset(i, i);
@@ -158,10 +254,16 @@ solve_backward:
     const int k1 = i + L::kBand < n - 1 ? i + L::kBand : n - 1;
     for (int k = i + 1; k <= k1; ++k) {
       const int rk = L::rows(k, i), ok = L::offset(k, i);
-      for (int c = 0; c < kS; ++c) {
-        T acc = x[i * kS + c];
-        for (int r = 0; r < rk; ++r) acc = acc - s.h[ok + r * kS + c] * x[k * kS + r];
-        x[i * kS + c] = acc;
+    solve_backward_cols:
+      for (int c = 0; c < kS; c += 3) {
+        T s0 = x[i * kS + c], s1 = x[i * kS + c + 1], s2 = x[i * kS + c + 2];
+        NAVION_PIPELINE(3)
+        for (int r = 0; r < rk; ++r) {
+          const T y = x[k * kS + r];
+          const int a = ok + r * kS + c;
+          s0 = s0 - s.h[a] * y, s1 = s1 - s.h[a + 1] * y, s2 = s2 - s.h[a + 2] * y;
+        }
+        x[i * kS + c] = s0, x[i * kS + c + 1] = s1, x[i * kS + c + 2] = s2;
       }
     }
     const int oi = L::offset(i, i);
