@@ -1,6 +1,7 @@
 # navion_add_hls_kernel(NAME <n> TOP <function> SOURCES <files...>
 #                       [INCLUDES <dirs...>] [LIBS <targets...>] [DEFINES <macros...>]
-#                       [CLOCK_NS <ns>] [TRACE])
+#                       [CLOCK_NS <ns>] [TRACE] [MODEL_OPT <flag>]
+#                       [VERILATOR_ARGS <args...>])
 #
 # One kernel source, two libraries a test links side by side:
 #   <n>_csim  the kernel compiled natively (static library);
@@ -16,6 +17,11 @@
 # make V<n>__ALL.a): CMake's verilate() runs Verilator at configure time,
 # before rtl_gen has produced the Verilog. All models share one runtime
 # library, navion_verilated, so each model costs one compile.
+# MODEL_OPT (e.g. -O0) replaces the optimization level of the Verilated C++ of
+# this model only (default OPT_FAST=-O3 OPT_SLOW=-O1 OPT_GLOBAL=-O2), and
+# VERILATOR_ARGS are added to Verilator's command line (e.g. --output-split
+# 20000 --x-assign fast): for models of megabytes of Verilog, whose C++
+# otherwise takes many minutes to compile.
 include_guard(GLOBAL)
 set(_NAVION_HLS_ROOT ${CMAKE_CURRENT_LIST_DIR}/.. CACHE INTERNAL "repository root seen by navion_add_hls_kernel")
 
@@ -46,7 +52,7 @@ function(_navion_verilated_runtime)
 endfunction()
 
 function(navion_add_hls_kernel)
-  cmake_parse_arguments(K "TRACE" "NAME;TOP;CLOCK_NS" "SOURCES;INCLUDES;LIBS;DEFINES" ${ARGN})
+  cmake_parse_arguments(K "TRACE" "NAME;TOP;CLOCK_NS;MODEL_OPT" "SOURCES;INCLUDES;LIBS;DEFINES;VERILATOR_ARGS" ${ARGN})
   foreach(req NAME TOP SOURCES)
     if(NOT K_${req})
       message(FATAL_ERROR "navion_add_hls_kernel: ${req} is required")
@@ -110,6 +116,12 @@ function(navion_add_hls_kernel)
   if(K_TRACE)
     list(APPEND vflags --trace-fst)
   endif()
+  list(APPEND vflags ${K_VERILATOR_ARGS})
+  if(K_MODEL_OPT)
+    set(model_opt OPT_FAST=${K_MODEL_OPT} OPT_SLOW=${K_MODEL_OPT} OPT_GLOBAL=${K_MODEL_OPT})
+  else()
+    set(model_opt OPT_FAST=-O3 OPT_SLOW=-O1 OPT_GLOBAL=-O2)
+  endif()
   set(cxx ${CMAKE_CXX_COMPILER})
   if(CMAKE_CXX_COMPILER_LAUNCHER)
     set(objcache OBJCACHE=${CMAKE_CXX_COMPILER_LAUNCHER})
@@ -121,7 +133,7 @@ function(navion_add_hls_kernel)
     COMMAND ${CMAKE_COMMAND} -E rm -rf ${obj}
     COMMAND verilator ${vflags} -f ${out}/${K_NAME}.f
     COMMAND ${NAVION_MAKE} -s -C ${obj} -f V${K_NAME}.mk V${K_NAME}__ALL.a CXX=${cxx} ${objcache}
-            VM_PARALLEL_BUILDS=0 OPT_FAST=-O3 OPT_SLOW=-O1 OPT_GLOBAL=-O2
+            VM_PARALLEL_BUILDS=0 ${model_opt}
     DEPENDS ${out}/${K_NAME}.v ${out}/${K_NAME}.f
     COMMENT "Verilating ${K_NAME}"
     VERBATIM)

@@ -56,6 +56,19 @@ if(NOT NAVION_SANITIZE)
     navion_add_hls_kernel(NAME be_vision TOP navion_be_vision_factor_top
       SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels)
   endif()
+  # The window tops (linearization of the whole window, marginalization):
+  # about 2 MB of Verilog each; their Verilated C++ is compiled at -O0 (and
+  # split into files), which makes the model build a few minutes instead of
+  # more than a quarter of an hour. Only on request, outside CI.
+  option(NAVION_BE_WINDOW_RTL "Verilate the BE linearization and marginalization tops (slow model builds)" OFF)
+  if(NAVION_BE_WINDOW_RTL)
+    navion_add_hls_kernel(NAME be_linearize TOP navion_be_linearize_top
+      SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels
+      MODEL_OPT -O0 VERILATOR_ARGS --output-split 50000 --x-assign fast)
+    navion_add_hls_kernel(NAME be_marginalize TOP navion_be_marginalize_top
+      SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels
+      MODEL_OPT -O0 VERILATOR_ARGS --output-split 50000 --x-assign fast)
+  endif()
   navion_add_hls_kernel(NAME be_predict TOP navion_be_predict_top
     SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels)
   navion_add_hls_kernel(NAME be_retract TOP navion_be_retract_top
@@ -80,6 +93,17 @@ if(NOT NAVION_SANITIZE AND be_imu_RTL_AVAILABLE AND be_vision_RTL_AVAILABLE
   navion_add_gtest(NAME hls_be_factor_cosim_test SOURCES factor_cosim_test.cpp
     LIBS be_imu_csim be_imu_rtl be_vision_rtl navion_top_be_track_store navion_golden_be LABELS cosim)
   target_include_directories(hls_be_factor_cosim_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+    ${PROJECT_SOURCE_DIR}/golden/be/tests)
+endif()
+# One keyframe at the figures' world on the window tops' RTL (linearization,
+# solve, retraction, marginalization), bit-exact against C-sim, with its
+# cycles: only with -DNAVION_BE_WINDOW_RTL=ON.
+if(NOT NAVION_SANITIZE AND be_linearize_RTL_AVAILABLE AND be_marginalize_RTL_AVAILABLE AND be_solve_RTL_AVAILABLE
+   AND be_retract_RTL_AVAILABLE AND EXISTS ${PROJECT_SOURCE_DIR}/golden/be/CMakeLists.txt)
+  navion_add_gtest(NAME hls_be_window_cosim_test SOURCES window_cosim_test.cpp
+    LIBS be_linearize_csim be_solve_csim be_linearize_rtl be_marginalize_rtl be_solve_rtl be_retract_rtl navion_top_be_track_store
+         navion_golden_be LABELS cosim)
+  target_include_directories(hls_be_window_cosim_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
     ${PROJECT_SOURCE_DIR}/golden/be/tests)
 endif()
 # Cycle figures of the same RTL at the maximum configuration (label bench):
