@@ -351,17 +351,48 @@ vision_schur_c:
         CA[k][i * 3 + j] = C[k][i * 3] * Ainv[j] + C[k][i * 3 + 1] * Ainv[3 + j] + C[k][i * 3 + 2] * Ainv[6 + j];
     }
   constexpr int S = 6 * AGE;
+  // H_ac = F_a^T F_a [a == c] - CA_a C_c^T, 6 x 6 per pair c <= a: one
+  // pipelined loop over the 36 a entries of the pairs c < a (row/column
+  // counters), one over the diagonal pair's 36; the terms of every entry in
+  // the order of the plain loops.
 vision_schur_h:
   for (int a = 0; a < n; ++a) {
-    for (int c = 0; c <= a; ++c)
-      for (int i = 0; i < 6; ++i)
-        for (int j = 0; j < 6; ++j) {
-          T h = T(0.0);
-          if (a == c)
-            for (int t = 0; t < 3; ++t) h = h + F[a][t * 6 + i] * F[a][t * 6 + j];
-          const T sc = CA[a][i * 3] * C[c][j * 3] + CA[a][i * 3 + 1] * C[c][j * 3 + 1] + CA[a][i * 3 + 2] * C[c][j * 3 + 2];
-          out.H[(6 * a + i) * S + 6 * c + j] = h - sc;
+    int c = 0, i = 0, j = 0;
+  vision_schur_h_off:
+    NAVION_PIPELINE(3)
+    for (int q = 0; q < 36 * a; ++q) {
+      const T h = T(0.0);
+      const T sc = CA[a][i * 3] * C[c][j * 3] + CA[a][i * 3 + 1] * C[c][j * 3 + 1] + CA[a][i * 3 + 2] * C[c][j * 3 + 2];
+      out.H[(6 * a + i) * S + 6 * c + j] = h - sc;
+      if (j == 5) {
+        j = 0;
+        if (i == 5) {
+          i = 0;
+          ++c;
+        } else {
+          ++i;
         }
+      } else {
+        ++j;
+      }
+    }
+    i = 0, j = 0;
+  vision_schur_h_diag:
+    NAVION_PIPELINE(6)
+    for (int q = 0; q < 36; ++q) {
+      T h = T(0.0);
+      h = h + F[a][i] * F[a][j];
+      h = h + F[a][6 + i] * F[a][6 + j];
+      h = h + F[a][12 + i] * F[a][12 + j];
+      const T sc = CA[a][i * 3] * C[a][j * 3] + CA[a][i * 3 + 1] * C[a][j * 3 + 1] + CA[a][i * 3 + 2] * C[a][j * 3 + 2];
+      out.H[(6 * a + i) * S + 6 * a + j] = h - sc;
+      if (j == 5) {
+        j = 0;
+        ++i;
+      } else {
+        ++j;
+      }
+    }
     for (int i = 0; i < 6; ++i) {
       T g = T(0.0);
       for (int t = 0; t < 3; ++t) g = g + F[a][t * 6 + i] * r[a][t];
@@ -385,9 +416,19 @@ bool vision_accumulate(Sys& s, const landmark_lin<T, AGE>& l, const vision_obs<T
 vision_scatter:
   for (int a = 0; a < l.n; ++a) {
     for (int c = 0; c <= a; ++c) {
-      const int o = L::offset(obs[a].slot, obs[c].slot);
-      for (int i = 0; i < 6; ++i)
-        for (int j = 0; j < 6; ++j) s.h[o + i * kS + j] = s.h[o + i * kS + j] + l.H[(6 * a + i) * S + 6 * c + j];
+      const int o = L::offset(obs[a].slot, obs[c].slot), src = 6 * a * S + 6 * c;
+      int i = 0, j = 0;
+    vision_scatter_block:
+      NAVION_PIPELINE(1)
+      for (int q = 0; q < 36; ++q) {
+        s.h[o + i * kS + j] = s.h[o + i * kS + j] + l.H[src + i * S + j];
+        if (j == 5) {
+          j = 0;
+          ++i;
+        } else {
+          ++j;
+        }
+      }
     }
     for (int i = 0; i < 6; ++i) s.e[obs[a].slot * kS + i] = s.e[obs[a].slot * kS + i] + l.e[6 * a + i];
     s.touched[obs[a].slot] = true;
