@@ -47,14 +47,16 @@ if(NOT NAVION_SANITIZE)
     SOURCES ${_be_tops}/be_solver_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels)
   navion_add_hls_kernel(NAME be_dense_solve TOP navion_be_dense_solve_top
     SOURCES ${_be_tops}/be_solver_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels)
-  # The factor tops' Verilated models are ~40 MB of C++ each and take many
-  # minutes to compile: outside the CI budget, so only on request.
+  # The factor tops' Verilated models are large (their C++ at -O2 took more
+  # than 15 minutes; at -O0 a minute or two): only on request, outside CI.
   option(NAVION_BE_FACTOR_RTL "Verilate the BE IMU and vision factor tops (slow model builds)" OFF)
   if(NAVION_BE_FACTOR_RTL)
     navion_add_hls_kernel(NAME be_imu TOP navion_be_imu_factor_top
-      SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels)
+      SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels
+      MODEL_OPT -O0 VERILATOR_ARGS --output-split 50000 --x-assign fast)
     navion_add_hls_kernel(NAME be_vision TOP navion_be_vision_factor_top
-      SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels)
+      SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels
+      MODEL_OPT -O0 VERILATOR_ARGS --output-split 50000 --x-assign fast)
   endif()
   # The window tops (linearization of the whole window, marginalization):
   # about 2 MB of Verilog each; their Verilated C++ is compiled at -O0 (and
