@@ -23,6 +23,7 @@ set(RTL_GEN_STAGES
   cdfg
   scheduler
   modulo_scheduler
+  loop_flatten
   unit_binding
   verilog_emitter
   signature

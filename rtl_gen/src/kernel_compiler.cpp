@@ -16,6 +16,7 @@
 #include "fp_lowering.h"
 #include "div_by_constant.h"
 #include "legality.h"
+#include "loop_flatten.h"
 #include "pass_pipeline.h"
 
 namespace rtlgen {
@@ -25,6 +26,7 @@ std::string libraryDir() { return NAVION_RTL_LIB_DIR; }
 KernelResult compileModule(llvm::Module& module, const KernelOptions& options) {
   KernelResult r;
   encodePartitionMarkers(module);
+  encodeFlattenMarkers(module);
   llvm::Function* top = prepareForInlining(module, options.top);
   runPipeline(module, kPassPipeline);
   if (partitionArrays(*top) > 0) runPipeline(module, "function(sroa,instcombine,simplifycfg<no-switch-to-lookup>,adce)");
@@ -41,6 +43,8 @@ KernelResult compileModule(llvm::Module& module, const KernelOptions& options) {
   // through phis and selects (a phi of doubles again): lower what it made.
   lowerFloatingPoint(*top);
   lowerDivisionsByPowersOfTwo(*top);
+  r.flattened = flattenLoops(*top);
+  for (const FlattenNote& n : r.flattened) llvm::errs() << flattenNoteText(n) << "\n";
   std::string verifyErrors;
   llvm::raw_string_ostream vs(verifyErrors);
   if (llvm::verifyFunction(*top, &vs)) {
@@ -136,6 +140,13 @@ void writeOutputs(const KernelResult& r, const KernelOptions& options, const std
        << ", \"rec_mii\": " << l.recMII << ", \"depth\": " << l.depth << ", \"trip_count\": "
        << (l.tripCount >= 0 ? std::to_string(l.tripCount) : std::string("null")) << ", \"reason\": " << jsonString(l.reason)
        << "}";
+  }
+  js << "\n  ],\n  \"flatten\": [";
+  for (size_t i = 0; i < r.flattened.size(); ++i) {
+    const FlattenNote& n = r.flattened[i];
+    js << (i ? "," : "") << "\n    {\"name\": " << jsonString(n.name) << ", \"location\": " << jsonString(n.location)
+       << ", \"flattened\": " << (n.flattened ? "true" : "false") << ", \"inner_trip_count\": " << n.innerTripCount
+       << ", \"reason\": " << jsonString(n.reason) << "}";
   }
   js << "\n  ]\n}\n";
   writeIfChanged(stem + ".stats.json", js.str());

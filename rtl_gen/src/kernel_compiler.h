@@ -10,6 +10,7 @@
 #include "cdfg.h"
 #include "delay_model.h"
 #include "frontend.h"
+#include "loop_flatten.h"
 #include "memory_lowering.h"
 #include "qor_report.h"
 #include "scheduler.h"
@@ -41,6 +42,7 @@ struct KernelResult {
   WrapperFiles wrapper;
   std::string optimizedIr;  // the top function after all IR stages
   QorData qor;              // schedule, loop and operator figures for <name>.qor.json
+  std::vector<FlattenNote> flattened;  // the nests marked NAVION_FLATTEN and what came of them
 };
 
 // Compiles an already-parsed module (tests use inline IR or snippets).

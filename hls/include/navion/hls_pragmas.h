@@ -86,6 +86,30 @@ extern "C" void navion_array_partition_marker(const volatile void* object, int k
 #define NAVION_ARRAY_PARTITION(var, kind, factor) static_cast<void>(0)
 #endif
 
+// Loop flattening: NAVION_FLATTEN on the line before the outer loop of a
+// perfect two-deep nest (before its NAVION_PIPELINE, if any) makes one loop of
+// rows x cols iterations, so a pipelined pixel loop does not drain and refill
+// at every row:
+//
+//   rows_loop:
+//   NAVION_FLATTEN
+//   NAVION_PIPELINE(1)
+//   for (int r = 0; r < ROWS; ++r)
+//     for (int c = 0; c < COLS; ++c) { ... }
+//
+// Perfect: nothing but counter arithmetic between the loops and a constant
+// inner trip count (rtl_gen/src/loop_flatten.h); rtl_gen says why when a nest
+// is not. Under rtl_gen the macro is a call of a marker function that rtl_gen
+// turns into loop metadata; elsewhere it is nothing.
+#if defined(NAVION_HLS_VENDOR)
+#define NAVION_FLATTEN NAVION_PRAGMA(HLS loop flatten)
+#elif defined(NAVION_SYNTHESIS) && defined(__clang__)
+extern "C" void navion_loop_flatten_marker();
+#define NAVION_FLATTEN navion_loop_flatten_marker();
+#else
+#define NAVION_FLATTEN
+#endif
+
 #if defined(__clang__) || defined(__GNUC__)
 #define NAVION_KERNEL_BEGIN \
   _Pragma("GCC diagnostic push") _Pragma("GCC diagnostic ignored \"-Wunused-label\"")
