@@ -16,6 +16,7 @@ set(RTL_GEN_STAGES
   alloca_loads
   legality
   array_partition
+  param_partition
   fp_lowering
   memory_lowering
   delay_model

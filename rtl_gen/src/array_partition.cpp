@@ -22,6 +22,7 @@
 #include <llvm/Transforms/Utils/BasicBlockUtils.h>
 
 #include "diagnostics.h"
+#include "param_partition.h"
 
 namespace rtlgen {
 namespace {
@@ -128,8 +129,15 @@ int partitionArrays(llvm::Function& top) {
     Request r{call, Kind(kind->getZExtValue()), factor->getZExtValue()};
     if (r.kind != Kind::Complete && r.factor < 1) fail(call, "NAVION_ARRAY_PARTITION: the factor must be at least 1");
     if (requests.count(obj)) fail(call, "this array is partitioned twice");
-    if (llvm::isa<llvm::Argument>(obj))
-      fail(call, "partitioning an array parameter is not supported by rtl_gen yet; copy it into a local array");
+    if (auto* arg = llvm::dyn_cast<llvm::Argument>(obj)) {
+      // A parameter keeps its accesses until memory lowering, which gives
+      // each bank its own port (param_partition.h).
+      if (!arg->getType()->isPointerTy() || arg->getParent() != &top)
+        fail(call, "NAVION_ARRAY_PARTITION names a parameter that is not a pointer or array of the top function");
+      if (!recordParamPartition(*arg, int(r.kind), r.factor))
+        fail(call, "this parameter is partitioned twice");
+      continue;
+    }
     if (!llvm::isa<llvm::AllocaInst>(obj) && !llvm::isa<llvm::GlobalVariable>(obj))
       fail(call, "NAVION_ARRAY_PARTITION names something that is not an array rtl_gen can see");
     requests[obj] = r;

@@ -17,6 +17,7 @@
 #include "diagnostics.h"
 #include "naming.h"
 #include "struct_param_split.h"
+#include "param_partition.h"
 
 namespace rtlgen {
 namespace {
@@ -61,6 +62,7 @@ class Lowering {
   MemoryMap run() {
     stripMarkers();
     fieldBases_ = splitStructParams(top_);
+    for (auto& [base, fb] : partitionParams(top_)) fieldBases_[base] = fb;  // banks of partitioned parameters
     collectAccesses();
     for (auto& [obj, info] : objects_) computeStride(obj, info);
     createBanks();
@@ -330,7 +332,7 @@ class Lowering {
         bank.kind = kind;
         if (auto* arg = llvm::dyn_cast<llvm::Argument>(source)) bank.argIndex = int(arg->getArgNo());
         bank.residue = r + (fb != fieldBases_.end() ? fb->second.offset : 0);
-        bank.stride = info.stride;
+        bank.stride = fb != fieldBases_.end() && fb->second.hostStride ? fb->second.hostStride : info.stride;
         bank.width = ty->getIntegerBitWidth();
         bank.storeBytes = dl_.getTypeStoreSize(ty);
         bank.byteLanes = lanes;

@@ -88,28 +88,36 @@ if(pipe_libs)
   target_compile_definitions(rtl_gen_cosim_pipeline_test PRIVATE ${pipe_defs})
 endif()
 
-# Loop flattening (NAVION_FLATTEN): flattened nests pipelined across rows,
-# bit-exact against their native builds, cycles against stats.json figures;
-# nests that are not perfect left as they are, with the reason.
-set(FLAT_KERNELS flat_transpose flat_transpose_nested flat_box flat_rejects)
-set(flat_libs)
-set(flat_defs)
-foreach(k ${FLAT_KERNELS})
-  navion_add_hls_kernel(NAME ${k} TOP ${k} SOURCES ${K}/${k}.cpp INCLUDES ${K} LIBS navion_types)
-  if(${k}_RTL_AVAILABLE)
-    list(APPEND flat_libs ${k}_csim ${k}_rtl)
+# navion_rtl_stats_group(<test> KERNELS <k>...): like the pipelined loops
+# above, each kernel's stats.json path passed to the test as <K>_STATS.
+function(navion_rtl_stats_group test)
+  cmake_parse_arguments(G "" "" "KERNELS" ${ARGN})
+  set(libs)
+  set(defs)
+  foreach(k ${G_KERNELS})
+    navion_add_hls_kernel(NAME ${k} TOP ${k} SOURCES ${K}/${k}.cpp INCLUDES ${K} LIBS navion_types)
+    if(NOT ${k}_RTL_AVAILABLE)
+      return()
+    endif()
+    list(APPEND libs ${k}_csim ${k}_rtl)
     get_target_property(v ${k}_rtl NAVION_RTL_VERILOG)
     string(REPLACE ".v" ".stats.json" stats ${v})
     string(TOUPPER ${k} KU)
-    list(APPEND flat_defs ${KU}_STATS="${stats}")
+    list(APPEND defs ${KU}_STATS="${stats}")
     get_target_property(flist ${k}_rtl NAVION_RTL_FILELIST)
     add_test(NAME rtl_gen_verilog_${k} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_verilog.sh ${flist} ${k})
     set_tests_properties(rtl_gen_verilog_${k} PROPERTIES LABELS cosim TIMEOUT 300)
-  endif()
-endforeach()
-if(flat_libs)
+  endforeach()
   find_package(nlohmann_json REQUIRED)
-  navion_add_gtest(NAME rtl_gen_cosim_flatten_test SOURCES cosim/cosim_flatten_test.cpp
-    LIBS ${flat_libs} nlohmann_json::nlohmann_json LABELS cosim)
-  target_compile_definitions(rtl_gen_cosim_flatten_test PRIVATE ${flat_defs})
-endif()
+  navion_add_gtest(NAME rtl_gen_${test} SOURCES cosim/${test}.cpp LIBS ${libs} nlohmann_json::nlohmann_json LABELS cosim)
+  target_compile_definitions(rtl_gen_${test} PRIVATE ${defs})
+endfunction()
+
+# Loop flattening (NAVION_FLATTEN): flattened nests pipelined across rows,
+# bit-exact against their native builds, cycles against stats.json figures;
+# nests that are not perfect left as they are, with the reason.
+navion_rtl_stats_group(cosim_flatten_test KERNELS flat_transpose flat_transpose_nested flat_box flat_rejects)
+
+# Partitioned array parameters: one port per bank, served by the wrapper from
+# the caller's one array; II with and without the directives.
+navion_rtl_stats_group(cosim_param_partition_test KERNELS part_param part_param_plain)
