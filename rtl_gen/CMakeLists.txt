@@ -21,6 +21,7 @@ set(RTL_GEN_STAGES
   memory_lowering
   delay_model
   div_by_constant
+  mul_by_constant
   cdfg
   scheduler
   modulo_scheduler
@@ -51,7 +52,7 @@ target_link_libraries(rtl_gen PRIVATE rtl_gen_core)
 
 # One GoogleTest binary per stage test (label unit).
 foreach(stage naming frontend pass_pipeline legality memory_lowering delay_model cdfg scheduler modulo_scheduler verilog_emitter
-              signature wrapper_emitter unit_binding)
+              signature wrapper_emitter unit_binding mul_by_constant loop_flatten)
   navion_add_gtest(NAME rtl_gen_${stage}_test SOURCES src/${stage}_test.cpp LIBS rtl_gen_core LABELS unit)
 endforeach()
 

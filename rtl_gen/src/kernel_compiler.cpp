@@ -17,6 +17,7 @@
 #include "div_by_constant.h"
 #include "legality.h"
 #include "loop_flatten.h"
+#include "mul_by_constant.h"
 #include "pass_pipeline.h"
 
 namespace rtlgen {
@@ -43,6 +44,7 @@ KernelResult compileModule(llvm::Module& module, const KernelOptions& options) {
   // through phis and selects (a phi of doubles again): lower what it made.
   lowerFloatingPoint(*top);
   lowerDivisionsByPowersOfTwo(*top);
+  if (options.lowerConstantMultiplies) lowerMultipliesByConstants(*top);
   r.flattened = flattenLoops(*top);
   for (const FlattenNote& n : r.flattened) llvm::errs() << flattenNoteText(n) << "\n";
   std::string verifyErrors;

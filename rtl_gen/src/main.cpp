@@ -18,8 +18,9 @@ namespace {
 
 void usage() {
   std::cerr << "usage: rtl_gen --name NAME --top FUNCTION --out DIR [--clock-ns NS] [-I DIR]... [-D MACRO]...\n"
-               "               [--depfile FILE] [--emit-ir FILE] [--no-share] SOURCE...\n"
-               "  --no-share  one operator library unit per operation (no binding of operations to shared units)\n";
+               "               [--depfile FILE] [--emit-ir FILE] [--no-share] [--keep-const-mul] SOURCE...\n"
+               "  --no-share  one operator library unit per operation (no binding of operations to shared units)\n"
+               "  --keep-const-mul  multiplies by constants stay multipliers (no shift-and-add lowering)\n";
 }
 
 }  // namespace
@@ -61,6 +62,7 @@ int main(int argc, char** argv) {
     else if (a == "--depfile") fe.depFile = value("a file");
     else if (a == "--emit-ir") irFile = value("a file");
     else if (a == "--no-share") ko.shareUnits = false;
+    else if (a == "--keep-const-mul") ko.lowerConstantMultiplies = false;
     else if (a == "--help" || a == "-h") {
       usage();
       return 0;

@@ -121,3 +121,6 @@ navion_rtl_stats_group(cosim_flatten_test KERNELS flat_transpose flat_transpose_
 # Partitioned array parameters: one port per bank, served by the wrapper from
 # the caller's one array; II with and without the directives.
 navion_rtl_stats_group(cosim_param_partition_test KERNELS part_param part_param_plain)
+
+# Multiplies by constants as shifts and adds: bit-exact against native.
+navion_rtl_stats_group(cosim_const_mul_test KERNELS const_mul)

@@ -71,7 +71,7 @@ TEST(CosimFlatten, TransposeFlattenedAtIIOne) {
   const LoopFigures fn = loop(sn, "transpose_cols");
   ASSERT_TRUE(fn.found && fn.pipelined) << fn.reason;
   std::mt19937 rng(81);
-  for (int rows : {1, 2, 7, 12}) {
+  for (int rows : {0, 1, 2, 7, 12}) {
     const size_t px = size_t(rows) * kFlatCols;
     std::vector<int16_t> in(px), want(px), got(px, 0x5a5a), got2(px, 0x5a5a);
     for (int16_t& v : in) v = int16_t(rng());

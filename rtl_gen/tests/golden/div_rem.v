@@ -108,6 +108,7 @@ module div_rem (
   /* verilator lint_on UNUSEDSIGNAL */
   // ---- datapath (wires whose upper bits are unused are trimmed by synthesis)
   /* verilator lint_off UNUSEDSIGNAL */
+  reg [63:0] mul_q;
   reg [63:0] conv5_q;
   reg [63:0] shl_q;
   reg [63:0] conv7_q;
@@ -134,9 +135,10 @@ module div_rem (
   wire [63:0] div3 = fu_navion_div_64s_0_q;  // div_rem.cpp:6
   wire [63:0] rem4 = fu_navion_div_64s_0_r;  // div_rem.cpp:6
   wire [63:0] conv = {{32{div_1[31]}}, div_1};  // div_rem.cpp:7
-  wire [63:0] mul;
+  wire [63:0] cmul_t = conv << 64'h2;  // div_rem.cpp:7
+  wire [63:0] mul = cmul_t - conv;  // div_rem.cpp:7
   wire [63:0] conv5 = {{32{rem[31]}}, rem};  // div_rem.cpp:7
-  wire [63:0] add = mul + conv5_q;  // div_rem.cpp:7
+  wire [63:0] add = mul_q + conv5_q;  // div_rem.cpp:7
   wire [63:0] conv6 = {32'd0, div1};  // div_rem.cpp:7
   wire [63:0] shl = conv6 << 64'h7;  // div_rem.cpp:7
   wire [63:0] xor_v = add ^ shl_q;  // div_rem.cpp:7
@@ -164,13 +166,12 @@ module div_rem (
     fu_navion_div_64s_0_b = f_q;
   end
   navion_div #(.W(64), .SIGNED(1)) u_fu_navion_div_64s_0 (.clk(clk), .start(fu_navion_div_64s_0_start), .a(fu_navion_div_64s_0_a), .b(fu_navion_div_64s_0_b), .q(fu_navion_div_64s_0_q), .r(fu_navion_div_64s_0_r));
-  navion_mul #(.W(64), .STAGES(1)) u_mul (.clk(clk), .a(conv), .b(64'h3), .p(mul));
   assign done = (state == S_DONE);
   assign idle = (state == S_IDLE);
   assign return_value = return_value_q;
   always @(posedge clk) begin
     case (state)
-      S_entry_33: begin conv5_q <= conv5; shl_q <= shl; conv7_q <= conv7; end
+      S_entry_33: begin mul_q <= mul; conv5_q <= conv5; shl_q <= shl; conv7_q <= conv7; end
       S_entry_34: begin xor8_q <= xor8; end
       default: ;
     endcase
