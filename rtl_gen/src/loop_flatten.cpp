@@ -248,8 +248,29 @@ class Flattener {
     back->setMetadata(llvm::LLVMContext::MD_loop,
                       loopId(ctx, outerId, innerPipelined ? innerId : outerId, kFlattenAttr));
 
-    // SSA repair. The outer header's phis: the initial value on entry, the
-    // next row's value after the wrap block.
+    // SSA repair. Values of H: the entry's and the copy's. First, so that an
+    // outer phi's next value computed in H (the row counter's increment in the
+    // header) is read as the current row's, not the first row's.
+    for (llvm::BasicBlock* b : H_)
+      for (llvm::Instruction& inst : *b) {
+        if (inst.getType()->isVoidTy()) continue;
+        if (b == OH_ && llvm::isa<llvm::PHINode>(inst)) continue;  // the outer phis: below
+        std::vector<llvm::Use*> uses;
+        for (llvm::Use& u : inst.uses()) {
+          auto* user = llvm::cast<llvm::Instruction>(u.getUser());
+          auto* phi = llvm::dyn_cast<llvm::PHINode>(user);
+          if (!hSet.count(user->getParent()) || (phi && phi->getParent() == OH_ && phi->getIncomingBlock(u) == OL_))
+            uses.push_back(&u);
+        }
+        if (uses.empty()) continue;
+        llvm::SSAUpdater up;
+        up.Initialize(inst.getType(), inst.getName());
+        up.AddAvailableValue(hLast, &inst);
+        up.AddAvailableValue(hc.back(), mapped(&inst));
+        for (llvm::Use* u : uses) up.RewriteUse(*u);
+      }
+    // The outer header's phis: the initial value on entry, the next row's
+    // value after the wrap block.
     std::vector<llvm::PHINode*> outerPhis;
     for (llvm::PHINode& p : OH_->phis()) outerPhis.push_back(&p);
     for (llvm::PHINode* p : outerPhis) {
@@ -265,22 +286,6 @@ class Flattener {
       for (llvm::Use* u : uses) up.RewriteUse(*u);
       p->eraseFromParent();
     }
-    // Values of H: the entry's and the copy's.
-    for (llvm::BasicBlock* b : H_)
-      for (llvm::Instruction& inst : *b) {
-        if (inst.getType()->isVoidTy()) continue;
-        std::vector<llvm::Use*> uses;
-        for (llvm::Use& u : inst.uses()) {
-          auto* user = llvm::cast<llvm::Instruction>(u.getUser());
-          if (!hSet.count(user->getParent())) uses.push_back(&u);
-        }
-        if (uses.empty()) continue;
-        llvm::SSAUpdater up;
-        up.Initialize(inst.getType(), inst.getName());
-        up.AddAvailableValue(hLast, &inst);
-        up.AddAvailableValue(hc.back(), mapped(&inst));
-        for (llvm::Use* u : uses) up.RewriteUse(*u);
-      }
     // Values of T used where T no longer dominates (after the loop).
     std::set<llvm::BasicBlock*> tDominated(tSet);
     tDominated.insert(wrap);

@@ -116,7 +116,7 @@ endfunction()
 # Loop flattening (NAVION_FLATTEN): flattened nests pipelined across rows,
 # bit-exact against their native builds, cycles against stats.json figures;
 # nests that are not perfect left as they are, with the reason.
-navion_rtl_stats_group(cosim_flatten_test KERNELS flat_transpose flat_transpose_nested flat_box flat_rejects)
+navion_rtl_stats_group(cosim_flatten_test KERNELS flat_transpose flat_transpose_nested flat_box flat_next_row flat_rejects)
 
 # Partitioned array parameters: one port per bank, served by the wrapper from
 # the caller's one array; II with and without the directives.

@@ -13,6 +13,7 @@
 
 #include "flat_kernels.h"
 #include "flat_box_rtl.h"
+#include "flat_next_row_rtl.h"
 #include "flat_rejects_rtl.h"
 #include "flat_transpose_nested_rtl.h"
 #include "flat_transpose_rtl.h"
@@ -112,6 +113,27 @@ TEST(CosimFlatten, BoxFilterWindowRestartsEveryRow) {
     ASSERT_EQ(got, want) << "rows=" << rows;
     const uint64_t cycles = rtl::flat_box_cycles();
     EXPECT_LE(cycles, flatBound(s, f, px)) << "rows=" << rows << ": " << cycles;
+  }
+}
+
+// Two row bases computed before the inner loop (rows r and r + 1), carried
+// into the next row by the copy of the outer loop's header code.
+TEST(CosimFlatten, RowBasesAdvanceEveryRow) {
+  const nlohmann::json s = stats(FLAT_NEXT_ROW_STATS);
+  ASSERT_TRUE(flatten(s, "diff_rows").value("flattened", false)) << s.dump();
+  const LoopFigures f = loop(s, "diff_rows");
+  ASSERT_TRUE(f.found && f.pipelined) << f.reason;
+  EXPECT_EQ(f.ii, 2) << f.reason;  // two reads of `in` per pixel on one port
+  EXPECT_NE(f.reason.find("'in' has 2 accesses"), std::string::npos) << f.reason;
+  std::mt19937 rng(84);
+  for (int rows : {1, 2, 5, 9}) {
+    const size_t px = size_t(rows) * kFlatCols;
+    std::vector<int16_t> in(px + kFlatCols), want(px), got(px, 0x7777);
+    for (int16_t& v : in) v = int16_t(rng() % 2001) - 1000;
+    const int32_t sw = flat_next_row(in.data(), want.data(), rows);
+    ASSERT_EQ(rtl::flat_next_row(in.data(), got.data(), rows), sw) << "rows=" << rows;
+    ASSERT_EQ(got, want) << "rows=" << rows;
+    EXPECT_LE(rtl::flat_next_row_cycles(), flatBound(s, f, px)) << "rows=" << rows;
   }
 }
 

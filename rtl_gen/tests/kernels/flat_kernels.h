@@ -20,3 +20,8 @@ uint32_t flat_box(const uint8_t* in, uint16_t* out, int rows);
 // Two nests marked NAVION_FLATTEN that are not perfect (a store between the
 // loops; a run-time inner bound): left as they are, results exact.
 int32_t flat_rejects(const int16_t* in, int32_t* row_sums, int rows, int cols);
+
+// Vertical differences of rows r + 1 and r (in has rows + 1 rows): the outer
+// counter's increment is computed before the inner loop and shared with the
+// next row's base; the flattened loop must advance it every row.
+int32_t flat_next_row(const int16_t* in, int16_t* out, int rows);
