@@ -16,13 +16,16 @@ set(RTL_GEN_STAGES
   alloca_loads
   legality
   array_partition
+  param_partition
   fp_lowering
   memory_lowering
   delay_model
   div_by_constant
+  mul_by_constant
   cdfg
   scheduler
   modulo_scheduler
+  loop_flatten
   unit_binding
   verilog_emitter
   signature
@@ -49,7 +52,7 @@ target_link_libraries(rtl_gen PRIVATE rtl_gen_core)
 
 # One GoogleTest binary per stage test (label unit).
 foreach(stage naming frontend pass_pipeline legality memory_lowering delay_model cdfg scheduler modulo_scheduler verilog_emitter
-              signature wrapper_emitter unit_binding)
+              signature wrapper_emitter unit_binding mul_by_constant loop_flatten)
   navion_add_gtest(NAME rtl_gen_${stage}_test SOURCES src/${stage}_test.cpp LIBS rtl_gen_core LABELS unit)
 endforeach()
 

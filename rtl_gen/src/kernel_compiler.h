@@ -10,6 +10,7 @@
 #include "cdfg.h"
 #include "delay_model.h"
 #include "frontend.h"
+#include "loop_flatten.h"
 #include "memory_lowering.h"
 #include "qor_report.h"
 #include "scheduler.h"
@@ -30,6 +31,7 @@ struct KernelOptions {
   DelayModel delay;  // includes the target clock
   std::vector<std::string> sources;  // for the wrapper's includes and the header comment
   bool shareUnits = true;  // bind operations to shared library units (unit_binding.h)
+  bool lowerConstantMultiplies = true;  // multiplies by constants -> shifts and adds (mul_by_constant.h)
 };
 
 struct KernelResult {
@@ -41,6 +43,7 @@ struct KernelResult {
   WrapperFiles wrapper;
   std::string optimizedIr;  // the top function after all IR stages
   QorData qor;              // schedule, loop and operator figures for <name>.qor.json
+  std::vector<FlattenNote> flattened;  // the nests marked NAVION_FLATTEN and what came of them
 };
 
 // Compiles an already-parsed module (tests use inline IR or snippets).
