@@ -206,7 +206,7 @@ class LoopScheduler {
             os.state = os.endState = c.cycle;
             os.startNs = os.readyNs = c.ns;
             r.ops[{b, int(i)}] = os;
-            if (b == L_.latch) r.exitAt = c.cycle;
+            if (b == L_.latch && L_.exits.empty()) r.exitAt = c.cycle;
             continue;
           }
           CycleNs in{0, 0};
@@ -243,6 +243,13 @@ class LoopScheduler {
           r.ops[{b, int(i)}] = os;
           if (mem) bankOps[op.bank].push_back({b, int(i)});
         }
+      }
+      // Several exits: one decision offset for all of them, once every
+      // exit edge's condition (its block's predicate included) is known.
+      if (!L_.exits.empty()) {
+        r.exitAt = 0;
+        for (const LoopPipeline::Exit& e : L_.exits)
+          r.exitAt = std::max(r.exitAt, chain(edgeReady(e.from, r), 0.6, clock).cycle);
       }
       // Constraints across iterations: raise lower bounds where violated.
       bool changed = false;
@@ -281,7 +288,7 @@ class LoopScheduler {
         if (op.bank < 0 || !needsPredicate(op)) continue;
         if (os.state < r.exitAt - ii &&
             !raise(op.inst, r.exitAt - ii,
-                   "early exit: the exit decision (" + locationOf(g_.blocks[L_.latch].ops.back().inst) + ") comes " +
+                   "early exit: the exit decision (" + locationOf(g_.blocks[exitDecider(r)].ops.back().inst) + ") comes " +
                        std::to_string(r.exitAt) + " cycles into an iteration, after the memory access at " +
                        locationOf(op.inst)))
           return false;
@@ -333,6 +340,15 @@ class LoopScheduler {
     }
     why = "the schedule does not settle";
     return false;
+  }
+
+  // The block whose exit condition is known last (the one that sets exitAt).
+  int exitDecider(const Result& r) const {
+    if (L_.exits.empty()) return L_.latch;
+    int best = L_.exits.front().from;
+    for (const LoopPipeline::Exit& e : L_.exits)
+      if (chain(edgeReady(e.from, r), 0.6, model_.clockNs).cycle == r.exitAt) best = e.from;
+    return best;
   }
 
   bool usedOutside(const llvm::Instruction* inst) const {
@@ -446,12 +462,27 @@ std::vector<LoopPipeline> pipelineLoops(const Cdfg& cdfg, const MemoryMap& memor
             std::find(exiting.begin(), exiting.end(), bb) == exiting.end())
           exiting.push_back(bb);
     if (!latch) { fallback("it has several back edges"); continue; }
-    if (exiting.size() != 1 || exiting[0] != latch) { fallback("it leaves from more than one place (break or return inside)"); continue; }
-    auto* br = llvm::dyn_cast<llvm::BranchInst>(latch->getTerminator());
-    if (!br || !br->isConditional()) { fallback("its latch does not end in a conditional branch"); continue; }
+    if (exiting.empty()) { fallback("it never leaves"); continue; }
     L.latch = cdfg.blockIndex.at(latch);
-    L.exitOnTrue = !loop->contains(br->getSuccessor(0));
-    L.exitBlock = cdfg.blockIndex.at(br->getSuccessor(L.exitOnTrue ? 0 : 1));
+    if (exiting.size() == 1 && exiting[0] == latch) {
+      auto* br = llvm::dyn_cast<llvm::BranchInst>(latch->getTerminator());
+      if (!br || !br->isConditional()) { fallback("its latch does not end in a conditional branch"); continue; }
+      L.exitOnTrue = !loop->contains(br->getSuccessor(0));
+      L.exitBlock = cdfg.blockIndex.at(br->getSuccessor(L.exitOnTrue ? 0 : 1));
+    } else {
+      // Exits in block order; an exiting block with two edges to one target gives one exit.
+      for (llvm::BasicBlock* bb : rpo) {
+        if (std::find(exiting.begin(), exiting.end(), bb) == exiting.end()) continue;
+        for (llvm::BasicBlock* succ : llvm::successors(bb)) {
+          if (loop->contains(succ) || llvm::isa<llvm::UnreachableInst>(succ->getFirstNonPHIOrDbg())) continue;
+          LoopPipeline::Exit e{cdfg.blockIndex.at(bb), cdfg.blockIndex.at(succ)};
+          bool dup = false;
+          for (const LoopPipeline::Exit& x : L.exits) dup = dup || (x.from == e.from && x.to == e.to);
+          if (!dup) L.exits.push_back(e);
+        }
+      }
+      L.exitBlock = L.exits.front().to;
+    }
     for (llvm::BasicBlock* bb : rpo)
       if (loop->contains(bb)) L.blocks.push_back(cdfg.blockIndex.at(bb));
     std::string unsupported;

@@ -66,6 +66,16 @@ struct LoopPipeline {
   int latch = -1;
   int exitBlock = -1;
   bool exitOnTrue = true;    // the latch's condition true leaves the loop
+  // Loops that leave from more than one place (break, return): every edge
+  // out of the loop, in block order. Empty when the latch is the only exit
+  // (exitBlock / exitOnTrue above describe it then). Each iteration decides
+  // at offset exitAt whether it leaves and by which edge; the edge
+  // conditions include their blocks' predicates, so at most one holds.
+  struct Exit {
+    int from = -1;           // exiting block (in the loop)
+    int to = -1;             // target block (after the loop)
+  };
+  std::vector<Exit> exits;
   std::vector<int> blocks;   // body blocks, topological order, header first
   std::set<unsigned> dualPortBanks;  // internal RAMs given a read and a write port
 

@@ -37,6 +37,11 @@ void namePipelines() {
     pn.done = names_.unique(base + "_done");
     pn.prefix = base;
     for (int t = 0; t < L.depth; ++t) names_.reserve(base + "_en" + std::to_string(t));
+    for (size_t e = 0; e < L.exits.size(); ++e) {
+      exitTaken_[k].push_back(names_.unique(base + "_x" + std::to_string(e)));
+      names_.reserve(exitTaken_[k].back() + "_q");
+      names_.reserve(exitTaken_[k].back() + "_take");
+    }
     for (int b : L.blocks)
       if (b != L.header)
         pn.preds[b] = names_.unique(base + "_pred_" + verilogIdentifier(g_.blocks[size_t(b)].bb->getName().str(), "bb"));
@@ -165,6 +170,28 @@ void emitPipelineStates(std::ostream& fsm, int loop) {
           << " <= " << ref(phi->getIncomingValueForBlock(latch.bb), L.latch, w) << ";\n";
     }
     fsm << "          if (" << pn.exit << ") " << pn.run << " <= 1'b0;\n";
+    if (!L.exits.empty()) {
+      // Several exits: the edge the leaving iteration took.
+      fsm << "          if (" << pn.done << ") begin\n";
+      const std::vector<std::string>& xs = exitTaken_.at(size_t(loop));
+      for (size_t e = 0; e < L.exits.size(); ++e) {
+        const LoopPipeline::Exit& x = L.exits[e];
+        bool last = e + 1 == L.exits.size();
+        fsm << "            " << (e ? "end else " : "") << (last ? "begin" : "if (" + xs[e] + "_take) begin") << "\n";
+        for (llvm::Instruction* phiInst : g_.blocks[size_t(x.to)].phis) {
+          auto* phi = llvm::cast<llvm::PHINode>(phiInst);
+          fsm << "              " << valueName_.at(phi) << " <= "
+              << ref(phi->getIncomingValueForBlock(g_.blocks[size_t(x.from)].bb), x.to, 0) << ";\n";
+        }
+        if (blockLoop_[size_t(x.to)] >= 0)
+          fsm << "              " << pipeNames_[size_t(blockLoop_[size_t(x.to)])].run << " <= 1'b1;\n";
+        fsm << "              state <= " << stateOf(x.to, 0) << ";\n";
+      }
+      fsm << "            end\n";
+      fsm << "          end else begin\n            state <= " << stateOf(L.header, (k + 1) % ii) << ";\n          end\n";
+      fsm << "        end\n";
+      continue;
+    }
     fsm << "          if (" << pn.done << ") begin\n";
     for (llvm::Instruction* phiInst : g_.blocks[size_t(L.exitBlock)].phis) {
       auto* phi = llvm::cast<llvm::PHINode>(phiInst);
@@ -185,7 +212,6 @@ void emitPipelineControl(std::ostream& decl, std::ostream& logic) {
     const LoopPipeline& L = *pipes_[k];
     PipeNames& pn = pipeNames_[k];
     const int D = L.depth;
-    const llvm::BranchInst* br = llvm::cast<llvm::BranchInst>(g_.blocks[size_t(L.latch)].ops.back().inst);
     // Captures first: they may extend the shift registers.
     std::ostringstream cap;
     for (auto& [v, c] : L.captureAt) {
@@ -195,14 +221,36 @@ void emitPipelineControl(std::ostream& decl, std::ostream& logic) {
       cap << "  always @(posedge clk) if (" << enable(int(k), c) << ") " << valueName_.at(v)
           << "_q <= " << timed(v, c) << ";\n";
     }
-    std::string cond = ref(br->getCondition(), L.latch, L.exitAt);
+    // The exit condition at the decision offset: the latch's branch, or any exit edge.
+    std::string leave;
+    if (L.exits.empty()) {
+      const llvm::BranchInst* br = llvm::cast<llvm::BranchInst>(g_.blocks[size_t(L.latch)].ops.back().inst);
+      leave = std::string(L.exitOnTrue ? "" : "!") + ref(br->getCondition(), L.latch, L.exitAt);
+    } else {
+      const std::vector<std::string>& xs = exitTaken_.at(k);
+      for (size_t e = 0; e < L.exits.size(); ++e) {
+        logic << "  wire " << xs[e] << " = " << edgeAt(int(k), L.exits[e].from, L.exits[e].to, L.exitAt) << ";\n";
+        leave += (e ? " | " : "(") + xs[e];
+      }
+      leave += ")";
+    }
     decl << "  // pipelined loop " << (L.name.empty() ? std::string() : "'" + L.name + "' ") << "(" << L.location
          << "): II " << L.iiAchieved << ", depth " << D << "\n";
     decl << "  reg " << pn.run << ";\n  reg " << range(unsigned(D)) << pn.valid << ";\n";
     registerBits_ += 1 + unsigned(D);
     logic << "  wire " << pn.prefix << "_v0 = (state == " << stateOf(L.header, 0) << ") && " << pn.run << ";\n";
     auto valid = [&](int t) { return t == 0 ? pn.prefix + "_v0" : pn.valid + (D > 1 ? "[" + std::to_string(t) + "]" : ""); };
-    logic << "  wire " << pn.exit << " = " << valid(L.exitAt) << " && " << (L.exitOnTrue ? "" : "!") << cond << ";\n";
+    logic << "  wire " << pn.exit << " = " << valid(L.exitAt) << " && " << leave << ";\n";
+    if (!L.exits.empty()) {
+      // Which edge the leaving iteration takes, held until the older iterations drain.
+      const std::vector<std::string>& xs = exitTaken_.at(k);
+      for (const std::string& x : xs) {
+        decl << "  reg " << x << "_q;\n";
+        registerBits_ += 1;
+        logic << "  always @(posedge clk) if (" << pn.exit << ") " << x << "_q <= " << x << ";\n";
+        logic << "  wire " << x << "_take = " << pn.exit << " ? " << x << " : " << x << "_q;\n";
+      }
+    }
     for (int t = 0; t < D; ++t) {
       logic << "  wire " << enable(int(k), t) << " = " << valid(t);
       if (t < L.exitAt) logic << " && !" << pn.exit;
@@ -229,3 +277,6 @@ void emitPipelineControl(std::ostream& decl, std::ostream& logic) {
     }
   }
 }
+
+// Per pipelined loop with several exits: the wire of each exit edge (see LoopPipeline::exits).
+std::map<size_t, std::vector<std::string>> exitTaken_;

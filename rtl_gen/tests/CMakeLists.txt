@@ -87,3 +87,37 @@ if(pipe_libs)
     LIBS ${pipe_libs} nlohmann_json::nlohmann_json LABELS cosim)
   target_compile_definitions(rtl_gen_cosim_pipeline_test PRIVATE ${pipe_defs})
 endif()
+
+# Pipelined loops with several exits (break, return) and select-only
+# recurrences: bit-exact against native, II from stats.json, cycles against
+# the same kernels with pipelining switched off (<k>_seq: the source with
+# NAVION_PIPELINE(1) replaced by NAVION_PIPELINE_OFF and the function renamed).
+set(PIPE_EXIT_KERNELS pipe_search pipe_two_exits pipe_return pipe_argmin)
+set(pipe_exit_libs)
+set(pipe_exit_defs)
+foreach(k ${PIPE_EXIT_KERNELS})
+  navion_add_hls_kernel(NAME ${k} TOP ${k} SOURCES ${K}/${k}.cpp INCLUDES ${K} LIBS navion_types)
+  file(READ ${K}/${k}.cpp seq_src)
+  string(REPLACE "NAVION_PIPELINE(1)" "NAVION_PIPELINE_OFF" seq_src "${seq_src}")
+  string(REPLACE " ${k}(" " ${k}_seq(" seq_src "${seq_src}")
+  file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/seq_kernels/${k}_seq.cpp CONTENT "${seq_src}" @ONLY)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${K}/${k}.cpp)
+  navion_add_hls_kernel(NAME ${k}_seq TOP ${k}_seq SOURCES ${CMAKE_CURRENT_BINARY_DIR}/seq_kernels/${k}_seq.cpp
+    INCLUDES ${K} LIBS navion_types)
+  if(${k}_RTL_AVAILABLE AND ${k}_seq_RTL_AVAILABLE)
+    list(APPEND pipe_exit_libs ${k}_csim ${k}_rtl ${k}_seq_rtl)
+    get_target_property(v ${k}_rtl NAVION_RTL_VERILOG)
+    string(REPLACE ".v" ".stats.json" stats ${v})
+    string(TOUPPER ${k} KU)
+    list(APPEND pipe_exit_defs ${KU}_STATS="${stats}")
+    get_target_property(flist ${k}_rtl NAVION_RTL_FILELIST)
+    add_test(NAME rtl_gen_verilog_${k} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_verilog.sh ${flist} ${k})
+    set_tests_properties(rtl_gen_verilog_${k} PROPERTIES LABELS cosim TIMEOUT 300)
+  endif()
+endforeach()
+if(pipe_exit_libs)
+  find_package(nlohmann_json REQUIRED)
+  navion_add_gtest(NAME rtl_gen_cosim_pipe_exit_test SOURCES cosim/cosim_pipe_exit_test.cpp
+    LIBS ${pipe_exit_libs} nlohmann_json::nlohmann_json LABELS cosim)
+  target_compile_definitions(rtl_gen_cosim_pipe_exit_test PRIVATE ${pipe_exit_defs})
+endif()
