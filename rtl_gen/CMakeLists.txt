@@ -20,6 +20,7 @@ set(RTL_GEN_STAGES
   memory_lowering
   delay_model
   div_by_constant
+  dead_bit_uses
   cdfg
   scheduler
   modulo_scheduler
@@ -52,6 +53,8 @@ foreach(stage naming frontend pass_pipeline legality memory_lowering delay_model
               signature wrapper_emitter unit_binding)
   navion_add_gtest(NAME rtl_gen_${stage}_test SOURCES src/${stage}_test.cpp LIBS rtl_gen_core LABELS unit)
 endforeach()
+
+navion_add_gtest(NAME rtl_gen_dead_bit_uses_test SOURCES src/dead_bit_uses_test.cpp LIBS rtl_gen_core LABELS unit)
 
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(rtl_gen_delay_model_test PRIVATE nlohmann_json::nlohmann_json)

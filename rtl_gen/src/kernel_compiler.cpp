@@ -15,6 +15,7 @@
 #include "diagnostics.h"
 #include "fp_lowering.h"
 #include "div_by_constant.h"
+#include "dead_bit_uses.h"
 #include "legality.h"
 #include "pass_pipeline.h"
 
@@ -41,6 +42,7 @@ KernelResult compileModule(llvm::Module& module, const KernelOptions& options) {
   // through phis and selects (a phi of doubles again): lower what it made.
   lowerFloatingPoint(*top);
   lowerDivisionsByPowersOfTwo(*top);
+  bypassDeadBitUses(*top);
   std::string verifyErrors;
   llvm::raw_string_ostream vs(verifyErrors);
   if (llvm::verifyFunction(*top, &vs)) {

@@ -132,5 +132,55 @@ TEST(ModuloScheduler, LoopLabelNamesTheLoop) {
   EXPECT_EQ(onlyLoop(*c).name, "sum_all");
 }
 
+TEST(ModuloScheduler, BreakAndReturnInsideAPipelinedLoop) {
+  auto c = compileSnippet(
+      "int top(const int* a, int* out, int n, int key) { int s = 0;\n"
+      "#pragma clang loop pipeline_initiation_interval(1)\n"
+      "  for (int i = 0; i < n; ++i) {\n"
+      "    out[i] = s;\n"
+      "    if (a[i] == key) return -i;\n"
+      "    s += a[i];\n"
+      "    if (s > 1000) break;\n"
+      "  }\n"
+      "  return s; }\n",
+      "top");
+  const LoopPipeline& L = onlyLoop(*c);
+  ASSERT_EQ(L.iiAchieved, 1) << L.reason;
+  EXPECT_GE(L.exits.size(), 2u);
+  // No store of an iteration happens before the previous iteration's exit decision.
+  for (int b : L.blocks) {
+    const CdfgBlock& block = c->result.cdfg.blocks[size_t(b)];
+    for (size_t i = 0; i < block.ops.size(); ++i)
+      if (block.ops[i].kind == OpKind::Store)
+        EXPECT_GE(c->result.schedule.blocks[size_t(b)].ops[i].state, L.exitAt - L.iiAchieved);
+  }
+}
+
+// The cost field of a word is written by a chain of adds that reads the whole
+// word (the tag of the previous iteration's word included) and is then cut
+// to 24 bits: the tag does not reach the cost, so the recurrence is the merge
+// and the compare + select of the minimum.
+TEST(ModuloScheduler, DeadTagBitsDoNotLengthenTheRecurrence) {
+  auto c = compileSnippet(
+      "#include <cstdint>\n"
+      "int32_t top(const uint32_t* a, int n, uint32_t word, uint32_t* out) {\n"
+      "  uint32_t best = 0xffffffu; int idx = -1;\n"
+      "#pragma clang loop pipeline_initiation_interval(1)\n"
+      "  for (int i = 0; i < n; ++i) {\n"
+      "    const uint32_t x = a[i];\n"
+      "    uint32_t s = (word & 0xff000000u) | (x & 0xffffffu);\n"
+      "    s += x >> 1; s += x >> 2; s += x >> 3; s += x >> 4; s += x >> 5;\n"
+      "    s += x >> 6; s += x >> 7; s += x >> 8; s += x >> 9;\n"
+      "    word = x == 7u ? x << 8 : (word & 0xff000000u) | (s & 0xffffffu);\n"
+      "    const uint32_t cost = word & 0xffffffu;\n"
+      "    if (cost < best) { best = cost; idx = i; }\n"
+      "  }\n"
+      "  *out = best; return idx; }\n",
+      "top");
+  const LoopPipeline& L = onlyLoop(*c);
+  EXPECT_EQ(L.recMII, 1) << L.reason;
+  EXPECT_EQ(L.iiAchieved, 1) << L.reason;
+}
+
 }  // namespace
 }  // namespace rtlgen

@@ -92,7 +92,7 @@ endif()
 # recurrences: bit-exact against native, II from stats.json, cycles against
 # the same kernels with pipelining switched off (<k>_seq: the source with
 # NAVION_PIPELINE(1) replaced by NAVION_PIPELINE_OFF and the function renamed).
-set(PIPE_EXIT_KERNELS pipe_search pipe_two_exits pipe_return pipe_argmin)
+set(PIPE_EXIT_KERNELS pipe_search pipe_two_exits pipe_return pipe_argmin pipe_argmin_packed)
 set(pipe_exit_libs)
 set(pipe_exit_defs)
 foreach(k ${PIPE_EXIT_KERNELS})

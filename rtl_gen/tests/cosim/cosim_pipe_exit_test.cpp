@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "pipe_argmin_packed_rtl.h"
+#include "pipe_argmin_packed_seq_rtl.h"
 #include "pipe_argmin_rtl.h"
 #include "pipe_argmin_seq_rtl.h"
 #include "pipe_exit.h"
@@ -213,6 +215,39 @@ TEST(CosimPipeExit, ArgMinSelectRecurrenceAtIIOne) {
   }
   EXPECT_LT(tally.piped, tally.sequential);
   tally.print("pipe_argmin");
+}
+
+// The adds of the cost read the whole word, tag included, which the previous
+// iteration wrote: a dependence through the chain that no bit of the cost has
+// (rtl_gen drops it, dead_bit_uses.h), so the recurrence is the compare and
+// select of the minimum and the merge of the word: II 1.
+TEST(CosimPipeExit, PackedCostArgMinAtIIOne) {
+  const nlohmann::json s = stats(PIPE_ARGMIN_PACKED_STATS);
+  const LoopFigures f = loop(s, "argmin_packed");
+  ASSERT_TRUE(f.found && f.pipelined) << f.reason;
+  EXPECT_EQ(f.ii, 1) << f.reason;
+  std::mt19937 rng(85);
+  CycleTally tally;
+  for (int trial = 0; trial < 30; ++trial) {
+    const int n = 1 + int(rng() % 150);
+    std::vector<uint32_t> a(static_cast<size_t>(n));
+    // Small costs give ties; markers (7) reset the word's tag.
+    for (uint32_t& v : a) v = trial % 2 ? rng() : rng() % 3 == 0 ? 7u : rng() % 16;
+    const uint32_t word = rng();
+    uint32_t cw = 1, ch = 2, cs = 3;
+    const int32_t iw = pipe_argmin_packed(a.data(), n, word, &cw);
+    const int32_t ih = rtl::pipe_argmin_packed(a.data(), n, word, &ch);
+    const uint64_t cycles = rtl::pipe_argmin_packed_cycles();
+    const int32_t is = rtl::pipe_argmin_packed_seq(a.data(), n, word, &cs);
+    tally.add(cycles, rtl::pipe_argmin_packed_seq_cycles());
+    ASSERT_EQ(ih, iw) << "trial " << trial << " n=" << n;
+    ASSERT_EQ(ch, cw) << "trial " << trial << " n=" << n;
+    ASSERT_EQ(is, iw) << "trial " << trial;
+    ASSERT_EQ(cs, cw) << "trial " << trial;
+    EXPECT_LE(cycles, bound(s, f, uint64_t(n))) << "trial " << trial;
+  }
+  EXPECT_LT(tally.piped, tally.sequential);
+  tally.print("pipe_argmin_packed");
 }
 
 }  // namespace

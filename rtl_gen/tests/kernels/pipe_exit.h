@@ -27,8 +27,11 @@ int32_t pipe_return_seq(const int16_t* a, int n, int32_t target, uint8_t* counts
 int32_t pipe_argmin(const int16_t* a, int n, const int32_t* b, int m, int32_t* out);
 int32_t pipe_argmin_seq(const int16_t* a, int n, const int32_t* b, int m, int32_t* out);
 
-// First position k (0 <= k <= n - 128) with the smallest sum of absolute
-// differences between row[k..k+127] and tmpl[0..127], or -1 when n < 128 or
-// every SAD is 0xffffff or more; that SAD goes to *best_sad.
-int32_t pipe_argmin_sad(const uint8_t* row, int n, const uint8_t* tmpl, uint32_t* best_sad);
-int32_t pipe_argmin_sad_seq(const uint8_t* row, int n, const uint8_t* tmpl, uint32_t* best_sad);
+// A 32-bit word keeps a tag in its top byte and a 24-bit cost below it; each
+// sample of a[] writes the cost field (a chain of adds of the sample's shifted
+// copies), or replaces the whole word when it is the marker 7. Returns the
+// first index of the smallest cost (-1 when none is below 0xffffff) and that
+// cost in *best_cost. The adds see the tag of the previous iteration's word,
+// but no bit of the cost depends on it.
+int32_t pipe_argmin_packed(const uint32_t* a, int n, uint32_t word, uint32_t* best_cost);
+int32_t pipe_argmin_packed_seq(const uint32_t* a, int n, uint32_t word, uint32_t* best_cost);
