@@ -166,6 +166,7 @@ class LoopScheduler {
   bool attempt(int ii, bool resources, Result& r, std::string& why) {
     std::map<const llvm::Value*, int> lb;
     const int limit = 4 * int(order_.size()) + 64;
+    std::string unsettled;  // the constraint that raised a bound last
     for (int round = 0; round < 400; ++round) {
       r = Result{};
       std::map<std::tuple<int, int, int>, std::vector<std::pair<OpRef, int>>> mrt;  // (bank, port, slot) -> (op, cycle)
@@ -313,6 +314,7 @@ class LoopScheduler {
       }
       if (changed) {
         if (std::getenv("RTL_GEN_DEBUG_MODULO") && round > 390) llvm::errs() << "II " << ii << " round " << round << ": " << lastRaise << "\n";
+        unsettled = lastRaise.substr(0, lastRaise.rfind(" -> "));
         continue;
       }
       // Values used after the loop, captured once the iteration is known to run.
@@ -338,7 +340,8 @@ class LoopScheduler {
       r.depth = depth;
       return true;
     }
-    why = "the schedule does not settle";
+    // A bound that keeps rising: a recurrence longer than II that no delay can meet.
+    why = "the schedule does not settle" + (unsettled.empty() ? std::string() : " (" + unsettled + ")");
     return false;
   }
 
