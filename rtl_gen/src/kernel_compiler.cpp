@@ -15,6 +15,7 @@
 #include "diagnostics.h"
 #include "fp_lowering.h"
 #include "div_by_constant.h"
+#include "dead_bit_uses.h"
 #include "legality.h"
 #include "loop_flatten.h"
 #include "mul_by_constant.h"
@@ -47,6 +48,7 @@ KernelResult compileModule(llvm::Module& module, const KernelOptions& options) {
   if (options.lowerConstantMultiplies) lowerMultipliesByConstants(*top);
   r.flattened = flattenLoops(*top);
   for (const FlattenNote& n : r.flattened) llvm::errs() << flattenNoteText(n) << "\n";
+  bypassDeadBitUses(*top);
   std::string verifyErrors;
   llvm::raw_string_ostream vs(verifyErrors);
   if (llvm::verifyFunction(*top, &vs)) {
