@@ -99,21 +99,8 @@ match_pixels:
     const int r = smooth ? clamp_index(s.iy - kSmoothBorder + ri, lrows) : s.iy + ri;
     const int c = smooth ? clamp_index(s.ix - kSmoothBorder + rj, lcols) : s.ix + rj;
     const pixel raw = level_pixel<ROWS, COLS>(l0, l1, l2, level, r, c);
-    const pixel rup = ri > 0 ? pixel(sa[rj]) : pixel(0);
-    const pixel rup2 = ri > 1 ? pixel(sb[rj]) : pixel(0);
-    sb[rj] = rup;
-    sa[rj] = raw;
-    const vsum v = smooth_column(rup2, rup, raw);
-    const bool valid = !smooth || (ri >= 2 && rj >= 2);
-    const pixel p = smooth ? smooth_row(v2, v1, v) : raw;
-    v2 = v1;
-    v1 = v;
-    ++rj;
-    if (rj == side) {
-      rj = 0;
-      ++ri;
-    }
-    if (!valid) continue;
+    pixel p = 0;
+    if (!smooth_step(raw, smooth, side, sa, sb, v1, v2, ri, rj, p)) continue;
     const pixel up = i > 0 ? pixel(prow[j]) : pixel(0);
     prow[j] = p;
     if (i > 0 && j > 0) {

@@ -170,6 +170,31 @@ NAVION_INLINE pixel smooth_row(const vsum& v2, const vsum& v1, const vsum& v) {
   return pixel(h >> 4);
 }
 
+// One raw pixel of a pass's stream into the smoothing stage. sa / sb hold raw
+// rows ri - 1 / ri - 2 (one read and one write each per pixel), v1 / v2 the
+// vertical sums at raw columns rj - 1 / rj - 2, (ri, rj) the raw position in
+// rows of `side` pixels. Returns whether a pixel comes out in `out`: without
+// smoothing every raw pixel itself, with it the smoothed pixel one row and
+// column behind the read, from raw row and column 2 on.
+NAVION_INLINE bool smooth_step(const pixel& raw, bool smooth, int side, pixel sa[], pixel sb[],
+                               vsum& v1, vsum& v2, int& ri, int& rj, pixel& out) {
+  const pixel rup = ri > 0 ? pixel(sa[rj]) : pixel(0);
+  const pixel rup2 = ri > 1 ? pixel(sb[rj]) : pixel(0);
+  sb[rj] = rup;
+  sa[rj] = raw;
+  const vsum v = smooth_column(rup2, rup, raw);
+  const bool valid = !smooth || (ri >= 2 && rj >= 2);
+  out = smooth ? smooth_row(v2, v1, v) : raw;
+  v2 = v1;
+  v1 = v;
+  ++rj;
+  if (rj == side) {
+    rj = 0;
+    ++ri;
+  }
+  return valid;
+}
+
 // The template of one level: per window pixel its intensity and gradients at
 // the bilinear position of the previous frame, three local memories (one
 // read each per pixel of a tracking pass).
@@ -232,21 +257,8 @@ tmpl_pixels:
     const int c = smooth ? clamp_index(s.ix - 1 - kSmoothBorder + rj, lcols)
                          : reflect1(s.ix - 1 + rj, lcols);
     const pixel raw = level_pixel<ROWS, COLS>(l0, l1, l2, level, r, c);
-    const pixel rup = ri > 0 ? pixel(sa[rj]) : pixel(0);
-    const pixel rup2 = ri > 1 ? pixel(sb[rj]) : pixel(0);
-    sb[rj] = rup;
-    sa[rj] = raw;
-    const vsum v = smooth_column(rup2, rup, raw);
-    const bool valid = !smooth || (ri >= 2 && rj >= 2);
-    const pixel p = smooth ? smooth_row(v2, v1, v) : raw;
-    v2 = v1;
-    v1 = v;
-    ++rj;
-    if (rj == side) {
-      rj = 0;
-      ++ri;
-    }
-    if (!valid) continue;
+    pixel p = 0;
+    if (!smooth_step(raw, smooth, side, sa, sb, v1, v2, ri, rj, p)) continue;
     const pixel up = i > 0 ? pixel(la[j]) : pixel(0);
     const pixel up2 = i > 1 ? pixel(lb[j]) : pixel(0);
     lb[j] = up;
