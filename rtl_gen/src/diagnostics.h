@@ -31,6 +31,11 @@ std::string sourceName(const llvm::Function* fn);
 // The source-level name of a value (variable name from debug info when known).
 std::string sourceName(const llvm::Value* value);
 
+// The loop label written on the source lines right above a loop starting at
+// `loc` (`scan_cols:`, possibly with NAVION_ directives or pragmas between),
+// or "" when there is none or the source cannot be read.
+std::string labelAbove(const llvm::DebugLoc& loc);
+
 [[noreturn]] void fail(const std::string& location, const std::string& sentence);
 [[noreturn]] void fail(const llvm::Instruction* inst, const std::string& sentence);
 

@@ -1,9 +1,7 @@
 #include "loop_flatten.h"
 
 #include <algorithm>
-#include <fstream>
 #include <map>
-#include <regex>
 #include <set>
 
 #include <llvm/Analysis/AssumptionCache.h>
@@ -68,26 +66,6 @@ llvm::MDNode* loopId(llvm::LLVMContext& ctx, const llvm::MDNode* locs, const llv
   return id;
 }
 
-// The loop label written on the lines above the loop, if any.
-std::string labelAbove(const llvm::DebugLoc& loc) {
-  if (!loc) return "";
-  auto* scope = llvm::dyn_cast<llvm::DIScope>(loc.getScope());
-  if (!scope) return "";
-  std::string path = scope->getFilename().str();
-  if (!path.empty() && path[0] != '/' && !scope->getDirectory().empty()) path = scope->getDirectory().str() + "/" + path;
-  std::ifstream in(path);
-  if (!in) return "";
-  std::vector<std::string> lines;
-  for (std::string s; std::getline(in, s);) lines.push_back(s);
-  static const std::regex label(R"(^\s*([A-Za-z_][A-Za-z_0-9]*)\s*:\s*$)");
-  static const std::regex directive(R"(^\s*(NAVION_[A-Z_]+(\(.*\))?|#pragma.*|)\s*$)");
-  for (int k = int(loc.getLine()) - 2, seen = 0; k >= 0 && k < int(lines.size()) && seen < 4; --k, ++seen) {
-    std::smatch m;
-    if (std::regex_match(lines[size_t(k)], m, label)) return m[1].str();
-    if (!std::regex_match(lines[size_t(k)], directive)) break;
-  }
-  return "";
-}
 
 bool isNoOp(const llvm::Instruction& inst) {
   if (llvm::isa<llvm::DbgInfoIntrinsic>(inst)) return true;

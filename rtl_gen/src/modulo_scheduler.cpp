@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <fstream>
 #include <functional>
-#include <regex>
 
 #include <llvm/ADT/PostOrderIterator.h>
 #include <llvm/Analysis/AssumptionCache.h>
@@ -41,26 +39,6 @@ CycleNs chain(CycleNs in, double d, double clock) {
 
 using OpRef = std::pair<int, int>;  // (block, op)
 
-// The loop label written on the lines above the loop, if any.
-std::string labelAbove(const llvm::DebugLoc& loc) {
-  if (!loc) return "";
-  auto* scope = llvm::dyn_cast<llvm::DIScope>(loc.getScope());
-  if (!scope) return "";
-  std::string path = scope->getFilename().str();
-  if (!path.empty() && path[0] != '/' && !scope->getDirectory().empty()) path = scope->getDirectory().str() + "/" + path;
-  std::ifstream in(path);
-  if (!in) return "";
-  std::vector<std::string> lines;
-  for (std::string s; std::getline(in, s);) lines.push_back(s);
-  static const std::regex label(R"(^\s*([A-Za-z_][A-Za-z_0-9]*)\s*:\s*$)");
-  static const std::regex directive(R"(^\s*(NAVION_[A-Z_]+(\(.*\))?|#pragma.*|)\s*$)");
-  for (int k = int(loc.getLine()) - 2, seen = 0; k >= 0 && seen < 4; --k, ++seen) {
-    std::smatch m;
-    if (std::regex_match(lines[size_t(k)], m, label)) return m[1].str();
-    if (!std::regex_match(lines[size_t(k)], directive)) break;
-  }
-  return "";
-}
 
 // The II a loop asks for. After a partial unroll LLVM's unroller gives the
 // unrolled loop the follow-up attributes clang wrote for it as one nested
