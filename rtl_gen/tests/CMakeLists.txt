@@ -61,38 +61,13 @@ if(if_else_traced_RTL_AVAILABLE)
   target_compile_definitions(rtl_gen_cosim_trace_test PRIVATE TRACE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 endif()
 
-# Pipelined loops (modulo scheduling): each kernel bit-exact against its
-# native build, its achieved II and its cycle count checked against the
-# figures in its stats.json.
-set(PIPE_KERNELS pipe_accumulate pipe_mul_recurrence pipe_histogram pipe_early_exit pipe_mac pipe_unroll pipe_nested
-  pipe_partition div_pow2 pipe_fp_share)
-set(pipe_libs)
-set(pipe_defs)
-foreach(k ${PIPE_KERNELS})
-  navion_add_hls_kernel(NAME ${k} TOP ${k} SOURCES ${K}/${k}.cpp INCLUDES ${K} LIBS navion_types)
-  if(${k}_RTL_AVAILABLE)
-    list(APPEND pipe_libs ${k}_csim ${k}_rtl)
-    get_target_property(v ${k}_rtl NAVION_RTL_VERILOG)
-    string(REPLACE ".v" ".stats.json" stats ${v})
-    string(TOUPPER ${k} KU)
-    list(APPEND pipe_defs ${KU}_STATS="${stats}")
-    get_target_property(flist ${k}_rtl NAVION_RTL_FILELIST)
-    add_test(NAME rtl_gen_verilog_${k} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_verilog.sh ${flist} ${k})
-    set_tests_properties(rtl_gen_verilog_${k} PROPERTIES LABELS cosim TIMEOUT 300)
-  endif()
-endforeach()
-if(pipe_libs)
-  find_package(nlohmann_json REQUIRED)
-  navion_add_gtest(NAME rtl_gen_cosim_pipeline_test SOURCES cosim/cosim_pipeline_test.cpp
-    LIBS ${pipe_libs} nlohmann_json::nlohmann_json LABELS cosim)
-  target_compile_definitions(rtl_gen_cosim_pipeline_test PRIVATE ${pipe_defs})
-endif()
-
-# navion_rtl_stats_group(<test> KERNELS <k>...): like the pipelined loops
-# above, each kernel's stats.json path passed to the test as <K>_STATS.
+# navion_rtl_stats_group(<test> KERNELS <k>... [LIBS <lib>...]): the kernels
+# built by rtl_gen, each checked by lint + Yosys (rtl_gen_verilog_<k>), and
+# the GoogleTest binary cosim/<test>.cpp linked with their C-sim and RTL
+# libraries (and LIBS), each kernel's stats.json path passed as <K>_STATS.
 function(navion_rtl_stats_group test)
-  cmake_parse_arguments(G "" "" "KERNELS" ${ARGN})
-  set(libs)
+  cmake_parse_arguments(G "" "" "KERNELS;LIBS" ${ARGN})
+  set(libs ${G_LIBS})
   set(defs)
   foreach(k ${G_KERNELS})
     navion_add_hls_kernel(NAME ${k} TOP ${k} SOURCES ${K}/${k}.cpp INCLUDES ${K} LIBS navion_types)
@@ -113,6 +88,12 @@ function(navion_rtl_stats_group test)
   target_compile_definitions(rtl_gen_${test} PRIVATE ${defs})
 endfunction()
 
+# Pipelined loops (modulo scheduling): each kernel bit-exact against its
+# native build, its achieved II and its cycle count checked against the
+# figures in its stats.json.
+navion_rtl_stats_group(cosim_pipeline_test KERNELS pipe_accumulate pipe_mul_recurrence pipe_histogram
+  pipe_early_exit pipe_mac pipe_unroll pipe_nested pipe_partition div_pow2 pipe_fp_share)
+
 # Loop flattening (NAVION_FLATTEN): flattened nests pipelined across rows,
 # bit-exact against their native builds, cycles against stats.json figures;
 # nests that are not perfect left as they are, with the reason.
@@ -124,15 +105,14 @@ navion_rtl_stats_group(cosim_param_partition_test KERNELS part_param part_param_
 
 # Multiplies by constants as shifts and adds: bit-exact against native.
 navion_rtl_stats_group(cosim_const_mul_test KERNELS const_mul)
+
 # Pipelined loops with several exits (break, return) and select-only
 # recurrences: bit-exact against native, II from stats.json, cycles against
 # the same kernels with pipelining switched off (<k>_seq: the source with
 # NAVION_PIPELINE(1) replaced by NAVION_PIPELINE_OFF and the function renamed).
 set(PIPE_EXIT_KERNELS pipe_search pipe_two_exits pipe_return pipe_argmin pipe_argmin_packed)
-set(pipe_exit_libs)
-set(pipe_exit_defs)
+set(pipe_exit_seq)
 foreach(k ${PIPE_EXIT_KERNELS})
-  navion_add_hls_kernel(NAME ${k} TOP ${k} SOURCES ${K}/${k}.cpp INCLUDES ${K} LIBS navion_types)
   file(READ ${K}/${k}.cpp seq_src)
   string(REPLACE "NAVION_PIPELINE(1)" "NAVION_PIPELINE_OFF" seq_src "${seq_src}")
   string(REPLACE " ${k}(" " ${k}_seq(" seq_src "${seq_src}")
@@ -140,20 +120,8 @@ foreach(k ${PIPE_EXIT_KERNELS})
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${K}/${k}.cpp)
   navion_add_hls_kernel(NAME ${k}_seq TOP ${k}_seq SOURCES ${CMAKE_CURRENT_BINARY_DIR}/seq_kernels/${k}_seq.cpp
     INCLUDES ${K} LIBS navion_types)
-  if(${k}_RTL_AVAILABLE AND ${k}_seq_RTL_AVAILABLE)
-    list(APPEND pipe_exit_libs ${k}_csim ${k}_rtl ${k}_seq_rtl)
-    get_target_property(v ${k}_rtl NAVION_RTL_VERILOG)
-    string(REPLACE ".v" ".stats.json" stats ${v})
-    string(TOUPPER ${k} KU)
-    list(APPEND pipe_exit_defs ${KU}_STATS="${stats}")
-    get_target_property(flist ${k}_rtl NAVION_RTL_FILELIST)
-    add_test(NAME rtl_gen_verilog_${k} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_verilog.sh ${flist} ${k})
-    set_tests_properties(rtl_gen_verilog_${k} PROPERTIES LABELS cosim TIMEOUT 300)
+  if(${k}_seq_RTL_AVAILABLE)
+    list(APPEND pipe_exit_seq ${k}_seq_rtl)
   endif()
 endforeach()
-if(pipe_exit_libs)
-  find_package(nlohmann_json REQUIRED)
-  navion_add_gtest(NAME rtl_gen_cosim_pipe_exit_test SOURCES cosim/cosim_pipe_exit_test.cpp
-    LIBS ${pipe_exit_libs} nlohmann_json::nlohmann_json LABELS cosim)
-  target_compile_definitions(rtl_gen_cosim_pipe_exit_test PRIVATE ${pipe_exit_defs})
-endif()
+navion_rtl_stats_group(cosim_pipe_exit_test KERNELS ${PIPE_EXIT_KERNELS} LIBS ${pipe_exit_seq})

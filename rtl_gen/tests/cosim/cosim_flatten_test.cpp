@@ -4,12 +4,13 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <fstream>
 #include <random>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "loop_stats.h"
 
 #include "flat_kernels.h"
 #include "flat_box_rtl.h"
@@ -20,34 +21,9 @@
 
 namespace {
 
-nlohmann::json stats(const char* path) {
-  std::ifstream in(path);
-  EXPECT_TRUE(in) << "cannot read " << path;
-  nlohmann::json j;
-  if (in) in >> j;
-  return j;
-}
-
-struct LoopFigures {
-  bool found = false;
-  bool pipelined = false;
-  int ii = 0;
-  int depth = 0;
-  std::string reason;
-};
-
-LoopFigures loop(const nlohmann::json& s, const std::string& name) {
-  LoopFigures f;
-  for (const auto& l : s.value("loops", nlohmann::json::array())) {
-    if (l.value("name", "") != name) continue;
-    f.found = true;
-    f.pipelined = l.value("pipelined", false);
-    f.ii = l.value("ii_achieved", 0);
-    f.depth = l.value("depth", 0);
-    f.reason = l.value("reason", "");
-  }
-  return f;
-}
+using rtlgen_test::LoopFigures;
+using rtlgen_test::loop;
+using rtlgen_test::stats;
 
 nlohmann::json flatten(const nlohmann::json& s, const std::string& name) {
   for (const auto& n : s.value("flatten", nlohmann::json::array()))

@@ -6,12 +6,13 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
-#include <fstream>
 #include <random>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "loop_stats.h"
 
 #include "part_kernels.h"
 #include "part_param_plain_rtl.h"
@@ -19,13 +20,7 @@
 
 namespace {
 
-nlohmann::json stats(const char* path) {
-  std::ifstream in(path);
-  EXPECT_TRUE(in) << "cannot read " << path;
-  nlohmann::json j;
-  if (in) in >> j;
-  return j;
-}
+using rtlgen_test::stats;
 
 nlohmann::json loop(const nlohmann::json& s, const std::string& name) {
   for (const auto& l : s.value("loops", nlohmann::json::array()))

@@ -7,15 +7,15 @@
 // compiled with pipelining switched off (rtl::<kernel>_seq).
 #include <gtest/gtest.h>
 
-#include <nlohmann/json.hpp>
-
 #include <cstdint>
-#include <fstream>
 #include <iostream>
 #include <random>
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "loop_stats.h"
 #include "pipe_argmin_packed_rtl.h"
 #include "pipe_argmin_packed_seq_rtl.h"
 #include "pipe_argmin_rtl.h"
@@ -30,34 +30,9 @@
 
 namespace {
 
-struct LoopFigures {
-  bool found = false;
-  bool pipelined = false;
-  int ii = 0;
-  int depth = 0;
-  std::string reason;
-};
-
-nlohmann::json stats(const char* path) {
-  std::ifstream in(path);
-  EXPECT_TRUE(in) << "cannot read " << path;
-  nlohmann::json j;
-  if (in) in >> j;
-  return j;
-}
-
-LoopFigures loop(const nlohmann::json& s, const std::string& name) {
-  LoopFigures f;
-  for (const auto& l : s.value("loops", nlohmann::json::array())) {
-    if (l.value("name", "") != name) continue;
-    f.found = true;
-    f.pipelined = l.value("pipelined", false);
-    f.ii = l.value("ii_achieved", 0);
-    f.depth = l.value("depth", 0);
-    f.reason = l.value("reason", "");
-  }
-  return f;
-}
+using rtlgen_test::LoopFigures;
+using rtlgen_test::loop;
+using rtlgen_test::stats;
 
 // Cycles a run may take: each pipelined loop entry costs trips * II + depth,
 // the rest of the FSM at most `states` cycles.
