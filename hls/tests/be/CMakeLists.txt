@@ -123,3 +123,21 @@ if(TARGET hls_be_solver_cosim_test AND TARGET hls_be_state_cosim_test)
     target_compile_definitions(hls_be_cosim_figures PRIVATE NAVION_BE_FACTOR_RTL=1)
   endif()
 endif()
+# The back end's damped Gauss-Newton step (keyframe control, gn_step.h):
+# C-sim against golden's solve_step (unit), RTL against C-sim (cosim).
+if(EXISTS ${PROJECT_SOURCE_DIR}/golden/be/CMakeLists.txt)
+  navion_add_gtest(NAME hls_be_step_test SOURCES step_test.cpp
+    LIBS navion_top_be_step navion_top_be_track_store navion_golden_be LABELS unit)
+  target_include_directories(hls_be_step_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+    ${PROJECT_SOURCE_DIR}/golden/be/tests)
+endif()
+if(NOT NAVION_SANITIZE)
+  navion_add_hls_kernel(NAME be_step TOP navion_be_step_top
+    SOURCES ${PROJECT_SOURCE_DIR}/hls/tops/be_step_top.cpp INCLUDES ${PROJECT_SOURCE_DIR}/hls/tops LIBS navion_kernels)
+  if(be_step_RTL_AVAILABLE AND EXISTS ${PROJECT_SOURCE_DIR}/golden/be/CMakeLists.txt)
+    navion_add_gtest(NAME hls_be_step_cosim_test SOURCES step_cosim_test.cpp
+      LIBS be_step_csim be_step_rtl navion_top_be_track_store navion_golden_be LABELS cosim)
+    target_include_directories(hls_be_step_cosim_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+      ${PROJECT_SOURCE_DIR}/golden/be/tests)
+  endif()
+endif()
