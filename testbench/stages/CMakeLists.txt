@@ -34,7 +34,8 @@ target_include_directories(navion_stages PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 target_link_libraries(navion_stages PUBLIC navion_golden_vio navion_golden_vfe
   PRIVATE navion_top_lk_track navion_top_frame_compress navion_top_undistort_rectify
           navion_top_stereo_match navion_top_shi_tomasi_grid navion_top_ransac opencv_core
-          navion_top_ife_preintegration navion_top_be_backend navion_top_be_solver navion_top_be_track_store)
+          navion_top_ife_preintegration navion_top_be_backend navion_top_be_solver navion_top_be_step
+          navion_top_be_track_store)
 target_compile_features(navion_stages PUBLIC cxx_std_20)
 
 set(NAVION_STAGES_RTL_GV OFF)
@@ -74,6 +75,24 @@ if(NAVION_RTL_STAGES AND TARGET ife_preint_rtl)
   target_compile_definitions(navion_stages PRIVATE NAVION_STAGES_RTL_IFE=1)
   set(NAVION_STAGES_RTL_IFE ON)
 endif()
+# be=rtl: the BE tops' Verilated models of hls/tests/be (linearization and
+# marginalization with -DNAVION_BE_WINDOW_RTL=ON; step, retract, predict
+# whenever models are built), linked when all five exist.
+set(NAVION_STAGES_RTL_BE OFF)
+set(_be_models be_linearize_rtl be_step_rtl be_retract_rtl be_marginalize_rtl be_predict_rtl)
+set(_have_be ON)
+foreach(t ${_be_models})
+  if(NOT TARGET ${t})
+    set(_have_be OFF)
+  endif()
+endforeach()
+if(_have_be)
+  target_sources(navion_stages PRIVATE src/be_rtl.cpp)
+  target_link_libraries(navion_stages PRIVATE ${_be_models})
+  target_compile_definitions(navion_stages PRIVATE NAVION_STAGES_RTL_BE=1)
+  set(NAVION_STAGES_RTL_BE ON)
+endif()
+set(NAVION_STAGES_RTL_BE ${NAVION_STAGES_RTL_BE} PARENT_SCOPE)
 set(NAVION_STAGES_RTL_IFE ${NAVION_STAGES_RTL_IFE} PARENT_SCOPE)
 set(NAVION_STAGES_RTL_GV ${NAVION_STAGES_RTL_GV} PARENT_SCOPE)
 set(NAVION_STAGES_RTL_FULL ${NAVION_STAGES_RTL_FULL} PARENT_SCOPE)

@@ -43,6 +43,13 @@ target_include_directories(navion_be_stages_test PRIVATE ${PROJECT_SOURCE_DIR}/t
 target_link_libraries(navion_be_stages_test PRIVATE navion_top_be_backend navion_top_ife_preintegration)
 navion_add_gtest(NAME navion_be_stages_e2e_test SOURCES be_stages_e2e_test.cpp
   LIBS navion_stages navion_synth LABELS e2e TIMEOUT 300)
+if(NAVION_STAGES_RTL_BE)
+  target_compile_definitions(navion_be_stages_test PRIVATE NAVION_STAGES_RTL_BE=1)
+  # be=rtl against be=csim on a few keyframes (the Verilated window tops:
+  # only with -DNAVION_BE_WINDOW_RTL=ON, not in CI).
+  navion_add_gtest(NAME navion_be_rtl_e2e_test SOURCES be_rtl_e2e_test.cpp
+    LIBS navion_stages navion_synth LABELS cosim TIMEOUT 1800)
+endif()
 if(NAVION_STAGES_RTL_IFE)
   navion_add_gtest(NAME navion_ife_stage_cosim_test SOURCES ife_stage_cosim_test.cpp
     LIBS navion_stages LABELS cosim TIMEOUT 600)

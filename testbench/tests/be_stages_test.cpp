@@ -302,13 +302,21 @@ TEST(BackEndSelection, ConfigAndErrors) {
   golden::vio::StageSelection s;
   EXPECT_THROW(s.set("be", "fpga"), std::invalid_argument);
   s.set_from_assignment("be=rtl");
+#if defined(NAVION_STAGES_RTL_BE)
+  EXPECT_TRUE(stages::available("be", "rtl"));
+  EXPECT_TRUE(stages::make_pipeline_stages(s).be) << "an rtl factory for be";
+#else
   EXPECT_FALSE(stages::available("be", "rtl"));
   try {
     stages::make_pipeline_stages(s);
     FAIL() << "be=rtl accepted";
   } catch (const stages::StageError& e) {
-    EXPECT_NE(std::string(e.what()).find("stage be=rtl: not available"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("stage be=rtl: this navion was built without the BE tops' RTL models"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("-DNAVION_BE_WINDOW_RTL=ON"), std::string::npos) << e.what();
   }
+#endif
   EXPECT_TRUE(stages::available("be", "csim"));
   EXPECT_TRUE(stages::available("ife", "csim"));
 }

@@ -60,10 +60,16 @@ TEST_F(RunStagesCli, UnknownStageValueOrFormIsRefused) {
   const Result d = navion(common() + " --vfe fpga");
   EXPECT_NE(d.status, 0);
   EXPECT_NE(d.output.find("--vfe"), std::string::npos) << d.output;
-  const Result e = navion(common() + " --stage be=rtl");
-  EXPECT_NE(e.status, 0);
-  EXPECT_NE(e.output.find("stage be=rtl: not available"), std::string::npos)
-      << e.output;
+  // be=rtl runs (minutes of Verilated simulation) when its models are built
+  // in; without them it is refused with how to build them.
+  if (!navion::stages::available("be", "rtl")) {
+    const Result e = navion(common() + " --stage be=rtl");
+    EXPECT_NE(e.status, 0);
+    EXPECT_NE(e.output.find("stage be=rtl: this navion was built without the BE tops' RTL models; reconfigure "
+                            "with -DNAVION_BE_WINDOW_RTL=ON"),
+              std::string::npos)
+        << e.output;
+  }
 }
 
 TEST_F(RunStagesCli, RtlWithoutTheModelsSaysHowToBuildThem) {

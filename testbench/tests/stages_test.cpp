@@ -121,13 +121,20 @@ TEST(StageRegistry, AvailabilityAndErrors) {
   for (const char* s : StageSelection::kVfeStages) EXPECT_TRUE(stages::available(s, "csim")) << s;
   EXPECT_TRUE(stages::available("be", "csim"));
   EXPECT_TRUE(stages::available("ife", "csim"));
-  EXPECT_FALSE(stages::available("be", "rtl"));
 
   StageSelection s;
   EXPECT_FALSE(stages::make_vfe_stages(s)) << "all golden: no factory";
   s.be = "rtl";
-  const std::string be = error_of<stages::StageError>([&] { stages::make_vfe_stages(s); });
-  EXPECT_NE(be.find("stage be=rtl: not available"), std::string::npos) << be;
+  if (stages::available("be", "rtl")) {
+    EXPECT_NO_THROW(stages::make_vfe_stages(s));
+    EXPECT_TRUE(stages::make_pipeline_stages(s).be);
+  } else {
+    const std::string be = error_of<stages::StageError>([&] { stages::make_vfe_stages(s); });
+    EXPECT_NE(be.find("stage be=rtl: this navion was built without the BE tops' RTL models; reconfigure with "
+                      "-DNAVION_BE_WINDOW_RTL=ON"),
+              std::string::npos)
+        << be;
+  }
 
   StageSelection r;
   r.ft = "rtl";

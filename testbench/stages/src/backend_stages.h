@@ -7,7 +7,9 @@
 //              (every matrix row-major; exact copies)
 //   camera     golden::be::VisionCamera -> kernels::be::vision_camera
 //   params     golden::be::BeParams + the preintegration's ImuParams ->
-//              kernels::be::be_params; ImuParams -> kernels::ife::imu_params
+//              kernels::be::be_params; BeParams' solver and step-control
+//              fields -> kernels::be::step_params; ImuParams ->
+//              kernels::ife::imu_params
 //              (max_gap as llround(max_gap 1e9) ns)
 //   samples    IMU samples in double -> float (the IFE top's input width)
 #pragma once
@@ -15,6 +17,7 @@
 #include <memory>
 
 #include "be_backend_top.h"
+#include "be_step_top.h"
 #include "ife_preintegration_top.h"
 #include "navion/golden/be/stage.h"
 #include "navion/golden/ife/stage.h"
@@ -26,6 +29,8 @@ std::unique_ptr<golden::ife::PreintegrationStage> make_ife_csim(const golden::if
 std::unique_ptr<golden::ife::PreintegrationStage> make_ife_rtl(const golden::ife::ImuParams& p);
 std::unique_ptr<golden::be::BackEnd> make_be_csim(const golden::be::BeParams& p, const golden::be::VisionCamera& c,
                                                   bool stereo);
+std::unique_ptr<golden::be::BackEnd> make_be_rtl(const golden::be::BeParams& p, const golden::be::VisionCamera& c,
+                                                 bool stereo);
 
 tops::be_state to_kernel(const golden::be::KeyframeState& s);
 golden::be::KeyframeState from_kernel(const tops::be_state& k, std::int64_t t_ns);
@@ -36,6 +41,7 @@ tops::be_camera to_kernel(const golden::be::VisionCamera& c);
 // preintegration: to_kernel_imu).
 tops::be_params to_kernel(const golden::be::BeParams& p, bool stereo);
 void to_kernel_imu(const golden::ife::ImuParams& imu, tops::be_params& k);
+tops::be_step_params to_kernel_step(const golden::be::BeParams& p);
 tops::ife_params to_kernel(const golden::ife::ImuParams& p);
 
 }  // namespace navion::stages

@@ -79,6 +79,19 @@ tops::be_params to_kernel(const golden::be::BeParams& p, bool stereo) {
   return k;
 }
 
+tops::be_step_params to_kernel_step(const golden::be::BeParams& p) {
+  tops::be_step_params k{};
+  k.pivot_floor = p.pivot_floor;
+  k.condition_limit = p.condition_limit;
+  k.damping_initial = p.damping_initial;
+  k.damping_factor = p.damping_factor;
+  k.damping_retries = p.damping_retries;
+  k.max_step_rotation = p.max_step_rotation;
+  k.max_step_position = p.max_step_position;
+  k.step_tolerance = p.step_tolerance;
+  return k;
+}
+
 void to_kernel_imu(const golden::ife::ImuParams& imu, tops::be_params& k) {
   k.gyro_random_walk = imu.gyro_random_walk;
   k.accel_random_walk = imu.accel_random_walk;

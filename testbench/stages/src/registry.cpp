@@ -1,7 +1,8 @@
 // The stage registry: which (stage, implementation) pairs this program has,
 // and the factory that builds the selected ones. NAVION_STAGES_RTL_GV and
-// NAVION_STAGES_RTL_FULL are set by testbench/stages/CMakeLists.txt when the
-// Verilated models are linked in.
+// NAVION_STAGES_RTL_FULL (and NAVION_STAGES_RTL_IFE, NAVION_STAGES_RTL_BE) are
+// set by testbench/stages/CMakeLists.txt when the Verilated models are linked
+// in.
 #include <sstream>
 
 #include "backend_stages.h"
@@ -25,6 +26,11 @@ constexpr bool kRtlGv = false;
 constexpr bool kRtlIfe = true;
 #else
 constexpr bool kRtlIfe = false;
+#endif
+#if defined(NAVION_STAGES_RTL_BE)
+constexpr bool kRtlBe = true;
+#else
+constexpr bool kRtlBe = false;
 #endif
 
 bool is_vfe(const std::string& s) {
@@ -59,7 +65,7 @@ const std::uint8_t* raster(const cv::Mat& img8, cv::Mat& scratch) {
 bool available(const std::string& stage, const std::string& impl) {
   if (impl == "golden") return is_vfe(stage) || stage == "ife" || stage == "be";
   if (stage == "ife") return impl == "csim" || (impl == "rtl" && kRtlIfe);
-  if (stage == "be") return impl == "csim";  // the BE tops have no RTL yet
+  if (stage == "be") return impl == "csim" || (impl == "rtl" && kRtlBe);
   if (!is_vfe(stage)) return false;
   if (impl == "csim") return true;
   if (impl == "rtl") return stage == "gv" ? kRtlGv : kRtlFull;
@@ -90,7 +96,8 @@ golden::vfe::StageFactory make_vfe_stages(const golden::vio::StageSelection& sel
     if (available(stage, impl)) return;
     if (std::string(stage) == "be")
       throw StageError(std::string("stage be=") + impl +
-                       ": not available (the BE tops have no RTL yet; be is golden or csim)");
+                       ": this navion was built without the BE tops' RTL models; reconfigure with "
+                       "-DNAVION_BE_WINDOW_RTL=ON (clang, without NAVION_SANITIZE)");
     if (std::string(stage) == "ife")
       throw StageError(std::string("stage ife=") + impl +
                        ": this navion was built without the IFE's RTL model; reconfigure with "
@@ -136,6 +143,7 @@ golden::vio::PipelineStages make_pipeline_stages(const golden::vio::StageSelecti
   if (sel.ife == "csim") s.ife = make_ife_csim;
   if (sel.ife == "rtl") s.ife = make_ife_rtl;
   if (sel.be == "csim") s.be = make_be_csim;
+  if (sel.be == "rtl") s.be = make_be_rtl;
   return s;
 }
 

@@ -2,12 +2,13 @@
 // off, a sanitizer build or a compiler other than clang): asking for an RTL
 // stage is an error that says how to get one. The registry refuses such a
 // selection before these are reached.
+#include "backend_stages.h"
 #include "kernel_stages.h"
 
 namespace navion::stages {
 
 namespace {
-[[noreturn]] void absent(const char* stage) {
+[[noreturn, maybe_unused]] void absent(const char* stage) {
   throw StageError(std::string("stage ") + stage +
                    "=rtl: this navion was built without RTL stages; reconfigure with "
                    "-DNAVION_RTL_STAGES=ON (clang, without NAVION_SANITIZE)");
@@ -25,6 +26,13 @@ std::unique_ptr<golden::vfe::RectifyStage> make_ur_rtl(const StageContext&,
 std::unique_ptr<golden::vfe::MatchStage> make_sm_rtl(const StageContext&,
                                                      std::shared_ptr<FrameCompressor>) {
   absent("sm");
+}
+#endif
+#if !defined(NAVION_STAGES_RTL_BE)
+std::unique_ptr<golden::be::BackEnd> make_be_rtl(const golden::be::BeParams&, const golden::be::VisionCamera&, bool) {
+  throw StageError(
+      "stage be=rtl: this navion was built without the BE tops' RTL models; reconfigure with "
+      "-DNAVION_BE_WINDOW_RTL=ON (clang, without NAVION_SANITIZE)");
 }
 #endif
 #if !defined(NAVION_STAGES_RTL_GV)

@@ -11,9 +11,11 @@
 // of the frame buffers that the csim/rtl UR and SM read (FT's kernel
 // compresses level 0 of its pyramid itself), ife (the IFE preintegration
 // top: golden, csim, rtl with the IFE's Verilated model) and be (the BE tops:
-// golden, csim; no RTL yet).
+// golden, csim, rtl with the BE tops' Verilated models, built with
+// -DNAVION_BE_WINDOW_RTL=ON).
 #pragma once
 
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -48,5 +50,24 @@ golden::vio::PipelineStages make_pipeline_stages(const golden::vio::StageSelecti
 
 // True when every stage of the selection is golden (no factory needed).
 bool all_golden(const golden::vio::StageSelection& selection);
+
+// RTL clock cycles of one keyframe of the back end (be=rtl), by top; zero
+// for be=csim. The stage's stats() hold their sum over the run (cycles) and
+// the largest keyframe's (max_cycles).
+struct BeCycles {
+  std::uint64_t linearize = 0, step = 0, retract = 0, marginalize = 0, predict = 0;
+  std::uint64_t total() const { return linearize + step + retract + marginalize + predict; }
+};
+class BeCycleSource {
+ public:
+  virtual ~BeCycleSource() = default;
+  virtual const BeCycles& cycles() const = 0;  // of the latest keyframe
+};
+// The latest keyframe's cycles of a be=csim / be=rtl back end; null for
+// golden's.
+inline const BeCycles* be_cycles(const golden::be::BackEnd& be) {
+  const auto* s = dynamic_cast<const BeCycleSource*>(&be);
+  return s ? &s->cycles() : nullptr;
+}
 
 }  // namespace navion::stages
