@@ -66,8 +66,11 @@ TEST(BeRtlE2e, StereoStatesBitExactWithCsim) {
   o.duration_s = 2.0;
   o.seed = 3;
   synth::Generator(o).write(dir);
-  const dataset::Sequence seq = dataset::read_sequence(dir);
-  std::filesystem::remove_all(dir);
+  const dataset::Sequence seq = dataset::read_sequence(dir);  // frames are read from dir during the runs
+  struct Cleanup {
+    std::filesystem::path d;
+    ~Cleanup() { std::filesystem::remove_all(d); }
+  } cleanup{dir};
 
   golden::vio::VioConfig cfg;
   cfg.vfe.keyframe.stereo = true;
