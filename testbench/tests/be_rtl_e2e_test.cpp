@@ -1,9 +1,10 @@
 // End to end with the back end's tops as RTL (--stage be=rtl: the Verilated
 // models of the linearization, step, retraction, marginalization and
 // prediction tops) against the same back end in C simulation (be=csim): a
-// short synthetic sequence (easy preset, seed 3, the first seconds: a few
-// keyframes, since a keyframe of the Verilated linearization at a full
-// window costs minutes) through the VIO, stereo. Every keyframe pose and
+// short synthetic sequence (easy preset, seed 3, 2 s: 8 keyframes, since a
+// keyframe of the Verilated linearization at a full window costs minutes)
+// through the VIO, stereo, with a window of 4 keyframes (so the
+// marginalization top runs). Every keyframe pose and
 // every tracking pose must be bit-identical, with the same keyframes, resets
 // and vision factors; the RTL cycles of every keyframe are printed, split by
 // top (the stage's stats must hold their sum).
@@ -23,6 +24,10 @@ namespace {
 
 using namespace navion;
 namespace gb = golden::be;
+
+// A short window: the marginalization top runs within a few keyframes, and
+// the linearization of a small window takes seconds, not minutes.
+constexpr int kHorizon = 4;
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
@@ -44,7 +49,12 @@ class Recorder final : public gb::BackEnd {
     const gb::KeyframeReport& r = in_->add_keyframe(t, pim, f);
     stats_ = in_->stats();
     const stages::BeCycles* c = stages::be_cycles(*in_);
-    if (c) log_->push_back(*c);
+    if (c) {
+      log_->push_back(*c);
+      std::printf("  keyframe %zu (window %d): %llu cycles\n", log_->size(), r.window,
+                  static_cast<unsigned long long>(c->total()));
+      std::fflush(stdout);
+    }
     return r;
   }
   const gb::KeyframeState& latest() const override { return in_->latest(); }
@@ -74,6 +84,7 @@ TEST(BeRtlE2e, StereoStatesBitExactWithCsim) {
 
   golden::vio::VioConfig cfg;
   cfg.vfe.keyframe.stereo = true;
+  cfg.be.horizon = kHorizon;  // marginalization from the fifth keyframe on
   golden::vio::VioConfig cc = cfg, rc = cfg;
   cc.stages.set_from_assignment("be=csim");
   rc.stages.set_from_assignment("be=rtl");
@@ -92,27 +103,35 @@ TEST(BeRtlE2e, StereoStatesBitExactWithCsim) {
   EXPECT_EQ(r.be_keyframes, c.be_keyframes);
   EXPECT_EQ(r.resets, c.resets);
   EXPECT_EQ(r.vision_factors, c.vision_factors);
-  ASSERT_EQ(r.keyframes.size(), c.keyframes.size());
+  // Every word of every pose (position and quaternion) of the causal
+  // keyframes, the smoothed keyframes (the window's states when they left
+  // it) and the tracking-rate poses.
   int bad = 0;
-  for (std::size_t i = 0; i < c.keyframes.size(); ++i) {
-    ASSERT_EQ(r.keyframes[i].t_ns, c.keyframes[i].t_ns) << "keyframe " << i;
-    for (int k = 0; k < 3; ++k) bad += !same_bits(r.keyframes[i].p[k], c.keyframes[i].p[k]);
-    bad += !same_bits(r.keyframes[i].q.w(), c.keyframes[i].q.w()) + !same_bits(r.keyframes[i].q.x(), c.keyframes[i].q.x()) +
-           !same_bits(r.keyframes[i].q.y(), c.keyframes[i].q.y()) + !same_bits(r.keyframes[i].q.z(), c.keyframes[i].q.z());
-    if (bad)
-      std::printf("keyframe %zu: rtl p (%.17g %.17g %.17g) csim (%.17g %.17g %.17g)\n", i, r.keyframes[i].p[0],
-                  r.keyframes[i].p[1], r.keyframes[i].p[2], c.keyframes[i].p[0], c.keyframes[i].p[1],
-                  c.keyframes[i].p[2]);
-  }
-  ASSERT_EQ(r.tracking.size(), c.tracking.size());
-  for (std::size_t i = 0; i < c.tracking.size(); ++i)
-    for (int k = 0; k < 3; ++k) bad += !same_bits(r.tracking[i].p[k], c.tracking[i].p[k]);
+  const auto compare = [&](const char* what, const eval::Trajectory& rt, const eval::Trajectory& ct) {
+    ASSERT_EQ(rt.size(), ct.size()) << what;
+    for (std::size_t i = 0; i < ct.size(); ++i) {
+      ASSERT_EQ(rt[i].t_ns, ct[i].t_ns) << what << " " << i;
+      const double wr[7] = {rt[i].p[0], rt[i].p[1], rt[i].p[2], rt[i].q.w(), rt[i].q.x(), rt[i].q.y(), rt[i].q.z()};
+      const double wc[7] = {ct[i].p[0], ct[i].p[1], ct[i].p[2], ct[i].q.w(), ct[i].q.x(), ct[i].q.y(), ct[i].q.z()};
+      int b = 0;
+      for (int k = 0; k < 7; ++k) b += !same_bits(wr[k], wc[k]);
+      if (b && bad < 4)
+        std::printf("%s %zu: rtl p (%.17g %.17g %.17g) csim (%.17g %.17g %.17g)\n", what, i, wr[0], wr[1], wr[2], wc[0],
+                    wc[1], wc[2]);
+      bad += b;
+    }
+  };
+  compare("keyframe", r.keyframes, c.keyframes);
+  compare("smoothed keyframe", r.smoothed_keyframes, c.smoothed_keyframes);
+  compare("tracking", r.tracking, c.tracking);
+  std::printf("compared %zu keyframe, %zu smoothed keyframe and %zu tracking poses\n", c.keyframes.size(),
+              c.smoothed_keyframes.size(), c.tracking.size());
   EXPECT_EQ(bad, 0) << bad << " pose words differ between be=rtl and be=csim";
 
   ASSERT_EQ(cycles.size(), r.be_keyframes);
-  std::uint64_t sum = 0, most = 0;
-  std::printf("be=rtl, %zu keyframes (stereo, easy, seed 3, %.1f s): RTL cycles per keyframe\n", cycles.size(),
-              o.duration_s);
+  std::uint64_t sum = 0, most = 0, marginalized = 0;
+  std::printf("be=rtl, %zu keyframes (stereo, easy, seed 3, %.1f s, horizon %d): RTL cycles per keyframe\n",
+              cycles.size(), o.duration_s, kHorizon);
   std::printf("  kf  linearize       step    retract  marginalize  predict      total\n");
   for (std::size_t i = 0; i < cycles.size(); ++i) {
     const stages::BeCycles& k = cycles[i];
@@ -122,9 +141,11 @@ TEST(BeRtlE2e, StereoStatesBitExactWithCsim) {
                 static_cast<unsigned long long>(k.total()));
     EXPECT_GT(k.linearize, 0u);
     EXPECT_GT(k.step, 0u);
+    marginalized += k.marginalize > 0;
     sum += k.total();
     most = std::max(most, k.total());
   }
+  EXPECT_GT(marginalized, 0u) << "the marginalization top must run";
   EXPECT_EQ(r.be_stage.implementation, "rtl");
   EXPECT_EQ(r.be_stage.cycles, sum);
   EXPECT_EQ(r.be_stage.max_cycles, most);

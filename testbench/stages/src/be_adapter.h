@@ -33,9 +33,15 @@
 // of the costliest keyframe; cycles() the split of the last keyframe.
 #pragma once
 
-#include <cmath>
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <deque>
 #include <map>
+#include <memory>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "backend_stages.h"
 #include "navion/golden/be/cpu_timer.h"
