@@ -69,46 +69,65 @@ bool ldlt_solve3(const T A[9], const T b[3], T x[3]) {
   return true;
 }
 
-// Cyclic Jacobi: A (symmetric, overwritten) -> diag(w) = V^T A V.
+// One Jacobi rotation of A (symmetric, M x M) zeroing A(p, q), applied to V.
+template <class T, int M>
+NAVION_INLINE void jacobi_rotate(T* A, T* V, int p, int q) {
+  const T apq = A[p * M + q];
+  if (apq == T(0.0)) return;
+  const T tau = (A[q * M + q] - A[p * M + p]) / (T(2.0) * apq);
+  const T at = tau < T(0.0) ? -tau : tau;
+  T t = T(1.0) / (at + ksqrt(T(1.0) + tau * tau));
+  if (tau < T(0.0)) t = -t;
+  const T c = T(1.0) / ksqrt(T(1.0) + t * t), s = t * c;
+  NAVION_UNROLL_FULL
+  for (int k = 0; k < M; ++k) {
+    const T akp = A[k * M + p], akq = A[k * M + q];
+    A[k * M + p] = c * akp - s * akq;
+    A[k * M + q] = s * akp + c * akq;
+  }
+  NAVION_UNROLL_FULL
+  for (int k = 0; k < M; ++k) {
+    const T apk = A[p * M + k], aqk = A[q * M + k];
+    A[p * M + k] = c * apk - s * aqk;
+    A[q * M + k] = s * apk + c * aqk;
+  }
+  NAVION_UNROLL_FULL
+  for (int k = 0; k < M; ++k) {
+    const T vkp = V[k * M + p], vkq = V[k * M + q];
+    V[k * M + p] = c * vkp - s * vkq;
+    V[k * M + q] = s * vkp + c * vkq;
+  }
+}
+
+// Cyclic Jacobi: A (symmetric, overwritten) -> diag(w) = V^T A V. For
+// M = 3 (the landmark's information) the sweep's three rotations are
+// written out, so that A and V stay in registers.
 template <class T, int M, int SWEEPS>
 void jacobi_eigen(T* A, T* V, T* w) {
+  NAVION_UNROLL_FULL
   for (int k = 0; k < M * M; ++k) V[k] = T((k % (M + 1) == 0) ? 1.0 : 0.0);
 jacobi_sweeps:
   for (int sweep = 0; sweep < SWEEPS; ++sweep) {
     // Converged when the off-diagonal mass is below (1e-18)^2 of the
     // diagonal's: further rotations change nothing at double precision.
     T off = T(0.0), diag = T(0.0);
+    NAVION_UNROLL_FULL
     for (int p = 0; p < M; ++p) {
       diag = diag + A[p * M + p] * A[p * M + p];
+      NAVION_UNROLL_FULL
       for (int q = p + 1; q < M; ++q) off = off + A[p * M + q] * A[p * M + q];
     }
     if (!(off > T(1e-36) * diag)) break;
-    for (int p = 0; p < M; ++p)
-      for (int q = p + 1; q < M; ++q) {
-        const T apq = A[p * M + q];
-        if (apq == T(0.0)) continue;
-        const T tau = (A[q * M + q] - A[p * M + p]) / (T(2.0) * apq);
-        const T at = tau < T(0.0) ? -tau : tau;
-        T t = T(1.0) / (at + ksqrt(T(1.0) + tau * tau));
-        if (tau < T(0.0)) t = -t;
-        const T c = T(1.0) / ksqrt(T(1.0) + t * t), s = t * c;
-        for (int k = 0; k < M; ++k) {
-          const T akp = A[k * M + p], akq = A[k * M + q];
-          A[k * M + p] = c * akp - s * akq;
-          A[k * M + q] = s * akp + c * akq;
-        }
-        for (int k = 0; k < M; ++k) {
-          const T apk = A[p * M + k], aqk = A[q * M + k];
-          A[p * M + k] = c * apk - s * aqk;
-          A[q * M + k] = s * apk + c * aqk;
-        }
-        for (int k = 0; k < M; ++k) {
-          const T vkp = V[k * M + p], vkq = V[k * M + q];
-          V[k * M + p] = c * vkp - s * vkq;
-          V[k * M + q] = s * vkp + c * vkq;
-        }
-      }
+    if constexpr (M == 3) {
+      jacobi_rotate<T, M>(A, V, 0, 1);
+      jacobi_rotate<T, M>(A, V, 0, 2);
+      jacobi_rotate<T, M>(A, V, 1, 2);
+    } else {
+      for (int p = 0; p < M; ++p)
+        for (int q = p + 1; q < M; ++q) jacobi_rotate<T, M>(A, V, p, q);
+    }
   }
+  NAVION_UNROLL_FULL
   for (int k = 0; k < M; ++k) w[k] = A[k * M + k];
 }
 

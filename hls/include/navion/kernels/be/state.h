@@ -22,6 +22,7 @@ struct kf_state {
 template <class T>
 NAVION_INLINE so3k::m3<T> rot(const kf_state<T>& x) {
   so3k::m3<T> R;
+  NAVION_UNROLL_FULL
   for (int k = 0; k < 9; ++k) R.a[k] = x.R[k];
   return R;
 }
@@ -35,7 +36,9 @@ template <class T>
 void retract_state(kf_state<T>& x, const T* dx) {
   const so3k::m3<T> R = so3k::mul(rot(x), so3k::Exp(vec3(dx + kRot)));
   const so3k::m3<T> Rn = so3k::to_matrix(so3k::normalized(so3k::to_quaternion(R)));
+  NAVION_UNROLL_FULL
   for (int k = 0; k < 9; ++k) x.R[k] = Rn.a[k];
+  NAVION_UNROLL_FULL
   for (int k = 0; k < 3; ++k) {
     x.p[k] = x.p[k] + dx[kPos + k];
     x.v[k] = x.v[k] + dx[kVel + k];
@@ -48,6 +51,7 @@ void retract_state(kf_state<T>& x, const T* dx) {
 template <class T>
 void local_coordinates(const kf_state<T>& a, const kf_state<T>& b, T* d) {
   const so3k::v3<T> l = so3k::Log(so3k::mul_tn(rot(a), rot(b)));
+  NAVION_UNROLL_FULL
   for (int k = 0; k < 3; ++k) {
     d[kRot + k] = l.a[k];
     d[kPos + k] = b.p[k] - a.p[k];

@@ -75,6 +75,7 @@ using so3k::v3;
 template <class T>
 NAVION_INLINE m3<T> Rcb(const vision_camera& c) {
   m3<T> R;
+  NAVION_UNROLL_FULL
   for (int k = 0; k < 9; ++k) R.a[k] = T(c.R_c_b[k]);
   return R;
 }
@@ -82,9 +83,11 @@ NAVION_INLINE m3<T> Rcb(const vision_camera& c) {
 template <class T>
 NAVION_INLINE v3<T> to_camera(const vision_camera& cam, const kf_state<T>& x, const T p[3]) {
   v3<T> d;
+  NAVION_UNROLL_FULL
   for (int k = 0; k < 3; ++k) d.a[k] = p[k] - x.p[k];
   const v3<T> pb = so3k::mulv_t(rot(x), d);
   v3<T> c = so3k::mulv(Rcb<T>(cam), pb);
+  NAVION_UNROLL_FULL
   for (int k = 0; k < 3; ++k) c.a[k] = c.a[k] + T(cam.t_c_b[k]);
   return c;
 }
@@ -106,14 +109,17 @@ template <class T>
 v3<T> linearize_observation(const vision_camera& cam, const kf_state<T>& x, const T p[3], const vision_obs<T>& m,
                             T F[18], T E[9]) {
   v3<T> d;
+  NAVION_UNROLL_FULL
   for (int k = 0; k < 3; ++k) d.a[k] = p[k] - x.p[k];
   const m3<T> R = rot(x);
   const v3<T> pb = so3k::mulv_t(R, d);
   v3<T> c = so3k::mulv(Rcb<T>(cam), pb);
+  NAVION_UNROLL_FULL
   for (int k = 0; k < 3; ++k) c.a[k] = c.a[k] + T(cam.t_c_b[k]);
   const T iz = T(1.0) / c.a[2];
   const T f = T(cam.f);
   m3<T> P;
+  NAVION_UNROLL_FULL
   for (int k = 0; k < 9; ++k) P.a[k] = T(0.0);
   P(0, 0) = f * iz;
   P(0, 2) = -f * c.a[0] * iz * iz;
@@ -126,7 +132,9 @@ v3<T> linearize_observation(const vision_camera& cam, const kf_state<T>& x, cons
   const m3<T> PR = so3k::mul(P, Rcb<T>(cam));
   const m3<T> F0 = so3k::mul(PR, so3k::hat(pb));
   const m3<T> Em = so3k::mul_nt(PR, R);  // PR R^T
+  NAVION_UNROLL_FULL
   for (int a = 0; a < 3; ++a)
+    NAVION_UNROLL_FULL
     for (int b = 0; b < 3; ++b) {
       F[a * 6 + b] = F0(a, b);
       F[a * 6 + 3 + b] = -Em(a, b);
@@ -156,12 +164,16 @@ bool refine(const vision_camera& cam, const vision_params& prm, const kf_state<T
 refine_iterations:
   for (int it = 0; it < prm.triangulation_iterations; ++it) {
     T A[9], b[3];
+    NAVION_UNROLL_FULL
     for (int k = 0; k < 9; ++k) A[k] = T(0.0);
+    NAVION_UNROLL_FULL
     for (int k = 0; k < 3; ++k) b[k] = T(0.0);
     for (int k = 0; k < n; ++k) {
       if (to_camera(cam, xs[obs[k].slot], p).a[2] <= T(1e-6)) return false;
       const v3<T> r = linearize_observation(cam, xs[obs[k].slot], p, obs[k], F, E);
+      NAVION_UNROLL_FULL
       for (int i = 0; i < 3; ++i) {
+        NAVION_UNROLL_FULL
         for (int j = 0; j < 3; ++j)
           A[i * 3 + j] = A[i * 3 + j] + (E[i] * E[j] + E[3 + i] * E[3 + j] + E[6 + i] * E[6 + j]);
         b[i] = b[i] + (E[i] * r.a[0] + E[3 + i] * r.a[1] + E[6 + i] * r.a[2]);
@@ -169,6 +181,7 @@ refine_iterations:
     }
     T dl[3];
     if (!ldlt_solve3(A, b, dl)) return false;
+    NAVION_UNROLL_FULL
     for (int k = 0; k < 3; ++k) p[k] = p[k] - dl[k];
     if (!finite3(p)) return false;
     const T nd = ksqrt(dl[0] * dl[0] + dl[1] * dl[1] + dl[2] * dl[2]);
@@ -187,6 +200,7 @@ void ray(const vision_camera& cam, const kf_state<T>& x, const vision_obs<T>& m,
   const v3<T> dc{{(m.z[0] - T(cam.cx)) / f, (m.z[1] - T(cam.cy)) / f, T(1.0)}};
   const v3<T> dw = so3k::mulv(Rwc, dc);
   const T nn = norm3(dw);
+  NAVION_UNROLL_FULL
   for (int k = 0; k < 3; ++k) {
     o[k] = x.p[k] - t.a[k];
     d[k] = dw.a[k] / nn;
@@ -199,16 +213,22 @@ template <class T, int AGE>
 bool midpoint(const vision_camera& cam, const kf_state<T>* xs, const vision_obs<T> obs[AGE], int n, T cos_min_parallax,
               T p[3]) {
   T A[9], b[3], o[AGE][3], d[AGE][3];
+  NAVION_UNROLL_FULL
   for (int k = 0; k < 9; ++k) A[k] = T(0.0);
+  NAVION_UNROLL_FULL
   for (int k = 0; k < 3; ++k) b[k] = T(0.0);
   T min_cos = T(1.0);
 midpoint_rays:
   for (int k = 0; k < n; ++k) {
     ray(cam, xs[obs[k].slot], obs[k], o[k], d[k]);
     T Pm[9];
+    NAVION_UNROLL_FULL
     for (int i = 0; i < 3; ++i)
+      NAVION_UNROLL_FULL
       for (int j = 0; j < 3; ++j) Pm[i * 3 + j] = T(i == j ? 1.0 : 0.0) - d[k][i] * d[k][j];
+    NAVION_UNROLL_FULL
     for (int i = 0; i < 9; ++i) A[i] = A[i] + Pm[i];
+    NAVION_UNROLL_FULL
     for (int i = 0; i < 3; ++i) b[i] = b[i] + (Pm[i * 3] * o[k][0] + Pm[i * 3 + 1] * o[k][1] + Pm[i * 3 + 2] * o[k][2]);
     for (int l = 0; l < k; ++l) {
       const T c = d[k][0] * d[l][0] + d[k][1] * d[l][1] + d[k][2] * d[l][2];
@@ -227,8 +247,11 @@ midpoint_rays:
 // Triangulates, checks and eliminates one landmark. obs[k] is the k-th
 // observation (oldest first).
 template <class T, int AGE>
-void vision_linearize(const vision_camera& cam, const vision_params& prm, const kf_state<T>* xs,
+void vision_linearize(const vision_camera& cam_in, const vision_params& prm_in, const kf_state<T>* xs,
                       const vision_obs<T> obs[AGE], int n, landmark_lin<T, AGE>& out) {
+  // The camera and the parameters in registers: every observation uses them.
+  const vision_camera cam = cam_in;
+  const vision_params prm = prm_in;
   out.n = n;
   out.cost = T(0.0);
   out.max_error_px = T(0.0);
@@ -247,10 +270,12 @@ void vision_linearize(const vision_camera& cam, const vision_params& prm, const 
       const T f = T(cam.f);
       const T Z = f * T(cam.baseline) / dsp;
       so3k::v3<T> pc{{(m.z[0] - T(cam.cx)) * Z / f, (m.z[1] - T(cam.cy)) * Z / f, Z}};
+      NAVION_UNROLL_FULL
       for (int c = 0; c < 3; ++c) pc.a[c] = pc.a[c] - T(cam.t_c_b[c]);
       const so3k::v3<T> pb = so3k::mulv_t(vis::Rcb<T>(cam), pc);
       const kf_state<T>& x = xs[m.slot];
       const so3k::v3<T> pw = so3k::mulv(rot(x), pb);
+      NAVION_UNROLL_FULL
       for (int c = 0; c < 3; ++c) p[c] = pw.a[c] + x.p[c];
       have = true;
     }
@@ -266,6 +291,7 @@ void vision_linearize(const vision_camera& cam, const vision_params& prm, const 
     out.status = kLmDegenerate;
     return;
   }
+  NAVION_UNROLL_FULL
   for (int c = 0; c < 3; ++c) out.p_w[c] = p[c];
 vision_checks:
   for (int k = 0; k < n; ++k) {
@@ -291,12 +317,15 @@ vision_checks:
   const T k_huber = T(prm.huber_pixels) * inv_sigma;
   T F[AGE][18], E[AGE][9], r[AGE][3];
   T A[9], b[3];
+  NAVION_UNROLL_FULL
   for (int k = 0; k < 9; ++k) A[k] = T(0.0);
+  NAVION_UNROLL_FULL
   for (int k = 0; k < 3; ++k) b[k] = T(0.0);
   T chi2 = T(0.0);
 vision_rows:
   for (int k = 0; k < n; ++k) {
     so3k::v3<T> rr = vis::linearize_observation(cam, xs[obs[k].slot], p, obs[k], F[k], E[k]);
+    NAVION_UNROLL_FULL
     for (int c = 0; c < 3; ++c) rr.a[c] = rr.a[c] * inv_sigma;
     const T s = vis::norm3(rr);
     T w = T(1.0);
@@ -308,10 +337,15 @@ vision_rows:
     }
     const T sqw = ksqrt(w);
     const T sw = sqw * inv_sigma;
+    NAVION_UNROLL_FULL
     for (int c = 0; c < 18; ++c) F[k][c] = F[k][c] * sw;
+    NAVION_UNROLL_FULL
     for (int c = 0; c < 9; ++c) E[k][c] = E[k][c] * sw;
+    NAVION_UNROLL_FULL
     for (int c = 0; c < 3; ++c) r[k][c] = sqw * rr.a[c];
+    NAVION_UNROLL_FULL
     for (int i = 0; i < 3; ++i) {
+      NAVION_UNROLL_FULL
       for (int j = 0; j < 3; ++j)
         A[i * 3 + j] = A[i * 3 + j] + (E[k][i] * E[k][j] + E[k][3 + i] * E[k][3 + j] + E[k][6 + i] * E[k][6 + j]);
       b[i] = b[i] + (E[k][i] * r[k][0] + E[k][3 + i] * r[k][1] + E[k][6 + i] * r[k][2]);
@@ -319,6 +353,7 @@ vision_rows:
   }
   // (E^T E)^-1 through its eigen-decomposition.
   T Aw[9], V[9], lam[3];
+  NAVION_UNROLL_FULL
   for (int k = 0; k < 9; ++k) Aw[k] = A[k];
   jacobi_eigen<T, 3, 12>(Aw, V, lam);
   T lmin = lam[0], lmax = lam[0];
@@ -331,22 +366,29 @@ vision_rows:
     return;
   }
   T Ainv[9], Ab[3];
+  NAVION_UNROLL_FULL
   for (int i = 0; i < 3; ++i)
+    NAVION_UNROLL_FULL
     for (int j = 0; j < 3; ++j)
       Ainv[i * 3 + j] = V[i * 3] * V[j * 3] / lam[0] + V[i * 3 + 1] * V[j * 3 + 1] / lam[1] +
                         V[i * 3 + 2] * V[j * 3 + 2] / lam[2];
+  NAVION_UNROLL_FULL
   for (int i = 0; i < 3; ++i) Ab[i] = Ainv[i * 3] * b[0] + Ainv[i * 3 + 1] * b[1] + Ainv[i * 3 + 2] * b[2];
 
   // C_a = F_a^T E_a (6 x 3), CA_a = C_a A^-1.
   T C[AGE][18], CA[AGE][18];
 vision_schur_c:
   for (int k = 0; k < n; ++k)
+    NAVION_UNROLL_FULL
     for (int i = 0; i < 6; ++i) {
+      NAVION_UNROLL_FULL
       for (int j = 0; j < 3; ++j) {
         T s = T(0.0);
+        NAVION_UNROLL_FULL
         for (int t = 0; t < 3; ++t) s = s + F[k][t * 6 + i] * E[k][t * 3 + j];
         C[k][i * 3 + j] = s;
       }
+      NAVION_UNROLL_FULL
       for (int j = 0; j < 3; ++j)
         CA[k][i * 3 + j] = C[k][i * 3] * Ainv[j] + C[k][i * 3 + 1] * Ainv[3 + j] + C[k][i * 3 + 2] * Ainv[6 + j];
     }
@@ -393,8 +435,10 @@ vision_schur_h:
         ++j;
       }
     }
+    NAVION_UNROLL_FULL
     for (int i = 0; i < 6; ++i) {
       T g = T(0.0);
+      NAVION_UNROLL_FULL
       for (int t = 0; t < 3; ++t) g = g + F[a][t * 6 + i] * r[a][t];
       g = g - (C[a][i * 3] * Ab[0] + C[a][i * 3 + 1] * Ab[1] + C[a][i * 3 + 2] * Ab[2]);
       out.e[6 * a + i] = -g;
@@ -430,6 +474,7 @@ vision_scatter:
         }
       }
     }
+    NAVION_UNROLL_FULL
     for (int i = 0; i < 6; ++i) s.e[obs[a].slot * kS + i] = s.e[obs[a].slot * kS + i] + l.e[6 * a + i];
     s.touched[obs[a].slot] = true;
   }

@@ -34,6 +34,7 @@ struct quat {
 template <class T>
 NAVION_INLINE m3<T> identity() {
   m3<T> m;
+  NAVION_UNROLL_FULL
   for (int k = 0; k < 9; ++k) m.a[k] = T((k % 4 == 0) ? 1.0 : 0.0);
   return m;
 }
@@ -41,8 +42,11 @@ NAVION_INLINE m3<T> identity() {
 template <class T>
 NAVION_INLINE m3<T> mul(const m3<T>& A, const m3<T>& B) {
   m3<T> C;
-  for (int r = 0; r < 3; ++r)
+  NAVION_UNROLL_FULL
+  for (int r = 0; r < 3; ++r) {
+    NAVION_UNROLL_FULL
     for (int c = 0; c < 3; ++c) C(r, c) = A(r, 0) * B(0, c) + A(r, 1) * B(1, c) + A(r, 2) * B(2, c);
+  }
   return C;
 }
 
@@ -50,8 +54,11 @@ NAVION_INLINE m3<T> mul(const m3<T>& A, const m3<T>& B) {
 template <class T>
 NAVION_INLINE m3<T> mul_tn(const m3<T>& A, const m3<T>& B) {
   m3<T> C;
-  for (int r = 0; r < 3; ++r)
+  NAVION_UNROLL_FULL
+  for (int r = 0; r < 3; ++r) {
+    NAVION_UNROLL_FULL
     for (int c = 0; c < 3; ++c) C(r, c) = A(0, r) * B(0, c) + A(1, r) * B(1, c) + A(2, r) * B(2, c);
+  }
   return C;
 }
 
@@ -59,14 +66,18 @@ NAVION_INLINE m3<T> mul_tn(const m3<T>& A, const m3<T>& B) {
 template <class T>
 NAVION_INLINE m3<T> mul_nt(const m3<T>& A, const m3<T>& B) {
   m3<T> C;
-  for (int r = 0; r < 3; ++r)
+  NAVION_UNROLL_FULL
+  for (int r = 0; r < 3; ++r) {
+    NAVION_UNROLL_FULL
     for (int c = 0; c < 3; ++c) C(r, c) = A(r, 0) * B(c, 0) + A(r, 1) * B(c, 1) + A(r, 2) * B(c, 2);
+  }
   return C;
 }
 
 template <class T>
 NAVION_INLINE v3<T> mulv(const m3<T>& A, const v3<T>& x) {
   v3<T> y;
+  NAVION_UNROLL_FULL
   for (int r = 0; r < 3; ++r) y.a[r] = A(r, 0) * x.a[0] + A(r, 1) * x.a[1] + A(r, 2) * x.a[2];
   return y;
 }
@@ -75,6 +86,7 @@ NAVION_INLINE v3<T> mulv(const m3<T>& A, const v3<T>& x) {
 template <class T>
 NAVION_INLINE v3<T> mulv_t(const m3<T>& A, const v3<T>& x) {
   v3<T> y;
+  NAVION_UNROLL_FULL
   for (int r = 0; r < 3; ++r) y.a[r] = A(0, r) * x.a[0] + A(1, r) * x.a[1] + A(2, r) * x.a[2];
   return y;
 }
@@ -82,8 +94,11 @@ NAVION_INLINE v3<T> mulv_t(const m3<T>& A, const v3<T>& x) {
 template <class T>
 NAVION_INLINE m3<T> transpose(const m3<T>& A) {
   m3<T> B;
-  for (int r = 0; r < 3; ++r)
+  NAVION_UNROLL_FULL
+  for (int r = 0; r < 3; ++r) {
+    NAVION_UNROLL_FULL
     for (int c = 0; c < 3; ++c) B(r, c) = A(c, r);
+  }
   return B;
 }
 
@@ -107,6 +122,7 @@ NAVION_INLINE m3<T> rodrigues_form(const v3<T>& phi, T a, T b) {
   const m3<T> W = hat(phi);
   const m3<T> W2 = mul(W, W);
   m3<T> R = identity<T>();
+  NAVION_UNROLL_FULL
   for (int k = 0; k < 9; ++k) R.a[k] = R.a[k] + a * W.a[k] + b * W2.a[k];
   return R;
 }
@@ -173,6 +189,7 @@ void exp_and_right_jacobian(const v3<T>& phi, m3<T>& E, m3<T>& J) {
   const T ja = -omc;
   E = identity<T>();
   J = identity<T>();
+  NAVION_UNROLL_FULL
   for (int k = 0; k < 9; ++k) {
     E.a[k] = E.a[k] + ea * W.a[k] + omc * W2.a[k];
     J.a[k] = J.a[k] + ja * W.a[k] + jb * W2.a[k];
