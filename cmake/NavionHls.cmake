@@ -1,7 +1,7 @@
 # navion_add_hls_kernel(NAME <n> TOP <function> SOURCES <files...>
 #                       [INCLUDES <dirs...>] [LIBS <targets...>] [DEFINES <macros...>]
 #                       [CLOCK_NS <ns>] [TRACE] [MODEL_OPT <flag>]
-#                       [VERILATOR_ARGS <args...>])
+#                       [VERILATOR_ARGS <args...>] [RTL_GEN_ARGS <args...>])
 #
 # One kernel source, two libraries a test links side by side:
 #   <n>_csim  the kernel compiled natively (static library);
@@ -21,7 +21,8 @@
 # this model only (default OPT_FAST=-O3 OPT_SLOW=-O1 OPT_GLOBAL=-O2), and
 # VERILATOR_ARGS are added to Verilator's command line (e.g. --output-split
 # 20000 --x-assign fast): for models of megabytes of Verilog, whose C++
-# otherwise takes many minutes to compile.
+# otherwise takes many minutes to compile. RTL_GEN_ARGS are added to rtl_gen's
+# command line (e.g. --fp64-units add=4,mul=4: binary64 unit limits).
 include_guard(GLOBAL)
 set(_NAVION_HLS_ROOT ${CMAKE_CURRENT_LIST_DIR}/.. CACHE INTERNAL "repository root seen by navion_add_hls_kernel")
 
@@ -52,7 +53,7 @@ function(_navion_verilated_runtime)
 endfunction()
 
 function(navion_add_hls_kernel)
-  cmake_parse_arguments(K "TRACE" "NAME;TOP;CLOCK_NS;MODEL_OPT" "SOURCES;INCLUDES;LIBS;DEFINES;VERILATOR_ARGS" ${ARGN})
+  cmake_parse_arguments(K "TRACE" "NAME;TOP;CLOCK_NS;MODEL_OPT" "SOURCES;INCLUDES;LIBS;DEFINES;VERILATOR_ARGS;RTL_GEN_ARGS" ${ARGN})
   foreach(req NAME TOP SOURCES)
     if(NOT K_${req})
       message(FATAL_ERROR "navion_add_hls_kernel: ${req} is required")
@@ -106,7 +107,7 @@ function(navion_add_hls_kernel)
   add_custom_command(
     OUTPUT ${out}/${K_NAME}.v ${out}/${K_NAME}.f ${out}/${K_NAME}_rtl.h ${out}/${K_NAME}_rtl.cpp
     COMMAND rtl_gen --name ${K_NAME} --top ${K_TOP} --out ${out} --clock-ns ${K_CLOCK_NS}
-            --depfile ${out}/${K_NAME}.d ${inc_args} ${def_args} ${srcs}
+            --depfile ${out}/${K_NAME}.d ${K_RTL_GEN_ARGS} ${inc_args} ${def_args} ${srcs}
     DEPENDS rtl_gen ${srcs}
     DEPFILE ${out}/${K_NAME}.d
     COMMENT "rtl_gen ${K_NAME} (${K_TOP})"

@@ -8,6 +8,8 @@
 
 #include <string>
 
+#include "unit_limits.h"
+
 namespace rtlgen {
 
 enum class OpKind {
@@ -35,6 +37,7 @@ struct DelayModel {
   unsigned mulPipelineWidth = 16; // multiplies at least this wide use the pipelined library unit
   double memoryAddressNs = 0.5;   // setup of a memory address/enable before the clock edge
   double memoryReadNs = 1.2;      // clock-to-data of a synchronous RAM read
+  UnitLimits units;               // binary64 units per class, the schedulers' resource limit (unit_limits.h)
 
   OpTiming timing(OpKind kind, unsigned width) const;
 

@@ -18,9 +18,11 @@ namespace {
 
 void usage() {
   std::cerr << "usage: rtl_gen --name NAME --top FUNCTION --out DIR [--clock-ns NS] [-I DIR]... [-D MACRO]...\n"
-               "               [--depfile FILE] [--emit-ir FILE] [--no-share] [--keep-const-mul] SOURCE...\n"
+               "               [--depfile FILE] [--emit-ir FILE] [--no-share] [--keep-const-mul]\n"
+               "               [--fp64-units add=N,mul=N,div=N,sqrt=N] SOURCE...\n"
                "  --no-share  one operator library unit per operation (no binding of operations to shared units)\n"
-               "  --keep-const-mul  multiplies by constants stay multipliers (no shift-and-add lowering)\n";
+               "  --keep-const-mul  multiplies by constants stay multipliers (no shift-and-add lowering)\n"
+               "  --fp64-units  at most N binary64 units of a class; the schedulers keep to it (0: no limit)\n";
 }
 
 }  // namespace
@@ -63,6 +65,13 @@ int main(int argc, char** argv) {
     else if (a == "--emit-ir") irFile = value("a file");
     else if (a == "--no-share") ko.shareUnits = false;
     else if (a == "--keep-const-mul") ko.lowerConstantMultiplies = false;
+    else if (a == "--fp64-units") {
+      std::string v = value("a list CLASS=N,... (add, mul, div, sqrt)"), why;
+      if (!rtlgen::parseUnitLimits(v, ko.delay.units, why)) {
+        std::cerr << "rtl_gen: error: --fp64-units: " << why << "\n";
+        return 2;
+      }
+    }
     else if (a == "--help" || a == "-h") {
       usage();
       return 0;

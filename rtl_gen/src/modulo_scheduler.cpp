@@ -148,6 +148,7 @@ class LoopScheduler {
     for (int round = 0; round < 400; ++round) {
       r = Result{};
       std::map<std::tuple<int, int, int>, std::vector<std::pair<OpRef, int>>> mrt;  // (bank, port, slot) -> (op, cycle)
+      std::map<std::pair<int, int>, std::vector<std::pair<OpRef, int>>> urt;  // (unit class, slot) -> (op, cycle)
       std::map<int, std::vector<OpRef>> bankOps;
       const double clock = model_.clockNs;
       for (int b : L_.blocks) {
@@ -216,6 +217,17 @@ class LoopScheduler {
               if (!busy) break;
             }
             mrt[{op.bank, port, s % ii}].push_back({{b, int(i)}, s});
+          }
+          // A unit limit of a pipelined class (unit_limits.h): at most that
+          // many of its operations per slot (the binding gives every
+          // operation of a slot its own unit, exclusive blocks included).
+          const UnitClass cls = unitClassOf(op.kind);
+          if (const int unitMax = model_.units.of(op.kind); resources && unitMax > 0 && !isIterativeClass(cls)) {
+            while (int(urt[{int(cls), s % ii}].size()) >= unitMax) {
+              ++s;
+              start = 0;
+            }
+            urt[{int(cls), s % ii}].push_back({{b, int(i)}, s});
           }
           os = placeOperation(s, start, t);
           if (t.latency == 0) r.criticalNs = std::max(r.criticalNs, os.readyNs);
@@ -352,7 +364,8 @@ class LoopScheduler {
 
 }  // namespace
 
-int resourceMII(const Cdfg& cdfg, const LoopPipeline& loop, const MemoryMap& memories, std::string* whyOut) {
+int resourceMII(const Cdfg& cdfg, const LoopPipeline& loop, const MemoryMap& memories, std::string* whyOut,
+                const UnitLimits& limits) {
   // Accesses per (bank, port), grouped where blocks never run in the same iteration.
   std::map<int, int> pos;
   for (size_t k = 0; k < loop.blocks.size(); ++k) pos[loop.blocks[k]] = int(k);
@@ -389,6 +402,22 @@ int resourceMII(const Cdfg& cdfg, const LoopPipeline& loop, const MemoryMap& mem
     }
   }
   int mii = 1;
+  // Unit limits of the pipelined classes: ceil(operations / units).
+  int perClass[kUnitClasses] = {};
+  for (int b : loop.blocks)
+    for (const CdfgOp& op : cdfg.blocks[b].ops)
+      if (const UnitClass c = unitClassOf(op.kind); c != UnitClass::None && !isIterativeClass(c)) ++perClass[int(c)];
+  for (int c = 0; c < kUnitClasses; ++c) {
+    const int units = limits.max[c];
+    if (units <= 0 || perClass[c] == 0) continue;
+    const int need = (perClass[c] + units - 1) / units;
+    if (need > mii) {
+      mii = need;
+      if (whyOut)
+        *whyOut = std::string("unit limit: ") + std::to_string(perClass[c]) + " fp64 " + unitClassName(UnitClass(c)) +
+                  " operations per iteration on " + std::to_string(units) + " units";
+    }
+  }
   for (auto& [key, gs] : groups) {
     if (int(gs.size()) > mii) {
       mii = int(gs.size());
@@ -488,7 +517,7 @@ std::vector<LoopPipeline> pipelineLoops(const Cdfg& cdfg, const MemoryMap& memor
 
     LoopScheduler ls(cdfg, L, memories, model);
     std::string resWhy;
-    L.resMII = resourceMII(cdfg, L, memories, &resWhy);
+    L.resMII = resourceMII(cdfg, L, memories, &resWhy, model.units);
     LoopScheduler::Result r;
     std::string recWhy, lastWhy;
     L.recMII = 0;

@@ -99,8 +99,10 @@ struct BlockSchedule;
 std::vector<LoopPipeline> pipelineLoops(const Cdfg& cdfg, const MemoryMap& memories, const DelayModel& model,
                                         Schedule& schedule);
 
-// The smallest II the resources allow (memory ports): exposed for tests.
-int resourceMII(const Cdfg& cdfg, const LoopPipeline& loop, const MemoryMap& memories, std::string* why = nullptr);
+// The smallest II the resources allow: memory ports and the binary64 unit
+// limits (unit_limits.h). Exposed for tests.
+int resourceMII(const Cdfg& cdfg, const LoopPipeline& loop, const MemoryMap& memories, std::string* why = nullptr,
+                const UnitLimits& limits = {});
 
 // file:line: note: ... lines for the report on stderr.
 std::string loopNote(const LoopPipeline& loop);

@@ -39,6 +39,9 @@ Schedule scheduleCdfg(const Cdfg& cdfg, const DelayModel& model) {
     std::map<int, std::set<int>> bankBusy;  // bank -> states with an access
     std::map<int, int> lastAccess;          // bank -> state of the latest access
     int lastEnd = 0;
+    // Binary64 unit limits (unit_limits.h): starts per state of a pipelined
+    // class, busy operations per state of an iterative one.
+    std::map<std::pair<int, int>, int> unitUse;  // (class, state) -> operations
     for (size_t i = 0; i < block.ops.size(); ++i) {
       const CdfgOp& op = block.ops[i];
       OpTiming t = model.timing(op.kind, timingWidth(op));
@@ -47,6 +50,17 @@ Schedule scheduleCdfg(const Cdfg& cdfg, const DelayModel& model) {
       for (int d : op.deps) earliest = std::max(earliest, bs.ops[d].endState);
       if (op.bank >= 0 && lastAccess.count(op.bank)) earliest = std::max(earliest, lastAccess[op.bank] + 1);
       if (isTerminator) earliest = std::max(earliest, lastEnd);
+      const UnitClass cls = unitClassOf(op.kind);
+      const int unitMax = model.units.of(op.kind);
+      const int busyFor = isIterativeClass(cls) ? std::max(1, int(t.latency)) : 1;
+      auto unitFree = [&](int s) {
+        if (unitMax <= 0) return true;
+        for (int k = 0; k < busyFor; ++k) {
+          auto it = unitUse.find({int(cls), s + k});
+          if (it != unitUse.end() && it->second >= unitMax) return false;
+        }
+        return true;
+      };
       int s = earliest;
       double start = 0;
       for (;; ++s) {
@@ -55,8 +69,10 @@ Schedule scheduleCdfg(const Cdfg& cdfg, const DelayModel& model) {
           if (bs.ops[d].endState == s) start = std::max(start, bs.ops[d].readyNs);
         bool fits = start + t.delayNs <= clock || start == 0;
         bool portFree = op.bank < 0 || !bankBusy[op.bank].count(s);
-        if (fits && portFree) break;
+        if (fits && portFree && unitFree(s)) break;
       }
+      if (unitMax > 0)
+        for (int k = 0; k < busyFor; ++k) ++unitUse[{int(cls), s + k}];
       OpSchedule& os = bs.ops[i];
       os = placeOperation(s, start, t);
       if (t.latency == 0) sched.criticalPathNs = std::max(sched.criticalPathNs, os.readyNs);

@@ -27,7 +27,8 @@ struct Compiled {
   KernelResult result;
 };
 
-inline std::unique_ptr<Compiled> compileSnippet(const std::string& code, const std::string& top, double clockNs = 10.0) {
+inline std::unique_ptr<Compiled> compileSnippet(const std::string& code, const std::string& top, double clockNs = 10.0,
+                                                const UnitLimits& units = {}) {
   auto c = std::make_unique<Compiled>();
   FrontendOptions fe;
   fe.sources = {writeSnippet(code)};
@@ -35,6 +36,7 @@ inline std::unique_ptr<Compiled> compileSnippet(const std::string& code, const s
   ko.name = "m";
   ko.top = top;
   ko.delay.clockNs = clockNs;
+  ko.delay.units = units;
   ko.sources = fe.sources;
   c->result = compileKernel(fe, ko, *c->context);
   return c;

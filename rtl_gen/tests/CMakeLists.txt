@@ -125,3 +125,30 @@ foreach(k ${PIPE_EXIT_KERNELS})
   endif()
 endforeach()
 navion_rtl_stats_group(cosim_pipe_exit_test KERNELS ${PIPE_EXIT_KERNELS} LIBS ${pipe_exit_seq})
+
+# Binary64 unit limits (--fp64-units, unit_limits.h): each kernel also built
+# as <k>_lim (the function renamed) with add=1,mul=2,div=1,sqrt=1; both
+# bit-exact against native, units counted in the Verilog, II and cycles from
+# stats.json.
+set(UNIT_LIMIT_KERNELS fp_limit pipe_fp_limit)
+set(unit_limit_libs)
+set(unit_limit_defs)
+foreach(k ${UNIT_LIMIT_KERNELS})
+  file(READ ${K}/${k}.cpp lim_src)
+  string(REPLACE " ${k}(" " ${k}_lim(" lim_src "${lim_src}")
+  file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/lim_kernels/${k}_lim.cpp CONTENT "${lim_src}" @ONLY)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${K}/${k}.cpp)
+  navion_add_hls_kernel(NAME ${k}_lim TOP ${k}_lim SOURCES ${CMAKE_CURRENT_BINARY_DIR}/lim_kernels/${k}_lim.cpp
+    INCLUDES ${K} LIBS navion_types RTL_GEN_ARGS --fp64-units add=1,mul=2,div=1,sqrt=1)
+  if(${k}_lim_RTL_AVAILABLE)
+    list(APPEND unit_limit_libs ${k}_lim_rtl)
+    get_target_property(v ${k}_lim_rtl NAVION_RTL_VERILOG)
+    string(REPLACE ".v" ".stats.json" lim_stats ${v})
+    string(TOUPPER ${k} KU)
+    list(APPEND unit_limit_defs ${KU}_LIM_STATS="${lim_stats}")
+  endif()
+endforeach()
+navion_rtl_stats_group(cosim_unit_limits_test KERNELS ${UNIT_LIMIT_KERNELS} LIBS ${unit_limit_libs})
+if(TARGET rtl_gen_cosim_unit_limits_test)
+  target_compile_definitions(rtl_gen_cosim_unit_limits_test PRIVATE ${unit_limit_defs})
+endif()
