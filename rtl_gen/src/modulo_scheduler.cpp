@@ -365,7 +365,8 @@ class LoopScheduler {
 }  // namespace
 
 int resourceMII(const Cdfg& cdfg, const LoopPipeline& loop, const MemoryMap& memories, std::string* whyOut,
-                const UnitLimits& limits) {
+                const DelayModel& model) {
+  const UnitLimits& limits = model.units;
   // Accesses per (bank, port), grouped where blocks never run in the same iteration.
   std::map<int, int> pos;
   for (size_t k = 0; k < loop.blocks.size(); ++k) pos[loop.blocks[k]] = int(k);
@@ -407,6 +408,18 @@ int resourceMII(const Cdfg& cdfg, const LoopPipeline& loop, const MemoryMap& mem
   for (int b : loop.blocks)
     for (const CdfgOp& op : cdfg.blocks[b].ops)
       if (const UnitClass c = unitClassOf(op.kind); c != UnitClass::None && !isIterativeClass(c)) ++perClass[int(c)];
+  // A binary64 divider or square root of the loop is its own unit, busy for
+  // its latency: a new iteration may start it only that many cycles later.
+  for (int b : loop.blocks)
+    for (const CdfgOp& op : cdfg.blocks[b].ops)
+      if (isIterativeClass(unitClassOf(op.kind))) {
+        const int busy = int(model.fp64Unit(op.kind).latency);
+        if (busy > mii) {
+          mii = busy;
+          if (whyOut) *whyOut = std::string("the binary64 ") + unitClassName(unitClassOf(op.kind)) + " at " +
+                                locationOf(op.inst) + " is busy for " + std::to_string(busy) + " cycles";
+        }
+      }
   for (int c = 0; c < kUnitClasses; ++c) {
     const int units = limits.max[c];
     if (units <= 0 || perClass[c] == 0) continue;
@@ -517,7 +530,7 @@ std::vector<LoopPipeline> pipelineLoops(const Cdfg& cdfg, const MemoryMap& memor
 
     LoopScheduler ls(cdfg, L, memories, model);
     std::string resWhy;
-    L.resMII = resourceMII(cdfg, L, memories, &resWhy, model.units);
+    L.resMII = resourceMII(cdfg, L, memories, &resWhy, model);
     LoopScheduler::Result r;
     std::string recWhy, lastWhy;
     L.recMII = 0;

@@ -99,10 +99,11 @@ struct BlockSchedule;
 std::vector<LoopPipeline> pipelineLoops(const Cdfg& cdfg, const MemoryMap& memories, const DelayModel& model,
                                         Schedule& schedule);
 
-// The smallest II the resources allow: memory ports and the binary64 unit
-// limits (unit_limits.h). Exposed for tests.
+// The smallest II the resources allow: memory ports, the binary64 unit
+// limits (unit_limits.h), and the latency of a binary64 divider or square
+// root in the loop (each its own unit). Exposed for tests.
 int resourceMII(const Cdfg& cdfg, const LoopPipeline& loop, const MemoryMap& memories, std::string* why = nullptr,
-                const UnitLimits& limits = {});
+                const DelayModel& model = DelayModel{});
 
 // file:line: note: ... lines for the report on stderr.
 std::string loopNote(const LoopPipeline& loop);

@@ -733,7 +733,10 @@ class Emitter {
       case OpKind::FDiv:
       case OpKind::FSqrt:
         params = " #(.BITS(" + std::to_string(cfg.param) + "))";
-        ports += ", .start(" + inState(b, st) + "), .a(" + arg(0) + ")";
+        // In a pipelined loop the iteration at offset st starts it (its own
+        // unit, II >= its latency: modulo_scheduler.cpp).
+        ports += ", .start(" + (blockLoop_[size_t(b)] >= 0 ? enable(blockLoop_[size_t(b)], st) : inState(b, st)) +
+                 "), .a(" + arg(0) + ")";
         if (op.kind == OpKind::FDiv) ports += ", .b(" + arg(1) + ")";
         wires << "  wire " << v << "_valid;\n";
         break;

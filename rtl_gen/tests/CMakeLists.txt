@@ -126,11 +126,11 @@ foreach(k ${PIPE_EXIT_KERNELS})
 endforeach()
 navion_rtl_stats_group(cosim_pipe_exit_test KERNELS ${PIPE_EXIT_KERNELS} LIBS ${pipe_exit_seq})
 
-# Binary64 unit limits (--fp64-units, unit_limits.h): each kernel also built
-# as <k>_lim (the function renamed) with add=1,mul=2,div=1,sqrt=1; both
-# bit-exact against native, units counted in the Verilog, II and cycles from
-# stats.json.
-set(UNIT_LIMIT_KERNELS fp_limit pipe_fp_limit)
+# Binary64 units: limits (--fp64-units, unit_limits.h) and iterative units
+# in a pipelined loop (pipe_fp_div). Each kernel also built as <k>_lim (the
+# function renamed) with add=1,mul=2,div=1,sqrt=1; both bit-exact against
+# native, units counted in the Verilog, II and cycles from stats.json.
+set(UNIT_LIMIT_KERNELS fp_limit pipe_fp_limit pipe_fp_div)
 set(unit_limit_libs)
 set(unit_limit_defs)
 foreach(k ${UNIT_LIMIT_KERNELS})

@@ -43,19 +43,29 @@ endif()
 # vision factor, and the cycle figures (label bench).
 if(NOT NAVION_SANITIZE)
   set(_be_tops ${PROJECT_SOURCE_DIR}/hls/tops)
+  # Binary64 units of every BE top (rtl_gen --fp64-units, docs/rtl_gen.md):
+  # the schedulers keep to at most this many adders, multipliers, dividers
+  # and square-root units per top (docs/kernels/be_backend.md has the
+  # cycles and units against other limits).
+  set(NAVION_BE_FP64_UNITS "add=8,mul=8,div=2,sqrt=2" CACHE STRING
+    "rtl_gen --fp64-units of the BE tops (add=N,mul=N,div=N,sqrt=N; empty: no limit)")
+  set(_be_units)
+  if(NAVION_BE_FP64_UNITS)
+    set(_be_units RTL_GEN_ARGS --fp64-units ${NAVION_BE_FP64_UNITS})
+  endif()
   navion_add_hls_kernel(NAME be_solve TOP navion_be_solve_top
-    SOURCES ${_be_tops}/be_solver_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels)
+    SOURCES ${_be_tops}/be_solver_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels ${_be_units})
   navion_add_hls_kernel(NAME be_dense_solve TOP navion_be_dense_solve_top
-    SOURCES ${_be_tops}/be_solver_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels)
+    SOURCES ${_be_tops}/be_solver_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels ${_be_units})
   # The factor tops' Verilated models are large (their C++ at -O2 took more
   # than 15 minutes; at -O0 a minute or two): only on request, outside CI.
   option(NAVION_BE_FACTOR_RTL "Verilate the BE IMU and vision factor tops (slow model builds)" OFF)
   if(NAVION_BE_FACTOR_RTL)
     navion_add_hls_kernel(NAME be_imu TOP navion_be_imu_factor_top
-      SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels
+      SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels ${_be_units}
       MODEL_OPT -O0 VERILATOR_ARGS --output-split 50000 --x-assign fast)
     navion_add_hls_kernel(NAME be_vision TOP navion_be_vision_factor_top
-      SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels
+      SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels ${_be_units}
       MODEL_OPT -O0 VERILATOR_ARGS --output-split 50000 --x-assign fast)
   endif()
   # The window tops (linearization of the whole window, marginalization):
@@ -65,16 +75,16 @@ if(NOT NAVION_SANITIZE)
   option(NAVION_BE_WINDOW_RTL "Verilate the BE linearization and marginalization tops (slow model builds)" OFF)
   if(NAVION_BE_WINDOW_RTL)
     navion_add_hls_kernel(NAME be_linearize TOP navion_be_linearize_top
-      SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels
+      SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels ${_be_units}
       MODEL_OPT -O0 VERILATOR_ARGS --output-split 50000 --x-assign fast)
     navion_add_hls_kernel(NAME be_marginalize TOP navion_be_marginalize_top
-      SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels
+      SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels ${_be_units}
       MODEL_OPT -O0 VERILATOR_ARGS --output-split 50000 --x-assign fast)
   endif()
   navion_add_hls_kernel(NAME be_predict TOP navion_be_predict_top
-    SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels)
+    SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels ${_be_units})
   navion_add_hls_kernel(NAME be_retract TOP navion_be_retract_top
-    SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels)
+    SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels ${_be_units})
 endif()
 if(NOT NAVION_SANITIZE AND be_solve_RTL_AVAILABLE AND be_dense_solve_RTL_AVAILABLE
    AND EXISTS ${PROJECT_SOURCE_DIR}/golden/be/CMakeLists.txt)

@@ -17,6 +17,9 @@
 #include "fp_limit_lim_rtl.h"
 #include "fp_limit_rtl.h"
 #include "loop_stats.h"
+#include "pipe_fp_div.h"
+#include "pipe_fp_div_lim_rtl.h"
+#include "pipe_fp_div_rtl.h"
 #include "pipe_fp_limit.h"
 #include "pipe_fp_limit_lim_rtl.h"
 #include "pipe_fp_limit_rtl.h"
@@ -110,6 +113,34 @@ TEST(UnitLimitsCosim, PipelinedLoopBitExactAtTheLimitedII) {
       std::printf("pipe_fp_limit n=64: II %d, %llu cycles; limited II %d, %llu cycles\n", ff.ii,
                   static_cast<unsigned long long>(cf), fl.ii, static_cast<unsigned long long>(cl));
     }
+  }
+}
+
+// A divider and a square root in a pipelined loop: each iteration starts
+// its own units at its offset; the II is the root's latency.
+TEST(UnitLimitsCosim, IterativeUnitsInAPipelinedLoop) {
+  for (const char* path : {PIPE_FP_DIV_STATS, PIPE_FP_DIV_LIM_STATS}) {
+    const auto f = loop(stats(path), "div_loop");
+    ASSERT_TRUE(f.found && f.pipelined) << path << ": " << f.reason;
+    EXPECT_EQ(f.ii, 30) << path << ": " << f.reason;
+    EXPECT_NE(f.reason.find("is busy for 30 cycles"), std::string::npos) << f.reason;
+  }
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> d(-1e3, 1e3);
+  for (int n : {1, 2, 9}) {
+    const size_t m = static_cast<size_t>(n);
+    std::vector<double> a(m), b(m), want(m), got(m), lim(m);
+    for (int i = 0; i < n; ++i) a[size_t(i)] = d(rng), b[size_t(i)] = d(rng);
+    if (n == 9) b[3] = 0.0, a[5] = -0.0;
+    pipe_fp_div(a.data(), b.data(), want.data(), n);
+    rtl::pipe_fp_div(a.data(), b.data(), got.data(), n);
+    rtl::pipe_fp_div_lim(a.data(), b.data(), lim.data(), n);
+    for (int i = 0; i < n; ++i) {
+      ASSERT_EQ(bits(got[size_t(i)]), bits(want[size_t(i)]))
+          << "n=" << n << " i=" << i << ": rtl " << got[size_t(i)] << ", host " << want[size_t(i)];
+      ASSERT_EQ(bits(lim[size_t(i)]), bits(want[size_t(i)])) << "limited, n=" << n << " i=" << i;
+    }
+    std::printf("pipe_fp_div n=%d: %llu cycles\n", n, static_cast<unsigned long long>(rtl::pipe_fp_div_cycles()));
   }
 }
 
