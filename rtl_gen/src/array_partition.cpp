@@ -164,8 +164,9 @@ int partitionArrays(llvm::Function& top) {
     if (auto* a = llvm::dyn_cast<llvm::AllocaInst>(obj)) objType = a->getAllocatedType();
     if (auto* g = llvm::dyn_cast<llvm::GlobalVariable>(obj)) objType = g->getValueType();
     auto* at = llvm::dyn_cast<llvm::ArrayType>(objType);
-    if (!at || !at->getElementType()->isIntegerTy())
-      fail(req.marker, "NAVION_ARRAY_PARTITION of '" + name + "': only one-dimensional arrays of integers are partitioned");
+    if (!at || !(at->getElementType()->isIntegerTy() || at->getElementType()->isDoubleTy()))
+      fail(req.marker, "NAVION_ARRAY_PARTITION of '" + name +
+                           "': only one-dimensional arrays of integers or doubles are partitioned");
     llvm::Type* elem = at->getElementType();
     const uint64_t D = at->getNumElements();
     const uint64_t esize = dl.getTypeAllocSize(elem);
@@ -230,7 +231,8 @@ int partitionArrays(llvm::Function& top) {
       }
       // A constant store covering several elements (an initializer merged
       // into one wide store): one store per element.
-      if (st && llvm::isa<llvm::ConstantInt>(st->getValueOperand()) && llvm::isa<llvm::ConstantInt>(index)) {
+      if (st && elem->isIntegerTy() && llvm::isa<llvm::ConstantInt>(st->getValueOperand()) &&
+          llvm::isa<llvm::ConstantInt>(index)) {
         const llvm::APInt& v = llvm::cast<llvm::ConstantInt>(st->getValueOperand())->getValue();
         unsigned eb = unsigned(esize * 8);
         if (v.getBitWidth() % eb == 0 && dl.isLittleEndian()) {

@@ -59,7 +59,11 @@ std::string delayed(int loop, const void* key, const std::string& name, int read
   auto& chain = pipeNames_[size_t(loop)].chains[key];
   chain.first = name;
   chain.second = std::max(chain.second, use - ready);
-  return name + "_s" + std::to_string(use - ready);
+  pipeNames_[size_t(loop)].chainReady[key] = ready;
+  const int ii = pipes_[size_t(loop)]->iiAchieved;
+  if (ii == 1) return name + "_s" + std::to_string(use - ready);
+  // II > 1: one register per stage (see the chains in emitPipelineLogic).
+  return name + "_t" + std::to_string((use - ready + ii - 1) / ii);
 }
 
 std::string timed(const llvm::Value* v, int use) {
@@ -264,14 +268,32 @@ void emitPipelineControl(std::ostream& decl, std::ostream& logic) {
     for (int t = 1; t < D; ++t) logic << "      " << pn.valid << "[" << t << "] <= " << enable(int(k), t - 1) << ";\n";
     logic << "    end\n  end\n";
     logic << cap.str();
+    // Values read after the cycle they are produced in: at II 1 a register
+    // per cycle (<v>_s<d>, d cycles later); at II > 1 a register per stage
+    // (<v>_t<j>), all shifting at the end of the cycle the value is ready
+    // in (its slot of the II), so <v>_t<j> holds it for the j-th II cycles
+    // after that: ceil(d / II) registers instead of d.
     for (auto& [key, chain] : pn.chains) {
       unsigned w = std::max(1u, widthOf(static_cast<const llvm::Value*>(key)));  // block predicates: 1 bit
       const std::string& n = chain.first;
-      logic << "  always @(posedge clk) begin";
-      for (int d = 1; d <= chain.second; ++d) {
-        decl << "  reg " << range(w) << n << "_s" << d << ";\n";
+      const int ii = L.iiAchieved;
+      if (ii == 1) {
+        logic << "  always @(posedge clk) begin";
+        for (int d = 1; d <= chain.second; ++d) {
+          decl << "  reg " << range(w) << n << "_s" << d << ";\n";
+          registerBits_ += w;
+          logic << " " << n << "_s" << d << " <= " << (d == 1 ? n : n + "_s" + std::to_string(d - 1)) << ";";
+        }
+        logic << " end\n";
+        continue;
+      }
+      const int stages = (chain.second + ii - 1) / ii;
+      const int slot = pn.chainReady.at(key) % ii;
+      logic << "  always @(posedge clk) if (state == " << stateOf(L.header, slot) << ") begin";
+      for (int j = 1; j <= stages; ++j) {
+        decl << "  reg " << range(w) << n << "_t" << j << ";\n";
         registerBits_ += w;
-        logic << " " << n << "_s" << d << " <= " << (d == 1 ? n : n + "_s" + std::to_string(d - 1)) << ";";
+        logic << " " << n << "_t" << j << " <= " << (j == 1 ? n : n + "_t" + std::to_string(j - 1)) << ";";
       }
       logic << " end\n";
     }

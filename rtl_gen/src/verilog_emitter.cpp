@@ -837,6 +837,7 @@ class Emitter {
   struct PipeNames {
     std::string prefix, run, valid, exit, done;
     std::map<const void*, std::pair<std::string, int>> chains;  // value -> (name, longest delay)
+    std::map<const void*, int> chainReady;                       // value -> cycle its chain starts from
     std::map<int, std::string> preds;                            // block -> predicate wire
   };
   std::vector<PipeNames> pipeNames_;

@@ -31,7 +31,8 @@ struct vision_camera {
 };
 
 struct vision_params {
-  double pixel_sigma, huber_pixels, outlier_pixels, min_depth, max_depth, min_parallax_deg, landmark_condition;
+  double pixel_sigma, huber_pixels, outlier_pixels, min_depth, max_depth, min_parallax_deg,
+      landmark_condition;
   int triangulation_iterations;
   int stereo;  // 1: stereo landmarks (disparity start), 0: mono
 };
@@ -93,7 +94,8 @@ NAVION_INLINE v3<T> to_camera(const vision_camera& cam, const kf_state<T>& x, co
 }
 
 template <class T>
-NAVION_INLINE v3<T> residual(const vision_camera& cam, const kf_state<T>& x, const T p[3], const vision_obs<T>& m) {
+NAVION_INLINE v3<T> residual(const vision_camera& cam, const kf_state<T>& x, const T p[3],
+                             const vision_obs<T>& m) {
   const v3<T> c = to_camera(cam, x, p);
   const T iz = T(1.0) / c.a[2];
   const T f = T(cam.f);
@@ -104,10 +106,12 @@ NAVION_INLINE v3<T> residual(const vision_camera& cam, const kf_state<T>& x, con
   return r;
 }
 
-// Residual, F (3 x 6, pose) and E (3 x 3, landmark).
+// Residual, F^T (6 x 3: F, 3 x 6, is the pose Jacobian; F^T row-major, so
+// that F^T[i][t] of one t sits in one bank of a cyclic-3 partition) and E
+// (3 x 3, landmark).
 template <class T>
-v3<T> linearize_observation(const vision_camera& cam, const kf_state<T>& x, const T p[3], const vision_obs<T>& m,
-                            T F[18], T E[9]) {
+v3<T> linearize_observation(const vision_camera& cam, const kf_state<T>& x, const T p[3],
+                            const vision_obs<T>& m, T F[18], T E[9]) {
   v3<T> d;
   NAVION_UNROLL_FULL
   for (int k = 0; k < 3; ++k) d.a[k] = p[k] - x.p[k];
@@ -133,15 +137,20 @@ v3<T> linearize_observation(const vision_camera& cam, const kf_state<T>& x, cons
   const m3<T> F0 = so3k::mul(PR, so3k::hat(pb));
   const m3<T> Em = so3k::mul_nt(PR, R);  // PR R^T
   NAVION_UNROLL_FULL
-  for (int a = 0; a < 3; ++a)
-    NAVION_UNROLL_FULL
-    for (int b = 0; b < 3; ++b) {
-      F[a * 6 + b] = F0(a, b);
-      F[a * 6 + 3 + b] = -Em(a, b);
-      E[a * 3 + b] = Em(a, b);
-    }
+  for (int a = 0; a < 3; ++a) NAVION_UNROLL_FULL
+  for (int b = 0; b < 3; ++b) {
+    F[b * 3 + a] = F0(a, b);
+    F[(3 + b) * 3 + a] = -Em(a, b);
+    E[a * 3 + b] = Em(a, b);
+  }
   return residual(cam, x, p, m);
 }
+
+// Per observation, a 6 x 3 block (F^T, C = F^T E, C A^-1) row by row in
+// rows of four words, in an array partitioned cyclic 4: column t is bank t
+// (bank 3 is never used), so that a pipelined loop reads the three entries
+// of a row in one cycle. (k, i, t): observation, row, column.
+NAVION_INLINE int b63(int k, int i, int t) { return (6 * k + i) * 4 + t; }
 
 template <class T>
 NAVION_INLINE T norm3(const v3<T>& v) {
@@ -158,8 +167,8 @@ NAVION_INLINE bool finite3(const T p[3]) {
 // Gauss-Newton on the landmark alone; false if its information is singular
 // or a point falls behind a camera.
 template <class T, int AGE>
-bool refine(const vision_camera& cam, const vision_params& prm, const kf_state<T>* xs, const vision_obs<T> obs[AGE],
-            int n, T p[3]) {
+bool refine(const vision_camera& cam, const vision_params& prm, const kf_state<T>* xs,
+            const vision_obs<T> obs[AGE], int n, T p[3]) {
   T F[18], E[9];
 refine_iterations:
   for (int it = 0; it < prm.triangulation_iterations; ++it) {
@@ -168,9 +177,13 @@ refine_iterations:
     for (int k = 0; k < 9; ++k) A[k] = T(0.0);
     NAVION_UNROLL_FULL
     for (int k = 0; k < 3; ++k) b[k] = T(0.0);
+  refine_observations:
+    NAVION_PIPELINE(1)
     for (int k = 0; k < n; ++k) {
-      if (to_camera(cam, xs[obs[k].slot], p).a[2] <= T(1e-6)) return false;
-      const v3<T> r = linearize_observation(cam, xs[obs[k].slot], p, obs[k], F, E);
+      const vision_obs<T> m = obs[k];
+      const kf_state<T> x = xs[m.slot];  // read once: registers
+      if (to_camera(cam, x, p).a[2] <= T(1e-6)) return false;
+      const v3<T> r = linearize_observation(cam, x, p, m, F, E);
       NAVION_UNROLL_FULL
       for (int i = 0; i < 3; ++i) {
         NAVION_UNROLL_FULL
@@ -210,8 +223,8 @@ void ray(const vision_camera& cam, const kf_state<T>& x, const vision_obs<T>& m,
 // Midpoint of the bearings; false when (nearly) parallel or below the
 // parallax cosine bound cos_min_parallax (pass 2 to skip that test).
 template <class T, int AGE>
-bool midpoint(const vision_camera& cam, const kf_state<T>* xs, const vision_obs<T> obs[AGE], int n, T cos_min_parallax,
-              T p[3]) {
+bool midpoint(const vision_camera& cam, const kf_state<T>* xs, const vision_obs<T> obs[AGE], int n,
+              T cos_min_parallax, T p[3]) {
   T A[9], b[3], o[AGE][3], d[AGE][3];
   NAVION_UNROLL_FULL
   for (int k = 0; k < 9; ++k) A[k] = T(0.0);
@@ -223,13 +236,13 @@ midpoint_rays:
     ray(cam, xs[obs[k].slot], obs[k], o[k], d[k]);
     T Pm[9];
     NAVION_UNROLL_FULL
-    for (int i = 0; i < 3; ++i)
-      NAVION_UNROLL_FULL
-      for (int j = 0; j < 3; ++j) Pm[i * 3 + j] = T(i == j ? 1.0 : 0.0) - d[k][i] * d[k][j];
+    for (int i = 0; i < 3; ++i) NAVION_UNROLL_FULL
+    for (int j = 0; j < 3; ++j) Pm[i * 3 + j] = T(i == j ? 1.0 : 0.0) - d[k][i] * d[k][j];
     NAVION_UNROLL_FULL
     for (int i = 0; i < 9; ++i) A[i] = A[i] + Pm[i];
     NAVION_UNROLL_FULL
-    for (int i = 0; i < 3; ++i) b[i] = b[i] + (Pm[i * 3] * o[k][0] + Pm[i * 3 + 1] * o[k][1] + Pm[i * 3 + 2] * o[k][2]);
+    for (int i = 0; i < 3; ++i)
+      b[i] = b[i] + (Pm[i * 3] * o[k][0] + Pm[i * 3 + 1] * o[k][1] + Pm[i * 3 + 2] * o[k][2]);
     for (int l = 0; l < k; ++l) {
       const T c = d[k][0] * d[l][0] + d[k][1] * d[l][1] + d[k][2] * d[l][2];
       if (c < min_cos) min_cos = c;
@@ -247,8 +260,9 @@ midpoint_rays:
 // Triangulates, checks and eliminates one landmark. obs[k] is the k-th
 // observation (oldest first).
 template <class T, int AGE>
-void vision_linearize(const vision_camera& cam_in, const vision_params& prm_in, const kf_state<T>* xs,
-                      const vision_obs<T> obs[AGE], int n, landmark_lin<T, AGE>& out) {
+void vision_linearize(const vision_camera& cam_in, const vision_params& prm_in,
+                      const kf_state<T>* xs, const vision_obs<T> obs[AGE], int n,
+                      landmark_lin<T, AGE>& out) {
   // The camera and the parameters in registers: every observation uses them.
   const vision_camera cam = cam_in;
   const vision_params prm = prm_in;
@@ -293,19 +307,34 @@ void vision_linearize(const vision_camera& cam_in, const vision_params& prm_in, 
   }
   NAVION_UNROLL_FULL
   for (int c = 0; c < 3; ++c) out.p_w[c] = p[c];
+  // The first observation that fails decides the status; the largest
+  // error is over the observations before it. No early exit, so that the
+  // loop pipelines.
+  T max_err = T(0.0);
+  int bad = kLmValid;
 vision_checks:
+  NAVION_PIPELINE(1)
   for (int k = 0; k < n; ++k) {
-    const so3k::v3<T> c = vis::to_camera(cam, xs[obs[k].slot], p);
-    if (!(c.a[2] >= T(prm.min_depth))) {
-      out.status = kLmBehind;
-      return;
+    const vision_obs<T> m = obs[k];
+    const kf_state<T> x = xs[m.slot];
+    const so3k::v3<T> c = vis::to_camera(cam, x, p);
+    const bool behind = !(c.a[2] >= T(prm.min_depth));
+    const bool too_far = vis::norm3(c) > T(prm.max_depth);
+    const T err = vis::norm3(vis::residual(cam, x, p, m));
+    if (bad == kLmValid) {
+      if (behind) {
+        bad = kLmBehind;
+      } else if (too_far) {
+        bad = kLmTooFar;
+      } else if (err > max_err) {
+        max_err = err;
+      }
     }
-    if (vis::norm3(c) > T(prm.max_depth)) {
-      out.status = kLmTooFar;
-      return;
-    }
-    const T err = vis::norm3(vis::residual(cam, xs[obs[k].slot], p, obs[k]));
-    if (err > out.max_error_px) out.max_error_px = err;
+  }
+  out.max_error_px = max_err;
+  if (bad != kLmValid) {
+    out.status = bad;
+    return;
   }
   if (out.max_error_px > T(prm.outlier_pixels)) {
     out.status = kLmOutlier;
@@ -315,7 +344,9 @@ vision_checks:
   // Whitened, Huber-weighted rows.
   const T inv_sigma = T(1.0) / T(prm.pixel_sigma);
   const T k_huber = T(prm.huber_pixels) * inv_sigma;
-  T F[AGE][18], E[AGE][9], r[AGE][3];
+  T F[24 * AGE];  // F^T per observation, vis::b63
+  NAVION_ARRAY_PARTITION(F, cyclic, 4);
+  T E[AGE][9], r[AGE][3];
   T A[9], b[3];
   NAVION_UNROLL_FULL
   for (int k = 0; k < 9; ++k) A[k] = T(0.0);
@@ -323,8 +354,12 @@ vision_checks:
   for (int k = 0; k < 3; ++k) b[k] = T(0.0);
   T chi2 = T(0.0);
 vision_rows:
+  NAVION_PIPELINE(1)
   for (int k = 0; k < n; ++k) {
-    so3k::v3<T> rr = vis::linearize_observation(cam, xs[obs[k].slot], p, obs[k], F[k], E[k]);
+    T Fo[18], Eo[9];
+    const vision_obs<T> m = obs[k];
+    const kf_state<T> x = xs[m.slot];
+    so3k::v3<T> rr = vis::linearize_observation(cam, x, p, m, Fo, Eo);
     NAVION_UNROLL_FULL
     for (int c = 0; c < 3; ++c) rr.a[c] = rr.a[c] * inv_sigma;
     const T s = vis::norm3(rr);
@@ -338,18 +373,27 @@ vision_rows:
     const T sqw = ksqrt(w);
     const T sw = sqw * inv_sigma;
     NAVION_UNROLL_FULL
-    for (int c = 0; c < 18; ++c) F[k][c] = F[k][c] * sw;
+    for (int c = 0; c < 18; ++c) Fo[c] = Fo[c] * sw;
     NAVION_UNROLL_FULL
-    for (int c = 0; c < 9; ++c) E[k][c] = E[k][c] * sw;
+    for (int c = 0; c < 9; ++c) Eo[c] = Eo[c] * sw;
+    T ro[3];
     NAVION_UNROLL_FULL
-    for (int c = 0; c < 3; ++c) r[k][c] = sqw * rr.a[c];
+    for (int c = 0; c < 3; ++c) ro[c] = sqw * rr.a[c];
     NAVION_UNROLL_FULL
     for (int i = 0; i < 3; ++i) {
       NAVION_UNROLL_FULL
       for (int j = 0; j < 3; ++j)
-        A[i * 3 + j] = A[i * 3 + j] + (E[k][i] * E[k][j] + E[k][3 + i] * E[k][3 + j] + E[k][6 + i] * E[k][6 + j]);
-      b[i] = b[i] + (E[k][i] * r[k][0] + E[k][3 + i] * r[k][1] + E[k][6 + i] * r[k][2]);
+        A[i * 3 + j] =
+            A[i * 3 + j] + (Eo[i] * Eo[j] + Eo[3 + i] * Eo[3 + j] + Eo[6 + i] * Eo[6 + j]);
+      b[i] = b[i] + (Eo[i] * ro[0] + Eo[3 + i] * ro[1] + Eo[6 + i] * ro[2]);
     }
+    NAVION_UNROLL_FULL
+    for (int i = 0; i < 6; ++i) NAVION_UNROLL_FULL
+    for (int t = 0; t < 3; ++t) F[vis::b63(k, i, t)] = Fo[i * 3 + t];
+    NAVION_UNROLL_FULL
+    for (int c = 0; c < 9; ++c) E[k][c] = Eo[c];
+    NAVION_UNROLL_FULL
+    for (int c = 0; c < 3; ++c) r[k][c] = ro[c];
   }
   // (E^T E)^-1 through its eigen-decomposition.
   T Aw[9], V[9], lam[3];
@@ -357,6 +401,7 @@ vision_rows:
   for (int k = 0; k < 9; ++k) Aw[k] = A[k];
   jacobi_eigen<T, 3, 12>(Aw, V, lam);
   T lmin = lam[0], lmax = lam[0];
+  NAVION_UNROLL_FULL
   for (int k = 1; k < 3; ++k) {
     if (lam[k] < lmin) lmin = lam[k];
     if (lam[k] > lmax) lmax = lam[k];
@@ -367,31 +412,34 @@ vision_rows:
   }
   T Ainv[9], Ab[3];
   NAVION_UNROLL_FULL
-  for (int i = 0; i < 3; ++i)
-    NAVION_UNROLL_FULL
-    for (int j = 0; j < 3; ++j)
-      Ainv[i * 3 + j] = V[i * 3] * V[j * 3] / lam[0] + V[i * 3 + 1] * V[j * 3 + 1] / lam[1] +
-                        V[i * 3 + 2] * V[j * 3 + 2] / lam[2];
+  for (int i = 0; i < 3; ++i) NAVION_UNROLL_FULL
+  for (int j = 0; j < 3; ++j)
+    Ainv[i * 3 + j] = V[i * 3] * V[j * 3] / lam[0] + V[i * 3 + 1] * V[j * 3 + 1] / lam[1] +
+                      V[i * 3 + 2] * V[j * 3 + 2] / lam[2];
   NAVION_UNROLL_FULL
-  for (int i = 0; i < 3; ++i) Ab[i] = Ainv[i * 3] * b[0] + Ainv[i * 3 + 1] * b[1] + Ainv[i * 3 + 2] * b[2];
+  for (int i = 0; i < 3; ++i)
+    Ab[i] = Ainv[i * 3] * b[0] + Ainv[i * 3 + 1] * b[1] + Ainv[i * 3 + 2] * b[2];
 
   // C_a = F_a^T E_a (6 x 3), CA_a = C_a A^-1.
-  T C[AGE][18], CA[AGE][18];
+  T C[24 * AGE], CA[24 * AGE];  // vis::b63
+  NAVION_ARRAY_PARTITION(C, cyclic, 4);
+  NAVION_ARRAY_PARTITION(CA, cyclic, 4);
 vision_schur_c:
-  for (int k = 0; k < n; ++k)
+  NAVION_PIPELINE(1)
+  for (int k = 0; k < n; ++k) NAVION_UNROLL_FULL
+  for (int i = 0; i < 6; ++i) {
     NAVION_UNROLL_FULL
-    for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      T s = T(0.0);
       NAVION_UNROLL_FULL
-      for (int j = 0; j < 3; ++j) {
-        T s = T(0.0);
-        NAVION_UNROLL_FULL
-        for (int t = 0; t < 3; ++t) s = s + F[k][t * 6 + i] * E[k][t * 3 + j];
-        C[k][i * 3 + j] = s;
-      }
-      NAVION_UNROLL_FULL
-      for (int j = 0; j < 3; ++j)
-        CA[k][i * 3 + j] = C[k][i * 3] * Ainv[j] + C[k][i * 3 + 1] * Ainv[3 + j] + C[k][i * 3 + 2] * Ainv[6 + j];
+      for (int t = 0; t < 3; ++t) s = s + F[vis::b63(k, i, t)] * E[k][t * 3 + j];
+      C[vis::b63(k, i, j)] = s;
     }
+    NAVION_UNROLL_FULL
+    for (int j = 0; j < 3; ++j)
+      CA[vis::b63(k, i, j)] = C[vis::b63(k, i, 0)] * Ainv[j] + C[vis::b63(k, i, 1)] * Ainv[3 + j] +
+                              C[vis::b63(k, i, 2)] * Ainv[6 + j];
+  }
   constexpr int S = 6 * AGE;
   // H_ac = F_a^T F_a [a == c] - CA_a C_c^T, 6 x 6 per pair c <= a: one
   // pipelined loop over the 36 a entries of the pairs c < a (row/column
@@ -401,10 +449,12 @@ vision_schur_h:
   for (int a = 0; a < n; ++a) {
     int c = 0, i = 0, j = 0;
   vision_schur_h_off:
-    NAVION_PIPELINE(3)
+    NAVION_PIPELINE(1)
     for (int q = 0; q < 36 * a; ++q) {
       const T h = T(0.0);
-      const T sc = CA[a][i * 3] * C[c][j * 3] + CA[a][i * 3 + 1] * C[c][j * 3 + 1] + CA[a][i * 3 + 2] * C[c][j * 3 + 2];
+      const T sc = CA[vis::b63(a, i, 0)] * C[vis::b63(c, j, 0)] +
+                   CA[vis::b63(a, i, 1)] * C[vis::b63(c, j, 1)] +
+                   CA[vis::b63(a, i, 2)] * C[vis::b63(c, j, 2)];
       out.H[(6 * a + i) * S + 6 * c + j] = h - sc;
       if (j == 5) {
         j = 0;
@@ -420,13 +470,15 @@ vision_schur_h:
     }
     i = 0, j = 0;
   vision_schur_h_diag:
-    NAVION_PIPELINE(6)
+    NAVION_PIPELINE(1)
     for (int q = 0; q < 36; ++q) {
       T h = T(0.0);
-      h = h + F[a][i] * F[a][j];
-      h = h + F[a][6 + i] * F[a][6 + j];
-      h = h + F[a][12 + i] * F[a][12 + j];
-      const T sc = CA[a][i * 3] * C[a][j * 3] + CA[a][i * 3 + 1] * C[a][j * 3 + 1] + CA[a][i * 3 + 2] * C[a][j * 3 + 2];
+      h = h + F[vis::b63(a, i, 0)] * F[vis::b63(a, j, 0)];
+      h = h + F[vis::b63(a, i, 1)] * F[vis::b63(a, j, 1)];
+      h = h + F[vis::b63(a, i, 2)] * F[vis::b63(a, j, 2)];
+      const T sc = CA[vis::b63(a, i, 0)] * C[vis::b63(a, j, 0)] +
+                   CA[vis::b63(a, i, 1)] * C[vis::b63(a, j, 1)] +
+                   CA[vis::b63(a, i, 2)] * C[vis::b63(a, j, 2)];
       out.H[(6 * a + i) * S + 6 * a + j] = h - sc;
       if (j == 5) {
         j = 0;
@@ -439,8 +491,9 @@ vision_schur_h:
     for (int i = 0; i < 6; ++i) {
       T g = T(0.0);
       NAVION_UNROLL_FULL
-      for (int t = 0; t < 3; ++t) g = g + F[a][t * 6 + i] * r[a][t];
-      g = g - (C[a][i * 3] * Ab[0] + C[a][i * 3 + 1] * Ab[1] + C[a][i * 3 + 2] * Ab[2]);
+      for (int t = 0; t < 3; ++t) g = g + F[vis::b63(a, i, t)] * r[a][t];
+      g = g - (C[vis::b63(a, i, 0)] * Ab[0] + C[vis::b63(a, i, 1)] * Ab[1] +
+               C[vis::b63(a, i, 2)] * Ab[2]);
       out.e[6 * a + i] = -g;
     }
   }
@@ -456,7 +509,8 @@ bool vision_accumulate(Sys& s, const landmark_lin<T, AGE>& l, const vision_obs<T
   using L = typename Sys::layout;
   constexpr int S = 6 * AGE;
   for (int a = 0; a < l.n; ++a)
-    if (obs[a].slot - obs[0].slot > L::kBand || (a > 0 && obs[a].slot <= obs[a - 1].slot)) return false;
+    if (obs[a].slot - obs[0].slot > L::kBand || (a > 0 && obs[a].slot <= obs[a - 1].slot))
+      return false;
 vision_scatter:
   for (int a = 0; a < l.n; ++a) {
     for (int c = 0; c <= a; ++c) {
@@ -475,7 +529,8 @@ vision_scatter:
       }
     }
     NAVION_UNROLL_FULL
-    for (int i = 0; i < 6; ++i) s.e[obs[a].slot * kS + i] = s.e[obs[a].slot * kS + i] + l.e[6 * a + i];
+    for (int i = 0; i < 6; ++i)
+      s.e[obs[a].slot * kS + i] = s.e[obs[a].slot * kS + i] + l.e[6 * a + i];
     s.touched[obs[a].slot] = true;
   }
   return true;
