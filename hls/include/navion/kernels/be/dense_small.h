@@ -103,7 +103,7 @@ NAVION_INLINE void jacobi_rotate(T* A, T* V, int p, int q) {
 // M = 3 (the landmark's information) the sweep's three rotations are
 // written out, so that A and V stay in registers.
 template <class T, int M, int SWEEPS>
-void jacobi_eigen(T* A, T* V, T* w) {
+NAVION_INLINE void jacobi_eigen(T* A, T* V, T* w) {
   NAVION_UNROLL_FULL
   for (int k = 0; k < M * M; ++k) V[k] = T((k % (M + 1) == 0) ? 1.0 : 0.0);
 jacobi_sweeps:
@@ -115,7 +115,8 @@ jacobi_sweeps:
     for (int p = 0; p < M; ++p) {
       diag = diag + A[p * M + p] * A[p * M + p];
       NAVION_UNROLL_FULL
-      for (int q = p + 1; q < M; ++q) off = off + A[p * M + q] * A[p * M + q];
+      for (int q = 0; q < M; ++q)  // constant bounds: unrolled with p's loop
+        if (q > p) off = off + A[p * M + q] * A[p * M + q];
     }
     if (!(off > T(1e-36) * diag)) break;
     if constexpr (M == 3) {

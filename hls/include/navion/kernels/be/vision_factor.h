@@ -137,11 +137,13 @@ v3<T> linearize_observation(const vision_camera& cam, const kf_state<T>& x, cons
   const m3<T> F0 = so3k::mul(PR, so3k::hat(pb));
   const m3<T> Em = so3k::mul_nt(PR, R);  // PR R^T
   NAVION_UNROLL_FULL
-  for (int a = 0; a < 3; ++a) NAVION_UNROLL_FULL
-  for (int b = 0; b < 3; ++b) {
-    F[b * 3 + a] = F0(a, b);
-    F[(3 + b) * 3 + a] = -Em(a, b);
-    E[a * 3 + b] = Em(a, b);
+  for (int a = 0; a < 3; ++a) {
+    NAVION_UNROLL_FULL
+    for (int b = 0; b < 3; ++b) {
+      F[b * 3 + a] = F0(a, b);
+      F[(3 + b) * 3 + a] = -Em(a, b);
+      E[a * 3 + b] = Em(a, b);
+    }
   }
   return residual(cam, x, p, m);
 }
@@ -159,9 +161,7 @@ NAVION_INLINE T norm3(const v3<T>& v) {
 
 template <class T>
 NAVION_INLINE bool finite3(const T p[3]) {
-  for (int k = 0; k < 3; ++k)
-    if (!(p[k] - p[k] == T(0.0))) return false;
-  return true;
+  return p[0] - p[0] == T(0.0) && p[1] - p[1] == T(0.0) && p[2] - p[2] == T(0.0);
 }
 
 // Gauss-Newton on the landmark alone; false if its information is singular
@@ -236,8 +236,10 @@ midpoint_rays:
     ray(cam, xs[obs[k].slot], obs[k], o[k], d[k]);
     T Pm[9];
     NAVION_UNROLL_FULL
-    for (int i = 0; i < 3; ++i) NAVION_UNROLL_FULL
-    for (int j = 0; j < 3; ++j) Pm[i * 3 + j] = T(i == j ? 1.0 : 0.0) - d[k][i] * d[k][j];
+    for (int i = 0; i < 3; ++i) {
+      NAVION_UNROLL_FULL
+      for (int j = 0; j < 3; ++j) Pm[i * 3 + j] = T(i == j ? 1.0 : 0.0) - d[k][i] * d[k][j];
+    }
     NAVION_UNROLL_FULL
     for (int i = 0; i < 9; ++i) A[i] = A[i] + Pm[i];
     NAVION_UNROLL_FULL
@@ -388,8 +390,10 @@ vision_rows:
       b[i] = b[i] + (Eo[i] * ro[0] + Eo[3 + i] * ro[1] + Eo[6 + i] * ro[2]);
     }
     NAVION_UNROLL_FULL
-    for (int i = 0; i < 6; ++i) NAVION_UNROLL_FULL
-    for (int t = 0; t < 3; ++t) F[vis::b63(k, i, t)] = Fo[i * 3 + t];
+    for (int i = 0; i < 6; ++i) {
+      NAVION_UNROLL_FULL
+      for (int t = 0; t < 3; ++t) F[vis::b63(k, i, t)] = Fo[i * 3 + t];
+    }
     NAVION_UNROLL_FULL
     for (int c = 0; c < 9; ++c) E[k][c] = Eo[c];
     NAVION_UNROLL_FULL
@@ -410,12 +414,22 @@ vision_rows:
     out.status = kLmDegenerate;
     return;
   }
+  // A^-1 = V diag(1 / lam) V^T, symmetric: the upper entries are computed
+  // and mirrored (the same bits: every product is commutative). Constant
+  // loop bounds, so that both loops unroll.
   T Ainv[9], Ab[3];
   NAVION_UNROLL_FULL
-  for (int i = 0; i < 3; ++i) NAVION_UNROLL_FULL
-  for (int j = 0; j < 3; ++j)
-    Ainv[i * 3 + j] = V[i * 3] * V[j * 3] / lam[0] + V[i * 3 + 1] * V[j * 3 + 1] / lam[1] +
-                      V[i * 3 + 2] * V[j * 3 + 2] / lam[2];
+  for (int i = 0; i < 3; ++i) {
+    NAVION_UNROLL_FULL
+    for (int j = 0; j < 3; ++j) {
+      if (j < i) {
+        Ainv[i * 3 + j] = Ainv[j * 3 + i];
+      } else {
+        Ainv[i * 3 + j] = V[i * 3] * V[j * 3] / lam[0] + V[i * 3 + 1] * V[j * 3 + 1] / lam[1] +
+                          V[i * 3 + 2] * V[j * 3 + 2] / lam[2];
+      }
+    }
+  }
   NAVION_UNROLL_FULL
   for (int i = 0; i < 3; ++i)
     Ab[i] = Ainv[i * 3] * b[0] + Ainv[i * 3 + 1] * b[1] + Ainv[i * 3 + 2] * b[2];
@@ -426,19 +440,25 @@ vision_rows:
   NAVION_ARRAY_PARTITION(CA, cyclic, 4);
 vision_schur_c:
   NAVION_PIPELINE(1)
-  for (int k = 0; k < n; ++k) NAVION_UNROLL_FULL
-  for (int i = 0; i < 6; ++i) {
+  for (int k = 0; k < n; ++k) {
+    T e9[9];  // E_k read once
     NAVION_UNROLL_FULL
-    for (int j = 0; j < 3; ++j) {
-      T s = T(0.0);
+    for (int c = 0; c < 9; ++c) e9[c] = E[k][c];
+    NAVION_UNROLL_FULL
+    for (int i = 0; i < 6; ++i) {
+      T ci[3];
       NAVION_UNROLL_FULL
-      for (int t = 0; t < 3; ++t) s = s + F[vis::b63(k, i, t)] * E[k][t * 3 + j];
-      C[vis::b63(k, i, j)] = s;
+      for (int j = 0; j < 3; ++j) {
+        T s = T(0.0);
+        NAVION_UNROLL_FULL
+        for (int t = 0; t < 3; ++t) s = s + F[vis::b63(k, i, t)] * e9[t * 3 + j];
+        ci[j] = s;
+        C[vis::b63(k, i, j)] = s;
+      }
+      NAVION_UNROLL_FULL
+      for (int j = 0; j < 3; ++j)
+        CA[vis::b63(k, i, j)] = ci[0] * Ainv[j] + ci[1] * Ainv[3 + j] + ci[2] * Ainv[6 + j];
     }
-    NAVION_UNROLL_FULL
-    for (int j = 0; j < 3; ++j)
-      CA[vis::b63(k, i, j)] = C[vis::b63(k, i, 0)] * Ainv[j] + C[vis::b63(k, i, 1)] * Ainv[3 + j] +
-                              C[vis::b63(k, i, 2)] * Ainv[6 + j];
   }
   constexpr int S = 6 * AGE;
   // H_ac = F_a^T F_a [a == c] - CA_a C_c^T, 6 x 6 per pair c <= a: one
