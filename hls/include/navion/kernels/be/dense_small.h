@@ -21,12 +21,14 @@ bool cholesky_small(const T* A, T* L) {
   for (int k = 0; k < M * M; ++k) L[k] = T(0.0);
   for (int c = 0; c < M; ++c) {
     T d = A[c * M + c];
+    NAVION_PIPELINE(1)
     for (int k = 0; k < c; ++k) d = d - L[c * M + k] * L[c * M + k];
     if (!(d > T(0.0))) return false;
     const T l = ksqrt(d);
     L[c * M + c] = l;
     for (int r = c + 1; r < M; ++r) {
       T s = A[r * M + c];
+      NAVION_PIPELINE(1)
       for (int k = 0; k < c; ++k) s = s - L[r * M + k] * L[c * M + k];
       L[r * M + c] = s / l;
     }
@@ -40,11 +42,13 @@ void cholesky_solve_small(const T* L, T* B, int cols) {
   for (int j = 0; j < cols; ++j) {
     for (int i = 0; i < M; ++i) {
       T s = B[i * K + j];
+      NAVION_PIPELINE(1)
       for (int k = 0; k < i; ++k) s = s - L[i * M + k] * B[k * K + j];
       B[i * K + j] = s / L[i * M + i];
     }
     for (int i = M - 1; i >= 0; --i) {
       T s = B[i * K + j];
+      NAVION_PIPELINE(1)
       for (int k = i + 1; k < M; ++k) s = s - L[k * M + i] * B[k * K + j];
       B[i * K + j] = s / L[i * M + i];
     }

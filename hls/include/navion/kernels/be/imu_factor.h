@@ -133,11 +133,13 @@ T imu_linearize(const ife::preint<T>& pim, const T* U, T gravity, const kf_state
 imu_whiten:
   for (int a = 0; a < 15; ++a) {
     T s = T(0.0);
+    NAVION_PIPELINE(1)
     for (int b = a; b < 15; ++b) s = s + U[a * 15 + b] * r[b];
     rw[a] = s;
     cost = cost + s * s;
     for (int c = 0; c < 30; ++c) {
       T t = T(0.0);
+      NAVION_PIPELINE(1)
       for (int b = a; b < 15; ++b) t = t + U[a * 15 + b] * J[b * 30 + c];
       Jw[a * 30 + c] = t;
     }
@@ -155,6 +157,7 @@ imu_gram:
     for (int b = 0; b < 30; ++b) {
       if (a < 15 && b >= 15) continue;  // upper block: the transpose of (k+1, k)
       T acc = T(0.0);
+      NAVION_PIPELINE(1)
       for (int t = 0; t < 15; ++t) acc = acc + Jw[t * 30 + a] * Jw[t * 30 + b];
       if (a < 15) {
         s.h[oii + a * 15 + b] = s.h[oii + a * 15 + b] + acc;
@@ -165,6 +168,7 @@ imu_gram:
       }
     }
     T g = T(0.0);
+    NAVION_PIPELINE(1)
     for (int t = 0; t < 15; ++t) g = g + Jw[t * 30 + a] * rw[t];
     s.e[15 * k + a] = s.e[15 * k + a] - g;
   }

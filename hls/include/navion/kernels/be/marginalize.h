@@ -76,12 +76,14 @@ marg_rhs:
     for (int k = 0; k < kS; ++k)
       for (int c = 0; c < cols; ++c) {
         T acc = T(0.0);
+        NAVION_PIPELINE(1)
         for (int v = 0; v < kS; ++v) acc = acc + V[v * kS + k] * X[v * kCols + c];
         Y[k * kCols + c] = acc * lam[k];
       }
     for (int v = 0; v < kS; ++v)
       for (int c = 0; c < cols; ++c) {
         T acc = T(0.0);
+        NAVION_PIPELINE(1)
         for (int k = 0; k < kS; ++k) acc = acc + V[v * kS + k] * Y[k * kCols + c];
         X[v * kCols + c] = acc;
       }
@@ -99,8 +101,10 @@ marg_blocks:
       for (int r = 0; r < rr; ++r)
         for (int c = 0; c < kS; ++c) {
           T acc = hm.h[o + r * kS + c];
-          if (r < rs0 && c < rt0)
+          if (r < rs0 && c < rt0) {
+            NAVION_PIPELINE(1)
             for (int v = 0; v < kS; ++v) acc = acc - hm.h[os0 + r * kS + v] * X[v * kCols + col0[t] + c];
+          }
           out.sys.h[po + r * kS + c] = acc;
         }
       if (s == t)
@@ -115,8 +119,10 @@ marg_blocks:
     const int ot0 = L::offset(t, 0), rt0 = L::rows(t, 0);
     for (int r = 0; r < kS; ++r) {
       T acc = hm.e[t * kS + r];
-      if (r < rt0)
+      if (r < rt0) {
+        NAVION_PIPELINE(1)
         for (int v = 0; v < kS; ++v) acc = acc - hm.h[ot0 + r * kS + v] * X[v * kCols + ecol];
+      }
       out.sys.e[(t - 1) * kS + r] = acc;
     }
     out.sys.touched[t - 1] = true;
