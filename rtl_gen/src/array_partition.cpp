@@ -346,6 +346,8 @@ int partitionArrays(llvm::Function& top) {
         for (uint64_t k = lay.banks; k-- > 0;) {
           llvm::LoadInst* lk = b.CreateLoad(elem, bankPtr(b, k, word), ld->getName() + ".p" + std::to_string(k));
           lk->setDebugLoc(ld->getDebugLoc());
+        lk->copyMetadata(*ld, {llvm::LLVMContext::MD_access_group});
+          lk->copyMetadata(*ld, {llvm::LLVMContext::MD_access_group});
           v = v ? b.CreateSelect(b.CreateICmpEQ(bank, llvm::ConstantInt::get(it, k)), lk, v) : lk;
         }
         ld->replaceAllUsesWith(v);
@@ -359,6 +361,8 @@ int partitionArrays(llvm::Function& top) {
           llvm::IRBuilder<> tb(term);
           llvm::StoreInst* sk = tb.CreateStore(st->getValueOperand(), bankPtr(tb, k, word));
           sk->setDebugLoc(st->getDebugLoc());
+        sk->copyMetadata(*st, {llvm::LLVMContext::MD_access_group});
+          sk->copyMetadata(*st, {llvm::LLVMContext::MD_access_group});
         }
         st->eraseFromParent();
       }

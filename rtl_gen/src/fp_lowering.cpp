@@ -218,13 +218,16 @@ class FpLowering {
         auto* ld = llvm::cast<llvm::LoadInst>(&inst);
         if (!isFp(t)) return;
         llvm::LoadInst* nl = b.CreateAlignedLoad(intOf(t), ld->getPointerOperand(), ld->getAlign(), ld->isVolatile());
+        nl->copyMetadata(*ld, {llvm::LLVMContext::MD_access_group});  // NAVION_INDEPENDENT
         nl->takeName(ld);
         return replace(inst, nl);
       }
       case llvm::Instruction::Store: {
         auto* st = llvm::cast<llvm::StoreInst>(&inst);
         if (!isFp(st->getValueOperand()->getType())) return;
-        b.CreateAlignedStore(bits(st->getValueOperand()), st->getPointerOperand(), st->getAlign(), st->isVolatile());
+        llvm::StoreInst* ns =
+            b.CreateAlignedStore(bits(st->getValueOperand()), st->getPointerOperand(), st->getAlign(), st->isVolatile());
+        ns->copyMetadata(*st, {llvm::LLVMContext::MD_access_group});  // NAVION_INDEPENDENT
         dead_.push_back(&inst);
         return;
       }

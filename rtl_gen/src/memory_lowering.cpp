@@ -504,13 +504,15 @@ class Lowering {
       if (auto* ld = llvm::dyn_cast<llvm::LoadInst>(a.inst)) {
         bank.read = true;
         llvm::CallInst* call = b.CreateCall(accessor(false, a.type), {id, idx.word, lane});
+        call->setMetadata(llvm::LLVMContext::MD_access_group, ld->getMetadata(llvm::LLVMContext::MD_access_group));
         call->takeName(ld);
         ld->replaceAllUsesWith(call);
       } else {
         auto* st = llvm::cast<llvm::StoreInst>(a.inst);
         if (bank.kind == MemoryKind::Rom) fail(st, "writing into the constant table " + describeObject(a.object));
         bank.written = true;
-        b.CreateCall(accessor(true, a.type), {id, idx.word, st->getValueOperand(), lane});
+        llvm::CallInst* call = b.CreateCall(accessor(true, a.type), {id, idx.word, st->getValueOperand(), lane});
+        call->setMetadata(llvm::LLVMContext::MD_access_group, st->getMetadata(llvm::LLVMContext::MD_access_group));
       }
       a.inst->eraseFromParent();
     }

@@ -42,7 +42,8 @@ using OpRef = std::pair<int, int>;  // (block, op)
 
 // The II a loop asks for. After a partial unroll LLVM's unroller gives the
 // unrolled loop the follow-up attributes clang wrote for it as one nested
-// node of the new loop ID, so nested nodes are searched too.
+// node of the new loop ID, so nested nodes are searched too, as are the
+// vectorizer's follow-up attributes.
 std::optional<int> pipelineRequest(const llvm::Loop* loop) {
   llvm::MDNode* id = loop->getLoopID();
   if (!id) return std::nullopt;
@@ -57,10 +58,44 @@ std::optional<int> pipelineRequest(const llvm::Loop* loop) {
       }
       if (!name && depth < 2 && opt->isDistinct() && opt->getOperand(0).get() == opt)
         if (auto r = find(opt, depth + 1)) return r;
+      // vectorize(assume_safety) (NAVION_INDEPENDENT): clang moves the loop's
+      // other attributes into the vectorizer's follow-up loop ID.
+      if (name && name->getString().startswith("llvm.loop.vectorize.followup") && depth < 2)
+        for (unsigned f = 1; f < opt->getNumOperands(); ++f)
+          if (auto* fl = llvm::dyn_cast_or_null<llvm::MDNode>(opt->getOperand(f).get()))
+            if (auto r = find(fl, depth + 1)) return r;
     }
     return std::nullopt;
   };
   return find(id, 0);
+}
+
+// The access groups of llvm.loop.parallel_accesses in a loop's ID.
+std::set<const llvm::MDNode*> parallelAccessGroups(const llvm::Loop* loop) {
+  std::set<const llvm::MDNode*> groups;
+  llvm::MDNode* id = loop->getLoopID();
+  if (!id) return groups;
+  for (unsigned k = 1; k < id->getNumOperands(); ++k) {
+    auto* opt = llvm::dyn_cast_or_null<llvm::MDNode>(id->getOperand(k).get());
+    if (!opt || opt->getNumOperands() == 0) continue;
+    auto* name = llvm::dyn_cast_or_null<llvm::MDString>(opt->getOperand(0).get());
+    if (!name || name->getString() != "llvm.loop.parallel_accesses") continue;
+    for (unsigned g = 1; g < opt->getNumOperands(); ++g)
+      if (auto* n = llvm::dyn_cast_or_null<llvm::MDNode>(opt->getOperand(g).get())) groups.insert(n);
+  }
+  return groups;
+}
+
+// Whether an access belongs to one of the loop's parallel access groups (its
+// !llvm.access.group is one group, or a list of groups).
+bool inParallelGroup(const llvm::Instruction* inst, const std::set<const llvm::MDNode*>& groups) {
+  if (groups.empty()) return false;
+  const llvm::MDNode* ag = inst->getMetadata(llvm::LLVMContext::MD_access_group);
+  if (!ag) return false;
+  if (groups.count(ag)) return true;
+  for (const llvm::MDOperand& o : ag->operands())
+    if (auto* n = llvm::dyn_cast_or_null<llvm::MDNode>(o.get()); n && groups.count(n)) return true;
+  return false;
 }
 
 class LoopScheduler {
@@ -290,6 +325,7 @@ class LoopScheduler {
             const CdfgOp& ox = g_.blocks[x.first].ops[size_t(x.second)];
             const CdfgOp& oy = g_.blocks[y.first].ops[size_t(y.second)];
             if (ox.kind != OpKind::Store && oy.kind != OpKind::Store) continue;
+            if (inParallelGroup(ox.inst, L_.parallelGroups) && inParallelGroup(oy.inst, L_.parallelGroups)) continue;
             int gap = ox.kind == OpKind::Store && oy.kind != OpKind::Store ? 1 : 0;
             int sx = r.ops[x].state, sy = r.ops[y].state;
             if (ii + sy < sx + gap &&
@@ -464,6 +500,7 @@ std::vector<LoopPipeline> pipelineLoops(const Cdfg& cdfg, const MemoryMap& memor
     if (!ii || *ii < 1) continue;
     LoopPipeline L;
     L.iiRequested = *ii;
+    L.parallelGroups = parallelAccessGroups(loop);
     llvm::DebugLoc start = loop->getStartLoc();
     L.location = start ? locationOf(start) : locationOf(loop->getHeader()->getTerminator());
     L.name = labelAbove(start);

@@ -39,6 +39,7 @@
 #include "memory_lowering.h"
 
 namespace llvm {
+class MDNode;
 class PHINode;
 }
 
@@ -78,6 +79,11 @@ struct LoopPipeline {
   std::vector<Exit> exits;
   std::vector<int> blocks;   // body blocks, topological order, header first
   std::set<unsigned> dualPortBanks;  // internal RAMs given a read and a write port
+  // NAVION_INDEPENDENT (llvm.loop.parallel_accesses): memory accesses of these
+  // access groups carry no dependence from one iteration to the next, so the
+  // store of one iteration and the next iteration's access to the same bank
+  // are not ordered.
+  std::set<const llvm::MDNode*> parallelGroups;
 
   // Schedule, offsets within one iteration. Ops are in Schedule::blocks
   // (OpSchedule::state / endState are offsets, not states).

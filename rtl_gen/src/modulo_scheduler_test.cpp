@@ -100,6 +100,27 @@ TEST(ModuloScheduler, LocalRamGetsAReadAndAWritePort) {
   EXPECT_NE(L.reason.find("memory recurrence on 'h'"), std::string::npos) << L.reason;
 }
 
+TEST(ModuloScheduler, IndependentLoopDropsTheMemoryRecurrence) {
+  // y[i] += x[i] through a local RAM: without a promise the store and the
+  // next iteration's load stay ordered (II 2 on the read and write ports);
+  // vectorize(assume_safety) (NAVION_INDEPENDENT) marks the accesses as
+  // carrying no dependence across iterations: II 1.
+  const std::string body =
+      "  for (int i = 0; i < n; ++i) y[i] = y[i] + x[i];\n"
+      "  for (int k = 0; k < 16; ++k) out[k] = y[k]; }\n";
+  const std::string head =
+      "void top(const double* x, int n, double* out) { double y[16];\n"
+      "  for (int k = 0; k < 16; ++k) y[k] = out[k];\n"
+      "#pragma clang loop pipeline_initiation_interval(1)\n";
+  auto ordered = compileSnippet(head + body, "top");
+  auto free = compileSnippet(head + "#pragma clang loop vectorize(assume_safety)\n" + body, "top");
+  const LoopPipeline &a = onlyLoop(*ordered), &b = onlyLoop(*free);
+  EXPECT_GT(a.iiAchieved, 1) << a.reason;
+  EXPECT_NE(a.reason.find("memory recurrence on 'y'"), std::string::npos) << a.reason;
+  EXPECT_FALSE(b.parallelGroups.empty());
+  EXPECT_EQ(b.iiAchieved, 1) << b.reason;
+}
+
 TEST(ModuloScheduler, KeepsALargerRequestedII) {
   auto c = compileSnippet(
       "int top(const int* a, int n) { int s = 0;\n#pragma clang loop pipeline_initiation_interval(3)\n"

@@ -221,6 +221,7 @@ class ParamSplitter {
       for (uint64_t k = banks_; k-- > 0;) {
         llvm::LoadInst* lk = b.CreateLoad(elem_, bankPtr(b, k, word), ld->getName() + ".p" + std::to_string(k));
         lk->setDebugLoc(ld->getDebugLoc());
+        lk->copyMetadata(*ld, {llvm::LLVMContext::MD_access_group});
         v = v ? b.CreateSelect(b.CreateICmpEQ(bank, llvm::ConstantInt::get(it, k)), lk, v) : lk;
       }
       ld->replaceAllUsesWith(v);
@@ -234,6 +235,7 @@ class ParamSplitter {
         llvm::IRBuilder<> tb(term);
         llvm::StoreInst* sk = tb.CreateStore(st->getValueOperand(), bankPtr(tb, k, word));
         sk->setDebugLoc(st->getDebugLoc());
+        sk->copyMetadata(*st, {llvm::LLVMContext::MD_access_group});
       }
       st->eraseFromParent();
     }

@@ -1,8 +1,12 @@
 // Loop and function directives for the kernels, one spelling for every tool.
 //
-// A kernel writes NAVION_PIPELINE(1), NAVION_UNROLL(4), NAVION_UNROLL_FULL or
-// NAVION_PIPELINE_OFF on the line right before a loop (after its label), and
-// NAVION_INLINE in front of a helper function's return type:
+// A kernel writes NAVION_PIPELINE(1), NAVION_UNROLL(4), NAVION_UNROLL_FULL,
+// NAVION_PIPELINE_OFF or NAVION_INDEPENDENT on the line right before a loop
+// (after its label), and NAVION_INLINE in front of a helper function's
+// return type. NAVION_INDEPENDENT promises that no iteration reads or writes
+// memory another iteration writes (clang: vectorize(assume_safety), whose
+// llvm.loop.parallel_accesses rtl_gen's modulo scheduler honours by not
+// ordering a store and the next iteration's access to the same bank):
 //
 //   scan_cols:
 //   NAVION_PIPELINE(1)
@@ -40,24 +44,28 @@
 #define NAVION_UNROLL(N) NAVION_PRAGMA(HLS loop unroll factor(N))
 #define NAVION_UNROLL_FULL NAVION_PRAGMA(HLS loop unroll)
 #define NAVION_INLINE inline __attribute__((always_inline))
+#define NAVION_INDEPENDENT NAVION_PRAGMA(HLS loop dependence false)
 #elif defined(__clang__)
 #define NAVION_PIPELINE(N) NAVION_PRAGMA(clang loop pipeline_initiation_interval(N))
 #define NAVION_PIPELINE_OFF NAVION_PRAGMA(clang loop pipeline(disable))
 #define NAVION_UNROLL(N) NAVION_PRAGMA(clang loop unroll_count(N))
 #define NAVION_UNROLL_FULL NAVION_PRAGMA(clang loop unroll(full))
 #define NAVION_INLINE inline __attribute__((always_inline))
+#define NAVION_INDEPENDENT NAVION_PRAGMA(clang loop vectorize(assume_safety))
 #elif defined(__GNUC__)
 #define NAVION_PIPELINE(N)
 #define NAVION_PIPELINE_OFF
 #define NAVION_UNROLL(N) NAVION_PRAGMA(GCC unroll N)
 #define NAVION_UNROLL_FULL NAVION_PRAGMA(GCC unroll 65534)
 #define NAVION_INLINE inline __attribute__((always_inline))
+#define NAVION_INDEPENDENT NAVION_PRAGMA(GCC ivdep)
 #else
 #define NAVION_PIPELINE(N)
 #define NAVION_PIPELINE_OFF
 #define NAVION_UNROLL(N)
 #define NAVION_UNROLL_FULL
 #define NAVION_INLINE inline
+#define NAVION_INDEPENDENT
 #endif
 
 // Array partitioning: NAVION_ARRAY_PARTITION(var, kind, factor) as a

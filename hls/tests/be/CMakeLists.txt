@@ -43,10 +43,11 @@ endif()
 # vision factor, and the cycle figures (label bench).
 if(NOT NAVION_SANITIZE)
   set(_be_tops ${PROJECT_SOURCE_DIR}/hls/tops)
-  # Binary64 units of every BE top (rtl_gen --fp64-units, docs/rtl_gen.md):
+  # Binary64 units of the BE tops (rtl_gen --fp64-units, docs/rtl_gen.md):
   # the schedulers keep to at most this many adders, multipliers, dividers
   # and square-root units per top (docs/kernels/be_backend.md has the
-  # cycles and units against other limits).
+  # cycles and units against other limits). The solvers are left without a
+  # limit: their tiles need 17 units, and the limit would cost 10 % cycles.
   set(NAVION_BE_FP64_UNITS "add=8,mul=8,div=2,sqrt=2" CACHE STRING
     "rtl_gen --fp64-units of the BE tops (add=N,mul=N,div=N,sqrt=N; empty: no limit)")
   set(_be_units)
@@ -54,9 +55,9 @@ if(NOT NAVION_SANITIZE)
     set(_be_units RTL_GEN_ARGS --fp64-units ${NAVION_BE_FP64_UNITS})
   endif()
   navion_add_hls_kernel(NAME be_solve TOP navion_be_solve_top
-    SOURCES ${_be_tops}/be_solver_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels ${_be_units})
+    SOURCES ${_be_tops}/be_solver_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels)
   navion_add_hls_kernel(NAME be_dense_solve TOP navion_be_dense_solve_top
-    SOURCES ${_be_tops}/be_solver_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels ${_be_units})
+    SOURCES ${_be_tops}/be_solver_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels)
   # The factor tops' Verilated models are large (their C++ at -O2 took more
   # than 15 minutes; at -O0 a minute or two): only on request, outside CI.
   option(NAVION_BE_FACTOR_RTL "Verilate the BE IMU and vision factor tops (slow model builds)" OFF)
@@ -143,7 +144,8 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/golden/be/CMakeLists.txt)
 endif()
 if(NOT NAVION_SANITIZE)
   navion_add_hls_kernel(NAME be_step TOP navion_be_step_top
-    SOURCES ${PROJECT_SOURCE_DIR}/hls/tops/be_step_top.cpp INCLUDES ${PROJECT_SOURCE_DIR}/hls/tops LIBS navion_kernels)
+    SOURCES ${PROJECT_SOURCE_DIR}/hls/tops/be_step_top.cpp INCLUDES ${PROJECT_SOURCE_DIR}/hls/tops LIBS navion_kernels
+    ${_be_units})
   if(be_step_RTL_AVAILABLE AND EXISTS ${PROJECT_SOURCE_DIR}/golden/be/CMakeLists.txt)
     navion_add_gtest(NAME hls_be_step_cosim_test SOURCES step_cosim_test.cpp
       LIBS be_step_csim be_step_rtl navion_top_be_track_store navion_golden_be LABELS cosim)

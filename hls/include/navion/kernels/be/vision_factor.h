@@ -538,6 +538,7 @@ vision_scatter:
       int i = 0, j = 0;
     vision_scatter_block:
       NAVION_PIPELINE(1)
+      NAVION_INDEPENDENT  // one H entry per iteration
       for (int q = 0; q < 36; ++q) {
         s.h[o + i * kS + j] = s.h[o + i * kS + j] + l.H[src + i * S + j];
         if (j == 5) {
