@@ -154,10 +154,13 @@ void imu_accumulate(Sys& s, int k, const T* Jw, const T* rw) {
             ojj = Sys::layout::offset(k + 1, k + 1);
 imu_gram:
   for (int a = 0; a < 30; ++a) {
+    // One entry per pipelined iteration, its 15 terms written out in t order.
+  imu_gram_row:
+    NAVION_PIPELINE(1)
     for (int b = 0; b < 30; ++b) {
       if (a < 15 && b >= 15) continue;  // upper block: the transpose of (k+1, k)
       T acc = T(0.0);
-      NAVION_PIPELINE(1)
+      NAVION_UNROLL_FULL
       for (int t = 0; t < 15; ++t) acc = acc + Jw[t * 30 + a] * Jw[t * 30 + b];
       if (a < 15) {
         s.h[oii + a * 15 + b] = s.h[oii + a * 15 + b] + acc;

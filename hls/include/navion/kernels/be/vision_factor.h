@@ -177,12 +177,15 @@ refine_iterations:
     for (int k = 0; k < 9; ++k) A[k] = T(0.0);
     NAVION_UNROLL_FULL
     for (int k = 0; k < 3; ++k) b[k] = T(0.0);
+    // A point behind a camera fails the landmark after the pass (no early
+    // exit, so that the loop pipelines; A and b are then not used).
+    bool behind = false;
   refine_observations:
     NAVION_PIPELINE(1)
     for (int k = 0; k < n; ++k) {
       const vision_obs<T> m = obs[k];
       const kf_state<T> x = xs[m.slot];  // read once: registers
-      if (to_camera(cam, x, p).a[2] <= T(1e-6)) return false;
+      if (to_camera(cam, x, p).a[2] <= T(1e-6)) behind = true;
       const v3<T> r = linearize_observation(cam, x, p, m, F, E);
       NAVION_UNROLL_FULL
       for (int i = 0; i < 3; ++i) {
@@ -192,6 +195,7 @@ refine_iterations:
         b[i] = b[i] + (E[i] * r.a[0] + E[3 + i] * r.a[1] + E[6 + i] * r.a[2]);
       }
     }
+    if (behind) return false;
     T dl[3];
     if (!ldlt_solve3(A, b, dl)) return false;
     NAVION_UNROLL_FULL
