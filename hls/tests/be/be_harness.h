@@ -281,4 +281,16 @@ class Harness {
   int kf_ = 0;
 };
 
+// Golden's linear system (dense H, e) of its window after `keyframes`
+// keyframes of the stereo harness world (seed 7).
+inline void golden_window_system(int keyframes, Eigen::MatrixXd& H, Eigen::VectorXd& e) {
+  Harness h(true, 7u);
+  for (int k = 1; k <= keyframes; ++k) ASSERT_FALSE(h.step(h.next_input()).reset);
+  gb::Smoother g = h.golden();
+  gb::BlockSystem s;
+  g.linearize(s);
+  H = s.dense();
+  e = s.e();
+}
+
 }  // namespace navion::test

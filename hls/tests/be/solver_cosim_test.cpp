@@ -35,21 +35,10 @@ struct Case {
   int m;  // keyframes filled
 };
 
-// Golden's linear system of its window after `keyframes` keyframes.
-void golden_system(int keyframes, Eigen::MatrixXd& H, Eigen::VectorXd& e) {
-  Harness h(true, 7u);
-  for (int k = 1; k <= keyframes; ++k) ASSERT_FALSE(h.step(h.next_input()).reset);
-  gb::Smoother g = h.golden();
-  gb::BlockSystem s;
-  g.linearize(s);
-  H = s.dense();
-  e = s.e();
-}
-
 std::vector<Case> cases() {
   Eigen::MatrixXd H;
   Eigen::VectorXd e;
-  golden_system(4, H, e);
+  golden_window_system(4, H, e);
   const int n = static_cast<int>(e.size()) / 15;
   std::vector<Case> out;
   out.push_back({"golden window", H, e, n, n});

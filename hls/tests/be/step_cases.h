@@ -37,16 +37,6 @@ struct StepCase {
   int m;  // keyframes filled
 };
 
-inline void golden_window_system(int keyframes, Eigen::MatrixXd& H, Eigen::VectorXd& e) {
-  Harness h(true, 7u);
-  for (int k = 1; k <= keyframes; ++k) ASSERT_FALSE(h.step(h.next_input()).reset);
-  gb::Smoother g = h.golden();
-  gb::BlockSystem s;
-  g.linearize(s);
-  H = s.dense();
-  e = s.e();
-}
-
 inline std::vector<StepCase> step_cases() {
   Eigen::MatrixXd H;
   Eigen::VectorXd e;
