@@ -183,7 +183,7 @@ class LoopScheduler {
     for (int round = 0; round < 400; ++round) {
       r = Result{};
       std::map<std::tuple<int, int, int>, std::vector<std::pair<OpRef, int>>> mrt;  // (bank, port, slot) -> (op, cycle)
-      std::map<std::pair<int, int>, std::vector<std::pair<OpRef, int>>> urt;  // (unit class, slot) -> (op, cycle)
+      std::map<std::pair<int, int>, int> urt;  // (unit class, slot) -> operations placed there
       std::map<int, std::vector<OpRef>> bankOps;
       const double clock = model_.clockNs;
       for (int b : L_.blocks) {
@@ -258,11 +258,11 @@ class LoopScheduler {
           // operation of a slot its own unit, exclusive blocks included).
           const UnitClass cls = unitClassOf(op.kind);
           if (const int unitMax = model_.units.of(op.kind); resources && unitMax > 0 && !isIterativeClass(cls)) {
-            while (int(urt[{int(cls), s % ii}].size()) >= unitMax) {
+            while (urt[{int(cls), s % ii}] >= unitMax) {
               ++s;
               start = 0;
             }
-            urt[{int(cls), s % ii}].push_back({{b, int(i)}, s});
+            ++urt[{int(cls), s % ii}];
           }
           os = placeOperation(s, start, t);
           if (t.latency == 0) r.criticalNs = std::max(r.criticalNs, os.readyNs);

@@ -34,12 +34,6 @@ int UnitLimits::of(OpKind kind) const {
   return c == UnitClass::None ? 0 : max[int(c)];
 }
 
-bool UnitLimits::any() const {
-  for (int v : max)
-    if (v > 0) return true;
-  return false;
-}
-
 bool parseUnitLimits(const std::string& text, UnitLimits& limits, std::string& error) {
   UnitLimits out = limits;
   std::string list = text + ",";

@@ -27,7 +27,6 @@ struct UnitLimits {
 
   // The limit of an operation's class, 0 when it has none.
   int of(OpKind kind) const;
-  bool any() const;
 };
 
 UnitClass unitClassOf(OpKind kind);

@@ -61,8 +61,8 @@ TEST(UnitLimits, ParsesClassesAndRejectsBadItems) {
   EXPECT_NE(why.find("'add=2x'"), std::string::npos) << why;
   for (int c = 0; c < kUnitClasses; ++c) EXPECT_EQ(l.max[c], keep.max[c]) << "a failed parse changed the limits";
   ASSERT_TRUE(parseUnitLimits("", l, why));
-  EXPECT_TRUE(l.any());
-  EXPECT_FALSE(UnitLimits{}.any());
+  for (int c = 0; c < kUnitClasses; ++c) EXPECT_EQ(l.max[c], keep.max[c]) << "an empty list changed the limits";
+  for (int c = 0; c < kUnitClasses; ++c) EXPECT_EQ(UnitLimits{}.max[c], 0) << "a default limit is not 0 (none)";
 }
 
 // Scalar operands (a port delivers one array element per state).
