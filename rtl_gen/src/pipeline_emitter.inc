@@ -273,7 +273,14 @@ void emitPipelineControl(std::ostream& decl, std::ostream& logic) {
     // (<v>_t<j>), all shifting at the end of the cycle the value is ready
     // in (its slot of the II), so <v>_t<j> holds it for the j-th II cycles
     // after that: ceil(d / II) registers instead of d.
-    for (auto& [key, chain] : pn.chains) {
+    // In the order of the registers' names, not of the values' addresses, so
+    // that the same source gives the same Verilog text.
+    std::vector<std::pair<const void*, const std::pair<std::string, int>*>> chains;
+    for (const auto& [key, chain] : pn.chains) chains.push_back({key, &chain});
+    std::sort(chains.begin(), chains.end(),
+              [](const auto& a, const auto& b) { return a.second->first < b.second->first; });
+    for (const auto& [key, chainPtr] : chains) {
+      const auto& chain = *chainPtr;
       unsigned w = std::max(1u, widthOf(static_cast<const llvm::Value*>(key)));  // block predicates: 1 bit
       const std::string& n = chain.first;
       const int ii = L.iiAchieved;

@@ -1,5 +1,6 @@
 #include "verilog_emitter.h"
 
+#include <algorithm>
 #include <cctype>
 #include <map>
 #include <optional>

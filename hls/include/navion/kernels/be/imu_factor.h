@@ -47,9 +47,13 @@ bool imu_sqrt_information(const ife::preint<T>& pim, T gyro_rw, T accel_rw, T* U
   return true;
 }
 
-// Whitened Jacobian Jw (15 x 30: [dx_i, dx_j]) and residual rw; returns the
-// cost 0.5 |rw|^2.
-template <class T>
+// The unwhitened Jacobian's row stride: rows of 32 words in 15 blocks (one
+// bank per row), so that a pipelined loop reads a column in one cycle.
+inline constexpr int kImuJs = 32;
+
+// Whitened Jacobian Jw (15 x 30: [dx_i, dx_j], row r at Jw[r * JS]) and
+// residual rw; returns the cost 0.5 |rw|^2.
+template <class T, int JS = 30>
 T imu_linearize(const ife::preint<T>& pim, const T* U, T gravity, const kf_state<T>& xi, const kf_state<T>& xj,
                 T* Jw, T* rw) {
   const T Tt = pim.dt_sum;
@@ -87,12 +91,20 @@ T imu_linearize(const ife::preint<T>& pim, const T* U, T gravity, const kf_state
     r[9 + k] = xj.bg[k] - xi.bg[k];
     r[12 + k] = xj.ba[k] - xi.ba[k];
   }
-  // Jacobian (15 x 30), golden's blocks.
-  T J[450];
-  for (int k = 0; k < 450; ++k) J[k] = T(0.0);
+  // Jacobian (15 x 30), golden's blocks; row r at J[r * kImuJs], bank r.
+  T J[15 * kImuJs];
+  NAVION_ARRAY_PARTITION(J, block, 15);
+imu_jacobian_clear:
+  for (int c = 0; c < kImuJs; ++c) {
+    NAVION_UNROLL_FULL
+    for (int r = 0; r < 15; ++r) J[r * kImuJs + c] = T(0.0);
+  }
   const auto put = [&](int r0, int c0, const m3<T>& M) {
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) J[(r0 + a) * 30 + c0 + b] = M(a, b);
+    NAVION_UNROLL_FULL
+    for (int a = 0; a < 3; ++a) {
+      NAVION_UNROLL_FULL
+      for (int b = 0; b < 3; ++b) J[(r0 + a) * kImuJs + c0 + b] = M(a, b);
+    }
   };
   const m3<T> Jri = so3k::right_jacobian_inverse(phi);
   const m3<T> RiT = so3k::transpose(Ri);
@@ -122,57 +134,69 @@ T imu_linearize(const ife::preint<T>& pim, const T* U, T gravity, const kf_state
   put(6, 15 + kPos, RiT);
   put(6, kBg, negdpdbg);
   put(6, kBa, negdpdba);
+  NAVION_UNROLL_FULL
   for (int k = 0; k < 3; ++k) {
-    J[(9 + k) * 30 + kBg + k] = T(-1.0);
-    J[(9 + k) * 30 + 15 + kBg + k] = T(1.0);
-    J[(12 + k) * 30 + kBa + k] = T(-1.0);
-    J[(12 + k) * 30 + 15 + kBa + k] = T(1.0);
+    J[(9 + k) * kImuJs + kBg + k] = T(-1.0);
+    J[(9 + k) * kImuJs + 15 + kBg + k] = T(1.0);
+    J[(12 + k) * kImuJs + kBa + k] = T(-1.0);
+    J[(12 + k) * kImuJs + 15 + kBa + k] = T(1.0);
   }
-  // Whitening by the upper-triangular U.
+  // Whitening by the upper-triangular U: row a of U in registers, one
+  // column of Jw per pipelined iteration. The sums run over all 15 terms in
+  // order; U's zeros below the diagonal add +0 to the +0 start (the same
+  // bits as the sum from b = a, for finite J). A NaN entry leaves as the
+  // default NaN (kcanon).
   T cost = T(0.0);
 imu_whiten:
   for (int a = 0; a < 15; ++a) {
+    T u[15];
+    NAVION_UNROLL_FULL
+    for (int b = 0; b < 15; ++b) u[b] = U[a * 15 + b];
     T s = T(0.0);
-    NAVION_PIPELINE(1)
-    for (int b = a; b < 15; ++b) s = s + U[a * 15 + b] * r[b];
+    NAVION_UNROLL_FULL
+    for (int b = 0; b < 15; ++b) s = s + u[b] * r[b];
+    s = kmath::kcanon(s);
     rw[a] = s;
     cost = cost + s * s;
+  imu_whiten_cols:
+    NAVION_PIPELINE(1)
     for (int c = 0; c < 30; ++c) {
       T t = T(0.0);
-      NAVION_PIPELINE(1)
-      for (int b = a; b < 15; ++b) t = t + U[a * 15 + b] * J[b * 30 + c];
-      Jw[a * 30 + c] = t;
+      NAVION_UNROLL_FULL
+      for (int b = 0; b < 15; ++b) t = t + u[b] * J[b * kImuJs + c];
+      Jw[a * JS + c] = kmath::kcanon(t);
     }
   }
   return T(0.5) * cost;
 }
 
-// H(k..k+1) += Jw^T Jw (lower blocks), e += -Jw^T rw.
-template <class T, class Sys>
+// H(k..k+1) += Jw^T Jw (lower blocks), e += -Jw^T rw. Jw's rows at stride
+// JS (in 15 banks when the caller partitions it by rows).
+template <int JS = 30, class T, class Sys>
 void imu_accumulate(Sys& s, int k, const T* Jw, const T* rw) {
   const int oii = Sys::layout::offset(k, k), oji = Sys::layout::offset(k + 1, k),
             ojj = Sys::layout::offset(k + 1, k + 1);
 imu_gram:
   for (int a = 0; a < 30; ++a) {
-    // One entry per pipelined iteration, its 15 terms written out in t order.
+    T ja[15];  // column a of Jw, in registers
+    NAVION_UNROLL_FULL
+    for (int t = 0; t < 15; ++t) ja[t] = Jw[t * JS + a];
+    // One entry per pipelined iteration, its 15 terms written out in t
+    // order; rows a < 15 stop at the diagonal block (the upper block is the
+    // transpose of (k+1, k)).
   imu_gram_row:
     NAVION_PIPELINE(1)
-    for (int b = 0; b < 30; ++b) {
-      if (a < 15 && b >= 15) continue;  // upper block: the transpose of (k+1, k)
+    NAVION_INDEPENDENT  // one H entry per iteration
+    for (int b = 0; b < (a < 15 ? 15 : 30); ++b) {
       T acc = T(0.0);
       NAVION_UNROLL_FULL
-      for (int t = 0; t < 15; ++t) acc = acc + Jw[t * 30 + a] * Jw[t * 30 + b];
-      if (a < 15) {
-        s.h[oii + a * 15 + b] = s.h[oii + a * 15 + b] + acc;
-      } else if (b < 15) {
-        s.h[oji + (a - 15) * 15 + b] = s.h[oji + (a - 15) * 15 + b] + acc;
-      } else {
-        s.h[ojj + (a - 15) * 15 + b - 15] = s.h[ojj + (a - 15) * 15 + b - 15] + acc;
-      }
+      for (int t = 0; t < 15; ++t) acc = acc + ja[t] * Jw[t * JS + b];
+      const int o = a < 15 ? oii + a * 15 + b : (b < 15 ? oji + (a - 15) * 15 + b : ojj + (a - 15) * 15 + b - 15);
+      s.h[o] = s.h[o] + acc;
     }
     T g = T(0.0);
-    NAVION_PIPELINE(1)
-    for (int t = 0; t < 15; ++t) g = g + Jw[t * 30 + a] * rw[t];
+    NAVION_UNROLL_FULL
+    for (int t = 0; t < 15; ++t) g = g + ja[t] * rw[t];
     s.e[15 * k + a] = s.e[15 * k + a] - g;
   }
   s.touched[k] = true;

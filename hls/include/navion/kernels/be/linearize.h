@@ -60,13 +60,14 @@ lin_report<T> linearize_window(const be_window<T, N, AGE>& w, const Tracks& trac
 lin_imu:
   for (int k = 0; k + 1 < w.n; ++k) {
     if (only_oldest && k > 0) break;
-    T U[225], Jw[450], rw[15];
+    T U[225], Jw[15 * kImuJs], rw[15];
+    NAVION_ARRAY_PARTITION(Jw, block, 15);  // one bank per row
     if (!imu_sqrt_information(w.imu[k], T(prm.gyro_random_walk), T(prm.accel_random_walk), U)) {
       ++rep.imu_failed;
       continue;
     }
-    cost = cost + imu_linearize(w.imu[k], U, T(prm.gravity), w.x[k], w.x[k + 1], Jw, rw);
-    imu_accumulate(sys, k, Jw, rw);
+    cost = cost + imu_linearize<T, kImuJs>(w.imu[k], U, T(prm.gravity), w.x[k], w.x[k + 1], Jw, rw);
+    imu_accumulate<kImuJs>(sys, k, Jw, rw);
   }
 
   constexpr int KF = Tracks::kKeyframes;
@@ -78,26 +79,27 @@ lin_rows:
     for (int f = 0; f < Tracks::kFeatures; ++f) {
       vision_obs<T> obs[AGE];
       int m = 0;
+    lin_lookup:
+      NAVION_PIPELINE(1)
       for (int a = 0; a < AGE; ++a) {
         int okf = 0;
         std::uint64_t z[3];
         bool right = false;
         if (track_lookup(tracks, row, f, a, &okf, z, &right) != kTrackOk) continue;
-        const int slot = (okf - w.oldest_row + KF) % KF;
+        int slot = okf - w.oldest_row;  // both in [0, KF): no modulo
+        if (slot < 0) slot += KF;
         if (slot >= w.n) continue;
         obs[m].slot = slot;
+        NAVION_UNROLL_FULL
         for (int c = 0; c < 3; ++c) obs[m].z[c] = T(__builtin_bit_cast(double, z[c]));
         obs[m].right = right && prm.vision.stereo;
         ++m;
       }
       if (m == 0) continue;
-      vision_linearize<T, AGE>(cam, prm.vision, w.x, obs, m, scratch);
+      band_sink<T, Sys> sink{sys, {}, {}};
+      vision_linearize<T, AGE>(cam, prm.vision, w.x, obs, m, scratch, sink);
       if (scratch.status != kLmValid) {
         ++rep.status[scratch.status];
-        continue;
-      }
-      if (!vision_accumulate(sys, scratch, obs)) {
-        ++rep.status[kLmOutOfPattern];
         continue;
       }
       ++rep.status[kLmValid];

@@ -102,6 +102,7 @@ int track_lookup(const typename S::ptr* sparse, const std::uint64_t (*zs)[3], co
   if (!track_in_range<S>(k, f, a)) return kTrackOutOfRange;
   const int p = static_cast<int>(sparse[S::index(k, f, a)].to_int64());
   if (p == S::kNull) return kTrackMissing;
+  NAVION_UNROLL_FULL
   for (int c = 0; c < 3; ++c) z[c] = zs[p][c];
   *obs_kf = static_cast<int>(kfs[p].to_int64());
   *right = rights[p].to_int64() != 0;

@@ -7,8 +7,11 @@
 // eliminated by the Schur complement
 //   H = F^T F - F^T E (E^T E)^-1 E^T F,  e = -(F^T r - F^T E (E^T E)^-1 E^T r)
 // with Huber-weighted rows whitened by pixel_sigma. The result is a dense
-// 6n x 6n block over the poses of the observing keyframes (lower 6x6 blocks
-// kept), added to H's pose rows by vision_accumulate.
+// 6n x 6n block over the poses of the observing keyframes (lower 6x6 blocks)
+// and a 6n gradient, streamed entry by entry to a sink: landmark_sink keeps
+// them in landmark_lin (the vision factor top), band_sink adds them straight
+// into H's pose rows (the window's linearization: no landmark-sized scratch,
+// one pass over the entries).
 //
 // The parallax test compares cosines (acos is decreasing): parallax < X
 // degrees <=> min cos > cos(X pi / 180). (E^T E)^-1 comes from its Jacobi
@@ -263,12 +266,50 @@ midpoint_rays:
 
 }  // namespace vis
 
-// Triangulates, checks and eliminates one landmark. obs[k] is the k-th
-// observation (oldest first).
+// Sinks of a landmark's Schur complement: accept(obs, n) is asked once the
+// landmark is valid (false: out of the sink's pattern, nothing is written),
+// then h(a, c, i, j, v) gets entry (i, j) of block (a, c), c <= a, and
+// e(a, i, v) entry i of observation a's gradient.
 template <class T, int AGE>
+struct landmark_sink {
+  landmark_lin<T, AGE>& l;
+  bool accept(const vision_obs<T>*, int) { return true; }
+  NAVION_INLINE void h(int a, int c, int i, int j, T v) { l.H[(6 * a + i) * (6 * AGE) + 6 * c + j] = v; }
+  NAVION_INLINE void e(int a, int i, T v) { l.e[6 * a + i] = v; }
+};
+
+// Adds the blocks at the window slots of the observations (increasing); a
+// landmark whose observations are farther apart than the pattern holds is
+// refused.
+template <class T, class Sys>
+struct band_sink {
+  using L = typename Sys::layout;
+  Sys& s;
+  int slot[Sys::kAge];
+  int block[Sys::kAge * Sys::kAge];  // first word of block (a, c), c <= a
+  bool accept(const vision_obs<T>* obs, int n) {
+    for (int a = 0; a < n; ++a)
+      if (obs[a].slot - obs[0].slot > L::kBand || (a > 0 && obs[a].slot <= obs[a - 1].slot)) return false;
+    for (int a = 0; a < n; ++a) {
+      slot[a] = obs[a].slot;
+      s.touched[obs[a].slot] = true;
+      for (int c = 0; c <= a; ++c) block[a * Sys::kAge + c] = L::offset(obs[a].slot, obs[c].slot);
+    }
+    return true;
+  }
+  NAVION_INLINE void h(int a, int c, int i, int j, T v) {
+    const int w = block[a * Sys::kAge + c] + i * kS + j;
+    s.h[w] = s.h[w] + v;
+  }
+  NAVION_INLINE void e(int a, int i, T v) { s.e[slot[a] * kS + i] = s.e[slot[a] * kS + i] + v; }
+};
+
+// Triangulates, checks and eliminates one landmark into `sink`. obs[k] is
+// the k-th observation (oldest first).
+template <class T, int AGE, class Sink>
 void vision_linearize(const vision_camera& cam_in, const vision_params& prm_in,
                       const kf_state<T>* xs, const vision_obs<T> obs[AGE], int n,
-                      landmark_lin<T, AGE>& out) {
+                      landmark_lin<T, AGE>& out, Sink& sink) {
   // The camera and the parameters in registers: every observation uses them.
   const vision_camera cam = cam_in;
   const vision_params prm = prm_in;
@@ -350,8 +391,9 @@ vision_checks:
   // Whitened, Huber-weighted rows.
   const T inv_sigma = T(1.0) / T(prm.pixel_sigma);
   const T k_huber = T(prm.huber_pixels) * inv_sigma;
-  T F[24 * AGE];  // F^T per observation, vis::b63
+  T F[24 * AGE], Fd[24 * AGE];  // F^T per observation, vis::b63, and a copy (two reads per bank)
   NAVION_ARRAY_PARTITION(F, cyclic, 4);
+  NAVION_ARRAY_PARTITION(Fd, cyclic, 4);
   T E[AGE][9], r[AGE][3];
   T A[9], b[3];
   NAVION_UNROLL_FULL
@@ -396,7 +438,10 @@ vision_rows:
     NAVION_UNROLL_FULL
     for (int i = 0; i < 6; ++i) {
       NAVION_UNROLL_FULL
-      for (int t = 0; t < 3; ++t) F[vis::b63(k, i, t)] = Fo[i * 3 + t];
+      for (int t = 0; t < 3; ++t) {
+        F[vis::b63(k, i, t)] = Fo[i * 3 + t];
+        Fd[vis::b63(k, i, t)] = Fo[i * 3 + t];
+      }
     }
     NAVION_UNROLL_FULL
     for (int c = 0; c < 9; ++c) E[k][c] = Eo[c];
@@ -464,101 +509,66 @@ vision_schur_c:
         CA[vis::b63(k, i, j)] = ci[0] * Ainv[j] + ci[1] * Ainv[3 + j] + ci[2] * Ainv[6 + j];
     }
   }
-  constexpr int S = 6 * AGE;
-  // H_ac = F_a^T F_a [a == c] - CA_a C_c^T, 6 x 6 per pair c <= a: one
-  // pipelined loop over the 36 a entries of the pairs c < a (row/column
-  // counters), one over the diagonal pair's 36; the terms of every entry in
-  // the order of the plain loops.
-vision_schur_h:
-  for (int a = 0; a < n; ++a) {
-    int c = 0, i = 0, j = 0;
-  vision_schur_h_off:
-    NAVION_PIPELINE(1)
-    for (int q = 0; q < 36 * a; ++q) {
-      const T h = T(0.0);
-      const T sc = CA[vis::b63(a, i, 0)] * C[vis::b63(c, j, 0)] +
-                   CA[vis::b63(a, i, 1)] * C[vis::b63(c, j, 1)] +
-                   CA[vis::b63(a, i, 2)] * C[vis::b63(c, j, 2)];
-      out.H[(6 * a + i) * S + 6 * c + j] = h - sc;
-      if (j == 5) {
-        j = 0;
-        if (i == 5) {
-          i = 0;
-          ++c;
+  if (!sink.accept(obs, n)) {
+    out.status = kLmOutOfPattern;
+    return;
+  }
+  // H_ac = F_a^T F_a [a == c] - CA_a C_c^T, 6 x 6 per pair c <= a, one entry
+  // per pipelined iteration over the pairs (row/column counters); the terms
+  // of every entry in the order of the plain loops.
+  int a = 0, c = 0, i = 0, j = 0;
+vision_schur:
+  NAVION_PIPELINE(1)
+  NAVION_INDEPENDENT  // one entry per iteration
+  for (int q = 0; q < 18 * n * (n + 1); ++q) {
+    T hd = T(0.0);
+    hd = hd + F[vis::b63(a, i, 0)] * Fd[vis::b63(a, j, 0)];
+    hd = hd + F[vis::b63(a, i, 1)] * Fd[vis::b63(a, j, 1)];
+    hd = hd + F[vis::b63(a, i, 2)] * Fd[vis::b63(a, j, 2)];
+    const T h = c == a ? hd : T(0.0);
+    const T sc = CA[vis::b63(a, i, 0)] * C[vis::b63(c, j, 0)] + CA[vis::b63(a, i, 1)] * C[vis::b63(c, j, 1)] +
+                 CA[vis::b63(a, i, 2)] * C[vis::b63(c, j, 2)];
+    sink.h(a, c, i, j, h - sc);
+    if (j == 5) {
+      j = 0;
+      if (i == 5) {
+        i = 0;
+        if (c == a) {
+          c = 0;
+          ++a;
         } else {
-          ++i;
+          ++c;
         }
       } else {
-        ++j;
-      }
-    }
-    i = 0, j = 0;
-  vision_schur_h_diag:
-    NAVION_PIPELINE(1)
-    for (int q = 0; q < 36; ++q) {
-      T h = T(0.0);
-      h = h + F[vis::b63(a, i, 0)] * F[vis::b63(a, j, 0)];
-      h = h + F[vis::b63(a, i, 1)] * F[vis::b63(a, j, 1)];
-      h = h + F[vis::b63(a, i, 2)] * F[vis::b63(a, j, 2)];
-      const T sc = CA[vis::b63(a, i, 0)] * C[vis::b63(a, j, 0)] +
-                   CA[vis::b63(a, i, 1)] * C[vis::b63(a, j, 1)] +
-                   CA[vis::b63(a, i, 2)] * C[vis::b63(a, j, 2)];
-      out.H[(6 * a + i) * S + 6 * a + j] = h - sc;
-      if (j == 5) {
-        j = 0;
         ++i;
-      } else {
-        ++j;
       }
+    } else {
+      ++j;
     }
+  }
+vision_gradient:
+  NAVION_PIPELINE(1)
+  NAVION_INDEPENDENT  // one observation's six entries per iteration
+  for (int k = 0; k < n; ++k) {
     NAVION_UNROLL_FULL
-    for (int i = 0; i < 6; ++i) {
+    for (int r6 = 0; r6 < 6; ++r6) {
       T g = T(0.0);
       NAVION_UNROLL_FULL
-      for (int t = 0; t < 3; ++t) g = g + F[vis::b63(a, i, t)] * r[a][t];
-      g = g - (C[vis::b63(a, i, 0)] * Ab[0] + C[vis::b63(a, i, 1)] * Ab[1] +
-               C[vis::b63(a, i, 2)] * Ab[2]);
-      out.e[6 * a + i] = -g;
+      for (int t = 0; t < 3; ++t) g = g + F[vis::b63(k, r6, t)] * r[k][t];
+      g = g - (C[vis::b63(k, r6, 0)] * Ab[0] + C[vis::b63(k, r6, 1)] * Ab[1] + C[vis::b63(k, r6, 2)] * Ab[2]);
+      sink.e(k, r6, -g);
     }
   }
   out.cost = T(0.5) * (chi2 - (b[0] * Ab[0] + b[1] * Ab[1] + b[2] * Ab[2]));
   out.status = kLmValid;
 }
 
-// Adds a valid landmark's blocks at the window slots of its observations
-// (increasing); false (nothing added) when two of them are farther apart
-// than the pattern holds.
-template <class T, class Sys, int AGE>
-bool vision_accumulate(Sys& s, const landmark_lin<T, AGE>& l, const vision_obs<T> obs[AGE]) {
-  using L = typename Sys::layout;
-  constexpr int S = 6 * AGE;
-  for (int a = 0; a < l.n; ++a)
-    if (obs[a].slot - obs[0].slot > L::kBand || (a > 0 && obs[a].slot <= obs[a - 1].slot))
-      return false;
-vision_scatter:
-  for (int a = 0; a < l.n; ++a) {
-    for (int c = 0; c <= a; ++c) {
-      const int o = L::offset(obs[a].slot, obs[c].slot), src = 6 * a * S + 6 * c;
-      int i = 0, j = 0;
-    vision_scatter_block:
-      NAVION_PIPELINE(1)
-      NAVION_INDEPENDENT  // one H entry per iteration
-      for (int q = 0; q < 36; ++q) {
-        s.h[o + i * kS + j] = s.h[o + i * kS + j] + l.H[src + i * S + j];
-        if (j == 5) {
-          j = 0;
-          ++i;
-        } else {
-          ++j;
-        }
-      }
-    }
-    NAVION_UNROLL_FULL
-    for (int i = 0; i < 6; ++i)
-      s.e[obs[a].slot * kS + i] = s.e[obs[a].slot * kS + i] + l.e[6 * a + i];
-    s.touched[obs[a].slot] = true;
-  }
-  return true;
+// Into landmark_lin's H and e.
+template <class T, int AGE>
+void vision_linearize(const vision_camera& cam, const vision_params& prm, const kf_state<T>* xs,
+                      const vision_obs<T> obs[AGE], int n, landmark_lin<T, AGE>& out) {
+  landmark_sink<T, AGE> sink{out};
+  vision_linearize<T, AGE>(cam, prm, xs, obs, n, out, sink);
 }
 
 }  // namespace navion::kernels::be
