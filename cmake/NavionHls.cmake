@@ -1,6 +1,6 @@
 # navion_add_hls_kernel(NAME <n> TOP <function> SOURCES <files...>
 #                       [INCLUDES <dirs...>] [LIBS <targets...>] [DEFINES <macros...>]
-#                       [CLOCK_NS <ns>] [TRACE] [MODEL_OPT <flag>]
+#                       [CLOCK_NS <ns>] [TRACE] [PROFILE] [MODEL_OPT <flag>]
 #                       [VERILATOR_ARGS <args...>] [RTL_GEN_ARGS <args...>])
 #
 # One kernel source, two libraries a test links side by side:
@@ -23,8 +23,13 @@
 # 20000 --x-assign fast): for models of megabytes of Verilog, whose C++
 # otherwise takes many minutes to compile. RTL_GEN_ARGS are added to rtl_gen's
 # command line (e.g. --fp64-units add=4,mul=4: binary64 unit limits).
+# PROFILE (or -DNAVION_RTL_PROFILE=ON for every kernel) Verilates the model
+# with -DNAVION_PROFILE (the FSM state on the port profile_state) and builds
+# the wrapper with NAVION_RTL_PROFILE=1: every call counts its cycles per FSM
+# state into $NAVION_QOR_DIR/<n>.profile.json (read by rtl_gen_qor --profile).
 include_guard(GLOBAL)
 set(_NAVION_HLS_ROOT ${CMAKE_CURRENT_LIST_DIR}/.. CACHE INTERNAL "repository root seen by navion_add_hls_kernel")
+option(NAVION_RTL_PROFILE "Build every RTL model with the FSM state profile (as PROFILE does)" OFF)
 
 function(_navion_verilated_runtime)
   if(TARGET navion_verilated)
@@ -53,7 +58,7 @@ function(_navion_verilated_runtime)
 endfunction()
 
 function(navion_add_hls_kernel)
-  cmake_parse_arguments(K "TRACE" "NAME;TOP;CLOCK_NS;MODEL_OPT" "SOURCES;INCLUDES;LIBS;DEFINES;VERILATOR_ARGS;RTL_GEN_ARGS" ${ARGN})
+  cmake_parse_arguments(K "TRACE;PROFILE" "NAME;TOP;CLOCK_NS;MODEL_OPT" "SOURCES;INCLUDES;LIBS;DEFINES;VERILATOR_ARGS;RTL_GEN_ARGS" ${ARGN})
   foreach(req NAME TOP SOURCES)
     if(NOT K_${req})
       message(FATAL_ERROR "navion_add_hls_kernel: ${req} is required")
@@ -61,6 +66,9 @@ function(navion_add_hls_kernel)
   endforeach()
   if(NOT K_CLOCK_NS)
     set(K_CLOCK_NS 10)
+  endif()
+  if(NAVION_RTL_PROFILE)
+    set(K_PROFILE ON)
   endif()
   set(srcs)
   foreach(s ${K_SOURCES})
@@ -117,6 +125,9 @@ function(navion_add_hls_kernel)
   if(K_TRACE)
     list(APPEND vflags --trace-fst)
   endif()
+  if(K_PROFILE)
+    list(APPEND vflags -DNAVION_PROFILE)
+  endif()
   list(APPEND vflags ${K_VERILATOR_ARGS})
   if(K_MODEL_OPT)
     set(model_opt OPT_FAST=${K_MODEL_OPT} OPT_SLOW=${K_MODEL_OPT} OPT_GLOBAL=${K_MODEL_OPT})
@@ -147,6 +158,9 @@ function(navion_add_hls_kernel)
   if(K_TRACE)
     target_compile_definitions(${K_NAME}_rtl PRIVATE NAVION_RTL_TRACE=1)
     target_link_libraries(${K_NAME}_rtl PUBLIC navion_verilated_fst)
+  endif()
+  if(K_PROFILE)
+    target_compile_definitions(${K_NAME}_rtl PRIVATE NAVION_RTL_PROFILE=1)
   endif()
   set_target_properties(${K_NAME}_rtl PROPERTIES
     NAVION_RTL_VERILOG ${out}/${K_NAME}.v

@@ -117,11 +117,23 @@ class Analyzer {
       int n = ++used[ql.name];
       if (n > 1) ql.name += "_" + std::to_string(n);
     }
+    std::map<const llvm::Loop*, int> loopIndex;
     for (llvm::Loop* l : li_.getLoopsInPreorder()) {
       QorLoop ql = loops_.at(l);
       if (l->getParentLoop()) ql.parent = loops_.at(l->getParentLoop()).name;
+      loopIndex[l] = int(q.loops.size());
       q.loops.push_back(ql);
     }
+    // The states in the emitter's order (verilog_emitter.cpp, assignStates):
+    // S_IDLE, each block's states in block order, S_DONE. The body blocks of
+    // a pipelined loop have none; the loop runs in its header's states.
+    q.stateLoops.push_back(-1);
+    for (size_t b = 0; b < g_.blocks.size(); ++b) {
+      const llvm::Loop* l = li_.getLoopFor(g_.blocks[b].bb);
+      for (int k = 0; k < s_.blocks[b].numStates; ++k)
+        q.stateLoops.push_back(l ? loopIndex.at(l) : -1);
+    }
+    q.stateLoops.push_back(-1);
     std::map<std::pair<std::string, unsigned>, int> ops;
     for (const CdfgBlock& b : g_.blocks) {
       for (const CdfgOp& op : b.ops) {
@@ -349,6 +361,7 @@ std::string qorJson(const KernelResult& r, const KernelOptions& o, double compil
          {"max_cycles", optional(l.maxCycles)}});
   }
   j["loops"] = loops;
+  j["state_loops"] = q.stateLoops;
   j["registers"] = {{"bits", s.registerBits}};
   J ops = J::array();
   for (const QorOperator& op : q.operators)

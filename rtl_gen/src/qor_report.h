@@ -56,6 +56,9 @@ struct QorData {
   std::optional<uint64_t> scheduledMinCycles;  // the same along the shortest path (a lower bound)
   std::optional<uint64_t> scheduledMaxCycles;  // start to done with the maximum trip counts
   std::vector<QorLoop> loops;          // outer loops before their inner loops, in source order
+  // Per FSM state (index as in the Verilog: S_IDLE first, S_DONE last), the
+  // index in `loops` of the innermost loop holding it, or -1.
+  std::vector<int> stateLoops;
   std::vector<QorOperator> operators;  // datapath operators (no wires, control or memory accesses)
   int memoryReads = 0, memoryWrites = 0;  // load/store operations
 };
@@ -64,7 +67,7 @@ struct QorData {
 QorData analyzeQor(const Cdfg& cdfg, const Schedule& schedule);
 
 // The <n>.qor.json text: "kernel" (module, top, clock, compile time), "latency",
-// "loops", "registers", "operators", "memories", "critical_path_ns", and
+// "loops", "state_loops", "registers", "operators", "memories", "critical_path_ns", and
 // "gates"/"measured" left null for the report tool.
 std::string qorJson(const KernelResult& result, const KernelOptions& options,
                     double compileSeconds);

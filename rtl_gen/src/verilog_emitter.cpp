@@ -419,7 +419,11 @@ class Emitter {
            << "_rdata\n  /* verilator lint_on UNUSEDSIGNAL */";
       out.interface.memoryPorts.push_back(bank);
     }
+    // The state register for the co-simulation profile (never synthesized).
+    os << "\n`ifdef NAVION_PROFILE\n  , output wire [" << stateWidth_ - 1
+       << ":0] profile_state\n`endif";
     os << "\n);\n";
+    out.interface.states = numStates_;
     out.interface.scalars = scalars_;
     out.interface.returnWidth = returnWidth_;
   }
@@ -442,6 +446,7 @@ class Emitter {
     decl << "  reg [" << stateWidth_ - 1 << ":0] state;\n";
     registerBits_ += stateWidth_;
     logic << "  assign done = (state == S_DONE);\n  assign idle = (state == S_IDLE);\n";
+    logic << "`ifdef NAVION_PROFILE\n  assign profile_state = state;\n`endif\n";
     if (returnWidth_) {
       decl << "  reg " << range(returnWidth_) << "return_value_q;\n";
       logic << "  assign return_value = return_value_q;\n";

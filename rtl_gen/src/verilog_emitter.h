@@ -7,7 +7,8 @@
 //   one input per scalar parameter (sampled when start is accepted),
 //   return_value (valid from done on, held until the next start),
 //   per memory bank of a pointer parameter: <b>_addr, <b>_ce, and
-//   <b>_rdata (read latency 1) and/or <b>_we, <b>_wdata.
+//   <b>_rdata (read latency 1) and/or <b>_we, <b>_wdata;
+//   with NAVION_PROFILE defined, profile_state (the FSM state register).
 #pragma once
 
 #include <string>
@@ -32,6 +33,7 @@ struct ModuleInterface {
   std::vector<ScalarPort> scalars;
   unsigned returnWidth = 0;            // 0: void
   std::vector<MemoryBank> memoryPorts; // banks of kind Port, with their Verilog names
+  int states = 0;                      // FSM states (S_IDLE = 0 .. S_DONE = states - 1)
 };
 
 struct ModuleStats {

@@ -34,10 +34,13 @@ WrapperFiles emitWrapper(const CppSignature& sig, const ModuleInterface& itf) {
     << "#include \"" << mod << "_rtl.h\"\n\n#include <chrono>\n#include <cstring>\n#include <memory>\n\n"
     << "#include \"navion/qor_record.h\"\n"
     << "#include <verilated.h>\n#include \"" << vclass << ".h\"\n"
-    << "#if NAVION_RTL_TRACE\n#include <verilated_fst_c.h>\n#endif\n\n"
+    << "#if NAVION_RTL_TRACE\n#include <verilated_fst_c.h>\n#endif\n"
+    << "#if NAVION_RTL_PROFILE\n#include <algorithm>\n#include <vector>\n#endif\n\n"
     << "namespace {\n\nstruct Model {\n  VerilatedContext context;\n  std::unique_ptr<" << vclass << "> top;\n"
     << "  std::uint64_t cycles = 0;\n"
     << "#if NAVION_RTL_TRACE\n  std::unique_ptr<VerilatedFstC> fst;\n#endif\n"
+    << "#if NAVION_RTL_PROFILE\n  std::vector<std::uint64_t> visits = std::vector<std::uint64_t>(" << itf.states
+    << ");  // cycles per FSM state of the latest call\n#endif\n"
     << "  Model() {\n    context.randReset(2);\n    top = std::make_unique<" << vclass << ">(&context, \"" << mod << "\");\n"
     << "    top->clk = 0;\n    top->rst = 1;\n    top->start = 0;\n    tick();\n    tick();\n    top->rst = 0;\n  }\n"
     << "  void tick() {\n    top->clk = 0;\n    top->eval();\n    dump();\n    top->clk = 1;\n    top->eval();\n    dump();\n  }\n"
@@ -64,8 +67,12 @@ WrapperFiles emitWrapper(const CppSignature& sig, const ModuleInterface& itf) {
     c << "  unsigned char* const rtl_gen_" << b.name << "_base = static_cast<unsigned char*>(navion::rtl::address_of(" << a
       << ")) + " << b.residue << ";\n";
   }
-  c << "  " << V << "start = 1;\n  std::uint64_t rtl_gen_cycles = 0;\n  for (;;) {\n    " << V << "clk = 0;\n    " << V
-    << "eval();\n    rtl_gen_m.dump();\n";
+  c << "  " << V << "start = 1;\n  std::uint64_t rtl_gen_cycles = 0;\n"
+    << "#if NAVION_RTL_PROFILE\n  std::fill(rtl_gen_m.visits.begin(), rtl_gen_m.visits.end(), 0);\n#endif\n"
+    << "  for (;;) {\n    " << V << "clk = 0;\n    " << V << "eval();\n    rtl_gen_m.dump();\n"
+    // The state the FSM is in during this cycle, before the rising edge.
+    << "#if NAVION_RTL_PROFILE\n    if (std::size_t(" << V << "profile_state) < rtl_gen_m.visits.size()) ++rtl_gen_m.visits["
+    << V << "profile_state];\n#endif\n";
   for (const MemoryBank& b : itf.memoryPorts) {
     const std::string n = "rtl_gen_" + b.name;
     std::string addr = "std::size_t(" + V + b.name + "_addr) * " + std::to_string(b.stride);
@@ -93,7 +100,9 @@ WrapperFiles emitWrapper(const CppSignature& sig, const ModuleInterface& itf) {
     << "    if (rtl_gen_cycles > navion::rtl::max_cycles()) navion::rtl::cycle_limit_exceeded(\"" << sig.name
     << "\", rtl_gen_cycles);\n  }\n  rtl_gen_m.cycles = rtl_gen_cycles;\n"
     << "  navion::rtl::record_call(\"" << mod << "\", rtl_gen_cycles,\n"
-    << "                          std::chrono::duration<double>(std::chrono::steady_clock::now() - rtl_gen_t0).count());\n";
+    << "                          std::chrono::duration<double>(std::chrono::steady_clock::now() - rtl_gen_t0).count());\n"
+    << "#if NAVION_RTL_PROFILE\n  navion::rtl::record_profile(\"" << mod
+    << "\", rtl_gen_m.visits.data(), rtl_gen_m.visits.size());\n#endif\n";
   if (hasReturn) {
     c << "  alignas(" << sig.returnType << ") unsigned char rtl_gen_bytes[sizeof(" << sig.returnType << ")];\n";
     if (itf.returnWidth) {

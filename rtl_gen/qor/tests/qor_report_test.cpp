@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "naming.h"
 #include "test_support.h"
 
 namespace rtlgen {
@@ -206,6 +207,74 @@ TEST(QorReport, StraightLineKernelLatencyIsItsStatesPlusOne) {
   // idle -> body states -> done: one cycle per body state, one into done.
   EXPECT_EQ(j["latency"]["straight_path_states"].get<int>(), c->result.schedule.totalStates());
   EXPECT_EQ(j["latency"]["scheduled_cycles"].get<int>(), c->result.schedule.totalStates() + 1);
+}
+
+// "state_loops": one entry per FSM state in the order of the Verilog's
+// localparams, each the innermost loop holding the state's block.
+TEST(QorReport, StateLoopsMapEveryFsmStateToItsInnermostLoop) {
+  auto c = testing::compileSnippet(
+      "int top(const int* in, int* out, int n) {\n"
+      "  int s = in[0] * 3 + n;\n"
+      "rows:\n"
+      "  for (int i = 0; i < 4; ++i) {\n"
+      "  cols:\n"
+      "    for (int j = 0; j < 5; ++j) out[i * 5 + j] = in[i * 5 + j] + i;\n"
+      "    out[20 + i] = s;\n"
+      "  }\n"
+      "acc:\n"
+      "#pragma clang loop pipeline_initiation_interval(2)\n"
+      "  for (int k = 0; k < 8; ++k) s += in[k] ^ (k & 3);\n"
+      "  return s;\n"
+      "}\n",
+      "top");
+  Json j = report(*c, "top");
+  ASSERT_EQ(j["loops"].size(), 3u) << j["loops"].dump(2);
+  ASSERT_EQ(j["loops"][0]["name"], "rows");
+  ASSERT_EQ(j["loops"][1]["name"], "cols");
+  ASSERT_EQ(j["loops"][2]["name"], "acc");
+  ASSERT_TRUE(j["loops"][2]["pipelined"].get<bool>()) << j["loops"][2].dump();
+  const Json& sl = j["state_loops"];
+  ASSERT_TRUE(sl.is_array());
+  EXPECT_EQ(sl.size(), j["latency"]["fsm_states"].get<size_t>());
+  EXPECT_EQ(int(sl.size()), c->result.verilog.stats.states);
+  // localparam [W:0] S_<name> = W'd<index>;
+  const std::string& v = c->result.verilog.text;
+  std::regex param(R"(localparam \[\d+:0\] (S_\w+) = \d+'d(\d+);)");
+  std::map<std::string, size_t> index;
+  for (auto it = std::sregex_iterator(v.begin(), v.end(), param); it != std::sregex_iterator();
+       ++it)
+    index[(*it)[1]] = std::stoul((*it)[2]);
+  ASSERT_EQ(index.size(), sl.size()) << v;
+  EXPECT_EQ(sl[index.at("S_IDLE")], -1);
+  EXPECT_EQ(sl[index.at("S_DONE")], -1);
+  EXPECT_EQ(index.at("S_DONE"), sl.size() - 1);
+  // The entry block's states come before the first loop.
+  ASSERT_TRUE(index.count("S_entry_0")) << v;
+  EXPECT_EQ(sl[index.at("S_entry_0")], -1);
+  for (size_t l = 0; l < j["loops"].size(); ++l) {
+    // Every state of a loop's header block maps to that loop (the header of
+    // an inner loop to the inner loop, not to the one around it).
+    const std::string prefix = "S_" + verilogIdentifier(j["loops"][l]["header"], "bb") + "_";
+    int states = 0;
+    for (const auto& [name, i] : index) {
+      if (name.rfind(prefix, 0) != 0 ||
+          name.find_first_not_of("0123456789", prefix.size()) != std::string::npos)
+        continue;
+      EXPECT_EQ(sl[i], int(l)) << name << " of loop " << j["loops"][l]["name"];
+      ++states;
+    }
+    EXPECT_GT(states, 0) << "no state of " << j["loops"][l].dump();
+  }
+  // The pipelined loop runs in its header's II states, and only there.
+  int acc = 0, cols = 0;
+  for (const Json& e : sl) {
+    EXPECT_GE(e.get<int>(), -1);
+    EXPECT_LT(e.get<int>(), 3);
+    acc += e == 2;
+    cols += e == 1;
+  }
+  EXPECT_EQ(acc, j["loops"][2]["ii_achieved"].get<int>());
+  EXPECT_EQ(cols, j["loops"][1]["iteration_states"].get<int>());
 }
 
 }  // namespace

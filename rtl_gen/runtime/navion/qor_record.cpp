@@ -12,6 +12,7 @@
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -74,9 +75,68 @@ void merge(const std::string& dir, const std::string& module, const Totals& t) {
   ::close(lock);
 }
 
+struct Profile {
+  std::uint64_t calls = 0;
+  std::uint64_t cycles = 0;
+  std::vector<std::uint64_t> visits;  // per FSM state
+};
+
+// Writes `j` to `path` through a temporary file (the caller holds the lock).
+bool replace(const std::string& path, const nlohmann::ordered_json& j) {
+  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
+  {
+    std::ofstream o(tmp);
+    o << j.dump(2) << "\n";
+  }
+  return std::rename(tmp.c_str(), path.c_str()) == 0;
+}
+
+void mergeProfile(const std::string& dir, const std::string& module, const Profile& p) {
+  const std::string path = dir + "/" + module + ".profile.json";
+  const int lock = ::open((dir + "/.measured.lock").c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
+  if (lock < 0) {
+    std::fprintf(stderr, "navion rtl: cannot open %s/.measured.lock; profile of %s not recorded\n",
+                 dir.c_str(), module.c_str());
+    return;
+  }
+  ::flock(lock, LOCK_EX);
+  Profile all = p;
+  {
+    std::ifstream in(path);
+    if (in) {
+      nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+      const bool valid = !j.is_discarded() && j.is_object() && j.contains("state_visits") &&
+                         j["state_visits"].is_array();
+      if (valid && j["state_visits"].size() == p.visits.size()) {
+        all.calls += j.value("calls", std::uint64_t(0));
+        all.cycles += j.value("cycles_total", std::uint64_t(0));
+        for (std::size_t s = 0; s < all.visits.size(); ++s)
+          if (j["state_visits"][s].is_number_unsigned())
+            all.visits[s] += j["state_visits"][s].get<std::uint64_t>();
+      } else {
+        std::fprintf(stderr,
+                     "navion rtl: %s holds %zu states, %s has %zu now (recompiled); replaced\n",
+                     path.c_str(), valid ? j["state_visits"].size() : std::size_t(0),
+                     module.c_str(), p.visits.size());
+      }
+    }
+  }
+  nlohmann::ordered_json out;
+  out["module"] = module;
+  out["calls"] = all.calls;
+  out["cycles_total"] = all.cycles;
+  out["state_visits"] = all.visits;
+  if (!replace(path, out))
+    std::fprintf(stderr, "navion rtl: cannot write %s; profile of %s not recorded\n", path.c_str(),
+                 module.c_str());
+  ::flock(lock, LOCK_UN);
+  ::close(lock);
+}
+
 struct Recorder {
   std::mutex mutex;
   std::map<std::string, Totals> totals;
+  std::map<std::string, Profile> profiles;
   ~Recorder() { flush(); }
   std::string flush() {
     const char* dir = std::getenv("NAVION_QOR_DIR");
@@ -86,9 +146,20 @@ struct Recorder {
     for (auto& [module, t] : totals)
       if (t.calls) merge(dir, module, t);
     totals.clear();
+    for (auto& [module, p] : profiles)
+      if (p.calls) mergeProfile(dir, module, p);
+    profiles.clear();
     return dir;
   }
 };
+
+bool recording() {
+  static const bool enabled = [] {
+    const char* dir = std::getenv("NAVION_QOR_DIR");
+    return dir && *dir;
+  }();
+  return enabled;
+}
 
 Recorder& recorder() {
   static Recorder r;
@@ -98,11 +169,7 @@ Recorder& recorder() {
 }  // namespace
 
 void record_call(const char* module, std::uint64_t cycles, double seconds) {
-  static const bool enabled = [] {
-    const char* dir = std::getenv("NAVION_QOR_DIR");
-    return dir && *dir;
-  }();
-  if (!enabled) return;
+  if (!recording()) return;
   Recorder& r = recorder();
   std::lock_guard<std::mutex> g(r.mutex);
   Totals& t = r.totals[module];
@@ -112,6 +179,19 @@ void record_call(const char* module, std::uint64_t cycles, double seconds) {
   t.cycles += cycles;
   t.seconds += seconds;
   ++t.calls;
+}
+
+void record_profile(const char* module, const std::uint64_t* visits, std::size_t states) {
+  if (!recording()) return;
+  Recorder& r = recorder();
+  std::lock_guard<std::mutex> g(r.mutex);
+  Profile& p = r.profiles[module];
+  if (p.visits.size() != states) p = Profile{0, 0, std::vector<std::uint64_t>(states)};
+  for (std::size_t s = 0; s < states; ++s) {
+    p.visits[s] += visits[s];
+    p.cycles += visits[s];
+  }
+  ++p.calls;
 }
 
 std::string flush_measurements() { return recorder().flush(); }

@@ -13,6 +13,9 @@ module arith_mix (
   input  wire [31:0] b,
   input  wire [31:0] c,
   output wire [31:0] return_value
+`ifdef NAVION_PROFILE
+  , output wire [1:0] profile_state
+`endif
 );
   // ---- control
   localparam [1:0] S_IDLE = 2'd0;
@@ -54,6 +57,9 @@ module arith_mix (
   navion_mul #(.W(32), .STAGES(1)) u_mul (.clk(clk), .a(a_q), .b(b_q), .p(mul));
   assign done = (state == S_DONE);
   assign idle = (state == S_IDLE);
+`ifdef NAVION_PROFILE
+  assign profile_state = state;
+`endif
   assign return_value = return_value_q;
   always @(posedge clk) begin
     case (state)

@@ -16,6 +16,9 @@ module div_rem (
   input  wire [63:0] e,
   input  wire [63:0] f,
   output wire [63:0] return_value
+`ifdef NAVION_PROFILE
+  , output wire [6:0] profile_state
+`endif
 );
   // ---- control
   localparam [6:0] S_IDLE = 7'd0;
@@ -168,6 +171,9 @@ module div_rem (
   navion_div #(.W(64), .SIGNED(1)) u_fu_navion_div_64s_0 (.clk(clk), .start(fu_navion_div_64s_0_start), .a(fu_navion_div_64s_0_a), .b(fu_navion_div_64s_0_b), .q(fu_navion_div_64s_0_q), .r(fu_navion_div_64s_0_r));
   assign done = (state == S_DONE);
   assign idle = (state == S_IDLE);
+`ifdef NAVION_PROFILE
+  assign profile_state = state;
+`endif
   assign return_value = return_value_q;
   always @(posedge clk) begin
     case (state)

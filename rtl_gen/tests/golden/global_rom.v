@@ -16,6 +16,9 @@ module global_rom (
   /* verilator lint_off UNUSEDSIGNAL */
   input  wire [7:0] data_rdata
   /* verilator lint_on UNUSEDSIGNAL */
+`ifdef NAVION_PROFILE
+  , output wire [2:0] profile_state
+`endif
 );
   // ---- control
   localparam [2:0] S_IDLE = 3'd0;
@@ -341,6 +344,9 @@ module global_rom (
   end
   assign done = (state == S_DONE);
   assign idle = (state == S_IDLE);
+`ifdef NAVION_PROFILE
+  assign profile_state = state;
+`endif
   assign return_value = return_value_q;
   always @(posedge clk) begin
     case (state)

@@ -40,6 +40,9 @@ module struct_array (
   /* verilator lint_off UNUSEDSIGNAL */
   input  wire [7:0] ps_f7_rdata
   /* verilator lint_on UNUSEDSIGNAL */
+`ifdef NAVION_PROFILE
+  , output wire [3:0] profile_state
+`endif
 );
   // ---- control
   localparam [3:0] S_IDLE = 4'd0;
@@ -144,6 +147,9 @@ module struct_array (
   end
   assign done = (state == S_DONE);
   assign idle = (state == S_IDLE);
+`ifdef NAVION_PROFILE
+  assign profile_state = state;
+`endif
   assign return_value = return_value_q;
   always @(posedge clk) begin
     case (state)

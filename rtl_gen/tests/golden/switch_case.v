@@ -21,6 +21,9 @@ module switch_case (
   /* verilator lint_off UNUSEDSIGNAL */
   input  wire [7:0] ops_rdata
   /* verilator lint_on UNUSEDSIGNAL */
+`ifdef NAVION_PROFILE
+  , output wire [4:0] profile_state
+`endif
 );
   // ---- control
   localparam [4:0] S_IDLE = 5'd0;
@@ -98,6 +101,9 @@ module switch_case (
   end
   assign done = (state == S_DONE);
   assign idle = (state == S_IDLE);
+`ifdef NAVION_PROFILE
+  assign profile_state = state;
+`endif
   assign return_value = return_value_q;
   always @(posedge clk) begin
     case (state)
