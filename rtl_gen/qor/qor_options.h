@@ -44,6 +44,11 @@ inline std::shared_ptr<CommandLine> addOptions(CLI::App& app) {
   app.add_option("--measured", c->options.measuredDirs,
                  "Directory of <kernel>.measured.json (default: $NAVION_QOR_DIR, then <root>/qor)");
   app.add_flag("-d,--detail", c->options.detail, "Loops, operators and memories of every kernel");
+  app.add_flag("--profile", c->options.profile,
+               "Cycles per loop from <kernel>.profile.json (models built with PROFILE), looked "
+               "for where <kernel>.measured.json is");
+  app.add_option("--profile-top", c->options.profileTop,
+                 "With --profile: only the N loops with the most cycles (implies --profile)");
   app.add_option("--markdown", c->markdown,
                  "Also write the table (with details when -d) as Markdown to FILE");
   app.add_option("--json", c->json, "Also write the merged reports as one JSON array to FILE");
@@ -55,6 +60,7 @@ inline std::shared_ptr<CommandLine> addOptions(CLI::App& app) {
 // Fills in the defaults that depend on the environment; call before run().
 inline void finishOptions(CommandLine& c) {
   if (c.options.roots.empty()) c.options.roots.push_back(NAVION_QOR_BUILD_DIR);
+  if (c.options.profileTop > 0) c.options.profile = true;
   if (c.options.gatesCache.empty() && std::filesystem::is_directory(c.options.roots.front()))
     c.options.gatesCache = c.options.roots.front() + "/qor/gate_modules";
   if (c.options.measuredDirs.empty()) {

@@ -326,7 +326,146 @@ Json loadReport(const fs::path& qorJson, const Options& o, std::ostream& log) {
   }
   report["gates"] = gates;
   std::ofstream(qorJson) << report.dump(2) << "\n";
+
+  // The profile is looked for where the measurements are; it is not written
+  // into the report on disk.
+  if (o.profile) {
+    for (const fs::path& d : dirs) {
+      const fs::path p = d / (module + ".profile.json");
+      if (!fs::exists(p)) continue;
+      try {
+        Json pj = parseFile(p);
+        pj["file"] = p.string();
+        pj["report"] = qorJson.string();
+        report["profile"] = pj;
+      } catch (const std::exception& e) {
+        log << "qor: " << e.what() << "\n";
+      }
+      break;
+    }
+  }
   return report;
+}
+
+ProfileSummary summarizeProfile(const Json& report, const Json& profile) {
+  const std::string module =
+      report.contains("kernel") ? report["kernel"].value("module", std::string("?")) : "?";
+  const std::string reportFile = profile.value("report", module + ".qor.json");
+  const std::string profileFile = profile.value("file", module + ".profile.json");
+  if (!report.contains("state_loops") || !report["state_loops"].is_array())
+    throw std::runtime_error(reportFile +
+                             ": field 'state_loops' missing (written by an rtl_gen without "
+                             "profiles; build the kernel again)");
+  if (!profile.is_object() || !profile.contains("state_visits") ||
+      !profile["state_visits"].is_array())
+    throw std::runtime_error(profileFile + ": field 'state_visits' missing");
+  const Json& states = report["state_loops"];
+  const Json& visits = profile["state_visits"];
+  if (states.size() != visits.size())
+    throw std::runtime_error(profileFile + " has " + std::to_string(visits.size()) +
+                             " states but " + reportFile + " has " + std::to_string(states.size()) +
+                             " (the kernel was compiled again after the profile was recorded; "
+                             "delete the profile and run again)");
+  const Json& loops = report["loops"];
+  // Parents from the depths: the loops are listed in preorder.
+  std::vector<int> parent(loops.size(), -1);
+  std::vector<int> open;  // enclosing loops of the current one, outermost first
+  for (size_t i = 0; i < loops.size(); ++i) {
+    if (!loops[i].contains("depth") || !loops[i]["depth"].is_number()) continue;
+    const int depth = loops[i]["depth"].get<int>();
+    while (!open.empty() && loops[size_t(open.back())]["depth"].get<int>() >= depth)
+      open.pop_back();
+    if (!open.empty()) parent[i] = open.back();
+    open.push_back(int(i));
+  }
+  ProfileSummary s;
+  s.calls = u64(profile, "calls");
+  std::vector<uint64_t> inclusive(loops.size()), self(loops.size());
+  for (size_t k = 0; k < states.size(); ++k) {
+    const uint64_t v = visits[k].is_number() ? visits[k].get<uint64_t>() : 0;
+    const int l = states[k].is_number_integer() ? states[k].get<int>() : -1;
+    s.cycles += v;
+    if (l < 0) {
+      s.outside += v;
+      continue;
+    }
+    if (size_t(l) >= loops.size())
+      throw std::runtime_error(reportFile + ": state " + std::to_string(k) + " names loop " +
+                               std::to_string(l) + " of " + std::to_string(loops.size()));
+    self[size_t(l)] += v;
+    for (int a = l; a >= 0; a = parent[size_t(a)]) inclusive[size_t(a)] += v;
+  }
+  for (size_t i = 0; i < loops.size(); ++i)
+    if (loops[i].contains("depth")) s.loops.push_back({i, inclusive[i], self[i]});
+  return s;
+}
+
+void printProfile(const Json& report, const ProfileSummary& summary, std::ostream& out,
+                  bool markdown, int top) {
+  const Json& loops = report["loops"];
+  const Json& profile = report.contains("profile") ? report["profile"] : Json::object();
+  std::vector<LoopCycles> shown = summary.loops;
+  if (top > 0 && shown.size() > size_t(top)) {
+    std::vector<LoopCycles> byCycles = shown;
+    std::stable_sort(
+        byCycles.begin(), byCycles.end(),
+        [](const LoopCycles& a, const LoopCycles& b) { return a.inclusive > b.inclusive; });
+    byCycles.resize(size_t(top));
+    std::sort(byCycles.begin(), byCycles.end(),
+              [](const LoopCycles& a, const LoopCycles& b) { return a.loop < b.loop; });
+    shown = byCycles;
+  }
+  auto percent = [&](uint64_t v) {
+    return summary.cycles ? fixed(100.0 * double(v) / double(summary.cycles), 1) : std::string("-");
+  };
+  const std::vector<std::string> head = {"loop", "at", "II", "pipelined", "cycles", "%", "self"};
+  std::vector<std::vector<std::string>> rows;
+  for (const LoopCycles& c : shown) {
+    const Json& l = loops[c.loop];
+    std::string indent;  // two spaces per level (Markdown would drop them)
+    for (int k = 1; k < l.value("depth", 1); ++k) indent += markdown ? "&nbsp;&nbsp;" : "  ";
+    rows.push_back({indent + l.value("name", std::string("?")),
+                    l.value("location", std::string("-")),
+                    l.contains("ii_achieved") && l["ii_achieved"].is_number()
+                        ? std::to_string(l["ii_achieved"].get<int>())
+                        : "-",
+                    l.value("pipelined", false) ? "yes" : "no", grouped(c.inclusive),
+                    percent(c.inclusive), grouped(c.self)});
+  }
+  rows.push_back({"(outside loops)", "", "", "", grouped(summary.outside), percent(summary.outside),
+                  grouped(summary.outside)});
+  const std::string module = report["kernel"].value("module", "?");
+  out << "\n"
+      << (markdown ? "#### " : "== ") << module << " profile: " << grouped(summary.calls)
+      << (summary.calls == 1 ? " call, " : " calls, ") << grouped(summary.cycles) << " cycles";
+  if (top > 0 && shown.size() < summary.loops.size())
+    out << ", top " << shown.size() << " of " << summary.loops.size() << " loops by cycles";
+  out << " (" << profile.value("file", std::string("?")) << ")\n\n";
+  if (markdown) {
+    out << "|";
+    for (const std::string& h : head) out << " " << h << " |";
+    out << "\n|---|---|---:|---|---:|---:|---:|\n";
+    for (const auto& row : rows) {
+      out << "|";
+      for (const std::string& c : row) out << " " << c << " |";
+      out << "\n";
+    }
+    return;
+  }
+  std::vector<size_t> w(head.size());
+  for (size_t i = 0; i < head.size(); ++i) {
+    w[i] = head[i].size();
+    for (const auto& row : rows) w[i] = std::max(w[i], row[i].size());
+  }
+  auto line = [&](const std::vector<std::string>& cells) {
+    for (size_t i = 0; i < cells.size(); ++i) {
+      const bool left = i <= 1 || i == 3;
+      out << (i ? "  " : "") << (left ? std::left : std::right) << std::setw(int(w[i])) << cells[i];
+    }
+    out << std::right << "\n";
+  };
+  line(head);
+  for (const auto& row : rows) line(row);
 }
 
 void printTable(const std::vector<Json>& reports, std::ostream& out, bool markdown, bool detail) {
@@ -491,7 +630,23 @@ int run(const Options& o, const std::string& markdownFile, const std::string& js
       status = 1;
     }
   }
+  std::vector<std::pair<const Json*, ProfileSummary>> profiles;
+  if (o.profile) {
+    for (const Json& r : reports) {
+      if (!r.contains("profile")) continue;
+      try {
+        profiles.emplace_back(&r, summarizeProfile(r, r["profile"]));
+      } catch (const std::exception& e) {
+        err << "qor: " << e.what() << "\n";
+        status = 1;
+      }
+    }
+    if (profiles.empty() && status == 0)
+      err << "qor: --profile: no <kernel>.profile.json for the selected kernels (build them with "
+             "PROFILE or -DNAVION_RTL_PROFILE=ON and run them with NAVION_QOR_DIR set)\n";
+  }
   printTable(reports, out, false, o.detail);
+  for (const auto& [r, summary] : profiles) printProfile(*r, summary, out, false, o.profileTop);
   if (!markdownFile.empty()) {
     std::ofstream md(markdownFile);
     if (!md) {
@@ -499,6 +654,7 @@ int run(const Options& o, const std::string& markdownFile, const std::string& js
       return 2;
     }
     printTable(reports, md, true, o.detail);
+    for (const auto& [r, summary] : profiles) printProfile(*r, summary, md, true, o.profileTop);
   }
   if (!jsonFile.empty()) {
     std::ofstream js(jsonFile);

@@ -310,5 +310,126 @@ TEST(QorTool, MalformedReportNamesTheFileAndField) {
   }
 }
 
+// A report with a two-deep nest and a loop after it, and a profile of its
+// 9 states: idle, entry, rows (2 states), cols (2), rows again, tail, done.
+fs::path profiledKernel(const fs::path& dir) {
+  fs::path q = kernel(dir, "prof", kAdder);
+  Json j = Json::parse(std::ifstream(q));
+  j["latency"]["fsm_states"] = 9;
+  j["loops"] = Json::array({{{"name", "rows"},
+                             {"location", "k.cpp:4"},
+                             {"depth", 1},
+                             {"ii_achieved", 30},
+                             {"pipelined", false}},
+                            {{"name", "cols"},
+                             {"location", "k.cpp:6"},
+                             {"depth", 2},
+                             {"parent", "rows"},
+                             {"ii_achieved", 2},
+                             {"pipelined", false}},
+                            {{"name", "tail"},
+                             {"location", "k.cpp:9"},
+                             {"depth", 1},
+                             {"ii_achieved", 1},
+                             {"pipelined", true}}});
+  j["state_loops"] = Json::array({-1, -1, 0, 0, 1, 1, 0, 2, -1});
+  std::ofstream(q) << j.dump(2);
+  fs::create_directories(dir / "qor");
+  std::ofstream(dir / "qor" / "prof.profile.json")
+      << R"({"module": "prof", "calls": 2, "cycles_total": 294, "state_visits": [2, 4, 8, 8, 120, 120, 8, 24, 0]})";
+  return q;
+}
+
+TEST(QorProfile, InnerLoopCyclesCountInTheirParents) {
+  fs::path d = tempDir("profile");
+  fs::path q = profiledKernel(d);
+  Options o = options();
+  o.measuredDirs = {(d / "qor").string()};
+  o.profile = true;
+  std::ostringstream log;
+  Json r = loadReport(q, o, log);
+  ASSERT_TRUE(r.contains("profile")) << log.str();
+  EXPECT_EQ(r["profile"]["file"], (d / "qor" / "prof.profile.json").string());
+  ProfileSummary s = summarizeProfile(r, r["profile"]);
+  EXPECT_EQ(s.calls, 2u);
+  EXPECT_EQ(s.cycles, 294u);
+  EXPECT_EQ(s.outside, 6u);  // idle and entry
+  ASSERT_EQ(s.loops.size(), 3u);
+  EXPECT_EQ(s.loops[0].loop, 0u);
+  EXPECT_EQ(s.loops[0].self, 24u);
+  EXPECT_EQ(s.loops[0].inclusive, 24u + 240u);
+  EXPECT_EQ(s.loops[1].self, 240u);
+  EXPECT_EQ(s.loops[1].inclusive, 240u);
+  EXPECT_EQ(s.loops[2].self, 24u);
+  EXPECT_EQ(s.loops[2].inclusive, 24u);
+  EXPECT_EQ(s.outside + s.loops[0].inclusive + s.loops[2].inclusive, s.cycles);
+  // Not written into the report on disk.
+  EXPECT_FALSE(Json::parse(std::ifstream(q)).contains("profile"));
+
+  std::ostringstream table;
+  printProfile(r, s, table, false, 0);
+  const std::string t = table.str();
+  EXPECT_NE(t.find("prof profile: 2 calls, 294 cycles"), std::string::npos) << t;
+  EXPECT_NE(t.find("rows "), std::string::npos) << t;
+  EXPECT_NE(t.find("  cols "), std::string::npos) << t;  // indented by depth
+  EXPECT_NE(t.find("89.8"), std::string::npos) << t;     // 264 of 294 cycles
+  EXPECT_NE(t.find("(outside loops)"), std::string::npos) << t;
+  EXPECT_LT(t.find("rows"), t.find("cols"));
+  EXPECT_LT(t.find("cols"), t.find("tail"));
+  // The loop of the most cycles only, still in loop order.
+  std::ostringstream top;
+  printProfile(r, s, top, true, 1);
+  EXPECT_NE(top.str().find("| rows | k.cpp:4 | 30 | no | 264 | 89.8 | 24 |"), std::string::npos)
+      << top.str();
+  EXPECT_EQ(top.str().find("tail"), std::string::npos) << top.str();
+  EXPECT_NE(top.str().find("| (outside loops) |"), std::string::npos) << top.str();
+
+  // The whole command: the profile after the kernel table, also in Markdown.
+  o.roots = {d.string()};
+  std::ostringstream out, err;
+  const fs::path md = d / "qor.md";
+  EXPECT_EQ(run(o, md.string(), "", out, err), 0) << err.str();
+  EXPECT_NE(out.str().find("prof profile:"), std::string::npos) << out.str();
+  std::stringstream mdText;
+  mdText << std::ifstream(md).rdbuf();
+  EXPECT_NE(mdText.str().find("#### prof profile:"), std::string::npos) << mdText.str();
+  EXPECT_NE(mdText.str().find("| &nbsp;&nbsp;cols |"), std::string::npos) << mdText.str();
+}
+
+TEST(QorProfile, ProfileOfAnotherStateCountIsAnErrorNamingBothFiles) {
+  fs::path d = tempDir("profile_stale");
+  fs::path q = profiledKernel(d);
+  const fs::path p = d / "qor" / "prof.profile.json";
+  std::ofstream(p)
+      << R"({"module": "prof", "calls": 1, "cycles_total": 7, "state_visits": [1, 2, 4]})";
+  Options o = options();
+  o.measuredDirs = {(d / "qor").string()};
+  o.profile = true;
+  std::ostringstream log;
+  Json r = loadReport(q, o, log);
+  try {
+    summarizeProfile(r, r["profile"]);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(p.string() + " has 3 states"), std::string::npos) << m;
+    EXPECT_NE(m.find(q.string() + " has 9"), std::string::npos) << m;
+  }
+  o.roots = {d.string()};
+  std::ostringstream out, err;
+  EXPECT_EQ(run(o, "", "", out, err), 1);
+  EXPECT_NE(err.str().find(p.string() + " has 3 states"), std::string::npos) << err.str();
+  EXPECT_EQ(out.str().find("prof profile:"), std::string::npos) << out.str();
+  // A report without state_loops (an older rtl_gen) is named as well.
+  r.erase("state_loops");
+  try {
+    summarizeProfile(r, r["profile"]);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("field 'state_loops' missing"), std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace navion::qor
