@@ -14,24 +14,42 @@
 
 namespace rtlgen {
 
+// The label written before a loop statement at `line` of `path`:
+// "rows: for (...)" on the line, or "rows:" alone on a line above (pragma
+// macros, comments and blank lines in between are skipped).
+std::string sourceLabel(const std::string& path, unsigned line) {
+  std::ifstream in(path);
+  if (!in || line == 0) return "";
+  std::vector<std::string> lines;
+  std::string l;
+  while (lines.size() < line && std::getline(in, l)) lines.push_back(l);
+  if (lines.size() < line) return "";
+  static const std::regex inlineLabel(
+      R"(^\s*([A-Za-z_]\w*)\s*:(?!:)\s*(NAVION_\w+(\([^)]*\))?\s*)*(for|while|do)\b)");
+  static const std::regex aloneLabel(R"(^\s*([A-Za-z_]\w*)\s*:\s*(//.*)?$)");
+  static const std::regex skippable(
+      R"(^\s*((NAVION_\w+(\([^)]*\))?\s*(//.*)?|#\s*pragma.*|//.*|_Pragma.*)\s*)?$)");
+  std::smatch m;
+  if (std::regex_search(lines[line - 1], m, inlineLabel)) return m[1];
+  for (int k = int(line) - 2; k >= 0 && k >= int(line) - 6; --k) {
+    if (std::regex_match(lines[size_t(k)], m, aloneLabel)) {
+      std::string name = m[1];
+      if (name == "default" || name == "public" || name == "private" || name == "protected")
+        return "";
+      return name;
+    }
+    if (!std::regex_match(lines[size_t(k)], skippable)) return "";
+  }
+  return "";
+}
+
 std::string labelAbove(const llvm::DebugLoc& loc) {
   if (!loc) return "";
   auto* scope = llvm::dyn_cast<llvm::DIScope>(loc.getScope());
   if (!scope) return "";
   std::string path = scope->getFilename().str();
   if (!path.empty() && path[0] != '/' && !scope->getDirectory().empty()) path = scope->getDirectory().str() + "/" + path;
-  std::ifstream in(path);
-  if (!in) return "";
-  std::vector<std::string> lines;
-  for (std::string s; std::getline(in, s);) lines.push_back(s);
-  static const std::regex label(R"(^\s*([A-Za-z_][A-Za-z_0-9]*)\s*:\s*$)");
-  static const std::regex directive(R"(^\s*(NAVION_[A-Z_]+(\(.*\))?|#pragma.*|)\s*$)");
-  for (int k = int(loc.getLine()) - 2, seen = 0; k >= 0 && k < int(lines.size()) && seen < 4; --k, ++seen) {
-    std::smatch m;
-    if (std::regex_match(lines[size_t(k)], m, label)) return m[1].str();
-    if (!std::regex_match(lines[size_t(k)], directive)) break;
-  }
-  return "";
+  return sourceLabel(path, loc.getLine());
 }
 
 std::string locationOf(const llvm::DebugLoc& loc) {

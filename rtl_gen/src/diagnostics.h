@@ -36,6 +36,12 @@ std::string sourceName(const llvm::Value* value);
 // or "" when there is none or the source cannot be read.
 std::string labelAbove(const llvm::DebugLoc& loc);
 
+// The label written before a loop statement at `line` of `path`: "rows: for"
+// on the line, or "rows:" alone on one of the five lines above (pragma
+// macros with or without a trailing comment, comments and blank lines in
+// between are skipped); "" when there is none.
+std::string sourceLabel(const std::string& path, unsigned line);
+
 [[noreturn]] void fail(const std::string& location, const std::string& sentence);
 [[noreturn]] void fail(const llvm::Instruction* inst, const std::string& sentence);
 

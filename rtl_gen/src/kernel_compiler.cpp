@@ -40,6 +40,7 @@ KernelResult compileModule(llvm::Module& module, const KernelOptions& options) {
   checkSynthesizable(*top);
   lowerFloatingPoint(*top);
   r.memories = lowerMemories(*top);
+  markDualPorts(r.memories, options.dualPorts, options.top);
   runPipeline(module, kCleanupPipeline);
   // instcombine may move the bitcasts of double parameters and return values
   // through phis and selects (a phi of doubles again): lower what it made.

@@ -19,10 +19,12 @@ namespace {
 void usage() {
   std::cerr << "usage: rtl_gen --name NAME --top FUNCTION --out DIR [--clock-ns NS] [-I DIR]... [-D MACRO]...\n"
                "               [--depfile FILE] [--emit-ir FILE] [--no-share] [--keep-const-mul]\n"
-               "               [--fp64-units add=N,mul=N,div=N,sqrt=N] SOURCE...\n"
+               "               [--fp64-units add=N,mul=N,div=N,sqrt=N] [--dual-port PORT[,PORT]...] SOURCE...\n"
                "  --no-share  one operator library unit per operation (no binding of operations to shared units)\n"
                "  --keep-const-mul  multiplies by constants stay multipliers (no shift-and-add lowering)\n"
-               "  --fp64-units  at most N binary64 units of a class; the schedulers keep to it (0: no limit)\n";
+               "  --fp64-units  at most N binary64 units of a class; the schedulers keep to it (0: no limit)\n"
+               "  --dual-port  the memory port PORT (its Verilog name, e.g. sys_h) gets a read port and a\n"
+               "               separate write port (PORT_waddr/_we/_wdata), one read and one write per cycle\n";
 }
 
 }  // namespace
@@ -71,6 +73,11 @@ int main(int argc, char** argv) {
         std::cerr << "rtl_gen: error: --fp64-units: " << why << "\n";
         return 2;
       }
+    }
+    else if (a == "--dual-port") {
+      std::string list = value("a memory port name (or a comma-separated list)") + ",";
+      for (size_t at = 0, next; (next = list.find(',', at)) != std::string::npos; at = next + 1)
+        if (next > at) ko.dualPorts.push_back(list.substr(at, next - at));
     }
     else if (a == "--help" || a == "-h") {
       usage();

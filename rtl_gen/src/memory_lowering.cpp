@@ -586,4 +586,26 @@ unsigned memoryLaneOf(const llvm::CallInst* access) {
   return unsigned(llvm::cast<llvm::ConstantInt>(access->getArgOperand(at))->getZExtValue());
 }
 
+void markDualPorts(MemoryMap& memories, const std::vector<std::string>& names, const std::string& top) {
+  for (const std::string& name : names) {
+    MemoryBank* hit = nullptr;
+    std::string ports;
+    for (MemoryBank& b : memories.banks) {
+      if (b.kind != MemoryKind::Port) continue;
+      ports += (ports.empty() ? "" : ", ") + b.name;
+      if (b.name == name) hit = &b;
+    }
+    const std::string what = "rtl_gen: error: --dual-port '" + name + "': ";
+    if (!hit)
+      throw CompileError(what + top + " has no memory port of that name (its ports: " +
+                         (ports.empty() ? std::string("none") : ports) + ")");
+    if (hit->byteLanes)
+      throw CompileError(what + "the port is accessed with several types (byte enables); a dual port takes whole words");
+    if (!hit->read || !hit->written)
+      throw CompileError(what + "the port is only " + (hit->read ? "read" : "written") +
+                         "; a read port and a separate write port need both");
+    hit->dualPort = true;
+  }
+}
+
 }  // namespace rtlgen

@@ -45,6 +45,7 @@ struct MemoryBank {
   bool read = false;
   bool written = false;
   bool byteLanes = false;       // accessed with several types: byte enables on writes
+  bool dualPort = false;        // ports (--dual-port): a read port and a separate write port
 
   std::vector<llvm::APInt> init;  // initial contents (globals); empty: undefined
 };
@@ -55,6 +56,12 @@ struct MemoryMap {
 };
 
 MemoryMap lowerMemories(llvm::Function& top);
+
+// Gives the memory ports named (Verilog names) a read port and a separate
+// write port (MemoryBank::dualPort). Throws CompileError for a name that is
+// no port of `top`, a byte-lane port, or a port that is not both read and
+// written.
+void markDualPorts(MemoryMap& memories, const std::vector<std::string>& names, const std::string& top);
 
 bool isMemoryLoad(const llvm::Value* v);
 bool isMemoryStore(const llvm::Value* v);

@@ -153,3 +153,64 @@ TEST(MemoryLowering, StructParameterOfMixedFieldsHasOnePortPerField) {
 
 }  // namespace
 }  // namespace rtlgen
+
+namespace {
+
+// Compiles `code` with --dual-port `ports`; the error message, or "" and the result in *out.
+std::string compileDualPort(const std::string& code, const std::vector<std::string>& ports,
+                            std::unique_ptr<rtlgen::testing::Compiled>* out = nullptr) {
+  auto c = std::make_unique<rtlgen::testing::Compiled>();
+  rtlgen::FrontendOptions fe;
+  fe.sources = {rtlgen::testing::writeSnippet(code, "dual.cpp")};
+  rtlgen::KernelOptions ko;
+  ko.name = "m";
+  ko.top = "k";
+  ko.sources = fe.sources;
+  ko.dualPorts = ports;
+  try {
+    c->result = rtlgen::compileKernel(fe, ko, *c->context);
+  } catch (const rtlgen::CompileError& e) {
+    return e.what();
+  }
+  if (out) *out = std::move(c);
+  return "";
+}
+
+const char* kDualSnippet = R"(
+extern "C" void k(const int* a, int* b, int* c, int n) {
+  for (int i = 0; i < n; ++i) b[i] = b[i] + a[i];
+  c[0] = n;
+})";
+
+}  // namespace
+
+TEST(MemoryLowering, DualPortGivesTheNamedPortAWriteAddress) {
+  std::unique_ptr<rtlgen::testing::Compiled> c;
+  ASSERT_EQ(compileDualPort(kDualSnippet, {"b"}, &c), "");
+  int dual = 0;
+  for (const rtlgen::MemoryBank& b : c->result.memories.banks) {
+    if (b.kind != rtlgen::MemoryKind::Port) continue;
+    EXPECT_EQ(b.dualPort, b.name == "b") << b.name;
+    dual += b.dualPort;
+  }
+  EXPECT_EQ(dual, 1);
+  const std::string& v = c->result.verilog.text;
+  EXPECT_NE(v.find("output reg  [31:0] b_waddr"), std::string::npos) << v.substr(0, 800);
+  EXPECT_EQ(v.find("a_waddr"), std::string::npos);
+  EXPECT_EQ(v.find("c_waddr"), std::string::npos);
+  // Without the option: one port.
+  std::unique_ptr<rtlgen::testing::Compiled> plain;
+  ASSERT_EQ(compileDualPort(kDualSnippet, {}, &plain), "");
+  EXPECT_EQ(plain->result.verilog.text.find("_waddr"), std::string::npos);
+}
+
+TEST(MemoryLowering, DualPortRejectsUnknownReadOnlyAndWriteOnlyPorts) {
+  const std::string unknown = compileDualPort(kDualSnippet, {"z"});
+  EXPECT_NE(unknown.find("--dual-port 'z': k has no memory port of that name (its ports: "), std::string::npos)
+      << unknown;
+  EXPECT_NE(unknown.find("b"), std::string::npos) << unknown;
+  const std::string readOnly = compileDualPort(kDualSnippet, {"a"});
+  EXPECT_NE(readOnly.find("--dual-port 'a': the port is only read"), std::string::npos) << readOnly;
+  const std::string writeOnly = compileDualPort(kDualSnippet, {"c"});
+  EXPECT_NE(writeOnly.find("--dual-port 'c': the port is only written"), std::string::npos) << writeOnly;
+}

@@ -562,7 +562,8 @@ std::vector<LoopPipeline> pipelineLoops(const Cdfg& cdfg, const MemoryMap& memor
     if (!unsupported.empty()) { fallback(unsupported); continue; }
     for (auto& [bank, rw] : access) {
       const MemoryBank& mb = memories.banks[bank];
-      if (rw.first && rw.second && mb.kind == MemoryKind::Ram && !mb.byteLanes) L.dualPortBanks.insert(bank);
+      const bool twoPorts = (mb.kind == MemoryKind::Ram && !mb.byteLanes) || (mb.kind == MemoryKind::Port && mb.dualPort);
+      if (rw.first && rw.second && twoPorts) L.dualPortBanks.insert(bank);
     }
 
     LoopScheduler ls(cdfg, L, memories, model);

@@ -58,35 +58,6 @@ Length either(const Length& a, const Length& b) {
           smaller(a.least, b.least)};
 }
 
-// The label written before a loop statement at `line` of `path`:
-// "rows: for (...)" on the line, or "rows:" alone on a line above (pragma
-// macros, comments and blank lines in between are skipped).
-std::string loopLabel(const std::string& path, unsigned line) {
-  std::ifstream in(path);
-  if (!in || line == 0) return "";
-  std::vector<std::string> lines;
-  std::string l;
-  while (lines.size() < line && std::getline(in, l)) lines.push_back(l);
-  if (lines.size() < line) return "";
-  static const std::regex inlineLabel(
-      R"(^\s*([A-Za-z_]\w*)\s*:(?!:)\s*(NAVION_\w+(\([^)]*\))?\s*)*(for|while|do)\b)");
-  static const std::regex aloneLabel(R"(^\s*([A-Za-z_]\w*)\s*:\s*(//.*)?$)");
-  static const std::regex skippable(
-      R"(^\s*((NAVION_\w+(\([^)]*\))?|#\s*pragma.*|//.*|_Pragma.*)\s*)?$)");
-  std::smatch m;
-  if (std::regex_search(lines[line - 1], m, inlineLabel)) return m[1];
-  for (int k = int(line) - 2; k >= 0 && k >= int(line) - 6; --k) {
-    if (std::regex_match(lines[size_t(k)], m, aloneLabel)) {
-      std::string name = m[1];
-      if (name == "default" || name == "public" || name == "private" || name == "protected")
-        return "";
-      return name;
-    }
-    if (!std::regex_match(lines[size_t(k)], skippable)) return "";
-  }
-  return "";
-}
-
 class Analyzer {
  public:
   Analyzer(const Cdfg& g, const Schedule& s)
@@ -273,7 +244,7 @@ class Analyzer {
       std::string path =
           (!file.empty() && file[0] != '/' && !dir.empty()) ? dir + "/" + file : file;
       q.location = file.substr(file.find_last_of('/') + 1) + ":" + std::to_string(loc.getLine());
-      q.name = loopLabel(path, loc.getLine());
+      q.name = sourceLabel(path, loc.getLine());
       if (q.name.empty()) q.name = "loop_" + std::to_string(loc.getLine());
     } else {
       q.name = "loop_" + q.header;

@@ -46,7 +46,7 @@ std::string memberName(llvm::Argument* arg, uint64_t offset) {
     if (!ct) return {};
     for (const llvm::DINode* e : ct->getElements()) {
       auto* m = llvm::dyn_cast<llvm::DIDerivedType>(e);
-      if (m && m->getTag() == llvm::dwarf::DW_TAG_member && m->getOffsetInBits() == offset * 8 &&
+      if (m && m->getTag() == llvm::dwarf::DW_TAG_member && !m->isStaticMember() && m->getOffsetInBits() == offset * 8 &&
           !m->getName().empty())
         return m->getName().str();
     }

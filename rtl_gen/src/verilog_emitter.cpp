@@ -412,6 +412,7 @@ class Emitter {
     for (const MemoryBank& bank : m_.banks) {
       if (bank.kind != MemoryKind::Port) continue;
       os << ",\n  output reg  " << range(bank.addrWidth) << bank.name << "_addr,\n  output reg  " << bank.name << "_ce";
+      if (bank.written && bank.dualPort) os << ",\n  output reg  " << range(bank.addrWidth) << bank.name << "_waddr";
       if (bank.written) os << ",\n  output reg  " << bank.name << "_we,\n  output reg  " << range(bank.width) << bank.name << "_wdata";
       if (bank.written && bank.byteLanes) os << ",\n  output reg  " << range(unsigned(bank.storeBytes)) << bank.name << "_be";
       // A kernel may read only some bits of a port's words (a 20-bit field of a 32-bit word).
@@ -632,7 +633,7 @@ class Emitter {
         muxes << "    " << n << "_we = 1'b0;\n    " << n << "_wdata = " << verilogLiteral(llvm::APInt(bank.width, 0)) << ";\n";
         if (bank.byteLanes) muxes << "    " << n << "_be = " << verilogLiteral(llvm::APInt(unsigned(bank.storeBytes), 0)) << ";\n";
       }
-      const bool dual = isDualPort(bank.id);
+      const bool dual = isDualPort(bank.id) || (bank.dualPort && bank.written);
       if (dual && hasAddr) muxes << "    " << n << "_waddr = " << verilogLiteral(llvm::APInt(bank.addrWidth, 0)) << ";\n";
       muxes << "    case (state)\n";
       if (it != bankAccesses.end()) {

@@ -76,11 +76,20 @@ WrapperFiles emitWrapper(const CppSignature& sig, const ModuleInterface& itf) {
   for (const MemoryBank& b : itf.memoryPorts) {
     const std::string n = "rtl_gen_" + b.name;
     std::string addr = "std::size_t(" + V + b.name + "_addr) * " + std::to_string(b.stride);
+    const bool dual = b.dualPort && b.read && b.written;
     if (b.read) {
-      c << "    const bool " << n << "_rd = " << V << b.name << "_ce" << (b.written ? " && !" + V + b.name + "_we" : "")
-        << ";\n    const std::size_t " << n << "_at = " << addr << ";\n";
+      c << "    const bool " << n << "_rd = " << V << b.name << "_ce"
+        << (b.written && !dual ? " && !" + V + b.name + "_we" : "") << ";\n    const std::size_t " << n
+        << "_at = " << addr << ";\n";
     }
-    if (b.written && b.byteLanes) {
+    if (dual) {
+      // A read port and a write port: the read returns the word before this
+      // cycle's write (read-first, as the internal dual-port RAMs).
+      c << "    unsigned char " << n << "_old[" << b.storeBytes << "];\n    if (" << n << "_rd) std::memcpy(" << n
+        << "_old, " << n << "_base + " << n << "_at, " << b.storeBytes << ");\n    if (" << V << b.name
+        << "_we) navion::rtl::get_bits(" << V << b.name << "_wdata, " << n << "_base + std::size_t(" << V << b.name
+        << "_waddr) * " << b.stride << ", " << b.storeBytes << ", " << b.width << ");\n";
+    } else if (b.written && b.byteLanes) {
       c << "    if (" << V << b.name << "_ce && " << V << b.name << "_we) navion::rtl::get_bytes_enabled(" << V << b.name
         << "_wdata, " << n << "_base + " << addr << ", " << b.storeBytes << ", " << V << b.name << "_be);\n";
     } else if (b.written) {
@@ -93,8 +102,9 @@ WrapperFiles emitWrapper(const CppSignature& sig, const ModuleInterface& itf) {
   for (const MemoryBank& b : itf.memoryPorts) {
     if (!b.read) continue;
     const std::string n = "rtl_gen_" + b.name;
-    c << "    if (" << n << "_rd) navion::rtl::put_bits(" << V << b.name << "_rdata, " << n << "_base + " << n << "_at, "
-      << b.storeBytes << ", " << b.width << ");\n";
+    const bool dual = b.dualPort && b.written;
+    c << "    if (" << n << "_rd) navion::rtl::put_bits(" << V << b.name << "_rdata, "
+      << (dual ? n + "_old" : n + "_base + " + n + "_at") << ", " << b.storeBytes << ", " << b.width << ");\n";
   }
   c << "    if (" << V << "done) break;\n"
     << "    if (rtl_gen_cycles > navion::rtl::max_cycles()) navion::rtl::cycle_limit_exceeded(\"" << sig.name

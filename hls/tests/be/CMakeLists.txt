@@ -50,9 +50,11 @@ if(NOT NAVION_SANITIZE)
   # limit: their tiles need 17 units, and the limit would cost 10 % cycles.
   set(NAVION_BE_FP64_UNITS "add=8,mul=8,div=2,sqrt=2" CACHE STRING
     "rtl_gen --fp64-units of the BE tops (add=N,mul=N,div=N,sqrt=N; empty: no limit)")
+  set(_be_unit_args)
   set(_be_units)
   if(NAVION_BE_FP64_UNITS)
-    set(_be_units RTL_GEN_ARGS --fp64-units ${NAVION_BE_FP64_UNITS})
+    set(_be_unit_args --fp64-units ${NAVION_BE_FP64_UNITS})
+    set(_be_units RTL_GEN_ARGS ${_be_unit_args})
   endif()
   navion_add_hls_kernel(NAME be_solve TOP navion_be_solve_top
     SOURCES ${_be_tops}/be_solver_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels)
@@ -75,11 +77,15 @@ if(NOT NAVION_SANITIZE)
   # more than a quarter of an hour. Only on request, outside CI.
   option(NAVION_BE_WINDOW_RTL "Verilate the BE linearization and marginalization tops (slow model builds)" OFF)
   if(NAVION_BE_WINDOW_RTL)
+    # H and e of the system in a simple dual-port memory (one read and one
+    # write per cycle): the scatters of the factors run at II 1.
     navion_add_hls_kernel(NAME be_linearize TOP navion_be_linearize_top
-      SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels ${_be_units}
+      SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels
+      RTL_GEN_ARGS ${_be_unit_args} --dual-port sys_h,sys_e
       MODEL_OPT -O0 VERILATOR_ARGS --output-split 50000 --x-assign fast)
     navion_add_hls_kernel(NAME be_marginalize TOP navion_be_marginalize_top
-      SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels ${_be_units}
+      SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels
+      RTL_GEN_ARGS ${_be_unit_args} --dual-port scratch_h,scratch_e
       MODEL_OPT -O0 VERILATOR_ARGS --output-split 50000 --x-assign fast)
   endif()
   navion_add_hls_kernel(NAME be_predict TOP navion_be_predict_top

@@ -550,11 +550,14 @@ vision_gradient:
   NAVION_PIPELINE(1)
   NAVION_INDEPENDENT  // one observation's six entries per iteration
   for (int k = 0; k < n; ++k) {
+    T rk[3];  // read once
+    NAVION_UNROLL_FULL
+    for (int t = 0; t < 3; ++t) rk[t] = r[k][t];
     NAVION_UNROLL_FULL
     for (int r6 = 0; r6 < 6; ++r6) {
       T g = T(0.0);
       NAVION_UNROLL_FULL
-      for (int t = 0; t < 3; ++t) g = g + F[vis::b63(k, r6, t)] * r[k][t];
+      for (int t = 0; t < 3; ++t) g = g + F[vis::b63(k, r6, t)] * rk[t];
       g = g - (C[vis::b63(k, r6, 0)] * Ab[0] + C[vis::b63(k, r6, 1)] * Ab[1] + C[vis::b63(k, r6, 2)] * Ab[2]);
       sink.e(k, r6, -g);
     }
