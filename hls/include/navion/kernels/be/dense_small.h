@@ -36,21 +36,57 @@ bool cholesky_small(const T* A, T* L) {
   return true;
 }
 
-// Solves L L^T X = B in place for K columns of B (M x K row-major).
-template <class T, int M, int K>
+// Solves L L^T X = B in place for the first `cols` columns of B (M rows),
+// row by row: one column per pipelined iteration, the row's M terms written
+// out; the terms outside the triangle have a zero factor. Each row is scaled
+// by the reciprocal of its pivot. Entry (i, j) of B is B[At::at(i, j)]: the
+// caller lays B out and partitions it so that the M entries of a column are
+// in M banks (rows of a power-of-two length, block-partitioned by rows:
+// rows_pow2<K>; or columns of a power-of-two length, cyclic: cols_pow2<K>).
+template <int K>
+struct rows_pow2 {
+  static_assert((K & (K - 1)) == 0, "a power-of-two row length");
+  // The mask keeps the index provably inside row i (j < cols <= K).
+  static NAVION_INLINE int at(int i, int j) { return i * K + (j & (K - 1)); }
+};
+template <int K>
+struct cols_pow2 {
+  static_assert((K & (K - 1)) == 0, "a power-of-two column length");
+  static NAVION_INLINE int at(int i, int j) { return j * K + i; }  // bank i of a cyclic-K partition
+};
+
+template <class T, int M, class At>
 void cholesky_solve_small(const T* L, T* B, int cols) {
-  for (int j = 0; j < cols; ++j) {
-    for (int i = 0; i < M; ++i) {
-      T s = B[i * K + j];
-      NAVION_PIPELINE(1)
-      for (int k = 0; k < i; ++k) s = s - L[i * M + k] * B[k * K + j];
-      B[i * K + j] = s / L[i * M + i];
+chol_forward:
+  for (int i = 0; i < M; ++i) {
+    T li[M];
+    NAVION_UNROLL_FULL
+    for (int k = 0; k < M; ++k) li[k] = k < i ? L[i * M + k] : T(0.0);
+    const T rd = T(1.0) / L[i * M + i];
+  chol_forward_cols:
+    NAVION_PIPELINE(1)
+    NAVION_INDEPENDENT  // B[i][j]: one word per iteration, rows k != i only read
+    for (int j = 0; j < cols; ++j) {
+      T s = B[At::at(i, j)];
+      NAVION_UNROLL_FULL
+      for (int k = 0; k < M; ++k) s = s - li[k] * B[At::at(k, j)];
+      B[At::at(i, j)] = kmath::kcanon(s * rd);
     }
-    for (int i = M - 1; i >= 0; --i) {
-      T s = B[i * K + j];
-      NAVION_PIPELINE(1)
-      for (int k = i + 1; k < M; ++k) s = s - L[k * M + i] * B[k * K + j];
-      B[i * K + j] = s / L[i * M + i];
+  }
+chol_backward:
+  for (int i = M - 1; i >= 0; --i) {
+    T li[M];
+    NAVION_UNROLL_FULL
+    for (int k = 0; k < M; ++k) li[k] = k > i ? L[k * M + i] : T(0.0);
+    const T rd = T(1.0) / L[i * M + i];
+  chol_backward_cols:
+    NAVION_PIPELINE(1)
+    NAVION_INDEPENDENT
+    for (int j = 0; j < cols; ++j) {
+      T s = B[At::at(i, j)];
+      NAVION_UNROLL_FULL
+      for (int k = 0; k < M; ++k) s = s - li[k] * B[At::at(k, j)];
+      B[At::at(i, j)] = kmath::kcanon(s * rd);
     }
   }
 }

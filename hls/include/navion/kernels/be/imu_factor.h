@@ -24,15 +24,20 @@ using so3k::v3;
 // positive definite (an empty interval).
 template <class T>
 bool imu_sqrt_information(const ife::preint<T>& pim, T gyro_rw, T accel_rw, T* U) {
-  T Lc[81], inv[81], Linfo[81];
+  T Lc[81], Linfo[81];
+  using At = cols_pow2<16>;
+  T B[9 * 16];  // cov9^-1 by columns of 16 words, row i in bank i
+  NAVION_ARRAY_PARTITION(B, cyclic, 16);
   if (!cholesky_small<T, 9>(pim.cov9, Lc)) return false;
-  // inv = cov9^-1 column by column, symmetrized.
-  for (int k = 0; k < 81; ++k) inv[k] = T(k % 10 == 0 ? 1.0 : 0.0);
-  cholesky_solve_small<T, 9, 9>(Lc, inv, 9);
+  // inv = cov9^-1, symmetrized.
   for (int r = 0; r < 9; ++r)
-    for (int c = 0; c < r; ++c) {
-      const T s = T(0.5) * (inv[r * 9 + c] + inv[c * 9 + r]);
-      inv[r * 9 + c] = s, inv[c * 9 + r] = s;
+    for (int c = 0; c < 9; ++c) B[At::at(r, c)] = T(r == c ? 1.0 : 0.0);
+  cholesky_solve_small<T, 9, At>(Lc, B, 9);
+  T inv[81];
+  for (int r = 0; r < 9; ++r)
+    for (int c = 0; c < 9; ++c) {
+      const int hi = r > c ? r : c, lo = r > c ? c : r;  // (lower + upper) / 2, for both
+      inv[r * 9 + c] = r == c ? B[At::at(r, c)] : T(0.5) * (B[At::at(hi, lo)] + B[At::at(lo, hi)]);
     }
   if (!cholesky_small<T, 9>(inv, Linfo)) return false;
   for (int k = 0; k < 225; ++k) U[k] = T(0.0);

@@ -45,7 +45,9 @@ marg_report marginalize_oldest(const Sys& hm, int n, const kf_state<T>* x, prior
   const int ecol = cols;
   ++cols;
   // H_00 (symmetrized) and the right-hand sides X = [H_0r, e_0].
+  static_assert((kCols & (kCols - 1)) == 0, "X's rows are its banks: a power-of-two row length");
   T H00[kS * kS], L00[kS * kS], X[kS * kCols];
+  NAVION_ARRAY_PARTITION(X, block, kS);  // row v of X in bank v
   const int o00 = L::offset(0, 0);
   for (int r = 0; r < kS; ++r)
     for (int c = 0; c < kS; ++c) H00[r * kS + c] = T(0.5) * (hm.h[o00 + r * kS + c] + hm.h[o00 + c * kS + r]);
@@ -59,7 +61,7 @@ marg_rhs:
   }
   for (int v = 0; v < kS; ++v) X[v * kCols + ecol] = hm.e[v];
   if (cholesky_small<T, kS>(H00, L00)) {
-    cholesky_solve_small<T, kS, kCols>(L00, X, cols);
+    cholesky_solve_small<T, kS, rows_pow2<kCols>>(L00, X, cols);
   } else {
     rep.regularized = 1;
     T A[kS * kS], V[kS * kS], lam[kS], Y[kS * kCols];
@@ -98,15 +100,26 @@ marg_blocks:
       const int o = L::offset(s, t), rr = L::rows(s, t);
       const int os0 = L::offset(s, 0), rs0 = L::rows(s, 0), rt0 = L::rows(t, 0);
       const int po = PL::offset(s - 1, t - 1);
-      for (int r = 0; r < rr; ++r)
+      const int xc = col0[t];
+      for (int r = 0; r < rr; ++r) {
+        // Row r of H_s0 in registers; one entry per pipelined iteration, its
+        // 15 terms in v order over the 15 banks of X.
+        T hr[kS];
+        NAVION_UNROLL_FULL
+        for (int v = 0; v < kS; ++v) hr[v] = r < rs0 ? hm.h[os0 + r * kS + v] : T(0.0);
+      // (The mask keeps the index provably inside row v: xc + cc < cols <= kCols.)
+      marg_entries:
+        NAVION_PIPELINE(1)
         for (int c = 0; c < kS; ++c) {
           T acc = hm.h[o + r * kS + c];
-          if (r < rs0 && c < rt0) {
-            NAVION_PIPELINE(1)
-            for (int v = 0; v < kS; ++v) acc = acc - hm.h[os0 + r * kS + v] * X[v * kCols + col0[t] + c];
-          }
+          T sub = acc;
+          const int cc = c < rt0 ? c : 0;  // inside the block's columns
+          NAVION_UNROLL_FULL
+          for (int v = 0; v < kS; ++v) sub = sub - hr[v] * X[v * kCols + ((xc + cc) & (kCols - 1))];
+          if (r < rs0 && c < rt0) acc = kmath::kcanon(sub);
           out.sys.h[po + r * kS + c] = acc;
         }
+      }
       if (s == t)
         for (int r = 0; r < kS; ++r)
           for (int c = 0; c < r; ++c) {

@@ -32,12 +32,20 @@ band_matvec_cols:
   for (int j = 0; j < n; ++j)
     for (int i = j; i < n && i - j <= L::kBand; ++i) {
       const int o = L::offset(i, j), rr = L::rows(i, j);
-      for (int r = 0; r < rr; ++r)
+      for (int r = 0; r < rr; ++r) {
+        // y_ir in a register; the transposed terms go to other words of y.
+        T acc = y[i * kS + r];
+        const T xir = x[i * kS + r];
+      band_matvec_row:
+        NAVION_PIPELINE(1)
+        NAVION_INDEPENDENT  // y[j kS + c], c = 0..14: one word per iteration (i != j)
         for (int c = 0; c < kS; ++c) {
           const T h = s.h[o + r * kS + c];
-          y[i * kS + r] = y[i * kS + r] + h * x[j * kS + c];
-          if (i != j) y[j * kS + c] = y[j * kS + c] + h * x[i * kS + r];
+          acc = acc + h * x[j * kS + c];
+          if (i != j) y[j * kS + c] = y[j * kS + c] + h * xir;
         }
+        y[i * kS + r] = acc;
+      }
     }
 }
 

@@ -293,7 +293,11 @@ struct band_sink {
     for (int a = 0; a < n; ++a) {
       slot[a] = obs[a].slot;
       s.touched[obs[a].slot] = true;
-      for (int c = 0; c <= a; ++c) block[a * Sys::kAge + c] = L::offset(obs[a].slot, obs[c].slot);
+    }
+    for (int a = 0; a < n; ++a) {
+      const int sa = slot[a];
+      NAVION_PIPELINE(1)
+      for (int c = 0; c <= a; ++c) block[a * Sys::kAge + c] = L::offset(sa, slot[c]);
     }
     return true;
   }
@@ -318,7 +322,6 @@ void vision_linearize(const vision_camera& cam_in, const vision_params& prm_in,
   out.max_error_px = T(0.0);
   out.status = kLmTooFew;
   if (n < 2) return;
-  const T cos_par = kmath::kcos(T(prm.min_parallax_deg) * T(kmath::kPi / 180.0));
   T p[3];
   bool have = false;
   if (prm.stereo) {
@@ -342,6 +345,7 @@ void vision_linearize(const vision_camera& cam_in, const vision_params& prm_in,
     }
   }
   if (!have) {
+    const T cos_par = kmath::kcos(T(prm.min_parallax_deg) * T(kmath::kPi / 180.0));
     have = vis::midpoint<T, AGE>(cam, xs, obs, n, cos_par, p);
     if (!have) {
       out.status = kLmDegenerate;
