@@ -77,15 +77,22 @@ lin_rows:
     const int row = (w.oldest_row + wr) % KF;
   lin_tracks:
     for (int f = 0; f < Tracks::kFeatures; ++f) {
+      // The track's dense words first (one sparse entry per cycle), then
+      // only those observations.
+      int ptrs[AGE];
+      const int found = track_pointers(tracks, row, f, ptrs);
+      if (found == 0) continue;
       vision_obs<T> obs[AGE];
       int m = 0;
     lin_lookup:
       NAVION_PIPELINE(1)
-      for (int a = 0; a < AGE; ++a) {
-        int okf = 0;
+      for (int q = 0; q < found; ++q) {
+        const int d = ptrs[q];
         std::uint64_t z[3];
-        bool right = false;
-        if (track_lookup(tracks, row, f, a, &okf, z, &right) != kTrackOk) continue;
+        NAVION_UNROLL_FULL
+        for (int c = 0; c < 3; ++c) z[c] = tracks.z[d][c];
+        const int okf = static_cast<int>(tracks.obs_kf[d].to_int64());
+        const bool right = tracks.right[d].to_int64() != 0;
         int slot = okf - w.oldest_row;  // both in [0, KF): no modulo
         if (slot < 0) slot += KF;
         if (slot >= w.n) continue;
@@ -96,7 +103,7 @@ lin_rows:
         ++m;
       }
       if (m == 0) continue;
-      band_sink<T, Sys> sink{sys, {}, {}};
+      band_sink<T, Sys> sink(sys);
       vision_linearize<T, AGE>(cam, prm.vision, w.x, obs, m, scratch, sink);
       if (scratch.status != kLmValid) {
         ++rep.status[scratch.status];

@@ -109,6 +109,20 @@ int track_lookup(const typename S::ptr* sparse, const std::uint64_t (*zs)[3], co
   return kTrackOk;
 }
 
+// The dense words of track (k, f) in age order, empty entries left out:
+// the count, the words in p[0 .. count - 1] (k, f in range).
+template <class S>
+int track_pointers(const typename S::ptr* sparse, int k, int f, int p[S::kAge]) {
+  int count = 0;
+track_pointers_ages:
+  NAVION_PIPELINE(1)
+  for (int a = 0; a < S::kAge; ++a) {
+    const int q = static_cast<int>(sparse[S::index(k, f, a)].to_int64());
+    if (q != S::kNull) p[count++] = q;
+  }
+  return count;
+}
+
 // Frees every entry of keyframe row k; returns how many held observations.
 template <class S>
 int track_age_out(typename S::ptr* sparse, typename S::ptr* free_list, int* free_count, int k) {
@@ -138,6 +152,10 @@ int track_insert(S& s, int k, int f, int a, int obs_kf, const std::uint64_t z[3]
 template <class S>
 int track_lookup(const S& s, int k, int f, int a, int* obs_kf, std::uint64_t z[3], bool* right) {
   return track_lookup<S>(s.sparse, s.z, s.obs_kf, s.right, k, f, a, obs_kf, z, right);
+}
+template <class S>
+int track_pointers(const S& s, int k, int f, int p[S::kAge]) {
+  return track_pointers<S>(s.sparse, k, f, p);
 }
 template <class S>
 int track_age_out(S& s, int k) {

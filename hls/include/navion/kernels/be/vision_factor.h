@@ -284,6 +284,7 @@ struct landmark_sink {
 template <class T, class Sys>
 struct band_sink {
   using L = typename Sys::layout;
+  explicit band_sink(Sys& sys) : s(sys) {}  // the tables are written by accept()
   Sys& s;
   int slot[Sys::kAge];
   int block[Sys::kAge * Sys::kAge];  // first word of block (a, c), c <= a
