@@ -14,8 +14,9 @@
 // one pass over the entries).
 //
 // The parallax test compares cosines (acos is decreasing): parallax < X
-// degrees <=> min cos > cos(X pi / 180). (E^T E)^-1 comes from its Jacobi
-// eigen-decomposition, as golden's from Eigen's eigen solver.
+// degrees <=> min cos > cos(X pi / 180). The conditioning test takes the
+// extreme eigenvalues of E^T E in closed form (golden: Eigen's eigen
+// solver), (E^T E)^-1 its adjugate.
 #pragma once
 
 #include "navion/hls_pragmas.h"
@@ -264,6 +265,44 @@ midpoint_rays:
   return finite3(p);
 }
 
+// The smallest and largest eigenvalue of a symmetric 3 x 3 A (the
+// trigonometric closed form, as Eigen's computeDirect: A - q I scaled by
+// p has its eigenvalues at 2 cos(phi + 2 pi k / 3), phi = acos(det / 2) / 3).
+// The smallest loses about eps * lmax to cancellation, far below what the
+// conditioning test (lmin > 1e-6 lmax) can see.
+template <class T>
+NAVION_INLINE void sym3_eigen_extremes(const T A[9], T& lmin, T& lmax) {
+  const T q = (A[0] + A[4] + A[8]) / T(3.0);
+  const T p1 = A[1] * A[1] + A[2] * A[2] + A[5] * A[5];
+  const T b0 = A[0] - q, b4 = A[4] - q, b8 = A[8] - q;
+  const T p2 = b0 * b0 + b4 * b4 + b8 * b8 + T(2.0) * p1;
+  if (!(p2 > T(0.0))) {  // A = q I (or not a number)
+    lmin = q, lmax = q;
+    return;
+  }
+  const T pp = ksqrt(p2 / T(6.0));
+  const T ip = T(1.0) / pp;
+  const T c0 = b0 * ip, c4 = b4 * ip, c8 = b8 * ip, c1 = A[1] * ip, c2 = A[2] * ip, c5 = A[5] * ip;
+  const T det = c0 * (c4 * c8 - c5 * c5) - c1 * (c1 * c8 - c5 * c2) + c2 * (c1 * c5 - c4 * c2);
+  T r = T(0.5) * det;
+  if (r < T(-1.0)) r = T(-1.0);
+  if (r > T(1.0)) r = T(1.0);
+  const T phi = kmath::katan2(ksqrt(T(1.0) - r * r), r) / T(3.0);
+  lmax = q + T(2.0) * pp * kmath::kcos(phi);
+  lmin = q + T(2.0) * pp * kmath::kcos(phi + T(2.0 * kmath::kPi / 3.0));
+}
+
+// A^-1 = adj(A) / det(A) for a symmetric 3 x 3 A (positive definite here).
+template <class T>
+NAVION_INLINE void sym3_inverse(const T A[9], T Ai[9]) {
+  const T c00 = A[4] * A[8] - A[5] * A[5], c01 = A[5] * A[2] - A[1] * A[8], c02 = A[1] * A[5] - A[4] * A[2];
+  const T c11 = A[0] * A[8] - A[2] * A[2], c12 = A[1] * A[2] - A[0] * A[5], c22 = A[0] * A[4] - A[1] * A[1];
+  const T id = T(1.0) / (A[0] * c00 + A[1] * c01 + A[2] * c02);
+  Ai[0] = c00 * id, Ai[1] = c01 * id, Ai[2] = c02 * id;
+  Ai[3] = Ai[1], Ai[4] = c11 * id, Ai[5] = c12 * id;
+  Ai[6] = Ai[2], Ai[7] = Ai[5], Ai[8] = c22 * id;
+}
+
 }  // namespace vis
 
 // Sinks of a landmark's Schur complement: accept(obs, n) is asked once the
@@ -453,37 +492,16 @@ vision_rows:
     NAVION_UNROLL_FULL
     for (int c = 0; c < 3; ++c) r[k][c] = ro[c];
   }
-  // (E^T E)^-1 through its eigen-decomposition.
-  T Aw[9], V[9], lam[3];
-  NAVION_UNROLL_FULL
-  for (int k = 0; k < 9; ++k) Aw[k] = A[k];
-  jacobi_eigen<T, 3, 12>(Aw, V, lam);
-  T lmin = lam[0], lmax = lam[0];
-  NAVION_UNROLL_FULL
-  for (int k = 1; k < 3; ++k) {
-    if (lam[k] < lmin) lmin = lam[k];
-    if (lam[k] > lmax) lmax = lam[k];
-  }
+  // The conditioning test on the extreme eigenvalues of A = E^T E (closed
+  // form), A^-1 from its adjugate.
+  T lmin, lmax;
+  vis::sym3_eigen_extremes(A, lmin, lmax);
   if (!(lmin > T(prm.landmark_condition) * lmax) || !(lmax > T(0.0))) {
     out.status = kLmDegenerate;
     return;
   }
-  // A^-1 = V diag(1 / lam) V^T, symmetric: the upper entries are computed
-  // and mirrored (the same bits: every product is commutative). Constant
-  // loop bounds, so that both loops unroll.
   T Ainv[9], Ab[3];
-  NAVION_UNROLL_FULL
-  for (int i = 0; i < 3; ++i) {
-    NAVION_UNROLL_FULL
-    for (int j = 0; j < 3; ++j) {
-      if (j < i) {
-        Ainv[i * 3 + j] = Ainv[j * 3 + i];
-      } else {
-        Ainv[i * 3 + j] = V[i * 3] * V[j * 3] / lam[0] + V[i * 3 + 1] * V[j * 3 + 1] / lam[1] +
-                          V[i * 3 + 2] * V[j * 3 + 2] / lam[2];
-      }
-    }
-  }
+  vis::sym3_inverse(A, Ainv);
   NAVION_UNROLL_FULL
   for (int i = 0; i < 3; ++i)
     Ab[i] = Ainv[i * 3] * b[0] + Ainv[i * 3 + 1] * b[1] + Ainv[i * 3 + 2] * b[2];
@@ -500,12 +518,14 @@ vision_schur_c:
     for (int c = 0; c < 9; ++c) e9[c] = E[k][c];
     NAVION_UNROLL_FULL
     for (int i = 0; i < 6; ++i) {
-      T ci[3];
+      T ci[3], fi[3];  // row i of F^T read once
+      NAVION_UNROLL_FULL
+      for (int t = 0; t < 3; ++t) fi[t] = F[vis::b63(k, i, t)];
       NAVION_UNROLL_FULL
       for (int j = 0; j < 3; ++j) {
         T s = T(0.0);
         NAVION_UNROLL_FULL
-        for (int t = 0; t < 3; ++t) s = s + F[vis::b63(k, i, t)] * e9[t * 3 + j];
+        for (int t = 0; t < 3; ++t) s = s + fi[t] * e9[t * 3 + j];
         ci[j] = s;
         C[vis::b63(k, i, j)] = s;
       }
