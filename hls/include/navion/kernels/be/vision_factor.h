@@ -401,8 +401,12 @@ void vision_linearize(const vision_camera& cam_in, const vision_params& prm_in,
   // The first observation that fails decides the status; the largest
   // error is over the observations before it. No early exit, so that the
   // loop pipelines.
-  T max_err = T(0.0);
+  // Squared norms in the loop (no root per observation): the root of the
+  // largest square is the largest root (the rounded root is monotonic), and
+  // |c| > max_depth is |c|^2 > max_depth^2 up to the last bit of both.
+  T max_err2 = T(0.0);
   int bad = kLmValid;
+  const T max_depth2 = T(prm.max_depth) * T(prm.max_depth);
 vision_checks:
   NAVION_PIPELINE(1)
   for (int k = 0; k < n; ++k) {
@@ -410,19 +414,19 @@ vision_checks:
     const kf_state<T> x = xs[m.slot];
     const so3k::v3<T> c = vis::to_camera(cam, x, p);
     const bool behind = !(c.a[2] >= T(prm.min_depth));
-    const bool too_far = vis::norm3(c) > T(prm.max_depth);
-    const T err = vis::norm3(vis::residual(cam, x, p, m));
+    const bool too_far = so3k::norm2(c) > max_depth2;
+    const T err2 = so3k::norm2(vis::residual(cam, x, p, m));
     if (bad == kLmValid) {
       if (behind) {
         bad = kLmBehind;
       } else if (too_far) {
         bad = kLmTooFar;
-      } else if (err > max_err) {
-        max_err = err;
+      } else if (err2 > max_err2) {
+        max_err2 = err2;
       }
     }
   }
-  out.max_error_px = max_err;
+  out.max_error_px = ksqrt(max_err2);
   if (bad != kLmValid) {
     out.status = bad;
     return;

@@ -125,6 +125,7 @@ T atan_unit(T z) {
   const T s = h * h;
   T p = T(1.0 / 25.0);
 atan_series:
+  NAVION_UNROLL_FULL  // a chain of 12 multiply-adds, no loop overhead
   for (int k = 11; k >= 0; --k) {
     const T c = T((k & 1) ? -1.0 / (2 * k + 1) : 1.0 / (2 * k + 1));
     p = p * s + c;
