@@ -60,12 +60,17 @@ struct band_system {
   bool touched[N];  // a factor wrote the diagonal block of this keyframe
 };
 
+// Clears the system; with cols < kSlots only the block columns 0 .. cols-1
+// of H and their rows of e (all that a system of the first cols keyframes
+// reads), every touched flag.
 template <class Sys>
-void band_clear(Sys& s) {
+void band_clear(Sys& s, int cols = Sys::kSlots) {
+  const int c = cols < 0 ? 0 : (cols > Sys::kSlots ? Sys::kSlots : cols);
+  const int words = Sys::layout::kCol.v[c];
 band_clear_h:
-  for (int k = 0; k < Sys::layout::kSize; ++k) s.h[k] = 0.0;
+  for (int k = 0; k < words; ++k) s.h[k] = 0.0;
 band_clear_e:
-  for (int k = 0; k < Sys::kSlots * kS; ++k) s.e[k] = 0.0;
+  for (int k = 0; k < c * kS; ++k) s.e[k] = 0.0;
   for (int k = 0; k < Sys::kSlots; ++k) s.touched[k] = false;
 }
 

@@ -54,7 +54,8 @@ lin_report<T> linearize_window(const be_window<T, N, AGE>& w, const Tracks& trac
   for (int k = 0; k < 7; ++k) rep.status[k] = 0;
   rep.vision_factors = 0;
   rep.imu_failed = 0;
-  band_clear(sys);
+  // Only the factors of keyframe 0: they reach keyframes 0 .. AGE-1.
+  band_clear(sys, only_oldest ? AGE : Sys::kSlots);
   T cost = prior_linearize(w.prior, w.x, sys);
 
 lin_imu:

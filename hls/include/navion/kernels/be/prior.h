@@ -92,21 +92,43 @@ prior_blocks:
       if (!pr.sys.touched[a] || !pr.sys.touched[b]) continue;
       const int po = PL::offset(a, b), wo = WL::offset(a, b), rr = PL::rows(a, b);
       T M[kS * kS];
+      T jb[9], ja[9];  // the two Jacobians in registers
+      NAVION_UNROLL_FULL
+      for (int k = 0; k < 9; ++k) jb[k] = Ji[b][k], ja[k] = Ji[a][k];
+    prior_block_rows:
       for (int r = 0; r < rr; ++r) {
-        for (int c = 3; c < kS; ++c) M[r * kS + c] = pr.sys.h[po + r * kS + c];
-        for (int c = 0; c < 3; ++c) {
-          // (M J_b) columns of the rotation: M[:, 0:3] Jinv_b.
-          M[r * kS + c] = pr.sys.h[po + r * kS] * Ji[b][c] + pr.sys.h[po + r * kS + 1] * Ji[b][3 + c] +
-                          pr.sys.h[po + r * kS + 2] * Ji[b][6 + c];
+        const T h0 = pr.sys.h[po + r * kS], h1 = pr.sys.h[po + r * kS + 1], h2 = pr.sys.h[po + r * kS + 2];
+        // (M J_b) columns of the rotation: M[:, 0:3] Jinv_b.
+        T rot[3];
+        NAVION_UNROLL_FULL
+        for (int c = 0; c < 3; ++c) rot[c] = h0 * jb[c] + h1 * jb[3 + c] + h2 * jb[6 + c];
+      prior_block_copy:
+        NAVION_PIPELINE(1)
+        for (int c = 0; c < kS; ++c)
+          M[r * kS + c] = c == 0 ? rot[0] : c == 1 ? rot[1] : c == 2 ? rot[2] : T(pr.sys.h[po + r * kS + c]);
+      }
+      // J_a^T on the rotation rows: M's first three rows, column by column.
+    prior_block_top:
+      NAVION_PIPELINE(1)
+      NAVION_INDEPENDENT  // column c only
+      for (int c = 0; c < kS; ++c) {
+        const T m0 = M[c], m1 = M[kS + c], m2 = M[2 * kS + c];
+        NAVION_UNROLL_FULL
+        for (int r = 0; r < 3; ++r) M[r * kS + c] = ja[r] * m0 + ja[3 + r] * m1 + ja[6 + r] * m2;
+      }
+      int r = 0, c = 0;
+    prior_block_add:
+      NAVION_PIPELINE(1)
+      NAVION_INDEPENDENT  // one word of the block per iteration
+      for (int q = 0; q < rr * kS; ++q) {
+        w.h[wo + r * kS + c] = w.h[wo + r * kS + c] + M[r * kS + c];
+        if (c == kS - 1) {
+          c = 0;
+          ++r;
+        } else {
+          ++c;
         }
       }
-      for (int c = 0; c < kS; ++c) {
-        T top[3];
-        for (int r = 0; r < 3; ++r) top[r] = Ji[a][r] * M[c] + Ji[a][3 + r] * M[kS + c] + Ji[a][6 + r] * M[2 * kS + c];
-        for (int r = 0; r < 3; ++r) M[r * kS + c] = top[r];
-      }
-      for (int r = 0; r < rr; ++r)
-        for (int c = 0; c < kS; ++c) w.h[wo + r * kS + c] = w.h[wo + r * kS + c] + M[r * kS + c];
     }
   return cost;
 }
