@@ -38,6 +38,8 @@ struct DelayModel {
   double memoryAddressNs = 0.5;   // setup of a memory address/enable before the clock edge
   double memoryReadNs = 1.2;      // clock-to-data of a synchronous RAM read
   UnitLimits units;               // binary64 units per class, the schedulers' resource limit (unit_limits.h)
+  int iterativeCopies = 1;        // --fp64-copies: copies of a divider / square root per operation of a
+                                  // pipelined loop, started in turn by successive iterations
 
   OpTiming timing(OpKind kind, unsigned width) const;
 

@@ -19,12 +19,15 @@ namespace {
 void usage() {
   std::cerr << "usage: rtl_gen --name NAME --top FUNCTION --out DIR [--clock-ns NS] [-I DIR]... [-D MACRO]...\n"
                "               [--depfile FILE] [--emit-ir FILE] [--no-share] [--keep-const-mul]\n"
-               "               [--fp64-units add=N,mul=N,div=N,sqrt=N] [--dual-port PORT[,PORT]...] SOURCE...\n"
+               "               [--fp64-units add=N,mul=N,div=N,sqrt=N] [--dual-port PORT[,PORT]...]\n"
+               "               [--fp64-copies N] SOURCE...\n"
                "  --no-share  one operator library unit per operation (no binding of operations to shared units)\n"
                "  --keep-const-mul  multiplies by constants stay multipliers (no shift-and-add lowering)\n"
                "  --fp64-units  at most N binary64 units of a class; the schedulers keep to it (0: no limit)\n"
                "  --dual-port  the memory port PORT (its Verilog name, e.g. sys_h) gets a read port and a\n"
-               "               separate write port (PORT_waddr/_we/_wdata), one read and one write per cycle\n";
+               "               separate write port (PORT_waddr/_we/_wdata), one read and one write per cycle\n"
+               "  --fp64-copies  up to N copies (1-8) of a binary64 divider or square root of a pipelined loop,\n"
+               "               started in turn, so that the loop's II can go below the unit's latency\n";
 }
 
 }  // namespace
@@ -73,6 +76,16 @@ int main(int argc, char** argv) {
         std::cerr << "rtl_gen: error: --fp64-units: " << why << "\n";
         return 2;
       }
+    }
+    else if (a == "--fp64-copies") {
+      const std::string v = value("a number of copies (1-8)");
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (!end || *end || n < 1 || n > 8) {
+        std::cerr << "rtl_gen: error: --fp64-copies wants a number from 1 to 8, got '" << v << "'\n";
+        return 2;
+      }
+      ko.delay.iterativeCopies = int(n);
     }
     else if (a == "--dual-port") {
       std::string list = value("a memory port name (or a comma-separated list)") + ",";

@@ -444,16 +444,21 @@ int resourceMII(const Cdfg& cdfg, const LoopPipeline& loop, const MemoryMap& mem
   for (int b : loop.blocks)
     for (const CdfgOp& op : cdfg.blocks[b].ops)
       if (const UnitClass c = unitClassOf(op.kind); c != UnitClass::None && !isIterativeClass(c)) ++perClass[int(c)];
-  // A binary64 divider or square root of the loop is its own unit, busy for
-  // its latency: a new iteration may start it only that many cycles later.
+  // A binary64 divider or square root of the loop is its own unit (or C
+  // copies of it, --fp64-copies, started in turn), busy for its latency: a
+  // new iteration may start it only latency / C cycles later.
+  const int copies = std::max(1, model.iterativeCopies);
   for (int b : loop.blocks)
     for (const CdfgOp& op : cdfg.blocks[b].ops)
       if (isIterativeClass(unitClassOf(op.kind))) {
         const int busy = int(model.fp64Unit(op.kind).latency);
-        if (busy > mii) {
-          mii = busy;
-          if (whyOut) *whyOut = std::string("the binary64 ") + unitClassName(unitClassOf(op.kind)) + " at " +
-                                locationOf(op.inst) + " is busy for " + std::to_string(busy) + " cycles";
+        const int gap = (busy + copies - 1) / copies;
+        if (gap > mii) {
+          mii = gap;
+          if (whyOut)
+            *whyOut = std::string("the binary64 ") + unitClassName(unitClassOf(op.kind)) + " at " + locationOf(op.inst) +
+                      " is busy for " + std::to_string(busy) + " cycles" +
+                      (copies > 1 ? " (" + std::to_string(copies) + " copies)" : "");
         }
       }
   for (int c = 0; c < kUnitClasses; ++c) {

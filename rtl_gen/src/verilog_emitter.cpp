@@ -765,8 +765,59 @@ class Emitter {
         ports += ", .a(" + arg(0) + ")";
         break;
     }
+    // A divider / square root of a loop pipelined below its latency (--fp64-
+    // copies): C copies, started in turn; the result of the iteration that
+    // started `latency` cycles ago comes from the copy it started.
+    const bool iterative = op.kind == OpKind::FDiv || op.kind == OpKind::FSqrt;
+    const int loop = blockLoop_[size_t(b)];
+    const int ii = loop >= 0 ? pipes_[size_t(loop)]->iiAchieved : 0;
+    const int copies = iterative && ii > 0 ? int((cfg.latency + unsigned(ii) - 1) / unsigned(ii)) : 1;
+    if (copies > 1) {
+      const std::string start = enable(loop, st);
+      unsigned sb = 1;
+      while ((1 << sb) < copies) ++sb;
+      const std::string sel = v + "_sel", ds = v + "_csel";
+      wires << "  reg " << range(sb) << sel << ";\n";
+      registerBits_ += sb + uint64_t(cfg.latency) * sb;
+      units << "  always @(posedge clk) if (rst) " << sel << " <= " << sb << "'d0; else if (" << start << ") " << sel
+            << " <= (" << sel << " == " << sb << "'d" << copies - 1 << ") ? " << sb << "'d0 : " << sel << " + " << sb
+            << "'d1;\n";
+      // The copy of each cycle's start, `latency` cycles later.
+      units << "  always @(posedge clk) begin";
+      for (unsigned d = 1; d <= cfg.latency; ++d) {
+        wires << "  reg " << range(sb) << ds << d << ";\n";
+        units << " " << ds << d << " <= " << (d == 1 ? sel : ds + std::to_string(d - 1)) << ";";
+      }
+      units << " end\n";
+      std::string mux = v + "_c" + std::to_string(copies - 1), vmux = v + "_c" + std::to_string(copies - 1) + "_valid";
+      for (int k = 0; k < copies; ++k) {
+        const std::string c = v + "_c" + std::to_string(k);
+        wires << "  wire " << range(op.width) << c << ";\n  wire " << c << "_valid;\n";
+        std::string pk = ports;
+        const std::string from = ".start(" + start + ")";
+        pk.replace(pk.find(from), from.size(),
+                   ".start(" + start + " && " + sel + " == " + std::to_string(sb) + "'d" + std::to_string(k) + ")");
+        pk += ", .r(" + c + "), .valid(" + c + "_valid)";
+        units << "  " << mod << params << " u_" << c << " (" << pk << ");\n";
+        if (k + 1 < copies) {
+          const std::string at = ds + std::to_string(cfg.latency) + " == " + std::to_string(sb) + "'d" + std::to_string(k);
+          mux = "(" + at + ") ? " + c + " : " + mux;
+          vmux = "(" + at + ") ? " + c + "_valid : " + vmux;
+        }
+      }
+      units << "  assign " << v << " = " << mux << ";\n  assign " << v << "_valid = " << vmux << ";";
+      if (inst->getDebugLoc()) {
+        std::string loc = locationOf(inst);
+        units << "  // " << loc.substr(loc.find_last_of('/') + 1) << ", " << copies << " copies";
+      }
+      units << "\n";
+      registerBits_ += uint64_t(copies) * cfg.latency * op.width;
+      fp64Units_ += copies;
+      ++fp64Operations_;
+      return;
+    }
     ports += ", .r(" + v + ")";
-    if (op.kind == OpKind::FDiv || op.kind == OpKind::FSqrt) ports += ", .valid(" + v + "_valid)";
+    if (iterative) ports += ", .valid(" + v + "_valid)";
     if (op.kind == OpKind::FCmp) ports += ", .eq(" + v + "_eq), .lt(" + v + "_lt), .gt(" + v + "_gt), .un(" + v + "_un)";
     units << "  " << mod << params << " u_" << v << " (" << ports << ");";
     if (inst->getDebugLoc()) {

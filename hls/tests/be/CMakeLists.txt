@@ -50,12 +50,14 @@ if(NOT NAVION_SANITIZE)
   # limit: their tiles need 17 units, and the limit would cost 10 % cycles.
   set(NAVION_BE_FP64_UNITS "add=8,mul=8,div=2,sqrt=2" CACHE STRING
     "rtl_gen --fp64-units of the BE tops (add=N,mul=N,div=N,sqrt=N; empty: no limit)")
-  set(_be_unit_args)
-  set(_be_units)
+  # Copies of a divider / square root in a pipelined loop (rtl_gen
+  # --fp64-copies): loops holding one go below its latency (16 / 30 cycles).
+  set(NAVION_BE_FP64_COPIES "2" CACHE STRING "rtl_gen --fp64-copies of the BE tops (1: none)")
+  set(_be_unit_args --fp64-copies ${NAVION_BE_FP64_COPIES})
   if(NAVION_BE_FP64_UNITS)
-    set(_be_unit_args --fp64-units ${NAVION_BE_FP64_UNITS})
-    set(_be_units RTL_GEN_ARGS ${_be_unit_args})
+    list(APPEND _be_unit_args --fp64-units ${NAVION_BE_FP64_UNITS})
   endif()
+  set(_be_units RTL_GEN_ARGS ${_be_unit_args})
   navion_add_hls_kernel(NAME be_solve TOP navion_be_solve_top
     SOURCES ${_be_tops}/be_solver_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels)
   navion_add_hls_kernel(NAME be_dense_solve TOP navion_be_dense_solve_top
