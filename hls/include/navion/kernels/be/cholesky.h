@@ -190,7 +190,11 @@ chol_columns:
       for (int u = 0; u < c; ++u) s.h[jj + u * kS + c] = T(0.0);  // upper part of L_jj
     }
     // Off-diagonal blocks of column j: L_ij = S L_jj^-T, row by row
-    // (forward substitution), three rows side by side.
+    // (forward substitution), three rows side by side; each entry scaled by
+    // the reciprocal of L_jj's pivot (computed once per column).
+    T rp[kS];
+  chol_recip:
+    for (int c = 0; c < kS; ++c) rp[c] = T(1.0) / Ljj[c * kS + c];
   chol_offdiag:
     for (int i = j + 1; i <= i1; ++i) {
       const int ri = L::rows(i, j), oij = L::offset(i, j);
@@ -206,8 +210,8 @@ chol_columns:
             const T y = Ljj[lc + t];
             s0 = s0 - s.h[a0 + t] * y, s1 = s1 - s.h[a1 + t] * y, s2 = s2 - s.h[a2 + t] * y;
           }
-          const T p = Ljj[lc + c];
-          const T q0 = s0 / p, q1 = s1 / p, q2 = s2 / p;
+          const T p = rp[c];
+          const T q0 = s0 * p, q1 = s1 * p, q2 = s2 * p;
           s.h[a0 + c] = q0, s.h[a1 + c] = q1, s.h[a2 + c] = q2;
         }
       }
