@@ -67,10 +67,16 @@ Expected band_reference(int n) {
   Expected x;
   for (int b = 0; b < m; ++b) {
     ++x.sqrt;
+    if (b % 15 == 0) x.div += 15;  // the reciprocals of block column b / 15's pivots
     for (int q = 0; q < b; ++q) x.mul += in_pattern(b, q);  // the pivot
     for (int a = b + 1; a < m; ++a) {
       if (!in_pattern(a, b)) continue;
-      ++x.div;
+      // Inside the diagonal block divided by the pivot, below it multiplied by its reciprocal.
+      if (a / 15 == b / 15) {
+        ++x.div;
+      } else {
+        ++x.mul;
+      }
       x.solve_mul += 2;
       for (int q = 0; q < b; ++q) x.mul += in_pattern(a, q) && in_pattern(b, q);
     }

@@ -97,11 +97,9 @@ NAVION_INLINE v3<T> to_camera(const vision_camera& cam, const kf_state<T>& x, co
   return c;
 }
 
+// The reprojection residual of the point at c in the camera frame, iz = 1 / c_z.
 template <class T>
-NAVION_INLINE v3<T> residual(const vision_camera& cam, const kf_state<T>& x, const T p[3],
-                             const vision_obs<T>& m) {
-  const v3<T> c = to_camera(cam, x, p);
-  const T iz = T(1.0) / c.a[2];
+NAVION_INLINE v3<T> residual_at(const vision_camera& cam, const v3<T>& c, T iz, const vision_obs<T>& m) {
   const T f = T(cam.f);
   v3<T> r;
   r.a[0] = f * c.a[0] * iz + T(cam.cx) - m.z[0];
@@ -110,12 +108,19 @@ NAVION_INLINE v3<T> residual(const vision_camera& cam, const kf_state<T>& x, con
   return r;
 }
 
+template <class T>
+NAVION_INLINE v3<T> residual(const vision_camera& cam, const kf_state<T>& x, const T p[3],
+                             const vision_obs<T>& m) {
+  const v3<T> c = to_camera(cam, x, p);
+  return residual_at(cam, c, T(1.0) / c.a[2], m);
+}
+
 // Residual, F^T (6 x 3: F, 3 x 6, is the pose Jacobian; F^T row-major, so
 // that F^T[i][t] of one t sits in one bank of a cyclic-3 partition) and E
 // (3 x 3, landmark).
 template <class T>
 v3<T> linearize_observation(const vision_camera& cam, const kf_state<T>& x, const T p[3],
-                            const vision_obs<T>& m, T F[18], T E[9]) {
+                            const vision_obs<T>& m, T F[18], T E[9], v3<T>* c_out = nullptr) {
   v3<T> d;
   NAVION_UNROLL_FULL
   for (int k = 0; k < 3; ++k) d.a[k] = p[k] - x.p[k];
@@ -149,7 +154,8 @@ v3<T> linearize_observation(const vision_camera& cam, const kf_state<T>& x, cons
       E[a * 3 + b] = Em(a, b);
     }
   }
-  return residual(cam, x, p, m);
+  if (c_out) *c_out = c;
+  return residual_at(cam, c, iz, m);  // c and iz as residual() has them
 }
 
 // Per observation, a 6 x 3 block (F^T, C = F^T E, C A^-1) row by row in
@@ -189,8 +195,9 @@ refine_iterations:
     for (int k = 0; k < n; ++k) {
       const vision_obs<T> m = obs[k];
       const kf_state<T> x = xs[m.slot];  // read once: registers
-      if (to_camera(cam, x, p).a[2] <= T(1e-6)) behind = true;
-      const v3<T> r = linearize_observation(cam, x, p, m, F, E);
+      v3<T> c;
+      const v3<T> r = linearize_observation(cam, x, p, m, F, E, &c);
+      if (c.a[2] <= T(1e-6)) behind = true;
       NAVION_UNROLL_FULL
       for (int i = 0; i < 3; ++i) {
         NAVION_UNROLL_FULL
@@ -292,15 +299,36 @@ NAVION_INLINE void sym3_eigen_extremes(const T A[9], T& lmin, T& lmax) {
   lmin = q + T(2.0) * pp * kmath::kcos(phi + T(2.0 * kmath::kPi / 3.0));
 }
 
-// A^-1 = adj(A) / det(A) for a symmetric 3 x 3 A (positive definite here).
+// A^-1 = adj(A) / det(A) for a symmetric 3 x 3 A (positive definite here);
+// returns det(A), and the leading 2 x 2 minor in *minor2.
 template <class T>
-NAVION_INLINE void sym3_inverse(const T A[9], T Ai[9]) {
+NAVION_INLINE T sym3_inverse(const T A[9], T Ai[9], T* minor2) {
   const T c00 = A[4] * A[8] - A[5] * A[5], c01 = A[5] * A[2] - A[1] * A[8], c02 = A[1] * A[5] - A[4] * A[2];
   const T c11 = A[0] * A[8] - A[2] * A[2], c12 = A[1] * A[2] - A[0] * A[5], c22 = A[0] * A[4] - A[1] * A[1];
-  const T id = T(1.0) / (A[0] * c00 + A[1] * c01 + A[2] * c02);
+  const T det = A[0] * c00 + A[1] * c01 + A[2] * c02;
+  const T id = T(1.0) / det;
+  *minor2 = c22;
   Ai[0] = c00 * id, Ai[1] = c01 * id, Ai[2] = c02 * id;
   Ai[3] = Ai[1], Ai[4] = c11 * id, Ai[5] = c12 * id;
   Ai[6] = Ai[2], Ai[7] = Ai[5], Ai[8] = c22 * id;
+  return det;
+}
+
+// Golden's test lmin > cond lmax on the eigenvalues of a symmetric 3 x 3 A,
+// with Ai = A^-1 from sym3_inverse. For a positive definite A (Sylvester:
+// A00, the leading minor and det positive) the condition number k = lmax /
+// lmin lies in [x / 9, x], x = tr(A) tr(A^-1); when x decides the test with
+// a margin (1e-6, far above the rounding of x) the eigenvalues are not
+// needed, else they come in closed form.
+template <class T>
+NAVION_INLINE bool sym3_conditioned(const T A[9], const T Ai[9], T det, T minor2, T cond) {
+  const bool pd = A[0] > T(0.0) && minor2 > T(0.0) && det > T(0.0);
+  const T x = (A[0] + A[4] + A[8]) * (Ai[0] + Ai[4] + Ai[8]);
+  if (pd && x < T(1e15) && x * cond < T(1.0 - 1e-6)) return true;  // k <= x < 1 / cond
+  if (pd && x * cond > T(9.0 * (1.0 + 1e-6))) return false;          // k >= x / 9 > 1 / cond
+  T lmin, lmax;
+  sym3_eigen_extremes(A, lmin, lmax);
+  return lmin > cond * lmax && lmax > T(0.0);
 }
 
 }  // namespace vis
@@ -415,7 +443,7 @@ vision_checks:
     const so3k::v3<T> c = vis::to_camera(cam, x, p);
     const bool behind = !(c.a[2] >= T(prm.min_depth));
     const bool too_far = so3k::norm2(c) > max_depth2;
-    const T err2 = so3k::norm2(vis::residual(cam, x, p, m));
+    const T err2 = so3k::norm2(vis::residual_at(cam, c, T(1.0) / c.a[2], m));
     if (bad == kLmValid) {
       if (behind) {
         bad = kLmBehind;
@@ -496,16 +524,14 @@ vision_rows:
     NAVION_UNROLL_FULL
     for (int c = 0; c < 3; ++c) r[k][c] = ro[c];
   }
-  // The conditioning test on the extreme eigenvalues of A = E^T E (closed
-  // form), A^-1 from its adjugate.
-  T lmin, lmax;
-  vis::sym3_eigen_extremes(A, lmin, lmax);
-  if (!(lmin > T(prm.landmark_condition) * lmax) || !(lmax > T(0.0))) {
+  // A^-1 from its adjugate; the conditioning test on the extreme
+  // eigenvalues of A = E^T E (sym3_conditioned).
+  T Ainv[9], Ab[3], minor2;
+  const T det = vis::sym3_inverse(A, Ainv, &minor2);
+  if (!vis::sym3_conditioned(A, Ainv, det, minor2, T(prm.landmark_condition))) {
     out.status = kLmDegenerate;
     return;
   }
-  T Ainv[9], Ab[3];
-  vis::sym3_inverse(A, Ainv);
   NAVION_UNROLL_FULL
   for (int i = 0; i < 3; ++i)
     Ab[i] = Ainv[i * 3] * b[0] + Ainv[i * 3 + 1] * b[1] + Ainv[i * 3 + 2] * b[2];
