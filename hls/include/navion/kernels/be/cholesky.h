@@ -198,8 +198,31 @@ chol_columns:
   chol_offdiag:
     for (int i = j + 1; i <= i1; ++i) {
       const int ri = L::rows(i, j), oij = L::offset(i, j);
+      // Six rows side by side (one pipeline fill for both triples), then
+      // the last three of a 15-row block.
+      int r0 = 0;
+    chol_offdiag_solve6:
+      for (; r0 + 5 < ri; r0 += 6) {
+        const int a0 = oij + r0 * kS;
+        for (int c = 0; c < kS; ++c) {
+          T sv[6];
+          NAVION_UNROLL_FULL
+          for (int u = 0; u < 6; ++u) sv[u] = s.h[a0 + u * kS + c];
+          const int lc = c * kS;
+        chol_offdiag_solve_dot6:
+          NAVION_PIPELINE(6)
+          for (int t = 0; t < c; ++t) {
+            const T y = Ljj[lc + t];
+            NAVION_UNROLL_FULL
+            for (int u = 0; u < 6; ++u) sv[u] = sv[u] - s.h[a0 + u * kS + t] * y;
+          }
+          const T p = rp[c];
+          NAVION_UNROLL_FULL
+          for (int u = 0; u < 6; ++u) s.h[a0 + u * kS + c] = sv[u] * p;
+        }
+      }
     chol_offdiag_solve:
-      for (int r0 = 0; r0 < ri; r0 += 3) {
+      for (; r0 < ri; r0 += 3) {
         const int a0 = oij + r0 * kS, a1 = a0 + kS, a2 = a1 + kS;
         for (int c = 0; c < kS; ++c) {
           T s0 = s.h[a0 + c], s1 = s.h[a1 + c], s2 = s.h[a2 + c];

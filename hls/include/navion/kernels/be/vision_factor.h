@@ -142,7 +142,16 @@ v3<T> linearize_observation(const vision_camera& cam, const kf_state<T>& x, cons
     P(2, 0) = f * iz;
     P(2, 2) = -f * (c.a[0] - T(cam.baseline)) * iz * iz;
   }
-  const m3<T> PR = so3k::mul(P, Rcb<T>(cam));
+  // P R_cb without P's structural zeros (P01, P10, P21; the third row only
+  // for a right observation).
+  const m3<T> Rc = Rcb<T>(cam);
+  m3<T> PR;
+  NAVION_UNROLL_FULL
+  for (int k = 0; k < 3; ++k) {
+    PR(0, k) = P(0, 0) * Rc(0, k) + P(0, 2) * Rc(2, k);
+    PR(1, k) = P(1, 1) * Rc(1, k) + P(1, 2) * Rc(2, k);
+    PR(2, k) = m.right ? P(2, 0) * Rc(0, k) + P(2, 2) * Rc(2, k) : T(0.0);
+  }
   const m3<T> F0 = so3k::mul(PR, so3k::hat(pb));
   const m3<T> Em = so3k::mul_nt(PR, R);  // PR R^T
   NAVION_UNROLL_FULL
@@ -201,8 +210,14 @@ refine_iterations:
       NAVION_UNROLL_FULL
       for (int i = 0; i < 3; ++i) {
         NAVION_UNROLL_FULL
-        for (int j = 0; j < 3; ++j)
-          A[i * 3 + j] = A[i * 3 + j] + (E[i] * E[j] + E[3 + i] * E[3 + j] + E[6 + i] * E[6 + j]);
+        for (int j = 0; j < 3; ++j) {
+          // A stays symmetric: (i, j) and (j, i) add the same bits.
+          if (j < i) {
+            A[i * 3 + j] = A[j * 3 + i];
+          } else {
+            A[i * 3 + j] = A[i * 3 + j] + (E[i] * E[j] + E[3 + i] * E[3 + j] + E[6 + i] * E[6 + j]);
+          }
+        }
         b[i] = b[i] + (E[i] * r.a[0] + E[3 + i] * r.a[1] + E[6 + i] * r.a[2]);
       }
     }
@@ -506,9 +521,13 @@ vision_rows:
     NAVION_UNROLL_FULL
     for (int i = 0; i < 3; ++i) {
       NAVION_UNROLL_FULL
-      for (int j = 0; j < 3; ++j)
-        A[i * 3 + j] =
-            A[i * 3 + j] + (Eo[i] * Eo[j] + Eo[3 + i] * Eo[3 + j] + Eo[6 + i] * Eo[6 + j]);
+      for (int j = 0; j < 3; ++j) {
+        if (j < i) {
+          A[i * 3 + j] = A[j * 3 + i];  // symmetric: the same bits
+        } else {
+          A[i * 3 + j] = A[i * 3 + j] + (Eo[i] * Eo[j] + Eo[3 + i] * Eo[3 + j] + Eo[6 + i] * Eo[6 + j]);
+        }
+      }
       b[i] = b[i] + (Eo[i] * ro[0] + Eo[3 + i] * ro[1] + Eo[6 + i] * ro[2]);
     }
     NAVION_UNROLL_FULL
