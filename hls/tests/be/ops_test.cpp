@@ -212,7 +212,11 @@ TEST(BeOps, MemoryBits) {
   const long imu = 19L * (9 + 3 + 3 + 45 + 81 + 1 + 6) * 64;
   const long prior = 64L * (bk::band_layout<9, 10>::kSize + 9 * 15 + 9 * 21);
   const long tracks = TL::bits_sparse() + TL::bits_dense() + TL::bits_free_list();
-  const long landmark = 64L * (60 * 60 + 60 + 5);
+  // A landmark's scratch while its Schur complement streams into H
+  // (band_sink): F^T, its copy, C and C A^-1 in rows of four words per
+  // observation (24 each), E (9) and the whitened residual (3) per
+  // observation.
+  const long landmark = 64L * 10 * (4 * 24 + 9 + 3);
   std::printf("memory (bits; kB = 1024 bytes, as the paper's Table IV: 40,000 x 197 bits = 962 kB):\n");
   std::printf("  linear solver: H/L fixed pattern %ld words = %ld bits + e %ld = %.1f kB "
               "(dense 300x300 %.1f kB, its triangle %.1f kB; Table IV 163.5 kB after, 882.4 before)\n",

@@ -18,6 +18,7 @@
 #include "fp_limit_rtl.h"
 #include "loop_stats.h"
 #include "pipe_fp_div.h"
+#include "pipe_fp_div_cp_rtl.h"
 #include "pipe_fp_div_lim_rtl.h"
 #include "pipe_fp_div_rtl.h"
 #include "pipe_fp_limit.h"
@@ -144,4 +145,42 @@ TEST(UnitLimitsCosim, IterativeUnitsInAPipelinedLoop) {
   }
 }
 
+// --fp64-copies 3: the divider and the root of the loop in three copies
+// each, started in turn by successive iterations: II 10 (30 / 3), bit-exact,
+// and about a third of the cycles for a long loop.
+TEST(UnitLimitsCosim, CopiesOfIterativeUnitsLowerTheIi) {
+  const auto one = loop(stats(PIPE_FP_DIV_STATS), "div_loop");
+  const auto three = loop(stats(PIPE_FP_DIV_CP_STATS), "div_loop");
+  ASSERT_TRUE(three.found && three.pipelined) << three.reason;
+  EXPECT_EQ(three.ii, 10) << three.reason;
+  EXPECT_EQ(one.ii, 30) << one.reason;
+  const auto units = stats(PIPE_FP_DIV_CP_STATS).value("fp64_units", 0);
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> d(-1e3, 1e3);
+  uint64_t c1 = 0, c3 = 0;
+  for (int n : {1, 2, 3, 4, 7, 40}) {
+    const size_t m = static_cast<size_t>(n);
+    std::vector<double> a(m), b(m), want(m), got(m);
+    for (int i = 0; i < n; ++i) a[size_t(i)] = d(rng), b[size_t(i)] = d(rng);
+    if (n == 7) b[3] = 0.0, a[5] = -0.0, a[6] = std::nan("");
+    pipe_fp_div(a.data(), b.data(), want.data(), n);
+    rtl::pipe_fp_div_cp(a.data(), b.data(), got.data(), n);
+    for (int i = 0; i < n; ++i)
+      ASSERT_EQ(bits(got[size_t(i)]), bits(want[size_t(i)]))
+          << "copies, n=" << n << " i=" << i << ": rtl " << got[size_t(i)] << ", host " << want[size_t(i)];
+    if (n == 40) {
+      std::vector<double> one_unit(m);
+      rtl::pipe_fp_div(a.data(), b.data(), one_unit.data(), n);
+      c1 = rtl::pipe_fp_div_cycles();
+      rtl::pipe_fp_div_cp(a.data(), b.data(), got.data(), n);
+      c3 = rtl::pipe_fp_div_cp_cycles();
+    }
+  }
+  std::printf("pipe_fp_div n=40: %llu cycles with one unit per operation, %llu with three copies (%d fp64 units)\n",
+              static_cast<unsigned long long>(c1), static_cast<unsigned long long>(c3), int(units));
+  // 39 more starts at II 10 instead of 30.
+  EXPECT_LE(c3 + 39 * 20 - 8, c1);
+}
+
 }  // namespace
+
