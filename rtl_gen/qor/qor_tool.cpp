@@ -174,6 +174,38 @@ std::string loopsCell(const Json& loops, size_t limit) {
   return s.empty() ? "-" : s;
 }
 
+
+// A table as Markdown or as text in aligned columns; left[i]: column i is
+// left-aligned (else right-aligned, as Markdown's "---:").
+void printRows(std::ostream& out, bool markdown, const std::vector<std::string>& head,
+               const std::vector<std::vector<std::string>>& rows, const std::vector<bool>& left) {
+  if (markdown) {
+    out << "|";
+    for (const std::string& h : head) out << " " << h << " |";
+    out << "\n|";
+    for (size_t i = 0; i < head.size(); ++i) out << (left[i] ? "---|" : "---:|");
+    out << "\n";
+    for (const auto& row : rows) {
+      out << "|";
+      for (const std::string& c : row) out << " " << c << " |";
+      out << "\n";
+    }
+    return;
+  }
+  std::vector<size_t> w(head.size());
+  for (size_t i = 0; i < head.size(); ++i) {
+    w[i] = head[i].size();
+    for (const auto& row : rows) w[i] = std::max(w[i], row[i].size());
+  }
+  auto line = [&](const std::vector<std::string>& cells) {
+    for (size_t i = 0; i < cells.size(); ++i)
+      out << (i ? "  " : "") << (left[i] ? std::left : std::right) << std::setw(int(w[i])) << cells[i];
+    out << std::right << "\n";
+  };
+  line(head);
+  for (const auto& row : rows) line(row);
+}
+
 }  // namespace
 
 std::vector<fs::path> findReports(const Options& o) {
@@ -441,31 +473,7 @@ void printProfile(const Json& report, const ProfileSummary& summary, std::ostrea
   if (top > 0 && shown.size() < summary.loops.size())
     out << ", top " << shown.size() << " of " << summary.loops.size() << " loops by cycles";
   out << " (" << profile.value("file", std::string("?")) << ")\n\n";
-  if (markdown) {
-    out << "|";
-    for (const std::string& h : head) out << " " << h << " |";
-    out << "\n|---|---|---:|---|---:|---:|---:|\n";
-    for (const auto& row : rows) {
-      out << "|";
-      for (const std::string& c : row) out << " " << c << " |";
-      out << "\n";
-    }
-    return;
-  }
-  std::vector<size_t> w(head.size());
-  for (size_t i = 0; i < head.size(); ++i) {
-    w[i] = head[i].size();
-    for (const auto& row : rows) w[i] = std::max(w[i], row[i].size());
-  }
-  auto line = [&](const std::vector<std::string>& cells) {
-    for (size_t i = 0; i < cells.size(); ++i) {
-      const bool left = i <= 1 || i == 3;
-      out << (i ? "  " : "") << (left ? std::left : std::right) << std::setw(int(w[i])) << cells[i];
-    }
-    out << std::right << "\n";
-  };
-  line(head);
-  for (const auto& row : rows) line(row);
+  printRows(out, markdown, head, rows, {true, true, false, true, false, false, false});
 }
 
 void printTable(const std::vector<Json>& reports, std::ostream& out, bool markdown, bool detail) {
@@ -500,34 +508,9 @@ void printTable(const std::vector<Json>& reports, std::ostream& out, bool markdo
                     std::to_string(ops), fixed(r.value("critical_path_ns", 0.0), 2), gatesCell(g),
                     ffs, fixed(r["kernel"].value("compile_seconds", 0.0), 2)});
   }
-  if (markdown) {
-    out << "|";
-    for (const std::string& h : head) out << " " << h << " |";
-    out << "\n|";
-    for (size_t i = 0; i < head.size(); ++i) out << (i == 0 || i == 6 ? "---|" : "---:|");
-    out << "\n";
-    for (const auto& row : rows) {
-      out << "|";
-      for (const std::string& c : row) out << " " << c << " |";
-      out << "\n";
-    }
-  } else {
-    std::vector<size_t> w(head.size());
-    for (size_t i = 0; i < head.size(); ++i) {
-      w[i] = head[i].size();
-      for (const auto& row : rows) w[i] = std::max(w[i], row[i].size());
-    }
-    auto line = [&](const std::vector<std::string>& cells) {
-      for (size_t i = 0; i < cells.size(); ++i) {
-        bool left = i == 0 || i == 6;
-        out << (i ? "  " : "") << (left ? std::left : std::right) << std::setw(int(w[i]))
-            << cells[i];
-      }
-      out << std::right << "\n";
-    };
-    line(head);
-    for (const auto& row : rows) line(row);
-  }
+  std::vector<bool> left(head.size(), false);
+  left[0] = left[6] = true;
+  printRows(out, markdown, head, rows, left);
   if (!detail) return;
   for (const Json& r : reports) {
     const std::string module = r["kernel"].value("module", "?");
