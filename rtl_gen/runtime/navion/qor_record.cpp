@@ -28,15 +28,47 @@ struct Totals {
   double seconds = 0;
 };
 
+// The records directory's lock (.measured.lock, shared by the measured and
+// the profile files), held while the object lives; ok() is false when it
+// cannot be opened (the message names what is not recorded).
+class DirLock {
+ public:
+  DirLock(const std::string& dir, const char* what, const std::string& module)
+      : fd_(::open((dir + "/.measured.lock").c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644)) {
+    if (fd_ < 0)
+      std::fprintf(stderr, "navion rtl: cannot open %s/.measured.lock; %s of %s not recorded\n", dir.c_str(),
+                   what, module.c_str());
+    else
+      ::flock(fd_, LOCK_EX);
+  }
+  ~DirLock() {
+    if (fd_ >= 0) {
+      ::flock(fd_, LOCK_UN);
+      ::close(fd_);
+    }
+  }
+  DirLock(const DirLock&) = delete;
+  DirLock& operator=(const DirLock&) = delete;
+  bool ok() const { return fd_ >= 0; }
+
+ private:
+  int fd_;
+};
+
+// Writes `j` to `path` through a temporary file (the caller holds the lock).
+bool replace(const std::string& path, const nlohmann::ordered_json& j) {
+  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
+  {
+    std::ofstream o(tmp);
+    o << j.dump(2) << "\n";
+  }
+  return std::rename(tmp.c_str(), path.c_str()) == 0;
+}
+
 void merge(const std::string& dir, const std::string& module, const Totals& t) {
   const std::string path = dir + "/" + module + ".measured.json";
-  const int lock = ::open((dir + "/.measured.lock").c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
-  if (lock < 0) {
-    std::fprintf(stderr, "navion rtl: cannot open %s/.measured.lock; cycles of %s not recorded\n",
-                 dir.c_str(), module.c_str());
-    return;
-  }
-  ::flock(lock, LOCK_EX);
+  const DirLock lock(dir, "cycles", module);
+  if (!lock.ok()) return;
   nlohmann::json j;
   {
     std::ifstream in(path);
@@ -63,16 +95,9 @@ void merge(const std::string& dir, const std::string& module, const Totals& t) {
   out["cycles_mean"] = all.calls ? double(all.cycles) / double(all.calls) : 0.0;
   out["sim_seconds"] = all.seconds;
   out["cycles_per_second"] = all.seconds > 0 ? double(all.cycles) / all.seconds : 0.0;
-  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream o(tmp);
-    o << out.dump(2) << "\n";
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+  if (!replace(path, out))
     std::fprintf(stderr, "navion rtl: cannot write %s; cycles of %s not recorded\n", path.c_str(),
                  module.c_str());
-  ::flock(lock, LOCK_UN);
-  ::close(lock);
 }
 
 struct Profile {
@@ -81,25 +106,10 @@ struct Profile {
   std::vector<std::uint64_t> visits;  // per FSM state
 };
 
-// Writes `j` to `path` through a temporary file (the caller holds the lock).
-bool replace(const std::string& path, const nlohmann::ordered_json& j) {
-  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream o(tmp);
-    o << j.dump(2) << "\n";
-  }
-  return std::rename(tmp.c_str(), path.c_str()) == 0;
-}
-
 void mergeProfile(const std::string& dir, const std::string& module, const Profile& p) {
   const std::string path = dir + "/" + module + ".profile.json";
-  const int lock = ::open((dir + "/.measured.lock").c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
-  if (lock < 0) {
-    std::fprintf(stderr, "navion rtl: cannot open %s/.measured.lock; profile of %s not recorded\n",
-                 dir.c_str(), module.c_str());
-    return;
-  }
-  ::flock(lock, LOCK_EX);
+  const DirLock lock(dir, "profile", module);
+  if (!lock.ok()) return;
   Profile all = p;
   {
     std::ifstream in(path);
@@ -129,8 +139,6 @@ void mergeProfile(const std::string& dir, const std::string& module, const Profi
   if (!replace(path, out))
     std::fprintf(stderr, "navion rtl: cannot write %s; profile of %s not recorded\n", path.c_str(),
                  module.c_str());
-  ::flock(lock, LOCK_UN);
-  ::close(lock);
 }
 
 struct Recorder {
