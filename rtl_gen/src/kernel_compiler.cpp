@@ -66,6 +66,7 @@ KernelResult compileModule(llvm::Module& module, const KernelOptions& options) {
   r.qor = analyzeQor(r.cdfg, r.schedule);
   EmitOptions eo;
   eo.shareUnits = options.shareUnits;
+  eo.shareRegisters = options.shareRegisters;
   eo.moduleName = options.name;
   std::string srcs;
   for (const std::string& s : options.sources) {

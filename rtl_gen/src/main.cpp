@@ -18,10 +18,13 @@ namespace {
 
 void usage() {
   std::cerr << "usage: rtl_gen --name NAME --top FUNCTION --out DIR [--clock-ns NS] [-I DIR]... [-D MACRO]...\n"
-               "               [--depfile FILE] [--emit-ir FILE] [--no-share] [--keep-const-mul]\n"
+               "               [--depfile FILE] [--emit-ir FILE] [--no-share] [--no-share-registers]\n"
+               "               [--keep-const-mul]\n"
                "               [--fp64-units add=N,mul=N,div=N,sqrt=N] [--dual-port PORT[,PORT]...]\n"
                "               [--fp64-copies N] SOURCE...\n"
                "  --no-share  one operator library unit per operation (no binding of operations to shared units)\n"
+               "  --no-share-registers  every pipelined loop's value chains in registers of their own (by\n"
+               "               default loops, which never run at once, share them)\n"
                "  --keep-const-mul  multiplies by constants stay multipliers (no shift-and-add lowering)\n"
                "  --fp64-units  at most N binary64 units of a class; the schedulers keep to it (0: no limit)\n"
                "  --dual-port  the memory port PORT (its Verilog name, e.g. sys_h) gets a read port and a\n"
@@ -69,6 +72,7 @@ int main(int argc, char** argv) {
     else if (a == "--depfile") fe.depFile = value("a file");
     else if (a == "--emit-ir") irFile = value("a file");
     else if (a == "--no-share") ko.shareUnits = false;
+    else if (a == "--no-share-registers") ko.shareRegisters = false;
     else if (a == "--keep-const-mul") ko.lowerConstantMultiplies = false;
     else if (a == "--fp64-units") {
       std::string v = value("a list CLASS=N,... (add, mul, div, sqrt)"), why;

@@ -268,43 +268,118 @@ void emitPipelineControl(std::ostream& decl, std::ostream& logic) {
     for (int t = 1; t < D; ++t) logic << "      " << pn.valid << "[" << t << "] <= " << enable(int(k), t - 1) << ";\n";
     logic << "    end\n  end\n";
     logic << cap.str();
-    // Values read after the cycle they are produced in: at II 1 a register
-    // per cycle (<v>_s<d>, d cycles later); at II > 1 a register per stage
-    // (<v>_t<j>), all shifting at the end of the cycle the value is ready
-    // in (its slot of the II), so <v>_t<j> holds it for the j-th II cycles
-    // after that: ceil(d / II) registers instead of d.
-    // In the order of the registers' names, not of the values' addresses, so
-    // that the same source gives the same Verilog text.
-    std::vector<std::pair<const void*, const std::pair<std::string, int>*>> chains;
-    for (const auto& [key, chain] : pn.chains) chains.push_back({key, &chain});
-    std::sort(chains.begin(), chains.end(),
-              [](const auto& a, const auto& b) { return a.second->first < b.second->first; });
-    for (const auto& [key, chainPtr] : chains) {
-      const auto& chain = *chainPtr;
-      unsigned w = std::max(1u, widthOf(static_cast<const llvm::Value*>(key)));  // block predicates: 1 bit
-      const std::string& n = chain.first;
-      const int ii = L.iiAchieved;
-      if (ii == 1) {
-        logic << "  always @(posedge clk) begin";
-        for (int d = 1; d <= chain.second; ++d) {
-          decl << "  reg " << range(w) << n << "_s" << d << ";\n";
-          registerBits_ += w;
-          logic << " " << n << "_s" << d << " <= " << (d == 1 ? n : n + "_s" + std::to_string(d - 1)) << ";";
-        }
-        logic << " end\n";
-        continue;
-      }
-      const int stages = (chain.second + ii - 1) / ii;
-      const int slot = pn.chainReady.at(key) % ii;
-      logic << "  always @(posedge clk) if (state == " << stateOf(L.header, slot) << ") begin";
-      for (int j = 1; j <= stages; ++j) {
-        decl << "  reg " << range(w) << n << "_t" << j << ";\n";
-        registerBits_ += w;
-        logic << " " << n << "_t" << j << " <= " << (j == 1 ? n : n + "_t" + std::to_string(j - 1)) << ";";
-      }
-      logic << " end\n";
+  }
+  if (o_.shareRegisters) emitSharedChains(decl, logic);
+  else
+    for (size_t k = 0; k < pipes_.size(); ++k) emitChains(decl, logic, int(k));
+}
+
+// Values read after the cycle they are produced in: at II 1 a register per
+// cycle (<v>_s<d>, d cycles later); at II > 1 a register per stage (<v>_t<j>),
+// all shifting at the end of the cycle the value is ready in (its slot of the
+// II), so <v>_t<j> holds it for the j-th II cycles after that: ceil(d / II)
+// registers instead of d.
+struct ChainUse {
+  int loop;
+  std::string name;  // the value's signal; its taps are <name>_s<d> / <name>_t<j>
+  int length;        // registers
+  unsigned width;
+  std::string shiftState;  // II > 1: the state of its slot of the II; II 1: the loop's state
+};
+
+// The chains of a loop in the order of their registers' names, not of the
+// values' addresses, so that the same source gives the same Verilog text.
+std::vector<ChainUse> chainsOf(int loop) const {
+  const LoopPipeline& L = *pipes_[size_t(loop)];
+  const PipeNames& pn = pipeNames_[size_t(loop)];
+  const int ii = L.iiAchieved;
+  std::vector<ChainUse> out;
+  for (const auto& [key, chain] : pn.chains) {
+    ChainUse u;
+    u.loop = loop;
+    u.name = chain.first;
+    u.width = std::max(1u, widthOf(static_cast<const llvm::Value*>(key)));  // block predicates: 1 bit
+    u.length = ii == 1 ? chain.second : (chain.second + ii - 1) / ii;
+    u.shiftState = stateOf(L.header, ii == 1 ? 0 : pn.chainReady.at(key) % ii);
+    out.push_back(u);
+  }
+  std::sort(out.begin(), out.end(), [](const ChainUse& a, const ChainUse& b) { return a.name < b.name; });
+  return out;
+}
+
+std::string tapName(const ChainUse& u, int j) const {
+  return u.name + (pipes_[size_t(u.loop)]->iiAchieved == 1 ? "_s" : "_t") + std::to_string(j);
+}
+
+// Every chain with registers of its own (--no-share-registers).
+void emitChains(std::ostream& decl, std::ostream& logic, int loop) {
+  const bool ii1 = pipes_[size_t(loop)]->iiAchieved == 1;
+  for (const ChainUse& u : chainsOf(loop)) {
+    logic << "  always @(posedge clk)" << (ii1 ? "" : " if (state == " + u.shiftState + ")") << " begin";
+    for (int j = 1; j <= u.length; ++j) {
+      decl << "  reg " << range(u.width) << tapName(u, j) << ";\n";
+      registerBits_ += u.width;
+      logic << " " << tapName(u, j) << " <= " << (j == 1 ? u.name : tapName(u, j - 1)) << ";";
+    }
+    logic << " end\n";
+  }
+}
+
+// Chains of different loops share registers: two pipelined loops never run
+// at the same time (one FSM state at a time), an iteration lives only in its
+// loop's states, and values leaving a loop are captured (<v>_q), so a chain
+// is only read while its loop runs, from what that run shifted in. Per width
+// and kind (II 1: shifting every cycle; II > 1: in the slot states), the
+// i-th longest chain of every loop goes into the i-th shared chain, as long
+// as the longest of them; its first register takes the value of the loop
+// whose state it is (a multiplexer by state), the others shift. The taps
+// <v>_s<d> / <v>_t<j> become wires on the shared registers.
+void emitSharedChains(std::ostream& decl, std::ostream& logic) {
+  struct Shared {
+    int length = 0;
+    std::vector<ChainUse> uses;
+  };
+  std::map<std::pair<bool, unsigned>, std::vector<Shared>> pools;  // (II 1, width) -> shared chains
+  for (size_t k = 0; k < pipes_.size(); ++k) {
+    const bool ii1 = pipes_[k]->iiAchieved == 1;
+    std::vector<ChainUse> chains = chainsOf(int(k));
+    std::stable_sort(chains.begin(), chains.end(), [](const ChainUse& a, const ChainUse& b) { return a.length > b.length; });
+    std::map<unsigned, size_t> next;  // width -> next shared chain of the pool
+    for (ChainUse& u : chains) {
+      std::vector<Shared>& pool = pools[{ii1, u.width}];
+      size_t& i = next[u.width];
+      if (i == pool.size()) pool.emplace_back();
+      pool[i].length = std::max(pool[i].length, u.length);
+      pool[i].uses.push_back(std::move(u));
+      ++i;
     }
   }
+  std::ostringstream aliases;
+  for (auto& [key, pool] : pools) {
+    const auto [ii1, w] = key;
+    for (size_t i = 0; i < pool.size(); ++i) {
+      const Shared& sh = pool[i];
+      const std::string base = "sr" + std::string(ii1 ? "1" : "n") + "_w" + std::to_string(w) + "_" + std::to_string(i);
+      std::vector<std::string> r(size_t(sh.length) + 1);
+      for (int j = 1; j <= sh.length; ++j) {
+        r[size_t(j)] = names_.unique(base + "_" + std::to_string(j));
+        decl << "  reg " << range(w) << r[size_t(j)] << ";\n";
+        registerBits_ += w;
+      }
+      std::string head = sh.uses.back().name, any;
+      for (size_t u = sh.uses.size() - 1; u-- > 0;)
+        head = "(state == " + sh.uses[u].shiftState + ") ? " + sh.uses[u].name + " : " + head;
+      for (size_t u = 0; u < sh.uses.size(); ++u)
+        any += (u ? " || " : "") + std::string("state == ") + sh.uses[u].shiftState;
+      logic << "  always @(posedge clk)" << (ii1 ? "" : " if (" + any + ")") << " begin";
+      for (int j = 1; j <= sh.length; ++j) logic << " " << r[size_t(j)] << " <= " << (j == 1 ? head : r[size_t(j) - 1]) << ";";
+      logic << " end\n";
+      for (const ChainUse& u : sh.uses)
+        for (int j = 1; j <= u.length; ++j)
+          aliases << "  wire " << range(w) << tapName(u, j) << " = " << r[size_t(j)] << ";\n";
+    }
+  }
+  decl << aliases.str();
 }
 
 // Per pipelined loop with several exits: the wire of each exit edge (see LoopPipeline::exits).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <set>
@@ -82,6 +83,7 @@ class Emitter {
     nameValues();
     namePipelines();
     decideRegisters();
+    shareRegisters();
     VerilogModule out;
     out.interface.moduleName = o_.moduleName;
     std::ostringstream body;
@@ -194,7 +196,13 @@ class Emitter {
       auto it = g_.opIndex.find(inst);
       if (it == g_.opIndex.end()) return;
       const OpSchedule& os = s_.blocks[it->second.first].ops[it->second.second];
-      if (it->second.first != block || os.endState != state) needsReg_.insert(inst);
+      if (it->second.first == block && os.endState == state) return;
+      needsReg_.insert(inst);
+      // Its register is read in (block, state): the last such state, while
+      // every read is in the block that defines it (see shareRegisters).
+      auto [lt, fresh] = lastRead_.try_emplace(inst, state);
+      if (it->second.first != block || blockLoop_[size_t(block)] >= 0) crossesBlocks_.insert(inst);
+      else if (!fresh) lt->second = std::max(lt->second, state);
     };
     for (size_t b = 0; b < g_.blocks.size(); ++b) {
       const CdfgBlock& block = g_.blocks[b];
@@ -216,6 +224,9 @@ class Emitter {
       for (size_t i = 0; i < block.ops.size(); ++i) {
         int st = s_.blocks[b].ops[i].state;
         for (const llvm::Value* v : block.ops[i].inst->operands()) useAt(v, int(b), st);
+        // A terminator reads its operands in the block's last state (emitTerminator).
+        if (i + 1 == block.ops.size() && st != lastState(int(b)))
+          for (const llvm::Value* v : block.ops[i].inst->operands()) useAt(v, int(b), lastState(int(b)));
       }
       for (int succ : block.successors) {
         for (llvm::Instruction* phi : g_.blocks[succ].phis) {
@@ -225,6 +236,51 @@ class Emitter {
         }
       }
     }
+  }
+
+  // Registers shared by values of the FSM's blocks (not of pipelined loops)
+  // that are never live at once. A value whose register is read only in its
+  // own block holds it from the end of the state it is ready in (written
+  // then) to the last state that reads it; the states of a block follow one
+  // another, one per cycle, and the FSM is in one block at a time, so values
+  // of different blocks never overlap, and values of one block overlap when
+  // their spans (ready, last read] do. Per width, each block's values are
+  // placed left edge first into the lowest register free by their ready
+  // state. The value's <v>_q becomes a wire on its register.
+  void shareRegisters() {
+    if (!o_.shareRegisters) return;
+    struct Span { int ready, last; const llvm::Instruction* inst; };
+    std::map<unsigned, size_t> poolSize;  // width -> registers
+    for (size_t b = 0; b < g_.blocks.size(); ++b) {
+      if (blockLoop_[b] >= 0) continue;
+      std::map<unsigned, std::vector<Span>> byWidth;
+      for (size_t i = 0; i < g_.blocks[b].ops.size(); ++i) {
+        const llvm::Instruction* inst = g_.blocks[b].ops[i].inst;
+        const unsigned w = g_.blocks[b].ops[i].width;
+        if (!w || !needsReg_.count(inst) || crossesBlocks_.count(inst)) continue;
+        byWidth[w].push_back({s_.blocks[b].ops[i].endState, lastRead_.at(inst), inst});
+      }
+      for (auto& [w, spans] : byWidth) {
+        std::stable_sort(spans.begin(), spans.end(), [](const Span& x, const Span& y) { return x.ready < y.ready; });
+        std::vector<int> freeFrom;  // register -> the last state its value is read in
+        for (const Span& sp : spans) {
+          size_t r = 0;
+          while (r < freeFrom.size() && freeFrom[r] > sp.ready) ++r;
+          if (r == freeFrom.size()) freeFrom.push_back(0);
+          freeFrom[r] = sp.last;
+          sharedReg_[sp.inst] = {w, r};
+        }
+        poolSize[w] = std::max(poolSize[w], freeFrom.size());
+      }
+    }
+    // A register that holds one value only keeps that value's name.
+    std::map<std::pair<unsigned, size_t>, int> holders;
+    for (const auto& [inst, reg] : sharedReg_) ++holders[reg];
+    for (auto it = sharedReg_.begin(); it != sharedReg_.end();)
+      it = holders.at(it->second) == 1 ? sharedReg_.erase(it) : std::next(it);
+    for (auto& [w, n] : poolSize)
+      for (size_t r = 0; r < n; ++r)
+        if (holders[{w, r}] > 1) sharedRegName_[{w, r}] = names_.unique("rq_w" + std::to_string(w) + "_" + std::to_string(r));
   }
 
   // The Verilog expression of a value read in (block, state).
@@ -520,7 +576,11 @@ class Emitter {
     }
 
     // Datapath: one wire per operation result, registers where needed.
-    std::ostringstream wires, regs, units;
+    std::ostringstream wires, regs, units, aliases;
+    for (const auto& [key, name] : sharedRegName_) {
+      regs << "  reg " << range(key.first) << name << ";\n";
+      registerBits_ += key.first;
+    }
     std::map<int, std::vector<std::string>> regWrites;  // global state index -> statements
     struct MemAccess { int state; std::string addr, wdata, be; bool write; std::string cond; };
     std::map<unsigned, std::vector<MemAccess>> bankAccesses;
@@ -613,9 +673,16 @@ class Emitter {
           wires << "\n";
         }
         if (op.width && needsReg_.count(inst) && !piped) {
-          regs << "  reg " << range(op.width) << valueName_.at(inst) << "_q;\n";
-          regWrites[gs].push_back(valueName_.at(inst) + "_q <= " + valueName_.at(inst) + ";");
-          registerBits_ += op.width;
+          auto sh = sharedReg_.find(inst);
+          if (sh != sharedReg_.end()) {
+            const std::string& r = sharedRegName_.at(sh->second);
+            aliases << "  wire " << range(op.width) << valueName_.at(inst) << "_q = " << r << ";\n";
+            regWrites[gs].push_back(r + " <= " + valueName_.at(inst) + ";");
+          } else {
+            regs << "  reg " << range(op.width) << valueName_.at(inst) << "_q;\n";
+            regWrites[gs].push_back(valueName_.at(inst) + "_q <= " + valueName_.at(inst) + ";");
+            registerBits_ += op.width;
+          }
         }
       }
     }
@@ -711,7 +778,7 @@ class Emitter {
     }
     os << "  // ---- datapath (wires whose upper bits are unused are trimmed by synthesis)\n"
        << "  /* verilator lint_off UNUSEDSIGNAL */\n"
-       << regs.str() << pipeDecl.str() << wires.str() << pipeLogic.str() << "  /* verilator lint_on UNUSEDSIGNAL */\n";
+       << regs.str() << aliases.str() << pipeDecl.str() << wires.str() << pipeLogic.str() << "  /* verilator lint_on UNUSEDSIGNAL */\n";
     os << units.str() << mems.str() << muxes.str() << logic.str() << rw.str() << fsm.str();
   }
 
@@ -909,6 +976,10 @@ class Emitter {
   std::map<const llvm::Value*, std::string> valueName_, argPort_, argReg_;
   std::vector<ScalarPort> scalars_;
   std::set<const llvm::Instruction*> needsReg_;
+  std::map<const llvm::Instruction*, int> lastRead_;      // value -> last state its register is read in (own block)
+  std::set<const llvm::Instruction*> crossesBlocks_;      // values whose registers are read in other blocks
+  std::map<const llvm::Instruction*, std::pair<unsigned, size_t>> sharedReg_;  // value -> (width, register)
+  std::map<std::pair<unsigned, size_t>, std::string> sharedRegName_;
   std::set<std::pair<std::string, unsigned>> helpers_;
   std::set<std::string> libs_;
   unsigned returnWidth_ = 0;

@@ -169,6 +169,29 @@ if(TARGET rtl_gen_cosim_unit_limits_test)
   target_compile_definitions(rtl_gen_cosim_unit_limits_test PRIVATE ${unit_limit_defs})
 endif()
 
+# Register sharing (the default): share_regs also built as share_regs_ns (the
+# function renamed) with --no-share-registers; both bit-exact against native,
+# the same cycles, fewer register bits shared.
+file(READ ${K}/share_regs.cpp ns_src)
+string(REPLACE " share_regs(" " share_regs_ns(" ns_src "${ns_src}")
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/ns_kernels/share_regs_ns.cpp CONTENT "${ns_src}" @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${K}/share_regs.cpp)
+navion_add_hls_kernel(NAME share_regs_ns TOP share_regs_ns SOURCES ${CMAKE_CURRENT_BINARY_DIR}/ns_kernels/share_regs_ns.cpp
+  INCLUDES ${K} LIBS navion_types RTL_GEN_ARGS --no-share-registers)
+if(share_regs_ns_RTL_AVAILABLE)
+  get_target_property(v share_regs_ns_rtl NAVION_RTL_VERILOG)
+  string(REPLACE ".v" ".stats.json" ns_stats ${v})
+  navion_rtl_stats_group(cosim_share_regs_test KERNELS share_regs LIBS share_regs_ns_rtl)
+  if(TARGET rtl_gen_cosim_share_regs_test)
+    get_target_property(sv share_regs_rtl NAVION_RTL_VERILOG)
+    target_compile_definitions(rtl_gen_cosim_share_regs_test PRIVATE SHARE_REGS_NS_STATS="${ns_stats}"
+      SHARE_REGS_NS_VERILOG="${v}" SHARE_REGS_VERILOG="${sv}")
+  endif()
+  get_target_property(flist share_regs_ns_rtl NAVION_RTL_FILELIST)
+  add_test(NAME rtl_gen_verilog_share_regs_ns COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_verilog.sh ${flist} share_regs_ns)
+  set_tests_properties(rtl_gen_verilog_share_regs_ns PROPERTIES LABELS cosim TIMEOUT 300)
+endif()
+
 # Dual-port memory ports (--dual-port): each kernel also built as <k>_dp (the
 # function renamed) with its read-and-written parameter as a read port and a
 # write port; both bit-exact against native, II 2 against II 1.
