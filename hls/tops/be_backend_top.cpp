@@ -35,14 +35,11 @@ extern "C" void navion_be_vision_factor_top(const be_camera* cam, const be_param
   bk::vision_linearize<double, kBeAge>(*cam, prm->vision, states, obs, m, *out);
 }
 
-extern "C" void navion_be_marginalize_top(be_window* w, be_track_store* tracks, const be_camera* cam,
-                                          const be_params* prm, be_system* scratch, int rep[2]) {
+extern "C" void navion_be_marginalize_top(be_window* w, be_track_store* tracks, be_system* sys, int rep[2]) {
   rep[0] = 0;
   rep[1] = 0;
   if (w->n < 2) return;
-  static be_landmark lm;
-  bk::linearize_window(*w, *tracks, *cam, *prm, true, *scratch, lm);
-  const bk::marg_report r = bk::marginalize_oldest(*scratch, w->n, w->x, w->prior);
+  const bk::marg_report r = bk::marginalize_oldest(*sys, w->n, w->x, w->prior);
   rep[0] = r.kept;
   rep[1] = r.regularized;
   bk::track_age_out(*tracks, w->oldest_row);

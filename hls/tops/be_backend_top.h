@@ -40,12 +40,14 @@ extern "C" void navion_be_vision_factor_top(const navion::tops::be_camera* cam, 
                                             const double z[30], const int right[10], int n,
                                             navion::tops::be_landmark* out);
 
-// Marginalizes slot 0: linearizes its factors into *scratch, replaces the
-// prior by their Schur complement, frees the oldest track row, and shifts
-// the window by one keyframe. rep = {keyframes in the prior, regularized}.
+// Marginalizes slot 0 from *sys, the factors of slot 0 linearized by
+// navion_be_linearize_top with only_oldest = 1 (the same datapath, called
+// first): replaces the prior by their Schur complement, frees the oldest
+// track row, and shifts the window by one keyframe. rep = {keyframes in
+// the prior, regularized}; a window of fewer than 2 keyframes is left as it
+// is (rep = {0, 0}).
 extern "C" void navion_be_marginalize_top(navion::tops::be_window* w, navion::tops::be_track_store* tracks,
-                                          const navion::tops::be_camera* cam, const navion::tops::be_params* prm,
-                                          navion::tops::be_system* scratch, int rep[2]);
+                                          navion::tops::be_system* sys, int rep[2]);
 
 // Appends a keyframe predicted from the newest one by *pim (which becomes
 // the IMU factor to it); returns 0 when the window is full.

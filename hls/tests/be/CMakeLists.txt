@@ -85,9 +85,11 @@ if(NOT NAVION_SANITIZE)
       SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels
       RTL_GEN_ARGS ${_be_unit_args} --dual-port sys_h,sys_e
       MODEL_OPT -O0 VERILATOR_ARGS --output-split 50000 --x-assign fast)
+    # The marginalization reads the system the linearization top wrote (only
+    # the oldest keyframe's factors) and writes the prior.
     navion_add_hls_kernel(NAME be_marginalize TOP navion_be_marginalize_top
       SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels
-      RTL_GEN_ARGS ${_be_unit_args} --dual-port scratch_h,scratch_e
+      RTL_GEN_ARGS ${_be_unit_args}
       MODEL_OPT -O0 VERILATOR_ARGS --output-split 50000 --x-assign fast)
   endif()
   navion_add_hls_kernel(NAME be_predict TOP navion_be_predict_top

@@ -242,8 +242,10 @@ TEST_P(BeBackend, EveryStageMatchesGolden) {
   g_marg.marginalize_oldest();
   auto wm = std::make_unique<be_window>(*w);
   auto tracks = std::make_unique<be_track_store>(h.tracks());
-  int mrep[2];
-  navion_be_marginalize_top(wm.get(), tracks.get(), &h.camera(), &h.params(), probe.get(), mrep);
+  int mrep[2], lrep[9];
+  double lcost = 0;
+  navion_be_linearize_top(wm.get(), tracks.get(), &h.camera(), &h.params(), 1, probe.get(), lrep, &lcost);
+  navion_be_marginalize_top(wm.get(), tracks.get(), probe.get(), mrep);
   Eigen::MatrixXd Hp_g;
   Eigen::VectorXd ep_g;
   golden_prior(g_marg, wm->n, Hp_g, ep_g);
@@ -281,8 +283,10 @@ TEST_P(BeBackend, KeyframesRunIndependentlyAsGolden) {
     // The kernels marginalize on the track memory as it stands before the
     // new keyframe's features arrive.
     auto before = std::make_unique<be_track_store>(h.tracks());
-    int mrep[2];
-    navion_be_marginalize_top(w.get(), before.get(), &h.camera(), &h.params(), scratch.get(), mrep);
+    int mrep[2], lrep[9];
+    double lcost = 0;
+    navion_be_linearize_top(w.get(), before.get(), &h.camera(), &h.params(), 1, scratch.get(), lrep, &lcost);
+    navion_be_marginalize_top(w.get(), before.get(), scratch.get(), mrep);
     const gb::KeyframeReport& gr = h.step(in);
     ASSERT_FALSE(gr.reset);
     ASSERT_EQ(gr.damping_retries, 0) << "golden damped the solve; the comparison assumes a plain step";

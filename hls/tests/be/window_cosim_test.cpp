@@ -7,8 +7,9 @@
 //   linearization  navion_be_linearize_top (prior, 19 IMU factors, every track)
 //   solve          navion_be_solve_top on the H, e the linearization wrote
 //   retraction     navion_be_retract_top by the solver's dx
-//   marginalization navion_be_marginalize_top (its factors, Schur complement,
-//                  track age-out, window shift)
+//   marginalization navion_be_linearize_top with only_oldest = 1 (the oldest
+//                  keyframe's factors), then navion_be_marginalize_top (Schur
+//                  complement into the prior, track age-out, window shift)
 // Built only with -DNAVION_BE_WINDOW_RTL=ON (the two window models take
 // minutes to build); label cosim. The cycles are printed, never judged.
 #include <gtest/gtest.h>
@@ -113,14 +114,25 @@ TEST(BeWindowCosim, KeyframeAtHorizon20BitExact) {
   auto mc = std::make_unique<be_system>(), mr = std::make_unique<be_system>();
   nan_system(*mc, 0x61);
   nan_system(*mr, 0x61);
+  int olc[9], olr[9];
+  double occ = 0, ocr = 0;
+  navion_be_linearize_top(wc.get(), tc.get(), &cam, &prm, 1, mc.get(), olc, &occ);
+  rtl::navion_be_linearize_top(wc.get(), tc.get(), &cam, &prm, 1, mr.get(), olr, &ocr);
+  const unsigned long long mlin = rtl::navion_be_linearize_top_cycles();
+  EXPECT_EQ(diff_system("oldest", *mc, *mr, 20) + diff_ints("oldest report", olc, olr, 9) +
+                diff_doubles("oldest cost", &occ, &ocr, 1),
+            0)
+      << "linearization of the oldest keyframe's factors";
   int mrc[2], mrr[2];
-  navion_be_marginalize_top(wc.get(), tc.get(), &cam, &prm, mc.get(), mrc);
-  rtl::navion_be_marginalize_top(wr.get(), tr.get(), &cam, &prm, mr.get(), mrr);
-  const unsigned long long mar = rtl::navion_be_marginalize_top_cycles();
+  navion_be_marginalize_top(wc.get(), tc.get(), mc.get(), mrc);
+  rtl::navion_be_marginalize_top(wr.get(), tr.get(), mr.get(), mrr);
+  const unsigned long long mar = mlin + rtl::navion_be_marginalize_top_cycles();
   EXPECT_EQ(diff_window(*wc, *wr) + diff_tracks(*tc, *tr) + diff_system("scratch", *mc, *mr, 20) +
                 diff_ints("rep", mrc, mrr, 2),
             0)
       << "marginalization";
+  std::printf("marginalization: %llu cycles linearizing the oldest keyframe's factors, %llu marginalizing\n", mlin,
+              mar - mlin);
   EXPECT_EQ(wc->n, 19);
   EXPECT_GT(mrc[0], 0) << "the prior keeps no keyframe";
 

@@ -1,9 +1,9 @@
 // Stage be through the BE tops (C-sim or RTL), driven keyframe by keyframe
 // in golden Smoother's order (golden/be/src/smoother.cpp):
 //   add_keyframe  marginalize when the window is full
-//                 (navion_be_marginalize_top: the oldest track row's factors,
-//                 Schur complement into the prior, track age-out, window
-//                 shift), predict (navion_be_predict_top), then `iterations`
+//                 (navion_be_linearize_top with only_oldest = 1: the oldest
+//                 track row's factors; navion_be_marginalize_top: Schur
+//                 complement into the prior, track age-out, window shift), predict (navion_be_predict_top), then `iterations`
 //                 Gauss-Newton steps: navion_be_linearize_top,
 //                 navion_be_step_top (the damped step of golden's
 //                 solve_step: Levenberg retries on a copy of H, the band
@@ -295,7 +295,13 @@ class KernelBackEnd final : public gb::BackEnd, public BeCycleSource {
       if (triangulate(l, w_->x, first_id_, w_->n, p)) finished_.push_back({id, gb::Vec3(p[0], p[1], p[2]), l.total});
     }
     int rep[2];
-    Tops::marginalize(w_.get(), tracks_.get(), &cam_, &prm_, scratch_.get(), rep);
+    if (w_->n >= 2) {
+      int lrep[9];
+      double cost = 0;
+      Tops::linearize(w_.get(), tracks_.get(), &cam_, &prm_, 1, scratch_.get(), lrep, &cost);
+      cycles_.marginalize += Tops::linearize_cycles();
+    }
+    Tops::marginalize(w_.get(), tracks_.get(), scratch_.get(), rep);
     cycles_.marginalize += Tops::marginalize_cycles();
     if (rep[1])
       report_.messages.push_back(
