@@ -96,6 +96,7 @@ nlohmann::json stages_json(const navion::golden::vio::StageSelection& sel,
       e["cycles"] = s->cycles;
       e["cycles_per_call"] = s->calls > 0 ? static_cast<double>(s->cycles) / static_cast<double>(s->calls) : 0.0;
       e["max_cycles_per_call"] = s->max_cycles;
+      for (const auto& [part, n] : s->part_cycles) e["cycles_by_part"][part] = n;
     }
     j[s->stage.empty() ? "ife" : s->stage] = e;
   }
@@ -106,6 +107,22 @@ nlohmann::json stages_json(const navion::golden::vio::StageSelection& sel,
                        {"frames", r.frames},
                        {"keyframes", r.vfe_frame_keyframes}};
   return j;
+}
+
+// "be (rtl): 8 keyframes, 0.523 M cycles per keyframe (largest 0.702 M):
+// linearize 61.2 %, step 20.1 %, ..." for an RTL IFE or BE stage.
+void print_rtl_cycles(const navion::golden::ife::StageStats& s) {
+  if (s.implementation != "rtl" || s.calls == 0) return;
+  const double calls = static_cast<double>(s.calls);
+  std::printf("%s (rtl): %llu calls, %.3f M cycles per call (largest %.3f M)", s.stage.c_str(),
+              static_cast<unsigned long long>(s.calls), static_cast<double>(s.cycles) / calls / 1e6,
+              static_cast<double>(s.max_cycles) / 1e6);
+  const char* sep = ": ";
+  for (const auto& [part, n] : s.part_cycles) {
+    std::printf("%s%s %.1f %%", sep, part.c_str(), s.cycles ? 100.0 * static_cast<double>(n) / static_cast<double>(s.cycles) : 0.0);
+    sep = ", ";
+  }
+  std::printf("\n");
 }
 
 void progress_bar(const navion::golden::vio::Progress& p) {
@@ -184,6 +201,8 @@ int run(const RunArgs& a) {
   std::ofstream(out / "metrics.json") << j.dump(2) << "\n";
   std::printf("%zu frames, %zu keyframes, %.1f frames/s tracking, %.1f ms per keyframe\n",
               r.frames, r.be_keyframes, r.fps_tracking, r.ms_per_keyframe);
+  print_rtl_cycles(r.ife_stage);
+  print_rtl_cycles(r.be_stage);
   std::printf("wrote %s/{keyframes,smoothed_keyframes,tracking}.tum, map.ply, metrics.json, plot.png\n",
               out.string().c_str());
   return 0;

@@ -130,6 +130,7 @@ TEST(BeRtlE2e, StereoStatesBitExactWithCsim) {
 
   ASSERT_EQ(cycles.size(), r.be_keyframes);
   std::uint64_t sum = 0, most = 0, marginalized = 0;
+  stages::BeCycles parts;
   std::printf("be=rtl, %zu keyframes (stereo, easy, seed 3, %.1f s, horizon %d): RTL cycles per keyframe\n",
               cycles.size(), o.duration_s, kHorizon);
   std::printf("  kf  linearize       step    retract  marginalize  predict      total\n");
@@ -142,6 +143,8 @@ TEST(BeRtlE2e, StereoStatesBitExactWithCsim) {
     EXPECT_GT(k.linearize, 0u);
     EXPECT_GT(k.step, 0u);
     marginalized += k.marginalize > 0;
+    parts.linearize += k.linearize, parts.step += k.step, parts.retract += k.retract;
+    parts.marginalize += k.marginalize, parts.predict += k.predict;
     sum += k.total();
     most = std::max(most, k.total());
   }
@@ -149,6 +152,13 @@ TEST(BeRtlE2e, StereoStatesBitExactWithCsim) {
   EXPECT_EQ(r.be_stage.implementation, "rtl");
   EXPECT_EQ(r.be_stage.cycles, sum);
   EXPECT_EQ(r.be_stage.max_cycles, most);
+  // The run's cycles by top (metrics.json "cycles_by_part", navion run's summary line).
+  const std::vector<std::pair<std::string, std::uint64_t>> want = {{"linearize", parts.linearize},
+                                                                   {"step", parts.step},
+                                                                   {"retract", parts.retract},
+                                                                   {"marginalize", parts.marginalize},
+                                                                   {"predict", parts.predict}};
+  EXPECT_EQ(r.be_stage.part_cycles, want);
 }
 
 }  // namespace

@@ -188,6 +188,7 @@ class KernelBackEnd final : public gb::BackEnd, public BeCycleSource {
     const std::uint64_t c = cycles_.total();
     stats_.cycles += c;
     stats_.max_cycles = std::max(stats_.max_cycles, c);
+    add_part_cycles();
     report_.landmarks = static_cast<int>(landmarks_.size());
     sync();
     return report_;
@@ -284,6 +285,18 @@ class KernelBackEnd final : public gb::BackEnd, public BeCycleSource {
     if (lm_->status != bk::kLmValid) return false;
     for (int c = 0; c < 3; ++c) p[c] = lm_->p_w[c];
     return true;
+  }
+
+  // The keyframe's cycles by top into the run's (stats_.part_cycles).
+  void add_part_cycles() {
+    const std::pair<const char*, std::uint64_t> parts[] = {{"linearize", cycles_.linearize},
+                                                           {"step", cycles_.step},
+                                                           {"retract", cycles_.retract},
+                                                           {"marginalize", cycles_.marginalize},
+                                                           {"predict", cycles_.predict}};
+    if (stats_.part_cycles.empty())
+      for (const auto& [name, n] : parts) stats_.part_cycles.emplace_back(name, 0);
+    for (std::size_t k = 0; k < std::size(parts); ++k) stats_.part_cycles[k].second += parts[k].second;
   }
 
   void marginalize() {

@@ -13,6 +13,8 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "navion/golden/ife/preintegration.h"
 
@@ -26,6 +28,9 @@ struct StageStats {
   std::uint64_t calls = 0;     // ife: intervals preintegrated; be: keyframes
   std::uint64_t cycles = 0;    // RTL clock cycles over the run
   std::uint64_t max_cycles = 0;  // largest cycle count of one call
+  // RTL clock cycles over the run by part, in the stage's order (be: its
+  // tops); empty when the stage has no parts. They sum to cycles.
+  std::vector<std::pair<std::string, std::uint64_t>> part_cycles;
 };
 
 class PreintegrationStage {
