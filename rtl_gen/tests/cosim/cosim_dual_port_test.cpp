@@ -7,10 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
-#include <cstring>
-#include <fstream>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -19,26 +16,15 @@
 #include "dual_bins_dp_rtl.h"
 #include "dual_bins_rtl.h"
 #include "dual_port.h"
+#include "file_bits.h"
 #include "loop_stats.h"
 
 namespace {
 
+using rtlgen_test::bits;
 using rtlgen_test::loop;
 using rtlgen_test::stats;
-
-std::string text(const char* path) {
-  std::ifstream in(path);
-  EXPECT_TRUE(in) << "cannot read " << path;
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-uint64_t bits(double x) {
-  uint64_t u;
-  std::memcpy(&u, &x, 8);
-  return u;
-}
+using rtlgen_test::text;
 
 TEST(DualPortCosim, AxpyBitExactAtIiOne) {
   const auto plain = loop(stats(DUAL_AXPY_STATS), "axpy");

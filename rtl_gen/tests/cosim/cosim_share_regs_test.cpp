@@ -6,13 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
-#include <cstring>
-#include <fstream>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "file_bits.h"
 #include "loop_stats.h"
 #include "share_regs.h"
 #include "share_regs_ns_rtl.h"
@@ -20,22 +18,10 @@
 
 namespace {
 
+using rtlgen_test::bits;
 using rtlgen_test::loop;
 using rtlgen_test::stats;
-
-std::string text(const char* path) {
-  std::ifstream in(path);
-  EXPECT_TRUE(in) << "cannot read " << path;
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-uint64_t bits(double x) {
-  uint64_t u;
-  std::memcpy(&u, &x, 8);
-  return u;
-}
+using rtlgen_test::text;
 
 TEST(ShareRegsCosim, BothBuildsBitExactInTheSameCycles) {
   std::mt19937_64 rng(11);
