@@ -48,6 +48,10 @@ std::vector<std::string> clangCommand(const FrontendOptions& options, const std:
       "-fno-vectorize", "-fno-slp-vectorize", "-fno-unroll-loops",
       "-fno-builtin", "-ffp-contract=off", "-fno-jump-tables", "-fno-exceptions", "-fno-rtti",
       "-fno-discard-value-names", "-g", "-Wno-unknown-pragmas", "-Wno-bit-int-extension",
+      // Complete debug types in every source: a struct parameter's port names
+      // (its fields') come from the top's source even where it only passes
+      // the pointer on to a function of another source.
+      "-fstandalone-debug",
       "-DNAVION_SYNTHESIS=1",
       "-emit-llvm", "-c", source, "-o", output};
   for (const std::string& d : options.defines) cmd.push_back("-D" + d);

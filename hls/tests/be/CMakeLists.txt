@@ -91,6 +91,13 @@ if(NOT NAVION_SANITIZE)
       SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels
       RTL_GEN_ARGS ${_be_unit_args}
       MODEL_OPT -O0 VERILATOR_ARGS --output-split 50000 --x-assign fast)
+    # The back end as one module (be_module_top.h): the five phases of the
+    # host's sequencing share one pool of FP64 units and their registers.
+    navion_add_hls_kernel(NAME be_module TOP navion_be_module_top
+      SOURCES ${_be_tops}/be_module_top.cpp ${_be_tops}/be_backend_top.cpp ${_be_tops}/be_step_top.cpp
+      INCLUDES ${_be_tops} LIBS navion_kernels
+      RTL_GEN_ARGS ${_be_unit_args} --dual-port sys_h,sys_e
+      MODEL_OPT -O0 VERILATOR_ARGS --output-split 50000 --x-assign fast)
   endif()
   navion_add_hls_kernel(NAME be_predict TOP navion_be_predict_top
     SOURCES ${_be_tops}/be_backend_top.cpp INCLUDES ${_be_tops} LIBS navion_kernels ${_be_units})
@@ -127,6 +134,14 @@ if(NOT NAVION_SANITIZE AND be_linearize_RTL_AVAILABLE AND be_marginalize_RTL_AVA
     LIBS be_linearize_csim be_solve_csim be_linearize_rtl be_marginalize_rtl be_solve_rtl be_retract_rtl navion_top_be_track_store
          navion_golden_be LABELS cosim)
   target_include_directories(hls_be_window_cosim_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+    ${PROJECT_SOURCE_DIR}/golden/be/tests)
+endif()
+# The same keyframe through the one-module back end's RTL, phase by phase,
+# against the phases' own tops in C-sim: only with -DNAVION_BE_WINDOW_RTL=ON.
+if(NOT NAVION_SANITIZE AND be_module_RTL_AVAILABLE AND EXISTS ${PROJECT_SOURCE_DIR}/golden/be/CMakeLists.txt)
+  navion_add_gtest(NAME hls_be_module_cosim_test SOURCES module_cosim_test.cpp
+    LIBS be_module_csim be_module_rtl navion_top_be_track_store navion_golden_be LABELS cosim)
+  target_include_directories(hls_be_module_cosim_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
     ${PROJECT_SOURCE_DIR}/golden/be/tests)
 endif()
 # Cycle figures of the same RTL at the maximum configuration (label bench):
