@@ -59,7 +59,7 @@ struct EmitOptions {
   std::string moduleName;
   std::string sourceDescription;  // for the header comment
   bool shareUnits = true;         // false: one library unit per operation
-  bool shareRegisters = true;     // false: every pipelined value chain with registers of its own
+  bool shareRegisters = true;     // false: every value its own register (no chains shared across loops, no FSM pools)
 };
 
 VerilogModule emitVerilog(const Cdfg& cdfg, const Schedule& schedule, const MemoryMap& memories,

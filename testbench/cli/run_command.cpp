@@ -109,8 +109,8 @@ nlohmann::json stages_json(const navion::golden::vio::StageSelection& sel,
   return j;
 }
 
-// "be (rtl): 8 keyframes, 0.523 M cycles per keyframe (largest 0.702 M):
-// linearize 61.2 %, step 20.1 %, ..." for an RTL IFE or BE stage.
+// "be (rtl): 8 calls, 0.523 M cycles per call (largest 0.702 M): linearize
+// 61.2 %, step 20.1 %, ..." for an RTL IFE or BE stage (a BE call is a keyframe).
 void print_rtl_cycles(const navion::golden::ife::StageStats& s) {
   if (s.implementation != "rtl" || s.calls == 0) return;
   const double calls = static_cast<double>(s.calls);
@@ -119,7 +119,8 @@ void print_rtl_cycles(const navion::golden::ife::StageStats& s) {
               static_cast<double>(s.max_cycles) / 1e6);
   const char* sep = ": ";
   for (const auto& [part, n] : s.part_cycles) {
-    std::printf("%s%s %.1f %%", sep, part.c_str(), s.cycles ? 100.0 * static_cast<double>(n) / static_cast<double>(s.cycles) : 0.0);
+    const double share = s.cycles ? 100.0 * static_cast<double>(n) / static_cast<double>(s.cycles) : 0.0;
+    std::printf("%s%s %.1f %%", sep, part.c_str(), share);
     sep = ", ";
   }
   std::printf("\n");

@@ -20,6 +20,7 @@
 #include "be_retract_rtl.h"
 #include "be_solve_rtl.h"
 #include "cosim_compare.h"
+#include "window_cosim_world.h"
 #if NAVION_BE_FACTOR_RTL
 #include "be_imu_rtl.h"
 #include "be_vision_rtl.h"
@@ -29,27 +30,21 @@ using namespace navion::test;
 
 namespace {
 
-struct Full {
-  std::unique_ptr<Harness> h;
-  std::unique_ptr<be_window> w;
+// The figures' world (window_cosim_world.h) and golden's H, e of its window.
+struct Figures {
+  Harness* h;
+  const be_window* w;
   Eigen::MatrixXd H;
   Eigen::VectorXd e;
 };
 
-Full& full() {
-  static Full* s = [] {
-    auto* p = new Full;
-    p->h = std::make_unique<Harness>(true, 21u, 200, 10);
-    for (int k = 1; k <= 22; ++k) p->h->step(p->h->next_input());
-    p->w = std::make_unique<be_window>();
-    std::memset(static_cast<void*>(p->w.get()), 0, sizeof(be_window));
-    p->h->window(*p->w);
-    gb::Smoother g = p->h->golden();
+Figures& figures() {
+  static Figures* s = [] {
+    Full& f = full();
+    gb::Smoother g = f.h->golden();
     gb::BlockSystem sys;
     g.linearize(sys);
-    p->H = sys.dense();
-    p->e = sys.e();
-    return p;
+    return new Figures{f.h.get(), f.w.get(), sys.dense(), sys.e()};
   }();
   return *s;
 }
@@ -58,7 +53,7 @@ struct SolveCycles {
   unsigned long long band = 0, dense = 0;
 };
 
-SolveCycles solve_cycles(const Full& f, int n) {
+SolveCycles solve_cycles(const Figures& f, int n) {
   SolveCycles out;
   auto sc = std::make_unique<be_system>();
   band_from_dense(*sc, f.H, f.e, n);
@@ -93,7 +88,7 @@ SolveCycles solve_cycles(const Full& f, int n) {
 
 #if NAVION_BE_FACTOR_RTL
 TEST(BeCosimFigures, CyclesPerKeyframeAtHorizon20) {
-  Full& f = full();
+  Figures& f = figures();
   const be_window& w = *f.w;
   ASSERT_EQ(w.n, 20);
   // IMU factors.
@@ -164,7 +159,7 @@ TEST(BeCosimFigures, CyclesPerKeyframeAtHorizon20) {
 
 // Solve and retraction alone (without the factor models).
 TEST(BeCosimFigures, SolveAndRetractAtHorizon20) {
-  Full& f = full();
+  Figures& f = figures();
   const SolveCycles s = solve_cycles(f, 20);
   auto wc = std::make_unique<be_window>(*f.w), wr = std::make_unique<be_window>(*f.w);
   std::vector<double> dx(300, 0.0);
@@ -186,7 +181,7 @@ TEST(BeCosimFigures, SolveAndRetractAtHorizon20) {
 }
 
 TEST(BeCosimFigures, BandAgainstDenseSolver) {
-  Full& f = full();
+  Figures& f = figures();
   std::printf("horizon | band cycles | dense cycles | dense / band\n");
   for (int n : {5, 10, 15, 20}) {
     const SolveCycles s = solve_cycles(f, n);
