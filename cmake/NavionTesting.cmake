@@ -22,6 +22,9 @@ function(navion_add_gtest)
   endif()
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  # navion/test/temp_file.h: scratch file names that tests running in
+  # parallel processes never share.
+  target_include_directories(${T_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/golden/common/tests/include)
   gtest_discover_tests(${T_NAME}
     PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
     DISCOVERY_TIMEOUT 60)

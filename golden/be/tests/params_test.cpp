@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "navion/golden/be/params.h"
+#include "navion/test/temp_file.h"
 
 namespace {
 
@@ -24,7 +25,7 @@ TEST(BeParams, ConfigFileEqualsDefaults) {
 }
 
 TEST(BeParams, BadFieldsAreNamed) {
-  const auto file = std::filesystem::temp_directory_path() / "navion_be_params_test.yaml";
+  const auto file = navion::test::temp_path("navion_be_params");
   const auto expect_error = [&](const std::string& text, const std::string& needle) {
     std::ofstream(file) << text;
     try {

@@ -7,14 +7,11 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
 
-#include <filesystem>
-#include <fstream>
-
-#include <unistd.h>
 #include <random>
 
 #include "navion/golden/common/euroc.h"
 #include "navion/golden/common/yaml_params.h"
+#include "navion/test/temp_file.h"
 
 using navion::golden::PinholeRadtan;
 
@@ -89,18 +86,7 @@ TEST(Camera, DistortJacobianMatchesNumericalDerivative) {
 
 namespace {
 
-// A file name of this process and test: ctest runs the tests of one binary
-// in parallel processes.
-std::string unique_name(const std::string& stem) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  return stem + "_" + (info ? info->name() : "none") + "_" + std::to_string(::getpid()) + ".yaml";
-}
-
-std::string write_temp(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / unique_name(name);
-  std::ofstream(path) << text;
-  return path.string();
-}
+using navion::test::write_temp;
 
 const char* kSensorYaml = R"(%YAML:1.0
 sensor_type: camera
@@ -123,7 +109,7 @@ distortion_coefficients: [-0.28340811, 0.07395907, 0.00019359, 1.76187114e-05]
 }  // namespace
 
 TEST(Camera, LoadsEurocSensorYaml) {
-  const auto path = write_temp("navion_cam0_sensor.yaml", kSensorYaml);
+  const auto path = write_temp("navion_cam0_sensor", kSensorYaml);
   const PinholeRadtan cam = navion::golden::load_euroc_camera(path);
   EXPECT_EQ(cam, navion::golden::euroc_cam0());
 }
@@ -132,7 +118,7 @@ TEST(Camera, BadSensorYamlNamesFileAndField) {
   std::string text = kSensorYaml;
   text.replace(text.find("[458.654, 457.296, 367.215, 248.375]"), 36,
                "[458.654, 457.296, 367.215]");
-  const auto path = write_temp("navion_bad_sensor.yaml", text);
+  const auto path = write_temp("navion_bad_sensor", text);
   try {
     navion::golden::load_euroc_camera(path);
     FAIL() << "no error for 3 intrinsics";

@@ -4,10 +4,9 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
+#include <sstream>
 
-#include <unistd.h>
+#include "navion/test/temp_file.h"
 
 namespace {
 
@@ -32,21 +31,10 @@ struct Demo {
   bool operator==(const Demo&) const = default;
 };
 
-// A file name of this process and test: ctest runs the tests of one binary
-// in parallel processes.
-std::string unique_name(const std::string& stem) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  return stem + "_" + (info ? info->name() : "none") + "_" + std::to_string(::getpid()) + ".yaml";
-}
-
-std::string write_temp(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / unique_name(name);
-  std::ofstream(path) << text;
-  return path.string();
-}
+using navion::test::write_temp;
 
 std::string error_of(const std::string& text) {
-  const auto path = write_temp("navion_yaml_params_test.yaml", text);
+  const auto path = write_temp("navion_yaml_params_test", text);
   try {
     Demo d;
     navion::golden::load_fields(d, navion::golden::load_yaml_file(path)["demo"], path, "demo");
@@ -60,7 +48,7 @@ std::string error_of(const std::string& text) {
 
 TEST(YamlParams, ReadsFieldsAndKeepsDefaults) {
   const auto path =
-      write_temp("navion_yaml_ok.yaml", "demo:\n  count: 7\n  mode: mono\n  v: [3, 4.5]\n");
+      write_temp("navion_yaml_ok", "demo:\n  count: 7\n  mode: mono\n  v: [3, 4.5]\n");
   Demo d;
   navion::golden::load_fields(d, navion::golden::load_yaml_file(path)["demo"], path, "demo");
   Demo expect;
@@ -76,9 +64,7 @@ TEST(YamlParams, ReadsFieldsAndKeepsDefaults) {
 }
 
 TEST(YamlParams, BadFieldsNameFileFieldAndLine) {
-  const std::string file =
-      (std::filesystem::temp_directory_path() / unique_name("navion_yaml_params_test.yaml"))
-          .string();
+  const std::string file = navion::test::temp_path("navion_yaml_params_test").string();
   struct Case {
     const char* text;
     const char* expect;

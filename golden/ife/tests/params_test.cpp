@@ -4,9 +4,9 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
 #include <sstream>
+
+#include "navion/test/temp_file.h"
 
 namespace {
 
@@ -14,11 +14,7 @@ using navion::golden::ParamError;
 using navion::golden::ife::ImuParams;
 using navion::golden::ife::load_ife_params;
 
-std::string write_temp(const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / "navion_ife_params_test.yaml";
-  std::ofstream(path) << text;
-  return path.string();
-}
+std::string write_temp(const std::string& text) { return navion::test::write_temp("navion_ife_params", text); }
 
 std::string error_of(const std::string& text) {
   const std::string path = write_temp(text);

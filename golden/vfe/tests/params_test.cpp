@@ -4,28 +4,15 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 
-#include <unistd.h>
+#include "navion/test/temp_file.h"
 
 using namespace navion::golden::vfe;
 
 namespace {
 
-// A file name of this process and test: ctest runs the tests of one binary
-// in parallel processes.
-std::string unique_name(const std::string& stem) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  return stem + "_" + (info ? info->name() : "none") + "_" + std::to_string(::getpid()) + ".yaml";
-}
-
-std::string write_temp(const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / unique_name("navion_vfe_params");
-  std::ofstream(path) << text;
-  return path.string();
-}
+std::string write_temp(const std::string& text) { return navion::test::write_temp("navion_vfe_params", text); }
 
 }  // namespace
 

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "navion/golden/vio/config.h"
+#include "navion/test/temp_file.h"
 
 namespace {
 
@@ -22,7 +23,7 @@ TEST(VioConfig, ConfigFilesEqualDefaults) {
 }
 
 TEST(VioConfig, CombinedFileSetsEveryModule) {
-  const auto file = std::filesystem::temp_directory_path() / "navion_vio_config_test.yaml";
+  const auto file = navion::test::temp_path("navion_vio_config");
   std::ofstream(file) << "vio:\n  init: motion\nbe:\n  horizon: 10\nimu:\n  gravity: 9.8\n"
                          "keyframe:\n  stereo: false\nft:\n  levels: 2\n";
   const vio::VioConfig c = vio::load_vio_config(file.string());
