@@ -184,7 +184,7 @@ void emitPipelineStates(std::ostream& fsm, int loop) {
         fsm << "            " << (e ? "end else " : "") << (last ? "begin" : "if (" + xs[e] + "_take) begin") << "\n";
         for (llvm::Instruction* phiInst : g_.blocks[size_t(x.to)].phis) {
           auto* phi = llvm::cast<llvm::PHINode>(phiInst);
-          fsm << "              " << valueName_.at(phi) << " <= "
+          fsm << "              " << phiReg(phi) << " <= "
               << ref(phi->getIncomingValueForBlock(g_.blocks[size_t(x.from)].bb), x.to, 0) << ";\n";
         }
         if (blockLoop_[size_t(x.to)] >= 0)
@@ -199,7 +199,7 @@ void emitPipelineStates(std::ostream& fsm, int loop) {
     fsm << "          if (" << pn.done << ") begin\n";
     for (llvm::Instruction* phiInst : g_.blocks[size_t(L.exitBlock)].phis) {
       auto* phi = llvm::cast<llvm::PHINode>(phiInst);
-      fsm << "            " << valueName_.at(phi) << " <= " << ref(phi->getIncomingValueForBlock(latch.bb), L.exitBlock, 0)
+      fsm << "            " << phiReg(phi) << " <= " << ref(phi->getIncomingValueForBlock(latch.bb), L.exitBlock, 0)
           << ";\n";
     }
     if (blockLoop_[size_t(L.exitBlock)] >= 0)

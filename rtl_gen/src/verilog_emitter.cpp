@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include <llvm/ADT/SmallString.h>
+#include <llvm/IR/CFG.h>
 #include <llvm/IR/Constants.h>
 #include <llvm/IR/Function.h>
 #include <llvm/IR/Instructions.h>
@@ -192,17 +193,19 @@ class Emitter {
   void decideRegisters() {
     auto useAt = [&](const llvm::Value* v, int block, int state) {
       auto* inst = llvm::dyn_cast<llvm::Instruction>(v);
-      if (!inst || llvm::isa<llvm::PHINode>(inst)) return;
+      if (!inst) return;
+      if (llvm::isa<llvm::PHINode>(inst)) {
+        phiReads_[inst].push_back({block, state});  // a phi is always a register
+        return;
+      }
       auto it = g_.opIndex.find(inst);
       if (it == g_.opIndex.end()) return;
       const OpSchedule& os = s_.blocks[it->second.first].ops[it->second.second];
       if (it->second.first == block && os.endState == state) return;
       needsReg_.insert(inst);
-      // Its register is read in (block, state): the last such state, while
-      // every read is in the block that defines it (see shareRegisters).
-      auto [lt, fresh] = lastRead_.try_emplace(inst, state);
-      if (it->second.first != block || blockLoop_[size_t(block)] >= 0) crossesBlocks_.insert(inst);
-      else if (!fresh) lt->second = std::max(lt->second, state);
+      // Its register is read in (block, state); state -1: anywhere in the
+      // pipelined loop of `block` (see shareRegisters).
+      reads_[inst].push_back({block, state});
     };
     for (size_t b = 0; b < g_.blocks.size(); ++b) {
       const CdfgBlock& block = g_.blocks[b];
@@ -211,13 +214,13 @@ class Emitter {
         // outside need their registers, values leaving it are captured.
         for (const CdfgOp& op : block.ops)
           for (const llvm::Value* v : op.inst->operands())
-            if (valueLoop(v) != blockLoop_[b]) useAt(v, -1, 0);
+            if (valueLoop(v) != blockLoop_[b]) useAt(v, int(b), -1);
         for (int succ : block.successors)
           for (llvm::Instruction* phi : g_.blocks[succ].phis) {
             auto* p = llvm::cast<llvm::PHINode>(phi);
             int idx = p->getBasicBlockIndex(block.bb);
             if (idx >= 0 && valueLoop(p->getIncomingValue(unsigned(idx))) != blockLoop_[b])
-              useAt(p->getIncomingValue(unsigned(idx)), -1, 0);
+              useAt(p->getIncomingValue(unsigned(idx)), int(b), -1);
           }
         continue;
       }
@@ -239,48 +242,181 @@ class Emitter {
   }
 
   // Registers shared by values of the FSM's blocks (not of pipelined loops)
-  // that are never live at once. A value whose register is read only in its
-  // own block holds it from the end of the state it is ready in (written
-  // then) to the last state that reads it; the states of a block follow one
-  // another, one per cycle, and the FSM is in one block at a time, so values
-  // of different blocks never overlap, and values of one block overlap when
-  // their spans (ready, last read] do. Per width, each block's values are
-  // placed left edge first into the lowest register free by their ready
-  // state. The value's <v>_q becomes a wire on its register.
+  // that are never live at once. A value's register is live out of a state
+  // when the value is needed after that state: it is written at the end of
+  // the state the value is ready in and read in later states, of its own
+  // block or of others. Two values may share a register when no state has
+  // both live out of it (a read in the state a value is written in is fine:
+  // the write lands at the end of the state).
+  //
+  // Liveness runs on the graph of the FSM's blocks, a pipelined loop being
+  // one node whose states are all live when a value enters it: backward
+  // from every block that reads a value, up to the block that defines it.
+  // Within a block the states follow one another, one per cycle: a value is
+  // live from its block's first state (or the end of its ready state) to
+  // the state before its last read there, or to the block's end when it is
+  // live out of the block. Per width, the values are placed in order of
+  // their ready state into the lowest register that none of their live
+  // states uses. The value's <v>_q becomes a wire on its register.
   void shareRegisters() {
     if (!o_.shareRegisters) return;
-    struct Span { int ready, last; const llvm::Instruction* inst; };
-    std::map<unsigned, size_t> poolSize;  // width -> registers
-    for (size_t b = 0; b < g_.blocks.size(); ++b) {
+    const size_t nb = g_.blocks.size();
+    const size_t nn = nb + pipes_.size();
+    auto node = [&](size_t b) { return blockLoop_[b] >= 0 ? nb + size_t(blockLoop_[b]) : b; };
+    std::vector<std::vector<size_t>> preds(nn);
+    for (size_t b = 0; b < nb; ++b)
+      for (int succ : g_.blocks[b].successors) {
+        const size_t from = node(b), to = node(size_t(succ));
+        if (from == to && from >= nb) continue;  // inside a pipelined loop
+        preds[to].push_back(from);
+      }
+    for (auto& p : preds) {
+      std::sort(p.begin(), p.end());
+      p.erase(std::unique(p.begin(), p.end()), p.end());
+    }
+    // The global state range [first, last] of a node.
+    auto firstOf = [&](size_t n) { return n < nb ? firstState_[n] : firstState_[size_t(pipes_[n - nb]->header)]; };
+    auto lastOf = [&](size_t n) {
+      return n < nb ? firstState_[n] + lastState(int(n))
+                    : firstState_[size_t(pipes_[n - nb]->header)] + pipes_[n - nb]->iiAchieved - 1;
+    };
+
+    struct Value {
+      const llvm::Instruction* inst;
+      unsigned width;
+      bool phi;
+      int ready;                              // the first global state it is live out of
+      std::vector<std::pair<int, int>> live;  // global state ranges it is live out of
+    };
+    std::vector<Value> values;
+    std::vector<int> lastRead(nn), liveIn(nn), liveOut(nn), mark(nn, -1);
+    int tag = 0;
+    // The states a value defined in block b is live out of: from `from`
+    // (global) in b, and wherever `reads` need it.
+    auto liveOf = [&](size_t b, int from, const std::vector<std::pair<int, int>>& reads) {
+      ++tag;
+      std::vector<size_t> work, touched;
+      auto touch = [&](size_t n) {
+        if (mark[n] == tag) return;
+        mark[n] = tag;
+        lastRead[n] = -1;
+        liveIn[n] = liveOut[n] = 0;
+        touched.push_back(n);
+      };
+      touch(b);
+      for (const auto& [rb, rs] : reads) {
+        const size_t n = node(size_t(rb));
+        touch(n);
+        lastRead[n] = std::max(lastRead[n], n < nb ? rs : 0);
+        if (n != b && !liveIn[n]) {
+          liveIn[n] = 1;
+          work.push_back(n);
+        }
+      }
+      while (!work.empty()) {
+        const size_t n = work.back();
+        work.pop_back();
+        for (size_t p : preds[n]) {
+          touch(p);
+          liveOut[p] = 1;
+          if (p != b && !liveIn[p]) {
+            liveIn[p] = 1;
+            work.push_back(p);
+          }
+        }
+      }
+      std::vector<std::pair<int, int>> live;
+      for (size_t n : touched) {
+        int lo, hi;
+        if (n == b) {
+          lo = from;
+          hi = liveOut[n] ? lastOf(n) : firstState_[b] + lastRead[n] - 1;
+        } else if (!liveIn[n]) {
+          continue;
+        } else if (n >= nb || liveOut[n]) {
+          lo = firstOf(n);
+          hi = lastOf(n);
+        } else {
+          lo = firstOf(n);
+          hi = firstOf(n) + lastRead[n] - 1;
+        }
+        if (lo <= hi) live.push_back({lo, hi});
+      }
+      return live;
+    };
+    for (size_t b = 0; b < nb; ++b) {
       if (blockLoop_[b] >= 0) continue;
-      std::map<unsigned, std::vector<Span>> byWidth;
       for (size_t i = 0; i < g_.blocks[b].ops.size(); ++i) {
         const llvm::Instruction* inst = g_.blocks[b].ops[i].inst;
         const unsigned w = g_.blocks[b].ops[i].width;
-        if (!w || !needsReg_.count(inst) || crossesBlocks_.count(inst)) continue;
-        byWidth[w].push_back({s_.blocks[b].ops[i].endState, lastRead_.at(inst), inst});
+        if (!w || !needsReg_.count(inst)) continue;
+        const int ready = firstState_[b] + s_.blocks[b].ops[i].endState;
+        values.push_back({inst, w, false, ready, liveOf(b, ready, reads_.at(inst))});
       }
-      for (auto& [w, spans] : byWidth) {
-        std::stable_sort(spans.begin(), spans.end(), [](const Span& x, const Span& y) { return x.ready < y.ready; });
-        std::vector<int> freeFrom;  // register -> the last state its value is read in
-        for (const Span& sp : spans) {
-          size_t r = 0;
-          while (r < freeFrom.size() && freeFrom[r] > sp.ready) ++r;
-          if (r == freeFrom.size()) freeFrom.push_back(0);
-          freeFrom[r] = sp.last;
-          sharedReg_[sp.inst] = {w, r};
+      // A phi is written on the edges into its block, at the end of each
+      // predecessor's last state (anywhere in a pipelined loop it leaves),
+      // and is live from the block's first state.
+      for (const llvm::Instruction* phi : g_.blocks[b].phis) {
+        static const std::vector<std::pair<int, int>> none;
+        auto r = phiReads_.find(phi);
+        std::vector<std::pair<int, int>> live = liveOf(b, firstState_[b], r == phiReads_.end() ? none : r->second);
+        for (const llvm::BasicBlock* pb : llvm::predecessors(phi->getParent())) {
+          const size_t pn = node(size_t(g_.blockIndex.at(pb)));
+          live.push_back({pn < nb ? lastOf(pn) : firstOf(pn), lastOf(pn)});
         }
-        poolSize[w] = std::max(poolSize[w], freeFrom.size());
+        int ready = numStates_;
+        for (const auto& [lo, hi] : live) ready = std::min(ready, lo);
+        values.push_back({phi, widthOf(phi), true, ready, std::move(live)});
       }
     }
+    std::stable_sort(values.begin(), values.end(), [](const Value& x, const Value& y) { return x.ready < y.ready; });
+    const size_t words = (size_t(numStates_) + 63) / 64;
+    // The bits of [from, to] in word k.
+    auto mask = [](int from, int to, size_t k) {
+      const int lo = std::max(from, int(k * 64)) - int(k * 64), hi = std::min(to, int(k * 64 + 63)) - int(k * 64);
+      return (hi == 63 ? ~uint64_t(0) : (uint64_t(1) << (hi + 1)) - 1) & ~((uint64_t(1) << lo) - 1);
+    };
+    auto overlaps = [&](const std::vector<uint64_t>& used, const Value& v) {
+      for (const auto& [from, to] : v.live)
+        for (size_t k = size_t(from) / 64; k <= size_t(to) / 64; ++k)
+          if (used[k] & mask(from, to, k)) return true;
+      return false;
+    };
+    // (width, phi) -> registers' live states. Phis have registers of their
+    // own: they are written in the FSM's process, the values in another.
+    std::map<std::pair<unsigned, bool>, std::vector<std::vector<uint64_t>>> pools;
+    for (const Value& v : values) {
+      auto& regs = pools[{v.width, v.phi}];
+      size_t r = 0;
+      while (r < regs.size() && overlaps(regs[r], v)) ++r;
+      if (r == regs.size()) regs.emplace_back(words, 0);
+      for (const auto& [from, to] : v.live)
+        for (size_t k = size_t(from) / 64; k <= size_t(to) / 64; ++k) regs[r][k] |= mask(from, to, k);
+      (v.phi ? sharedPhi_ : sharedReg_)[v.inst] = {v.width, r};
+    }
     // A register that holds one value only keeps that value's name.
-    std::map<std::pair<unsigned, size_t>, int> holders;
-    for (const auto& [inst, reg] : sharedReg_) ++holders[reg];
-    for (auto it = sharedReg_.begin(); it != sharedReg_.end();)
-      it = holders.at(it->second) == 1 ? sharedReg_.erase(it) : std::next(it);
-    for (auto& [w, n] : poolSize)
-      for (size_t r = 0; r < n; ++r)
-        if (holders[{w, r}] > 1) sharedRegName_[{w, r}] = names_.unique("rq_w" + std::to_string(w) + "_" + std::to_string(r));
+    for (bool phi : {false, true}) {
+      auto& shared = phi ? sharedPhi_ : sharedReg_;
+      std::map<std::pair<unsigned, size_t>, int> holders;
+      for (const auto& [inst, reg] : shared) ++holders[reg];
+      for (auto it = shared.begin(); it != shared.end();)
+        it = holders.at(it->second) == 1 ? shared.erase(it) : std::next(it);
+      for (auto& [key, regs] : pools) {
+        if (key.second != phi) continue;
+        const unsigned w = key.first;
+        int k = 0;  // the shared registers of a width are numbered from 0
+        for (size_t r = 0; r < regs.size(); ++r)
+          if (holders[{w, r}] > 1)
+            (phi ? sharedPhiName_ : sharedRegName_)[{w, r}] =
+                names_.unique((phi ? "rp_w" : "rq_w") + std::to_string(w) + "_" + std::to_string(k++));
+      }
+    }
+  }
+
+  // The register a phi's edges write: its own, or the one it shares.
+  std::string phiReg(const llvm::Instruction* phi) const {
+    auto it = sharedPhi_.find(phi);
+    return it == sharedPhi_.end() ? valueName_.at(phi) : sharedPhiName_.at(it->second);
   }
 
   // The Verilog expression of a value read in (block, state).
@@ -577,10 +713,11 @@ class Emitter {
 
     // Datapath: one wire per operation result, registers where needed.
     std::ostringstream wires, regs, units, aliases;
-    for (const auto& [key, name] : sharedRegName_) {
-      regs << "  reg " << range(key.first) << name << ";\n";
-      registerBits_ += key.first;
-    }
+    for (const auto* shared : {&sharedRegName_, &sharedPhiName_})
+      for (const auto& [key, name] : *shared) {
+        regs << "  reg " << range(key.first) << name << ";\n";
+        registerBits_ += key.first;
+      }
     std::map<int, std::vector<std::string>> regWrites;  // global state index -> statements
     struct MemAccess { int state; std::string addr, wdata, be; bool write; std::string cond; };
     std::map<unsigned, std::vector<MemAccess>> bankAccesses;
@@ -592,6 +729,10 @@ class Emitter {
         emitPipelineMerge(wires, int(b));
       } else {
       for (llvm::Instruction* phi : block.phis) {
+        if (sharedPhi_.count(phi)) {
+          aliases << "  wire " << range(widthOf(phi)) << valueName_.at(phi) << " = " << phiReg(phi) << ";\n";
+          continue;
+        }
         regs << "  reg " << range(widthOf(phi)) << valueName_.at(phi) << ";\n";
         registerBits_ += widthOf(phi);
       }
@@ -903,7 +1044,7 @@ class Emitter {
     for (llvm::Instruction* phi : target.phis) {
       auto* p = llvm::cast<llvm::PHINode>(phi);
       llvm::Value* in = p->getIncomingValueForBlock(g_.blocks[from].bb);
-      os << indent << valueName_.at(phi) << " <= " << ref(in, from, last) << ";\n";
+      os << indent << phiReg(phi) << " <= " << ref(in, from, last) << ";\n";
     }
     if (blockLoop_[size_t(to)] >= 0 && blockLoop_[size_t(from)] != blockLoop_[size_t(to)])
       os << indent << pipeNames_[size_t(blockLoop_[size_t(to)])].run << " <= 1'b1;\n";
@@ -976,10 +1117,13 @@ class Emitter {
   std::map<const llvm::Value*, std::string> valueName_, argPort_, argReg_;
   std::vector<ScalarPort> scalars_;
   std::set<const llvm::Instruction*> needsReg_;
-  std::map<const llvm::Instruction*, int> lastRead_;      // value -> last state its register is read in (own block)
-  std::set<const llvm::Instruction*> crossesBlocks_;      // values whose registers are read in other blocks
+  // value -> the (block, state) its register is read in; state -1: the pipelined loop of block
+  std::map<const llvm::Instruction*, std::vector<std::pair<int, int>>> reads_;
   std::map<const llvm::Instruction*, std::pair<unsigned, size_t>> sharedReg_;  // value -> (width, register)
   std::map<std::pair<unsigned, size_t>, std::string> sharedRegName_;
+  std::map<const llvm::Instruction*, std::pair<unsigned, size_t>> sharedPhi_;  // phi -> (width, register)
+  std::map<std::pair<unsigned, size_t>, std::string> sharedPhiName_;
+  std::map<const llvm::Instruction*, std::vector<std::pair<int, int>>> phiReads_;  // phi -> (block, state) read in
   std::set<std::pair<std::string, unsigned>> helpers_;
   std::set<std::string> libs_;
   unsigned returnWidth_ = 0;

@@ -1,8 +1,10 @@
-// Register sharing: share_regs built with rtl_gen's default (pipelined loops'
-// value chains and the FSM's block-local values share registers) and as
-// share_regs_ns with --no-share-registers. Both are bit-exact against the
-// native function on every output, take the same cycles (sharing does not
-// touch the schedule), and the shared build has fewer register bits.
+// Register sharing: share_regs and share_regs_cfg built with rtl_gen's
+// default (pipelined loops' value chains share registers, and so do the
+// FSM's values and phis whose lives do not overlap, within a block or
+// across blocks) and as <k>_ns with --no-share-registers. All are bit-exact
+// against the native function on every output, each pair takes the same
+// cycles (sharing does not touch the schedule), and the shared build has
+// fewer register bits.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -13,6 +15,9 @@
 #include "file_bits.h"
 #include "loop_stats.h"
 #include "share_regs.h"
+#include "share_regs_cfg.h"
+#include "share_regs_cfg_ns_rtl.h"
+#include "share_regs_cfg_rtl.h"
 #include "share_regs_ns_rtl.h"
 #include "share_regs_rtl.h"
 
@@ -85,6 +90,54 @@ TEST(ShareRegsCosim, TheSharedRegistersAreInTheVerilog) {
   EXPECT_NE(s.find("reg [63:0] rq_w64_0;"), std::string::npos);
   EXPECT_EQ(n.find("sr1_w64_"), std::string::npos);
   EXPECT_EQ(n.find("rq_w64_"), std::string::npos);
+}
+
+// Values across blocks: every path of share_regs_cfg (the early exit taken
+// or not, each arm of the branch and the switch, n even and odd).
+TEST(ShareRegsCosim, AcrossBlocksBitExactInTheSameCycles) {
+  std::mt19937_64 rng(23);
+  std::uniform_int_distribution<int32_t> da(-5000, 5000), ds(-40, 40);
+  int exits = 0, full = 0;
+  for (int n : {0, 1, 2, 3, 8, 19, 40}) {
+    for (int trial = 0; trial < 8; ++trial) {
+      const size_t m = size_t(n < 2 ? 2 : n);
+      std::vector<int32_t> a(m);
+      for (int32_t& v : a) v = da(rng);
+      const int32_t sel = ds(rng);
+      std::vector<double> yw(m + 2, 3.0), yg = yw, yn = yw;
+      int32_t ow[8] = {0}, og[8] = {0}, on[8] = {0};
+      share_regs_cfg(a.data(), n, sel, yw.data(), ow);
+      rtl::share_regs_cfg(a.data(), n, sel, yg.data(), og);
+      const uint64_t cs = rtl::share_regs_cfg_cycles();
+      rtl::share_regs_cfg_ns(a.data(), n, sel, yn.data(), on);
+      const uint64_t cn = rtl::share_regs_cfg_ns_cycles();
+      for (size_t i = 0; i < yw.size(); ++i) {
+        EXPECT_EQ(bits(yg[i]), bits(yw[i])) << "shared n " << n << " sel " << sel << " y[" << i << "]";
+        EXPECT_EQ(bits(yn[i]), bits(yw[i])) << "own registers n " << n << " sel " << sel << " y[" << i << "]";
+      }
+      for (int i = 0; i < 8; ++i) {
+        EXPECT_EQ(og[i], ow[i]) << "shared n " << n << " sel " << sel << " out[" << i << "]";
+        EXPECT_EQ(on[i], ow[i]) << "own registers n " << n << " sel " << sel << " out[" << i << "]";
+      }
+      EXPECT_EQ(cs, cn) << "n " << n << " sel " << sel;
+      (ow[3] < n ? exits : full) += 1;
+    }
+  }
+  EXPECT_GT(exits, 5) << "the early exit taken";
+  EXPECT_GT(full, 5) << "the scan run to its end";
+}
+
+TEST(ShareRegsCosim, AcrossBlocksFewerRegisterBitsPhisShared) {
+  const auto shared = stats(SHARE_REGS_CFG_STATS), own = stats(SHARE_REGS_CFG_NS_STATS);
+  EXPECT_EQ(shared.value("states", 0), own.value("states", -1));
+  const long rs = shared.value("register_bits", 0L), rn = own.value("register_bits", 0L);
+  std::printf("share_regs_cfg: %ld register bits shared, %ld with every register its own\n", rs, rn);
+  EXPECT_GT(rs, 0);
+  EXPECT_LT(rs, rn);
+  const std::string s = text(SHARE_REGS_CFG_VERILOG), n = text(SHARE_REGS_CFG_NS_VERILOG);
+  EXPECT_NE(s.find("reg [31:0] rq_w32_0;"), std::string::npos) << "values of 32 bits share";
+  EXPECT_NE(s.find("reg [31:0] rp_w32_0;"), std::string::npos) << "phis of 32 bits share";
+  EXPECT_EQ(n.find("rp_w32_"), std::string::npos);
 }
 
 }  // namespace
