@@ -19,6 +19,7 @@ set(RTL_GEN_STAGES
   param_partition
   fp_lowering
   memory_lowering
+  memory_sharing
   delay_model
   div_by_constant
   mul_by_constant

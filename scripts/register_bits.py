@@ -83,8 +83,7 @@ def main():
         fail(f"{build}: not a ninja build folder (no build.ninja)")
     kernels = args[1:] or CHIP + ["be_module"]
     if other:
-        print(f"| kernel | states | own registers | shared by {pathlib.Path(other).parent.parent.name} "
-              "| shared | saved |")
+        print("| kernel | states | own registers | shared (--rtl-gen) | shared | saved |")
         print("|---|---:|---:|---:|---:|---:|")
     else:
         print("| kernel | states | own registers | shared | saved |")

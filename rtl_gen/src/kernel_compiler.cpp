@@ -18,6 +18,7 @@
 #include "dead_bit_uses.h"
 #include "legality.h"
 #include "loop_flatten.h"
+#include "memory_sharing.h"
 #include "mul_by_constant.h"
 #include "pass_pipeline.h"
 
@@ -50,6 +51,7 @@ KernelResult compileModule(llvm::Module& module, const KernelOptions& options) {
   r.flattened = flattenLoops(*top);
   for (const FlattenNote& n : r.flattened) llvm::errs() << flattenNoteText(n) << "\n";
   bypassDeadBitUses(*top);
+  if (options.shareMemories) shareLocalMemories(*top, r.memories);
   std::string verifyErrors;
   llvm::raw_string_ostream vs(verifyErrors);
   if (llvm::verifyFunction(*top, &vs)) {

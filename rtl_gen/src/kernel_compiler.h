@@ -32,6 +32,7 @@ struct KernelOptions {
   std::vector<std::string> sources;  // for the wrapper's includes and the header comment
   bool shareUnits = true;  // bind operations to shared library units (unit_binding.h)
   bool shareRegisters = true;  // registers shared by values that are never live at once (verilog_emitter.h)
+  bool shareMemories = true;   // local RAMs shared by arrays that are never live at once (memory_sharing.h)
   bool lowerConstantMultiplies = true;  // multiplies by constants -> shifts and adds (mul_by_constant.h)
   std::vector<std::string> dualPorts;   // memory ports (Verilog names) given a read and a write port
 };

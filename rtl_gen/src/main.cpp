@@ -19,13 +19,15 @@ namespace {
 void usage() {
   std::cerr << "usage: rtl_gen --name NAME --top FUNCTION --out DIR [--clock-ns NS] [-I DIR]... [-D MACRO]...\n"
                "               [--depfile FILE] [--emit-ir FILE] [--no-share] [--no-share-registers]\n"
-               "               [--keep-const-mul]\n"
+               "               [--no-share-memories] [--keep-const-mul]\n"
                "               [--fp64-units add=N,mul=N,div=N,sqrt=N] [--dual-port PORT[,PORT]...]\n"
                "               [--fp64-copies N] SOURCE...\n"
                "  --no-share  one operator library unit per operation (no binding of operations to shared units)\n"
                "  --no-share-registers  every value its own register (by default values that are never live\n"
-               "               at once share one: pipelined loops' shift registers across loops, FSM values\n"
-               "               within a block)\n"
+               "               at once share one: pipelined loops' shift registers across loops, the FSM's\n"
+               "               values and phis within and across blocks)\n"
+               "  --no-share-memories  every local array its own RAM (by default arrays that are never live\n"
+               "               at once share one, of the larger depth)\n"
                "  --keep-const-mul  multiplies by constants stay multipliers (no shift-and-add lowering)\n"
                "  --fp64-units  at most N binary64 units of a class; the schedulers keep to it (0: no limit)\n"
                "  --dual-port  the memory port PORT (its Verilog name, e.g. sys_h) gets a read port and a\n"
@@ -74,6 +76,7 @@ int main(int argc, char** argv) {
     else if (a == "--emit-ir") irFile = value("a file");
     else if (a == "--no-share") ko.shareUnits = false;
     else if (a == "--no-share-registers") ko.shareRegisters = false;
+    else if (a == "--no-share-memories") ko.shareMemories = false;
     else if (a == "--keep-const-mul") ko.lowerConstantMultiplies = false;
     else if (a == "--fp64-units") {
       std::string v = value("a list CLASS=N,... (add, mul, div, sqrt)"), why;

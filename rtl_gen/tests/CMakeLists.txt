@@ -200,6 +200,20 @@ if(share_regs_ns_RTL_AVAILABLE AND share_regs_cfg_ns_RTL_AVAILABLE)
   endif()
 endif()
 
+# Local RAM sharing (the default): share_mem also built as share_mem_nm with
+# --no-share-memories; both bit-exact against native, the same cycles, the
+# memory bits of the shared build those of its pools.
+set(share_nm_libs)
+set(share_nm_defs)
+navion_rtl_variant(share_mem nm CHECK LIBS_VAR share_nm_libs DEFS_VAR share_nm_defs RTL_GEN_ARGS --no-share-memories)
+if(share_mem_nm_RTL_AVAILABLE)
+  navion_rtl_stats_group(cosim_share_mem_test KERNELS share_mem LIBS ${share_nm_libs})
+  if(TARGET rtl_gen_cosim_share_mem_test)
+    get_target_property(sv share_mem_rtl NAVION_RTL_VERILOG)
+    target_compile_definitions(rtl_gen_cosim_share_mem_test PRIVATE ${share_nm_defs} SHARE_MEM_VERILOG="${sv}")
+  endif()
+endif()
+
 # Dual-port memory ports (--dual-port): each kernel also built as <k>_dp (the
 # function renamed) with its read-and-written parameter as a read port and a
 # write port; both bit-exact against native, II 2 against II 1.
