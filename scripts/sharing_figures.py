@@ -1,13 +1,13 @@
 #!/usr/bin/env python3
-"""Register bits of rtl_gen kernels with and without register sharing.
+"""Register and memory bits of rtl_gen kernels with and without sharing.
 
-    scripts/register_bits.py BUILD [--rtl-gen OTHER] [KERNEL ...]
+    scripts/sharing_figures.py BUILD [--rtl-gen OTHER] [KERNEL ...]
 
 For every kernel (default: the chip's 23 kernels plus the back end as one
 module) it finds the rtl_gen command of <kernel>.v in BUILD's ninja build,
-runs it twice into a scratch folder, once as it is and once with
---no-share-registers, and prints states and register_bits of both
-<kernel>.stats.json as a Markdown table. With --rtl-gen, the same command
+runs it into a scratch folder as it is, with --no-share-registers and with
+--no-share-memories, and prints states, register_bits and memory_bits of
+the <kernel>.stats.json as a Markdown table. With --rtl-gen, the same command
 also runs on another rtl_gen binary (an older build, say), whose shared
 register bits get a column of their own. The build's own outputs are not
 touched.
@@ -26,7 +26,7 @@ vfe_ur""".split()
 
 
 def fail(msg):
-    print(f"register_bits.py: {msg}", file=sys.stderr)
+    print(f"sharing_figures.py: {msg}", file=sys.stderr)
     sys.exit(2)
 
 
@@ -65,6 +65,10 @@ def run(cwd, argv, out_dir, extra, binary=None):
     return json.loads((out_dir / f"{name}.stats.json").read_text())
 
 
+def pct(own, shared):
+    return f"{100.0 * (own - shared) / own:.0f} %" if own else "0 %"
+
+
 def main():
     args = sys.argv[1:]
     other = None
@@ -77,29 +81,33 @@ def main():
             fail(f"--rtl-gen {other}: no such file")
         del args[i:i + 2]
     if not args:
-        fail("usage: register_bits.py BUILD [--rtl-gen OTHER] [KERNEL ...]")
+        fail("usage: sharing_figures.py BUILD [--rtl-gen OTHER] [KERNEL ...]")
     build = pathlib.Path(args[0]).resolve()
     if not (build / "build.ninja").exists():
         fail(f"{build}: not a ninja build folder (no build.ninja)")
     kernels = args[1:] or CHIP + ["be_module"]
     if other:
-        print("| kernel | states | own registers | shared (--rtl-gen) | shared | saved |")
-        print("|---|---:|---:|---:|---:|---:|")
+        print("| kernel | states | register bits, own | shared (--rtl-gen) | shared | saved "
+              "| memory bits, own RAMs | shared | saved |")
+        print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
     else:
-        print("| kernel | states | own registers | shared | saved |")
-        print("|---|---:|---:|---:|---:|")
-    tot_own = tot_shared = tot_other = 0
-    with tempfile.TemporaryDirectory(prefix="navion_register_bits_") as tmp:
+        print("| kernel | states | register bits, own | shared | saved | memory bits, own RAMs | shared | saved |")
+        print("|---|---:|---:|---:|---:|---:|---:|---:|")
+    tot_own = tot_shared = tot_other = tot_mown = tot_mshared = 0
+    with tempfile.TemporaryDirectory(prefix="navion_sharing_figures_") as tmp:
         for k in kernels:
             cmd = rtl_gen_command(build, k)
             if cmd is None:
-                print(f"register_bits.py: {k}: not in {build} (skipped)", file=sys.stderr)
+                print(f"sharing_figures.py: {k}: not in {build} (skipped)", file=sys.stderr)
                 continue
             cwd, argv = cmd
             a = run(cwd, argv, pathlib.Path(tmp) / f"{k}_s", [])
             b = run(cwd, argv, pathlib.Path(tmp) / f"{k}_n", ["--no-share-registers"])
-            if a["states"] != b["states"]:
-                fail(f"{k}: {a['states']} states shared, {b['states']} not: sharing changed the schedule")
+            m = run(cwd, argv, pathlib.Path(tmp) / f"{k}_m", ["--no-share-memories"])
+            for x, what in ((b, "registers"), (m, "memories")):
+                if a["states"] != x["states"]:
+                    fail(f"{k}: {a['states']} states shared, {x['states']} with own {what}: "
+                         "sharing changed the schedule")
             own, shared = b["register_bits"], a["register_bits"]
             col = ""
             if other:
@@ -109,15 +117,18 @@ def main():
                 col = f" {c['register_bits']:,} |"
                 if k in CHIP:
                     tot_other += c["register_bits"]
+            mown, mshared = m["memory_bits"], a["memory_bits"]
             if k in CHIP:
                 tot_own += own
                 tot_shared += shared
-            saved = 100.0 * (own - shared) / own if own else 0.0
-            print(f"| `{k}` | {a['states']:,} | {own:,} |{col} {shared:,} | {saved:.0f} % |", flush=True)
+                tot_mown += mown
+                tot_mshared += mshared
+            print(f"| `{k}` | {a['states']:,} | {own:,} |{col} {shared:,} | {pct(own, shared)} | "
+                  f"{mown:,} | {mshared:,} | {pct(mown, mshared)} |", flush=True)
     if tot_own:
         col = f" {tot_other:,} |" if other else ""
-        print(f"| the chip's kernels | | {tot_own:,} |{col} {tot_shared:,} | "
-              f"{100.0 * (tot_own - tot_shared) / tot_own:.0f} % |")
+        print(f"| the chip's kernels | | {tot_own:,} |{col} {tot_shared:,} | {pct(tot_own, tot_shared)} | "
+              f"{tot_mown:,} | {tot_mshared:,} | {pct(tot_mown, tot_mshared)} |")
 
 
 if __name__ == "__main__":
