@@ -73,7 +73,8 @@ int shareLocalMemories(llvm::Function& top, MemoryMap& memories) {
   std::vector<Blocks> live(nm);
   for (unsigned b = 0; b < nm; ++b) {
     const MemoryBank& m = memories.banks[b];
-    if (m.kind != MemoryKind::Ram || !m.init.empty() || m.byteLanes || m.dualPort || m.depth < 2) continue;
+    if (m.kind != MemoryKind::Ram || !m.init.empty() || m.byteLanes || m.dualPort || m.depth < 2)
+      continue;
     const Blocks f = closure(accessed[b], true), r = closure(read[b], false);
     live[b] = accessed[b];
     for (size_t i = 0; i < nb; ++i) live[b][i] = live[b][i] || (f[i] && r[i]);

@@ -46,10 +46,13 @@ TEST(ShareMemCosim, BothBuildsBitExactInTheSameCycles) {
 TEST(ShareMemCosim, MemoryBitsAreThoseOfThePools) {
   const auto shared = stats(SHARE_MEM_STATS), own = stats(SHARE_MEM_NM_STATS);
   EXPECT_EQ(shared.value("states", 0), own.value("states", -1));
-  EXPECT_EQ(own.value("memory_bits", 0L), (64 + 32 + 48 + 40) * 32L) << "a, b, c, d each their own RAM";
-  EXPECT_EQ(shared.value("memory_bits", 0L), (64 + 48) * 32L) << "a, b, d in one RAM; c, live across them, alone";
+  EXPECT_EQ(own.value("memory_bits", 0L), (64 + 32 + 48 + 40) * 32L)
+      << "a, b, c, d each their own RAM";
+  EXPECT_EQ(shared.value("memory_bits", 0L), (64 + 48) * 32L)
+      << "a, b, d in one RAM; c, live across them, alone";
   const std::string v = text(SHARE_MEM_VERILOG), n = text(SHARE_MEM_NM_VERILOG);
-  EXPECT_NE(v.find("reg [31:0] ram_w32_0_mem [0:63];"), std::string::npos) << "the shared RAM of 64 words";
+  EXPECT_NE(v.find("reg [31:0] ram_w32_0_mem [0:63];"), std::string::npos)
+      << "the shared RAM of 64 words";
   EXPECT_EQ(v.find("ram_w32_1"), std::string::npos) << "one pool only";
   EXPECT_EQ(n.find("ram_w32_"), std::string::npos);
 }
