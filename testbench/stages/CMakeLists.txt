@@ -77,9 +77,15 @@ if(NAVION_RTL_STAGES AND TARGET ife_preint_rtl)
 endif()
 # be=rtl: the BE tops' Verilated models of hls/tests/be (linearization and
 # marginalization with -DNAVION_BE_WINDOW_RTL=ON; step, retract, predict
-# whenever models are built), linked when all five exist.
+# whenever models are built), linked when all five exist; with
+# -DNAVION_BE_RTL_MODULE=ON the one model of the back end as one module
+# (be_module_rtl, navion_be_module_top) runs every phase instead.
+option(NAVION_BE_RTL_MODULE "be=rtl runs the back end as one module (be_module_rtl) instead of its five tops" OFF)
 set(NAVION_STAGES_RTL_BE OFF)
 set(_be_models be_linearize_rtl be_step_rtl be_retract_rtl be_marginalize_rtl be_predict_rtl)
+if(NAVION_BE_RTL_MODULE)
+  set(_be_models be_module_rtl)
+endif()
 set(_have_be ON)
 foreach(t ${_be_models})
   if(NOT TARGET ${t})
@@ -90,6 +96,9 @@ if(_have_be)
   target_sources(navion_stages PRIVATE src/be_rtl.cpp)
   target_link_libraries(navion_stages PRIVATE ${_be_models})
   target_compile_definitions(navion_stages PRIVATE NAVION_STAGES_RTL_BE=1)
+  if(NAVION_BE_RTL_MODULE)
+    target_compile_definitions(navion_stages PRIVATE NAVION_STAGES_RTL_BE_MODULE=1)
+  endif()
   set(NAVION_STAGES_RTL_BE ON)
 endif()
 set(NAVION_STAGES_RTL_BE ${NAVION_STAGES_RTL_BE} PARENT_SCOPE)
