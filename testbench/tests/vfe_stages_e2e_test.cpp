@@ -32,8 +32,8 @@ constexpr double kKernelExtraPct = 0.06;  // fd ur sm gv fc in C-sim, percentage
 constexpr double kVfeExtraPct = 0.2;      // the whole VFE (FT on compressed frames)
 
 TEST(VfeStagesE2e, CsimVfeErrorStaysNearGolden) {
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("navion_vfe_stages_e2e_" + std::to_string(::getpid()));
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("navion_vfe_stages_e2e_" + std::to_string(::getpid()));
   synth::GeneratorOptions o;
   o.preset = "easy";
   o.duration_s = kDuration;
@@ -59,10 +59,11 @@ TEST(VfeStagesE2e, CsimVfeErrorStaysNearGolden) {
   const eval::Metrics mk = eval::evaluate(k.keyframes, gt);
   const eval::Metrics mc = eval::evaluate(c.keyframes, gt);
   const auto show = [](const char* what, const eval::Metrics& m, const golden::vio::VioResult& r) {
-    std::printf("[ measured ] %-22s %zu keyframes, ATE %.4f m over %.2f m, normalized %.3f %%, "
-                "VFE %.1f ms per frame (CPU)\n",
-                what, m.matched, m.ate_rmse_m, m.path_length_m, m.normalized_error_pct,
-                r.times.vfe_ms / static_cast<double>(r.frames));
+    std::printf(
+        "[ measured ] %-22s %zu keyframes, ATE %.4f m over %.2f m, normalized %.3f %%, "
+        "VFE %.1f ms per frame (CPU)\n",
+        what, m.matched, m.ate_rmse_m, m.path_length_m, m.normalized_error_pct,
+        r.times.vfe_ms / static_cast<double>(r.frames));
   };
   show("golden VFE:", mg, g);
   show("fd ur sm gv fc csim:", mk, k);
@@ -80,7 +81,8 @@ TEST(VfeStagesE2e, CsimVfeErrorStaysNearGolden) {
       << "golden " << mg.normalized_error_pct << " %";
   ASSERT_FALSE(c.stages.empty());
   for (const auto& s : c.stages) EXPECT_EQ(s.implementation, "csim") << s.stage;
-  for (const auto& s : k.stages) EXPECT_EQ(s.implementation, s.stage == "ft" ? "golden" : "csim") << s.stage;
+  for (const auto& s : k.stages)
+    EXPECT_EQ(s.implementation, s.stage == "ft" ? "golden" : "csim") << s.stage;
 }
 
 }  // namespace
