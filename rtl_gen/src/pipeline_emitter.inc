@@ -216,9 +216,13 @@ void emitPipelineControl(std::ostream& decl, std::ostream& logic) {
     const LoopPipeline& L = *pipes_[k];
     PipeNames& pn = pipeNames_[k];
     const int D = L.depth;
-    // Captures first: they may extend the shift registers.
+    // Captures first: they may extend the shift registers. In the order of
+    // their names: captureAt is keyed by address, which differs run to run.
+    std::vector<std::pair<const llvm::Value*, int>> captures(L.captureAt.begin(), L.captureAt.end());
+    std::sort(captures.begin(), captures.end(),
+              [&](const auto& x, const auto& y) { return valueName_.at(x.first) < valueName_.at(y.first); });
     std::ostringstream cap;
-    for (auto& [v, c] : L.captureAt) {
+    for (auto& [v, c] : captures) {
       unsigned w = widthOf(v);
       decl << "  reg " << range(w) << valueName_.at(v) << "_q;\n";
       registerBits_ += w;

@@ -195,7 +195,7 @@ class Emitter {
       auto* inst = llvm::dyn_cast<llvm::Instruction>(v);
       if (!inst) return;
       if (llvm::isa<llvm::PHINode>(inst)) {
-        phiReads_[inst].push_back({block, state});  // a phi is always a register
+        reads_[inst].push_back({block, state});  // a phi is always a register
         return;
       }
       auto it = g_.opIndex.find(inst);
@@ -357,9 +357,7 @@ class Emitter {
       // predecessor's last state (anywhere in a pipelined loop it leaves),
       // and is live from the block's first state.
       for (const llvm::Instruction* phi : g_.blocks[b].phis) {
-        static const std::vector<std::pair<int, int>> none;
-        auto r = phiReads_.find(phi);
-        std::vector<std::pair<int, int>> live = liveOf(b, firstState_[b], r == phiReads_.end() ? none : r->second);
+        std::vector<std::pair<int, int>> live = liveOf(b, firstState_[b], reads_[phi]);
         for (const llvm::BasicBlock* pb : llvm::predecessors(phi->getParent())) {
           const size_t pn = node(size_t(g_.blockIndex.at(pb)));
           live.push_back({pn < nb ? lastOf(pn) : firstOf(pn), lastOf(pn)});
@@ -1117,13 +1115,12 @@ class Emitter {
   std::map<const llvm::Value*, std::string> valueName_, argPort_, argReg_;
   std::vector<ScalarPort> scalars_;
   std::set<const llvm::Instruction*> needsReg_;
-  // value -> the (block, state) its register is read in; state -1: the pipelined loop of block
+  // value or phi -> the (block, state) its register is read in; state -1: the pipelined loop of block
   std::map<const llvm::Instruction*, std::vector<std::pair<int, int>>> reads_;
   std::map<const llvm::Instruction*, std::pair<unsigned, size_t>> sharedReg_;  // value -> (width, register)
   std::map<std::pair<unsigned, size_t>, std::string> sharedRegName_;
   std::map<const llvm::Instruction*, std::pair<unsigned, size_t>> sharedPhi_;  // phi -> (width, register)
   std::map<std::pair<unsigned, size_t>, std::string> sharedPhiName_;
-  std::map<const llvm::Instruction*, std::vector<std::pair<int, int>>> phiReads_;  // phi -> (block, state) read in
   std::set<std::pair<std::string, unsigned>> helpers_;
   std::set<std::string> libs_;
   unsigned returnWidth_ = 0;
