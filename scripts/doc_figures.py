@@ -356,7 +356,7 @@ def main(argv=None):
     here = os.path.dirname(os.path.abspath(__file__))
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("--build", required=True, help="build tree whose rtl_gen reports are read")
-    p.add_argument("--docs", default=os.path.join(os.path.dirname(here), "docs"),
+    p.add_argument("--docs", default=os.path.relpath(os.path.join(os.path.dirname(here), "docs")),
                    help="a doc or a directory of docs (default: the repository's docs/)")
     p.add_argument("--measured", action="append", default=[], metavar="DIR",
                    help="directory of <n>.measured.json (default: <build>/qor)")
