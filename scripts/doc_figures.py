@@ -10,14 +10,16 @@ A doc marks a generated region with two comment lines:
 and this script replaces the lines between them with the table the build's
 reports give. Regions:
 
-  kernels-qor [kernels=GLOB,...] [sources=DIR]
+  kernels-qor [kernels=GLOB,...] [sources=DIR] [measured=yes]
       one row per kernel: top, FSM states, register bits, memory bits, the
       II of its labelled loops (p = pipelined; unlabelled loop_<line> loops
-      are in kernel-loops), scheduled cycles (rtl_gen's path analysis) and
-      measured cycles (co-simulation, when recorded).
+      are in kernel-loops) and scheduled cycles (rtl_gen's path analysis).
       kernels: module names or shell patterns (default all);
       sources: only kernels with a source file under a directory of that
-      name (sources=hls: the chip's kernels, not rtl_gen's test kernels).
+      name (sources=hls: the chip's kernels, not rtl_gen's test kernels);
+      measured=yes: a column of measured cycles (co-simulation with
+      NAVION_QOR_DIR set; "-" where none was recorded), so the region then
+      also depends on which co-simulations ran.
   kernel-loops kernel=NAME
       the loops of one kernel: location, trip count, II, pipelined, pipeline
       depth, cycles.
@@ -232,7 +234,11 @@ def labelled_loops(k):
 
 
 def region_kernels_qor(args, kernels, where, build):
-    check_args("kernels-qor", args, {"kernels", "sources"}, where)
+    check_args("kernels-qor", args, {"kernels", "sources", "measured"}, where)
+    if args.get("measured", "yes") not in ("yes", "no"):
+        raise InputError(f"{where}: region 'kernels-qor': measured must be yes or no "
+                         f"(got '{args['measured']}')")
+    with_measured = args.get("measured") == "yes"
     patterns = args["kernels"].split(",") if "kernels" in args else []
     chosen = [k for k in kernels
               if (not patterns or any(fnmatch.fnmatchcase(k.module, p) for p in patterns))
@@ -246,22 +252,22 @@ def region_kernels_qor(args, kernels, where, build):
     rows = []
     for k in chosen:
         row = [k.top, grouped(k.states), grouped(k.register_bits), grouped(k.memory_bits),
-               labelled_loops(k), cycles_cell(k), measured_cell(k)]
+               labelled_loops(k), cycles_cell(k)] + ([measured_cell(k)] if with_measured else [])
         same = [o for o in names[k.module] if o is not k]
         label = k.module
         if same:
             others = [[o.top, grouped(o.states), grouped(o.register_bits), grouped(o.memory_bits),
-                       labelled_loops(o),
-                       cycles_cell(o), measured_cell(o)] for o in same]
+                       labelled_loops(o), cycles_cell(o)]
+                      + ([measured_cell(o)] if with_measured else []) for o in same]
             if all(r == row for r in others):
                 if k is not names[k.module][0]:
                     continue
             else:
                 label = f"{k.module} ({k.relative_dir})"
         rows.append([f"`{label}`"] + row)
-    return table(["kernel", "top", "states", "register bits", "memory bits", "labelled loops (II)",
-                  "scheduled cycles", "measured cycles"],
-                 ["l", "l", "r", "r", "r", "l", "r", "r"], rows)
+    head = ["kernel", "top", "states", "register bits", "memory bits", "labelled loops (II)",
+            "scheduled cycles"] + (["measured cycles"] if with_measured else [])
+    return table(head, ["l", "l", "r", "r", "r", "l", "r", "r"][:len(head)], rows)
 
 
 def region_kernel_loops(args, kernels, where, build):

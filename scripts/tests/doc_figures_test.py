@@ -54,7 +54,7 @@ class DocFigures(unittest.TestCase):
         self.edit("| 7 | 12,345 |", "| 7 | 12,344 |")
         rc, _, err = run("--build", self.build, "--docs", self.docs, "--check")
         self.assertEqual(rc, 1, f"a stale register count passed --check:\n{err}")
-        self.assertIn(f"{self.doc}:5: region 'kernels-qor sources=hls' differs", err)
+        self.assertIn(f"{self.doc}:5: region 'kernels-qor sources=hls measured=yes' differs", err)
         self.assertNotIn("figures.md:13", err, "the untouched region was reported stale")
         with open(self.doc, encoding="utf-8") as f:
             self.assertNotEqual(f.read(), self.expected, "--check rewrote the doc")
@@ -68,6 +68,15 @@ class DocFigures(unittest.TestCase):
             self.assertEqual(f.read(), self.expected)
         leftovers = [n for n in os.listdir(self.docs) if n.startswith(".doc_figures.")]
         self.assertEqual(leftovers, [], "temporary files left next to the doc")
+
+    def test_measurement_change_makes_only_the_measured_region_stale(self):
+        self.edit('"cycles_max": 6544', '"cycles_max": 6550',
+                  os.path.join(self.build, "qor", "pix.measured.json"))
+        rc, _, err = run("--build", self.build, "--docs", self.docs, "--check")
+        self.assertEqual(rc, 1, f"a changed measurement passed --check:\n{err}")
+        self.assertIn("figures.md:5: region 'kernels-qor sources=hls measured=yes' differs", err)
+        self.assertIn("| 6,533 | 6,538-6,550 |", err)
+        self.assertNotIn("figures.md:13", err, "the region without measurements was reported")
 
     def test_report_change_makes_the_doc_stale(self):
         self.edit('"states": 7', '"states": 8',
