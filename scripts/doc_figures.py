@@ -296,9 +296,15 @@ REGIONS = {"kernels-qor": region_kernels_qor, "kernel-loops": region_kernel_loop
 
 
 def regions_of(path, lines):
-    """(begin index, end index, spec, line number) of every marked region."""
-    found, start = [], None
+    """(begin index, end index, spec, line number) of every marked region;
+    markers inside fenced code blocks (examples) are text."""
+    found, start, fenced = [], None, False
     for i, line in enumerate(lines):
+        if line.lstrip().startswith("```"):
+            fenced = not fenced
+            continue
+        if fenced:
+            continue
         if BEGIN.match(line):
             if start is not None:
                 raise InputError(f"{path}:{i + 1}: region opened inside the region of line "
