@@ -140,11 +140,18 @@ class Kernel:
                 "depth": None,
                 "cycles": l.get("cycles"),
             })
+        seen = {}
         for i, s in enumerate(field(stats, self.stats_path, "loops", (list,))):
             where = f"{self.stats_path}: loops[{i}]"
             name = field(s, where, "name", (str,))
             location = os.path.basename(str(s.get("location", "")))
-            target = next((l for l in loops if l["name"] == name), None)
+            # A loop inlined twice is named twice in stats.json; the QoR report
+            # numbers the copies name, name_2, name_3 ... in the same order.
+            seen[name] = seen.get(name, 0) + 1
+            copy = name if seen[name] == 1 else f"{name}_{seen[name]}"
+            target = next((l for l in loops if l["name"] == copy), None)
+            if target is None:
+                target = next((l for l in loops if l["name"] == name), None)
             if target is None:
                 target = next((l for l in loops if location and l["location"] == location), None)
             if target is None:
@@ -153,7 +160,8 @@ class Kernel:
                 loops.append(target)
             ii = field(s, where, "ii_achieved")
             target["pipelined"] = bool(s.get("pipelined", False))
-            target["ii"] = ii
+            if target["pipelined"] or target["ii"] is None:
+                target["ii"] = ii
             if target["trip_count"] is None and isinstance(s.get("trip_count"), int):
                 target["trip_count"] = s["trip_count"]
             if target["pipelined"]:

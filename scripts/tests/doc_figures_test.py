@@ -109,7 +109,7 @@ class DocFigures(unittest.TestCase):
         self.edit("The end.", "<!-- figures: kernels-qor -->\nThe end.")
         rc, _, err = run("--build", self.build, "--docs", self.docs, "--check")
         self.assertEqual(rc, 2, err)
-        self.assertIn("figures.md:35: region has no '<!-- /figures -->'", err)
+        self.assertIn("figures.md:36: region has no '<!-- /figures -->'", err)
 
     def test_missing_build_is_named(self):
         rc, _, err = run("--build", os.path.join(self.tmp, "none"), "--docs", self.docs)
