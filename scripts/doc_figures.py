@@ -254,25 +254,21 @@ def region_kernels_qor(args, kernels, where, build):
     if not chosen:
         raise InputError(f"{where}: region 'kernels-qor {' '.join(f'{a}={v}' for a, v in args.items())}'"
                          f" matches no <n>.stats.json under {build} (build the kernels first)")
-    names = {}
+    def row(k):
+        return [k.top, grouped(k.states), grouped(k.register_bits), grouped(k.memory_bits),
+                labelled_loops(k), cycles_cell(k)] + ([measured_cell(k)] if with_measured else [])
+
+    # One row per module; a module built in several directories with
+    # different figures gets one row per directory.
+    groups = {}
     for k in chosen:
-        names.setdefault(k.module, []).append(k)
+        groups.setdefault(k.module, []).append((k, row(k)))
     rows = []
-    for k in chosen:
-        row = [k.top, grouped(k.states), grouped(k.register_bits), grouped(k.memory_bits),
-               labelled_loops(k), cycles_cell(k)] + ([measured_cell(k)] if with_measured else [])
-        same = [o for o in names[k.module] if o is not k]
-        label = k.module
-        if same:
-            others = [[o.top, grouped(o.states), grouped(o.register_bits), grouped(o.memory_bits),
-                       labelled_loops(o), cycles_cell(o)]
-                      + ([measured_cell(o)] if with_measured else []) for o in same]
-            if all(r == row for r in others):
-                if k is not names[k.module][0]:
-                    continue
-            else:
-                label = f"{k.module} ({k.relative_dir})"
-        rows.append([f"`{label}`"] + row)
+    for module, built in groups.items():
+        if all(r == built[0][1] for _, r in built):
+            rows.append([f"`{module}`"] + built[0][1])
+        else:
+            rows += [[f"`{module}` ({k.relative_dir})"] + r for k, r in built]
     head = ["kernel", "top", "states", "register bits", "memory bits", "labelled loops (II)",
             "scheduled cycles"] + (["measured cycles"] if with_measured else [])
     return table(head, ["l", "l", "r", "r", "r", "l", "r", "r"][:len(head)], rows)
@@ -286,6 +282,10 @@ def region_kernel_loops(args, kernels, where, build):
     if not matches:
         raise InputError(f"{where}: region 'kernel-loops kernel={args['kernel']}': no "
                          f"{args['kernel']}.stats.json under {build} (build the kernel first)")
+    if len(matches) > 1 and any(m.loops != matches[0].loops for m in matches[1:]):
+        raise InputError(f"{where}: region 'kernel-loops kernel={args['kernel']}': the kernel is "
+                         f"built with different loops in "
+                         f"{', '.join(m.relative_dir for m in matches)}")
     k = matches[0]
 
     def num(v):

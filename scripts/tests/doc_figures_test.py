@@ -85,6 +85,30 @@ class DocFigures(unittest.TestCase):
         self.assertEqual(rc, 1, f"a changed state count passed --check:\n{err}")
         self.assertIn("| `pix` | navion_pix_top | 8 |", err)
 
+    def test_module_built_twice_gets_a_row_per_directory_when_they_differ(self):
+        src = os.path.join(self.build, "hls", "blk", "pix_rtl")
+        copy = os.path.join(self.build, "hls", "other", "pix_rtl")
+        shutil.copytree(src, copy)
+        rc, _, err = run("--build", self.build, "--docs", self.docs, "--check")
+        self.assertEqual(rc, 0, f"an identical second build of pix changed the tables:\n{err}")
+        self.edit('"register_bits": 12345', '"register_bits": 222', os.path.join(copy, "pix.stats.json"))
+        rc, _, err = run("--build", self.build, "--docs", self.docs)
+        self.assertEqual(rc, 0, err)
+        with open(self.doc, encoding="utf-8") as f:
+            text = f.read()
+        self.assertIn("| `pix` (hls/blk/pix_rtl) | navion_pix_top | 7 | 12,345 |", text)
+        self.assertIn("| `pix` (hls/other/pix_rtl) | navion_pix_top | 7 | 222 |", text)
+        self.edit('"ii_achieved": 2', '"ii_achieved": 3', os.path.join(copy, "pix.stats.json"))
+        rc, _, err = run("--build", self.build, "--docs", self.docs)
+        self.assertEqual(rc, 2, "kernel-loops took one of two builds of pix with different loops")
+        self.assertIn("region 'kernel-loops kernel=pix': the kernel is built with different loops", err)
+
+    def test_kernel_without_loops_is_named(self):
+        self.edit("kernel-loops kernel=pix", "kernel-loops kernel=toy")
+        rc, _, err = run("--build", self.build, "--docs", self.docs, "--check")
+        self.assertEqual(rc, 2, err)
+        self.assertIn("kernel toy has no loops", err)
+
     def test_missing_qor_report_is_named(self):
         qor = os.path.join(self.build, "rtl_gen", "tests", "toy_rtl", "toy.qor.json")
         os.unlink(qor)
