@@ -30,6 +30,11 @@ set(RTL_GEN_STAGES
   loop_flatten
   unit_limits
   unit_binding
+  fsm_builder
+  register_sharing
+  expr_printer
+  pipeline_emitter
+  shared_unit_emitter
   verilog_emitter
   signature
   wrapper_emitter

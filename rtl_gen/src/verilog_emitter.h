@@ -9,6 +9,11 @@
 //   per memory bank of a pointer parameter: <b>_addr, <b>_ce, and
 //   <b>_rdata (read latency 1) and/or <b>_we, <b>_wdata;
 //   with NAVION_PROFILE defined, profile_state (the FSM state register).
+//
+// The printer composes the stages before it: the FSM structure
+// (fsm_builder.h), the register plan (register_sharing.h) and the unit
+// binding (unit_binding.h); expressions come from expr_printer.h, pipelined
+// loops from pipeline_emitter.h, library units from shared_unit_emitter.h.
 #pragma once
 
 #include <string>
@@ -16,7 +21,10 @@
 
 #include "cdfg.h"
 #include "delay_model.h"
+#include "expr_printer.h"
+#include "fsm_builder.h"
 #include "memory_lowering.h"
+#include "register_sharing.h"
 #include "scheduler.h"
 #include "unit_binding.h"
 
@@ -62,10 +70,14 @@ struct EmitOptions {
   bool shareRegisters = true;     // false: every value its own register (no chains shared across loops, no FSM pools)
 };
 
+// Prints the module from the FSM structure and the register plan (made
+// with options.shareRegisters: planRegisters(cdfg, schedule, fsm, share)).
+VerilogModule emitVerilog(const Cdfg& cdfg, const Schedule& schedule, const MemoryMap& memories,
+                          const DelayModel& model, const FsmPlan& fsm, const RegisterPlan& registers,
+                          const EmitOptions& options);
+
+// The same, building the FSM structure and the register plan first.
 VerilogModule emitVerilog(const Cdfg& cdfg, const Schedule& schedule, const MemoryMap& memories,
                           const DelayModel& model, const EmitOptions& options);
-
-// A sized Verilog literal of an LLVM constant (e.g. 13'h1fff).
-std::string verilogLiteral(const llvm::APInt& value);
 
 }  // namespace rtlgen
