@@ -66,6 +66,14 @@ endforeach()
 
 navion_add_gtest(NAME rtl_gen_dead_bit_uses_test SOURCES src/dead_bit_uses_test.cpp LIBS rtl_gen_core LABELS unit)
 
+# Stage tests on kernel and IR files under tests/passes/<stage>/.
+foreach(stage fsm_builder register_sharing expr_printer memory_sharing)
+  navion_add_gtest(NAME rtl_gen_${stage}_test SOURCES src/${stage}_test.cpp LIBS rtl_gen_core LABELS unit)
+  target_compile_definitions(rtl_gen_${stage}_test PRIVATE
+    RTL_GEN_PASSES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tests/passes"
+    NAVION_HLS_INCLUDE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../hls/include")
+endforeach()
+
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(rtl_gen_delay_model_test PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(rtl_gen_delay_model_test PRIVATE
