@@ -1,6 +1,5 @@
-# The floating-point reference VIO: one folder per module.
-foreach(module common vfe ife be)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
+# The floating-point reference VIO: one folder per module, each on the ones
+# before it (common at the base, vio on all).
+foreach(module common vfe ife be vio)
+  add_subdirectory(${module})
 endforeach()

@@ -21,9 +21,3 @@ target_compile_features(navion_golden_be PUBLIC cxx_std_20)
 
 add_subdirectory(tests)
 add_subdirectory(bench)
-
-# The pipeline (golden/vio) is built from here because golden/CMakeLists.txt
-# lists its modules; it needs the testbench's dataset and evaluation libraries.
-if(EXISTS ${PROJECT_SOURCE_DIR}/testbench/CMakeLists.txt AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/../vio/CMakeLists.txt)
-  add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../vio ${CMAKE_CURRENT_BINARY_DIR}/../vio)
-endif()

@@ -6,7 +6,7 @@ add_library(navion_golden_ife
   src/preintegration.cpp
   src/stage.cpp)
 target_include_directories(navion_golden_ife PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(navion_golden_ife PUBLIC navion_golden_common Eigen3::Eigen)
+target_link_libraries(navion_golden_ife PUBLIC navion_common navion_golden_common Eigen3::Eigen)
 target_compile_features(navion_golden_ife PUBLIC cxx_std_20)
 
 add_subdirectory(tests)

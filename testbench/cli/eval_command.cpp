@@ -30,8 +30,8 @@ navion::cli::Action setup(CLI::App& app) {
   app.add_option("--max-dt", a->max_dt, "Nearest association: largest stamp difference [s]")->capture_default_str();
   app.add_option("--max-gap", a->max_gap, "Interpolation: largest ground-truth gap [s]")->capture_default_str();
   return [a] {
-    const navion::eval::Trajectory est = navion::eval::read_trajectory(a->est);
-    const navion::eval::Trajectory gt = navion::eval::read_trajectory(a->gt);
+    const navion::Trajectory est = navion::eval::read_trajectory(a->est);
+    const navion::Trajectory gt = navion::eval::read_trajectory(a->gt);
     navion::eval::EvalOptions opt;
     opt.alignment = navion::eval::parse_alignment(a->align);
     opt.association.interpolate = !a->nearest;

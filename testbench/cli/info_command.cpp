@@ -19,7 +19,7 @@ navion::cli::Action setup(CLI::App& app) {
               << "  stereo frames " << seq.frames.size() << " over "
               << span_s(seq.frames.front().timestamp_ns, seq.frames.back().timestamp_ns) << " s\n"
               << "  IMU samples " << seq.imu.size() << " over "
-              << span_s(seq.imu.front().timestamp_ns, seq.imu.back().timestamp_ns) << " s\n"
+              << span_s(seq.imu.front().t_ns, seq.imu.back().t_ns) << " s\n"
               << "  ground truth " << seq.ground_truth.size() << " states\n";
     for (int c = 0; c < 2; ++c) {
       const auto& cam = seq.calibration.cameras[static_cast<std::size_t>(c)];

@@ -3,7 +3,7 @@
 # NAVION_REGISTER_COMMAND(...), add <name> to NAVION_CLI_COMMANDS and its libraries
 # to NAVION_CLI_LIBS.
 set(NAVION_CLI_COMMANDS synth eval info run qor)
-set(NAVION_CLI_LIBS navion_dataset navion_synth navion_eval navion_golden_vio navion_stages navion_qor)
+set(NAVION_CLI_LIBS navion_dataset navion_synth navion_eval navion_golden_vio navion_run navion_stages navion_qor)
 
 # The VFE stage adapters (golden | csim | rtl per stage, testbench/stages).
 add_subdirectory(stages)
@@ -15,3 +15,8 @@ endforeach()
 add_executable(navion ${_navion_cli_sources})
 target_include_directories(navion PRIVATE ${CMAKE_CURRENT_LIST_DIR})
 target_link_libraries(navion PRIVATE ${NAVION_CLI_LIBS} CLI11::CLI11)
+
+# Runs the golden VIO over one EuRoC-format sequence and prints its error
+# against the sequence's ground truth.
+add_executable(golden_vio_eval ${CMAKE_CURRENT_LIST_DIR}/golden_vio_eval.cpp)
+target_link_libraries(golden_vio_eval PRIVATE navion_run navion_eval)

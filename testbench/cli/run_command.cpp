@@ -15,7 +15,8 @@
 #include "navion/eval/metrics.h"
 #include "navion/eval/plot.h"
 #include "navion/golden/vio/config.h"
-#include "navion/golden/vio/output.h"
+#include "navion/run/outputs.h"
+#include "navion/run/run_vio.h"
 #include "navion/golden/vio/pipeline.h"
 #include "navion/stages/registry.h"
 #include "navion/synth/generator.h"
@@ -126,7 +127,7 @@ void print_rtl_cycles(const navion::golden::ife::StageStats& s) {
   std::printf("\n");
 }
 
-void progress_bar(const navion::golden::vio::Progress& p) {
+void progress_bar(const navion::run::Progress& p) {
   constexpr int kWidth = 40;
   const double f = p.frames_total ? static_cast<double>(p.frames_done) / p.frames_total : 0.0;
   const int n = static_cast<int>(f * kWidth);
@@ -154,12 +155,12 @@ int run(const RunArgs& a) {
   std::cerr << "navion run: " << data.string() << ", " << seq.frames.size() << " frames, "
             << (a.mono ? "mono" : "stereo") << ", stages " << selection_string(cfg.stages) << "\n";
 
-  const golden::vio::VioResult r = golden::vio::run_vio(seq, cfg, progress_bar, factory);
+  const golden::vio::VioResult r = run::run_vio(seq, cfg, progress_bar, factory);
   std::fprintf(stderr, "\n");
   for (const std::string& m : r.messages) std::cerr << "  " << m << "\n";
 
   const fs::path out(a.out);
-  golden::vio::write_outputs(out, r);
+  run::write_outputs(out, r);
 
   nlohmann::json j;
   j["dataset"] = data.string();
@@ -181,7 +182,7 @@ int run(const RunArgs& a) {
   j["stages"] = stages_json(cfg.stages, r);
 
   if (!seq.ground_truth.empty() && r.keyframes.size() >= 3) {
-    const eval::Trajectory gt = eval::from_ground_truth(seq.ground_truth);
+    const Trajectory gt = eval::from_ground_truth(seq.ground_truth);
     eval::EvalOptions eo;
     eo.alignment = a.mono ? eval::Alignment::kSim3 : eval::Alignment::kSE3;
     const eval::Metrics m = eval::evaluate(r.keyframes, gt, eo);

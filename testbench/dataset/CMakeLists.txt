@@ -1,4 +1,5 @@
-# EuRoC ASL reader/writer and the in-memory sequence types.
+# EuRoC ASL reader/writer and the in-memory sequence types (on navion_common's
+# calibration and IMU sample).
 set(NAVION_DATASET_PARSER_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/error.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/csv.cpp
@@ -11,5 +12,5 @@ add_library(navion_dataset
   writer.cpp)
 target_include_directories(navion_dataset PUBLIC ${NAVION_TESTBENCH_INCLUDE})
 target_link_libraries(navion_dataset
-  PUBLIC Eigen3::Eigen opencv_core
+  PUBLIC navion_common Eigen3::Eigen opencv_core
   PRIVATE opencv_imgcodecs yaml-cpp)

@@ -140,8 +140,8 @@ std::vector<ImuSample> parse_imu_csv(std::string_view content, const std::string
   for (const CsvRow& row : parse_csv(content, file)) {
     expect_fields(row, 7, file, "timestamp, w_RS_S xyz, a_RS_S xyz");
     ImuSample s;
-    s.timestamp_ns = parse_int64_field(row.fields[0], file, row.line, "timestamp");
-    check_increasing(out.empty() ? 0 : out.back().timestamp_ns, s.timestamp_ns, !out.empty(), file, row.line);
+    s.t_ns = parse_int64_field(row.fields[0], file, row.line, "timestamp");
+    check_increasing(out.empty() ? 0 : out.back().t_ns, s.t_ns, !out.empty(), file, row.line);
     s.gyro = vec3(row, 1, file, kGyro);
     s.accel = vec3(row, 4, file, kAcc);
     out.push_back(s);

@@ -76,7 +76,7 @@ void SequenceWriter::add_frame(std::int64_t t, const cv::Mat& left, const cv::Ma
 }
 
 void SequenceWriter::add_imu(const ImuSample& s) {
-  imu_csv_ << s.timestamp_ns;
+  imu_csv_ << s.t_ns;
   put3(imu_csv_, s.gyro);
   put3(imu_csv_, s.accel);
   imu_csv_ << '\n';

@@ -1,6 +1,5 @@
 #include "navion/eval/trajectory.h"
 
-#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -52,13 +51,6 @@ std::int64_t parse_seconds_ns(const std::string& text, const std::string& file, 
   ns += std::stoll(digits);
   if (frac.size() > 9 && frac[9] >= '5') ++ns;
   return ns;
-}
-
-std::string format_seconds(std::int64_t t_ns) {
-  char buf[48];
-  std::snprintf(buf, sizeof(buf), "%lld.%09lld", static_cast<long long>(t_ns / 1000000000LL),
-                static_cast<long long>(t_ns % 1000000000LL));
-  return buf;
 }
 
 Trajectory parse_tum(const std::string& content, const std::string& file) {

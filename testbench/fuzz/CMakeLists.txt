@@ -24,7 +24,7 @@ foreach(kind csv yaml)
   target_include_directories(${target} PRIVATE ${NAVION_TESTBENCH_INCLUDE})
   target_compile_options(${target} PRIVATE ${_fuzz_flags})
   target_link_options(${target} PRIVATE ${_fuzz_flags})
-  target_link_libraries(${target} PRIVATE Eigen3::Eigen opencv_core opencv_imgcodecs yaml-cpp)
+  target_link_libraries(${target} PRIVATE navion_common Eigen3::Eigen opencv_core opencv_imgcodecs yaml-cpp)
   add_dependencies(${target} navion_fuzz_corpus)
   add_test(NAME ${target}
     COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:${target}> -DRUNS=${NAVION_FUZZ_RUNS}

@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
   put(csv / "imu_crlf.csv", crlf(imu));
   put(csv / "gt.csv", gt);
   put(csv / "tum.txt", tum);
-  const navion::dataset::Calibration c = navion::dataset::euroc_calibration();
+  const navion::Calibration c = navion::euroc_calibration();
   put(yaml / "cam0.yaml", navion::dataset::camera_yaml(c.cameras[0]));
   put(yaml / "cam1.yaml", crlf(navion::dataset::camera_yaml(c.cameras[1])));
   put(yaml / "imu0.yaml", navion::dataset::imu_yaml(c.imu));

@@ -8,7 +8,7 @@
 
 namespace navion::synth {
 
-PinholeRadTan PinholeRadTan::from(const dataset::CameraCalibration& c) {
+PinholeRadTan PinholeRadTan::from(const CameraCalibration& c) {
   PinholeRadTan p;
   p.fu = c.intrinsics[0];
   p.fv = c.intrinsics[1];

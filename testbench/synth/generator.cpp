@@ -28,7 +28,7 @@ double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC
 Generator::Generator(const GeneratorOptions& options)
     : options_(options),
       preset_(preset_by_name(options.preset)),
-      calibration_(dataset::euroc_calibration()),
+      calibration_(euroc_calibration()),
       scene_(std::make_unique<Scene>(Scene::generate(options.seed, preset_))),
       trajectory_(options.seed, preset_) {
   if (!(options.duration_s > 0)) throw std::invalid_argument("duration must be positive");
@@ -82,7 +82,7 @@ GeneratorStats Generator::write(const std::filesystem::path& out) {
   dataset::SequenceWriter writer(out, calibration_, options_.png_compression);
   const InertialStreams inertial = synthesize_inertial(trajectory_, calibration_.imu, options_.start_ns,
                                                        options_.duration_s, options_.seed);
-  for (const dataset::ImuSample& m : inertial.imu) writer.add_imu(m);
+  for (const ImuSample& m : inertial.imu) writer.add_imu(m);
   for (const dataset::GroundTruthState& g : inertial.ground_truth) writer.add_ground_truth(g);
   st.imu_samples = inertial.imu.size();
   st.ground_truth = inertial.ground_truth.size();

@@ -7,7 +7,7 @@
 
 namespace navion::synth {
 
-InertialStreams synthesize_inertial(const Trajectory& traj, const dataset::ImuCalibration& imu,
+InertialStreams synthesize_inertial(const Trajectory& traj, const ImuCalibration& imu,
                                     std::int64_t start_ns, double duration_s, std::uint64_t seed,
                                     const ImuSynthOptions& options) {
   if (!imu.T_B_S.isIdentity(1e-12)) {
@@ -30,8 +30,8 @@ InertialStreams synthesize_inertial(const Trajectory& traj, const dataset::ImuCa
   for (std::int64_t k = 0; k <= n; ++k) {
     const double t = static_cast<double>(k * dt_ns) * 1e-9;
     const BodyState s = traj.at(t);
-    dataset::ImuSample m;
-    m.timestamp_ns = start_ns + k * dt_ns;
+    ImuSample m;
+    m.t_ns = start_ns + k * dt_ns;
     m.gyro = s.omega_b + bg;
     m.accel = s.specific_force_b() + ba;
     if (options.white_noise) {
@@ -39,7 +39,7 @@ InertialStreams synthesize_inertial(const Trajectory& traj, const dataset::ImuCa
       m.accel += sa * gauss3();
     }
     dataset::GroundTruthState g;
-    g.timestamp_ns = m.timestamp_ns;
+    g.timestamp_ns = m.t_ns;
     g.p_w_b = s.p_w_b;
     g.q_w_b = Eigen::Quaterniond(s.R_w_b).normalized();
     if (g.q_w_b.w() < 0) g.q_w_b.coeffs() *= -1.0;

@@ -7,6 +7,12 @@ navion_add_gtest(NAME navion_synth_camera_test SOURCES synth_camera_test.cpp
   LIBS navion_synth opencv_calib3d LABELS unit)
 navion_add_gtest(NAME navion_synth_imu_test SOURCES synth_imu_test.cpp LIBS navion_synth LABELS unit)
 navion_add_gtest(NAME navion_eval_test SOURCES eval_test.cpp LIBS navion_eval navion_synth LABELS unit)
+# The golden VIO and its front end on generated sequences, against their ground truth.
+navion_add_gtest(NAME golden_vio_e2e_test SOURCES vio_e2e_test.cpp
+  LIBS navion_run navion_eval navion_synth LABELS e2e TIMEOUT 300)
+navion_add_gtest(NAME golden_vfe_synth_sequence_test SOURCES vfe_synth_sequence_test.cpp
+  LIBS navion_golden_vfe navion_synth opencv_core opencv_imgproc opencv_calib3d opencv_video LABELS e2e)
+target_include_directories(golden_vfe_synth_sequence_test PRIVATE ${PROJECT_SOURCE_DIR}/golden/vfe/tests)
 # Rendering several full frames and writing sequences takes seconds: e2e.
 navion_add_gtest(NAME navion_synth_render_test SOURCES synth_render_test.cpp
   LIBS navion_synth opencv_calib3d opencv_imgproc opencv_video LABELS e2e)
@@ -30,7 +36,7 @@ if(NAVION_STAGES_RTL_GV)
   target_include_directories(navion_vfe_stages_cosim_test PRIVATE ${PROJECT_SOURCE_DIR}/hls/tests/kernels)
 endif()
 navion_add_gtest(NAME navion_vfe_stages_e2e_test SOURCES vfe_stages_e2e_test.cpp
-  LIBS navion_stages navion_synth LABELS e2e TIMEOUT 300)
+  LIBS navion_stages navion_run navion_synth LABELS e2e TIMEOUT 300)
 navion_add_gtest(NAME navion_run_stages_cli_test SOURCES run_stages_cli_test.cpp
   LIBS navion_stages LABELS unit)
 target_compile_definitions(navion_run_stages_cli_test PRIVATE NAVION_CLI="$<TARGET_FILE:navion>")
@@ -42,13 +48,13 @@ target_include_directories(navion_be_stages_test PRIVATE ${PROJECT_SOURCE_DIR}/t
   ${PROJECT_SOURCE_DIR}/golden/be/tests ${PROJECT_SOURCE_DIR}/hls/tops)
 target_link_libraries(navion_be_stages_test PRIVATE navion_top_be_backend navion_top_ife_preintegration)
 navion_add_gtest(NAME navion_be_stages_e2e_test SOURCES be_stages_e2e_test.cpp
-  LIBS navion_stages navion_synth LABELS e2e TIMEOUT 300)
+  LIBS navion_stages navion_run navion_synth LABELS e2e TIMEOUT 300)
 if(NAVION_STAGES_RTL_BE)
   target_compile_definitions(navion_be_stages_test PRIVATE NAVION_STAGES_RTL_BE=1)
   # be=rtl against be=csim on a few keyframes (the Verilated window tops:
   # only with -DNAVION_BE_WINDOW_RTL=ON, not in CI).
   navion_add_gtest(NAME navion_be_rtl_e2e_test SOURCES be_rtl_e2e_test.cpp
-    LIBS navion_stages navion_synth LABELS cosim TIMEOUT 1800)
+    LIBS navion_stages navion_run navion_synth LABELS cosim TIMEOUT 1800)
 endif()
 if(NAVION_STAGES_RTL_IFE)
   navion_add_gtest(NAME navion_ife_stage_cosim_test SOURCES ife_stage_cosim_test.cpp

@@ -17,6 +17,7 @@
 
 #include "navion/dataset/reader.h"
 #include "navion/golden/vio/pipeline.h"
+#include "navion/run/run_vio.h"
 #include "navion/stages/registry.h"
 #include "navion/synth/generator.h"
 
@@ -89,14 +90,14 @@ TEST(BeRtlE2e, StereoStatesBitExactWithCsim) {
   cc.stages.set_from_assignment("be=csim");
   rc.stages.set_from_assignment("be=rtl");
   ASSERT_TRUE(stages::available("be", "rtl"));
-  const golden::vio::VioResult c = golden::vio::run_vio(seq, cc, {}, stages::make_pipeline_stages(cc.stages));
+  const golden::vio::VioResult c = run::run_vio(seq, cc, {}, stages::make_pipeline_stages(cc.stages));
   std::vector<stages::BeCycles> cycles;
   golden::vio::PipelineStages rs = stages::make_pipeline_stages(rc.stages);
   const gb::BackEndFactory inner = rs.be;
   rs.be = [&](const gb::BeParams& p, const gb::VisionCamera& cam, bool stereo) {
     return std::make_unique<Recorder>(inner(p, cam, stereo), &cycles);
   };
-  const golden::vio::VioResult r = golden::vio::run_vio(seq, rc, {}, rs);
+  const golden::vio::VioResult r = run::run_vio(seq, rc, {}, rs);
 
   EXPECT_EQ(c.be_stage.implementation, "csim");
   ASSERT_GE(r.be_keyframes, 3u) << "the sequence must give a few keyframes";
@@ -107,7 +108,7 @@ TEST(BeRtlE2e, StereoStatesBitExactWithCsim) {
   // keyframes, the smoothed keyframes (the window's states when they left
   // it) and the tracking-rate poses.
   int bad = 0;
-  const auto compare = [&](const char* what, const eval::Trajectory& rt, const eval::Trajectory& ct) {
+  const auto compare = [&](const char* what, const Trajectory& rt, const Trajectory& ct) {
     ASSERT_EQ(rt.size(), ct.size()) << what;
     for (std::size_t i = 0; i < ct.size(); ++i) {
       ASSERT_EQ(rt[i].t_ns, ct[i].t_ns) << what << " " << i;

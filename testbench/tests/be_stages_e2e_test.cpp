@@ -17,6 +17,7 @@
 
 #include "navion/dataset/reader.h"
 #include "navion/golden/vio/pipeline.h"
+#include "navion/run/run_vio.h"
 #include "navion/stages/registry.h"
 #include "navion/synth/generator.h"
 
@@ -45,11 +46,11 @@ class BeStagesE2e : public ::testing::Test {
   static void compare(bool stereo) {
     golden::vio::VioConfig cfg;
     cfg.vfe.keyframe.stereo = stereo;
-    const golden::vio::VioResult g = golden::vio::run_vio(*seq_, cfg);
+    const golden::vio::VioResult g = run::run_vio(*seq_, cfg);
     golden::vio::VioConfig kc = cfg;
     kc.stages.set_from_assignment("be=csim");
     kc.stages.set_from_assignment("ife=csim");
-    const golden::vio::VioResult k = golden::vio::run_vio(*seq_, kc, {}, stages::make_pipeline_stages(kc.stages));
+    const golden::vio::VioResult k = run::run_vio(*seq_, kc, {}, stages::make_pipeline_stages(kc.stages));
     EXPECT_EQ(k.be_stage.implementation, "csim");
     EXPECT_EQ(k.ife_stage.implementation, "csim");
     EXPECT_EQ(g.be_stage.implementation, "golden");

@@ -208,12 +208,12 @@ TEST(BeStage, SizesBeyondTheTopsAreRefused) {
 }
 
 // Samples at 200 Hz with +-0.4 ms jitter, values representable in float.
-std::vector<gi::ImuSample> float_samples(int n, std::uint32_t seed, std::int64_t t0) {
+std::vector<ImuSample> float_samples(int n, std::uint32_t seed, std::int64_t t0) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::vector<gi::ImuSample> s;
+  std::vector<ImuSample> s;
   for (int k = 0; k < n; ++k) {
-    gi::ImuSample x;
+    ImuSample x;
     x.t_ns = t0 + 5'000'000LL * k + static_cast<std::int64_t>(400'000 * u(rng));
     for (int c = 0; c < 3; ++c) {
       x.gyro[c] = static_cast<float>(1.5 * u(rng));

@@ -45,13 +45,13 @@ struct Fixture {
     const int n_imu = frames * imu_per_frame + extra_imu;
     for (int k = 0; k < n_imu; ++k) {
       ImuSample s;
-      s.timestamp_ns = kT0 + k * kImuNs;
+      s.t_ns = kT0 + k * kImuNs;
       s.gyro = Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
       s.accel = Eigen::Vector3d(rng.normal(), rng.normal(), 9.81 + rng.normal());
       imu.push_back(s);
       if (k >= gt_offset && k < frames * imu_per_frame) {
         GroundTruthState g;
-        g.timestamp_ns = s.timestamp_ns;
+        g.timestamp_ns = s.t_ns;
         g.p_w_b = Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
         g.q_w_b = Eigen::Quaterniond(Eigen::Vector4d(rng.normal(), rng.normal(), rng.normal(), rng.normal()).normalized());
         g.v_w_b = Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());

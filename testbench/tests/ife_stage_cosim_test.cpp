@@ -27,9 +27,9 @@ TEST(IfeStageCosim, RtlEqualsCsimBitForBit) {
   const auto r = stages::make_ife_rtl(p);
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::vector<gi::ImuSample> s;
+  std::vector<ImuSample> s;
   for (int k = 0; k < 12; ++k) {
-    gi::ImuSample x;
+    ImuSample x;
     x.t_ns = 1'000'000'000LL + 5'000'000LL * k + static_cast<std::int64_t>(300'000 * u(rng));
     for (int a = 0; a < 3; ++a) x.gyro[a] = 1.2 * u(rng), x.accel[a] = (a == 2 ? 9.81 : 0.0) + 2.0 * u(rng);
     s.push_back(x);

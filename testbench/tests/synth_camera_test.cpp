@@ -9,15 +9,15 @@
 namespace navion::synth {
 namespace {
 
-cv::Mat K_of(const dataset::CameraCalibration& c) {
+cv::Mat K_of(const CameraCalibration& c) {
   return (cv::Mat_<double>(3, 3) << c.intrinsics[0], 0, c.intrinsics[2], 0, c.intrinsics[1], c.intrinsics[3], 0, 0, 1);
 }
-cv::Mat D_of(const dataset::CameraCalibration& c) {
+cv::Mat D_of(const CameraCalibration& c) {
   return (cv::Mat_<double>(1, 4) << c.distortion[0], c.distortion[1], c.distortion[2], c.distortion[3]);
 }
 
 TEST(SynthCamera, ProjectionMatchesOpenCV) {
-  for (const auto& cal : dataset::euroc_calibration().cameras) {
+  for (const auto& cal : euroc_calibration().cameras) {
     const PinholeRadTan cam = PinholeRadTan::from(cal);
     Rng rng(3);
     std::vector<cv::Point3d> pts;
@@ -34,7 +34,7 @@ TEST(SynthCamera, ProjectionMatchesOpenCV) {
 }
 
 TEST(SynthCamera, UndistortionMatchesOpenCV) {
-  const auto cal = dataset::euroc_calibration().cameras[0];
+  const auto cal = euroc_calibration().cameras[0];
   const PinholeRadTan cam = PinholeRadTan::from(cal);
   std::vector<cv::Point2d> px;
   for (int v = 0; v < cal.height; v += 37)
@@ -58,7 +58,7 @@ TEST(SynthCamera, UndistortionMatchesOpenCV) {
 }
 
 TEST(SynthCamera, DistortionJacobianMatchesNumericalDerivative) {
-  const PinholeRadTan cam = PinholeRadTan::from(dataset::euroc_calibration().cameras[1]);
+  const PinholeRadTan cam = PinholeRadTan::from(euroc_calibration().cameras[1]);
   Rng rng(5);
   for (int i = 0; i < 100; ++i) {
     const Eigen::Vector2d xy(rng.uniform(-0.8, 0.8), rng.uniform(-0.55, 0.55));
@@ -74,7 +74,7 @@ TEST(SynthCamera, DistortionJacobianMatchesNumericalDerivative) {
 }
 
 TEST(SynthCamera, RayTableHoldsUndistortedRays) {
-  const PinholeRadTan cam = PinholeRadTan::from(dataset::euroc_calibration().cameras[0]);
+  const PinholeRadTan cam = PinholeRadTan::from(euroc_calibration().cameras[0]);
   const RayTable t = RayTable::build(cam, 0.2);
   ASSERT_EQ(t.x.size(), 752u * 480u);
   double worst = 0, worst_fp = 0;

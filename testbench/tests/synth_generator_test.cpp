@@ -23,10 +23,10 @@ TEST(SynthGenerator, WritesAReadableEurocFolder) {
   EXPECT_TRUE(s.warnings.empty());
   ASSERT_EQ(s.frames.size(), 30u);
   EXPECT_EQ(s.frames[1].timestamp_ns - s.frames[0].timestamp_ns, 50000000);
-  EXPECT_EQ(s.imu[1].timestamp_ns - s.imu[0].timestamp_ns, 5000000);
+  EXPECT_EQ(s.imu[1].t_ns - s.imu[0].t_ns, 5000000);
   EXPECT_EQ(s.imu.front().timestamp_ns, s.frames.front().timestamp_ns);
   EXPECT_EQ(s.ground_truth.size(), s.imu.size());
-  EXPECT_EQ(s.calibration, dataset::euroc_calibration());
+  EXPECT_EQ(s.calibration, euroc_calibration());
   const cv::Mat img = s.left(29);
   EXPECT_EQ(img.cols, 752);
   EXPECT_EQ(img.rows, 480);

@@ -72,7 +72,7 @@ struct State {
 
 TEST(SynthImu, NoiseFreeIntegrationReproducesGroundTruth) {
   const Trajectory traj(21, preset_by_name("difficult"));
-  dataset::ImuCalibration cal = dataset::euroc_calibration().imu;
+  ImuCalibration cal = euroc_calibration().imu;
   ImuSynthOptions opt;
   opt.white_noise = false;
   opt.bias_walk = false;
@@ -126,7 +126,7 @@ TEST(SynthImu, NoiseFreeIntegrationReproducesGroundTruth) {
 
 TEST(SynthImu, NoiseStatisticsMatchTheDiscreteModel) {
   const Trajectory traj(5, preset_by_name("medium"));
-  const dataset::ImuCalibration cal = dataset::euroc_calibration().imu;
+  const ImuCalibration cal = euroc_calibration().imu;
   const double dt = 1.0 / cal.rate_hz, T = 120.0;
   ImuSynthOptions clean, white, walk;
   clean.white_noise = clean.bias_walk = false;

@@ -13,10 +13,10 @@
 namespace navion::synth {
 namespace {
 
-cv::Mat K_of(const dataset::CameraCalibration& c) {
+cv::Mat K_of(const CameraCalibration& c) {
   return (cv::Mat_<double>(3, 3) << c.intrinsics[0], 0, c.intrinsics[2], 0, c.intrinsics[1], c.intrinsics[3], 0, 0, 1);
 }
-cv::Mat D_of(const dataset::CameraCalibration& c) {
+cv::Mat D_of(const CameraCalibration& c) {
   return (cv::Mat_<double>(1, 4) << c.distortion[0], c.distortion[1], c.distortion[2], c.distortion[3]);
 }
 

@@ -20,6 +20,7 @@
 #include "navion/dataset/reader.h"
 #include "navion/eval/metrics.h"
 #include "navion/golden/vio/pipeline.h"
+#include "navion/run/run_vio.h"
 #include "navion/stages/registry.h"
 #include "navion/synth/generator.h"
 
@@ -40,19 +41,19 @@ TEST(VfeStagesE2e, CsimVfeErrorStaysNearGolden) {
   o.seed = 3;
   synth::Generator(o).write(dir);
   const dataset::Sequence seq = dataset::read_sequence(dir);
-  const eval::Trajectory gt = eval::from_ground_truth(seq.ground_truth);
+  const Trajectory gt = eval::from_ground_truth(seq.ground_truth);
 
   golden::vio::VioConfig cfg;
-  const golden::vio::VioResult g = golden::vio::run_vio(seq, cfg);
+  const golden::vio::VioResult g = run::run_vio(seq, cfg);
   golden::vio::VioConfig kc = cfg;
   kc.stages.set_vfe("csim");
   kc.stages.ft = "golden";
   const golden::vio::VioResult k =
-      golden::vio::run_vio(seq, kc, {}, stages::make_vfe_stages(kc.stages));
+      run::run_vio(seq, kc, {}, stages::make_vfe_stages(kc.stages));
   golden::vio::VioConfig vc = cfg;
   vc.stages.set_vfe("csim");
   const golden::vio::VioResult c =
-      golden::vio::run_vio(seq, vc, {}, stages::make_vfe_stages(vc.stages));
+      run::run_vio(seq, vc, {}, stages::make_vfe_stages(vc.stages));
   std::filesystem::remove_all(dir);
 
   const eval::Metrics mg = eval::evaluate(g.keyframes, gt);

@@ -116,4 +116,20 @@ PinholeRadtan load_euroc_camera(const std::string& path) {
   return cam;
 }
 
+PinholeRadtan pinhole_radtan(const CameraCalibration& cal) {
+  PinholeRadtan c;
+  c.width = cal.width;
+  c.height = cal.height;
+  c.fu = cal.intrinsics[0];
+  c.fv = cal.intrinsics[1];
+  c.cu = cal.intrinsics[2];
+  c.cv = cal.intrinsics[3];
+  c.k1 = cal.distortion[0];
+  c.k2 = cal.distortion[1];
+  c.p1 = cal.distortion[2];
+  c.p2 = cal.distortion[3];
+  c.T_b_c.matrix() = cal.T_B_S;
+  return c;
+}
+
 }  // namespace navion::golden

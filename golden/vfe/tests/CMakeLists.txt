@@ -5,11 +5,3 @@ foreach(t params lk_tracker shi_tomasi rectify stereo_match ransac frontend)
   navion_add_gtest(NAME golden_vfe_${t}_test SOURCES ${t}_test.cpp LIBS ${VFE_TEST_LIBS} LABELS unit)
   target_compile_definitions(golden_vfe_${t}_test PRIVATE NAVION_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../config")
 endforeach()
-
-# On sequences of the project's synthetic generator (testbench/synth), when
-# it is part of the build; the target is defined after golden/, so its
-# presence is checked by its source folder.
-if(EXISTS ${PROJECT_SOURCE_DIR}/testbench/synth/CMakeLists.txt)
-  navion_add_gtest(NAME golden_vfe_synth_sequence_test SOURCES synth_sequence_test.cpp
-    LIBS ${VFE_TEST_LIBS} navion_synth LABELS e2e)
-endif()

@@ -46,10 +46,10 @@ Samples make_samples(int n, std::uint32_t seed, double t0) {
   return s;
 }
 
-std::vector<gi::ImuSample> to_golden(const Samples& s) {
-  std::vector<gi::ImuSample> out;
+std::vector<navion::ImuSample> to_golden(const Samples& s) {
+  std::vector<navion::ImuSample> out;
   for (std::size_t k = 0; k < s.t.size(); ++k) {
-    gi::ImuSample x;
+    navion::ImuSample x;
     x.t_ns = s.t[k];
     x.gyro = Eigen::Vector3d(s.g[3 * k], s.g[3 * k + 1], s.g[3 * k + 2]);
     x.accel = Eigen::Vector3d(s.a[3 * k], s.a[3 * k + 1], s.a[3 * k + 2]);
@@ -98,7 +98,7 @@ KRun run_kernel(const gi::ImuParams& p, const Samples& s, const Eigen::Vector3d&
 void compare(const gi::ImuParams& p, const Samples& s, std::int64_t t0, std::int64_t t1, const char* what) {
   const Eigen::Vector3d bg(0.01, -0.02, 0.005), ba(0.1, 0.05, -0.2);
   gi::Preintegration pim(p, bg, ba);
-  const std::vector<gi::ImuSample> gs = to_golden(s);
+  const std::vector<navion::ImuSample> gs = to_golden(s);
   const gi::IntegrationReport grep = gi::integrate_interval(pim, gs, t0, t1);
   const KRun k = run_kernel(p, s, bg, ba, t0, t1);
   EXPECT_EQ(k.rep.issues, grep.issues) << what << ": golden says " << grep.describe();

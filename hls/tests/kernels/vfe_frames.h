@@ -14,7 +14,7 @@
 
 namespace navion::test {
 
-inline golden::PinholeRadtan camera_of(const dataset::CameraCalibration& c) {
+inline golden::PinholeRadtan camera_of(const CameraCalibration& c) {
   golden::PinholeRadtan cam;
   cam.width = c.width;
   cam.height = c.height;

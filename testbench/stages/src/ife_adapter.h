@@ -43,7 +43,7 @@ class KernelIfe final : public golden::ife::PreintegrationStage {
     holds_.clear();
     have_ = kNone;
   }
-  void integrate(std::span<const golden::ife::ImuSample> samples, std::int64_t t_begin_ns,
+  void integrate(std::span<const ImuSample> samples, std::int64_t t_begin_ns,
                  std::int64_t t_end_ns) override {
     golden::ife::interval_holds(params_, samples, t_begin_ns, t_end_ns, holds_);
     have_ = kNone;

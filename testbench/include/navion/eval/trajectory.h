@@ -1,5 +1,6 @@
-// Pose trajectories for evaluation: TUM text files (t x y z qx qy qz qw) and EuRoC CSV
-// (ground truth or estimates: t[ns], p xyz, q wxyz, ...). Timestamps kept in ns, exactly.
+// Pose trajectories (navion::Trajectory) for evaluation: TUM text files (t x y z qx qy
+// qz qw) and EuRoC CSV (ground truth or estimates: t[ns], p xyz, q wxyz, ...).
+// Timestamps kept in ns, exactly.
 #pragma once
 
 #include <cstdint>
@@ -7,25 +8,16 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-#include <Eigen/Geometry>
-
+#include "navion/common/pose.h"
+#include "navion/common/time.h"
 #include "navion/dataset/types.h"
 
 namespace navion::eval {
 
-struct Pose {
-  std::int64_t t_ns = 0;
-  Eigen::Vector3d p = Eigen::Vector3d::Zero();                  // position in world
-  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();        // orientation in world
-};
-
-using Trajectory = std::vector<Pose>;
-
 // Parses a decimal time in seconds ("1403636579.763555584") into ns without rounding
-// through a double; throws DatasetError naming file and line.
+// through a double; throws DatasetError naming file and line. The inverse is
+// navion::format_seconds.
 std::int64_t parse_seconds_ns(const std::string& text, const std::string& file, std::size_t line);
-std::string format_seconds(std::int64_t t_ns);
 
 Trajectory parse_tum(const std::string& content, const std::string& file);
 Trajectory parse_euroc_csv(const std::string& content, const std::string& file);

@@ -16,7 +16,7 @@ struct PinholeRadTan {
   double k1 = 0, k2 = 0, p1 = 0, p2 = 0;  // distortion
   int width = 0, height = 0;
 
-  static PinholeRadTan from(const dataset::CameraCalibration& c);
+  static PinholeRadTan from(const CameraCalibration& c);
 
   // Normalized undistorted (x, y) -> normalized distorted coordinates.
   Eigen::Vector2d distort(const Eigen::Vector2d& xy) const;

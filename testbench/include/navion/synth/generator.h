@@ -46,7 +46,7 @@ class Generator {
 
   const GeneratorOptions& options() const { return options_; }
   const Preset& preset() const { return preset_; }
-  const dataset::Calibration& calibration() const { return calibration_; }
+  const Calibration& calibration() const { return calibration_; }
   const Scene& scene() const { return *scene_; }
   const Trajectory& trajectory() const { return trajectory_; }
   Renderer& renderer(int cam) { return *renderers_[static_cast<std::size_t>(cam)]; }
@@ -56,7 +56,7 @@ class Generator {
  private:
   GeneratorOptions options_;
   Preset preset_;
-  dataset::Calibration calibration_;
+  Calibration calibration_;
   std::unique_ptr<Scene> scene_;
   Trajectory trajectory_;
   std::array<std::unique_ptr<Renderer>, 2> renderers_;

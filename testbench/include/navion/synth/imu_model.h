@@ -19,12 +19,12 @@ struct ImuSynthOptions {
 };
 
 struct InertialStreams {
-  std::vector<dataset::ImuSample> imu;
+  std::vector<ImuSample> imu;
   std::vector<dataset::GroundTruthState> ground_truth;  // same stamps as imu, biases included
 };
 
 // Samples at start_ns + k / rate_hz for t in [0, duration_s].
-InertialStreams synthesize_inertial(const Trajectory& traj, const dataset::ImuCalibration& imu,
+InertialStreams synthesize_inertial(const Trajectory& traj, const ImuCalibration& imu,
                                     std::int64_t start_ns, double duration_s, std::uint64_t seed,
                                     const ImuSynthOptions& options = {});
 

@@ -7,6 +7,8 @@
 
 #include <string>
 
+#include "navion/common/calibration.h"
+
 namespace navion::golden {
 
 struct PinholeRadtan {
@@ -44,5 +46,9 @@ struct PinholeRadtan {
 // resolution, T_BS). A missing or malformed field is a ParamError naming the
 // file and the field.
 PinholeRadtan load_euroc_camera(const std::string& path);
+
+// The camera model of one calibrated camera; T_b_c is its T_B_S as is (the
+// rig's body frame).
+PinholeRadtan pinhole_radtan(const CameraCalibration& cam);
 
 }  // namespace navion::golden

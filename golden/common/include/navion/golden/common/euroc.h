@@ -1,4 +1,4 @@
-// The EuRoC MAV stereo calibration (mav0/cam0, mav0/cam1 sensor.yaml), for
+// The EuRoC MAV stereo cameras (navion::euroc_calibration()) as camera models, for
 // tests and generated sequences that stand in for the dataset.
 #pragma once
 

@@ -2,7 +2,7 @@
 // Dellaert, Scaramuzza, "On-Manifold Preintegration for Real-Time
 // Visual-Inertial Odometry" (2015/2017).
 //
-// Measurements (body frame B = IMU frame): gyro w~ = w + b_g + n_g, accel
+// Measurements (navion::ImuSample; body frame B = IMU frame): gyro w~ = w + b_g + n_g, accel
 // a~ = R_w_b^T (a_w - g_w) + b_a + n_a. Each sample is held constant over its
 // interval dt (zero-order hold). With unbiased w = w~ - b_g, a = a~ - b_a:
 //   dR_{k+1} = dR_k Exp(w dt)
@@ -26,6 +26,7 @@
 
 #include <Eigen/Core>
 
+#include "navion/common/imu_sample.h"
 #include "navion/golden/ife/params.h"
 
 namespace navion::golden::ife {
@@ -36,13 +37,6 @@ using Mat9 = Eigen::Matrix<double, 9, 9>;
 using Mat15 = Eigen::Matrix<double, 15, 15>;
 using Mat15x12 = Eigen::Matrix<double, 15, 12>;
 using Mat12 = Eigen::Matrix<double, 12, 12>;
-
-// One IMU sample; timestamps in nanoseconds as in EuRoC's imu0/data.csv.
-struct ImuSample {
-  std::int64_t t_ns = 0;
-  Vec3 gyro = Vec3::Zero();   // rad/s, body frame
-  Vec3 accel = Vec3::Zero();  // m/s^2, body frame (specific force)
-};
 
 // One step of the error-state propagation eta_{k+1} = A eta_k + B n_k, with
 // eta = [dphi, dv, dp, db_g, db_a] and n = [n_g, n_a, n_bg, n_ba]. The upper

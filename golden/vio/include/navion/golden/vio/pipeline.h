@@ -1,29 +1,22 @@
 // The golden VIO pipeline: vision front end (golden/vfe), IMU preintegration
-// (golden/ife) and the fixed-lag smoother (golden/be) over a sequence.
+// (golden/ife) and the fixed-lag smoother (golden/be), frame by frame.
 //
 // Every frame: the IMU between the previous frame and this one is
 // preintegrated (its rotation predicts the features for FT) and added to the
 // preintegration since the last keyframe; the VFE tracks. Before the first
-// state is known, keyframes wait for the initialization:
-//  - from rest: the rest_window of IMU before a keyframe is still (gyro and
-//    accel steady): gravity from the mean specific force gives roll and
-//    pitch, the mean rate the gyro bias, velocity zero; the keyframe's stereo
-//    depths start the first landmarks;
-//  - from motion (stereo): the translations between motion_keyframes + 1
-//    keyframes come from the stereo points (rotation from the gyro), and a
-//    linear least-squares fit of the preintegrated motion gives the velocity
-//    and gravity in the first keyframe's frame (as visual-inertial alignment
-//    does); mono falls back to gravity from the mean specific force, with a
-//    loose velocity prior.
-// After that, every keyframe goes to the back end (IMU factor, vision
-// factors, marginalization); a keyframe without features is IMU only. The
-// tracking-rate pose of every frame is the newest keyframe state propagated
-// by the IMU.
+// state is known, keyframes go to the initialization (initializer.h): from
+// rest, from motion (stereo: keyframes are collected until motion_keyframes
+// intervals of stereo motion are there) or, in mono, from gravity with a
+// loose velocity prior; the keyframe's stereo depths start the first
+// landmarks. After that, every keyframe goes to the back end (IMU factor,
+// vision factors, marginalization); a keyframe without features is IMU only.
+// The tracking-rate pose of every frame is the newest keyframe state
+// propagated by the IMU. The testbench runs it over a dataset sequence
+// (navion/run/run_vio.h).
 #pragma once
 
 #include <array>
 #include <cstdint>
-#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -31,8 +24,9 @@
 
 #include <opencv2/core.hpp>
 
-#include "navion/dataset/types.h"
-#include "navion/eval/trajectory.h"
+#include "navion/common/calibration.h"
+#include "navion/common/imu_sample.h"
+#include "navion/common/pose.h"
 #include "navion/golden/be/smoother.h"
 #include "navion/golden/be/stage.h"
 #include "navion/golden/common/camera.h"
@@ -40,6 +34,7 @@
 #include "navion/golden/ife/stage.h"
 #include "navion/golden/vfe/frontend.h"
 #include "navion/golden/vio/config.h"
+#include "navion/golden/vio/initializer.h"
 
 namespace navion::golden::vio {
 
@@ -55,21 +50,14 @@ struct StageTimes {
   double be_marginalize_ms = 0;
   double be_retract_ms = 0;
   double be_ms() const { return be_linearize_ms + be_solve_ms + be_marginalize_ms + be_retract_ms; }
-  double total_ms = 0;           // the whole run, image loading included
-  double wall_ms = 0;            // the whole run in wall-clock time
+  double total_ms = 0;           // the whole run, image loading included (set by the runner)
+  double wall_ms = 0;            // the whole run in wall-clock time (set by the runner)
 };
-
-struct Progress {
-  std::size_t frames_done = 0, frames_total = 0;
-  std::size_t keyframes = 0;
-  double fps = 0;  // frames per second of wall-clock time so far
-};
-using ProgressCallback = std::function<void(const Progress&)>;
 
 struct VioResult {
-  eval::Trajectory keyframes;          // each keyframe's state right after its own optimization (causal)
-  eval::Trajectory smoothed_keyframes; // each keyframe's state when it left the window (fixed-lag smoothed)
-  eval::Trajectory tracking;           // every frame after initialization, IMU-propagated (tracking rate)
+  Trajectory keyframes;                // each keyframe's state right after its own optimization (causal)
+  Trajectory smoothed_keyframes;       // each keyframe's state when it left the window (fixed-lag smoothed)
+  Trajectory tracking;                 // every frame after initialization, IMU-propagated (tracking rate)
   std::vector<be::MapPoint> map;       // landmarks triangulated by the back end
   std::size_t frames = 0;              // frames processed
   std::size_t vfe_keyframes = 0;       // keyframes chosen by the front end
@@ -92,9 +80,9 @@ struct VioResult {
   std::size_t dropped_messages = 0;
 };
 
-// Camera models from the dataset calibration (T_B_S of the camera relative to
+// Camera models from the rig calibration (T_B_S of the camera relative to
 // the IMU, which is the estimator's body frame).
-PinholeRadtan camera_from_calibration(const dataset::CameraCalibration& cam, const dataset::ImuCalibration& imu);
+PinholeRadtan camera_from_calibration(const CameraCalibration& cam, const ImuCalibration& imu);
 
 // The stage implementations of a run: factories for the VFE's stages, the
 // IFE and the BE; a null factory is golden (testbench/stages makes the C-sim
@@ -110,14 +98,14 @@ struct PipelineStages {
 class VioPipeline {
  public:
   // `stages` makes the stage implementations (default: golden).
-  VioPipeline(const VioConfig& config, const dataset::Calibration& calibration,
+  VioPipeline(const VioConfig& config, const Calibration& calibration,
               const PipelineStages& stages = {});
   ~VioPipeline();
 
   // Processes one frame; `imu` holds every IMU sample received so far (at
   // least those from before the previous frame to this one), in time order.
   // `right` may be empty on frames that are not keyframes and in mono mode.
-  void process(std::int64_t t_ns, const cv::Mat& left, const cv::Mat& right, std::span<const ife::ImuSample> imu);
+  void process(std::int64_t t_ns, const cv::Mat& left, const cv::Mat& right, std::span<const ImuSample> imu);
 
   // Moves the results out (active landmarks added to the map, the window's
   // states to the smoothed trajectory).
@@ -129,35 +117,29 @@ class VioPipeline {
   const vfe::VisionFrontEnd& frontend() const { return *vfe_; }
 
  private:
-  struct PendingKeyframe;
   std::vector<be::FeatureObservation> features_for_backend(const vfe::FrameOutput& out) const;
-  bool try_initialize(const vfe::FrameOutput& out, std::span<const ife::ImuSample> imu);
-  bool initialize_from_rest(const vfe::FrameOutput& out, std::span<const ife::ImuSample> imu);
-  bool initialize_from_motion();
+  bool try_initialize(const vfe::FrameOutput& out, std::span<const ImuSample> imu);
   void start(std::int64_t t_ns, const be::KeyframeState& x, const be::Mat15& prior,
              const std::vector<be::FeatureObservation>& features);
   void message(const std::string& m);
-  eval::Pose to_pose(std::int64_t t_ns, const Eigen::Matrix3d& R_w_b, const Eigen::Vector3d& p_w_b) const;
+  Pose to_pose(std::int64_t t_ns, const Eigen::Matrix3d& R_w_b, const Eigen::Vector3d& p_w_b) const;
 
   VioConfig config_;
   ife::ImuParams imu_params_;
   PinholeRadtan left_, right_;
-  Eigen::Isometry3d T_B_imu_;  // IMU in the dataset's body frame
+  Eigen::Isometry3d T_B_imu_;  // IMU in the calibration's body frame
   std::unique_ptr<vfe::VisionFrontEnd> vfe_;
   std::unique_ptr<be::BackEnd> backend_;
   be::VisionCamera be_camera_;
   std::unique_ptr<ife::PreintegrationStage> ife_;  // the IMU since the last keyframe
+  Initializer initializer_;
   bool have_prev_ = false;
   std::int64_t prev_t_ns_ = 0;
   std::int64_t first_t_ns_ = 0;
-  std::vector<PendingKeyframe> pending_;  // keyframes collected for the initialization from motion
+  std::vector<MotionKeyframe> pending_;   // keyframes collected for the initialization from motion
   std::uint64_t smoothed_next_ = 0;       // next keyframe id to record as smoothed
   bool waiting_reported_ = false;
   VioResult result_;
 };
-
-// Runs the pipeline over a whole sequence (images read as they are needed).
-VioResult run_vio(const dataset::Sequence& sequence, const VioConfig& config,
-                  const ProgressCallback& progress = {}, const PipelineStages& stages = {});
 
 }  // namespace navion::golden::vio

@@ -10,6 +10,7 @@
 
 #include "navion/dataset/reader.h"
 #include "navion/golden/vio/pipeline.h"
+#include "navion/run/run_vio.h"
 #include "navion/synth/generator.h"
 
 namespace {
@@ -39,7 +40,7 @@ void BM_GoldenVio(benchmark::State& state) {
   golden::vio::VioConfig cfg;
   cfg.vfe.keyframe.stereo = stereo;
   golden::vio::VioResult r;
-  for (auto _ : state) r = golden::vio::run_vio(seq, cfg);
+  for (auto _ : state) r = run::run_vio(seq, cfg);
   const auto& t = r.times;
   const double kf = static_cast<double>(std::max<std::size_t>(r.be_keyframes, 1));
   state.SetLabel(preset + (stereo ? " stereo" : " mono"));

@@ -1,13 +1,13 @@
-#include "navion/golden/vio/output.h"
+#include "navion/run/outputs.h"
 
 #include <fstream>
 #include <stdexcept>
 
 #include "navion/eval/trajectory.h"
 
-namespace navion::golden::vio {
+namespace navion::run {
 
-void write_ply(const std::filesystem::path& file, const std::vector<be::MapPoint>& points) {
+void write_ply(const std::filesystem::path& file, const std::vector<golden::be::MapPoint>& points) {
   std::ofstream os(file);
   if (!os) throw std::runtime_error(file.string() + ": cannot open for writing");
   os << "ply\nformat ascii 1.0\ncomment navion golden VIO sparse map (world frame, metres)\n"
@@ -19,7 +19,7 @@ void write_ply(const std::filesystem::path& file, const std::vector<be::MapPoint
   if (!os) throw std::runtime_error(file.string() + ": write failed");
 }
 
-void write_outputs(const std::filesystem::path& dir, const VioResult& result) {
+void write_outputs(const std::filesystem::path& dir, const golden::vio::VioResult& result) {
   std::filesystem::create_directories(dir);
   eval::write_tum(dir / "keyframes.tum", result.keyframes);
   eval::write_tum(dir / "smoothed_keyframes.tum", result.smoothed_keyframes);
@@ -27,4 +27,4 @@ void write_outputs(const std::filesystem::path& dir, const VioResult& result) {
   write_ply(dir / "map.ply", result.map);
 }
 
-}  // namespace navion::golden::vio
+}  // namespace navion::run

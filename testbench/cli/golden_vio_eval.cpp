@@ -12,8 +12,9 @@
 
 #include "navion/dataset/reader.h"
 #include "navion/eval/metrics.h"
-#include "navion/golden/vio/output.h"
 #include "navion/golden/vio/pipeline.h"
+#include "navion/run/outputs.h"
+#include "navion/run/run_vio.h"
 
 int main(int argc, char** argv) {
   using namespace navion;
@@ -36,16 +37,16 @@ int main(int argc, char** argv) {
     golden::vio::VioConfig cfg = config_file.empty() ? golden::vio::VioConfig{} : golden::vio::load_vio_config(config_file);
     if (mono) cfg.vfe.keyframe.stereo = false;
     const dataset::Sequence seq = dataset::read_sequence(dataset);
-    const golden::vio::VioResult r = golden::vio::run_vio(seq, cfg, [](const golden::vio::Progress& p) {
+    const golden::vio::VioResult r = run::run_vio(seq, cfg, [](const run::Progress& p) {
       std::fprintf(stderr, "\r%zu/%zu frames, %zu keyframes, %.1f fps", p.frames_done, p.frames_total, p.keyframes, p.fps);
     });
     std::fprintf(stderr, "\n");
     for (const auto& m : r.messages) std::cerr << "  " << m << '\n';
-    if (!out_dir.empty()) golden::vio::write_outputs(out_dir, r);
-    const eval::Trajectory gt = eval::from_ground_truth(seq.ground_truth);
+    if (!out_dir.empty()) run::write_outputs(out_dir, r);
+    const Trajectory gt = eval::from_ground_truth(seq.ground_truth);
     eval::EvalOptions eo;
     eo.alignment = mono ? eval::Alignment::kSim3 : eval::Alignment::kSE3;
-    const auto report = [&](const char* name, const eval::Trajectory& t) {
+    const auto report = [&](const char* name, const Trajectory& t) {
       if (t.size() < 3) {
         std::printf("%s: %zu poses\n", name, t.size());
         return;

@@ -21,22 +21,6 @@ using navion::golden::PinholeRadtan;
 
 namespace {
 
-PinholeRadtan camera_of(const navion::dataset::CameraCalibration& c) {
-  PinholeRadtan cam;
-  cam.width = c.width;
-  cam.height = c.height;
-  cam.fu = c.intrinsics[0];
-  cam.fv = c.intrinsics[1];
-  cam.cu = c.intrinsics[2];
-  cam.cv = c.intrinsics[3];
-  cam.k1 = c.distortion[0];
-  cam.k2 = c.distortion[1];
-  cam.p1 = c.distortion[2];
-  cam.p2 = c.distortion[3];
-  cam.T_b_c.matrix() = c.T_B_S;
-  return cam;
-}
-
 // Depth at a pixel from the renderer's depth map, or 0 where the 5x5
 // neighbourhood spans a depth edge (the landmark would be ambiguous).
 double depth_at(const std::vector<float>& depth, int width, int height, cv::Point2f p) {
@@ -64,8 +48,8 @@ SequenceRun run_sequence(const std::string& preset, double duration_s) {
   opt.duration_s = duration_s;
   opt.seed = 3;
   navion::synth::Generator gen(opt);
-  const PinholeRadtan cam0 = camera_of(gen.calibration().cameras[0]);
-  const PinholeRadtan cam1 = camera_of(gen.calibration().cameras[1]);
+  const PinholeRadtan cam0 = navion::golden::pinhole_radtan(gen.calibration().cameras[0]);
+  const PinholeRadtan cam1 = navion::golden::pinhole_radtan(gen.calibration().cameras[1]);
   const Eigen::Matrix3d R_c_b = cam0.T_b_c.rotation().transpose();
   VisionFrontEnd fe(VfeParams{}, cam0, cam1);
 

@@ -12,8 +12,9 @@
 
 #include "navion/dataset/reader.h"
 #include "navion/eval/metrics.h"
-#include "navion/golden/vio/output.h"
 #include "navion/golden/vio/pipeline.h"
+#include "navion/run/outputs.h"
+#include "navion/run/run_vio.h"
 #include "navion/synth/generator.h"
 
 namespace {
@@ -49,7 +50,7 @@ TEST_F(VioE2e, StereoErrorIsBounded) {
   ASSERT_FALSE(seq.ground_truth.empty());
   std::size_t callbacks = 0;
   const golden::vio::VioResult r =
-      golden::vio::run_vio(seq, golden::vio::VioConfig{}, [&](const golden::vio::Progress&) { ++callbacks; });
+      run::run_vio(seq, golden::vio::VioConfig{}, [&](const run::Progress&) { ++callbacks; });
   for (const auto& m : r.messages) std::printf("  %s\n", m.c_str());
   EXPECT_EQ(r.frames, seq.frames.size());
   EXPECT_GT(callbacks, 0u);
@@ -58,7 +59,7 @@ TEST_F(VioE2e, StereoErrorIsBounded) {
   EXPECT_GE(r.tracking.size(), seq.frames.size() * 9 / 10) << "tracking-rate poses after initialization";
   EXPECT_GT(r.map.size(), 100u);
 
-  const eval::Trajectory gt = eval::from_ground_truth(seq.ground_truth);
+  const Trajectory gt = eval::from_ground_truth(seq.ground_truth);
   const eval::Metrics kf = eval::evaluate(r.keyframes, gt);
   const eval::Metrics tr = eval::evaluate(r.tracking, gt);
   const eval::Metrics sm = eval::evaluate(r.smoothed_keyframes, gt);
@@ -76,7 +77,7 @@ TEST_F(VioE2e, StereoErrorIsBounded) {
 
   // The output files are written and read back.
   const auto out = dir_ / "out";
-  golden::vio::write_outputs(out, r);
+  run::write_outputs(out, r);
   EXPECT_EQ(eval::read_trajectory(out / "keyframes.tum").size(), r.keyframes.size());
   EXPECT_TRUE(std::filesystem::file_size(out / "map.ply") > 100);
 }
@@ -85,10 +86,10 @@ TEST_F(VioE2e, MonoErrorIsBounded) {
   const dataset::Sequence seq = dataset::read_sequence(dir_);
   golden::vio::VioConfig cfg;
   cfg.vfe.keyframe.stereo = false;
-  const golden::vio::VioResult r = golden::vio::run_vio(seq, cfg);
+  const golden::vio::VioResult r = run::run_vio(seq, cfg);
   for (const auto& m : r.messages) std::printf("  %s\n", m.c_str());
   EXPECT_EQ(r.resets, 0u);
-  const eval::Trajectory gt = eval::from_ground_truth(seq.ground_truth);
+  const Trajectory gt = eval::from_ground_truth(seq.ground_truth);
   eval::EvalOptions eo;
   eo.alignment = eval::Alignment::kSim3;
   const eval::Metrics kf = eval::evaluate(r.keyframes, gt, eo);
@@ -102,7 +103,7 @@ TEST_F(VioE2e, InitializationFromMotion) {
   const dataset::Sequence seq = dataset::read_sequence(dir_);
   golden::vio::VioConfig cfg;
   cfg.vio.init = "motion";
-  const golden::vio::VioResult r = golden::vio::run_vio(seq, cfg);
+  const golden::vio::VioResult r = run::run_vio(seq, cfg);
   for (const auto& m : r.messages) std::printf("  %s\n", m.c_str());
   EXPECT_EQ(r.init_mode, "motion");
   EXPECT_EQ(r.resets, 0u);
@@ -118,14 +119,12 @@ TEST_F(VioE2e, VisionLossIsBridgedByTheImu) {
   const dataset::Sequence seq = dataset::read_sequence(dir_);
   golden::vio::VioConfig cfg;
   golden::vio::VioPipeline vio(cfg, seq.calibration);
-  std::vector<navion::golden::ife::ImuSample> imu;
-  for (const auto& s : seq.imu) imu.push_back({s.timestamp_ns, s.gyro, s.accel});
   const std::int64_t t0 = seq.frames.front().timestamp_ns;
   const cv::Mat flat(seq.calibration.cameras[0].height, seq.calibration.cameras[0].width, CV_8UC1, cv::Scalar(128));
   for (std::size_t i = 0; i < seq.frames.size(); ++i) {
     const double t = (seq.frames[i].timestamp_ns - t0) * 1e-9;
     const bool blind = t >= 6.0 && t < 8.0;
-    vio.process(seq.frames[i].timestamp_ns, blind ? flat : seq.left(i), blind ? flat : seq.right(i), imu);
+    vio.process(seq.frames[i].timestamp_ns, blind ? flat : seq.left(i), blind ? flat : seq.right(i), seq.imu);
   }
   const golden::vio::VioResult r = vio.finish();
   std::size_t imu_only = 0;

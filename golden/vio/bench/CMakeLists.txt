@@ -1,1 +1,0 @@
-navion_add_benchmark(NAME golden_vio_bench SOURCES vio_bench.cpp LIBS navion_golden_vio navion_synth)

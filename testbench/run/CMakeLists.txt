@@ -1,0 +1,7 @@
+# The golden VIO over a dataset sequence and the files a run writes (the
+# `navion run` command, the VIO e2e tests, golden_vio_eval, the VIO bench).
+add_library(navion_run
+  run_vio.cpp
+  outputs.cpp)
+target_include_directories(navion_run PUBLIC ${NAVION_TESTBENCH_INCLUDE})
+target_link_libraries(navion_run PUBLIC navion_golden_vio navion_dataset PRIVATE navion_eval)
