@@ -154,7 +154,7 @@ TEST(DatasetReader, ImuPastImagesAndLateGroundTruth) {
   f.write(dir.path());
   const Sequence s = read_sequence(dir.path());
   EXPECT_EQ(s.imu.size(), f.imu.size());
-  EXPECT_GT(s.imu.back().timestamp_ns, s.frames.back().timestamp_ns + 1000000000);
+  EXPECT_GT(s.imu.back().t_ns, s.frames.back().timestamp_ns + 1000000000);
   ASSERT_EQ(s.ground_truth.size(), f.gt.size());
   EXPECT_EQ(s.ground_truth.front().timestamp_ns, kT0 + 25 * kImuNs);
   ASSERT_EQ(s.warnings.size(), 1u);

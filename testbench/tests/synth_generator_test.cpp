@@ -24,7 +24,7 @@ TEST(SynthGenerator, WritesAReadableEurocFolder) {
   ASSERT_EQ(s.frames.size(), 30u);
   EXPECT_EQ(s.frames[1].timestamp_ns - s.frames[0].timestamp_ns, 50000000);
   EXPECT_EQ(s.imu[1].t_ns - s.imu[0].t_ns, 5000000);
-  EXPECT_EQ(s.imu.front().timestamp_ns, s.frames.front().timestamp_ns);
+  EXPECT_EQ(s.imu.front().t_ns, s.frames.front().timestamp_ns);
   EXPECT_EQ(s.ground_truth.size(), s.imu.size());
   EXPECT_EQ(s.calibration, euroc_calibration());
   const cv::Mat img = s.left(29);

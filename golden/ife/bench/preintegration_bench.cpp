@@ -11,6 +11,7 @@
 namespace {
 
 using namespace navion::golden::ife;
+using navion::ImuSample;
 
 std::vector<ImuSample> samples(int n) {
   std::vector<ImuSample> s(n);

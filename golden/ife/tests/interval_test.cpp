@@ -13,6 +13,7 @@
 namespace {
 
 using namespace navion::golden::ife;
+using navion::ImuSample;
 namespace so3 = navion::golden::so3;
 
 constexpr std::int64_t kMs = 1000000;

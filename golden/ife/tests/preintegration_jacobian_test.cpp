@@ -17,6 +17,7 @@
 namespace {
 
 using namespace navion::golden::ife;
+using navion::ImuSample;
 namespace so3 = navion::golden::so3;
 using test::Trajectory;
 
