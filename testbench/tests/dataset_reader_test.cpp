@@ -45,13 +45,13 @@ struct Fixture {
     const int n_imu = frames * imu_per_frame + extra_imu;
     for (int k = 0; k < n_imu; ++k) {
       ImuSample s;
-      s.timestamp_ns = kT0 + k * kImuNs;
+      s.t_ns = kT0 + k * kImuNs;
       s.gyro = Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
       s.accel = Eigen::Vector3d(rng.normal(), rng.normal(), 9.81 + rng.normal());
       imu.push_back(s);
       if (k >= gt_offset && k < frames * imu_per_frame) {
         GroundTruthState g;
-        g.timestamp_ns = s.timestamp_ns;
+        g.timestamp_ns = s.t_ns;
         g.p_w_b = Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
         g.q_w_b = Eigen::Quaterniond(Eigen::Vector4d(rng.normal(), rng.normal(), rng.normal(), rng.normal()).normalized());
         g.v_w_b = Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
@@ -154,7 +154,7 @@ TEST(DatasetReader, ImuPastImagesAndLateGroundTruth) {
   f.write(dir.path());
   const Sequence s = read_sequence(dir.path());
   EXPECT_EQ(s.imu.size(), f.imu.size());
-  EXPECT_GT(s.imu.back().timestamp_ns, s.frames.back().timestamp_ns + 1000000000);
+  EXPECT_GT(s.imu.back().t_ns, s.frames.back().timestamp_ns + 1000000000);
   ASSERT_EQ(s.ground_truth.size(), f.gt.size());
   EXPECT_EQ(s.ground_truth.front().timestamp_ns, kT0 + 25 * kImuNs);
   ASSERT_EQ(s.warnings.size(), 1u);
