@@ -9,3 +9,12 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   # fault of the source.
   add_compile_options(-Wno-pass-failed)
 endif()
+
+# A warning fails the build. Third-party code is not affected: Verilator's
+# runtime (navion_verilated, navion_verilated_fst) is compiled with -w, which
+# silences every warning before -Werror could promote it, and the Verilated
+# models are compiled by Verilator's own makefile with its own flags.
+option(NAVION_WERROR "Treat compiler warnings in the project's own code as errors" ON)
+if(NAVION_WERROR)
+  add_compile_options(-Werror)
+endif()

@@ -1,5 +1,5 @@
 #include "nested_loops.h"
-
+#pragma GCC diagnostic ignored "-Wunused-label"  // rows:, cols: name the loops in reports
 void nested_loops(const int16_t a[6][6], const int16_t b[6][6], int32_t c[6][6]) {
 rows:
   for (int i = 0; i < 6; ++i) {
