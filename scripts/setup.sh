@@ -7,7 +7,7 @@ set -euo pipefail
 PACKAGES=(
   # build
   cmake ninja-build ccache pkg-config g++ clang-16 libclang-16-dev llvm-16-dev
-  libclang-rt-16-dev clang-format-16
+  libclang-rt-16-dev clang-format-16 clang-tidy-16
   # hardware flow
   verilator yosys iverilog qflow-tech-osu018
   # libraries
