@@ -20,8 +20,8 @@ YAML::Node load_yaml_file(const std::string& path) {
   }
 }
 
-YamlReader::YamlReader(YAML::Node node, std::string file, std::string path)
-    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+YamlReader::YamlReader(const YAML::Node& node, std::string file, std::string path)
+    : node_(node), file_(std::move(file)), path_(std::move(path)) {}
 
 std::string YamlReader::where(const std::string& name) const {
   return path_.empty() ? name : path_ + "." + name;

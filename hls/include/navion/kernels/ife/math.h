@@ -34,13 +34,13 @@ inline constexpr double kPio2Lo = 6.07710050650619224932e-11;
 
 NAVION_INLINE double ksqrt(double x) { return __builtin_sqrt(x); }
 
-// Any NaN as the default NaN (0xFFF8000000000000, what an invalid binary64
-// operation returns): which operand's NaN a sum or product of two NaNs
-// returns follows the operand order, and a native compiler may commute the
-// operands of an unrolled chain; past this point both builds carry the same
-// bits.
+// Any NaN as the default NaN (0xFFF8000000000000, what an invalid binary64 operation returns):
+// which operand's NaN a sum or product of two NaNs returns follows the operand order, and a
+// native compiler may commute the operands of an unrolled chain; past this point both builds
+// carry the same bits.
 template <class T>
 NAVION_INLINE T kcanon(T x) {
+  // NOLINTNEXTLINE(misc-redundant-expression): x == x is false for NaN only
   return x == x ? x : T(__builtin_bit_cast(double, 0xFFF8000000000000ull));
 }
 

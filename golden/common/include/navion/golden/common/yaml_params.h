@@ -41,7 +41,7 @@ class YamlReader {
  public:
   // `node` is the map, `file` the file it came from, `path` the dotted prefix
   // of its fields in error messages ("ft" gives "ft.levels").
-  YamlReader(YAML::Node node, std::string file, std::string path);
+  YamlReader(const YAML::Node& node, std::string file, std::string path);
 
   template <class T>
   void operator()(const char* name, T& value) {
@@ -70,7 +70,7 @@ class YamlReader {
                   std::is_arithmetic_v<T>) {
       if (!field.IsScalar()) fail(field, name, "expected a scalar");
       if constexpr (std::is_same_v<T, bool>) {
-        const std::string s = field.Scalar();
+        const std::string& s = field.Scalar();
         if (s == "true" || s == "True" || s == "TRUE" || s == "1") {
           value = true;
         } else if (s == "false" || s == "False" || s == "FALSE" || s == "0") {
@@ -98,7 +98,7 @@ class YamlReader {
 
   template <class T>
   T parse_number(const YAML::Node& field, const char* name) const {
-    const std::string s = field.Scalar();
+    const std::string& s = field.Scalar();
     std::istringstream in(s);
     if constexpr (std::is_integral_v<T>) {
       long long v = 0;
