@@ -110,7 +110,7 @@ class fixed {
       f_.set_bit(k_, b);
       return *this;
     }
-    constexpr bit_ref& operator=(const bit_ref& o) { return *this = static_cast<bool>(o); }
+    constexpr bit_ref& operator=(const bit_ref& o) { *this = static_cast<bool>(o); return *this; }
 
    private:
     fixed& f_;
