@@ -7,8 +7,8 @@
 # Path prefixes (relative to the repository root, e.g. rtl_gen/src golden)
 # restrict the run to the translation units below them.
 # Checked: every file of compile_commands.json inside the repository and
-# outside build directories; skipped: Verilator's runtime, the Verilated
-# models and the generated *_rtl.cpp wrappers (all under build/ or /usr).
+# outside build directories; so Verilator's runtime (/usr), the Verilated
+# models and rtl_gen's generated <kernel>_rtl.cpp wrappers (build/) are not.
 # A file compiled several times (tops built at two sizes) is checked once,
 # with its first command. Prints one line per finding, path:line:col:
 # [check] message, then a summary; exits 1 on any finding, 2 on a usage or
@@ -45,8 +45,8 @@ for entry in json.load(open(db)):
     rel = os.path.relpath(path, root)
     if rel.startswith("..") or path.startswith(build + os.sep):
         continue  # outside the repository (Verilator's runtime) or generated
-    if "build" in rel.split(os.sep)[:-1] or rel.endswith("_rtl.cpp"):
-        continue  # another build directory inside the tree; rtl_gen wrappers
+    if "build" in rel.split(os.sep)[:-1]:
+        continue  # another build directory inside the tree
     if prefixes and not any(rel.startswith(p) for p in prefixes):
         continue
     if rel not in seen:
@@ -74,17 +74,18 @@ elapsed=$(($(date +%s) - start))
 # Findings: "file:line:col: warning|error: message [check]", deduplicated
 # (a header's finding is reported by every translation unit including it).
 cat "$work"/out/*.log |
-  sed -nE 's#^(/[^:]+|[^/][^:]*):([0-9]+):([0-9]+): (warning|error): (.*) \[([^]]+)\]$#\1\t\2\t\3\t\6\t\5#p' |
+  sed -nE 's#^(/[^:]+|[^/][^:]*):([0-9]+):([0-9]+): (warning|error): (.*) \[([^],]+)(,-warnings-as-errors)?\]$#\1\t\2\t\3\t\6\t\5#p' |
   while IFS=$'\t' read -r file line col check msg; do
     file=$(realpath -m --relative-to="$root" "$file")
     printf '%s:%s:%s: [%s] %s\n' "$file" "$line" "$col" "$check" "$msg"
-  done | sort -u -t: -k1,1 -k2,2n -k3,3n >"$work/findings"
+  done | sort -t: -k1,1 -k2,2n -k3,3n | uniq >"$work/findings"
 
 # Translation units clang-tidy could not process (e.g. a missing generated
 # header reported without a check name, or a crash).
 failed=0
 for rc in "$work"/out/*.rc; do
-  if [ "$(cat "$rc")" -ne 0 ] && ! grep -qE '\[[^]]+\]$' "${rc%.rc}.log"; then
+  if [ "$(cat "$rc")" -ne 0 ] &&
+    ! grep -qE '^[^ ]+:[0-9]+:[0-9]+: (warning|error): .* \[[^]]+\]$' "${rc%.rc}.log"; then
     name=$(basename "${rc%.rc}" | tr % /)
     echo "tidy.sh: clang-tidy failed on $name:"
     sed 's/^/  /' "${rc%.rc}.log" | head -20
