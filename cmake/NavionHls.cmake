@@ -41,7 +41,10 @@ function(_navion_verilated_runtime)
     ${_NAVION_HLS_ROOT}/rtl_gen/runtime/navion/rtl_runtime.cpp ${_NAVION_HLS_ROOT}/rtl_gen/runtime/navion/qor_record.cpp)
   target_include_directories(navion_verilated SYSTEM PUBLIC ${root} ${root}/vltstd)
   target_include_directories(navion_verilated PUBLIC ${_NAVION_HLS_ROOT}/rtl_gen/runtime)
-  target_compile_options(navion_verilated PRIVATE -O2 -w)
+  # -w for Verilator's runtime only: the project's two files keep the
+  # project's warnings (and NAVION_WERROR).
+  set_source_files_properties(${root}/verilated.cpp ${root}/verilated_threads.cpp PROPERTIES COMPILE_OPTIONS -w)
+  target_compile_options(navion_verilated PRIVATE -O2)
   target_compile_definitions(navion_verilated PUBLIC VM_COVERAGE=0 VM_SC=0)
   find_package(Threads REQUIRED)
   target_link_libraries(navion_verilated PUBLIC Threads::Threads)
