@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Runs clang-tidy-16 (checks in .clang-tidy) over the project's own
 # translation units of a configured and built build directory.
-#   scripts/tidy.sh [build-dir] [path-prefix...]
+#   scripts/tidy.sh [build-dir] [path...]
 # build-dir defaults to build/clang; it must hold compile_commands.json and
 # be built (the cosim tests include the generated <kernel>_rtl.h headers).
-# Path prefixes (relative to the repository root, e.g. rtl_gen/src golden)
-# restrict the run to the translation units below them.
+# Paths (folders or files relative to the repository root, e.g. rtl_gen/src
+# golden) restrict the run to the translation units in or below them.
 # Checked: every file of compile_commands.json inside the repository and
 # outside build directories; so Verilator's runtime (/usr), the Verilated
 # models and rtl_gen's generated <kernel>_rtl.cpp wrappers (build/) are not.
@@ -38,7 +38,7 @@ trap 'rm -rf "$work"' EXIT
 python3 - "$db" "$root" "$build_abs" "$@" >"$work/files" <<'EOF'
 import json, os, sys
 db, root, build = sys.argv[1], sys.argv[2], sys.argv[3]
-prefixes = [p.rstrip("/") + "/" for p in sys.argv[4:]]
+paths = [p.rstrip("/") for p in sys.argv[4:]]
 seen = set()
 for entry in json.load(open(db)):
     path = os.path.normpath(os.path.join(entry["directory"], entry["file"]))
@@ -47,7 +47,7 @@ for entry in json.load(open(db)):
         continue  # outside the repository (Verilator's runtime) or generated
     if "build" in rel.split(os.sep)[:-1]:
         continue  # another build directory inside the tree
-    if prefixes and not any(rel.startswith(p) for p in prefixes):
+    if paths and not any(rel == p or rel.startswith(p + "/") for p in paths):
         continue
     if rel not in seen:
         seen.add(rel)
