@@ -93,7 +93,7 @@ double Smoother::linearize(BlockSystem& H, bool only_oldest) {
     if (only_oldest && k > 0) break;
     Mat15x30 J;
     const Vec15 r = imu_[static_cast<std::size_t>(k)].linearize(states_[static_cast<std::size_t>(k)],
-                                                                 states_[static_cast<std::size_t>(k + 1)], J);
+                                                                 states_[static_cast<std::size_t>(k) + 1], J);
     const Mat15& S = imu_[static_cast<std::size_t>(k)].sqrt_information();
     const Mat15x30 Jw = S * J;
     const Vec15 rw = S * r;
