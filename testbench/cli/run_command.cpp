@@ -43,7 +43,7 @@ fs::path cached_synthetic(const RunArgs& a) {
   char name[128];
   std::snprintf(name, sizeof name, "synth-%s-%gs-seed%llu", a.preset.c_str(), a.duration_s,
                 static_cast<unsigned long long>(a.seed));
-  const fs::path dir = fs::path(a.cache) / name;
+  fs::path dir = fs::path(a.cache) / name;
   if (fs::exists(dir / ".complete")) return dir;
   fs::remove_all(dir);
   navion::synth::GeneratorOptions go;

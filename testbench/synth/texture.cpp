@@ -23,7 +23,8 @@ class SmoothNoise {
     auto g = [&](int i, int j) {
       i = ((i % cells_) + cells_) % cells_;
       j = ((j % cells_) + cells_) % cells_;
-      return v_[static_cast<std::size_t>(j * cells_ + i)];
+      const auto n = static_cast<std::size_t>(cells_);
+      return v_[static_cast<std::size_t>(j) * n + static_cast<std::size_t>(i)];
     };
     const double a = g(x0, y0) + fx * (g(x0 + 1, y0) - g(x0, y0));
     const double b = g(x0, y0 + 1) + fx * (g(x0 + 1, y0 + 1) - g(x0, y0 + 1));
@@ -61,7 +62,8 @@ void draw_disc(std::vector<float>& img, int size, double cx, double cy, double r
       const double d = std::hypot(x + 0.5 - cx, y + 0.5 - cy);
       const double cov = std::clamp(r - d + 0.5, 0.0, 1.0);
       if (cov <= 0) continue;
-      float& p = img[static_cast<std::size_t>((y & mask) * size + (x & mask))];
+      float& p = img[static_cast<std::size_t>(y & mask) * static_cast<std::size_t>(size) +
+                     static_cast<std::size_t>(x & mask)];
       p += static_cast<float>(cov) * alpha * (value - p);
     }
   }

@@ -52,7 +52,7 @@ class Texture {
 
   // Texel (x, y) of level l, 0 <= x, y < size >> l.
   std::uint8_t texel(int l, int x, int y) const {
-    const auto row = static_cast<std::size_t>((size_ >> l) + 1);  // texels per row of level l
+    const auto row = static_cast<std::size_t>(size_ >> l) + 1;  // texels per row of level l
     return levels_[static_cast<std::size_t>(l)]
                   [static_cast<std::size_t>(y) * row + static_cast<std::size_t>(x)];
   }
