@@ -4,7 +4,9 @@
 #   2. g++ build of the fixed-point type library alone; its unit tests;
 #   3. clang-16 build under AddressSanitizer + UndefinedBehaviorSanitizer;
 #      the unit tests.
-# Benchmarks (label bench) are built but not run here: scripts/bench.sh.
+# Every build compiles with -Werror (NAVION_WERROR, cmake/NavionWarnings.cmake),
+# and the tree must follow .clang-format (scripts/format.sh --check).
+# Benchmarks (label bench) are built but not run here: ctest -L bench.
 # Exits non-zero if any build or test fails; ends with one summary line.
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -56,10 +58,14 @@ run_suite "asan+ubsan" build/asan 'unit' \
   -DNAVION_BUILD_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
 echo
-echo "=== house style (advisory): scripts/format.sh --check"
-bash scripts/format.sh --check | tail -1 || true
-unformatted=$(bash scripts/format.sh --check 2>/dev/null | grep -c '^needs formatting' || true)
-summary+=("format: $unformatted files differ from .clang-format (scripts/format.sh rewrites them)")
+echo "=== house style: scripts/format.sh --check"
+if bash scripts/format.sh --check >build/format.log 2>&1; then
+  summary+=("format: $(tail -1 build/format.log)")
+else
+  status=1
+  grep '^needs formatting' build/format.log | head -20
+  summary+=("format: $(grep -c '^needs formatting' build/format.log) files differ from .clang-format (scripts/format.sh rewrites them)")
+fi
 
 echo
 echo "=== summary"
