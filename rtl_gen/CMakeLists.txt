@@ -35,6 +35,7 @@ set(RTL_GEN_STAGES
   wrapper_emitter
   kernel_compiler
   qor_report
+  pass_registry
 )
 set(RTL_GEN_CORE_SOURCES)
 foreach(stage ${RTL_GEN_STAGES})

@@ -7,84 +7,27 @@
 #include <llvm/ADT/SmallString.h>
 #include <llvm/IR/LLVMContext.h>
 #include <llvm/IR/Module.h>
-#include <llvm/IR/Verifier.h>
 #include <llvm/Support/FileSystem.h>
 #include <llvm/Support/raw_ostream.h>
 
-#include "array_partition.h"
 #include "diagnostics.h"
-#include "fp_lowering.h"
-#include "div_by_constant.h"
-#include "dead_bit_uses.h"
-#include "legality.h"
-#include "loop_flatten.h"
-#include "memory_sharing.h"
-#include "mul_by_constant.h"
-#include "pass_pipeline.h"
+#include "pass_registry.h"
 
 namespace rtlgen {
 
 std::string libraryDir() { return NAVION_RTL_LIB_DIR; }
 
-KernelResult compileModule(llvm::Module& module, const KernelOptions& options) {
-  KernelResult r;
-  encodePartitionMarkers(module);
-  encodeFlattenMarkers(module);
-  llvm::Function* top = prepareForInlining(module, options.top);
-  runPipeline(module, kPassPipeline);
-  if (partitionArrays(*top) > 0) runPipeline(module, "function(sroa,instcombine,simplifycfg<no-switch-to-lookup>,adce)");
-  if (const char* dump = std::getenv("RTL_GEN_DUMP_IR")) {
-    std::error_code ec;
-    llvm::raw_fd_ostream os(dump, ec);
-    if (!ec) top->print(os);
-  }
-  checkSynthesizable(*top);
-  lowerFloatingPoint(*top);
-  r.memories = lowerMemories(*top);
-  markDualPorts(r.memories, options.dualPorts, options.top);
-  runPipeline(module, kCleanupPipeline);
-  // instcombine may move the bitcasts of double parameters and return values
-  // through phis and selects (a phi of doubles again): lower what it made.
-  lowerFloatingPoint(*top);
-  lowerDivisionsByPowersOfTwo(*top);
-  if (options.lowerConstantMultiplies) lowerMultipliesByConstants(*top);
-  r.flattened = flattenLoops(*top);
-  for (const FlattenNote& n : r.flattened) llvm::errs() << flattenNoteText(n) << "\n";
-  bypassDeadBitUses(*top);
-  if (options.shareMemories) shareLocalMemories(*top, r.memories);
-  std::string verifyErrors;
-  llvm::raw_string_ostream vs(verifyErrors);
-  if (llvm::verifyFunction(*top, &vs)) {
-    throw CompileError(locationOf(top) + ": error: internal: the lowered IR of " + options.top + " is invalid: " + vs.str());
-  }
-  {
-    llvm::raw_string_ostream os(r.optimizedIr);
-    top->print(os);
-  }
-  r.cdfg = buildCdfg(*top);
-  r.schedule = scheduleCdfg(r.cdfg, options.delay);
-  r.schedule.loops = pipelineLoops(r.cdfg, r.memories, options.delay, r.schedule);
-  for (const LoopPipeline& loop : r.schedule.loops) llvm::errs() << loopNote(loop) << "\n";
-  r.qor = analyzeQor(r.cdfg, r.schedule);
-  EmitOptions eo;
-  eo.shareUnits = options.shareUnits;
-  eo.shareRegisters = options.shareRegisters;
-  eo.moduleName = options.name;
-  std::string srcs;
-  for (const std::string& s : options.sources) {
-    std::string base = s.substr(s.find_last_of('/') + 1);
-    srcs += (srcs.empty() ? "" : ", ") + base;
-  }
-  eo.sourceDescription = (srcs.empty() ? std::string("IR") : srcs) + " (top " + options.top + ")";
-  r.verilog = emitVerilog(r.cdfg, r.schedule, r.memories, options.delay, eo);
-  r.signature = cppSignature(*top, options.sources);
-  r.wrapper = emitWrapper(r.signature, r.verilog.interface);
-  return r;
+KernelResult compileModule(llvm::Module& module, const KernelOptions& options, const PassRunOptions& run) {
+  CompileState state = initialState(module, options);
+  runPasses(state, options.passes.empty() ? defaultPipeline() : options.passes, run);
+  state.result.facts = state.facts;
+  return std::move(state.result);
 }
 
-KernelResult compileKernel(const FrontendOptions& frontend, const KernelOptions& options, llvm::LLVMContext& context) {
+KernelResult compileKernel(const FrontendOptions& frontend, const KernelOptions& options, llvm::LLVMContext& context,
+                           const PassRunOptions& run) {
   std::unique_ptr<llvm::Module> m = compileToIr(frontend, context);
-  return compileModule(*m, options);
+  return compileModule(*m, options, run);
 }
 
 namespace {

@@ -1,9 +1,10 @@
-// Kernel compiler: the whole rtl_gen flow for one kernel, stage by stage:
-//   frontend -> legality/inlining -> pass pipeline -> memory lowering ->
-//   CDFG -> schedule -> Verilog -> C++ wrapper.
+// Kernel compiler: the whole rtl_gen flow for one kernel: the front end,
+// then the pass list of pass_registry.h (IR passes, CDFG, schedule, Verilog,
+// C++ wrapper), then the output files.
 #pragma once
 
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,7 @@
 namespace llvm {
 class LLVMContext;
 class Module;
+class raw_ostream;
 }  // namespace llvm
 
 namespace rtlgen {
@@ -35,6 +37,13 @@ struct KernelOptions {
   bool shareMemories = true;   // local RAMs shared by arrays that are never live at once (memory_sharing.h)
   bool lowerConstantMultiplies = true;  // multiplies by constants -> shifts and adds (mul_by_constant.h)
   std::vector<std::string> dualPorts;   // memory ports (Verilog names) given a read and a write port
+  std::vector<std::string> passes;      // pass names to run (empty: the default pipeline, pass_registry.h)
+};
+
+// How the pass list runs (rtl_gen --print-after).
+struct PassRunOptions {
+  std::vector<std::string> printAfter;  // pass names, or "all": print what each produced
+  llvm::raw_ostream* out = nullptr;     // where it is printed (nullptr: stdout)
 };
 
 struct KernelResult {
@@ -47,14 +56,18 @@ struct KernelResult {
   std::string optimizedIr;  // the top function after all IR stages
   QorData qor;              // schedule, loop and operator figures for <name>.qor.json
   std::vector<FlattenNote> flattened;  // the nests marked NAVION_FLATTEN and what came of them
+  std::set<std::string> facts;         // what the passes run established (pass.h: kFact...)
 };
 
-// Compiles an already-parsed module (tests use inline IR or snippets).
-// Owns nothing: `module` is transformed in place.
-KernelResult compileModule(llvm::Module& module, const KernelOptions& options);
+// Compiles an already-parsed module (tests use IR files or snippets) with
+// options.passes, else the default pipeline. Owns nothing: `module` is
+// transformed in place. Throws PipelineError (pass_registry.h) for a pass
+// list that cannot run, CompileError for a kernel that cannot be compiled.
+KernelResult compileModule(llvm::Module& module, const KernelOptions& options, const PassRunOptions& run = {});
 
 // Compiles kernel sources with clang first.
-KernelResult compileKernel(const FrontendOptions& frontend, const KernelOptions& options, llvm::LLVMContext& context);
+KernelResult compileKernel(const FrontendOptions& frontend, const KernelOptions& options, llvm::LLVMContext& context,
+                           const PassRunOptions& run = {});
 
 // Writes <dir>/<name>.v, <name>.f (file list), <name>_rtl.h, <name>_rtl.cpp,
 // <name>.stats.json. Files whose contents are unchanged are not rewritten.

@@ -1,6 +1,8 @@
 // rtl_gen: compiles one C++ kernel into a Verilog module and a C++ wrapper.
 //   rtl_gen --name NAME --top FUNCTION --out DIR [--clock-ns NS] [-I DIR]...
-//           [--include-path=DIR:DIR...] [-D MACRO]... [--depfile FILE] [--emit-ir FILE] SOURCE...
+//           [--include-path=DIR:DIR...] [-D MACRO]... [--depfile FILE] [--emit-ir FILE]
+//           [--passes=P,P...] [--print-after=P|all]... SOURCE...
+//   rtl_gen --list-passes
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -10,9 +12,11 @@
 #include <vector>
 
 #include <llvm/IR/LLVMContext.h>
+#include <llvm/Support/raw_ostream.h>
 
 #include "diagnostics.h"
 #include "kernel_compiler.h"
+#include "pass_registry.h"
 
 namespace {
 
@@ -21,7 +25,8 @@ void usage() {
                "               [--depfile FILE] [--emit-ir FILE] [--no-share] [--no-share-registers]\n"
                "               [--no-share-memories] [--keep-const-mul]\n"
                "               [--fp64-units add=N,mul=N,div=N,sqrt=N] [--dual-port PORT[,PORT]...]\n"
-               "               [--fp64-copies N] SOURCE...\n"
+               "               [--fp64-copies N] [--passes=P,P...] [--print-after=P|all]... SOURCE...\n"
+               "       rtl_gen --list-passes\n"
                "  --no-share  one operator library unit per operation (no binding of operations to shared units)\n"
                "  --no-share-registers  every value its own register (by default values that are never live\n"
                "               at once share one: pipelined loops' shift registers across loops, the FSM's\n"
@@ -33,7 +38,12 @@ void usage() {
                "  --dual-port  the memory port PORT (its Verilog name, e.g. sys_h) gets a read port and a\n"
                "               separate write port (PORT_waddr/_we/_wdata), one read and one write per cycle\n"
                "  --fp64-copies  up to N copies (1-8) of a binary64 divider or square root of a pipelined loop,\n"
-               "               started in turn, so that the loop's II can go below the unit's latency\n";
+               "               started in turn, so that the loop's II can go below the unit's latency\n"
+               "  --passes  run these passes (names from --list-passes) instead of the default pipeline; the\n"
+               "               outputs are written when the list reaches the wrapper\n"
+               "  --print-after  print the IR after pass P (after a later pass: what it built, e.g. the CDFG's\n"
+               "               blocks, the schedule's states, the loops' II table); 'all': after every pass\n"
+               "  --list-passes  the registered passes, what each needs and gives, and the default pipeline\n";
 }
 
 }  // namespace
@@ -42,6 +52,7 @@ int main(int argc, char** argv) {
   rtlgen::FrontendOptions fe;
   rtlgen::KernelOptions ko;
   std::string outDir, irFile;
+  rtlgen::PassRunOptions run;
   std::vector<std::string> args(argv + 1, argv + argc);
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -100,7 +111,24 @@ int main(int argc, char** argv) {
       for (size_t at = 0, next; (next = list.find(',', at)) != std::string::npos; at = next + 1)
         if (next > at) ko.dualPorts.push_back(list.substr(at, next - at));
     }
-    else if (a == "--help" || a == "-h") {
+    else if (a.rfind("--passes=", 0) == 0) {
+      try {
+        ko.passes = rtlgen::parsePassList(a.substr(std::string("--passes=").size()));
+      } catch (const rtlgen::PipelineError& e) {
+        std::cerr << e.what() << "\n";
+        return 2;
+      }
+    } else if (a.rfind("--print-after=", 0) == 0) {
+      const std::string p = a.substr(std::string("--print-after=").size());
+      if (p != "all" && !rtlgen::findPass(p)) {
+        std::cerr << "rtl_gen: error: --print-after: unknown pass '" << p << "' (rtl_gen --list-passes names them)\n";
+        return 2;
+      }
+      run.printAfter.push_back(p);
+    } else if (a == "--list-passes") {
+      rtlgen::listPasses(llvm::outs());
+      return 0;
+    } else if (a == "--help" || a == "-h") {
       usage();
       return 0;
     } else if (!a.empty() && a[0] == '-') {
@@ -120,15 +148,23 @@ int main(int argc, char** argv) {
   try {
     llvm::LLVMContext context;
     const auto started = std::chrono::steady_clock::now();
-    rtlgen::KernelResult r = rtlgen::compileKernel(fe, ko, context);
+    rtlgen::KernelResult r = rtlgen::compileKernel(fe, ko, context, run);
+    if (!irFile.empty()) std::ofstream(irFile) << r.optimizedIr;
+    if (!r.facts.count(rtlgen::kFactWrapper) || !r.facts.count(rtlgen::kFactQor)) {
+      std::printf("rtl_gen: %s: %zu passes run; no outputs written (the list does not reach qor-analysis and wrapper)\n",
+                  ko.name.c_str(), ko.passes.size());
+      return 0;
+    }
     rtlgen::writeOutputs(r, ko, outDir);
     const std::chrono::duration<double> compileTime = std::chrono::steady_clock::now() - started;
     rtlgen::writeQorReport(r, ko, outDir, compileTime.count());
-    if (!irFile.empty()) std::ofstream(irFile) << r.optimizedIr;
     const rtlgen::ModuleStats& s = r.verilog.stats;
     std::printf("rtl_gen: %s: %d states, %llu register bits, %llu memory bits, %d multipliers, %d dividers\n",
                 ko.name.c_str(), s.states, static_cast<unsigned long long>(s.registerBits),
                 static_cast<unsigned long long>(s.memoryBits), s.multipliers, s.dividers);
+  } catch (const rtlgen::PipelineError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
   } catch (const rtlgen::CompileError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 1;
