@@ -51,16 +51,22 @@ target_compile_definitions(rtl_gen_core PUBLIC ${RTL_GEN_LLVM_DEFS}
   NAVION_CLANG="${LLVM_TOOLS_BINARY_DIR}/clang++")
 target_link_libraries(rtl_gen_core PUBLIC LLVM)
 
+# The tests' helpers (scratch directories, pass test states): header only.
+add_library(rtl_gen_test_support INTERFACE)
+target_include_directories(rtl_gen_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/tests/support)
+
 add_executable(rtl_gen src/main.cpp)
 target_link_libraries(rtl_gen PRIVATE rtl_gen_core)
 
 # One GoogleTest binary per stage test (label unit).
 foreach(stage naming frontend pass_pipeline legality memory_lowering delay_model cdfg scheduler modulo_scheduler verilog_emitter
               signature wrapper_emitter unit_binding unit_limits mul_by_constant loop_flatten)
-  navion_add_gtest(NAME rtl_gen_${stage}_test SOURCES src/${stage}_test.cpp LIBS rtl_gen_core LABELS unit)
+  navion_add_gtest(NAME rtl_gen_${stage}_test SOURCES src/${stage}_test.cpp LIBS rtl_gen_core rtl_gen_test_support
+                   LABELS unit)
 endforeach()
 
-navion_add_gtest(NAME rtl_gen_dead_bit_uses_test SOURCES src/dead_bit_uses_test.cpp LIBS rtl_gen_core LABELS unit)
+navion_add_gtest(NAME rtl_gen_dead_bit_uses_test SOURCES src/dead_bit_uses_test.cpp LIBS rtl_gen_core rtl_gen_test_support
+                 LABELS unit)
 
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(rtl_gen_delay_model_test PRIVATE nlohmann_json::nlohmann_json)

@@ -19,17 +19,17 @@ class raw_ostream;
 namespace rtlgen {
 
 // Facts a pass can require or establish.
-inline constexpr char kFactLlvmIr[] = "llvm-ir";          // a module of LLVM IR
-inline constexpr char kFactTop[] = "top";                 // the top function found, the rest inlinable
-inline constexpr char kFactMemories[] = "memories";       // arrays lowered to memory banks
-inline constexpr char kFactVerified[] = "verified-ir";    // the lowered IR verified and kept
-inline constexpr char kFactCdfg[] = "cdfg";               // the control/data-flow graph
-inline constexpr char kFactSchedule[] = "schedule";       // every block's FSM states
-inline constexpr char kFactLoops[] = "loop-pipelines";    // the modulo schedules of the loops
-inline constexpr char kFactQor[] = "qor";                 // latency, loop and operator figures
-inline constexpr char kFactVerilog[] = "verilog";         // the Verilog module
-inline constexpr char kFactSignature[] = "signature";     // the top's C++ signature
-inline constexpr char kFactWrapper[] = "wrapper";         // the Verilator wrapper
+inline constexpr char kFactLlvmIr[] = "llvm-ir";     // a module of LLVM IR
+inline constexpr char kFactTop[] = "top";            // the top function found, the rest inlinable
+inline constexpr char kFactMemories[] = "memories";  // arrays lowered to memory banks
+inline constexpr char kFactVerified[] = "verified-ir";  // the lowered IR verified and kept
+inline constexpr char kFactCdfg[] = "cdfg";             // the control/data-flow graph
+inline constexpr char kFactSchedule[] = "schedule";     // every block's FSM states
+inline constexpr char kFactLoops[] = "loop-pipelines";  // the modulo schedules of the loops
+inline constexpr char kFactQor[] = "qor";               // latency, loop and operator figures
+inline constexpr char kFactVerilog[] = "verilog";       // the Verilog module
+inline constexpr char kFactSignature[] = "signature";   // the top's C++ signature
+inline constexpr char kFactWrapper[] = "wrapper";       // the Verilator wrapper
 
 // Everything one kernel's compilation has built so far.
 struct CompileState {
@@ -47,11 +47,11 @@ struct CompileState {
 CompileState initialState(llvm::Module& module, const KernelOptions& options);
 
 struct Pass {
-  const char* name;                   // the name constant (--passes, --print-after)
-  const char* description;            // one line (--list-passes, docs/rtl_gen.md)
-  std::vector<std::string> needs;     // facts run() needs
-  std::vector<std::string> gives;     // facts run() establishes
-  bool transformsIr;                  // --print-after prints the top function's IR
+  const char* name;                // the name constant (--passes, --print-after)
+  const char* description;         // one line (--list-passes, docs/rtl_gen.md)
+  std::vector<std::string> needs;  // facts run() needs
+  std::vector<std::string> gives;  // facts run() establishes
+  bool transformsIr;               // --print-after prints the top function's IR
   void (*run)(CompileState& state);
   // What a later pass produced, readable (null for IR passes).
   void (*print)(const CompileState& state, llvm::raw_ostream& os);

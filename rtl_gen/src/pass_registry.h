@@ -39,7 +39,8 @@ std::vector<std::string> parsePassList(const std::string& list);
 void runPass(const Pass& pass, CompileState& state);
 
 // Runs `names` in order, printing after the passes `options` names.
-void runPasses(CompileState& state, const std::vector<std::string>& names, const PassRunOptions& options = {});
+void runPasses(CompileState& state, const std::vector<std::string>& names,
+               const PassRunOptions& options = {});
 
 // What `pass` produced in `state`: the top function's IR after an IR pass,
 // the pass's own dump after a later one.

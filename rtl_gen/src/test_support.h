@@ -6,18 +6,17 @@
 #include <string>
 
 #include <llvm/IR/LLVMContext.h>
-#include <llvm/Support/FileSystem.h>
 
 #include "diagnostics.h"
 #include "kernel_compiler.h"
+#include "scratch_dir.h"
 
 namespace rtlgen::testing {
 
-// Writes `code` to a temporary file named `file` (so messages name it).
+// Writes `code` to a file named `file` (so messages name it) in a fresh
+// directory, removed when the test process exits.
 inline std::string writeSnippet(const std::string& code, const std::string& file = "snippet.cpp") {
-  llvm::SmallString<128> dir;
-  llvm::sys::fs::createUniqueDirectory("rtl_gen_test", dir);
-  std::string path = std::string(dir.str()) + "/" + file;
+  const std::string path = (processScratchDir("rtl_gen_test") / file).string();
   std::ofstream(path) << code;
   return path;
 }

@@ -3,7 +3,7 @@
 set(K ${CMAKE_CURRENT_SOURCE_DIR}/kernels)
 
 # Golden Verilog (label unit) and the explicit target that regenerates it.
-navion_add_gtest(NAME rtl_gen_golden_test SOURCES golden_test.cpp LIBS rtl_gen_core LABELS unit)
+navion_add_gtest(NAME rtl_gen_golden_test SOURCES golden_test.cpp LIBS rtl_gen_core rtl_gen_test_support LABELS unit)
 target_compile_definitions(rtl_gen_golden_test PRIVATE RTL_GEN_KERNELS_DIR="${K}"
   RTL_GEN_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 add_custom_target(rtl_gen_update_golden
@@ -12,14 +12,41 @@ add_custom_target(rtl_gen_update_golden
   COMMENT "Regenerating rtl_gen/tests/golden/*.v"
   VERBATIM)
 
-# The command line tool: a rejected construct gives file:line: error: and a non-zero exit.
+# One test per registered pass (label unit): passes/<pass>/pass_test.cpp runs
+# that pass alone through the registry on the input files next to it;
+# rtl_gen_pass_registry_test requires such a directory for every pass.
+set(RTL_GEN_PASS_DEFS RTL_GEN_PASS_INPUTS="${CMAKE_CURRENT_SOURCE_DIR}/passes"
+  RTL_GEN_HLS_INCLUDE="${PROJECT_SOURCE_DIR}/hls/include")
+file(GLOB RTL_GEN_PASS_TESTS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/passes CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/passes/*/pass_test.cpp)
+foreach(t ${RTL_GEN_PASS_TESTS})
+  get_filename_component(pass ${t} DIRECTORY)
+  string(REPLACE "-" "_" id ${pass})
+  navion_add_gtest(NAME rtl_gen_pass_${id}_test SOURCES passes/${t} LIBS rtl_gen_core rtl_gen_test_support LABELS unit)
+  target_compile_definitions(rtl_gen_pass_${id}_test PRIVATE ${RTL_GEN_PASS_DEFS})
+endforeach()
+navion_add_gtest(NAME rtl_gen_pass_registry_test SOURCES passes/registry_test.cpp LIBS rtl_gen_core LABELS unit)
+target_compile_definitions(rtl_gen_pass_registry_test PRIVATE ${RTL_GEN_PASS_DEFS})
+target_compile_definitions(rtl_gen_dead_bit_uses_test PRIVATE ${RTL_GEN_PASS_DEFS})
+
+# The command line tool: a rejected construct gives file:line: error: and
+# exit status 1 (the message checked by errors/expect_error.cmake); the pass
+# options by cli/pass_options.cmake. Each writes into a fresh directory under
+# the build's scratch directory and removes it.
+set(RTL_GEN_SCRATCH ${CMAKE_CURRENT_BINARY_DIR}/scratch)
+file(MAKE_DIRECTORY ${RTL_GEN_SCRATCH})
 add_test(NAME rtl_gen_cli_rejects_recursion
-  COMMAND rtl_gen --name bad --top bad_recursion --out ${CMAKE_CURRENT_BINARY_DIR}/bad ${CMAKE_CURRENT_SOURCE_DIR}/errors/bad_recursion.cpp)
+  COMMAND rtl_gen --name bad --top bad_recursion --out ${RTL_GEN_SCRATCH}/never_written ${CMAKE_CURRENT_SOURCE_DIR}/errors/bad_recursion.cpp)
 set_tests_properties(rtl_gen_cli_rejects_recursion PROPERTIES LABELS unit WILL_FAIL ON)
 add_test(NAME rtl_gen_cli_recursion_message
   COMMAND ${CMAKE_COMMAND} -DRTL_GEN=$<TARGET_FILE:rtl_gen> -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/errors/bad_recursion.cpp
-          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bad -P ${CMAKE_CURRENT_SOURCE_DIR}/errors/expect_error.cmake)
+          -DSCRATCH=${RTL_GEN_SCRATCH} -P ${CMAKE_CURRENT_SOURCE_DIR}/errors/expect_error.cmake)
 set_tests_properties(rtl_gen_cli_recursion_message PROPERTIES LABELS unit)
+add_test(NAME rtl_gen_cli_pass_options
+  COMMAND ${CMAKE_COMMAND} -DRTL_GEN=$<TARGET_FILE:rtl_gen> -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/passes/loop-pipelining/pipe.cpp
+          -DHLS_INCLUDE=${PROJECT_SOURCE_DIR}/hls/include -DSCRATCH=${RTL_GEN_SCRATCH}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/pass_options.cmake)
+set_tests_properties(rtl_gen_cli_pass_options PROPERTIES LABELS unit)
 
 # navion_rtl_cosim_group(<test> KERNELS <k>... [INCLUDES ..] [LIBS ..])
 # Every kernel k is rtl_gen/tests/kernels/k.cpp with top function k; one
@@ -57,8 +84,7 @@ navion_rtl_cosim_group(cosim_fp64_test KERNELS fp_matvec fp_newton fp_compare fp
 navion_add_hls_kernel(NAME if_else_traced TOP if_else SOURCES ${K}/if_else.cpp INCLUDES ${K} TRACE)
 if(if_else_traced_RTL_AVAILABLE)
   navion_add_gtest(NAME rtl_gen_cosim_trace_test SOURCES cosim/cosim_trace_test.cpp
-    LIBS if_else_traced_csim if_else_traced_rtl LABELS cosim)
-  target_compile_definitions(rtl_gen_cosim_trace_test PRIVATE TRACE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+    LIBS if_else_traced_csim if_else_traced_rtl rtl_gen_test_support LABELS cosim)
 endif()
 
 # navion_rtl_stats_group(<test> KERNELS <k>... [LIBS <lib>...]): the kernels

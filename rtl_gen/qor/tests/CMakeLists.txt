@@ -2,13 +2,13 @@
 # merge/table tool and the Yosys gate flow on small modules (unit), measured
 # against scheduled cycles on generated kernels (cosim).
 navion_add_gtest(NAME rtl_gen_qor_report_test SOURCES qor_report_test.cpp
-  LIBS rtl_gen_core nlohmann_json::nlohmann_json LABELS unit)
-navion_add_gtest(NAME rtl_gen_qor_tool_test SOURCES qor_tool_test.cpp LIBS navion_qor LABELS unit)
+  LIBS rtl_gen_core rtl_gen_test_support nlohmann_json::nlohmann_json LABELS unit)
+navion_add_gtest(NAME rtl_gen_qor_tool_test SOURCES qor_tool_test.cpp LIBS navion_qor rtl_gen_test_support LABELS unit)
 
 # Needs the Verilated models of two coverage kernels (rtl_gen/tests).
 if(TARGET nested_loops_rtl AND TARGET global_rom_rtl)
   navion_add_gtest(NAME rtl_gen_qor_cosim_test SOURCES qor_cosim_test.cpp
-    LIBS nested_loops_csim nested_loops_rtl global_rom_csim global_rom_rtl navion_qor LABELS cosim)
+    LIBS nested_loops_csim nested_loops_rtl global_rom_csim global_rom_rtl navion_qor rtl_gen_test_support LABELS cosim)
   foreach(k nested_loops global_rom)
     get_target_property(v ${k}_rtl NAVION_RTL_VERILOG)
     string(REPLACE ".v" ".qor.json" q ${v})
@@ -27,7 +27,8 @@ navion_add_hls_kernel(NAME profile_mix TOP profile_mix SOURCES ${kernels}/profil
   INCLUDES ${kernels} LIBS navion_types PROFILE)
 if(nested_loops_prof_RTL_AVAILABLE AND profile_mix_RTL_AVAILABLE)
   navion_add_gtest(NAME rtl_gen_qor_profile_test SOURCES qor_profile_test.cpp
-    LIBS nested_loops_prof_csim nested_loops_prof_rtl profile_mix_csim profile_mix_rtl navion_qor LABELS cosim)
+    LIBS nested_loops_prof_csim nested_loops_prof_rtl profile_mix_csim profile_mix_rtl navion_qor rtl_gen_test_support
+    LABELS cosim)
   foreach(k nested_loops_prof profile_mix)
     get_target_property(v ${k}_rtl NAVION_RTL_VERILOG)
     string(REPLACE ".v" ".qor.json" q ${v})

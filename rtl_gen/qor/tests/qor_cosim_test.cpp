@@ -16,6 +16,7 @@
 #include "navion/qor_record.h"
 #include "nested_loops_rtl.h"
 #include "qor_tool.h"
+#include "scratch_dir.h"
 
 namespace {
 
@@ -28,11 +29,10 @@ Json readJson(const fs::path& p) {
   return Json::parse(in);
 }
 
-// A fresh NAVION_QOR_DIR for this process (set before the first rtl:: call).
+// A fresh NAVION_QOR_DIR for this process (set before the first rtl:: call),
+// removed when the process exits.
 fs::path measureInto(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("qor_cosim_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
+  const fs::path d = rtlgen::testing::processScratchDir("qor_cosim_" + name);
   ::setenv("NAVION_QOR_DIR", d.c_str(), 1);
   return d;
 }

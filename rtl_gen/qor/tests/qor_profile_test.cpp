@@ -20,6 +20,7 @@
 #include "nested_loops_prof_rtl.h"
 #include "profile_mix_rtl.h"
 #include "qor_tool.h"
+#include "scratch_dir.h"
 
 namespace {
 
@@ -32,12 +33,11 @@ Json readJson(const fs::path& p) {
   return Json::parse(in);
 }
 
-// NAVION_QOR_DIR of this process, set before the first rtl:: call.
+// NAVION_QOR_DIR of this process, set before the first rtl:: call; a fresh
+// directory removed when the process exits.
 const fs::path& qorDir() {
   static const fs::path d = [] {
-    fs::path p = fs::temp_directory_path() / ("qor_profile_" + std::to_string(::getpid()));
-    fs::remove_all(p);
-    fs::create_directories(p);
+    const fs::path p = rtlgen::testing::processScratchDir("qor_profile");
     ::setenv("NAVION_QOR_DIR", p.c_str(), 1);
     return p;
   }();

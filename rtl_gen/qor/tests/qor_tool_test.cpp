@@ -12,17 +12,16 @@
 #include <fstream>
 #include <sstream>
 
+#include "scratch_dir.h"
+
 namespace navion::qor {
 namespace {
 
 namespace fs = std::filesystem;
 
+// A fresh directory, removed when the test process exits.
 fs::path tempDir(const std::string& name) {
-  fs::path d =
-      fs::temp_directory_path() / ("qor_tool_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return rtlgen::testing::processScratchDir("qor_tool_test_" + name);
 }
 
 // <dir>/<module>.v, <module>.f and a minimal <module>.qor.json.

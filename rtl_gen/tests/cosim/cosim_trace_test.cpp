@@ -7,12 +7,13 @@
 #include <string>
 
 #include "if_else_traced_rtl.h"
+#include "scratch_dir.h"
 
 namespace {
 
 TEST(CosimTrace, WritesAnFstWaveform) {
-  const std::string path = std::string(TRACE_DIR) + "/if_else_traced.fst";
-  std::remove(path.c_str());
+  const rtlgen::testing::ScratchDir dir("rtl_gen_cosim_trace");
+  const std::string path = (dir.path() / "if_else_traced.fst").string();
   ASSERT_TRUE(rtl::if_else_trace(path.c_str()));
   for (int a = -3; a <= 3; ++a) ASSERT_EQ(rtl::if_else(a, 1, a * 7), if_else(a, 1, a * 7)) << a;
   const std::uint64_t cycles = rtl::if_else_cycles();

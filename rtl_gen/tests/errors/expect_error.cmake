@@ -1,7 +1,12 @@
 # Runs rtl_gen on a kernel it must reject and checks the exit code and the
-# exact "file:line: error: sentence" form of the message (no IR dump, no crash).
+# exact "file:line: error: sentence" form of the message (no IR dump, no
+# crash). The output directory is a fresh one under SCRATCH, removed at the end.
+string(RANDOM LENGTH 8 tag)
+set(OUT "${SCRATCH}/rtl_gen_cli_error_${tag}")
+file(REMOVE_RECURSE "${OUT}")
 execute_process(COMMAND ${RTL_GEN} --name bad --top bad_recursion --out ${OUT} ${SRC}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+file(REMOVE_RECURSE "${OUT}")
 if(rc EQUAL 0)
   message(FATAL_ERROR "rtl_gen accepted a recursive kernel")
 endif()
