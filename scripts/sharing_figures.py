@@ -7,7 +7,7 @@ For every kernel (default: the chip's 23 kernels plus the back end as one
 module) it finds the rtl_gen command of <kernel>.v in BUILD's ninja build,
 runs it into a scratch folder as it is, with --no-share-registers and with
 --no-share-memories, and prints states, register_bits and memory_bits of
-the <kernel>.stats.json as a Markdown table. With --rtl-gen, the same command
+the <kernel>.qor.json as a Markdown table. With --rtl-gen, the same command
 also runs on another rtl_gen binary (an older build, say), whose shared
 register bits get a column of their own. The build's own outputs are not
 touched.
@@ -62,7 +62,10 @@ def run(cwd, argv, out_dir, extra, binary=None):
     if r.returncode != 0:
         fail(f"{' '.join(args)}:\n{r.stderr}")
     name = args[args.index("--name") + 1]
-    return json.loads((out_dir / f"{name}.stats.json").read_text())
+    report = json.loads((out_dir / f"{name}.qor.json").read_text())
+    if "states" not in report:  # an older rtl_gen: the figures were in .stats.json
+        report = json.loads((out_dir / f"{name}.stats.json").read_text())
+    return report
 
 
 def pct(own, shared):

@@ -94,14 +94,15 @@ std::string baseLocation(const std::string& loc) {
   return slash == std::string::npos ? loc : loc.substr(slash + 1);
 }
 
-// Copies what the scheduler says about a loop (the "loops" of <n>.stats.json:
+// Copies what the scheduler says about a loop (the report's "pipelines":
 // name, location, ii_requested, ii_achieved, pipelined, res_mii, rec_mii,
-// depth = pipeline stages, trip_count, reason) onto the report's loops,
-// matched by name, else by file:line.
-void mergeScheduledLoops(Json& report, const Json& stats) {
-  if (!stats.is_object() || !stats.contains("loops") || !stats["loops"].is_array()) return;
+// depth = pipeline stages, trip_count, reason) onto its "loops", matched by
+// name, else by file:line.
+void mergeScheduledLoops(Json& report) {
+  if (!report.contains("pipelines") || !report["pipelines"].is_array()) return;
+  const Json pipelines = report["pipelines"];
   Json& loops = report["loops"];
-  for (const Json& s : stats["loops"]) {
+  for (const Json& s : pipelines) {
     if (!s.is_object()) continue;
     std::string name = s.value("name", s.value("label", std::string()));
     std::string location = baseLocation(s.value("location", std::string()));
@@ -300,14 +301,7 @@ Json loadReport(const fs::path& qorJson, const Options& o, std::ostream& log) {
     throw std::runtime_error(qorJson.string() +
                              ": fields 'loops', 'operators' and 'memories' must be arrays");
 
-  const fs::path stats = withSuffix(qorJson, ".stats.json");
-  if (fs::exists(stats)) {
-    try {
-      mergeScheduledLoops(report, parseFile(stats));
-    } catch (const std::exception& e) {
-      log << "qor: " << e.what() << " (loops of the schedule not merged)\n";
-    }
-  }
+  mergeScheduledLoops(report);
 
   std::vector<fs::path> dirs;
   for (const std::string& d : o.measuredDirs) dirs.emplace_back(d);

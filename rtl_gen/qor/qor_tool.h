@@ -1,7 +1,7 @@
 // The QoR report of the kernels a build has generated: reads every
 // <n>.qor.json that rtl_gen wrote (scheduled latency, loops, registers,
-// operators, memories, critical path, compile time), adds the "loops" of
-// <n>.stats.json when the scheduler reports them, the co-simulation figures
+// operators, memories, critical path, compile time), merges its scheduler
+// "pipelines" into its "loops", adds the co-simulation figures
 // of <n>.measured.json (NAVION_QOR_DIR, written by the rtl:: wrappers) and
 // the gate count of gates.sh (Yosys onto osu018, cached in <n>.gates.json
 // and keyed by the hash of the Verilog), writes the merged <n>.qor.json back

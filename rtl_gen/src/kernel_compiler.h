@@ -54,7 +54,7 @@ struct KernelResult {
   CppSignature signature;
   WrapperFiles wrapper;
   std::string optimizedIr;  // the top function after all IR stages
-  QorData qor;              // schedule, loop and operator figures for <name>.qor.json
+  QorData qor;              // schedule, loop and operator figures of the report (qor_report.h)
   std::vector<FlattenNote> flattened;  // the nests marked NAVION_FLATTEN and what came of them
   std::set<std::string> facts;         // what the passes run established (pass.h: kFact...)
 };
@@ -69,8 +69,9 @@ KernelResult compileModule(llvm::Module& module, const KernelOptions& options, c
 KernelResult compileKernel(const FrontendOptions& frontend, const KernelOptions& options, llvm::LLVMContext& context,
                            const PassRunOptions& run = {});
 
-// Writes <dir>/<name>.v, <name>.f (file list), <name>_rtl.h, <name>_rtl.cpp,
-// <name>.stats.json. Files whose contents are unchanged are not rewritten.
+// Writes <dir>/<name>.v, <name>.f (file list), <name>_rtl.h, <name>_rtl.cpp.
+// Files whose contents are unchanged are not rewritten. The report is
+// written by writeReport (qor_report.h).
 void writeOutputs(const KernelResult& result, const KernelOptions& options, const std::string& dir);
 
 // The operator library directory (rtl_gen/lib).

@@ -157,7 +157,7 @@ int main(int argc, char** argv) {
     }
     rtlgen::writeOutputs(r, ko, outDir);
     const std::chrono::duration<double> compileTime = std::chrono::steady_clock::now() - started;
-    rtlgen::writeQorReport(r, ko, outDir, compileTime.count());
+    rtlgen::writeReport(r, ko, outDir, compileTime.count());
     const rtlgen::ModuleStats& s = r.verilog.stats;
     std::printf("rtl_gen: %s: %d states, %llu register bits, %llu memory bits, %d multipliers, %d dividers\n",
                 ko.name.c_str(), s.states, static_cast<unsigned long long>(s.registerBits),

@@ -1,6 +1,7 @@
 #include "qor_report.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -18,6 +19,7 @@
 #include <llvm/IR/Function.h>
 #include <llvm/IR/Module.h>
 #include <llvm/Support/FileSystem.h>
+#include <llvm/Support/Process.h>
 #include <nlohmann/json.hpp>
 
 #include "diagnostics.h"
@@ -293,10 +295,11 @@ QorData analyzeQor(const Cdfg& cdfg, const Schedule& schedule) {
   return Analyzer(cdfg, schedule).run();
 }
 
-std::string qorJson(const KernelResult& r, const KernelOptions& o, double compileSeconds) {
+std::string reportJson(const KernelResult& r, const KernelOptions& o, double compileSeconds) {
   using J = nlohmann::ordered_json;
   const QorData& q = r.qor;
   const ModuleStats& s = r.verilog.stats;
+  const double criticalPathNs = std::round(s.criticalPathNs * 1000) / 1000;
   J j;
   j["format"] = "navion-qor-1";
   J srcs = J::array();
@@ -306,6 +309,18 @@ std::string qorJson(const KernelResult& r, const KernelOptions& o, double compil
                  {"clock_ns", o.delay.clockNs},
                  {"sources", srcs},
                  {"compile_seconds", std::round(compileSeconds * 1000) / 1000}};
+  // The module's figures at the top level (the keys of the former .stats.json).
+  j["module"] = o.name;
+  j["top"] = o.top;
+  j["clock_ns"] = o.delay.clockNs;
+  j["states"] = s.states;
+  j["register_bits"] = s.registerBits;
+  j["memory_bits"] = s.memoryBits;
+  j["multipliers"] = s.multipliers;
+  j["dividers"] = s.dividers;
+  j["fp64_units"] = s.fp64Units;
+  j["fp64_operations"] = s.fp64Operations;
+  j["critical_path_ns"] = criticalPathNs;
   j["latency"] = {{"fsm_states", q.fsmStates},
                   {"straight_path_states", q.straightPathStates},
                   {"scheduled_cycles", optional(q.scheduledCycles)},
@@ -332,6 +347,33 @@ std::string qorJson(const KernelResult& r, const KernelOptions& o, double compil
          {"max_cycles", optional(l.maxCycles)}});
   }
   j["loops"] = loops;
+  J pipelines = J::array();
+  for (const LoopPipeline& l : r.schedule.loops) {
+    long long line = 0;
+    if (size_t c = l.location.find_last_of(':'); c != std::string::npos)
+      line = std::strtoll(l.location.c_str() + c + 1, nullptr, 10);
+    pipelines.push_back({{"name", l.name},
+                         {"location", l.location},
+                         {"line", line},
+                         {"ii_requested", l.iiRequested},
+                         {"ii_achieved", l.iiAchieved},
+                         {"pipelined", l.iiAchieved > 0},
+                         {"res_mii", l.resMII},
+                         {"rec_mii", l.recMII},
+                         {"depth", l.depth},
+                         {"trip_count", l.tripCount >= 0 ? J(l.tripCount) : J(nullptr)},
+                         {"reason", l.reason}});
+  }
+  j["pipelines"] = pipelines;
+  J flatten = J::array();
+  for (const FlattenNote& n : r.flattened) {
+    flatten.push_back({{"name", n.name},
+                       {"location", n.location},
+                       {"flattened", n.flattened},
+                       {"inner_trip_count", n.innerTripCount},
+                       {"reason", n.reason}});
+  }
+  j["flatten"] = flatten;
   j["state_loops"] = q.stateLoops;
   j["registers"] = {{"bits", s.registerBits}};
   J ops = J::array();
@@ -350,24 +392,45 @@ std::string qorJson(const KernelResult& r, const KernelOptions& o, double compil
                     {"source", b.sourceName},
                     {"kind", kind},
                     {"words", b.depth ? J(b.depth) : J(nullptr)},
+                    {"depth", b.depth},
                     {"width", b.width},
                     {"bits", bits}});
   }
   j["memories"] = mems;
-  j["memory_bits"] = s.memoryBits;
-  j["critical_path_ns"] = std::round(s.criticalPathNs * 1000) / 1000;
   j["gates"] = nullptr;
   j["measured"] = nullptr;
   return j.dump(2) + "\n";
 }
 
-void writeQorReport(const KernelResult& r, const KernelOptions& o, const std::string& dir,
-                    double compileSeconds) {
+void writeFileAtomically(const std::string& path, const std::string& text, bool keepUnchanged) {
+  if (keepUnchanged) {
+    std::ifstream in(path, std::ios::binary);
+    if (in) {
+      std::stringstream ss;
+      ss << in.rdbuf();
+      if (ss.str() == text) return;
+    }
+  }
+  const std::string tmp = path + ".tmp" + std::to_string(llvm::sys::Process::getProcessId());
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw CompileError("rtl_gen: error: cannot write " + tmp);
+    out << text;
+    out.close();
+    if (!out) throw CompileError("rtl_gen: error: cannot write " + tmp);
+  }
+  if (std::error_code ec = llvm::sys::fs::rename(tmp, path)) {
+    llvm::sys::fs::remove(tmp);
+    throw CompileError("rtl_gen: error: cannot write " + path + ": " + ec.message());
+  }
+}
+
+void writeReport(const KernelResult& r, const KernelOptions& o, const std::string& dir,
+                 double compileSeconds) {
   llvm::sys::fs::create_directories(dir);
-  const std::string path = dir + "/" + o.name + ".qor.json";
-  std::ofstream out(path);
-  if (!out) throw CompileError("rtl_gen: error: cannot write " + path);
-  out << qorJson(r, o, compileSeconds);
+  const std::string text = reportJson(r, o, compileSeconds);
+  writeFileAtomically(dir + "/" + o.name + ".qor.json", text, false);
+  writeFileAtomically(dir + "/" + o.name + ".stats.json", text, false);
 }
 
 }  // namespace rtlgen

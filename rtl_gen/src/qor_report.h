@@ -2,9 +2,11 @@
 // schedule's latency (the FSM's states along the longest path, per loop
 // iteration, and in total where the trip counts are constants), the loops
 // with their source labels, operators by kind and width, registers, memories
-// and the delay model's critical path. rtl_gen writes them as <n>.qor.json;
-// the report tool (rtl_gen/qor) adds gate counts (Yosys) and the cycles
-// measured in co-simulation to the same file.
+// and the delay model's critical path. rtl_gen writes them, with the
+// module's figures and the scheduler's loop pipelines, as the kernel's one
+// report <n>.qor.json (schema in docs/rtl_gen.md); the report tool
+// (rtl_gen/qor) adds gate counts (Yosys) and the cycles measured in
+// co-simulation to the same file.
 #pragma once
 
 #include <cstdint>
@@ -55,7 +57,7 @@ struct QorData {
                         // (none: data dependent); exact when no branch inside the loops
   std::optional<uint64_t> scheduledMinCycles;  // the same along the shortest path (a lower bound)
   std::optional<uint64_t> scheduledMaxCycles;  // start to done with the maximum trip counts
-  std::vector<QorLoop> loops;          // outer loops before their inner loops, in source order
+  std::vector<QorLoop> loops;  // outer loops before their inner loops, in source order
   // Per FSM state (index as in the Verilog: S_IDLE first, S_DONE last), the
   // index in `loops` of the innermost loop holding it, or -1.
   std::vector<int> stateLoops;
@@ -66,14 +68,24 @@ struct QorData {
 // Needs the IR of `cdfg.function` (call it while the module lives).
 QorData analyzeQor(const Cdfg& cdfg, const Schedule& schedule);
 
-// The <n>.qor.json text: "kernel" (module, top, clock, compile time), "latency",
-// "loops", "state_loops", "registers", "operators", "memories", "critical_path_ns", and
+// The kernel's report (format "navion-qor-1", docs/rtl_gen.md): the module
+// ("module", "top", "clock_ns", "states", "register_bits", "memory_bits",
+// units, "critical_path_ns"), "kernel", "latency", "loops" (the loop nests),
+// "pipelines" (the scheduler's loop pipelines), "flatten", "state_loops",
+// "registers", "operators", "units", "memory_accesses", "memories", and
 // "gates"/"measured" left null for the report tool.
-std::string qorJson(const KernelResult& result, const KernelOptions& options,
-                    double compileSeconds);
+std::string reportJson(const KernelResult& result, const KernelOptions& options,
+                       double compileSeconds);
 
-// Writes <dir>/<name>.qor.json.
-void writeQorReport(const KernelResult& result, const KernelOptions& options,
-                    const std::string& dir, double compileSeconds);
+// Writes the report to <dir>/<name>.qor.json, and the same text to
+// <dir>/<name>.stats.json for the readers of that older name; each file is
+// written to a temporary name and renamed.
+void writeReport(const KernelResult& result, const KernelOptions& options, const std::string& dir,
+                 double compileSeconds);
+
+// Writes `text` to `path` through a temporary file renamed over it (readers
+// never see a partial file); leaves an unchanged file as it is when
+// `keepUnchanged`. Throws CompileError when it cannot write.
+void writeFileAtomically(const std::string& path, const std::string& text, bool keepUnchanged);
 
 }  // namespace rtlgen

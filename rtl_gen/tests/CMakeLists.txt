@@ -90,7 +90,7 @@ endif()
 # navion_rtl_stats_group(<test> KERNELS <k>... [LIBS <lib>...]): the kernels
 # built by rtl_gen, each checked by lint + Yosys (rtl_gen_verilog_<k>), and
 # the GoogleTest binary cosim/<test>.cpp linked with their C-sim and RTL
-# libraries (and LIBS), each kernel's stats.json path passed as <K>_STATS.
+# libraries (and LIBS), each kernel's report (<k>.qor.json) path passed as <K>_STATS.
 function(navion_rtl_stats_group test)
   cmake_parse_arguments(G "" "" "KERNELS;LIBS" ${ARGN})
   set(libs ${G_LIBS})
@@ -102,7 +102,7 @@ function(navion_rtl_stats_group test)
     endif()
     list(APPEND libs ${k}_csim ${k}_rtl)
     get_target_property(v ${k}_rtl NAVION_RTL_VERILOG)
-    string(REPLACE ".v" ".stats.json" stats ${v})
+    string(REPLACE ".v" ".qor.json" stats ${v})
     string(TOUPPER ${k} KU)
     list(APPEND defs ${KU}_STATS="${stats}")
     get_target_property(flist ${k}_rtl NAVION_RTL_FILELIST)
@@ -147,7 +147,7 @@ function(navion_rtl_variant k sfx)
   endif()
   get_target_property(v ${n}_rtl NAVION_RTL_VERILOG)
   if(V_DEFS_VAR)
-    string(REPLACE ".v" ".stats.json" stats ${v})
+    string(REPLACE ".v" ".qor.json" stats ${v})
     string(TOUPPER ${n} NU)
     set(${V_DEFS_VAR} ${${V_DEFS_VAR}} ${NU}_STATS="${stats}" ${NU}_VERILOG="${v}" PARENT_SCOPE)
   endif()

@@ -118,7 +118,6 @@ TEST(QorProfile, NestedLoopsTakeTheirScheduledCyclesPerEntry) {
 TEST(QorProfile, PipelinedAndDataDependentLoops) {
   qorDir();
   const Json q = readJson(PROFILE_MIX_QOR);
-  const Json stats = readJson(PROFILE_MIX_STATS);
   ASSERT_EQ(q["loops"].size(), 4u) << q["loops"].dump(2);
   const Json& rows = q["loops"][0];
   const Json& pipe = q["loops"][2];
@@ -159,12 +158,12 @@ TEST(QorProfile, PipelinedAndDataDependentLoops) {
   EXPECT_EQ(s.loops[3].inclusive, trips * scan["ii_achieved"].get<uint64_t>());
   // The pipelined loop runs in its header's II states from its first
   // iteration's start until the last one has left the pipeline: (trip - 1)
-  // x II + depth, the figure the report tool takes from stats.json (qor.json's
-  // "cycles" counts one iteration as II cycles, not depth).
+  // x II + depth, the figure the report tool takes from the scheduler's
+  // "pipelines" (the loop's "cycles" counts one iteration as II cycles, not depth).
   uint64_t depth = 0;
-  for (const Json& l : stats["loops"])
+  for (const Json& l : q["pipelines"])
     if (l["name"] == "sum") depth = l["depth"].get<uint64_t>();
-  ASSERT_GT(depth, 0u) << stats["loops"].dump();
+  ASSERT_GT(depth, 0u) << q["pipelines"].dump();
   const uint64_t trip = pipe["trip_count"].get<uint64_t>(),
                  ii = pipe["ii_achieved"].get<uint64_t>();
   std::printf(

@@ -7,6 +7,7 @@
 
 #include <map>
 #include <regex>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -23,7 +24,7 @@ Json report(const testing::Compiled& c, const std::string& top) {
   o.name = "m";
   o.top = top;
   o.sources = {"snippet.cpp"};
-  return Json::parse(qorJson(c.result, o, 0.5));
+  return Json::parse(reportJson(c.result, o, 0.5));
 }
 
 size_t countOf(const std::string& text, const std::regex& re) {
@@ -63,6 +64,55 @@ TEST(QorReport, JsonIsWellFormed) {
   // n is data: no constant latency, but an upper bound and a straight path.
   EXPECT_TRUE(j["latency"]["scheduled_cycles"].is_null());
   EXPECT_GT(j["latency"]["straight_path_states"].get<int>(), 0);
+}
+
+// The module's figures (the keys of the former <n>.stats.json) are in the
+// same report, equal to the emitter's and the scheduler's; writeReport puts
+// one text under both file names.
+TEST(QorReport, ModuleFiguresAndPipelinesInTheOneReport) {
+  auto c = testing::compileSnippet(
+      "int top(const int* x, int* y) {\n  int s = 0;\nscale:\n#pragma clang loop pipeline_initiation_interval(1)\n"
+      "  for (int i = 0; i < 32; ++i) { y[i] = x[i] * 3; s += x[i]; }\n  return s;\n}\n",
+      "top");
+  Json j = report(*c, "top");
+  const ModuleStats& s = c->result.verilog.stats;
+  EXPECT_EQ(j["module"], "m");
+  EXPECT_EQ(j["top"], "top");
+  EXPECT_EQ(j["clock_ns"], 10.0);
+  EXPECT_EQ(j["states"], s.states);
+  EXPECT_EQ(j["register_bits"], s.registerBits);
+  EXPECT_EQ(j["memory_bits"], s.memoryBits);
+  EXPECT_EQ(j["multipliers"], s.multipliers);
+  EXPECT_EQ(j["dividers"], s.dividers);
+  EXPECT_EQ(j["fp64_units"], s.fp64Units);
+  EXPECT_EQ(j["fp64_operations"], s.fp64Operations);
+  ASSERT_EQ(j["memories"].size(), c->result.memories.banks.size());
+  for (size_t i = 0; i < j["memories"].size(); ++i)
+    EXPECT_EQ(j["memories"][i]["depth"], c->result.memories.banks[i].depth) << j["memories"][i].dump();
+  ASSERT_EQ(j["pipelines"].size(), c->result.schedule.loops.size());
+  ASSERT_EQ(j["pipelines"].size(), 1u) << j["pipelines"].dump(2);
+  const LoopPipeline& l = c->result.schedule.loops[0];
+  const Json& p = j["pipelines"][0];
+  EXPECT_EQ(p["name"], "scale");
+  EXPECT_EQ(p["ii_requested"], 1);
+  EXPECT_EQ(p["ii_achieved"], l.iiAchieved);
+  EXPECT_EQ(p["pipelined"], l.iiAchieved > 0);
+  EXPECT_EQ(p["depth"], l.depth);
+  EXPECT_EQ(p["trip_count"], 32);
+  EXPECT_EQ(p["line"], 5);
+  EXPECT_TRUE(j["flatten"].is_array());
+
+  const testing::ScratchDir dir("qor_report_test");
+  KernelOptions o;
+  o.name = "m";
+  o.top = "top";
+  writeReport(c->result, o, dir.path().string(), 0.25);
+  std::ifstream q(dir.path() / "m.qor.json"), st(dir.path() / "m.stats.json");
+  std::stringstream qs, ss;
+  qs << q.rdbuf();
+  ss << st.rdbuf();
+  EXPECT_EQ(qs.str(), reportJson(c->result, o, 0.25));
+  EXPECT_EQ(ss.str(), qs.str()) << "the two file names hold one text";
 }
 
 TEST(QorReport, MemoryBitsAreWordsTimesWidthOfTheVerilogDeclarations) {

@@ -219,10 +219,11 @@ TEST(QorTool, MergesSchedulerLoopsMeasurementsAndCachedGates) {
                                {"trip_count", nullptr},
                                {"pipelined", false},
                                {"reason", "not pipelined"}}});
+    // The scheduler's figures of the same kernel, in the same report.
+    j["pipelines"] = Json::parse(
+        R"([{"name": "rows", "location": "/src/k.cpp:4", "ii_requested": 1, "ii_achieved": 2, "pipelined": true, "depth": 5, "trip_count": null, "reason": "memory port a"}, {"name": "other", "location": "k.cpp:9", "ii_requested": 0, "ii_achieved": 0, "pipelined": false, "depth": 0, "trip_count": 3, "reason": "no pragma"}])");
     std::ofstream(q) << j.dump(2);
   }
-  std::ofstream(d / "add16.stats.json")
-      << R"({"module": "add16", "loops": [{"name": "rows", "location": "/src/k.cpp:4", "ii_requested": 1, "ii_achieved": 2, "pipelined": true, "depth": 5, "trip_count": null, "reason": "memory port a"}, {"name": "other", "location": "k.cpp:9", "ii_requested": 0, "ii_achieved": 0, "pipelined": false, "depth": 0, "trip_count": 3, "reason": "no pragma"}]})";
   fs::create_directories(d / "qor");
   std::ofstream(d / "qor" / "add16.measured.json")
       << R"({"module": "add16", "calls": 4, "cycles_total": 40, "cycles_min": 9, "cycles_max": 11, "sim_seconds": 0.001, "cycles_per_second": 40000})";

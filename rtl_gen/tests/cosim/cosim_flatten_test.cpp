@@ -1,5 +1,5 @@
 // Loop flattening: each kernel bit-exact against its native build; the
-// flattened loops' II and cycle counts against the figures in stats.json.
+// flattened loops' II and cycle counts against the figures in the report.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 // Partitioned array parameters: bit-exact against the native build (the
 // return value and every element of the output parameter), one port per
-// bank, II with and without the directives from stats.json.
+// bank, II with and without the directives from the report.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -23,7 +23,7 @@ namespace {
 using rtlgen_test::stats;
 
 nlohmann::json loop(const nlohmann::json& s, const std::string& name) {
-  for (const auto& l : s.value("loops", nlohmann::json::array()))
+  for (const auto& l : s.value("pipelines", nlohmann::json::array()))
     if (l.value("name", "") == name) return l;
   return nlohmann::json::object();
 }

@@ -2,7 +2,7 @@
 // (break, return) and of select-only recurrences (arg-min): every kernel
 // against its native build, bit-exact, including the memory written by the
 // iterations before and at the exit (and nothing written by later ones); the
-// achieved II from stats.json; the cycle count bounded by the schedule's
+// achieved II from the report; the cycle count bounded by the schedule's
 // figures (trip * II + depth + FSM states) and compared with the same kernel
 // compiled with pipelining switched off (rtl::<kernel>_seq).
 #include <gtest/gtest.h>

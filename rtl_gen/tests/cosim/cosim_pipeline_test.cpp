@@ -1,8 +1,8 @@
 // Co-simulation of pipelined loops: every kernel against its native build,
-// bit-exact, with the II rtl_gen reports for each labelled loop (stats.json
-// "loops") and the cycle count bounded by the schedule's own figures:
+// bit-exact, with the II rtl_gen reports for each labelled loop (the report's
+// "pipelines") and the cycle count bounded by the schedule's own figures:
 //   cycles <= sum over loops (trip * II + depth) + states + calls' overhead,
-// where trip is the run's trip count, II and depth come from stats.json and
+// where trip is the run's trip count, II and depth come from the report and
 // the states of the FSM bound the cycles spent outside the loops.
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 // each built without limits and as <k>_lim with them. Both builds are
 // bit-exact against the native function; the limited Verilog instantiates
 // at most the limit of each class (instances counted in the .v), takes more
-// cycles, and the loop's II comes from the limit (stats.json).
+// cycles, and the loop's II comes from the limit (the report).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -40,7 +40,7 @@ uint64_t bits(double x) {
 // fu_<kind>_<k>).
 size_t instances(const char* statsPath, const std::string& kind) {
   std::string v = statsPath;
-  v.replace(v.rfind(".stats.json"), std::string::npos, ".v");
+  v.replace(v.rfind(".qor.json"), std::string::npos, ".v");
   std::ifstream in(v);
   EXPECT_TRUE(in) << "cannot read " << v;
   size_t n = 0;

@@ -1,4 +1,4 @@
-// Reading a kernel's <n>.stats.json in the co-simulation tests: the whole
+// Reading a kernel's report <n>.qor.json in the co-simulation tests: the whole
 // report, and the figures of one labelled loop.
 #pragma once
 
@@ -29,7 +29,7 @@ struct LoopFigures {
 
 inline LoopFigures loop(const nlohmann::json& s, const std::string& name) {
   LoopFigures f;
-  for (const auto& l : s.value("loops", nlohmann::json::array())) {
+  for (const auto& l : s.value("pipelines", nlohmann::json::array())) {
     if (l.value("name", "") != name) continue;
     f.found = true;
     f.pipelined = l.value("pipelined", false);
