@@ -155,7 +155,7 @@ void printFlatten(const CompileState& s, llvm::raw_ostream& os) {
 const std::vector<Pass>& registry() {
   static const std::vector<Pass> passes = {
       {"partition-markers",
-       "NAVION_PARTITION marker calls -> navion.array_partition annotations",
+       "NAVION_ARRAY_PARTITION marker calls -> navion.array_partition annotations",
        {kFactLlvmIr},
        {},
        true,
@@ -184,7 +184,7 @@ const std::vector<Pass>& registry() {
        [](CompileState& s) { runPipeline(*s.module, kPassPipeline); },
        nullptr},
       {"array-partition",
-       "split arrays marked NAVION_PARTITION into banks",
+       "split arrays marked NAVION_ARRAY_PARTITION into banks",
        {kFactTop},
        {},
        true,
