@@ -1,7 +1,10 @@
-// The CDFG built from inline IR: blocks, op kinds, widths, dependences.
+// The CDFG built from an IR file: blocks, op kinds, widths, dependences.
 #include "cdfg.h"
 
 #include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
 
 #include <llvm/IR/Module.h>
 
@@ -12,27 +15,21 @@
 namespace rtlgen {
 namespace {
 
-const char* kIr = R"(
-define i13 @f(i13 %a, i13 %b, i1 %c) {
-entry:
-  %s = add i13 %a, %b
-  %m = call i13 @llvm.smax.i13(i13 %s, i13 7)
-  br i1 %c, label %then, label %done
-then:
-  %w = zext i13 %m to i130
-  %x = shl i130 %w, 100
-  %t = trunc i130 %x to i13
-  br label %done
-done:
-  %r = phi i13 [ %m, %entry ], [ %t, %then ]
-  ret i13 %r
-}
-declare i13 @llvm.smax.i13(i13, i13)
-)";
+// Three blocks of i13 and i130 operations (rtl_gen/tests/passes/cdfg/widths.ll).
+const char* const kIrFile = RTL_GEN_PASS_INPUTS "/cdfg/widths.ll";
 
-TEST(Cdfg, BlocksKindsWidthsFromInlineIr) {
+std::string readFile(const char* path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(Cdfg, BlocksKindsWidthsFromIrFile) {
   llvm::LLVMContext ctx;
-  auto m = parseIrText(kIr, ctx);
+  const std::string ir = readFile(kIrFile);
+  ASSERT_FALSE(ir.empty()) << "cannot read " << kIrFile;
+  auto m = parseIrText(ir, ctx);
   Cdfg g = buildCdfg(*m->getFunction("f"));
   ASSERT_EQ(g.blocks.size(), 3u);
   const CdfgBlock& entry = g.blocks[0];

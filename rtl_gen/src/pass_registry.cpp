@@ -6,6 +6,7 @@
 #include <llvm/IR/Instructions.h>
 #include <llvm/IR/Module.h>
 #include <llvm/IR/Verifier.h>
+#include <llvm/Support/Format.h>
 #include <llvm/Support/raw_ostream.h>
 
 #include "array_partition.h"
@@ -67,8 +68,8 @@ void printCdfg(const CompileState& s, llvm::raw_ostream& os) {
 
 void printSchedule(const CompileState& s, llvm::raw_ostream& os) {
   const Schedule& sc = s.result.schedule;
-  os << "schedule: " << sc.totalStates() << " states, critical path " << sc.criticalPathNs
-     << " ns\n";
+  os << "schedule: " << sc.totalStates() << " states, critical path "
+     << llvm::format("%.3f", sc.criticalPathNs) << " ns\n";
   for (size_t b = 0; b < sc.blocks.size(); ++b) {
     const BlockSchedule& bs = sc.blocks[b];
     os << "  block " << b << " %" << s.result.cdfg.blocks[b].bb->getName() << ": " << bs.numStates
@@ -80,7 +81,7 @@ void printSchedule(const CompileState& s, llvm::raw_ostream& os) {
       os << "    op " << i << " " << opKindName(s.result.cdfg.blocks[b].ops[i].kind) << ": state "
          << o.state;
       if (o.endState != o.state) os << " -> " << o.endState;
-      os << " at " << o.startNs << " ns\n";
+      os << " at " << llvm::format("%.3f", o.startNs) << " ns\n";
     }
   }
 }

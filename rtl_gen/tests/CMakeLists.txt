@@ -28,6 +28,7 @@ endforeach()
 navion_add_gtest(NAME rtl_gen_pass_registry_test SOURCES passes/registry_test.cpp LIBS rtl_gen_core LABELS unit)
 target_compile_definitions(rtl_gen_pass_registry_test PRIVATE ${RTL_GEN_PASS_DEFS})
 target_compile_definitions(rtl_gen_dead_bit_uses_test PRIVATE ${RTL_GEN_PASS_DEFS})
+target_compile_definitions(rtl_gen_cdfg_test PRIVATE ${RTL_GEN_PASS_DEFS})
 
 # The command line tool: a rejected construct gives file:line: error: and
 # exit status 1 (the message checked by errors/expect_error.cmake); the pass
