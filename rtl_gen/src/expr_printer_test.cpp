@@ -30,7 +30,7 @@ std::string readFile(const std::string& path) {
 TEST(ExprPrinter, OperationsOfAnIrFunction) {
   llvm::LLVMContext ctx;
   std::unique_ptr<llvm::Module> m =
-      parseIrText(readFile(std::string(RTL_GEN_PASSES_DIR) + "/expr_printer/ops.ll"), ctx);
+      parseIrText(readFile(std::string(RTL_GEN_PASSES_DIR) + "/verilog/ops.ll"), ctx);
   ASSERT_TRUE(m);
   llvm::Function* fn = m->getFunction("ops");
   ASSERT_NE(fn, nullptr);

@@ -36,7 +36,7 @@ std::unique_ptr<Compiled> compileFile(const std::string& file, const std::string
 }
 
 TEST(FsmBuilder, StatesPerBlockAndPipelinedLoopAsOneNode) {
-  auto c = compileFile("fsm_builder/fsm_loops.cpp", "fsm_loops");
+  auto c = compileFile("fsm/fsm_loops.cpp", "fsm_loops");
   const Cdfg& g = c->result.cdfg;
   const Schedule& s = c->result.schedule;
   const FsmPlan f = buildFsm(g, s);

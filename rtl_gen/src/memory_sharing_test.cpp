@@ -45,7 +45,7 @@ std::vector<const MemoryBank*> rams(const MemoryMap& m) {
 }
 
 TEST(MemorySharing, ArraysNeverLiveAtOnceShareOneRam) {
-  auto c = compileFile("memory_sharing/two_arrays.cpp", "two_phases", false);
+  auto c = compileFile("memory-sharing/two_arrays.cpp", "two_phases", false);
   MemoryMap m = c->result.memories;
   ASSERT_EQ(rams(m).size(), 2u) << "local arrays of two_phases";
   const uint64_t before = m.totalBits();
@@ -62,13 +62,13 @@ TEST(MemorySharing, ArraysNeverLiveAtOnceShareOneRam) {
     EXPECT_EQ(m.banks[i].id, unsigned(i)) << "banks renumbered";
 
   // The compile with sharing on comes to the same memories.
-  auto shared = compileFile("memory_sharing/two_arrays.cpp", "two_phases", true);
+  auto shared = compileFile("memory-sharing/two_arrays.cpp", "two_phases", true);
   EXPECT_EQ(shared->result.memories.totalBits(), m.totalBits());
   EXPECT_EQ(shared->result.verilog.stats.memoryBits, 40u * 32);
 }
 
 TEST(MemorySharing, ArraysLiveAtOnceStayApart) {
-  auto c = compileFile("memory_sharing/two_arrays.cpp", "both_live", false);
+  auto c = compileFile("memory-sharing/two_arrays.cpp", "both_live", false);
   MemoryMap m = c->result.memories;
   ASSERT_EQ(rams(m).size(), 2u) << "local arrays of both_live";
   EXPECT_EQ(shareLocalMemories(*c->result.cdfg.function, m), 0);

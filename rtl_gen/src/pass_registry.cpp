@@ -131,6 +131,27 @@ void printVerilog(const CompileState& s, llvm::raw_ostream& os) {
      << s.result.verilog.text;
 }
 
+void printFsm(const CompileState& s, llvm::raw_ostream& os) {
+  const FsmPlan& f = s.fsm;
+  os << "fsm: " << f.numStates << " states in a " << f.stateWidth << "-bit register, "
+     << f.pipes.size() << " pipelined loops, " << f.nodeCount() << " nodes\n";
+  for (size_t b = 0; b < f.firstState.size(); ++b) {
+    os << "  block " << b << ": states " << f.firstState[b] << ".."
+       << f.firstState[b] + f.blockStates[b] - 1;
+    if (f.blockLoop[b] >= 0) os << " (pipelined loop " << f.pipes[size_t(f.blockLoop[b])]->name << ")";
+    os << "\n";
+  }
+}
+
+void printRegisters(const CompileState& s, llvm::raw_ostream& os) {
+  const RegisterPlan& r = s.registers;
+  os << "registers: " << r.needsReg.size() << " values held, " << r.registerCount()
+     << " registers, " << r.registerBits() << " bits, " << r.shared.size() << " shared\n";
+  for (const auto& [key, regs] : r.pools)
+    os << "  pool i" << key.first << (key.second ? " phis" : " values") << ": " << regs.size()
+       << " registers\n";
+}
+
 void printSignature(const CompileState& s, llvm::raw_ostream& os) {
   const CppSignature& sig = s.result.signature;
   os << "signature: " << sig.returnType << " " << sig.name << "(";
@@ -334,9 +355,26 @@ const std::vector<Pass>& registry() {
        false,
        [](CompileState& s) { s.result.qor = analyzeQor(s.result.cdfg, s.result.schedule); },
        printQor},
+      {"fsm",
+       "the FSM structure: states per block, pipelined loops as nodes, the state encoding",
+       {kFactCdfg, kFactSchedule},
+       {kFactFsm},
+       false,
+       [](CompileState& s) { s.fsm = buildFsm(s.result.cdfg, s.result.schedule); },
+       printFsm},
+      {"register-sharing",
+       "which values need registers, and registers shared by values never live at once",
+       {kFactCdfg, kFactSchedule, kFactFsm},
+       {kFactRegisters},
+       false,
+       [](CompileState& s) {
+         s.registers =
+             planRegisters(s.result.cdfg, s.result.schedule, s.fsm, s.options->shareRegisters);
+       },
+       printRegisters},
       {"verilog",
-       "emit the Verilog module: FSM, datapath, unit binding, register sharing",
-       {kFactCdfg, kFactMemories, kFactSchedule},
+       "print the Verilog module: FSM, datapath, unit binding, the register plan",
+       {kFactCdfg, kFactMemories, kFactSchedule, kFactFsm, kFactRegisters},
        {kFactVerilog},
        false,
        [](CompileState& s) {
@@ -352,7 +390,8 @@ const std::vector<Pass>& registry() {
          }
          eo.sourceDescription = (srcs.empty() ? std::string("IR") : srcs) + " (top " + o.top + ")";
          s.result.verilog =
-             emitVerilog(s.result.cdfg, s.result.schedule, s.result.memories, o.delay, eo);
+             emitVerilog(s.result.cdfg, s.result.schedule, s.result.memories, o.delay, s.fsm,
+                         s.registers, eo);
        },
        printVerilog},
       {"signature",
@@ -401,6 +440,8 @@ const std::vector<std::string> kDefaultPipeline = {
     "schedule",
     "loop-pipelining",
     "qor-analysis",
+    "fsm",
+    "register-sharing",
     "verilog",
     "signature",
     "wrapper",

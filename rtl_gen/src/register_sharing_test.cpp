@@ -43,7 +43,7 @@ bool overlap(const std::vector<std::pair<int, int>>& a, const std::vector<std::p
 }
 
 TEST(RegisterSharing, ValuesNeverLiveAtOnceShareARegister) {
-  auto c = compileFile("register_sharing/two_phases.cpp", "two_phases");
+  auto c = compileFile("register-sharing/two_phases.cpp", "two_phases");
   const Cdfg& g = c->result.cdfg;
   const Schedule& s = c->result.schedule;
   const FsmPlan fsm = buildFsm(g, s);
