@@ -1,7 +1,8 @@
 # navion_add_hls_kernel(NAME <n> TOP <function> SOURCES <files...>
 #                       [INCLUDES <dirs...>] [LIBS <targets...>] [DEFINES <macros...>]
 #                       [CLOCK_NS <ns>] [TRACE] [PROFILE] [MODEL_OPT <flag>]
-#                       [VERILATOR_ARGS <args...>] [RTL_GEN_ARGS <args...>])
+#                       [VERILATOR_ARGS <args...>] [RTL_GEN_ARGS <args...>]
+#                       [RTL_SOURCES <files...>] [NO_RTL])
 #
 # One kernel source, two libraries a test links side by side:
 #   <n>_csim  the kernel compiled natively (static library);
@@ -27,6 +28,9 @@
 # with -DNAVION_PROFILE (the FSM state on the port profile_state) and builds
 # the wrapper with NAVION_RTL_PROFILE=1: every call counts its cycles per FSM
 # state into $NAVION_QOR_DIR/<n>.profile.json (read by rtl_gen_qor --profile).
+# RTL_SOURCES are compiled by rtl_gen with SOURCES but not into <n>_csim: the
+# tops a top calls whose C simulation comes from other <k>_csim in LIBS.
+# NO_RTL creates <n>_csim only (for a model built only on request).
 include_guard(GLOBAL)
 set(_NAVION_HLS_ROOT ${CMAKE_CURRENT_LIST_DIR}/.. CACHE INTERNAL "repository root seen by navion_add_hls_kernel")
 option(NAVION_RTL_PROFILE "Build every RTL model with the FSM state profile (as PROFILE does)" OFF)
@@ -58,7 +62,7 @@ function(_navion_verilated_runtime)
 endfunction()
 
 function(navion_add_hls_kernel)
-  cmake_parse_arguments(K "TRACE;PROFILE" "NAME;TOP;CLOCK_NS;MODEL_OPT" "SOURCES;INCLUDES;LIBS;DEFINES;VERILATOR_ARGS;RTL_GEN_ARGS" ${ARGN})
+  cmake_parse_arguments(K "TRACE;PROFILE;NO_RTL" "NAME;TOP;CLOCK_NS;MODEL_OPT" "SOURCES;RTL_SOURCES;INCLUDES;LIBS;DEFINES;VERILATOR_ARGS;RTL_GEN_ARGS" ${ARGN})
   foreach(req NAME TOP SOURCES)
     if(NOT K_${req})
       message(FATAL_ERROR "navion_add_hls_kernel: ${req} is required")
@@ -74,6 +78,11 @@ function(navion_add_hls_kernel)
   foreach(s ${K_SOURCES})
     get_filename_component(abs ${s} ABSOLUTE)
     list(APPEND srcs ${abs})
+  endforeach()
+  set(rtl_srcs ${srcs})
+  foreach(s ${K_RTL_SOURCES})
+    get_filename_component(abs ${s} ABSOLUTE)
+    list(APPEND rtl_srcs ${abs})
   endforeach()
   set(incs)
   foreach(i ${K_INCLUDES})
@@ -93,7 +102,7 @@ function(navion_add_hls_kernel)
   endif()
 
   set(${K_NAME}_RTL_AVAILABLE OFF PARENT_SCOPE)
-  if(NAVION_SANITIZE OR NAVION_TYPES_ONLY OR NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  if(K_NO_RTL OR NAVION_SANITIZE OR NAVION_TYPES_ONLY OR NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     return()
   endif()
   _navion_verilated_runtime()
@@ -115,8 +124,8 @@ function(navion_add_hls_kernel)
   add_custom_command(
     OUTPUT ${out}/${K_NAME}.v ${out}/${K_NAME}.f ${out}/${K_NAME}_rtl.h ${out}/${K_NAME}_rtl.cpp
     COMMAND rtl_gen --name ${K_NAME} --top ${K_TOP} --out ${out} --clock-ns ${K_CLOCK_NS}
-            --depfile ${out}/${K_NAME}.d ${K_RTL_GEN_ARGS} ${inc_args} ${def_args} ${srcs}
-    DEPENDS rtl_gen ${srcs}
+            --depfile ${out}/${K_NAME}.d ${K_RTL_GEN_ARGS} ${inc_args} ${def_args} ${rtl_srcs}
+    DEPENDS rtl_gen ${rtl_srcs}
     DEPFILE ${out}/${K_NAME}.d
     COMMENT "rtl_gen ${K_NAME} (${K_TOP})"
     COMMAND_EXPAND_LISTS VERBATIM)

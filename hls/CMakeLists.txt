@@ -1,22 +1,15 @@
-# Fixed-point types, kernels and synthesizable tops.
-add_library(navion_types INTERFACE)
-target_include_directories(navion_types INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_compile_features(navion_types INTERFACE cxx_std_20)
-
-add_subdirectory(tests/types)
-
+# One package per chip block. types and common first (every block uses
+# them), then the blocks; a block links the packages it includes (ft, ur and
+# sm read frame compression's block format; ft's solver the FD score; be the
+# IFE's preintegration). golden/ and testbench/ are added after hls/: the
+# tests name their targets, which CMake resolves at generation.
+add_subdirectory(types)
 if(NOT NAVION_TYPES_ONLY)
-  add_library(navion_kernels INTERFACE)
-  target_include_directories(navion_kernels INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_link_libraries(navion_kernels INTERFACE navion_types)
-  foreach(dir tops tests/kernels tests/cosim tests/vfe_cosim)
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-      add_subdirectory(${dir})
-    endif()
-  endforeach()
-  foreach(dir tests/ife tests/be)
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-      add_subdirectory(${dir})
-    endif()
+  include(${PROJECT_SOURCE_DIR}/cmake/NavionHls.cmake)
+  find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+  find_package(nlohmann_json REQUIRED)
+  add_subdirectory(common)
+  foreach(blk fc ft fd ur sm gv ife be)
+    add_subdirectory(${blk})
   endforeach()
 endif()

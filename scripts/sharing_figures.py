@@ -19,10 +19,10 @@ import subprocess
 import sys
 import tempfile
 
-CHIP = """be_dense_solve be_imu be_linearize be_marginalize be_predict be_retract be_solve be_step
-be_track be_vision frame_compress frame_decompress shi_tomasi ife_preint vfe_fd_detect
-vfe_fd_refine vfe_fd_select vfe_ft_pyramid vfe_ft_track vfe_gv_mono vfe_gv_stereo vfe_sm
-vfe_ur""".split()
+CHIP = """be_dense_solve be_imu_factor be_linearize be_marginalize be_predict be_retract be_solve be_step
+be_track be_vision_factor fc_compress fc_decompress fd_score ife_preintegrate fd_detect_small
+fd_refine_small fd_select_small ft_pyramid_small ft_track_small gv_mono gv_stereo sm_match_small
+ur_remap_small""".split()
 
 
 def fail(msg):

@@ -1,9 +1,9 @@
 # VFE stage implementations for `navion run --stage` (golden | csim | rtl):
 # adapters between golden/vfe's stage interfaces and the kernels' tops.
 #
-# RTL: gv's models (vfe_gv_stereo / vfe_gv_mono, full size) are the ones the
+# RTL: gv's models (gv_stereo / gv_mono, full size) are the ones the
 # cosim tests build anyway and are linked whenever they exist. The full-size
-# models of ft, fd, ur, sm and fc (vfe_full_* of hls/tests/vfe_cosim) are
+# models of ft, fd, ur, sm and fc (hls/<blk>/CMakeLists.txt) are
 # linked with NAVION_RTL_STAGES, ON by default where Verilator models are
 # built (clang, no sanitizers): the seven models add about 65 s of CPU time
 # to the build (rtl_gen, Verilator, compile; measured on the 2-core machine,
@@ -30,25 +30,24 @@ add_library(navion_stages
   src/ife_csim.cpp
   src/be_csim.cpp)
 target_include_directories(navion_stages PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/hls/tests/kernels)
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(navion_stages PUBLIC navion_golden_vio navion_golden_vfe
-  PRIVATE navion_top_lk_track navion_top_frame_compress navion_top_undistort_rectify
-          navion_top_stereo_match navion_top_shi_tomasi_grid navion_top_ransac opencv_core
-          navion_top_ife_preintegration navion_top_be_backend navion_top_be_solver navion_top_be_step
-          navion_top_be_track_store)
+  PRIVATE ft_pyramid_csim ft_track_csim fc_compress_csim fc_decompress_csim ur_remap_csim navion_ur_grid
+          sm_match_csim fd_detect_csim fd_select_csim fd_refine_csim gv_stereo_csim gv_mono_csim opencv_core
+          ife_preintegrate_csim navion_be_tops)
 target_compile_features(navion_stages PUBLIC cxx_std_20)
 
 set(NAVION_STAGES_RTL_GV OFF)
 set(NAVION_STAGES_RTL_FULL OFF)
-if(TARGET vfe_gv_stereo_rtl AND TARGET vfe_gv_mono_rtl)
+if(TARGET gv_stereo_rtl AND TARGET gv_mono_rtl)
   target_sources(navion_stages PRIVATE src/gv_rtl.cpp)
-  target_link_libraries(navion_stages PRIVATE vfe_gv_stereo_rtl vfe_gv_mono_rtl)
+  target_link_libraries(navion_stages PRIVATE gv_stereo_rtl gv_mono_rtl)
   target_compile_definitions(navion_stages PRIVATE NAVION_STAGES_RTL_GV=1)
   set(NAVION_STAGES_RTL_GV ON)
 endif()
 if(NAVION_RTL_STAGES)
-  set(_full vfe_full_ft_pyramid_rtl vfe_full_ft_track_rtl vfe_full_fd_detect_rtl
-            vfe_full_fd_select_rtl vfe_full_fd_refine_rtl vfe_full_ur_rtl vfe_full_sm_rtl vfe_full_fc_rtl)
+  set(_full ft_pyramid_rtl ft_track_rtl fd_detect_rtl fd_select_rtl fd_refine_rtl ur_remap_rtl sm_match_rtl
+            fc_compress_rtl)
   set(_have ON)
   foreach(t ${_full})
     if(NOT TARGET ${t})
@@ -66,16 +65,16 @@ if(NAVION_RTL_STAGES)
                     "(clang without NAVION_SANITIZE is needed): rtl stages ft, fd, ur, sm, fc are off")
   endif()
 endif()
-# ife=rtl: the IFE top's Verilated model of hls/tests/ife (ife_preint_rtl,
+# ife=rtl: the IFE top's Verilated model (ife_preintegrate_rtl of hls/ife,
 # built for its cosim test), linked with NAVION_RTL_STAGES.
 set(NAVION_STAGES_RTL_IFE OFF)
-if(NAVION_RTL_STAGES AND TARGET ife_preint_rtl)
+if(NAVION_RTL_STAGES AND TARGET ife_preintegrate_rtl)
   target_sources(navion_stages PRIVATE src/ife_rtl.cpp)
-  target_link_libraries(navion_stages PRIVATE ife_preint_rtl)
+  target_link_libraries(navion_stages PRIVATE ife_preintegrate_rtl)
   target_compile_definitions(navion_stages PRIVATE NAVION_STAGES_RTL_IFE=1)
   set(NAVION_STAGES_RTL_IFE ON)
 endif()
-# be=rtl: the BE tops' Verilated models of hls/tests/be (linearization and
+# be=rtl: the BE tops' Verilated models of hls/be (linearization and
 # marginalization with -DNAVION_BE_WINDOW_RTL=ON; step, retract, predict
 # whenever models are built), linked when all five exist; with
 # -DNAVION_BE_RTL_MODULE=ON the one model of the back end as one module

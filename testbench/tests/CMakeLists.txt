@@ -22,12 +22,12 @@ add_dependencies(navion_run_test navion)
 
 # VFE stage selection and adapters (testbench/stages).
 navion_add_gtest(NAME navion_stages_test SOURCES stages_test.cpp
-  LIBS navion_stages navion_top_frame_compress opencv_imgproc LABELS unit)
+  LIBS navion_stages fc_compress_csim fc_decompress_csim opencv_imgproc LABELS unit)
 target_include_directories(navion_stages_test PRIVATE ${PROJECT_SOURCE_DIR}/testbench/stages/src)
 if(NAVION_STAGES_RTL_GV)
   navion_add_gtest(NAME navion_vfe_stages_cosim_test SOURCES vfe_stages_cosim_test.cpp
     LIBS navion_stages navion_synth LABELS cosim TIMEOUT 600)
-  target_include_directories(navion_vfe_stages_cosim_test PRIVATE ${PROJECT_SOURCE_DIR}/hls/tests/kernels)
+  target_link_libraries(navion_vfe_stages_cosim_test PRIVATE navion_test_common)
 endif()
 navion_add_gtest(NAME navion_vfe_stages_e2e_test SOURCES vfe_stages_e2e_test.cpp
   LIBS navion_stages navion_synth LABELS e2e TIMEOUT 300)
@@ -39,8 +39,8 @@ add_dependencies(navion_run_stages_cli_test navion)
 # IFE and BE stages (testbench/stages): C-sim against golden, and end to end.
 navion_add_gtest(NAME navion_be_stages_test SOURCES be_stages_test.cpp LIBS navion_stages LABELS unit)
 target_include_directories(navion_be_stages_test PRIVATE ${PROJECT_SOURCE_DIR}/testbench/stages/src
-  ${PROJECT_SOURCE_DIR}/golden/be/tests ${PROJECT_SOURCE_DIR}/hls/tops)
-target_link_libraries(navion_be_stages_test PRIVATE navion_top_be_backend navion_top_ife_preintegration)
+  ${PROJECT_SOURCE_DIR}/golden/be/tests)
+target_link_libraries(navion_be_stages_test PRIVATE navion_be_tops ife_preintegrate_csim)
 navion_add_gtest(NAME navion_be_stages_e2e_test SOURCES be_stages_e2e_test.cpp
   LIBS navion_stages navion_synth LABELS e2e TIMEOUT 300)
 if(NAVION_STAGES_RTL_BE)
@@ -53,7 +53,6 @@ endif()
 if(NAVION_STAGES_RTL_IFE)
   navion_add_gtest(NAME navion_ife_stage_cosim_test SOURCES ife_stage_cosim_test.cpp
     LIBS navion_stages LABELS cosim TIMEOUT 600)
-  target_include_directories(navion_ife_stage_cosim_test PRIVATE ${PROJECT_SOURCE_DIR}/testbench/stages/src
-    ${PROJECT_SOURCE_DIR}/hls/tops)
-  target_link_libraries(navion_ife_stage_cosim_test PRIVATE navion_top_ife_preintegration)
+  target_include_directories(navion_ife_stage_cosim_test PRIVATE ${PROJECT_SOURCE_DIR}/testbench/stages/src)
+  target_link_libraries(navion_ife_stage_cosim_test PRIVATE ife_preintegrate_csim)
 endif()

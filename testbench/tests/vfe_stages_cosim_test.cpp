@@ -14,7 +14,7 @@
 
 #include "navion/golden/vfe/frontend.h"
 #include "navion/stages/registry.h"
-#include "vfe_frames.h"
+#include "navion/test/vfe_frames.h"
 
 namespace {
 

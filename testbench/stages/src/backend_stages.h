@@ -16,9 +16,8 @@
 
 #include <memory>
 
-#include "be_backend_top.h"
-#include "be_step_top.h"
-#include "ife_preintegration_top.h"
+#include "navion/be/be_tops.h"
+#include "navion/ife/ife_tops.h"
 #include "navion/golden/be/stage.h"
 #include "navion/golden/ife/stage.h"
 #include "navion/stages/registry.h"

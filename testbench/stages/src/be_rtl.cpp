@@ -1,6 +1,6 @@
 // Stage be, RTL: the Verilated models of the BE tops (be_linearize_rtl,
 // be_step_rtl, be_retract_rtl, be_marginalize_rtl, be_predict_rtl of
-// hls/tests/be, bit-exact with their C simulation in the cosim tests) run
+// hls/be, bit-exact with their C simulation in the cosim tests) run
 // the back end of be_adapter.h, each call adding its clock cycles. The
 // triangulation of the map points (the landmarks marginalization removes
 // and the window's at the end: output only, no state of the back end reads
@@ -24,7 +24,7 @@ namespace navion::stages {
 namespace {
 #if defined(NAVION_STAGES_RTL_BE_MODULE)
 // -DNAVION_BE_RTL_MODULE=ON: every call is one phase of the back end as one
-// module (hls/tops/be_module_top.h), with the arguments of its top; the
+// module (hls/be/tops/be_module_top.cpp), with the arguments of its top; the
 // ports a phase does not use get null pointers (its FSM never reads them).
 // A phase's cycles are the module's for that call.
 struct BeRtl {

@@ -1,6 +1,6 @@
 // Stage fc, RTL: the frame-compression top's Verilated model.
 #include "fc_adapter.h"
-#include "vfe_full_fc_rtl.h"
+#include "fc_compress_rtl.h"
 
 namespace navion::stages {
 

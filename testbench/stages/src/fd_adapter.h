@@ -15,7 +15,7 @@
 #include <cmath>
 
 #include "kernel_stages.h"
-#include "shi_tomasi_grid_top.h"
+#include "navion/fd/fd_tops.h"
 
 namespace navion::stages {
 

@@ -1,9 +1,9 @@
 // Stage fd, RTL: the Verilated models of the full-size FD tops (detection,
 // selection and the subpixel refinement), their cycles counted.
 #include "fd_adapter.h"
-#include "vfe_full_fd_detect_rtl.h"
-#include "vfe_full_fd_refine_rtl.h"
-#include "vfe_full_fd_select_rtl.h"
+#include "fd_detect_rtl.h"
+#include "fd_refine_rtl.h"
+#include "fd_select_rtl.h"
 
 namespace navion::stages {
 

@@ -10,7 +10,7 @@
 #pragma once
 
 #include "kernel_stages.h"
-#include "lk_track_top.h"
+#include "navion/ft/ft_tops.h"
 
 namespace navion::stages {
 

@@ -1,7 +1,7 @@
 // Stage ft, RTL: the Verilated models of the full-size FT tops.
 #include "ft_adapter.h"
-#include "vfe_full_ft_pyramid_rtl.h"
-#include "vfe_full_ft_track_rtl.h"
+#include "ft_pyramid_rtl.h"
+#include "ft_track_rtl.h"
 
 namespace navion::stages {
 

@@ -14,7 +14,7 @@
 #pragma once
 
 #include "kernel_stages.h"
-#include "ransac_top.h"
+#include "navion/gv/gv_tops.h"
 
 namespace navion::stages {
 

@@ -1,8 +1,8 @@
 // Stage gv, RTL: the Verilated models of the GV tops (full size: 200
 // matches, 100 iterations; the same models the cosim tests use).
 #include "gv_adapter.h"
-#include "vfe_gv_mono_rtl.h"
-#include "vfe_gv_stereo_rtl.h"
+#include "gv_mono_rtl.h"
+#include "gv_stereo_rtl.h"
 
 namespace navion::stages {
 

@@ -1,11 +1,11 @@
-// Stage ife, RTL: the Verilated model of the IFE top (ife_preint_rtl, the
-// model hls/tests/ife's cosim test builds, bit-exact with the C-sim there)
+// Stage ife, RTL: the Verilated model of the IFE top (ife_preintegrate_rtl, the
+// model hls/ife's cosim test builds, bit-exact with the C-sim there)
 // computes the keyframe interval the back end takes, with its clock cycles.
 // The tracking-rate prediction of the frames between keyframes reads the
 // interval so far from the C-sim of the same top (the same bits; a full RTL
 // call per frame would multiply the simulation time).
 #include "ife_adapter.h"
-#include "ife_preint_rtl.h"
+#include "ife_preintegrate_rtl.h"
 
 namespace navion::stages {
 

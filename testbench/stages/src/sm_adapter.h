@@ -11,7 +11,7 @@
 #pragma once
 
 #include "kernel_stages.h"
-#include "stereo_match_top.h"
+#include "navion/sm/sm_tops.h"
 
 namespace navion::stages {
 

@@ -1,6 +1,6 @@
 // Stage sm, RTL: the Verilated model of the full-size SM top.
 #include "sm_adapter.h"
-#include "vfe_full_sm_rtl.h"
+#include "sm_match_rtl.h"
 
 namespace navion::stages {
 

@@ -1,13 +1,13 @@
 // Stage ur through the UR top (C-sim or RTL): navion_ur_top rectifies one
 // 752 x 480 frame from its compressed frame buffer (stage fc) through a
 // remap grid of 8-pixel cells (61 x 95 nodes of ur::node, 8 fraction bits),
-// built once from golden's remap tables (hls/tests/kernels/ur_grid.h; the
+// built once from golden's remap tables (navion/ur/ur_grid.h; the
 // interpolated map stays within 0.02 px of golden's). Output: 8-bit frames.
 #pragma once
 
 #include "kernel_stages.h"
-#include "undistort_rectify_top.h"
-#include "ur_grid.h"
+#include "navion/ur/ur_tops.h"
+#include "navion/ur/ur_grid.h"
 
 namespace navion::stages {
 

@@ -1,6 +1,6 @@
 // Stage ur, RTL: the Verilated model of the full-size UR top.
 #include "ur_adapter.h"
-#include "vfe_full_ur_rtl.h"
+#include "ur_remap_rtl.h"
 
 namespace navion::stages {
 

@@ -1,10 +1,10 @@
 // Stage implementations of the VFE by name: golden | csim | rtl per stage.
 //
 //   golden  the floating-point modules of golden/vfe
-//   csim    the fixed-point kernels of hls/ (hls/tops/*_top.cpp compiled
+//   csim    the fixed-point kernels of hls/ (hls/<blk>/tops/*_top.cpp compiled
 //           natively), through the adapters of this library
-//   rtl     the same tops as rtl_gen's Verilog, Verilated (the full-size
-//           vfe_full_* models of hls/tests/vfe_cosim; built into navion
+//   rtl     the same tops as rtl_gen's Verilog, Verilated (the
+//           full-size models of hls/<blk> (ft_track, fd_detect, ...); built into navion
 //           with -DNAVION_RTL_STAGES=ON). RTL stages count clock cycles.
 //
 // Stages: ft fd ur sm gv (VisionFrontEnd's stages) and fc, the compression
