@@ -1,9 +1,11 @@
-// SO(3) maps of the IFE and BE kernels on row-major 3x3 arrays: hat, Exp,
+// SO(3) maps of the IFE and BE kernels on row-major 3x3 arrays (the 3x3
+// and 3-vector helpers are navion/common/mat3.h): Exp,
 // Log (through the unit quaternion, as golden/ife/so3.h), the right Jacobian
 // and its inverse, the rotation-matrix/quaternion conversions used by the
 // retraction. Small-angle series below kSmallAngle as the golden.
 #pragma once
 
+#include "navion/common/mat3.h"
 #include "navion/hls_pragmas.h"
 #include "navion/ife/ife_math.h"
 
@@ -17,104 +19,9 @@ inline constexpr double kSmallAngle = 1e-2;
 inline constexpr double kLogSeries = 1e-5;
 
 template <class T>
-struct v3 {
-  T a[3];
-};
-template <class T>
-struct m3 {
-  T a[9];  // row-major
-  T& operator()(int r, int c) { return a[3 * r + c]; }
-  const T& operator()(int r, int c) const { return a[3 * r + c]; }
-};
-template <class T>
 struct quat {
   T w, x, y, z;
 };
-
-template <class T>
-NAVION_INLINE m3<T> identity() {
-  m3<T> m;
-  NAVION_UNROLL_FULL
-  for (int k = 0; k < 9; ++k) m.a[k] = T((k % 4 == 0) ? 1.0 : 0.0);
-  return m;
-}
-
-template <class T>
-NAVION_INLINE m3<T> mul(const m3<T>& A, const m3<T>& B) {
-  m3<T> C;
-  NAVION_UNROLL_FULL
-  for (int r = 0; r < 3; ++r) {
-    NAVION_UNROLL_FULL
-    for (int c = 0; c < 3; ++c) C(r, c) = A(r, 0) * B(0, c) + A(r, 1) * B(1, c) + A(r, 2) * B(2, c);
-  }
-  return C;
-}
-
-// A^T B
-template <class T>
-NAVION_INLINE m3<T> mul_tn(const m3<T>& A, const m3<T>& B) {
-  m3<T> C;
-  NAVION_UNROLL_FULL
-  for (int r = 0; r < 3; ++r) {
-    NAVION_UNROLL_FULL
-    for (int c = 0; c < 3; ++c) C(r, c) = A(0, r) * B(0, c) + A(1, r) * B(1, c) + A(2, r) * B(2, c);
-  }
-  return C;
-}
-
-// A B^T
-template <class T>
-NAVION_INLINE m3<T> mul_nt(const m3<T>& A, const m3<T>& B) {
-  m3<T> C;
-  NAVION_UNROLL_FULL
-  for (int r = 0; r < 3; ++r) {
-    NAVION_UNROLL_FULL
-    for (int c = 0; c < 3; ++c) C(r, c) = A(r, 0) * B(c, 0) + A(r, 1) * B(c, 1) + A(r, 2) * B(c, 2);
-  }
-  return C;
-}
-
-template <class T>
-NAVION_INLINE v3<T> mulv(const m3<T>& A, const v3<T>& x) {
-  v3<T> y;
-  NAVION_UNROLL_FULL
-  for (int r = 0; r < 3; ++r) y.a[r] = A(r, 0) * x.a[0] + A(r, 1) * x.a[1] + A(r, 2) * x.a[2];
-  return y;
-}
-
-// A^T x
-template <class T>
-NAVION_INLINE v3<T> mulv_t(const m3<T>& A, const v3<T>& x) {
-  v3<T> y;
-  NAVION_UNROLL_FULL
-  for (int r = 0; r < 3; ++r) y.a[r] = A(0, r) * x.a[0] + A(1, r) * x.a[1] + A(2, r) * x.a[2];
-  return y;
-}
-
-template <class T>
-NAVION_INLINE m3<T> transpose(const m3<T>& A) {
-  m3<T> B;
-  NAVION_UNROLL_FULL
-  for (int r = 0; r < 3; ++r) {
-    NAVION_UNROLL_FULL
-    for (int c = 0; c < 3; ++c) B(r, c) = A(c, r);
-  }
-  return B;
-}
-
-template <class T>
-NAVION_INLINE m3<T> hat(const v3<T>& w) {
-  m3<T> m;
-  m(0, 0) = T(0.0), m(0, 1) = -w.a[2], m(0, 2) = w.a[1];
-  m(1, 0) = w.a[2], m(1, 1) = T(0.0), m(1, 2) = -w.a[0];
-  m(2, 0) = -w.a[1], m(2, 1) = w.a[0], m(2, 2) = T(0.0);
-  return m;
-}
-
-template <class T>
-NAVION_INLINE T norm2(const v3<T>& v) {
-  return v.a[0] * v.a[0] + v.a[1] * v.a[1] + v.a[2] * v.a[2];
-}
 
 // I + a W + b W^2 with W = hat(phi).
 template <class T>
