@@ -3,7 +3,8 @@
 using namespace navion::tops;
 namespace bk = navion::kernels::be;
 
-extern "C" void navion_be_dense_solve_top(double H[90000], double x[300], int n, double pivot_floor,
+extern "C" void navion_be_dense_solve_top(double H[kBeDenseDim * kBeDenseDim],
+                                          double x[kBeDenseDim], int n, double pivot_floor,
                                           double condition_limit, int rep[2], double piv[2]) {
   const int m = 15 * (n < 1 ? 1 : (n > kBeHorizon ? kBeHorizon : n));
   const bk::chol_report<double> r = bk::dense_cholesky<double>(H, m, pivot_floor, condition_limit);

@@ -6,7 +6,8 @@ extern "C" int navion_be_module_top(int phase, be_window* w, be_track_store* tra
                                     const be_camera* cam, const be_params* prm,
                                     const be_step_params* sprm, const be_preint* pim, int n,
                                     int only_oldest, be_system* sys, be_system* work,
-                                    double dx[300], int rep[19], double val[34]) {
+                                    double dx[kBeDenseDim], int rep[kBeStepRepWords],
+                                    double val[kBeStepValWords]) {
   switch (phase) {
     case kBePhaseLinearize:
       navion_be_linearize_top(w, tracks, cam, prm, only_oldest, sys, rep, val);

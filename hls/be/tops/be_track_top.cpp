@@ -3,12 +3,12 @@
 using namespace navion::tops;
 namespace bk = navion::kernels::be;
 
-extern "C" void navion_be_track_top(int op, int k, int f, int a, int obs_kf,
-                                    const std::uint64_t z[3], int right, be_track_ptr sparse[40000],
-                                    std::uint64_t dense_z[12000], be_track_kf dense_kf[4000],
-                                    be_track_bit dense_right[4000], be_track_ptr free_list[4000],
-                                    int free_count[1], int* obs_kf_out, std::uint64_t z_out[3],
-                                    int* right_out, int result[2]) {
+extern "C" void navion_be_track_top(
+    int op, int k, int f, int a, int obs_kf, const std::uint64_t z[3], int right,
+    be_track_ptr sparse[kBeHorizon * kBeFeatures * kBeAge], std::uint64_t dense_z[3 * kBeDenseObs],
+    be_track_kf dense_kf[kBeDenseObs], be_track_bit dense_right[kBeDenseObs],
+    be_track_ptr free_list[kBeDenseObs], int free_count[1], int* obs_kf_out, std::uint64_t z_out[3],
+    int* right_out, int result[2]) {
   using S = be_track_store;
   std::uint64_t(*zs)[3] = reinterpret_cast<std::uint64_t(*)[3]>(dense_z);
   int r = 0;

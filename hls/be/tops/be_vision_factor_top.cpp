@@ -4,9 +4,9 @@ using namespace navion::tops;
 namespace bk = navion::kernels::be;
 
 extern "C" void navion_be_vision_factor_top(const be_camera* cam, const be_params* prm,
-                                            const be_state states[20], const int slot[10],
-                                            const double z[30], const int right[10], int n,
-                                            be_landmark* out) {
+                                            const be_state states[kBeHorizon],
+                                            const int slot[kBeAge], const double z[3 * kBeAge],
+                                            const int right[kBeAge], int n, be_landmark* out) {
   bk::vision_obs<double> obs[kBeAge];
   const int m = n < 0 ? 0 : (n > kBeAge ? kBeAge : n);
   for (int k = 0; k < m; ++k) {

@@ -40,10 +40,13 @@ enum be_track_op : int { kTrackInit = 0, kTrackInsert = 1, kTrackLookup = 2, kTr
 // with the memories).
 extern "C" void navion_be_track_top(
     int op, int k, int f, int a, int obs_kf, const std::uint64_t z[3], int right,
-    navion::tops::be_track_ptr sparse[40000], std::uint64_t dense_z[12000],
-    navion::tops::be_track_kf dense_kf[4000], navion::tops::be_track_bit dense_right[4000],
-    navion::tops::be_track_ptr free_list[4000], int free_count[1], int* obs_kf_out,
-    std::uint64_t z_out[3], int* right_out, int result[2]);
+    navion::tops::be_track_ptr
+        sparse[navion::tops::kBeHorizon * navion::tops::kBeFeatures * navion::tops::kBeAge],
+    std::uint64_t dense_z[3 * navion::tops::kBeDenseObs],
+    navion::tops::be_track_kf dense_kf[navion::tops::kBeDenseObs],
+    navion::tops::be_track_bit dense_right[navion::tops::kBeDenseObs],
+    navion::tops::be_track_ptr free_list[navion::tops::kBeDenseObs], int free_count[1],
+    int* obs_kf_out, std::uint64_t z_out[3], int* right_out, int result[2]);
 
 namespace navion::tops {
 // The top on a struct holding the memories (C simulation).
@@ -71,8 +74,10 @@ extern "C" void navion_be_solve_top(navion::tops::be_system* sys, int n, double 
 
 // The same on a dense row-major (15 n)^2 matrix H (becomes L) and x (e in,
 // dx out).
-extern "C" void navion_be_dense_solve_top(double H[90000], double x[300], int n, double pivot_floor,
-                                          double condition_limit, int rep[2], double piv[2]);
+extern "C" void navion_be_dense_solve_top(
+    double H[navion::tops::kBeDenseDim * navion::tops::kBeDenseDim],
+    double x[navion::tops::kBeDenseDim], int n, double pivot_floor, double condition_limit,
+    int rep[2], double piv[2]);
 
 // Window linearization into the fixed-pattern H, one IMU factor, one vision
 // factor, marginalization of the oldest keyframe (with the track memory's
@@ -107,12 +112,11 @@ extern "C" int navion_be_imu_factor_top(const navion::tops::be_preint* pim,
 
 // One landmark over n <= 10 observations: slot[k] indexes states, z[3k..]
 // is (u_l, v, u_r), right[k] the right-image flag.
-extern "C" void navion_be_vision_factor_top(const navion::tops::be_camera* cam,
-                                            const navion::tops::be_params* prm,
-                                            const navion::tops::be_state states[20],
-                                            const int slot[10], const double z[30],
-                                            const int right[10], int n,
-                                            navion::tops::be_landmark* out);
+extern "C" void navion_be_vision_factor_top(
+    const navion::tops::be_camera* cam, const navion::tops::be_params* prm,
+    const navion::tops::be_state states[navion::tops::kBeHorizon],
+    const int slot[navion::tops::kBeAge], const double z[3 * navion::tops::kBeAge],
+    const int right[navion::tops::kBeAge], int n, navion::tops::be_landmark* out);
 
 // Marginalizes slot 0 from *sys, the factors of slot 0 linearized by
 // navion_be_linearize_top with only_oldest = 1 (the same datapath, called
@@ -130,7 +134,8 @@ extern "C" int navion_be_predict_top(navion::tops::be_window* w, const navion::t
                                      const navion::tops::be_params* prm);
 
 // Retracts every state of the window by dx (15 per keyframe).
-extern "C" void navion_be_retract_top(navion::tops::be_window* w, const double dx[300]);
+extern "C" void navion_be_retract_top(navion::tops::be_window* w,
+                                      const double dx[navion::tops::kBeDenseDim]);
 
 // Synthesizable entry point of the back end's keyframe control at the chip's
 // maximum configuration (horizon 20, track age 10): one damped Gauss-Newton
@@ -149,8 +154,10 @@ inline constexpr int kBeStepValWords = kernels::be::kStepValWords;
 // (zero past 15 n, all zero without a good step); rep and val as be_gn_step.h.
 extern "C" void navion_be_step_top(const navion::tops::be_system* sys,
                                    navion::tops::be_system* work, int n,
-                                   const navion::tops::be_step_params* prm, double dx[300],
-                                   int rep[19], double val[34]);
+                                   const navion::tops::be_step_params* prm,
+                                   double dx[navion::tops::kBeDenseDim],
+                                   int rep[navion::tops::kBeStepRepWords],
+                                   double val[navion::tops::kBeStepValWords]);
 
 // The back end as one module for synthesis: one call runs one phase, each
 // phase exactly the top of its name (this header),
@@ -162,9 +169,9 @@ extern "C" void navion_be_step_top(const navion::tops::be_system* sys,
 
 namespace navion::tops {
 enum be_phase : int {
-  kBePhaseLinearize =
-      0,             // navion_be_linearize_top(w, tracks, cam, prm, only_oldest, sys, rep, &val[0])
-  kBePhaseStep = 1,  // navion_be_step_top(sys, work, n, sprm, dx, rep, val)
+  // navion_be_linearize_top(w, tracks, cam, prm, only_oldest, sys, rep, &val[0])
+  kBePhaseLinearize = 0,
+  kBePhaseStep = 1,         // navion_be_step_top(sys, work, n, sprm, dx, rep, val)
   kBePhaseRetract = 2,      // navion_be_retract_top(w, dx)
   kBePhaseMarginalize = 3,  // navion_be_marginalize_top(w, tracks, sys, rep)
   kBePhasePredict = 4,      // returns navion_be_predict_top(w, pim, prm)
@@ -174,11 +181,10 @@ enum be_phase : int {
 // One phase of the back end (navion::tops::be_phase); returns the predict
 // phase's result, 0 for the other phases and for an unknown phase (which
 // writes nothing).
-extern "C" int navion_be_module_top(int phase, navion::tops::be_window* w,
-                                    navion::tops::be_track_store* tracks,
-                                    const navion::tops::be_camera* cam,
-                                    const navion::tops::be_params* prm,
-                                    const navion::tops::be_step_params* sprm,
-                                    const navion::tops::be_preint* pim, int n, int only_oldest,
-                                    navion::tops::be_system* sys, navion::tops::be_system* work,
-                                    double dx[300], int rep[19], double val[34]);
+extern "C" int navion_be_module_top(
+    int phase, navion::tops::be_window* w, navion::tops::be_track_store* tracks,
+    const navion::tops::be_camera* cam, const navion::tops::be_params* prm,
+    const navion::tops::be_step_params* sprm, const navion::tops::be_preint* pim, int n,
+    int only_oldest, navion::tops::be_system* sys, navion::tops::be_system* work,
+    double dx[navion::tops::kBeDenseDim], int rep[navion::tops::kBeStepRepWords],
+    double val[navion::tops::kBeStepValWords]);
