@@ -1,4 +1,4 @@
-// The back end as one module (navion_be_module_top, be_module_top.h) on its
+// The back end as one module (navion_be_module_top, be_module_top.cpp) on its
 // RTL, one keyframe at the figures' world (horizon 20, up to 200 features,
 // age 10, golden's stereo world with the window full): every phase in the
 // host's order — linearization of the window, the damped step, the

@@ -1,4 +1,4 @@
-// The BE step kernel (gn_step.h through navion_be_step_top, C simulation)
+// The BE step kernel (be_gn_step.h through navion_be_step_top, C simulation)
 // against golden's damped Gauss-Newton step (Smoother::solve_step, written
 // out in step_cases.h on golden's BlockSystem::damp and BlockCholesky) on
 // the systems of step_cases.h: success, attempts, every attempt's reason and

@@ -1,6 +1,6 @@
 // Cholesky factorization H = L L^T and the two triangular solves, in the
 // two forms of golden/be/src/cholesky.cpp:
-//  - band_cholesky works in place on the fixed-pattern storage (band.h):
+//  - band_cholesky works in place on the fixed-pattern storage (be_band.h):
 //    left-looking by block columns, visiting only the blocks of the pattern
 //    and, inside the far blocks, only their 6 pose rows (no fill leaves the
 //    pattern: the far rows of L stay the pose rows);

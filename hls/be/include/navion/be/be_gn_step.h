@@ -5,7 +5,7 @@
 //     copy H and e into the work system; attempt > 0: every diagonal entry
 //       d += lambda d + lambda, then lambda *= damping_factor
 //       (lambda starts at damping_initial);
-//     band_cholesky + band_solve (cholesky.h, the code of navion_be_solve_top);
+//     band_cholesky + band_solve (be_cholesky.h, the code of navion_be_solve_top);
 //     the step is good when the factorization succeeds, every entry of dx is
 //       finite and, per keyframe, |dtheta| <= max_step_rotation and
 //       |dp| <= max_step_position; the first good step ends the loop.

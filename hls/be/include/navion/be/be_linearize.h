@@ -1,7 +1,7 @@
 // Linearization of the whole window into the fixed-pattern system
 // (golden Smoother::linearize): the prior, the IMU factors between
 // consecutive keyframes, and one structureless vision factor per track in
-// the two-stage track memory (track_store.h). A track's row is the keyframe
+// the two-stage track memory (be_track_store.h). A track's row is the keyframe
 // where it started; window slot w of the track memory is row
 // (oldest_row + w) mod KF. With only_oldest, just the factors that touch
 // keyframe 0 (the prior, the first IMU factor, the tracks of the oldest

@@ -1,5 +1,5 @@
 // FD: Shi-Tomasi corners on a grid (paper section 2.1) grown from the score
-// kernel of shi_tomasi.h, as golden's ShiTomasiDetector
+// kernel of fd_score.h, as golden's ShiTomasiDetector
 // (golden/vfe/src/shi_tomasi.cpp), split the way the paper reschedules it
 // (section 4.4): `fd_detect` pre-detects a keyframe's candidate list while
 // FT runs, `fd_select` later picks the features needed from it, masked

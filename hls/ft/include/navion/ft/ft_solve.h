@@ -1,7 +1,7 @@
 // FT: the per-level pieces of pyramidal Lucas-Kanade in fixed point —
 // bilinear sampling of a compressed level, the template window with its
 // Scharr gradients, the 2x2 gradient matrix G with its least eigenvalue, and
-// the Gauss-Newton step G^-1 b. lk_track.h runs them over levels and
+// the Gauss-Newton step G^-1 b. ft_track.h runs them over levels and
 // features. The formulation is the golden one (golden/vfe/src/lk_tracker.cpp,
 // Bouguet's): G and the template once per level, b once per iteration.
 //
@@ -73,7 +73,7 @@ enum status : std::uint8_t {  // same order as golden::vfe::TrackStatus
   kMismatch = 3,
 };
 
-// Runtime parameters in raw units (see lk_params_from in lk_track.h).
+// Runtime parameters in raw units (see lk_params_from in ft_track.h).
 struct params {
   int max_iterations;  // per level, at most the kernel's MAX_ITER
   int eps2;            // stop when step_x^2 + step_y^2 <= eps2 (raw, 16 fraction bits)
@@ -130,7 +130,7 @@ NAVION_INLINE grad interp_grad(const sample& s, const grad& g00, const grad& g01
 }
 
 // Pixel (r, c) of pyramid level `level`: level 0 from the compressed frame
-// buffer, levels 1 and 2 8-bit (lk_track_pyramid.h).
+// buffer, levels 1 and 2 8-bit (ft_pyramid.h).
 template <int ROWS, int COLS>
 NAVION_INLINE pixel level_pixel(const fc::word l0[], const std::uint8_t l1[],
                                 const std::uint8_t l2[], int level, int r, int c) {

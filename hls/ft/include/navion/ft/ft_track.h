@@ -1,6 +1,6 @@
 // FT: pyramidal Lucas-Kanade feature tracking (paper sections 2.1, 3.2) in
-// fixed point, reading both frames' pyramids (lk_track_pyramid.h builds
-// them): level 0 from the compressed frame buffers (frame_compress.h).
+// fixed point, reading both frames' pyramids (ft_pyramid.h builds
+// them): level 0 from the compressed frame buffers (fc_compress.h).
 //
 // Per feature, from the top level down: the estimate doubles between levels;
 // the template window (WIN x WIN, bilinear at the previous position) with its
@@ -20,7 +20,7 @@
 // word read per pixel): the template pass over (WIN + 3)^2 pixels, each
 // Gauss-Newton pass over (WIN + 1)^2; at level 0 two more rows and columns
 // for the 3 x 3 smoothing the passes apply to the compressed level
-// (lk_track_solve.h, kSmoothBorder). The template (WIN^2 x (12 + 13 + 13)
+// (ft_solve.h, kSmoothBorder). The template (WIN^2 x (12 + 13 + 13)
 // bits, three memories) and line buffers of a patch row are the local memories; the solve
 // is two 63/50-bit divides per iteration.
 #pragma once
@@ -79,7 +79,7 @@ match match_window(const fc::word l0[], const std::uint8_t l1[], const std::uint
                    const grad wgy[WIN * WIN]) {
   constexpr int S = WIN + 1;
   constexpr int E = S + 2 * kSmoothBorder;
-  const bool smooth = level == 0;  // level 0 through the 3 x 3 smoothing (lk_track_solve.h)
+  const bool smooth = level == 0;  // level 0 through the 3 x 3 smoothing (ft_solve.h)
   const int lrows = ROWS >> level;
   const int lcols = COLS >> level;
   const int side = smooth ? E : S;
