@@ -54,5 +54,5 @@ if(NAVION_STAGES_RTL_IFE)
   navion_add_gtest(NAME navion_ife_stage_cosim_test SOURCES ife_stage_cosim_test.cpp
     LIBS navion_stages LABELS cosim TIMEOUT 600)
   target_include_directories(navion_ife_stage_cosim_test PRIVATE ${PROJECT_SOURCE_DIR}/testbench/stages/src)
-  target_link_libraries(navion_ife_stage_cosim_test PRIVATE ife_preintegrate_csim)
+  target_link_libraries(navion_ife_stage_cosim_test PRIVATE ife_preintegrate_csim navion_be_tops)
 endif()
