@@ -34,11 +34,13 @@ inline std::shared_ptr<CommandLine> addOptions(CLI::App& app) {
                "Run Yosys again even where a cached gate count is up to date");
   app.add_option("-t,--timeout", c->options.timeoutS, "Yosys time limit per kernel, seconds")
       ->default_val(300);
-  app.add_flag("--flat", c->options.flatGates,
-               "Synthesize each kernel flat (default: count hierarchically, each library module and "
-               "parameter set synthesized once, see gates.sh --hier)");
-  app.add_option("--gates-cache", c->options.gatesCache,
-                 "Directory of the library modules' gate counts (default: <first root>/qor/gate_modules)");
+  app.add_flag(
+      "--flat", c->options.flatGates,
+      "Synthesize each kernel flat (default: count hierarchically, each library module and "
+      "parameter set synthesized once, see gates.sh --hier)");
+  app.add_option(
+      "--gates-cache", c->options.gatesCache,
+      "Directory of the library modules' gate counts (default: <first root>/qor/gate_modules)");
   app.add_option("--liberty", c->options.liberty,
                  "Liberty file (default: qflow-tech-osu018 osu018_stdcells.lib)");
   app.add_option("--measured", c->options.measuredDirs,

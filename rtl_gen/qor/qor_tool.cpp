@@ -175,7 +175,6 @@ std::string loopsCell(const Json& loops, size_t limit) {
   return s.empty() ? "-" : s;
 }
 
-
 // A table as Markdown or as text in aligned columns; left[i]: column i is
 // left-aligned (else right-aligned, as Markdown's "---:").
 void printRows(std::ostream& out, bool markdown, const std::vector<std::string>& head,
@@ -200,7 +199,8 @@ void printRows(std::ostream& out, bool markdown, const std::vector<std::string>&
   }
   auto line = [&](const std::vector<std::string>& cells) {
     for (size_t i = 0; i < cells.size(); ++i)
-      out << (i ? "  " : "") << (left[i] ? std::left : std::right) << std::setw(int(w[i])) << cells[i];
+      out << (i ? "  " : "") << (left[i] ? std::left : std::right) << std::setw(int(w[i]))
+          << cells[i];
     out << std::right << "\n";
   };
   line(head);
@@ -330,7 +330,8 @@ Json loadReport(const fs::path& qorJson, const Options& o, std::ostream& log) {
     Json c = Json::parse(readFile(cache), nullptr, false);
     // A count made with the other method (flat / hierarchical) is stale too.
     const std::string method = c.is_object() ? c.value("gate_method", "flat") : "";
-    if (c.is_object() && c.value("verilog_hash", "") == hash && method == (o.flatGates ? "flat" : "hierarchical"))
+    if (c.is_object() && c.value("verilog_hash", "") == hash &&
+        method == (o.flatGates ? "flat" : "hierarchical"))
       cached = c;
     else
       stale = c.is_object();
@@ -344,7 +345,10 @@ Json loadReport(const fs::path& qorJson, const Options& o, std::ostream& log) {
         << std::flush;
     gates = runGates(qorJson, module, o);
     gates["verilog_hash"] = hash;
-    gates["gate_method"] = o.flatGates ? "flat" : "hierarchical";  // asked for (a single-file kernel is counted flat either way)
+    gates["gate_method"] =
+        o.flatGates
+            ? "flat"
+            : "hierarchical";  // asked for (a single-file kernel is counted flat either way)
     log << gates.value("status", "?");
     if (gates.contains("seconds")) log << ", " << gates["seconds"] << " s";
     log << "\n";

@@ -29,11 +29,11 @@ struct Options {
   double timeoutS = 300;                  // per kernel
   std::string gatesScript;                // gates.sh
   std::string liberty;                    // "" : gates.sh's default (osu018)
-  bool flatGates = false;                 // flat synthesis of the whole kernel instead of hierarchical counting
-  std::string gatesCache;                 // gate counts of library modules, shared by the kernels ("": none)
-  bool detail = false;                    // loops, operators and memories per kernel
-  bool profile = false;                   // cycles per loop from <n>.profile.json
-  int profileTop = 0;                     // > 0: only the loops with the most cycles
+  bool flatGates = false;  // flat synthesis of the whole kernel instead of hierarchical counting
+  std::string gatesCache;  // gate counts of library modules, shared by the kernels ("": none)
+  bool detail = false;     // loops, operators and memories per kernel
+  bool profile = false;    // cycles per loop from <n>.profile.json
+  int profileTop = 0;      // > 0: only the loops with the most cycles
 };
 
 // Cycles of a co-simulation profile per loop of the report.

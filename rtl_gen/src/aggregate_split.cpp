@@ -23,15 +23,17 @@ struct FieldUse {
 };
 
 // The field containing byte `off` of `st`, or -1.
-int fieldAt(const llvm::StructLayout* sl, const llvm::StructType* st, const llvm::DataLayout& dl, uint64_t off) {
+int fieldAt(const llvm::StructLayout* sl, const llvm::StructType* st, const llvm::DataLayout& dl,
+            uint64_t off) {
   if (off >= sl->getSizeInBytes()) return -1;
   unsigned i = sl->getElementContainingOffset(off);
-  if (off >= sl->getElementOffset(i) + dl.getTypeAllocSize(st->getElementType(i))) return -1;  // padding
+  if (off >= sl->getElementOffset(i) + dl.getTypeAllocSize(st->getElementType(i)))
+    return -1;  // padding
   return int(i);
 }
 
-bool classify(llvm::Use& u, llvm::StructType* st, const llvm::DataLayout& dl, std::vector<FieldUse>& out,
-              std::vector<llvm::Instruction*>& markers) {
+bool classify(llvm::Use& u, llvm::StructType* st, const llvm::DataLayout& dl,
+              std::vector<FieldUse>& out, std::vector<llvm::Instruction*>& markers) {
   const llvm::StructLayout* sl = dl.getStructLayout(st);
   auto* user = llvm::dyn_cast<llvm::Instruction>(u.getUser());
   if (!user) return false;
@@ -66,9 +68,10 @@ bool classify(llvm::Use& u, llvm::StructType* st, const llvm::DataLayout& dl, st
     auto* first = llvm::dyn_cast<llvm::ConstantInt>(gep->getOperand(1));
     uint64_t f0 = dl.getTypeAllocSize(st->getElementType(0));
     // gep [N x T], p, 0, %i  or  gep T, p, %i  walking field 0 only.
-    bool walksField0 = (src->isArrayTy() && first && first->isZero() && dl.getTypeAllocSize(src) <= f0) ||
-                       (!src->isAggregateType() && gep->getNumIndices() == 1 && dl.getTypeAllocSize(src) <= f0 &&
-                        st->getElementType(0)->isArrayTy());
+    bool walksField0 =
+        (src->isArrayTy() && first && first->isZero() && dl.getTypeAllocSize(src) <= f0) ||
+        (!src->isAggregateType() && gep->getNumIndices() == 1 && dl.getTypeAllocSize(src) <= f0 &&
+         st->getElementType(0)->isArrayTy());
     if (!walksField0) return false;
     out.push_back({&u, 0, false, 0});
     return true;
@@ -89,7 +92,8 @@ bool classify(llvm::Use& u, llvm::StructType* st, const llvm::DataLayout& dl, st
 bool splitOne(llvm::AllocaInst* a, const llvm::DataLayout& dl) {
   auto* st = llvm::dyn_cast<llvm::StructType>(a->getAllocatedType());
   if (!st || st->isOpaque() || st->getNumElements() < 2 || !a->isStaticAlloca()) return false;
-  if (auto* n = llvm::dyn_cast<llvm::ConstantInt>(a->getArraySize()); !n || !n->isOne()) return false;
+  if (auto* n = llvm::dyn_cast<llvm::ConstantInt>(a->getArraySize()); !n || !n->isOne())
+    return false;
   std::vector<FieldUse> uses;
   std::vector<llvm::Instruction*> markers;
   for (llvm::Use& u : a->uses())
@@ -104,16 +108,23 @@ bool splitOne(llvm::AllocaInst* a, const llvm::DataLayout& dl) {
   for (const FieldUse& fu : uses) {
     if (fu.structGep) continue;
     auto* user = llvm::cast<llvm::Instruction>(fu.use->getUser());
-    uint64_t fieldEnd = sl->getElementOffset(fu.field) + dl.getTypeAllocSize(st->getElementType(fu.field));
+    uint64_t fieldEnd =
+        sl->getElementOffset(fu.field) + dl.getTypeAllocSize(st->getElementType(fu.field));
     for (llvm::User* uu : user->users()) {
       llvm::Type* t = nullptr;
       if (auto* ld = llvm::dyn_cast<llvm::LoadInst>(uu)) t = ld->getType();
-      if (auto* s = llvm::dyn_cast<llvm::StoreInst>(uu); s && s->getPointerOperand() == user) t = s->getValueOperand()->getType();
-      if (t && uint64_t(fu.byteOffset) + dl.getTypeStoreSize(t) > fieldEnd && llvm::isa<llvm::GetElementPtrInst>(user)) return false;
+      if (auto* s = llvm::dyn_cast<llvm::StoreInst>(uu); s && s->getPointerOperand() == user)
+        t = s->getValueOperand()->getType();
+      if (t && uint64_t(fu.byteOffset) + dl.getTypeStoreSize(t) > fieldEnd &&
+          llvm::isa<llvm::GetElementPtrInst>(user))
+        return false;
     }
-    if (auto* ld = llvm::dyn_cast<llvm::LoadInst>(user); ld && dl.getTypeStoreSize(ld->getType()) > fieldEnd) return false;
+    if (auto* ld = llvm::dyn_cast<llvm::LoadInst>(user);
+        ld && dl.getTypeStoreSize(ld->getType()) > fieldEnd)
+      return false;
     if (auto* s = llvm::dyn_cast<llvm::StoreInst>(user);
-        s && dl.getTypeStoreSize(s->getValueOperand()->getType()) > fieldEnd) return false;
+        s && dl.getTypeStoreSize(s->getValueOperand()->getType()) > fieldEnd)
+      return false;
   }
 
   std::map<unsigned, llvm::AllocaInst*> fields;
@@ -134,7 +145,8 @@ bool splitOne(llvm::AllocaInst* a, const llvm::DataLayout& dl) {
       for (unsigned i = 3; i < gep->getNumOperands(); ++i) rest.push_back(gep->getOperand(i));
       llvm::IRBuilder<> b(gep);
       llvm::Value* np = rest.size() == 1 ? static_cast<llvm::Value*>(na)
-                                         : b.CreateGEP(st->getElementType(fu.field), na, rest, "", gep->isInBounds());
+                                         : b.CreateGEP(st->getElementType(fu.field), na, rest, "",
+                                                       gep->isInBounds());
       np->takeName(gep);
       gep->replaceAllUsesWith(np);
       gep->eraseFromParent();
@@ -143,7 +155,8 @@ bool splitOne(llvm::AllocaInst* a, const llvm::DataLayout& dl) {
     int64_t rel = fu.byteOffset - int64_t(sl->getElementOffset(fu.field));
     if (auto* gep = llvm::dyn_cast<llvm::GetElementPtrInst>(user); gep && fu.byteOffset != 0) {
       llvm::IRBuilder<> b(gep);
-      llvm::Value* np = rel == 0 ? static_cast<llvm::Value*>(na) : b.CreateConstInBoundsGEP1_64(i8, na, uint64_t(rel));
+      llvm::Value* np = rel == 0 ? static_cast<llvm::Value*>(na)
+                                 : b.CreateConstInBoundsGEP1_64(i8, na, uint64_t(rel));
       np->takeName(gep);
       gep->replaceAllUsesWith(np);
       gep->eraseFromParent();

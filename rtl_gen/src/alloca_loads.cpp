@@ -29,7 +29,8 @@ bool noWriteBefore(llvm::LoadInst* ld) {
   for (llvm::Instruction& i : *ld->getParent()) {
     if (&i == ld) return true;
     if (llvm::isa<llvm::DbgInfoIntrinsic>(i)) continue;
-    if (auto* ii = llvm::dyn_cast<llvm::IntrinsicInst>(&i); ii && ii->isLifetimeStartOrEnd()) continue;
+    if (auto* ii = llvm::dyn_cast<llvm::IntrinsicInst>(&i); ii && ii->isLifetimeStartOrEnd())
+      continue;
     if (i.mayWriteToMemory()) return false;
   }
   return false;
@@ -50,7 +51,8 @@ bool rewritePhi(llvm::PHINode* phi) {
       llvm::BasicBlock* pred = phi->getIncomingBlock(i);
       llvm::IRBuilder<> b(pred->getTerminator());
       b.SetCurrentDebugLocation(ld->getDebugLoc());
-      llvm::LoadInst* v = b.CreateAlignedLoad(ld->getType(), phi->getIncomingValue(i), ld->getAlign());
+      llvm::LoadInst* v =
+          b.CreateAlignedLoad(ld->getType(), phi->getIncomingValue(i), ld->getAlign());
       v->copyMetadata(*ld);
       merged->addIncoming(v, pred);
     }
@@ -90,9 +92,12 @@ bool speculateAllocaLoads(llvm::Function& f) {
     std::vector<llvm::Instruction*> work;
     for (llvm::BasicBlock& bb : f)
       for (llvm::Instruction& i : bb)
-        if ((llvm::isa<llvm::PHINode>(i) || llvm::isa<llvm::SelectInst>(i)) && i.getType()->isPointerTy()) work.push_back(&i);
+        if ((llvm::isa<llvm::PHINode>(i) || llvm::isa<llvm::SelectInst>(i)) &&
+            i.getType()->isPointerTy())
+          work.push_back(&i);
     for (llvm::Instruction* i : work) {
-      bool done = llvm::isa<llvm::PHINode>(i) ? rewritePhi(llvm::cast<llvm::PHINode>(i)) : rewriteSelect(llvm::cast<llvm::SelectInst>(i));
+      bool done = llvm::isa<llvm::PHINode>(i) ? rewritePhi(llvm::cast<llvm::PHINode>(i))
+                                              : rewriteSelect(llvm::cast<llvm::SelectInst>(i));
       again |= done;
       changed |= done;
     }

@@ -41,8 +41,12 @@ struct Layout {
   uint64_t banks = 0;
   uint64_t words = 0;  // per bank
   Kind kind = Kind::Complete;
-  uint64_t bankOf(uint64_t i) const { return kind == Kind::Cyclic ? i % banks : kind == Kind::Block ? i / words : i; }
-  uint64_t wordOf(uint64_t i) const { return kind == Kind::Cyclic ? i / banks : kind == Kind::Block ? i % words : 0; }
+  uint64_t bankOf(uint64_t i) const {
+    return kind == Kind::Cyclic ? i % banks : kind == Kind::Block ? i / words : i;
+  }
+  uint64_t wordOf(uint64_t i) const {
+    return kind == Kind::Cyclic ? i / banks : kind == Kind::Block ? i % words : 0;
+  }
 };
 
 bool isPow2(uint64_t x) { return x && !(x & (x - 1)); }
@@ -70,7 +74,8 @@ void expandConstantUses(llvm::GlobalVariable* g) {
       auto* inst = llvm::dyn_cast<llvm::Instruction>(u->getUser());
       if (!inst) continue;
       llvm::Instruction* at = inst;
-      if (auto* phi = llvm::dyn_cast<llvm::PHINode>(inst)) at = phi->getIncomingBlock(*u)->getTerminator();
+      if (auto* phi = llvm::dyn_cast<llvm::PHINode>(inst))
+        at = phi->getIncomingBlock(*u)->getTerminator();
       llvm::Instruction* ni = ce->getAsInstruction(at);
       u->set(ni);
     }
@@ -86,7 +91,8 @@ void encodePartitionMarkers(llvm::Module& module) {
   if (!marker) return;
   llvm::LLVMContext& ctx = module.getContext();
   llvm::Type* ptr = llvm::PointerType::get(ctx, 0);
-  llvm::Function* ann = llvm::Intrinsic::getDeclaration(&module, llvm::Intrinsic::var_annotation, {ptr, ptr});
+  llvm::Function* ann =
+      llvm::Intrinsic::getDeclaration(&module, llvm::Intrinsic::var_annotation, {ptr, ptr});
   llvm::IRBuilder<> b(ctx);
   llvm::Constant* tag = nullptr;
   std::vector<llvm::CallInst*> calls;
@@ -99,10 +105,13 @@ void encodePartitionMarkers(llvm::Module& module) {
     auto* kind = llvm::dyn_cast<llvm::ConstantInt>(call->getArgOperand(1));
     auto* factor = llvm::dyn_cast<llvm::ConstantInt>(call->getArgOperand(2));
     if (!kind || !factor || kind->getZExtValue() > 2 || factor->getZExtValue() >= (1u << 24))
-      fail(call, "NAVION_ARRAY_PARTITION needs a kind (complete, cyclic, block) and a constant factor below 2^24");
+      fail(call,
+           "NAVION_ARRAY_PARTITION needs a kind (complete, cyclic, block) and a constant factor "
+           "below 2^24");
     uint32_t code = uint32_t(kind->getZExtValue() << 24 | factor->getZExtValue());
-    llvm::CallInst* a = b.CreateCall(ann, {call->getArgOperand(0), tag, tag, b.getInt32(code),
-                                           llvm::ConstantPointerNull::get(llvm::PointerType::get(ctx, 0))});
+    llvm::CallInst* a =
+        b.CreateCall(ann, {call->getArgOperand(0), tag, tag, b.getInt32(code),
+                           llvm::ConstantPointerNull::get(llvm::PointerType::get(ctx, 0))});
     a->setDebugLoc(call->getDebugLoc());
     call->eraseFromParent();
   }
@@ -115,25 +124,34 @@ int partitionArrays(llvm::Function& top) {
   for (llvm::Instruction& inst : llvm::instructions(top))
     if (auto* call = llvm::dyn_cast<llvm::IntrinsicInst>(&inst))
       if (call->getIntrinsicID() == llvm::Intrinsic::var_annotation) {
-        auto* gv = llvm::dyn_cast<llvm::GlobalVariable>(call->getArgOperand(1)->stripPointerCasts());
-        auto* cda = gv && gv->hasInitializer() ? llvm::dyn_cast<llvm::ConstantDataArray>(gv->getInitializer()) : nullptr;
+        auto* gv =
+            llvm::dyn_cast<llvm::GlobalVariable>(call->getArgOperand(1)->stripPointerCasts());
+        auto* cda = gv && gv->hasInitializer()
+                        ? llvm::dyn_cast<llvm::ConstantDataArray>(gv->getInitializer())
+                        : nullptr;
         if (cda && cda->isCString() && cda->getAsCString() == kAnnotation) markers.push_back(call);
       }
   for (llvm::CallInst* call : markers) {
     uint64_t code = llvm::cast<llvm::ConstantInt>(call->getArgOperand(3))->getZExtValue();
     auto* kind = llvm::ConstantInt::get(llvm::Type::getInt32Ty(top.getContext()), code >> 24);
-    auto* factor = llvm::ConstantInt::get(llvm::Type::getInt32Ty(top.getContext()), code & 0xffffff);
+    auto* factor =
+        llvm::ConstantInt::get(llvm::Type::getInt32Ty(top.getContext()), code & 0xffffff);
     if (!kind || !factor || kind->getZExtValue() > 2)
-      fail(call, "NAVION_ARRAY_PARTITION needs a kind (complete, cyclic, block) and a constant factor");
-    llvm::Value* obj = const_cast<llvm::Value*>(llvm::getUnderlyingObject(call->getArgOperand(0), 0));
+      fail(call,
+           "NAVION_ARRAY_PARTITION needs a kind (complete, cyclic, block) and a constant factor");
+    llvm::Value* obj =
+        const_cast<llvm::Value*>(llvm::getUnderlyingObject(call->getArgOperand(0), 0));
     Request r{call, Kind(kind->getZExtValue()), factor->getZExtValue()};
-    if (r.kind != Kind::Complete && r.factor < 1) fail(call, "NAVION_ARRAY_PARTITION: the factor must be at least 1");
+    if (r.kind != Kind::Complete && r.factor < 1)
+      fail(call, "NAVION_ARRAY_PARTITION: the factor must be at least 1");
     if (requests.count(obj)) fail(call, "this array is partitioned twice");
     if (auto* arg = llvm::dyn_cast<llvm::Argument>(obj)) {
       // A parameter keeps its accesses until memory lowering, which gives
       // each bank its own port (param_partition.h).
       if (!arg->getType()->isPointerTy() || arg->getParent() != &top)
-        fail(call, "NAVION_ARRAY_PARTITION names a parameter that is not a pointer or array of the top function");
+        fail(call,
+             "NAVION_ARRAY_PARTITION names a parameter that is not a pointer or array of the top "
+             "function");
       if (!recordParamPartition(*arg, int(r.kind), r.factor))
         fail(call, "this parameter is partitioned twice");
       continue;
@@ -145,7 +163,8 @@ int partitionArrays(llvm::Function& top) {
   for (llvm::CallInst* call : markers) {
     llvm::Value* arg = call->getArgOperand(0);
     call->eraseFromParent();
-    if (auto* ai = llvm::dyn_cast<llvm::Instruction>(arg); ai && ai->use_empty()) ai->eraseFromParent();
+    if (auto* ai = llvm::dyn_cast<llvm::Instruction>(arg); ai && ai->use_empty())
+      ai->eraseFromParent();
   }
 
   llvm::LLVMContext& ctx = top.getContext();
@@ -203,13 +222,15 @@ int partitionArrays(llvm::Function& top) {
           std::vector<llvm::Constant*> elems;
           for (uint64_t w = 0; w < lay.words; ++w) {
             uint64_t i = req.kind == Kind::Cyclic ? w * lay.banks + k : k * lay.words + w;
-            llvm::Constant* e = i < D ? g->getInitializer()->getAggregateElement(unsigned(i)) : nullptr;
+            llvm::Constant* e =
+                i < D ? g->getInitializer()->getAggregateElement(unsigned(i)) : nullptr;
             elems.push_back(e ? e : llvm::Constant::getNullValue(elem));
           }
           init = llvm::ConstantArray::get(bankType, elems);
         }
-        auto* ng = new llvm::GlobalVariable(*top.getParent(), bankType, g->isConstant(), llvm::GlobalValue::InternalLinkage,
-                                            init, g->getName() + "_p" + std::to_string(k));
+        auto* ng = new llvm::GlobalVariable(*top.getParent(), bankType, g->isConstant(),
+                                            llvm::GlobalValue::InternalLinkage, init,
+                                            g->getName() + "_p" + std::to_string(k));
         ng->setAlignment(g->getAlign());
         banks.push_back(ng);
       }
@@ -224,8 +245,9 @@ int partitionArrays(llvm::Function& top) {
     auto addUse = [&](llvm::Instruction* user, llvm::Value* index) {
       auto* ld = llvm::dyn_cast<llvm::LoadInst>(user);
       auto* st = llvm::dyn_cast<llvm::StoreInst>(user);
-      if ((ld && ld->getType() == elem) || (st && st->getPointerOperand() != st->getValueOperand() &&
-                                            st->getValueOperand()->getType() == elem)) {
+      if ((ld && ld->getType() == elem) ||
+          (st && st->getPointerOperand() != st->getValueOperand() &&
+           st->getValueOperand()->getType() == elem)) {
         accesses.push_back({user, index});
         return;
       }
@@ -239,8 +261,10 @@ int partitionArrays(llvm::Function& top) {
           uint64_t first = llvm::cast<llvm::ConstantInt>(index)->getZExtValue();
           for (unsigned j = 0; j < v.getBitWidth() / eb; ++j) {
             llvm::IRBuilder<> sb(st);
-            llvm::Value* part = llvm::ConstantInt::get(elem, v.extractBits(elem->getIntegerBitWidth(), j * eb));
-            llvm::StoreInst* ns = sb.CreateStore(part, llvm::ConstantPointerNull::get(llvm::PointerType::get(ctx, 0)));
+            llvm::Value* part =
+                llvm::ConstantInt::get(elem, v.extractBits(elem->getIntegerBitWidth(), j * eb));
+            llvm::StoreInst* ns = sb.CreateStore(
+                part, llvm::ConstantPointerNull::get(llvm::PointerType::get(ctx, 0)));
             ns->setDebugLoc(st->getDebugLoc());
             accesses.push_back({ns, llvm::ConstantInt::get(index->getType(), first + j)});
           }
@@ -258,25 +282,33 @@ int partitionArrays(llvm::Function& top) {
     std::vector<llvm::User*> users(obj->user_begin(), obj->user_end());
     for (llvm::User* u : users) {
       auto* inst = llvm::dyn_cast<llvm::Instruction>(u);
-      if (!inst) fail(req.marker, "the partitioned array " + what + " is used in a constant rtl_gen cannot split");
+      if (!inst)
+        fail(req.marker,
+             "the partitioned array " + what + " is used in a constant rtl_gen cannot split");
       if (auto* gep = llvm::dyn_cast<llvm::GetElementPtrInst>(inst)) {
         llvm::Value* index = nullptr;
         llvm::Type* src = gep->getSourceElementType();
-        if (src == objType && gep->getNumIndices() == 2 && llvm::isa<llvm::ConstantInt>(gep->getOperand(1)) &&
+        if (src == objType && gep->getNumIndices() == 2 &&
+            llvm::isa<llvm::ConstantInt>(gep->getOperand(1)) &&
             llvm::cast<llvm::ConstantInt>(gep->getOperand(1))->isZero()) {
           index = gep->getOperand(2);
         } else if (src == elem && gep->getNumIndices() == 1) {
           index = gep->getOperand(1);
-        } else if (src->isIntegerTy(8) && gep->getNumIndices() == 1 && llvm::isa<llvm::ConstantInt>(gep->getOperand(1)) &&
+        } else if (src->isIntegerTy(8) && gep->getNumIndices() == 1 &&
+                   llvm::isa<llvm::ConstantInt>(gep->getOperand(1)) &&
                    llvm::cast<llvm::ConstantInt>(gep->getOperand(1))->getZExtValue() % esize == 0) {
-          index = llvm::ConstantInt::get(i64, llvm::cast<llvm::ConstantInt>(gep->getOperand(1))->getZExtValue() / esize);
+          index = llvm::ConstantInt::get(
+              i64, llvm::cast<llvm::ConstantInt>(gep->getOperand(1))->getZExtValue() / esize);
         } else {
-          fail(gep, "the partitioned array " + what + " is addressed in a way rtl_gen does not split");
+          fail(gep,
+               "the partitioned array " + what + " is addressed in a way rtl_gen does not split");
         }
         std::vector<llvm::User*> gu(gep->user_begin(), gep->user_end());
         for (llvm::User* x : gu) {
           auto* xi = llvm::dyn_cast<llvm::Instruction>(x);
-          if (!xi) fail(gep, "the partitioned array " + what + " is used in a constant rtl_gen cannot split");
+          if (!xi)
+            fail(gep,
+                 "the partitioned array " + what + " is used in a constant rtl_gen cannot split");
           if (auto* st = llvm::dyn_cast<llvm::StoreInst>(xi); st && st->getValueOperand() == gep)
             fail(st, "a pointer into the partitioned array " + what + " is stored");
           addUse(xi, index);
@@ -290,14 +322,18 @@ int partitionArrays(llvm::Function& top) {
       llvm::Instruction* inst = acc.inst;
       llvm::IRBuilder<> b(inst);
       auto bankPtr = [&](llvm::IRBuilder<>& ib, uint64_t k, llvm::Value* word) {
-        return ib.CreateInBoundsGEP(bankType, banks[k], {llvm::ConstantInt::get(word->getType(), 0), word});
+        return ib.CreateInBoundsGEP(bankType, banks[k],
+                                    {llvm::ConstantInt::get(word->getType(), 0), word});
       };
       if (auto* ci = llvm::dyn_cast<llvm::ConstantInt>(acc.index)) {
         uint64_t i = ci->getZExtValue();
         if (i >= D) fail(inst, "a constant index past the end of the partitioned array " + what);
-        llvm::Value* p = bankPtr(b, lay.bankOf(i), llvm::ConstantInt::get(ci->getType(), lay.wordOf(i)));
-        if (auto* ld = llvm::dyn_cast<llvm::LoadInst>(inst)) ld->setOperand(0, p);
-        else llvm::cast<llvm::StoreInst>(inst)->setOperand(1, p);
+        llvm::Value* p =
+            bankPtr(b, lay.bankOf(i), llvm::ConstantInt::get(ci->getType(), lay.wordOf(i)));
+        if (auto* ld = llvm::dyn_cast<llvm::LoadInst>(inst))
+          ld->setOperand(0, p);
+        else
+          llvm::cast<llvm::StoreInst>(inst)->setOperand(1, p);
         continue;
       }
       llvm::Value* idx = acc.index;
@@ -309,8 +345,10 @@ int partitionArrays(llvm::Function& top) {
       std::optional<uint64_t> fixedBank;
       if (req.kind == Kind::Block || req.kind == Kind::Complete) {
         llvm::ConstantRange range = se.getUnsignedRange(se.getSCEV(idx));
-        if (!range.isFullSet() && !range.isWrappedSet() && range.getUnsignedMax().getZExtValue() < D &&
-            lay.bankOf(range.getUnsignedMin().getZExtValue()) == lay.bankOf(range.getUnsignedMax().getZExtValue()))
+        if (!range.isFullSet() && !range.isWrappedSet() &&
+            range.getUnsignedMax().getZExtValue() < D &&
+            lay.bankOf(range.getUnsignedMin().getZExtValue()) ==
+                lay.bankOf(range.getUnsignedMax().getZExtValue()))
           fixedBank = lay.bankOf(range.getUnsignedMin().getZExtValue());
       } else if (isPow2(lay.banks)) {
         llvm::KnownBits kb = llvm::computeKnownBits(idx, dl);
@@ -320,11 +358,14 @@ int partitionArrays(llvm::Function& top) {
       }
       if (fixedBank) {
         llvm::Value* w = req.kind == Kind::Complete ? llvm::ConstantInt::get(it, 0)
-                         : req.kind == Kind::Block  ? b.CreateSub(idx, llvm::ConstantInt::get(it, *fixedBank * lay.words))
-                                                    : b.CreateLShr(idx, llvm::ConstantInt::get(it, log2u(lay.banks)));
+                         : req.kind == Kind::Block
+                             ? b.CreateSub(idx, llvm::ConstantInt::get(it, *fixedBank * lay.words))
+                             : b.CreateLShr(idx, llvm::ConstantInt::get(it, log2u(lay.banks)));
         llvm::Value* p = bankPtr(b, *fixedBank, w);
-        if (auto* ld = llvm::dyn_cast<llvm::LoadInst>(inst)) ld->setOperand(0, p);
-        else llvm::cast<llvm::StoreInst>(inst)->setOperand(1, p);
+        if (auto* ld = llvm::dyn_cast<llvm::LoadInst>(inst))
+          ld->setOperand(0, p);
+        else
+          llvm::cast<llvm::StoreInst>(inst)->setOperand(1, p);
         continue;
       }
       if (req.kind == Kind::Complete) {
@@ -332,21 +373,25 @@ int partitionArrays(llvm::Function& top) {
         word = llvm::ConstantInt::get(it, 0);
       } else if (req.kind == Kind::Cyclic) {
         if (!isPow2(lay.banks))
-          fail(inst, "a variable index into " + what + " needs a division; use a power-of-two factor");
+          fail(inst,
+               "a variable index into " + what + " needs a division; use a power-of-two factor");
         bank = b.CreateAnd(idx, llvm::ConstantInt::get(it, lay.banks - 1));
         word = b.CreateLShr(idx, llvm::ConstantInt::get(it, log2u(lay.banks)));
       } else {
         if (!isPow2(lay.words))
-          fail(inst, "a variable index into " + what + " needs a division; choose a factor that makes the banks a power of two long");
+          fail(inst,
+               "a variable index into " + what +
+                   " needs a division; choose a factor that makes the banks a power of two long");
         bank = b.CreateLShr(idx, llvm::ConstantInt::get(it, log2u(lay.words)));
         word = b.CreateAnd(idx, llvm::ConstantInt::get(it, lay.words - 1));
       }
       if (auto* ld = llvm::dyn_cast<llvm::LoadInst>(inst)) {
         llvm::Value* v = nullptr;
         for (uint64_t k = lay.banks; k-- > 0;) {
-          llvm::LoadInst* lk = b.CreateLoad(elem, bankPtr(b, k, word), ld->getName() + ".p" + std::to_string(k));
+          llvm::LoadInst* lk =
+              b.CreateLoad(elem, bankPtr(b, k, word), ld->getName() + ".p" + std::to_string(k));
           lk->setDebugLoc(ld->getDebugLoc());
-        lk->copyMetadata(*ld, {llvm::LLVMContext::MD_access_group});
+          lk->copyMetadata(*ld, {llvm::LLVMContext::MD_access_group});
           lk->copyMetadata(*ld, {llvm::LLVMContext::MD_access_group});
           v = v ? b.CreateSelect(b.CreateICmpEQ(bank, llvm::ConstantInt::get(it, k)), lk, v) : lk;
         }
@@ -361,7 +406,7 @@ int partitionArrays(llvm::Function& top) {
           llvm::IRBuilder<> tb(term);
           llvm::StoreInst* sk = tb.CreateStore(st->getValueOperand(), bankPtr(tb, k, word));
           sk->setDebugLoc(st->getDebugLoc());
-        sk->copyMetadata(*st, {llvm::LLVMContext::MD_access_group});
+          sk->copyMetadata(*st, {llvm::LLVMContext::MD_access_group});
           sk->copyMetadata(*st, {llvm::LLVMContext::MD_access_group});
         }
         st->eraseFromParent();

@@ -13,23 +13,60 @@ namespace {
 
 bool classifyIntrinsic(llvm::IntrinsicInst* ii, CdfgOp& op) {
   switch (ii->getIntrinsicID()) {
-    case llvm::Intrinsic::smin: op.kind = OpKind::Min; op.isSigned = true; return true;
-    case llvm::Intrinsic::umin: op.kind = OpKind::Min; return true;
-    case llvm::Intrinsic::smax: op.kind = OpKind::Max; op.isSigned = true; return true;
-    case llvm::Intrinsic::umax: op.kind = OpKind::Max; return true;
-    case llvm::Intrinsic::abs: op.kind = OpKind::Abs; return true;
-    case llvm::Intrinsic::ctlz: op.kind = OpKind::Ctlz; return true;
-    case llvm::Intrinsic::cttz: op.kind = OpKind::Cttz; return true;
-    case llvm::Intrinsic::ctpop: op.kind = OpKind::Ctpop; return true;
-    case llvm::Intrinsic::bswap: op.kind = OpKind::Bswap; return true;
-    case llvm::Intrinsic::bitreverse: op.kind = OpKind::Bitreverse; return true;
-    case llvm::Intrinsic::fshl: op.kind = OpKind::Fshl; return true;
-    case llvm::Intrinsic::fshr: op.kind = OpKind::Fshr; return true;
-    case llvm::Intrinsic::uadd_sat: op.kind = OpKind::UAddSat; return true;
-    case llvm::Intrinsic::usub_sat: op.kind = OpKind::USubSat; return true;
-    case llvm::Intrinsic::sadd_sat: op.kind = OpKind::SAddSat; op.isSigned = true; return true;
-    case llvm::Intrinsic::ssub_sat: op.kind = OpKind::SSubSat; op.isSigned = true; return true;
-    default: return false;
+    case llvm::Intrinsic::smin:
+      op.kind = OpKind::Min;
+      op.isSigned = true;
+      return true;
+    case llvm::Intrinsic::umin:
+      op.kind = OpKind::Min;
+      return true;
+    case llvm::Intrinsic::smax:
+      op.kind = OpKind::Max;
+      op.isSigned = true;
+      return true;
+    case llvm::Intrinsic::umax:
+      op.kind = OpKind::Max;
+      return true;
+    case llvm::Intrinsic::abs:
+      op.kind = OpKind::Abs;
+      return true;
+    case llvm::Intrinsic::ctlz:
+      op.kind = OpKind::Ctlz;
+      return true;
+    case llvm::Intrinsic::cttz:
+      op.kind = OpKind::Cttz;
+      return true;
+    case llvm::Intrinsic::ctpop:
+      op.kind = OpKind::Ctpop;
+      return true;
+    case llvm::Intrinsic::bswap:
+      op.kind = OpKind::Bswap;
+      return true;
+    case llvm::Intrinsic::bitreverse:
+      op.kind = OpKind::Bitreverse;
+      return true;
+    case llvm::Intrinsic::fshl:
+      op.kind = OpKind::Fshl;
+      return true;
+    case llvm::Intrinsic::fshr:
+      op.kind = OpKind::Fshr;
+      return true;
+    case llvm::Intrinsic::uadd_sat:
+      op.kind = OpKind::UAddSat;
+      return true;
+    case llvm::Intrinsic::usub_sat:
+      op.kind = OpKind::USubSat;
+      return true;
+    case llvm::Intrinsic::sadd_sat:
+      op.kind = OpKind::SAddSat;
+      op.isSigned = true;
+      return true;
+    case llvm::Intrinsic::ssub_sat:
+      op.kind = OpKind::SSubSat;
+      op.isSigned = true;
+      return true;
+    default:
+      return false;
   }
 }
 
@@ -55,36 +92,89 @@ CdfgOp classify(llvm::Instruction& inst) {
   CdfgOp op;
   op.inst = &inst;
   if (inst.getType()->isIntegerTy()) op.width = inst.getType()->getIntegerBitWidth();
-  if (inst.getType()->isFloatingPointTy()) op.width = unsigned(inst.getType()->getPrimitiveSizeInBits());
+  if (inst.getType()->isFloatingPointTy())
+    op.width = unsigned(inst.getType()->getPrimitiveSizeInBits());
   switch (inst.getOpcode()) {
-    case llvm::Instruction::Add: op.kind = OpKind::Add; return op;
-    case llvm::Instruction::Sub: op.kind = OpKind::Sub; return op;
-    case llvm::Instruction::Mul: op.kind = OpKind::Mul; return op;
-    case llvm::Instruction::UDiv: op.kind = OpKind::UDiv; return op;
-    case llvm::Instruction::SDiv: op.kind = OpKind::SDiv; op.isSigned = true; return op;
-    case llvm::Instruction::URem: op.kind = OpKind::URem; return op;
-    case llvm::Instruction::SRem: op.kind = OpKind::SRem; op.isSigned = true; return op;
-    case llvm::Instruction::Shl: op.kind = OpKind::Shl; return op;
-    case llvm::Instruction::LShr: op.kind = OpKind::LShr; return op;
-    case llvm::Instruction::AShr: op.kind = OpKind::AShr; return op;
-    case llvm::Instruction::And: op.kind = OpKind::And; return op;
-    case llvm::Instruction::Or: op.kind = OpKind::Or; return op;
-    case llvm::Instruction::Xor: op.kind = OpKind::Xor; return op;
-    case llvm::Instruction::ICmp: op.kind = OpKind::ICmp; return op;
-    case llvm::Instruction::Select: op.kind = OpKind::Select; return op;
-    case llvm::Instruction::ZExt: op.kind = OpKind::ZExt; return op;
-    case llvm::Instruction::SExt: op.kind = OpKind::SExt; return op;
-    case llvm::Instruction::Trunc: op.kind = OpKind::Trunc; return op;
-    case llvm::Instruction::Freeze: op.kind = OpKind::Freeze; return op;
+    case llvm::Instruction::Add:
+      op.kind = OpKind::Add;
+      return op;
+    case llvm::Instruction::Sub:
+      op.kind = OpKind::Sub;
+      return op;
+    case llvm::Instruction::Mul:
+      op.kind = OpKind::Mul;
+      return op;
+    case llvm::Instruction::UDiv:
+      op.kind = OpKind::UDiv;
+      return op;
+    case llvm::Instruction::SDiv:
+      op.kind = OpKind::SDiv;
+      op.isSigned = true;
+      return op;
+    case llvm::Instruction::URem:
+      op.kind = OpKind::URem;
+      return op;
+    case llvm::Instruction::SRem:
+      op.kind = OpKind::SRem;
+      op.isSigned = true;
+      return op;
+    case llvm::Instruction::Shl:
+      op.kind = OpKind::Shl;
+      return op;
+    case llvm::Instruction::LShr:
+      op.kind = OpKind::LShr;
+      return op;
+    case llvm::Instruction::AShr:
+      op.kind = OpKind::AShr;
+      return op;
+    case llvm::Instruction::And:
+      op.kind = OpKind::And;
+      return op;
+    case llvm::Instruction::Or:
+      op.kind = OpKind::Or;
+      return op;
+    case llvm::Instruction::Xor:
+      op.kind = OpKind::Xor;
+      return op;
+    case llvm::Instruction::ICmp:
+      op.kind = OpKind::ICmp;
+      return op;
+    case llvm::Instruction::Select:
+      op.kind = OpKind::Select;
+      return op;
+    case llvm::Instruction::ZExt:
+      op.kind = OpKind::ZExt;
+      return op;
+    case llvm::Instruction::SExt:
+      op.kind = OpKind::SExt;
+      return op;
+    case llvm::Instruction::Trunc:
+      op.kind = OpKind::Trunc;
+      return op;
+    case llvm::Instruction::Freeze:
+      op.kind = OpKind::Freeze;
+      return op;
     case llvm::Instruction::BitCast:  // the bits of a floating-point parameter or return value
-      if (inst.getType()->getPrimitiveSizeInBits() != inst.getOperand(0)->getType()->getPrimitiveSizeInBits()) break;
+      if (inst.getType()->getPrimitiveSizeInBits() !=
+          inst.getOperand(0)->getType()->getPrimitiveSizeInBits())
+        break;
       op.kind = OpKind::BitCast;
       return op;
-    case llvm::Instruction::PHI: op.kind = OpKind::Phi; return op;
-    case llvm::Instruction::Br: op.kind = OpKind::Br; return op;
-    case llvm::Instruction::Switch: op.kind = OpKind::Switch; return op;
-    case llvm::Instruction::Ret: op.kind = OpKind::Ret; return op;
-    case llvm::Instruction::Unreachable: op.kind = OpKind::Unreachable; return op;
+    case llvm::Instruction::PHI:
+      op.kind = OpKind::Phi;
+      return op;
+    case llvm::Instruction::Br:
+      op.kind = OpKind::Br;
+      return op;
+    case llvm::Instruction::Switch:
+      op.kind = OpKind::Switch;
+      return op;
+    case llvm::Instruction::Ret:
+      op.kind = OpKind::Ret;
+      return op;
+    case llvm::Instruction::Unreachable:
+      op.kind = OpKind::Unreachable;
+      return op;
     case llvm::Instruction::Call: {
       auto* call = llvm::cast<llvm::CallInst>(&inst);
       if (isMemoryLoad(call)) {
@@ -100,28 +190,43 @@ CdfgOp classify(llvm::Instruction& inst) {
       }
       if (isFp64Unit(call)) {
         std::string u = fp64UnitName(call);
-        if (u == "add") op.kind = OpKind::FAdd;
-        else if (u == "sub") op.kind = OpKind::FSub;
-        else if (u == "mul") op.kind = OpKind::FMul;
-        else if (u == "div") op.kind = OpKind::FDiv;
-        else if (u == "sqrt") op.kind = OpKind::FSqrt;
-        else if (u == "cmp") op.kind = OpKind::FCmp;
-        else if (u.rfind("from_f32", 0) == 0) op.kind = OpKind::FFromF32;
-        else if (u.rfind("to_f32", 0) == 0) op.kind = OpKind::FToF32;
-        else if (u.rfind("from_", 0) == 0) op.kind = OpKind::FFromInt;
-        else if (u.rfind("to_", 0) == 0) op.kind = OpKind::FToInt;
-        else fail(&inst, "internal: unknown binary64 unit '" + u + "'");
+        if (u == "add")
+          op.kind = OpKind::FAdd;
+        else if (u == "sub")
+          op.kind = OpKind::FSub;
+        else if (u == "mul")
+          op.kind = OpKind::FMul;
+        else if (u == "div")
+          op.kind = OpKind::FDiv;
+        else if (u == "sqrt")
+          op.kind = OpKind::FSqrt;
+        else if (u == "cmp")
+          op.kind = OpKind::FCmp;
+        else if (u.rfind("from_f32", 0) == 0)
+          op.kind = OpKind::FFromF32;
+        else if (u.rfind("to_f32", 0) == 0)
+          op.kind = OpKind::FToF32;
+        else if (u.rfind("from_", 0) == 0)
+          op.kind = OpKind::FFromInt;
+        else if (u.rfind("to_", 0) == 0)
+          op.kind = OpKind::FToInt;
+        else
+          fail(&inst, "internal: unknown binary64 unit '" + u + "'");
         op.isSigned = u.size() > 3 && u[u.size() - 3] == 's';
         return op;
       }
-      if (auto* ii = llvm::dyn_cast<llvm::IntrinsicInst>(call); ii && classifyIntrinsic(ii, op)) return op;
-      fail(&inst, "the call to '" + (call->getCalledFunction() ? sourceName(call->getCalledFunction()) : std::string("?")) +
+      if (auto* ii = llvm::dyn_cast<llvm::IntrinsicInst>(call); ii && classifyIntrinsic(ii, op))
+        return op;
+      fail(&inst, "the call to '" +
+                      (call->getCalledFunction() ? sourceName(call->getCalledFunction())
+                                                 : std::string("?")) +
                       "' has no hardware operator in rtl_gen");
     }
     default:
       break;
   }
-  fail(&inst, std::string("the operation '") + inst.getOpcodeName() + "' is not supported by rtl_gen");
+  fail(&inst,
+       std::string("the operation '") + inst.getOpcodeName() + "' is not supported by rtl_gen");
 }
 
 }  // namespace
@@ -144,13 +249,15 @@ Cdfg buildCdfg(llvm::Function& top) {
     for (llvm::Instruction& inst : *block.bb) {
       if (isDropped(inst)) continue;
       if (auto* phi = llvm::dyn_cast<llvm::PHINode>(&inst)) {
-        if (!phi->getType()->isIntegerTy()) fail(&inst, "a non-integer value merges here; this is not synthesizable");
+        if (!phi->getType()->isIntegerTy())
+          fail(&inst, "a non-integer value merges here; this is not synthesizable");
         block.phis.push_back(phi);
         continue;
       }
       bool fpBits = llvm::isa<llvm::BitCastInst>(inst) && inst.getType()->isFloatingPointTy();
       if (!inst.getType()->isVoidTy() && !inst.getType()->isIntegerTy() && !fpBits) {
-        fail(&inst, std::string("the operation '") + inst.getOpcodeName() + "' produces a value of a type rtl_gen cannot build");
+        fail(&inst, std::string("the operation '") + inst.getOpcodeName() +
+                        "' produces a value of a type rtl_gen cannot build");
       }
       CdfgOp op = classify(inst);
       for (llvm::Value* v : inst.operands()) {
@@ -162,7 +269,8 @@ Cdfg buildCdfg(llvm::Function& top) {
       g.opIndex[&inst] = {bi, int(block.ops.size())};
       block.ops.push_back(std::move(op));
     }
-    for (llvm::BasicBlock* succ : llvm::successors(block.bb)) block.successors.push_back(g.blockIndex.at(succ));
+    for (llvm::BasicBlock* succ : llvm::successors(block.bb))
+      block.successors.push_back(g.blockIndex.at(succ));
   }
   return g;
 }

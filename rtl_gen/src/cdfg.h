@@ -20,16 +20,16 @@ namespace rtlgen {
 struct CdfgOp {
   llvm::Instruction* inst = nullptr;
   OpKind kind = OpKind::Add;
-  unsigned width = 0;         // result bits (0: no result); for stores the stored width
-  bool isSigned = false;      // signed variant (min/max/saturating)
-  std::vector<int> deps;      // indices of ops of the same block whose results this op reads
-  int bank = -1;              // memory bank of loads and stores
+  unsigned width = 0;     // result bits (0: no result); for stores the stored width
+  bool isSigned = false;  // signed variant (min/max/saturating)
+  std::vector<int> deps;  // indices of ops of the same block whose results this op reads
+  int bank = -1;          // memory bank of loads and stores
 };
 
 struct CdfgBlock {
   llvm::BasicBlock* bb = nullptr;
   std::vector<llvm::Instruction*> phis;
-  std::vector<CdfgOp> ops;    // the terminator is the last op
+  std::vector<CdfgOp> ops;  // the terminator is the last op
   std::vector<int> successors;
 };
 

@@ -50,7 +50,10 @@ TEST(Cdfg, BlocksKindsWidthsFromIrFile) {
 
 TEST(Cdfg, UnsupportedOperationIsAnError) {
   llvm::LLVMContext ctx;
-  auto m = parseIrText("define i32 @f(i32 %a) {\n  %p = inttoptr i32 %a to ptr\n  %b = ptrtoint ptr %p to i32\n  ret i32 %b\n}\n", ctx);
+  auto m = parseIrText(
+      "define i32 @f(i32 %a) {\n  %p = inttoptr i32 %a to ptr\n  %b = ptrtoint ptr %p to i32\n  "
+      "ret i32 %b\n}\n",
+      ctx);
   EXPECT_THROW(buildCdfg(*m->getFunction("f")), CompileError);
 }
 

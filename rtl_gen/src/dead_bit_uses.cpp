@@ -24,7 +24,9 @@ int bypassDeadBitUses(llvm::Function& top) {
     auto* bo = llvm::dyn_cast<llvm::BinaryOperator>(&inst);
     if (!bo || !bo->getType()->isIntegerTy()) continue;
     const auto opc = bo->getOpcode();
-    if (opc != llvm::Instruction::Or && opc != llvm::Instruction::Xor && opc != llvm::Instruction::Add) continue;
+    if (opc != llvm::Instruction::Or && opc != llvm::Instruction::Xor &&
+        opc != llvm::Instruction::Add)
+      continue;
     const unsigned w = bo->getType()->getIntegerBitWidth();
     llvm::KnownBits known[2] = {llvm::computeKnownBits(bo->getOperand(0), dl, 0, &ac, bo, &dt),
                                 llvm::computeKnownBits(bo->getOperand(1), dl, 0, &ac, bo, &dt)};
@@ -34,12 +36,14 @@ int bypassDeadBitUses(llvm::Function& top) {
       auto* user = llvm::dyn_cast<llvm::Instruction>(u->getUser());
       // Users whose operand bits follow from their own demanded bits.
       if (!user || !user->getType()->isIntegerTy() ||
-          !(llvm::isa<llvm::BinaryOperator>(user) || llvm::isa<llvm::CastInst>(user) || llvm::isa<llvm::SelectInst>(user)))
+          !(llvm::isa<llvm::BinaryOperator>(user) || llvm::isa<llvm::CastInst>(user) ||
+            llvm::isa<llvm::SelectInst>(user)))
         continue;
       llvm::APInt demanded = db.getDemandedBits(u);
       if (demanded.isAllOnes()) continue;
       // An add's low bits depend on every lower bit of both operands.
-      if (opc == llvm::Instruction::Add) demanded = llvm::APInt::getLowBitsSet(w, demanded.getActiveBits());
+      if (opc == llvm::Instruction::Add)
+        demanded = llvm::APInt::getLowBitsSet(w, demanded.getActiveBits());
       for (int k = 0; k < 2; ++k) {
         if (!demanded.isSubsetOf(known[k].Zero)) continue;
         u->set(bo->getOperand(1 - k));

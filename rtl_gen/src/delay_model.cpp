@@ -7,57 +7,108 @@ namespace rtlgen {
 
 const char* opKindName(OpKind kind) {
   switch (kind) {
-    case OpKind::Add: return "add";
-    case OpKind::Sub: return "sub";
-    case OpKind::Mul: return "mul";
-    case OpKind::UDiv: return "udiv";
-    case OpKind::SDiv: return "sdiv";
-    case OpKind::URem: return "urem";
-    case OpKind::SRem: return "srem";
-    case OpKind::Shl: return "shl";
-    case OpKind::LShr: return "lshr";
-    case OpKind::AShr: return "ashr";
-    case OpKind::And: return "and";
-    case OpKind::Or: return "or";
-    case OpKind::Xor: return "xor";
-    case OpKind::ICmp: return "icmp";
-    case OpKind::Select: return "select";
-    case OpKind::ZExt: return "zext";
-    case OpKind::SExt: return "sext";
-    case OpKind::Trunc: return "trunc";
-    case OpKind::Freeze: return "freeze";
-    case OpKind::Min: return "min";
-    case OpKind::Max: return "max";
-    case OpKind::Abs: return "abs";
-    case OpKind::Ctlz: return "ctlz";
-    case OpKind::Cttz: return "cttz";
-    case OpKind::Ctpop: return "ctpop";
-    case OpKind::Bswap: return "bswap";
-    case OpKind::Bitreverse: return "bitreverse";
-    case OpKind::Fshl: return "fshl";
-    case OpKind::Fshr: return "fshr";
-    case OpKind::UAddSat: return "uadd.sat";
-    case OpKind::USubSat: return "usub.sat";
-    case OpKind::SAddSat: return "sadd.sat";
-    case OpKind::SSubSat: return "ssub.sat";
-    case OpKind::Load: return "load";
-    case OpKind::Store: return "store";
-    case OpKind::Phi: return "phi";
-    case OpKind::Br: return "br";
-    case OpKind::Switch: return "switch";
-    case OpKind::Ret: return "ret";
-    case OpKind::Unreachable: return "unreachable";
-    case OpKind::FAdd: return "fadd";
-    case OpKind::FSub: return "fsub";
-    case OpKind::FMul: return "fmul";
-    case OpKind::FDiv: return "fdiv";
-    case OpKind::FSqrt: return "fsqrt";
-    case OpKind::FCmp: return "fcmp";
-    case OpKind::FFromInt: return "itofp";
-    case OpKind::FToInt: return "fptoi";
-    case OpKind::FFromF32: return "fpext";
-    case OpKind::FToF32: return "fptrunc";
-    case OpKind::BitCast: return "bitcast";
+    case OpKind::Add:
+      return "add";
+    case OpKind::Sub:
+      return "sub";
+    case OpKind::Mul:
+      return "mul";
+    case OpKind::UDiv:
+      return "udiv";
+    case OpKind::SDiv:
+      return "sdiv";
+    case OpKind::URem:
+      return "urem";
+    case OpKind::SRem:
+      return "srem";
+    case OpKind::Shl:
+      return "shl";
+    case OpKind::LShr:
+      return "lshr";
+    case OpKind::AShr:
+      return "ashr";
+    case OpKind::And:
+      return "and";
+    case OpKind::Or:
+      return "or";
+    case OpKind::Xor:
+      return "xor";
+    case OpKind::ICmp:
+      return "icmp";
+    case OpKind::Select:
+      return "select";
+    case OpKind::ZExt:
+      return "zext";
+    case OpKind::SExt:
+      return "sext";
+    case OpKind::Trunc:
+      return "trunc";
+    case OpKind::Freeze:
+      return "freeze";
+    case OpKind::Min:
+      return "min";
+    case OpKind::Max:
+      return "max";
+    case OpKind::Abs:
+      return "abs";
+    case OpKind::Ctlz:
+      return "ctlz";
+    case OpKind::Cttz:
+      return "cttz";
+    case OpKind::Ctpop:
+      return "ctpop";
+    case OpKind::Bswap:
+      return "bswap";
+    case OpKind::Bitreverse:
+      return "bitreverse";
+    case OpKind::Fshl:
+      return "fshl";
+    case OpKind::Fshr:
+      return "fshr";
+    case OpKind::UAddSat:
+      return "uadd.sat";
+    case OpKind::USubSat:
+      return "usub.sat";
+    case OpKind::SAddSat:
+      return "sadd.sat";
+    case OpKind::SSubSat:
+      return "ssub.sat";
+    case OpKind::Load:
+      return "load";
+    case OpKind::Store:
+      return "store";
+    case OpKind::Phi:
+      return "phi";
+    case OpKind::Br:
+      return "br";
+    case OpKind::Switch:
+      return "switch";
+    case OpKind::Ret:
+      return "ret";
+    case OpKind::Unreachable:
+      return "unreachable";
+    case OpKind::FAdd:
+      return "fadd";
+    case OpKind::FSub:
+      return "fsub";
+    case OpKind::FMul:
+      return "fmul";
+    case OpKind::FDiv:
+      return "fdiv";
+    case OpKind::FSqrt:
+      return "fsqrt";
+    case OpKind::FCmp:
+      return "fcmp";
+    case OpKind::FFromInt:
+      return "itofp";
+    case OpKind::FToInt:
+      return "fptoi";
+    case OpKind::FFromF32:
+      return "fpext";
+    case OpKind::FToF32:
+      return "fptrunc";
+    case OpKind::BitCast:
+      return "bitcast";
   }
   return "?";
 }
@@ -149,8 +200,16 @@ OpTiming DelayModel::timing(OpKind kind, unsigned width) const {
 
 bool isFp64Kind(OpKind kind) {
   switch (kind) {
-    case OpKind::FAdd: case OpKind::FSub: case OpKind::FMul: case OpKind::FDiv: case OpKind::FSqrt:
-    case OpKind::FCmp: case OpKind::FFromInt: case OpKind::FToInt: case OpKind::FFromF32: case OpKind::FToF32:
+    case OpKind::FAdd:
+    case OpKind::FSub:
+    case OpKind::FMul:
+    case OpKind::FDiv:
+    case OpKind::FSqrt:
+    case OpKind::FCmp:
+    case OpKind::FFromInt:
+    case OpKind::FToInt:
+    case OpKind::FFromF32:
+    case OpKind::FToF32:
       return true;
     default:
       return false;
@@ -160,10 +219,14 @@ bool isFp64Kind(OpKind kind) {
 DelayModel::Fp64Unit DelayModel::fp64Unit(OpKind kind) const {
   // Latency and longest stage per parameter value (Yosys 0.23 + osu018
   // estimates of rtl_gen/lib/fp64/synth_report.sh, docs/fp64.md).
-  struct Option { int param; unsigned latency; double stageNs; };
+  struct Option {
+    int param;
+    unsigned latency;
+    double stageNs;
+  };
   static const Option add[] = {{1, 1, 14.4}, {2, 2, 7.4}, {4, 4, 3.9}};
   static const Option mul[] = {{1, 1, 16.9}, {2, 2, 8.6}, {4, 4, 5.0}};
-  static const Option div[] = {{4, 16, 7.8}, {2, 30, 5.1}};   // BITS = 4, 2
+  static const Option div[] = {{4, 16, 7.8}, {2, 30, 5.1}};  // BITS = 4, 2
   static const Option sqrt[] = {{4, 16, 9.1}, {2, 30, 4.9}};
   auto pick = [&](const Option* o, size_t n) {
     for (size_t i = 0; i < n; ++i)
@@ -172,16 +235,26 @@ DelayModel::Fp64Unit DelayModel::fp64Unit(OpKind kind) const {
   };
   switch (kind) {
     case OpKind::FAdd:
-    case OpKind::FSub: return pick(add, std::size(add));
-    case OpKind::FMul: return pick(mul, std::size(mul));
-    case OpKind::FDiv: return pick(div, std::size(div));
-    case OpKind::FSqrt: return pick(sqrt, std::size(sqrt));
-    case OpKind::FCmp: return {0, 1, 1.4};
-    case OpKind::FFromInt: return {0, 2, 5.0};
-    case OpKind::FToInt: return {0, 2, 1.6};
-    case OpKind::FFromF32: return {0, 1, 2.6};
-    case OpKind::FToF32: return {0, 2, 3.2};
-    default: return {};
+    case OpKind::FSub:
+      return pick(add, std::size(add));
+    case OpKind::FMul:
+      return pick(mul, std::size(mul));
+    case OpKind::FDiv:
+      return pick(div, std::size(div));
+    case OpKind::FSqrt:
+      return pick(sqrt, std::size(sqrt));
+    case OpKind::FCmp:
+      return {0, 1, 1.4};
+    case OpKind::FFromInt:
+      return {0, 2, 5.0};
+    case OpKind::FToInt:
+      return {0, 2, 1.6};
+    case OpKind::FFromF32:
+      return {0, 1, 2.6};
+    case OpKind::FToF32:
+      return {0, 2, 3.2};
+    default:
+      return {};
   }
 }
 

@@ -13,33 +13,76 @@
 namespace rtlgen {
 
 enum class OpKind {
-  Add, Sub, Mul, UDiv, SDiv, URem, SRem,
-  Shl, LShr, AShr, And, Or, Xor,
-  ICmp, Select, ZExt, SExt, Trunc, Freeze,
-  Min, Max, Abs, Ctlz, Cttz, Ctpop, Bswap, Bitreverse, Fshl, Fshr,
-  UAddSat, USubSat, SAddSat, SSubSat,
-  Load, Store,
+  Add,
+  Sub,
+  Mul,
+  UDiv,
+  SDiv,
+  URem,
+  SRem,
+  Shl,
+  LShr,
+  AShr,
+  And,
+  Or,
+  Xor,
+  ICmp,
+  Select,
+  ZExt,
+  SExt,
+  Trunc,
+  Freeze,
+  Min,
+  Max,
+  Abs,
+  Ctlz,
+  Cttz,
+  Ctpop,
+  Bswap,
+  Bitreverse,
+  Fshl,
+  Fshr,
+  UAddSat,
+  USubSat,
+  SAddSat,
+  SSubSat,
+  Load,
+  Store,
   // binary64 operators of rtl_gen/lib/fp64 (fp_lowering.h) and the identity bitcast
-  FAdd, FSub, FMul, FDiv, FSqrt, FCmp, FFromInt, FToInt, FFromF32, FToF32, BitCast,
-  Phi, Br, Switch, Ret, Unreachable,
+  FAdd,
+  FSub,
+  FMul,
+  FDiv,
+  FSqrt,
+  FCmp,
+  FFromInt,
+  FToInt,
+  FFromF32,
+  FToF32,
+  BitCast,
+  Phi,
+  Br,
+  Switch,
+  Ret,
+  Unreachable,
 };
 
 const char* opKindName(OpKind kind);
 
 struct OpTiming {
-  double delayNs = 0;   // combinational delay (for multi-cycle units: input setup)
-  unsigned latency = 0; // 0: combinational, chained; n: result valid n states later
-  double outputNs = 0;  // delay from the state's start until a multi-cycle result is valid
+  double delayNs = 0;    // combinational delay (for multi-cycle units: input setup)
+  unsigned latency = 0;  // 0: combinational, chained; n: result valid n states later
+  double outputNs = 0;   // delay from the state's start until a multi-cycle result is valid
 };
 
 struct DelayModel {
-  double clockNs = 10.0;          // target clock period
-  unsigned mulPipelineWidth = 16; // multiplies at least this wide use the pipelined library unit
-  double memoryAddressNs = 0.5;   // setup of a memory address/enable before the clock edge
-  double memoryReadNs = 1.2;      // clock-to-data of a synchronous RAM read
-  UnitLimits units;               // binary64 units per class, the schedulers' resource limit (unit_limits.h)
-  int iterativeCopies = 1;        // --fp64-copies: copies of a divider / square root per operation of a
-                                  // pipelined loop, started in turn by successive iterations
+  double clockNs = 10.0;           // target clock period
+  unsigned mulPipelineWidth = 16;  // multiplies at least this wide use the pipelined library unit
+  double memoryAddressNs = 0.5;    // setup of a memory address/enable before the clock edge
+  double memoryReadNs = 1.2;       // clock-to-data of a synchronous RAM read
+  UnitLimits units;  // binary64 units per class, the schedulers' resource limit (unit_limits.h)
+  int iterativeCopies = 1;  // --fp64-copies: copies of a divider / square root per operation of a
+                            // pipelined loop, started in turn by successive iterations
 
   OpTiming timing(OpKind kind, unsigned width) const;
 

@@ -31,12 +31,17 @@ TEST(DelayModel, Fp64LatenciesMatchTheUnitTable) {
   std::ifstream in(RTL_GEN_FP64_UNITS);
   ASSERT_TRUE(in) << RTL_GEN_FP64_UNITS;
   const nlohmann::json table = nlohmann::json::parse(in);
-  struct Kind { OpKind kind; const char* module; const char* param; };
-  const Kind kinds[] = {{OpKind::FAdd, "fp64_add", "LATENCY"}, {OpKind::FMul, "fp64_mul", "LATENCY"},
-                        {OpKind::FDiv, "fp64_div", "BITS"},   {OpKind::FSqrt, "fp64_sqrt", "BITS"},
-                        {OpKind::FCmp, "fp64_cmp", ""},       {OpKind::FFromInt, "fp64_from_int", ""},
-                        {OpKind::FToInt, "fp64_to_int", ""},  {OpKind::FFromF32, "fp64_from_f32", ""},
-                        {OpKind::FToF32, "fp64_to_f32", ""}};
+  struct Kind {
+    OpKind kind;
+    const char* module;
+    const char* param;
+  };
+  const Kind kinds[] = {
+      {OpKind::FAdd, "fp64_add", "LATENCY"}, {OpKind::FMul, "fp64_mul", "LATENCY"},
+      {OpKind::FDiv, "fp64_div", "BITS"},    {OpKind::FSqrt, "fp64_sqrt", "BITS"},
+      {OpKind::FCmp, "fp64_cmp", ""},        {OpKind::FFromInt, "fp64_from_int", ""},
+      {OpKind::FToInt, "fp64_to_int", ""},   {OpKind::FFromF32, "fp64_from_f32", ""},
+      {OpKind::FToF32, "fp64_to_f32", ""}};
   for (double clock : {4.0, 6.0, 10.0, 16.0, 30.0}) {
     DelayModel m;
     m.clockNs = clock;

@@ -48,7 +48,8 @@ std::string labelAbove(const llvm::DebugLoc& loc) {
   auto* scope = llvm::dyn_cast<llvm::DIScope>(loc.getScope());
   if (!scope) return "";
   std::string path = scope->getFilename().str();
-  if (!path.empty() && path[0] != '/' && !scope->getDirectory().empty()) path = scope->getDirectory().str() + "/" + path;
+  if (!path.empty() && path[0] != '/' && !scope->getDirectory().empty())
+    path = scope->getDirectory().str() + "/" + path;
   return sourceLabel(path, loc.getLine());
 }
 
@@ -64,7 +65,8 @@ std::string locationOf(const llvm::Instruction* inst) {
   if (inst->getDebugLoc()) return locationOf(inst->getDebugLoc());
   // Fall back to the nearest instruction of the block that has a location.
   for (const llvm::Instruction& other : *inst->getParent()) {
-    if (other.getDebugLoc() && other.getDebugLoc().getLine() != 0) return locationOf(other.getDebugLoc());
+    if (other.getDebugLoc() && other.getDebugLoc().getLine() != 0)
+      return locationOf(other.getDebugLoc());
   }
   return locationOf(inst->getFunction());
 }
@@ -127,6 +129,8 @@ void fail(const std::string& location, const std::string& sentence) {
   throw CompileError(formatError(location, sentence));
 }
 
-void fail(const llvm::Instruction* inst, const std::string& sentence) { fail(locationOf(inst), sentence); }
+void fail(const llvm::Instruction* inst, const std::string& sentence) {
+  fail(locationOf(inst), sentence);
+}
 
 }  // namespace rtlgen

@@ -16,13 +16,14 @@ int lowerDivisionsByPowersOfTwo(llvm::Function& top) {
     auto* bo = llvm::dyn_cast<llvm::BinaryOperator>(&inst);
     if (!bo || !bo->getType()->isIntegerTy()) continue;
     auto op = bo->getOpcode();
-    if (op != llvm::Instruction::SDiv && op != llvm::Instruction::UDiv && op != llvm::Instruction::SRem &&
-        op != llvm::Instruction::URem)
+    if (op != llvm::Instruction::SDiv && op != llvm::Instruction::UDiv &&
+        op != llvm::Instruction::SRem && op != llvm::Instruction::URem)
       continue;
     auto* c = llvm::dyn_cast<llvm::ConstantInt>(bo->getOperand(1));
     if (!c || !c->getValue().isPowerOf2()) continue;
     bool isSigned = op == llvm::Instruction::SDiv || op == llvm::Instruction::SRem;
-    if (isSigned && c->getValue().isNegative()) continue;  // 2^(W-1) is negative as a signed divisor
+    if (isSigned && c->getValue().isNegative())
+      continue;  // 2^(W-1) is negative as a signed divisor
     work.push_back(bo);
   }
   for (llvm::BinaryOperator* bo : work) {
@@ -50,7 +51,8 @@ int lowerDivisionsByPowersOfTwo(llvm::Function& top) {
         if (bo->getOpcode() == llvm::Instruction::SDiv) {
           r = b.CreateAShr(biased, llvm::ConstantInt::get(t, k));
         } else {
-          r = b.CreateSub(x, b.CreateAnd(biased, llvm::ConstantInt::get(t, llvm::APInt::getHighBitsSet(w, w - k))));
+          r = b.CreateSub(x, b.CreateAnd(biased, llvm::ConstantInt::get(
+                                                     t, llvm::APInt::getHighBitsSet(w, w - k))));
         }
       }
     }

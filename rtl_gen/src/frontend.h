@@ -30,7 +30,8 @@ std::vector<std::string> clangCommand(const FrontendOptions& options, const std:
 
 // Runs clang on every source and links the results. Throws CompileError with
 // clang's own diagnostics when a source does not compile.
-std::unique_ptr<llvm::Module> compileToIr(const FrontendOptions& options, llvm::LLVMContext& context);
+std::unique_ptr<llvm::Module> compileToIr(const FrontendOptions& options,
+                                          llvm::LLVMContext& context);
 
 // Parses textual IR (tests feed small inline IR through this).
 std::unique_ptr<llvm::Module> parseIrText(const std::string& text, llvm::LLVMContext& context);

@@ -15,8 +15,10 @@ TEST(Frontend, CommandHasTheHlsFlags) {
   FrontendOptions o;
   o.includeDirs = {"/x"};
   std::vector<std::string> cmd = clangCommand(o, "k.cpp", "k.bc", "");
-  for (const char* flag : {"-fno-vectorize", "-fno-slp-vectorize", "-fno-unroll-loops", "-fno-builtin", "-fno-jump-tables",
-                           "-fno-exceptions", "-fno-rtti", "-disable-llvm-passes", "-g", "-fstandalone-debug", "-DNAVION_SYNTHESIS=1", "-I/x"}) {
+  for (const char* flag :
+       {"-fno-vectorize", "-fno-slp-vectorize", "-fno-unroll-loops", "-fno-builtin",
+        "-fno-jump-tables", "-fno-exceptions", "-fno-rtti", "-disable-llvm-passes", "-g",
+        "-fstandalone-debug", "-DNAVION_SYNTHESIS=1", "-I/x"}) {
     EXPECT_NE(std::find(cmd.begin(), cmd.end(), flag), cmd.end()) << flag;
   }
 }

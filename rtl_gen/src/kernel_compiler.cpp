@@ -15,15 +15,16 @@ namespace rtlgen {
 
 std::string libraryDir() { return NAVION_RTL_LIB_DIR; }
 
-KernelResult compileModule(llvm::Module& module, const KernelOptions& options, const PassRunOptions& run) {
+KernelResult compileModule(llvm::Module& module, const KernelOptions& options,
+                           const PassRunOptions& run) {
   CompileState state = initialState(module, options);
   runPasses(state, options.passes.empty() ? defaultPipeline() : options.passes, run);
   state.result.facts = state.facts;
   return std::move(state.result);
 }
 
-KernelResult compileKernel(const FrontendOptions& frontend, const KernelOptions& options, llvm::LLVMContext& context,
-                           const PassRunOptions& run) {
+KernelResult compileKernel(const FrontendOptions& frontend, const KernelOptions& options,
+                           llvm::LLVMContext& context, const PassRunOptions& run) {
   std::unique_ptr<llvm::Module> m = compileToIr(frontend, context);
   return compileModule(*m, options, run);
 }
@@ -38,7 +39,8 @@ void writeOutputs(const KernelResult& r, const KernelOptions& options, const std
   };
   writeIfChanged(stem + ".v", r.verilog.text);
   std::string filelist;
-  for (const std::string& lib : r.verilog.libraryModules) filelist += libraryDir() + "/" + lib + ".v\n";
+  for (const std::string& lib : r.verilog.libraryModules)
+    filelist += libraryDir() + "/" + lib + ".v\n";
   filelist += stem + ".v\n";
   writeIfChanged(stem + ".f", filelist);
   writeIfChanged(stem + "_rtl.h", r.wrapper.header);

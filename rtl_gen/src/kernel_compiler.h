@@ -28,16 +28,20 @@ class raw_ostream;
 namespace rtlgen {
 
 struct KernelOptions {
-  std::string name;  // Verilog module name and file stem
-  std::string top;   // top function (C++ name)
-  DelayModel delay;  // includes the target clock
+  std::string name;                  // Verilog module name and file stem
+  std::string top;                   // top function (C++ name)
+  DelayModel delay;                  // includes the target clock
   std::vector<std::string> sources;  // for the wrapper's includes and the header comment
-  bool shareUnits = true;  // bind operations to shared library units (unit_binding.h)
-  bool shareRegisters = true;  // registers shared by values that are never live at once (verilog_emitter.h)
-  bool shareMemories = true;   // local RAMs shared by arrays that are never live at once (memory_sharing.h)
-  bool lowerConstantMultiplies = true;  // multiplies by constants -> shifts and adds (mul_by_constant.h)
-  std::vector<std::string> dualPorts;   // memory ports (Verilog names) given a read and a write port
-  std::vector<std::string> passes;      // pass names to run (empty: the default pipeline, pass_registry.h)
+  bool shareUnits = true;            // bind operations to shared library units (unit_binding.h)
+  bool shareRegisters =
+      true;  // registers shared by values that are never live at once (verilog_emitter.h)
+  bool shareMemories =
+      true;  // local RAMs shared by arrays that are never live at once (memory_sharing.h)
+  bool lowerConstantMultiplies =
+      true;  // multiplies by constants -> shifts and adds (mul_by_constant.h)
+  std::vector<std::string> dualPorts;  // memory ports (Verilog names) given a read and a write port
+  std::vector<std::string>
+      passes;  // pass names to run (empty: the default pipeline, pass_registry.h)
 };
 
 // How the pass list runs (rtl_gen --print-after).
@@ -63,11 +67,12 @@ struct KernelResult {
 // options.passes, else the default pipeline. Owns nothing: `module` is
 // transformed in place. Throws PipelineError (pass_registry.h) for a pass
 // list that cannot run, CompileError for a kernel that cannot be compiled.
-KernelResult compileModule(llvm::Module& module, const KernelOptions& options, const PassRunOptions& run = {});
+KernelResult compileModule(llvm::Module& module, const KernelOptions& options,
+                           const PassRunOptions& run = {});
 
 // Compiles kernel sources with clang first.
-KernelResult compileKernel(const FrontendOptions& frontend, const KernelOptions& options, llvm::LLVMContext& context,
-                           const PassRunOptions& run = {});
+KernelResult compileKernel(const FrontendOptions& frontend, const KernelOptions& options,
+                           llvm::LLVMContext& context, const PassRunOptions& run = {});
 
 // Writes <dir>/<name>.v, <name>.f (file list), <name>_rtl.h, <name>_rtl.cpp.
 // Files whose contents are unchanged are not rewritten. The report is

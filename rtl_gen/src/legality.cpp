@@ -17,8 +17,18 @@ namespace rtlgen {
 namespace {
 
 bool isHeapFunction(llvm::StringRef name) {
-  static const std::set<std::string> heap = {"malloc", "calloc", "realloc", "free", "_Znwm", "_Znam", "_ZdlPv",
-                                             "_ZdaPv", "_ZdlPvm", "_ZdaPvm", "_ZnwmSt11align_val_t", "aligned_alloc"};
+  static const std::set<std::string> heap = {"malloc",
+                                             "calloc",
+                                             "realloc",
+                                             "free",
+                                             "_Znwm",
+                                             "_Znam",
+                                             "_ZdlPv",
+                                             "_ZdaPv",
+                                             "_ZdlPvm",
+                                             "_ZdaPvm",
+                                             "_ZnwmSt11align_val_t",
+                                             "aligned_alloc"};
   return heap.count(name.str()) != 0;
 }
 
@@ -50,13 +60,18 @@ void mapLibraryCalls(llvm::Function& fn) {
       llvm::Function* callee = call->getCalledFunction();
       if (!callee || !callee->isDeclaration()) continue;
       llvm::StringRef n = callee->getName();
-      if ((n == "abs" || n == "labs" || n == "llabs") && call->arg_size() == 1) work.push_back(call);
-      if ((n == "sqrt" || n == "fabs") && call->arg_size() == 1 && call->getType()->isDoubleTy()) fpCalls.push_back(call);
-      if (n == "copysign" && call->arg_size() == 2 && call->getType()->isDoubleTy()) fpCalls.push_back(call);
-      if (n == "fma" && call->arg_size() == 3 && call->getType()->isDoubleTy()) fpCalls.push_back(call);  // rejected by fp_lowering with its reason
+      if ((n == "abs" || n == "labs" || n == "llabs") && call->arg_size() == 1)
+        work.push_back(call);
+      if ((n == "sqrt" || n == "fabs") && call->arg_size() == 1 && call->getType()->isDoubleTy())
+        fpCalls.push_back(call);
+      if (n == "copysign" && call->arg_size() == 2 && call->getType()->isDoubleTy())
+        fpCalls.push_back(call);
+      if (n == "fma" && call->arg_size() == 3 && call->getType()->isDoubleTy())
+        fpCalls.push_back(call);  // rejected by fp_lowering with its reason
     }
   }
-  // With -fno-builtin, std::memcpy/memset are plain external calls: give them their intrinsic meaning.
+  // With -fno-builtin, std::memcpy/memset are plain external calls: give them their intrinsic
+  // meaning.
   std::vector<llvm::CallInst*> memCalls;
   for (llvm::Instruction& inst : llvm::instructions(fn)) {
     if (auto* call = llvm::dyn_cast<llvm::CallInst>(&inst)) {
@@ -72,7 +87,8 @@ void mapLibraryCalls(llvm::Function& fn) {
     llvm::Value* dst = call->getArgOperand(0);
     llvm::Value* len = call->getArgOperand(2);
     if (n == "memset") {
-      b.CreateMemSet(dst, b.CreateTrunc(call->getArgOperand(1), b.getInt8Ty()), len, llvm::MaybeAlign(1));
+      b.CreateMemSet(dst, b.CreateTrunc(call->getArgOperand(1), b.getInt8Ty()), len,
+                     llvm::MaybeAlign(1));
     } else if (n == "memcpy") {
       b.CreateMemCpy(dst, llvm::MaybeAlign(1), call->getArgOperand(1), llvm::MaybeAlign(1), len);
     } else {
@@ -86,12 +102,15 @@ void mapLibraryCalls(llvm::Function& fn) {
     llvm::StringRef n = call->getCalledFunction()->getName();
     llvm::Value* v;
     if (n == "fma") {
-      v = b.CreateIntrinsic(llvm::Intrinsic::fma, {call->getType()},
-                            {call->getArgOperand(0), call->getArgOperand(1), call->getArgOperand(2)});
+      v = b.CreateIntrinsic(
+          llvm::Intrinsic::fma, {call->getType()},
+          {call->getArgOperand(0), call->getArgOperand(1), call->getArgOperand(2)});
     } else if (n == "copysign") {
-      v = b.CreateBinaryIntrinsic(llvm::Intrinsic::copysign, call->getArgOperand(0), call->getArgOperand(1));
+      v = b.CreateBinaryIntrinsic(llvm::Intrinsic::copysign, call->getArgOperand(0),
+                                  call->getArgOperand(1));
     } else {
-      v = b.CreateUnaryIntrinsic(n == "sqrt" ? llvm::Intrinsic::sqrt : llvm::Intrinsic::fabs, call->getArgOperand(0));
+      v = b.CreateUnaryIntrinsic(n == "sqrt" ? llvm::Intrinsic::sqrt : llvm::Intrinsic::fabs,
+                                 call->getArgOperand(0));
     }
     if (auto* vi = llvm::dyn_cast<llvm::Instruction>(v)) vi->setDebugLoc(call->getDebugLoc());
     call->replaceAllUsesWith(v);
@@ -99,7 +118,8 @@ void mapLibraryCalls(llvm::Function& fn) {
   }
   for (llvm::CallInst* call : work) {
     llvm::IRBuilder<> b(call);
-    llvm::Value* v = b.CreateBinaryIntrinsic(llvm::Intrinsic::abs, call->getArgOperand(0), b.getFalse());
+    llvm::Value* v =
+        b.CreateBinaryIntrinsic(llvm::Intrinsic::abs, call->getArgOperand(0), b.getFalse());
     call->replaceAllUsesWith(v);
     call->eraseFromParent();
   }
@@ -107,21 +127,26 @@ void mapLibraryCalls(llvm::Function& fn) {
 
 void checkCalls(llvm::Function& fn) {
   for (llvm::Instruction& inst : llvm::instructions(fn)) {
-    if (llvm::isa<llvm::InvokeInst>(inst) || llvm::isa<llvm::LandingPadInst>(inst) || llvm::isa<llvm::ResumeInst>(inst)) {
+    if (llvm::isa<llvm::InvokeInst>(inst) || llvm::isa<llvm::LandingPadInst>(inst) ||
+        llvm::isa<llvm::ResumeInst>(inst)) {
       fail(&inst, "exception handling in " + sourceName(&fn) + " is not synthesizable");
     }
     auto* call = llvm::dyn_cast<llvm::CallBase>(&inst);
     if (!call) continue;
-    if (call->isInlineAsm()) fail(&inst, "inline assembly in " + sourceName(&fn) + " is not synthesizable");
+    if (call->isInlineAsm())
+      fail(&inst, "inline assembly in " + sourceName(&fn) + " is not synthesizable");
     llvm::Function* callee = call->getCalledFunction();
     if (!callee) {
-      fail(&inst, "a call through a function pointer (or a virtual call) in " + sourceName(&fn) + " is not synthesizable");
+      fail(&inst, "a call through a function pointer (or a virtual call) in " + sourceName(&fn) +
+                      " is not synthesizable");
     }
     if (callee->isIntrinsic()) continue;
     if (isHeapFunction(callee->getName())) {
-      fail(&inst, "heap allocation (" + sourceName(callee) + ") in " + sourceName(&fn) + " is not synthesizable");
+      fail(&inst, "heap allocation (" + sourceName(callee) + ") in " + sourceName(&fn) +
+                      " is not synthesizable");
     }
-    if (callee->getName().startswith("__cxa_throw") || callee->getName().startswith("__cxa_allocate_exception")) {
+    if (callee->getName().startswith("__cxa_throw") ||
+        callee->getName().startswith("__cxa_allocate_exception")) {
       fail(&inst, "throwing an exception in " + sourceName(&fn) + " is not synthesizable");
     }
     if (callee->isDeclaration()) {
@@ -140,10 +165,12 @@ llvm::Function* prepareForInlining(llvm::Module& module, const std::string& topN
     if (fn.getName() == topName || sourceName(&fn) == topName) matches.push_back(&fn);
   }
   if (matches.empty()) {
-    throw CompileError("rtl_gen: error: the top function '" + topName + "' is not defined in the kernel sources");
+    throw CompileError("rtl_gen: error: the top function '" + topName +
+                       "' is not defined in the kernel sources");
   }
   if (matches.size() > 1) {
-    fail(locationOf(matches[1]), "the top function '" + topName + "' is overloaded; give it a unique name");
+    fail(locationOf(matches[1]),
+         "the top function '" + topName + "' is overloaded; give it a unique name");
   }
   llvm::Function* top = matches.front();
 
@@ -158,7 +185,8 @@ llvm::Function* prepareForInlining(llvm::Module& module, const std::string& topN
     mapLibraryCalls(*f);
     checkCalls(*f);
     for (llvm::Instruction& inst : llvm::instructions(*f))
-      if (auto* call = llvm::dyn_cast<llvm::CallBase>(&inst)) stack.push_back(call->getCalledFunction());
+      if (auto* call = llvm::dyn_cast<llvm::CallBase>(&inst))
+        stack.push_back(call->getCalledFunction());
   }
   for (auto it = llvm::scc_begin(&cg); !it.isAtEnd(); ++it) {
     const std::vector<llvm::CallGraphNode*>& scc = *it;
@@ -192,8 +220,10 @@ llvm::Function* prepareForInlining(llvm::Module& module, const std::string& topN
   // Global constructors would run before the kernel natively; hardware has no such phase.
   if (llvm::GlobalVariable* ctors = module.getGlobalVariable("llvm.global_ctors")) {
     if (!ctors->use_empty() || ctors->hasInitializer()) {
-      if (auto* arr = llvm::dyn_cast<llvm::ConstantArray>(ctors->getInitializer()); arr && arr->getNumOperands() > 0) {
-        throw CompileError(locationOf(top) + ": error: the kernel has global objects with dynamic initialization; "
+      if (auto* arr = llvm::dyn_cast<llvm::ConstantArray>(ctors->getInitializer());
+          arr && arr->getNumOperands() > 0) {
+        throw CompileError(locationOf(top) +
+                           ": error: the kernel has global objects with dynamic initialization; "
                            "initialize globals with constants instead");
       }
     }
@@ -204,19 +234,23 @@ llvm::Function* prepareForInlining(llvm::Module& module, const std::string& topN
 void checkSynthesizable(llvm::Function& top) {
   checkCalls(top);
   for (llvm::Instruction& inst : llvm::instructions(top)) {
-    if (inst.getType()->isVectorTy()) fail(&inst, "vector operations are not synthesizable; build without vectorization");
+    if (inst.getType()->isVectorTy())
+      fail(&inst, "vector operations are not synthesizable; build without vectorization");
     if (auto* alloca = llvm::dyn_cast<llvm::AllocaInst>(&inst)) {
       if (!alloca->isStaticAlloca() && !llvm::isa<llvm::ConstantInt>(alloca->getArraySize())) {
-        fail(&inst, "a variable-length array in " + sourceName(&top) + " is not synthesizable; give it a constant size");
+        fail(&inst, "a variable-length array in " + sourceName(&top) +
+                        " is not synthesizable; give it a constant size");
       }
     }
     if (llvm::isa<llvm::VAArgInst>(inst)) fail(&inst, "variadic arguments are not synthesizable");
     if (auto* call = llvm::dyn_cast<llvm::CallBase>(&inst)) {
-      if (auto* intr = llvm::dyn_cast<llvm::IntrinsicInst>(call); intr && isIgnorableIntrinsic(intr->getIntrinsicID())) {
+      if (auto* intr = llvm::dyn_cast<llvm::IntrinsicInst>(call);
+          intr && isIgnorableIntrinsic(intr->getIntrinsicID())) {
         continue;
       }
       if (call->getCalledFunction() && !call->getCalledFunction()->isIntrinsic()) {
-        fail(&inst, "the call to '" + sourceName(call->getCalledFunction()) + "' could not be inlined");
+        fail(&inst,
+             "the call to '" + sourceName(call->getCalledFunction()) + "' could not be inlined");
       }
     }
   }

@@ -17,7 +17,9 @@ TEST(Legality, RecursionNamesTheFunctionAndLine) {
       "}\n"
       "int top(int n) { return fact(n); }\n",
       "top");
-  EXPECT_NE(e.find("snippet.cpp:2: error: recursion in fact is not synthesizable"), std::string::npos) << e;
+  EXPECT_NE(e.find("snippet.cpp:2: error: recursion in fact is not synthesizable"),
+            std::string::npos)
+      << e;
 }
 
 TEST(Legality, FunctionPointer) {
@@ -32,30 +34,39 @@ TEST(Legality, FunctionPointer) {
 
 TEST(Legality, HeapAllocation) {
   std::string e = compileError(
-      "int top(int n) {\n  int* p = new int[8];\n  p[n & 7] = n;\n  int r = p[0];\n  delete[] p;\n  return r;\n}\n",
+      "int top(int n) {\n  int* p = new int[8];\n  p[n & 7] = n;\n  int r = p[0];\n  delete[] p;\n "
+      " return r;\n}\n",
       "top");
   EXPECT_NE(e.find("snippet.cpp:2: error: heap allocation"), std::string::npos) << e;
 }
 
 TEST(Legality, FloatArithmeticIsRejectedInFavourOfDouble) {
   std::string e = compileError("float top(float a, float b) {\n  return a * b + 1.0f;\n}\n", "top");
-  EXPECT_NE(e.find("snippet.cpp:2: error: floating-point arithmetic on float"), std::string::npos) << e;
+  EXPECT_NE(e.find("snippet.cpp:2: error: floating-point arithmetic on float"), std::string::npos)
+      << e;
   EXPECT_NE(e.find("compute in double"), std::string::npos) << e;
 }
 
 TEST(Legality, FusedMultiplyAddIsRejected) {
-  std::string e = compileError("#include <cmath>\ndouble top(double a, double b, double c) {\n  return std::fma(a, b, c);\n}\n", "top");
-  EXPECT_NE(e.find("snippet.cpp:3: error: a fused multiply-add (fma) has no operator"), std::string::npos) << e;
+  std::string e = compileError(
+      "#include <cmath>\ndouble top(double a, double b, double c) {\n  return std::fma(a, b, "
+      "c);\n}\n",
+      "top");
+  EXPECT_NE(e.find("snippet.cpp:3: error: a fused multiply-add (fma) has no operator"),
+            std::string::npos)
+      << e;
 }
 
 TEST(Legality, ExternalCall) {
-  std::string e = compileError("#include <cstdio>\nint top(int n) {\n  std::printf(\"%d\", n);\n  return n;\n}\n", "top");
+  std::string e = compileError(
+      "#include <cstdio>\nint top(int n) {\n  std::printf(\"%d\", n);\n  return n;\n}\n", "top");
   EXPECT_NE(e.find("snippet.cpp:3: error: the call to 'printf'"), std::string::npos) << e;
 }
 
 TEST(Legality, VariableLengthArray) {
   std::string e = compileError(
-      "int top(int n, const int* in) {\n  int buf[n];\n  for (int i = 0; i < n; ++i) buf[i] = in[i];\n"
+      "int top(int n, const int* in) {\n  int buf[n];\n  for (int i = 0; i < n; ++i) buf[i] = "
+      "in[i];\n"
       "  int s = 0;\n  for (int i = n - 1; i >= 0; --i) s = s * 3 + buf[i];\n  return s;\n}\n",
       "top");
   EXPECT_NE(e.find("snippet.cpp:2: error: a variable-length array"), std::string::npos) << e;
@@ -80,7 +91,11 @@ TEST(Legality, MissingTop) {
 }
 
 TEST(Legality, AcceptsInlinedHelpers) {
-  EXPECT_EQ(compileError("static int twice(int x) { return 2 * x; }\nint top(int n) { return twice(n) + 1; }\n", "top"), "");
+  EXPECT_EQ(
+      compileError(
+          "static int twice(int x) { return 2 * x; }\nint top(int n) { return twice(n) + 1; }\n",
+          "top"),
+      "");
 }
 
 }  // namespace

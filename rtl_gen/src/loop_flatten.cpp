@@ -44,19 +44,22 @@ bool hasAttr(const llvm::MDNode* id, llvm::StringRef attr) {
 
 // A new distinct loop ID: the source locations of `locs`, the options of
 // `options` except `drop`, and `add` when given.
-llvm::MDNode* loopId(llvm::LLVMContext& ctx, const llvm::MDNode* locs, const llvm::MDNode* options, llvm::StringRef drop,
-                     llvm::MDNode* add = nullptr) {
+llvm::MDNode* loopId(llvm::LLVMContext& ctx, const llvm::MDNode* locs, const llvm::MDNode* options,
+                     llvm::StringRef drop, llvm::MDNode* add = nullptr) {
   llvm::SmallVector<llvm::Metadata*, 8> ops;
   ops.push_back(nullptr);
   if (locs)
     for (unsigned k = 1; k < locs->getNumOperands(); ++k)
-      if (llvm::isa_and_nonnull<llvm::DILocation>(locs->getOperand(k).get())) ops.push_back(locs->getOperand(k).get());
+      if (llvm::isa_and_nonnull<llvm::DILocation>(locs->getOperand(k).get()))
+        ops.push_back(locs->getOperand(k).get());
   if (options)
     for (unsigned k = 1; k < options->getNumOperands(); ++k) {
       llvm::Metadata* op = options->getOperand(k).get();
       if (llvm::isa_and_nonnull<llvm::DILocation>(op)) continue;
       auto* opt = llvm::dyn_cast_or_null<llvm::MDNode>(op);
-      auto* name = opt && opt->getNumOperands() ? llvm::dyn_cast_or_null<llvm::MDString>(opt->getOperand(0).get()) : nullptr;
+      auto* name = opt && opt->getNumOperands()
+                       ? llvm::dyn_cast_or_null<llvm::MDString>(opt->getOperand(0).get())
+                       : nullptr;
       if (name && name->getString() == drop) continue;
       ops.push_back(op);
     }
@@ -65,7 +68,6 @@ llvm::MDNode* loopId(llvm::LLVMContext& ctx, const llvm::MDNode* locs, const llv
   id->replaceOperandWith(0, id);
   return id;
 }
-
 
 bool isNoOp(const llvm::Instruction& inst) {
   if (llvm::isa<llvm::DbgInfoIntrinsic>(inst)) return true;
@@ -78,7 +80,8 @@ std::string sideEffectIn(const std::vector<llvm::BasicBlock*>& blocks) {
   for (llvm::BasicBlock* bb : blocks)
     for (llvm::Instruction& inst : *bb) {
       if (isNoOp(inst) || inst.isTerminator()) continue;
-      if (isMemoryLoad(&inst) || isMemoryStore(&inst) || inst.mayReadOrWriteMemory() || inst.mayHaveSideEffects())
+      if (isMemoryLoad(&inst) || isMemoryStore(&inst) || inst.mayReadOrWriteMemory() ||
+          inst.mayHaveSideEffects())
         return "code between the loops accesses memory or calls a function (" + locationOf(&inst) +
                "), so the nest is not perfect; move it into the inner loop or out of the nest";
     }
@@ -87,15 +90,18 @@ std::string sideEffectIn(const std::vector<llvm::BasicBlock*>& blocks) {
 
 class Flattener {
  public:
-  Flattener(llvm::Function& f, llvm::Loop* outer, llvm::ScalarEvolution& se) : f_(f), O_(outer), se_(se) {}
+  Flattener(llvm::Function& f, llvm::Loop* outer, llvm::ScalarEvolution& se)
+      : f_(f), O_(outer), se_(se) {}
 
   // "" when flattened; the reason otherwise (the IR is then unchanged).
   std::string run(int64_t& tripOut) {
     if (O_->getSubLoops().empty()) return "it contains no inner loop";
     if (O_->getSubLoops().size() > 1)
-      return "it contains " + std::to_string(O_->getSubLoops().size()) + " loops one after the other, so the nest is not perfect";
+      return "it contains " + std::to_string(O_->getSubLoops().size()) +
+             " loops one after the other, so the nest is not perfect";
     I_ = O_->getSubLoops()[0];
-    if (!I_->getSubLoops().empty()) return "its inner loop contains another loop; only two-deep nests are flattened";
+    if (!I_->getSubLoops().empty())
+      return "its inner loop contains another loop; only two-deep nests are flattened";
     OH_ = O_->getHeader();
     IH_ = I_->getHeader();
     OL_ = O_->getLoopLatch();
@@ -109,40 +115,49 @@ class Flattener {
     auto* ibr = llvm::dyn_cast<llvm::BranchInst>(IL_->getTerminator());
     if (!obr || !ibr || !obr->isConditional() || !ibr->isConditional())
       return "a loop of the nest does not end in a two-way test";
-    if (obr->getSuccessor(0) != OH_ && obr->getSuccessor(1) != OH_) return "the outer loop is not in rotated form";
-    if (ibr->getSuccessor(0) != IH_ && ibr->getSuccessor(1) != IH_) return "the inner loop is not in rotated form";
+    if (obr->getSuccessor(0) != OH_ && obr->getSuccessor(1) != OH_)
+      return "the outer loop is not in rotated form";
+    if (ibr->getSuccessor(0) != IH_ && ibr->getSuccessor(1) != IH_)
+      return "the inner loop is not in rotated form";
     OExit_ = obr->getSuccessor(obr->getSuccessor(0) == OH_ ? 1 : 0);
     llvm::BasicBlock* t1 = ibr->getSuccessor(ibr->getSuccessor(0) == IH_ ? 1 : 0);
     unsigned tc = se_.getSmallConstantTripCount(I_);
     if (tc == 0)
-      return "the inner loop's trip count is not a compile-time constant (its bound is a run-time value or changes "
+      return "the inner loop's trip count is not a compile-time constant (its bound is a run-time "
+             "value or changes "
              "with the outer loop), so the nest is not perfect";
     tripOut = tc;
     // H: the straight line from the outer header into the inner loop.
     for (llvm::BasicBlock* bb = OH_; bb != IH_;) {
       if (I_->contains(bb) || !O_->contains(bb) || std::count(H_.begin(), H_.end(), bb))
         return "the inner loop is not entered straight from the outer loop's header";
-      if (bb != OH_ && !bb->getSinglePredecessor()) return "control flow joins between the loops, so the nest is not perfect";
+      if (bb != OH_ && !bb->getSinglePredecessor())
+        return "control flow joins between the loops, so the nest is not perfect";
       H_.push_back(bb);
       auto* br = llvm::dyn_cast<llvm::BranchInst>(bb->getTerminator());
       if (!br || br->isConditional())
-        return "the inner loop is entered conditionally (a zero-trip test or an if between the loops), so the nest is not perfect";
+        return "the inner loop is entered conditionally (a zero-trip test or an if between the "
+               "loops), so the nest is not perfect";
       bb = br->getSuccessor(0);
     }
     // T: the straight line from the inner loop's exit to the outer latch.
     for (llvm::BasicBlock* bb = t1;;) {
-      if (I_->contains(bb) || !O_->contains(bb) || std::count(T_.begin(), T_.end(), bb) || bb == OH_)
+      if (I_->contains(bb) || !O_->contains(bb) || std::count(T_.begin(), T_.end(), bb) ||
+          bb == OH_)
         return "the code after the inner loop is not a straight line to the outer loop's latch";
-      if (!bb->getSinglePredecessor()) return "control flow joins between the loops, so the nest is not perfect";
+      if (!bb->getSinglePredecessor())
+        return "control flow joins between the loops, so the nest is not perfect";
       T_.push_back(bb);
       if (bb == OL_) break;
       auto* br = llvm::dyn_cast<llvm::BranchInst>(bb->getTerminator());
-      if (!br || br->isConditional()) return "the code after the inner loop branches, so the nest is not perfect";
+      if (!br || br->isConditional())
+        return "the code after the inner loop branches, so the nest is not perfect";
       bb = br->getSuccessor(0);
     }
     if (H_.size() + T_.size() + I_->getNumBlocks() != O_->getNumBlocks())
       return "the outer loop has blocks outside the straight lines around the inner loop";
-    if (IH_->getSinglePredecessor() || llvm::pred_size(IH_) != 2) return "the inner loop is entered from several places";
+    if (IH_->getSinglePredecessor() || llvm::pred_size(IH_) != 2)
+      return "the inner loop is entered from several places";
     if (std::string why = sideEffectIn(H_); !why.empty()) return why;
     if (std::string why = sideEffectIn(T_); !why.empty()) return why;
     for (llvm::PHINode& p : OH_->phis()) {
@@ -185,7 +200,8 @@ class Flattener {
       }
     for (llvm::BasicBlock* nb : hc)
       for (llvm::Instruction& inst : *nb)
-        llvm::RemapInstruction(&inst, vmap, llvm::RF_IgnoreMissingLocals | llvm::RF_NoModuleLevelChanges);
+        llvm::RemapInstruction(&inst, vmap,
+                               llvm::RF_IgnoreMissingLocals | llvm::RF_NoModuleLevelChanges);
     hc.back()->getTerminator()->setSuccessor(0, latch);
     llvm::BranchInst::Create(hc.front(), wrap)->setDebugLoc(obr->getDebugLoc());
 
@@ -237,7 +253,8 @@ class Flattener {
         for (llvm::Use& u : inst.uses()) {
           auto* user = llvm::cast<llvm::Instruction>(u.getUser());
           auto* phi = llvm::dyn_cast<llvm::PHINode>(user);
-          if (!hSet.count(user->getParent()) || (phi && phi->getParent() == OH_ && phi->getIncomingBlock(u) == OL_))
+          if (!hSet.count(user->getParent()) ||
+              (phi && phi->getParent() == OH_ && phi->getIncomingBlock(u) == OL_))
             uses.push_back(&u);
         }
         if (uses.empty()) continue;
@@ -292,7 +309,8 @@ class Flattener {
   llvm::Loop* O_;
   llvm::ScalarEvolution& se_;
   llvm::Loop* I_ = nullptr;
-  llvm::BasicBlock *OH_ = nullptr, *IH_ = nullptr, *OL_ = nullptr, *IL_ = nullptr, *OPre_ = nullptr, *OExit_ = nullptr;
+  llvm::BasicBlock *OH_ = nullptr, *IH_ = nullptr, *OL_ = nullptr, *IL_ = nullptr, *OPre_ = nullptr,
+                   *OExit_ = nullptr;
   std::vector<llvm::BasicBlock*> H_, T_;
 };
 
@@ -304,7 +322,8 @@ void encodeFlattenMarkers(llvm::Module& module) {
   llvm::LLVMContext& ctx = module.getContext();
   std::map<llvm::Function*, std::vector<llvm::CallInst*>> byFunction;
   for (llvm::User* u : marker->users())
-    if (auto* call = llvm::dyn_cast<llvm::CallInst>(u)) byFunction[call->getFunction()].push_back(call);
+    if (auto* call = llvm::dyn_cast<llvm::CallInst>(u))
+      byFunction[call->getFunction()].push_back(call);
   llvm::MDNode* flag = llvm::MDNode::get(ctx, {llvm::MDString::get(ctx, kFlattenAttr)});
   for (auto& [fn, calls] : byFunction) {
     llvm::DominatorTree dt(*fn);
@@ -322,11 +341,15 @@ void encodeFlattenMarkers(llvm::Module& module) {
         }
         bb = bb->getSingleSuccessor();
       }
-      if (!target) fail(call, "NAVION_FLATTEN is not followed by a loop; write it on the line right before the outer loop of the nest");
+      if (!target)
+        fail(call,
+             "NAVION_FLATTEN is not followed by a loop; write it on the line right before the "
+             "outer loop of the nest");
       marked.push_back({target, call});
     }
     for (auto [loop, call] : marked) {
-      if (!hasAttr(loop->getLoopID(), kFlattenAttr)) loop->setLoopID(loopId(ctx, loop->getLoopID(), loop->getLoopID(), "", flag));
+      if (!hasAttr(loop->getLoopID(), kFlattenAttr))
+        loop->setLoopID(loopId(ctx, loop->getLoopID(), loop->getLoopID(), "", flag));
       call->eraseFromParent();
     }
   }
@@ -365,9 +388,11 @@ std::vector<FlattenNote> flattenLoops(llvm::Function& top) {
 }
 
 std::string flattenNoteText(const FlattenNote& n) {
-  std::string s = n.location + ": note: loop" + (n.name.empty() ? std::string() : " '" + n.name + "'");
+  std::string s =
+      n.location + ": note: loop" + (n.name.empty() ? std::string() : " '" + n.name + "'");
   if (!n.flattened) return s + " not flattened: " + n.reason;
-  return s + " flattened with its inner loop (" + std::to_string(n.innerTripCount) + " iterations per row) into one loop";
+  return s + " flattened with its inner loop (" + std::to_string(n.innerTripCount) +
+         " iterations per row) into one loop";
 }
 
 }  // namespace rtlgen

@@ -45,11 +45,11 @@ class Module;
 namespace rtlgen {
 
 struct FlattenNote {
-  std::string name;          // the outer loop's label, or ""
-  std::string location;      // file:line of the outer loop
+  std::string name;      // the outer loop's label, or ""
+  std::string location;  // file:line of the outer loop
   bool flattened = false;
   int64_t innerTripCount = -1;
-  std::string reason;        // why the nest was not flattened
+  std::string reason;  // why the nest was not flattened
 };
 
 // Before inlining: marker calls -> llvm.loop.navion.flatten on the next loop.

@@ -50,19 +50,21 @@ struct ObjectInfo {
 };
 
 struct PtrIndex {
-  llvm::Value* word = nullptr;      // i32 word index
-  std::optional<int64_t> residue;   // byte offset within one stride
+  llvm::Value* word = nullptr;           // i32 word index
+  std::optional<int64_t> residue;        // byte offset within one stride
   llvm::Value* sameResidueAs = nullptr;  // when residue is not known yet (inside a phi cycle)
 };
 
 class Lowering {
  public:
-  explicit Lowering(llvm::Function& top) : top_(top), dl_(top.getParent()->getDataLayout()), ctx_(top.getContext()) {}
+  explicit Lowering(llvm::Function& top)
+      : top_(top), dl_(top.getParent()->getDataLayout()), ctx_(top.getContext()) {}
 
   MemoryMap run() {
     stripMarkers();
     fieldBases_ = splitStructParams(top_);
-    for (auto& [base, fb] : partitionParams(top_)) fieldBases_[base] = fb;  // banks of partitioned parameters
+    for (auto& [base, fb] : partitionParams(top_))
+      fieldBases_[base] = fb;  // banks of partitioned parameters
     collectAccesses();
     for (auto& [obj, info] : objects_) computeStride(obj, info);
     createBanks();
@@ -107,17 +109,19 @@ class Lowering {
     return obj;
   }
 
-  const llvm::Value* objectOfRec(llvm::Value* p, llvm::Instruction* user, std::set<llvm::Value*>& visiting) {
+  const llvm::Value* objectOfRec(llvm::Value* p, llvm::Instruction* user,
+                                 std::set<llvm::Value*>& visiting) {
     if (auto it = objectCache_.find(p); it != objectCache_.end()) return it->second;
     if (!visiting.insert(p).second) return nullptr;  // a cycle through phis
     const llvm::Value* result = nullptr;
-    if (llvm::isa<llvm::Argument>(p) || llvm::isa<llvm::AllocaInst>(p) || llvm::isa<llvm::GlobalVariable>(p) ||
-        fieldBases_.count(p)) {
+    if (llvm::isa<llvm::Argument>(p) || llvm::isa<llvm::AllocaInst>(p) ||
+        llvm::isa<llvm::GlobalVariable>(p) || fieldBases_.count(p)) {
       result = p;
     } else if (auto* gep = llvm::dyn_cast<llvm::GEPOperator>(p)) {
       result = objectOfRec(gep->getPointerOperand(), user, visiting);
-    } else if (auto* op = llvm::dyn_cast<llvm::Operator>(p); op && (op->getOpcode() == llvm::Instruction::BitCast ||
-                                                                   op->getOpcode() == llvm::Instruction::AddrSpaceCast)) {
+    } else if (auto* op = llvm::dyn_cast<llvm::Operator>(p);
+               op && (op->getOpcode() == llvm::Instruction::BitCast ||
+                      op->getOpcode() == llvm::Instruction::AddrSpaceCast)) {
       result = objectOfRec(op->getOperand(0), user, visiting);
     } else if (llvm::isa<llvm::PHINode>(p) || llvm::isa<llvm::SelectInst>(p)) {
       auto* inst = llvm::cast<llvm::Instruction>(p);
@@ -126,8 +130,8 @@ class Lowering {
         const llvm::Value* o = objectOfRec(inst->getOperand(i), user, visiting);
         if (!o) continue;
         if (result && o != result) {
-          fail(inst, "this pointer may point into " + describeObject(result) + " or " + describeObject(o) +
-                         "; a pointer must always point into the same array");
+          fail(inst, "this pointer may point into " + describeObject(result) + " or " +
+                         describeObject(o) + "; a pointer must always point into the same array");
         }
         result = o;
       }
@@ -136,7 +140,8 @@ class Lowering {
     } else if (llvm::isa<llvm::IntToPtrInst>(p) || llvm::isa<llvm::ConstantExpr>(p)) {
       fail(user, "integer-to-pointer casts are not synthesizable");
     } else if (llvm::isa<llvm::LoadInst>(p)) {
-      fail(user, "pointers stored in memory (pointer tables, linked structures) are not synthesizable");
+      fail(user,
+           "pointers stored in memory (pointer tables, linked structures) are not synthesizable");
     } else if (llvm::isa<llvm::UndefValue>(p)) {
       fail(user, "this access uses an uninitialized pointer");
     } else {
@@ -155,7 +160,8 @@ class Lowering {
         if (st->getValueOperand()->getType()->isPointerTy()) {
           fail(st, "storing a pointer in memory is not synthesizable");
         }
-        accesses_.push_back({st, st->getPointerOperand(), st->getValueOperand()->getType(), nullptr});
+        accesses_.push_back(
+            {st, st->getPointerOperand(), st->getValueOperand()->getType(), nullptr});
       } else if (llvm::isa<llvm::PtrToIntInst>(inst)) {
         fail(&inst, "pointer-to-integer casts are not synthesizable");
       } else if (auto* ret = llvm::dyn_cast<llvm::ReturnInst>(&inst);
@@ -183,8 +189,10 @@ class Lowering {
   // bank, so its constant part counts toward the stride.
   static bool onlyDereferenced(const llvm::Value* v) {
     for (const llvm::User* u : v->users()) {
-      if (auto* ld = llvm::dyn_cast<llvm::LoadInst>(u); ld && ld->getPointerOperand() == v) continue;
-      if (auto* st = llvm::dyn_cast<llvm::StoreInst>(u); st && st->getPointerOperand() == v) continue;
+      if (auto* ld = llvm::dyn_cast<llvm::LoadInst>(u); ld && ld->getPointerOperand() == v)
+        continue;
+      if (auto* st = llvm::dyn_cast<llvm::StoreInst>(u); st && st->getPointerOperand() == v)
+        continue;
       if (llvm::isa<llvm::ICmpInst>(u)) continue;
       return false;
     }
@@ -200,7 +208,8 @@ class Lowering {
     auto consider = [&](llvm::GEPOperator* gep) {
       llvm::MapVector<llvm::Value*, llvm::APInt> vars;
       llvm::APInt c(64, 0);
-      if (!gep->collectOffset(dl_, 64, vars, c)) fail(info.accesses.front()->inst, "cannot analyse this address");
+      if (!gep->collectOffset(dl_, 64, vars, c))
+        fail(info.accesses.front()->inst, "cannot analyse this address");
       for (auto& [v, scale] : vars) g = std::gcd(g, uint64_t(std::llabs(scale.getSExtValue())));
       if (!onlyDereferenced(gep)) g = std::gcd(g, uint64_t(std::llabs(c.getSExtValue())));
     };
@@ -230,19 +239,22 @@ class Lowering {
       uint64_t n = llvm::cast<llvm::ConstantInt>(a->getArraySize())->getZExtValue();
       return dl_.getTypeAllocSize(a->getAllocatedType()) * n;
     }
-    if (auto* g = llvm::dyn_cast<llvm::GlobalVariable>(obj)) return dl_.getTypeAllocSize(g->getValueType());
+    if (auto* g = llvm::dyn_cast<llvm::GlobalVariable>(obj))
+      return dl_.getTypeAllocSize(g->getValueType());
     return 0;
   }
 
-  void serialize(const llvm::Constant* c, uint64_t offset, std::vector<uint8_t>& bytes, const llvm::Value* obj) {
+  void serialize(const llvm::Constant* c, uint64_t offset, std::vector<uint8_t>& bytes,
+                 const llvm::Value* obj) {
     if (llvm::isa<llvm::ConstantAggregateZero>(c) || llvm::isa<llvm::UndefValue>(c)) return;
     if (auto* ci = llvm::dyn_cast<llvm::ConstantInt>(c)) {
       writeInt(ci->getValue(), offset, bytes);
     } else if (auto* cds = llvm::dyn_cast<llvm::ConstantDataSequential>(c)) {
       uint64_t es = dl_.getTypeAllocSize(cds->getElementType());
       for (unsigned i = 0; i < cds->getNumElements(); ++i) {
-        llvm::APInt v = cds->getElementType()->isIntegerTy() ? cds->getElementAsAPInt(i)
-                                                              : cds->getElementAsAPFloat(i).bitcastToAPInt();
+        llvm::APInt v = cds->getElementType()->isIntegerTy()
+                            ? cds->getElementAsAPInt(i)
+                            : cds->getElementAsAPFloat(i).bitcastToAPInt();
         writeInt(v, offset + i * es, bytes);
       }
     } else if (auto* cs = llvm::dyn_cast<llvm::ConstantStruct>(c)) {
@@ -251,7 +263,8 @@ class Lowering {
         serialize(cs->getOperand(i), offset + sl->getElementOffset(i), bytes, obj);
     } else if (auto* ca = llvm::dyn_cast<llvm::ConstantArray>(c)) {
       uint64_t es = dl_.getTypeAllocSize(ca->getType()->getElementType());
-      for (unsigned i = 0; i < ca->getNumOperands(); ++i) serialize(ca->getOperand(i), offset + i * es, bytes, obj);
+      for (unsigned i = 0; i < ca->getNumOperands(); ++i)
+        serialize(ca->getOperand(i), offset + i * es, bytes, obj);
     } else if (auto* cf = llvm::dyn_cast<llvm::ConstantFP>(c)) {
       writeInt(cf->getValueAPF().bitcastToAPInt(), offset, bytes);
     } else {
@@ -263,7 +276,8 @@ class Lowering {
   static void writeInt(const llvm::APInt& v, uint64_t offset, std::vector<uint8_t>& bytes) {
     unsigned nbytes = (v.getBitWidth() + 7) / 8;
     for (unsigned i = 0; i < nbytes && offset + i < bytes.size(); ++i)
-      bytes[offset + i] = uint8_t(v.extractBitsAsZExtValue(std::min(8u, v.getBitWidth() - i * 8), i * 8));
+      bytes[offset + i] =
+          uint8_t(v.extractBitsAsZExtValue(std::min(8u, v.getBitWidth() - i * 8), i * 8));
   }
 
   void createBanks() {
@@ -295,9 +309,10 @@ class Lowering {
         uint64_t stride = info.stride ? info.stride : objectBytes(obj);
         for (auto& [r, ty] : fields) {
           if (stride == 0 || r + extent[r] > stride) {
-            fail(info.accesses.front()->inst, describeObject(obj) +
-                                                  " is accessed with overlapping element types across elements; "
-                                                  "reinterpreting memory this way is not synthesizable");
+            fail(info.accesses.front()->inst,
+                 describeObject(obj) +
+                     " is accessed with overlapping element types across elements; "
+                     "reinterpreting memory this way is not synthesizable");
           }
         }
         info.stride = stride;
@@ -310,9 +325,11 @@ class Lowering {
       }
       auto fb = fieldBases_.find(obj);  // one field of a struct parameter
       const llvm::Value* source = fb != fieldBases_.end() ? fb->second.arg : obj;
-      std::string base = verilogIdentifier(fb != fieldBases_.end() ? fb->second.name : sourceName(obj), "mem");
+      std::string base =
+          verilogIdentifier(fb != fieldBases_.end() ? fb->second.name : sourceName(obj), "mem");
       MemoryKind kind = llvm::isa<llvm::Argument>(source) ? MemoryKind::Port
-                        : (llvm::isa<llvm::GlobalVariable>(obj) && llvm::cast<llvm::GlobalVariable>(obj)->isConstant())
+                        : (llvm::isa<llvm::GlobalVariable>(obj) &&
+                           llvm::cast<llvm::GlobalVariable>(obj)->isConstant())
                             ? MemoryKind::Rom
                             : MemoryKind::Ram;
       std::vector<uint8_t> initBytes;
@@ -330,9 +347,11 @@ class Lowering {
         bank.id = unsigned(map_.banks.size());
         bank.sourceName = sourceName(source);
         bank.kind = kind;
-        if (auto* arg = llvm::dyn_cast<llvm::Argument>(source)) bank.argIndex = int(arg->getArgNo());
+        if (auto* arg = llvm::dyn_cast<llvm::Argument>(source))
+          bank.argIndex = int(arg->getArgNo());
         bank.residue = r + (fb != fieldBases_.end() ? fb->second.offset : 0);
-        bank.stride = fb != fieldBases_.end() && fb->second.hostStride ? fb->second.hostStride : info.stride;
+        bank.stride =
+            fb != fieldBases_.end() && fb->second.hostStride ? fb->second.hostStride : info.stride;
         bank.width = ty->getIntegerBitWidth();
         bank.storeBytes = dl_.getTypeStoreSize(ty);
         bank.byteLanes = lanes;
@@ -366,7 +385,9 @@ class Lowering {
   // The residue of an access, from its (final) pointer expression.
   int64_t residueOfFinal(Access* a) {
     PtrIndex idx = build(a->pointer, a->object, a->inst);
-    if (!idx.residue) fail(a->inst, "cannot determine which field of " + describeObject(a->object) + " this access reads");
+    if (!idx.residue)
+      fail(a->inst,
+           "cannot determine which field of " + describeObject(a->object) + " this access reads");
     return *idx.residue;
   }
 
@@ -375,10 +396,13 @@ class Lowering {
     if (w == 32) return v;
     if (w > 32) {
       if (auto* ext = llvm::dyn_cast<llvm::CastInst>(v);
-          ext && (ext->getOpcode() == llvm::Instruction::SExt || ext->getOpcode() == llvm::Instruction::ZExt) &&
+          ext &&
+          (ext->getOpcode() == llvm::Instruction::SExt ||
+           ext->getOpcode() == llvm::Instruction::ZExt) &&
           ext->getSrcTy()->getIntegerBitWidth() <= 32) {
         llvm::Value* src = ext->getOperand(0);
-        return ext->getOpcode() == llvm::Instruction::SExt ? b.CreateSExt(src, i32()) : b.CreateZExt(src, i32());
+        return ext->getOpcode() == llvm::Instruction::SExt ? b.CreateSExt(src, i32())
+                                                           : b.CreateZExt(src, i32());
       }
       return b.CreateTrunc(v, i32());
     }
@@ -421,24 +445,30 @@ class Lowering {
           result.residue = total - q * stride;
           if (q) word = b.CreateAdd(word, llvm::ConstantInt::get(i32(), q, true));
         } else {
-          if (constOff % stride != 0) fail(user, "cannot determine which field of " + describeObject(obj) + " this access reads");
-          if (constOff) word = b.CreateAdd(word, llvm::ConstantInt::get(i32(), constOff / stride, true));
+          if (constOff % stride != 0)
+            fail(user,
+                 "cannot determine which field of " + describeObject(obj) + " this access reads");
+          if (constOff)
+            word = b.CreateAdd(word, llvm::ConstantInt::get(i32(), constOff / stride, true));
           result.sameResidueAs = base.sameResidueAs ? base.sameResidueAs : gep->getPointerOperand();
         }
         for (auto& [v, scale] : vars) {
           int64_t s = scale.getSExtValue();
           if (s % stride != 0) {
             fail(user, "the address of this access into " + describeObject(obj) +
-                           " is not a whole number of elements; reinterpreting memory is not synthesizable");
+                           " is not a whole number of elements; reinterpreting memory is not "
+                           "synthesizable");
           }
           llvm::Value* term = toI32(v, b);
-          if (s / stride != 1) term = b.CreateMul(term, llvm::ConstantInt::get(i32(), s / stride, true));
+          if (s / stride != 1)
+            term = b.CreateMul(term, llvm::ConstantInt::get(i32(), s / stride, true));
           word = b.CreateAdd(word, term);
         }
         result.word = word;
       }
-    } else if (auto* op = llvm::dyn_cast<llvm::Operator>(p); op && (op->getOpcode() == llvm::Instruction::BitCast ||
-                                                                   op->getOpcode() == llvm::Instruction::AddrSpaceCast)) {
+    } else if (auto* op = llvm::dyn_cast<llvm::Operator>(p);
+               op && (op->getOpcode() == llvm::Instruction::BitCast ||
+                      op->getOpcode() == llvm::Instruction::AddrSpaceCast)) {
       result = build(op->getOperand(0), obj, user);
     } else if (auto* phi = llvm::dyn_cast<llvm::PHINode>(p)) {
       llvm::IRBuilder<> b(phi);
@@ -447,11 +477,13 @@ class Lowering {
       std::optional<int64_t> residue;
       for (unsigned i = 0; i < phi->getNumIncomingValues(); ++i) {
         llvm::Value* in = phi->getIncomingValue(i);
-        PtrIndex pi = (llvm::isa<llvm::UndefValue>(in)) ? PtrIndex{llvm::ConstantInt::get(i32(), 0), std::nullopt, nullptr}
-                                                         : build(in, obj, user);
+        PtrIndex pi = (llvm::isa<llvm::UndefValue>(in))
+                          ? PtrIndex{llvm::ConstantInt::get(i32(), 0), std::nullopt, nullptr}
+                          : build(in, obj, user);
         np->addIncoming(pi.word, phi->getIncomingBlock(i));
         if (pi.residue) {
-          if (residue && *residue != *pi.residue) fail(phi, "this pointer may point to different fields of " + describeObject(obj));
+          if (residue && *residue != *pi.residue)
+            fail(phi, "this pointer may point to different fields of " + describeObject(obj));
           residue = pi.residue;
         }
       }
@@ -474,10 +506,12 @@ class Lowering {
   }
 
   llvm::Function* accessor(bool store, llvm::Type* ty) {
-    std::string name = std::string(store ? kStorePrefix : kLoadPrefix) + "i" + std::to_string(ty->getIntegerBitWidth());
+    std::string name = std::string(store ? kStorePrefix : kLoadPrefix) + "i" +
+                       std::to_string(ty->getIntegerBitWidth());
     llvm::Module* m = top_.getParent();
     if (llvm::Function* f = m->getFunction(name)) return f;
-    llvm::FunctionType* ft = store ? llvm::FunctionType::get(llvm::Type::getVoidTy(ctx_), {i32(), i32(), ty, i32()}, false)
+    llvm::FunctionType* ft = store ? llvm::FunctionType::get(llvm::Type::getVoidTy(ctx_),
+                                                             {i32(), i32(), ty, i32()}, false)
                                    : llvm::FunctionType::get(ty, {i32(), i32(), i32()}, false);
     llvm::Function* f = llvm::Function::Create(ft, llvm::GlobalValue::ExternalLinkage, name, m);
     f->addFnAttr(llvm::Attribute::NoUnwind);
@@ -494,9 +528,9 @@ class Lowering {
       // Every access must fit its bank's word: a wider one would be truncated.
       uint64_t lowBit = lanes ? uint64_t(*idx.residue) * 8 : 0;
       if (lowBit + a.type->getIntegerBitWidth() > bank.width) {
-        fail(a.inst, "internal: this " + std::to_string(a.type->getIntegerBitWidth()) + "-bit access into " +
-                         describeObject(a.object) + " does not fit the " + std::to_string(bank.width) +
-                         "-bit words of its memory bank");
+        fail(a.inst, "internal: this " + std::to_string(a.type->getIntegerBitWidth()) +
+                         "-bit access into " + describeObject(a.object) + " does not fit the " +
+                         std::to_string(bank.width) + "-bit words of its memory bank");
       }
       llvm::IRBuilder<> b(a.inst);
       b.SetCurrentDebugLocation(a.inst->getDebugLoc());
@@ -504,15 +538,19 @@ class Lowering {
       if (auto* ld = llvm::dyn_cast<llvm::LoadInst>(a.inst)) {
         bank.read = true;
         llvm::CallInst* call = b.CreateCall(accessor(false, a.type), {id, idx.word, lane});
-        call->setMetadata(llvm::LLVMContext::MD_access_group, ld->getMetadata(llvm::LLVMContext::MD_access_group));
+        call->setMetadata(llvm::LLVMContext::MD_access_group,
+                          ld->getMetadata(llvm::LLVMContext::MD_access_group));
         call->takeName(ld);
         ld->replaceAllUsesWith(call);
       } else {
         auto* st = llvm::cast<llvm::StoreInst>(a.inst);
-        if (bank.kind == MemoryKind::Rom) fail(st, "writing into the constant table " + describeObject(a.object));
+        if (bank.kind == MemoryKind::Rom)
+          fail(st, "writing into the constant table " + describeObject(a.object));
         bank.written = true;
-        llvm::CallInst* call = b.CreateCall(accessor(true, a.type), {id, idx.word, st->getValueOperand(), lane});
-        call->setMetadata(llvm::LLVMContext::MD_access_group, st->getMetadata(llvm::LLVMContext::MD_access_group));
+        llvm::CallInst* call =
+            b.CreateCall(accessor(true, a.type), {id, idx.word, st->getValueOperand(), lane});
+        call->setMetadata(llvm::LLVMContext::MD_access_group,
+                          st->getMetadata(llvm::LLVMContext::MD_access_group));
       }
       a.inst->eraseFromParent();
     }
@@ -521,14 +559,18 @@ class Lowering {
   void rewritePointerCompares() {
     std::vector<llvm::ICmpInst*> cmps;
     for (llvm::Instruction& inst : llvm::instructions(top_))
-      if (auto* c = llvm::dyn_cast<llvm::ICmpInst>(&inst); c && c->getOperand(0)->getType()->isPointerTy()) cmps.push_back(c);
+      if (auto* c = llvm::dyn_cast<llvm::ICmpInst>(&inst);
+          c && c->getOperand(0)->getType()->isPointerTy())
+        cmps.push_back(c);
     for (llvm::ICmpInst* c : cmps) {
       const llvm::Value* oa = objectOf(c->getOperand(0), c);
       const llvm::Value* ob = objectOf(c->getOperand(1), c);
-      if (oa != ob || !objects_.count(oa)) fail(c, "comparing pointers into different arrays is not synthesizable");
+      if (oa != ob || !objects_.count(oa))
+        fail(c, "comparing pointers into different arrays is not synthesizable");
       PtrIndex a = build(c->getOperand(0), oa, c);
       PtrIndex b2 = build(c->getOperand(1), ob, c);
-      if (a.residue != b2.residue) fail(c, "comparing pointers to different fields is not synthesizable");
+      if (a.residue != b2.residue)
+        fail(c, "comparing pointers to different fields is not synthesizable");
       llvm::IRBuilder<> b(c);
       llvm::CmpInst::Predicate pred = c->getPredicate();
       if (llvm::CmpInst::isUnsigned(pred)) pred = llvm::CmpInst::getSignedPredicate(pred);
@@ -586,7 +628,8 @@ unsigned memoryLaneOf(const llvm::CallInst* access) {
   return unsigned(llvm::cast<llvm::ConstantInt>(access->getArgOperand(at))->getZExtValue());
 }
 
-void markDualPorts(MemoryMap& memories, const std::vector<std::string>& names, const std::string& top) {
+void markDualPorts(MemoryMap& memories, const std::vector<std::string>& names,
+                   const std::string& top) {
   for (const std::string& name : names) {
     MemoryBank* hit = nullptr;
     std::string ports;
@@ -600,7 +643,9 @@ void markDualPorts(MemoryMap& memories, const std::vector<std::string>& names, c
       throw CompileError(what + top + " has no memory port of that name (its ports: " +
                          (ports.empty() ? std::string("none") : ports) + ")");
     if (hit->byteLanes)
-      throw CompileError(what + "the port is accessed with several types (byte enables); a dual port takes whole words");
+      throw CompileError(
+          what +
+          "the port is accessed with several types (byte enables); a dual port takes whole words");
     if (!hit->read || !hit->written)
       throw CompileError(what + "the port is only " + (hit->read ? "read" : "written") +
                          "; a read port and a separate write port need both");

@@ -32,27 +32,27 @@ enum class MemoryKind { Port, Ram, Rom };
 
 struct MemoryBank {
   unsigned id = 0;
-  std::string name;             // Verilog base name: <name>_addr, <name>_rdata, ...
-  std::string sourceName;       // the C++ object it came from
+  std::string name;        // Verilog base name: <name>_addr, <name>_rdata, ...
+  std::string sourceName;  // the C++ object it came from
   MemoryKind kind = MemoryKind::Ram;
-  int argIndex = -1;            // the top function's parameter (ports)
-  uint64_t residue = 0;         // byte offset of this bank inside one stride
-  uint64_t stride = 0;          // bytes from one word to the next (0: a single word)
-  unsigned width = 0;           // bits per word
-  uint64_t storeBytes = 0;      // bytes one word occupies in host memory
-  uint64_t depth = 0;           // words; 0 when unknown (ports)
-  unsigned addrWidth = 32;      // address bits
+  int argIndex = -1;        // the top function's parameter (ports)
+  uint64_t residue = 0;     // byte offset of this bank inside one stride
+  uint64_t stride = 0;      // bytes from one word to the next (0: a single word)
+  unsigned width = 0;       // bits per word
+  uint64_t storeBytes = 0;  // bytes one word occupies in host memory
+  uint64_t depth = 0;       // words; 0 when unknown (ports)
+  unsigned addrWidth = 32;  // address bits
   bool read = false;
   bool written = false;
-  bool byteLanes = false;       // accessed with several types: byte enables on writes
-  bool dualPort = false;        // ports (--dual-port): a read port and a separate write port
+  bool byteLanes = false;  // accessed with several types: byte enables on writes
+  bool dualPort = false;   // ports (--dual-port): a read port and a separate write port
 
   std::vector<llvm::APInt> init;  // initial contents (globals); empty: undefined
 };
 
 struct MemoryMap {
   std::vector<MemoryBank> banks;
-  uint64_t totalBits() const;   // on-chip bits (RAM and ROM, not ports)
+  uint64_t totalBits() const;  // on-chip bits (RAM and ROM, not ports)
 };
 
 MemoryMap lowerMemories(llvm::Function& top);
@@ -61,13 +61,15 @@ MemoryMap lowerMemories(llvm::Function& top);
 // write port (MemoryBank::dualPort). Throws CompileError for a name that is
 // no port of `top`, a byte-lane port, or a port that is not both read and
 // written.
-void markDualPorts(MemoryMap& memories, const std::vector<std::string>& names, const std::string& top);
+void markDualPorts(MemoryMap& memories, const std::vector<std::string>& names,
+                   const std::string& top);
 
 bool isMemoryLoad(const llvm::Value* v);
 bool isMemoryStore(const llvm::Value* v);
 unsigned memoryBankOf(const llvm::CallInst* access);
 llvm::Value* memoryIndexOf(const llvm::CallInst* access);
 llvm::Value* memoryStoredValue(const llvm::CallInst* store);
-unsigned memoryLaneOf(const llvm::CallInst* access);  // byte offset inside the word (byte-lane banks)
+unsigned memoryLaneOf(
+    const llvm::CallInst* access);  // byte offset inside the word (byte-lane banks)
 
 }  // namespace rtlgen

@@ -19,7 +19,8 @@ const MemoryBank* bank(const MemoryMap& m, const std::string& name) {
 TEST(MemoryLowering, ArrayOfMixedStructsSplitsIntoFieldBanks) {
   auto c = compileSnippet(
       "struct P { int x; short y; unsigned char z; };\n"
-      "int top(P* p, int n) { int s = 0; for (int i = 0; i < n; ++i) { s += p[i].x + p[i].z; p[i].y = short(s); } return s; }\n",
+      "int top(P* p, int n) { int s = 0; for (int i = 0; i < n; ++i) { s += p[i].x + p[i].z; "
+      "p[i].y = short(s); } return s; }\n",
       "top");
   const MemoryMap& m = c->result.memories;
   ASSERT_EQ(m.banks.size(), 3u);
@@ -58,7 +59,8 @@ TEST(MemoryLowering, LocalStructOfMixedFieldsKeepsEveryWidth) {
 TEST(MemoryLowering, UnsplittableMixedObjectIsAnError) {
   std::string e = testing::compileError(
       "struct W { short t[8]; int sum; };\nW g;\n"
-      "int top(int k, int v) { g.t[k & 7] = short(v);\n  g.sum += v;\n  return g.sum + g.t[(k + 1) & 7]; }\n",
+      "int top(int k, int v) { g.t[k & 7] = short(v);\n  g.sum += v;\n  return g.sum + g.t[(k + 1) "
+      "& 7]; }\n",
       "top");
   EXPECT_NE(e.find("snippet.cpp:"), std::string::npos) << e;
   EXPECT_NE(e.find("error:"), std::string::npos) << e;
@@ -66,7 +68,8 @@ TEST(MemoryLowering, UnsplittableMixedObjectIsAnError) {
 }
 
 TEST(MemoryLowering, ConstantTableBecomesRomWithContents) {
-  auto c = compileSnippet("static const short t[5] = {1, -2, 3, -4, 5};\nint top(int i) { return t[i % 5]; }\n", "top");
+  auto c = compileSnippet(
+      "static const short t[5] = {1, -2, 3, -4, 5};\nint top(int i) { return t[i % 5]; }\n", "top");
   const MemoryBank* t = bank(c->result.memories, "t");
   ASSERT_TRUE(t);
   EXPECT_EQ(t->kind, MemoryKind::Rom);
@@ -81,7 +84,8 @@ TEST(MemoryLowering, ConstantTableBecomesRomWithContents) {
 TEST(MemoryLowering, LocalArrayIsRamOfItsDeclaredSize) {
   auto c = compileSnippet(
       "int top(const unsigned char* d, int n) { int h[20]; for (int i = 0; i < 20; ++i) h[i] = 0;\n"
-      "  for (int i = 0; i < n; ++i) h[d[i] % 20] += 1; int s = 0; for (int i = 0; i < 20; ++i) s = s * 3 + h[i]; return s; }\n",
+      "  for (int i = 0; i < n; ++i) h[d[i] % 20] += 1; int s = 0; for (int i = 0; i < 20; ++i) s "
+      "= s * 3 + h[i]; return s; }\n",
       "top");
   const MemoryBank* h = bank(c->result.memories, "h");
   ASSERT_TRUE(h);
@@ -92,9 +96,10 @@ TEST(MemoryLowering, LocalArrayIsRamOfItsDeclaredSize) {
 }
 
 TEST(MemoryLowering, OddWidthIntegersKeepTheirWidth) {
-  auto c = compileSnippet("void top(const _BitInt(13)* a, unsigned _BitInt(130)* b, int n) {\n"
-                          "  for (int i = 0; i < n; ++i) b[i] = (unsigned _BitInt(130))a[i] << 100; }\n",
-                          "top");
+  auto c = compileSnippet(
+      "void top(const _BitInt(13)* a, unsigned _BitInt(130)* b, int n) {\n"
+      "  for (int i = 0; i < n; ++i) b[i] = (unsigned _BitInt(130))a[i] << 100; }\n",
+      "top");
   const MemoryBank* a = bank(c->result.memories, "a");
   const MemoryBank* b = bank(c->result.memories, "b");
   ASSERT_TRUE(a && b);
@@ -116,9 +121,12 @@ TEST(MemoryLowering, OverlappingTypesUseByteLanes) {
 }
 
 TEST(MemoryLowering, NoPointerIsLeftForTheScheduler) {
-  auto c = compileSnippet("void top(const int* a, int* b, int n) { for (const int* p = a; p != a + n; ++p) *b++ = *p * 2; }\n",
-                          "top");
-  EXPECT_EQ(c->result.optimizedIr.find("getelementptr"), std::string::npos) << c->result.optimizedIr;
+  auto c = compileSnippet(
+      "void top(const int* a, int* b, int n) { for (const int* p = a; p != a + n; ++p) *b++ = *p * "
+      "2; }\n",
+      "top");
+  EXPECT_EQ(c->result.optimizedIr.find("getelementptr"), std::string::npos)
+      << c->result.optimizedIr;
   EXPECT_EQ(c->result.optimizedIr.find("load "), std::string::npos);
   EXPECT_NE(c->result.optimizedIr.find("navion.load.i32"), std::string::npos);
 }
@@ -206,11 +214,13 @@ TEST(MemoryLowering, DualPortGivesTheNamedPortAWriteAddress) {
 
 TEST(MemoryLowering, DualPortRejectsUnknownReadOnlyAndWriteOnlyPorts) {
   const std::string unknown = compileDualPort(kDualSnippet, {"z"});
-  EXPECT_NE(unknown.find("--dual-port 'z': k has no memory port of that name (its ports: "), std::string::npos)
+  EXPECT_NE(unknown.find("--dual-port 'z': k has no memory port of that name (its ports: "),
+            std::string::npos)
       << unknown;
   EXPECT_NE(unknown.find("b"), std::string::npos) << unknown;
   const std::string readOnly = compileDualPort(kDualSnippet, {"a"});
   EXPECT_NE(readOnly.find("--dual-port 'a': the port is only read"), std::string::npos) << readOnly;
   const std::string writeOnly = compileDualPort(kDualSnippet, {"c"});
-  EXPECT_NE(writeOnly.find("--dual-port 'c': the port is only written"), std::string::npos) << writeOnly;
+  EXPECT_NE(writeOnly.find("--dual-port 'c': the port is only written"), std::string::npos)
+      << writeOnly;
 }

@@ -22,7 +22,9 @@
 
 namespace rtlgen {
 
-bool LoopPipeline::contains(int block) const { return std::find(blocks.begin(), blocks.end(), block) != blocks.end(); }
+bool LoopPipeline::contains(int block) const {
+  return std::find(blocks.begin(), blocks.end(), block) != blocks.end();
+}
 
 namespace {
 
@@ -39,7 +41,6 @@ CycleNs chain(CycleNs in, double d, double clock) {
 
 using OpRef = std::pair<int, int>;  // (block, op)
 
-
 // The II a loop asks for. After a partial unroll LLVM's unroller gives the
 // unrolled loop the follow-up attributes clang wrote for it as one nested
 // node of the new loop ID, so nested nodes are searched too, as are the
@@ -47,14 +48,17 @@ using OpRef = std::pair<int, int>;  // (block, op)
 std::optional<int> pipelineRequest(const llvm::Loop* loop) {
   llvm::MDNode* id = loop->getLoopID();
   if (!id) return std::nullopt;
-  std::function<std::optional<int>(const llvm::MDNode*, int)> find = [&](const llvm::MDNode* node, int depth) -> std::optional<int> {
+  std::function<std::optional<int>(const llvm::MDNode*, int)> find =
+      [&](const llvm::MDNode* node, int depth) -> std::optional<int> {
     for (unsigned k = 1; k < node->getNumOperands(); ++k) {
       auto* opt = llvm::dyn_cast_or_null<llvm::MDNode>(node->getOperand(k).get());
       if (!opt || opt == node || opt->getNumOperands() == 0) continue;
       auto* name = llvm::dyn_cast_or_null<llvm::MDString>(opt->getOperand(0).get());
       if (name && name->getString() == "llvm.loop.pipeline.disable") return 0;
-      if (name && name->getString() == "llvm.loop.pipeline.initiationinterval" && opt->getNumOperands() > 1) {
-        if (auto* c = llvm::mdconst::dyn_extract<llvm::ConstantInt>(opt->getOperand(1))) return int(c->getSExtValue());
+      if (name && name->getString() == "llvm.loop.pipeline.initiationinterval" &&
+          opt->getNumOperands() > 1) {
+        if (auto* c = llvm::mdconst::dyn_extract<llvm::ConstantInt>(opt->getOperand(1)))
+          return int(c->getSExtValue());
       }
       if (!name && depth < 2 && opt->isDistinct() && opt->getOperand(0).get() == opt)
         if (auto r = find(opt, depth + 1)) return r;
@@ -81,7 +85,8 @@ std::set<const llvm::MDNode*> parallelAccessGroups(const llvm::Loop* loop) {
     auto* name = llvm::dyn_cast_or_null<llvm::MDString>(opt->getOperand(0).get());
     if (!name || name->getString() != "llvm.loop.parallel_accesses") continue;
     for (unsigned g = 1; g < opt->getNumOperands(); ++g)
-      if (auto* n = llvm::dyn_cast_or_null<llvm::MDNode>(opt->getOperand(g).get())) groups.insert(n);
+      if (auto* n = llvm::dyn_cast_or_null<llvm::MDNode>(opt->getOperand(g).get()))
+        groups.insert(n);
   }
   return groups;
 }
@@ -137,7 +142,8 @@ class LoopScheduler {
     return L_.dualPortBanks.count(unsigned(op.bank)) && op.kind == OpKind::Store ? 1 : 0;
   }
   bool needsPredicate(const CdfgOp& op) const {
-    return op.kind == OpKind::Store || (op.kind == OpKind::Load && m_.banks[unsigned(op.bank)].kind == MemoryKind::Port);
+    return op.kind == OpKind::Store ||
+           (op.kind == OpKind::Load && m_.banks[unsigned(op.bank)].kind == MemoryKind::Port);
   }
 
   struct Result {
@@ -167,8 +173,11 @@ class LoopScheduler {
       p = later(p, readyOf(br->getCondition(), r));
     if (auto* sw = llvm::dyn_cast<llvm::SwitchInst>(term.inst)) {
       CycleNs c = readyOf(sw->getCondition(), r);
-      c = chain(c, model_.timing(OpKind::ICmp, sw->getCondition()->getType()->getIntegerBitWidth()).delayNs + 0.3,
-                model_.clockNs);
+      c = chain(
+          c,
+          model_.timing(OpKind::ICmp, sw->getCondition()->getType()->getIntegerBitWidth()).delayNs +
+              0.3,
+          model_.clockNs);
       p = later(p, c);
     }
     return p;
@@ -182,7 +191,8 @@ class LoopScheduler {
     std::string unsettled;  // the constraint that raised a bound last
     for (int round = 0; round < 400; ++round) {
       r = Result{};
-      std::map<std::tuple<int, int, int>, std::vector<std::pair<OpRef, int>>> mrt;  // (bank, port, slot) -> (op, cycle)
+      std::map<std::tuple<int, int, int>, std::vector<std::pair<OpRef, int>>>
+          mrt;                                 // (bank, port, slot) -> (op, cycle)
       std::map<std::pair<int, int>, int> urt;  // (unit class, slot) -> operations placed there
       std::map<int, std::vector<OpRef>> bankOps;
       const double clock = model_.clockNs;
@@ -193,7 +203,8 @@ class LoopScheduler {
           r.predReady[b] = {0, 0};
         } else {
           CycleNs in{0, 0};
-          for (const llvm::BasicBlock* pred : llvm::predecessors(block.bb)) in = later(in, edgeReady(g_.blockIndex.at(pred), r));
+          for (const llvm::BasicBlock* pred : llvm::predecessors(block.bb))
+            in = later(in, edgeReady(g_.blockIndex.at(pred), r));
           r.predReady[b] = chain(in, 0.6, clock);
         }
         for (llvm::Instruction* phiInst : block.phis) {
@@ -216,8 +227,10 @@ class LoopScheduler {
           bool isTerminator = i + 1 == block.ops.size();
           if (isTerminator) {
             CycleNs c{0, 0};
-            if (auto* br = llvm::dyn_cast<llvm::BranchInst>(op.inst); br && br->isConditional()) c = readyOf(br->getCondition(), r);
-            if (auto* sw = llvm::dyn_cast<llvm::SwitchInst>(op.inst)) c = readyOf(sw->getCondition(), r);
+            if (auto* br = llvm::dyn_cast<llvm::BranchInst>(op.inst); br && br->isConditional())
+              c = readyOf(br->getCondition(), r);
+            if (auto* sw = llvm::dyn_cast<llvm::SwitchInst>(op.inst))
+              c = readyOf(sw->getCondition(), r);
             os.state = os.endState = c.cycle;
             os.startNs = os.readyNs = c.ns;
             r.ops[{b, int(i)}] = os;
@@ -238,11 +251,15 @@ class LoopScheduler {
               in = later(in, {r.ops[prev].state + gap, 0});
             }
           }
-          if (auto it = lb.find(op.inst); it != lb.end() && it->second > in.cycle) in = {it->second, 0};
+          if (auto it = lb.find(op.inst); it != lb.end() && it->second > in.cycle)
+            in = {it->second, 0};
           OpTiming t = model_.timing(op.kind, timingWidth(op));
           int s = in.cycle;
           double start = in.ns;
-          if (!(start + t.delayNs <= clock || start == 0)) { ++s; start = 0; }
+          if (!(start + t.delayNs <= clock || start == 0)) {
+            ++s;
+            start = 0;
+          }
           if (mem && resources) {
             int port = portOf(op);
             for (;; ++s, start = 0) {
@@ -257,7 +274,8 @@ class LoopScheduler {
           // many of its operations per slot (the binding gives every
           // operation of a slot its own unit, exclusive blocks included).
           const UnitClass cls = unitClassOf(op.kind);
-          if (const int unitMax = model_.units.of(op.kind); resources && unitMax > 0 && !isIterativeClass(cls)) {
+          if (const int unitMax = model_.units.of(op.kind);
+              resources && unitMax > 0 && !isIterativeClass(cls)) {
             while (urt[{int(cls), s % ii}] >= unitMax) {
               ++s;
               start = 0;
@@ -303,9 +321,10 @@ class LoopScheduler {
         if (rv + 1 - ii > tp) {
           std::string n = sourceName(phi);
           auto* ni = llvm::dyn_cast<llvm::Instruction>(next);
-          std::string because = "recurrence: the next value of '" + (n.empty() ? std::string(phi->getName()) : n) + "' (" +
-                                (ni ? locationOf(ni) : locationOf(phi)) + ") takes " + std::to_string(rv - tp + 1) +
-                                " cycles from its previous value";
+          std::string because = "recurrence: the next value of '" +
+                                (n.empty() ? std::string(phi->getName()) : n) + "' (" +
+                                (ni ? locationOf(ni) : locationOf(phi)) + ") takes " +
+                                std::to_string(rv - tp + 1) + " cycles from its previous value";
           if (!raise(phi, rv + 1 - ii, because)) return false;
         }
       }
@@ -314,8 +333,10 @@ class LoopScheduler {
         if (op.bank < 0 || !needsPredicate(op)) continue;
         if (os.state < r.exitAt - ii &&
             !raise(op.inst, r.exitAt - ii,
-                   "early exit: the exit decision (" + locationOf(g_.blocks[exitDecider(r)].ops.back().inst) + ") comes " +
-                       std::to_string(r.exitAt) + " cycles into an iteration, after the memory access at " +
+                   "early exit: the exit decision (" +
+                       locationOf(g_.blocks[exitDecider(r)].ops.back().inst) + ") comes " +
+                       std::to_string(r.exitAt) +
+                       " cycles into an iteration, after the memory access at " +
                        locationOf(op.inst)))
           return false;
       }
@@ -325,21 +346,25 @@ class LoopScheduler {
             const CdfgOp& ox = g_.blocks[x.first].ops[size_t(x.second)];
             const CdfgOp& oy = g_.blocks[y.first].ops[size_t(y.second)];
             if (ox.kind != OpKind::Store && oy.kind != OpKind::Store) continue;
-            if (inParallelGroup(ox.inst, L_.parallelGroups) && inParallelGroup(oy.inst, L_.parallelGroups)) continue;
+            if (inParallelGroup(ox.inst, L_.parallelGroups) &&
+                inParallelGroup(oy.inst, L_.parallelGroups))
+              continue;
             int gap = ox.kind == OpKind::Store && oy.kind != OpKind::Store ? 1 : 0;
             int sx = r.ops[x].state, sy = r.ops[y].state;
             if (ii + sy < sx + gap &&
                 !raise(oy.inst, sx + gap - ii,
                        "memory recurrence on '" + m_.banks[unsigned(bank)].sourceName + "': the " +
-                           (ox.kind == OpKind::Store ? "store" : "load") + " at " + locationOf(ox.inst) +
-                           " and the next iteration's " + (oy.kind == OpKind::Store ? "store" : "load") + " at " +
+                           (ox.kind == OpKind::Store ? "store" : "load") + " at " +
+                           locationOf(ox.inst) + " and the next iteration's " +
+                           (oy.kind == OpKind::Store ? "store" : "load") + " at " +
                            locationOf(oy.inst) + " must stay ordered"))
               return false;
           }
         }
       }
       if (changed) {
-        if (std::getenv("RTL_GEN_DEBUG_MODULO") && round > 390) llvm::errs() << "II " << ii << " round " << round << ": " << lastRaise << "\n";
+        if (std::getenv("RTL_GEN_DEBUG_MODULO") && round > 390)
+          llvm::errs() << "II " << ii << " round " << round << ": " << lastRaise << "\n";
         unsettled = lastRaise.substr(0, lastRaise.rfind(" -> "));
         continue;
       }
@@ -367,7 +392,8 @@ class LoopScheduler {
       return true;
     }
     // A bound that keeps rising: a recurrence longer than II that no delay can meet.
-    why = "the schedule does not settle" + (unsettled.empty() ? std::string() : " (" + unsettled + ")");
+    why = "the schedule does not settle" +
+          (unsettled.empty() ? std::string() : " (" + unsettled + ")");
     return false;
   }
 
@@ -400,8 +426,8 @@ class LoopScheduler {
 
 }  // namespace
 
-int resourceMII(const Cdfg& cdfg, const LoopPipeline& loop, const MemoryMap& memories, std::string* whyOut,
-                const DelayModel& model) {
+int resourceMII(const Cdfg& cdfg, const LoopPipeline& loop, const MemoryMap& memories,
+                std::string* whyOut, const DelayModel& model) {
   const UnitLimits& limits = model.units;
   // Accesses per (bank, port), grouped where blocks never run in the same iteration.
   std::map<int, int> pos;
@@ -417,7 +443,8 @@ int resourceMII(const Cdfg& cdfg, const LoopPipeline& loop, const MemoryMap& mem
         if (reach[j][q]) reach[k][q] = true;
     }
   }
-  std::map<std::pair<int, int>, std::vector<std::vector<int>>> groups;  // (bank, port) -> groups of block positions
+  std::map<std::pair<int, int>, std::vector<std::vector<int>>>
+      groups;  // (bank, port) -> groups of block positions
   for (int b : loop.blocks) {
     for (const CdfgOp& op : cdfg.blocks[b].ops) {
       if (op.bank < 0) continue;
@@ -443,7 +470,8 @@ int resourceMII(const Cdfg& cdfg, const LoopPipeline& loop, const MemoryMap& mem
   int perClass[kUnitClasses] = {};
   for (int b : loop.blocks)
     for (const CdfgOp& op : cdfg.blocks[b].ops)
-      if (const UnitClass c = unitClassOf(op.kind); c != UnitClass::None && !isIterativeClass(c)) ++perClass[int(c)];
+      if (const UnitClass c = unitClassOf(op.kind); c != UnitClass::None && !isIterativeClass(c))
+        ++perClass[int(c)];
   // A binary64 divider or square root of the loop is its own unit (or C
   // copies of it, --fp64-copies, started in turn), busy for its latency: a
   // new iteration may start it only latency / C cycles later.
@@ -456,8 +484,8 @@ int resourceMII(const Cdfg& cdfg, const LoopPipeline& loop, const MemoryMap& mem
         if (gap > mii) {
           mii = gap;
           if (whyOut)
-            *whyOut = std::string("the binary64 ") + unitClassName(unitClassOf(op.kind)) + " at " + locationOf(op.inst) +
-                      " is busy for " + std::to_string(busy) + " cycles" +
+            *whyOut = std::string("the binary64 ") + unitClassName(unitClassOf(op.kind)) + " at " +
+                      locationOf(op.inst) + " is busy for " + std::to_string(busy) + " cycles" +
                       (copies > 1 ? " (" + std::to_string(copies) + " copies)" : "");
         }
       }
@@ -468,8 +496,9 @@ int resourceMII(const Cdfg& cdfg, const LoopPipeline& loop, const MemoryMap& mem
     if (need > mii) {
       mii = need;
       if (whyOut)
-        *whyOut = std::string("unit limit: ") + std::to_string(perClass[c]) + " fp64 " + unitClassName(UnitClass(c)) +
-                  " operations per iteration on " + std::to_string(units) + " units";
+        *whyOut = std::string("unit limit: ") + std::to_string(perClass[c]) + " fp64 " +
+                  unitClassName(UnitClass(c)) + " operations per iteration on " +
+                  std::to_string(units) + " units";
     }
   }
   for (auto& [key, gs] : groups) {
@@ -479,16 +508,17 @@ int resourceMII(const Cdfg& cdfg, const LoopPipeline& loop, const MemoryMap& mem
         const MemoryBank& bank = memories.banks[unsigned(key.first)];
         bool dual = loop.dualPortBanks.count(unsigned(key.first));
         *whyOut = "memory port: '" + bank.sourceName + "' has " + std::to_string(gs.size()) + " " +
-                  (dual ? (key.second ? "writes" : "reads") : "accesses") + " per iteration on one " +
-                  (dual ? (key.second ? "write " : "read ") : "") + "port";
+                  (dual ? (key.second ? "writes" : "reads") : "accesses") +
+                  " per iteration on one " + (dual ? (key.second ? "write " : "read ") : "") +
+                  "port";
       }
     }
   }
   return mii;
 }
 
-std::vector<LoopPipeline> pipelineLoops(const Cdfg& cdfg, const MemoryMap& memories, const DelayModel& model,
-                                        Schedule& schedule) {
+std::vector<LoopPipeline> pipelineLoops(const Cdfg& cdfg, const MemoryMap& memories,
+                                        const DelayModel& model, Schedule& schedule) {
   std::vector<LoopPipeline> out;
   llvm::Function& fn = *cdfg.function;
   llvm::DominatorTree dt(fn);
@@ -498,7 +528,8 @@ std::vector<LoopPipeline> pipelineLoops(const Cdfg& cdfg, const MemoryMap& memor
   llvm::AssumptionCache ac(fn);
   llvm::ScalarEvolution se(fn, tli, ac, dt, li);
   std::vector<llvm::BasicBlock*> rpo;
-  for (llvm::BasicBlock* bb : llvm::ReversePostOrderTraversal<llvm::Function*>(&fn)) rpo.push_back(bb);
+  for (llvm::BasicBlock* bb : llvm::ReversePostOrderTraversal<llvm::Function*>(&fn))
+    rpo.push_back(bb);
 
   for (llvm::Loop* loop : li.getLoopsInPreorder()) {
     std::optional<int> ii = pipelineRequest(loop);
@@ -516,22 +547,35 @@ std::vector<LoopPipeline> pipelineLoops(const Cdfg& cdfg, const MemoryMap& memor
       L.reason = reason;
       out.push_back(L);
     };
-    if (!loop->getSubLoops().empty()) { fallback("it contains a nested loop (flatten it or pipeline the inner loop)"); continue; }
+    if (!loop->getSubLoops().empty()) {
+      fallback("it contains a nested loop (flatten it or pipeline the inner loop)");
+      continue;
+    }
     llvm::BasicBlock* latch = loop->getLoopLatch();
     // Exits into a block that is only `unreachable` (a switch's impossible
     // default) are never taken and do not count.
     llvm::SmallVector<llvm::BasicBlock*, 4> exiting;
     for (llvm::BasicBlock* bb : loop->blocks())
       for (llvm::BasicBlock* succ : llvm::successors(bb))
-        if (!loop->contains(succ) && !llvm::isa<llvm::UnreachableInst>(succ->getFirstNonPHIOrDbg()) &&
+        if (!loop->contains(succ) &&
+            !llvm::isa<llvm::UnreachableInst>(succ->getFirstNonPHIOrDbg()) &&
             std::find(exiting.begin(), exiting.end(), bb) == exiting.end())
           exiting.push_back(bb);
-    if (!latch) { fallback("it has several back edges"); continue; }
-    if (exiting.empty()) { fallback("it never leaves"); continue; }
+    if (!latch) {
+      fallback("it has several back edges");
+      continue;
+    }
+    if (exiting.empty()) {
+      fallback("it never leaves");
+      continue;
+    }
     L.latch = cdfg.blockIndex.at(latch);
     if (exiting.size() == 1 && exiting[0] == latch) {
       auto* br = llvm::dyn_cast<llvm::BranchInst>(latch->getTerminator());
-      if (!br || !br->isConditional()) { fallback("its latch does not end in a conditional branch"); continue; }
+      if (!br || !br->isConditional()) {
+        fallback("its latch does not end in a conditional branch");
+        continue;
+      }
       L.exitOnTrue = !loop->contains(br->getSuccessor(0));
       L.exitBlock = cdfg.blockIndex.at(br->getSuccessor(L.exitOnTrue ? 0 : 1));
     } else {
@@ -539,10 +583,12 @@ std::vector<LoopPipeline> pipelineLoops(const Cdfg& cdfg, const MemoryMap& memor
       for (llvm::BasicBlock* bb : rpo) {
         if (std::find(exiting.begin(), exiting.end(), bb) == exiting.end()) continue;
         for (llvm::BasicBlock* succ : llvm::successors(bb)) {
-          if (loop->contains(succ) || llvm::isa<llvm::UnreachableInst>(succ->getFirstNonPHIOrDbg())) continue;
+          if (loop->contains(succ) || llvm::isa<llvm::UnreachableInst>(succ->getFirstNonPHIOrDbg()))
+            continue;
           LoopPipeline::Exit e{cdfg.blockIndex.at(bb), cdfg.blockIndex.at(succ)};
           bool dup = false;
-          for (const LoopPipeline::Exit& x : L.exits) dup = dup || (x.from == e.from && x.to == e.to);
+          for (const LoopPipeline::Exit& x : L.exits)
+            dup = dup || (x.from == e.from && x.to == e.to);
           if (!dup) L.exits.push_back(e);
         }
       }
@@ -554,20 +600,26 @@ std::vector<LoopPipeline> pipelineLoops(const Cdfg& cdfg, const MemoryMap& memor
     std::map<unsigned, std::pair<bool, bool>> access;  // bank -> (read, written)
     for (int b : L.blocks) {
       for (const CdfgOp& op : cdfg.blocks[b].ops) {
-        if ((op.kind == OpKind::UDiv || op.kind == OpKind::SDiv || op.kind == OpKind::URem || op.kind == OpKind::SRem) &&
+        if ((op.kind == OpKind::UDiv || op.kind == OpKind::SDiv || op.kind == OpKind::URem ||
+             op.kind == OpKind::SRem) &&
             op.width > 1 && unsupported.empty())
           unsupported = "the divider at " + locationOf(op.inst) + " is not pipelined";
-        if (op.kind == OpKind::Ret || op.kind == OpKind::Unreachable) unsupported = "it contains a return";
+        if (op.kind == OpKind::Ret || op.kind == OpKind::Unreachable)
+          unsupported = "it contains a return";
         if (op.bank >= 0) {
           auto& a = access[unsigned(op.bank)];
           (op.kind == OpKind::Store ? a.second : a.first) = true;
         }
       }
     }
-    if (!unsupported.empty()) { fallback(unsupported); continue; }
+    if (!unsupported.empty()) {
+      fallback(unsupported);
+      continue;
+    }
     for (auto& [bank, rw] : access) {
       const MemoryBank& mb = memories.banks[bank];
-      const bool twoPorts = (mb.kind == MemoryKind::Ram && !mb.byteLanes) || (mb.kind == MemoryKind::Port && mb.dualPort);
+      const bool twoPorts = (mb.kind == MemoryKind::Ram && !mb.byteLanes) ||
+                            (mb.kind == MemoryKind::Port && mb.dualPort);
       if (rw.first && rw.second && twoPorts) L.dualPortBanks.insert(bank);
     }
 
@@ -585,7 +637,10 @@ std::vector<LoopPipeline> pipelineLoops(const Cdfg& cdfg, const MemoryMap& memor
       }
       recWhy = w;
     }
-    if (L.recMII == 0) { fallback("no II up to 64 meets its recurrences: " + recWhy); continue; }
+    if (L.recMII == 0) {
+      fallback("no II up to 64 meets its recurrences: " + recWhy);
+      continue;
+    }
     int first = std::max({L.iiRequested, L.resMII, L.recMII});
     bool ok = false;
     for (int k = first; k <= first + 64; ++k) {
@@ -597,11 +652,17 @@ std::vector<LoopPipeline> pipelineLoops(const Cdfg& cdfg, const MemoryMap& memor
       }
       lastWhy = w;
     }
-    if (!ok) { fallback("no II up to " + std::to_string(first + 64) + " schedules: " + lastWhy); continue; }
+    if (!ok) {
+      fallback("no II up to " + std::to_string(first + 64) + " schedules: " + lastWhy);
+      continue;
+    }
     if (L.iiAchieved > L.iiRequested) {
-      if (L.recMII > L.iiRequested && L.recMII >= L.resMII) L.reason = recWhy;
-      else if (L.resMII > L.iiRequested) L.reason = resWhy;
-      else L.reason = "resources and recurrences together: " + lastWhy;
+      if (L.recMII > L.iiRequested && L.recMII >= L.resMII)
+        L.reason = recWhy;
+      else if (L.resMII > L.iiRequested)
+        L.reason = resWhy;
+      else
+        L.reason = "resources and recurrences together: " + lastWhy;
     }
     L.depth = r.depth;
     L.phiReady = r.phiReady;
@@ -622,10 +683,12 @@ std::vector<LoopPipeline> pipelineLoops(const Cdfg& cdfg, const MemoryMap& memor
 }
 
 std::string loopNote(const LoopPipeline& L) {
-  std::string n = L.location + ": note: loop" + (L.name.empty() ? std::string() : " '" + L.name + "'");
-  if (L.iiAchieved == 0) return n + " not pipelined: " + L.reason + "; it keeps the sequential schedule";
-  n += " pipelined at II=" + std::to_string(L.iiAchieved) + " (requested " + std::to_string(L.iiRequested) +
-       "), depth " + std::to_string(L.depth);
+  std::string n =
+      L.location + ": note: loop" + (L.name.empty() ? std::string() : " '" + L.name + "'");
+  if (L.iiAchieved == 0)
+    return n + " not pipelined: " + L.reason + "; it keeps the sequential schedule";
+  n += " pipelined at II=" + std::to_string(L.iiAchieved) + " (requested " +
+       std::to_string(L.iiRequested) + "), depth " + std::to_string(L.depth);
   if (L.tripCount >= 0) n += ", " + std::to_string(L.tripCount) + " iterations";
   if (!L.reason.empty()) n += "; II is larger: " + L.reason;
   return n;

@@ -41,7 +41,7 @@
 namespace llvm {
 class MDNode;
 class PHINode;
-}
+}  // namespace llvm
 
 namespace rtlgen {
 
@@ -52,32 +52,32 @@ struct CycleNs {
 
 struct LoopPipeline {
   // What was asked and what came of it.
-  std::string name;          // the loop label in the source, or "" when it has none
-  std::string location;      // file:line of the loop
+  std::string name;      // the loop label in the source, or "" when it has none
+  std::string location;  // file:line of the loop
   int iiRequested = 0;
-  int iiAchieved = 0;        // 0: not pipelined (fallback to the list schedule)
+  int iiAchieved = 0;  // 0: not pipelined (fallback to the list schedule)
   int resMII = 0;
   int recMII = 0;
-  int depth = 0;             // cycles of one iteration
-  int64_t tripCount = -1;    // -1: not known at compile time
-  std::string reason;        // why iiAchieved > iiRequested, or why not pipelined
+  int depth = 0;           // cycles of one iteration
+  int64_t tripCount = -1;  // -1: not known at compile time
+  std::string reason;      // why iiAchieved > iiRequested, or why not pipelined
 
   // Structure (CDFG block indices).
   int header = -1;
   int latch = -1;
   int exitBlock = -1;
-  bool exitOnTrue = true;    // the latch's condition true leaves the loop
+  bool exitOnTrue = true;  // the latch's condition true leaves the loop
   // Loops that leave from more than one place (break, return): every edge
   // out of the loop, in block order. Empty when the latch is the only exit
   // (exitBlock / exitOnTrue above describe it then). Each iteration decides
   // at offset exitAt whether it leaves and by which edge; the edge
   // conditions include their blocks' predicates, so at most one holds.
   struct Exit {
-    int from = -1;           // exiting block (in the loop)
-    int to = -1;             // target block (after the loop)
+    int from = -1;  // exiting block (in the loop)
+    int to = -1;    // target block (after the loop)
   };
   std::vector<Exit> exits;
-  std::vector<int> blocks;   // body blocks, topological order, header first
+  std::vector<int> blocks;           // body blocks, topological order, header first
   std::set<unsigned> dualPortBanks;  // internal RAMs given a read and a write port
   // NAVION_INDEPENDENT (llvm.loop.parallel_accesses): memory accesses of these
   // access groups carry no dependence from one iteration to the next, so the
@@ -87,11 +87,14 @@ struct LoopPipeline {
 
   // Schedule, offsets within one iteration. Ops are in Schedule::blocks
   // (OpSchedule::state / endState are offsets, not states).
-  std::map<const llvm::PHINode*, CycleNs> phiReady;  // header phis: read offset; merge phis: mux output
-  std::map<const llvm::PHINode*, int> phiWrite;      // header phis: offset of the write for the next iteration
-  std::map<int, CycleNs> predReady;                  // body block -> its predicate
-  std::map<const llvm::Value*, int> captureAt;       // values used after the loop -> offset of the capture
-  int exitAt = 0;            // offset of the exit decision
+  std::map<const llvm::PHINode*, CycleNs>
+      phiReady;  // header phis: read offset; merge phis: mux output
+  std::map<const llvm::PHINode*, int>
+      phiWrite;                      // header phis: offset of the write for the next iteration
+  std::map<int, CycleNs> predReady;  // body block -> its predicate
+  std::map<const llvm::Value*, int>
+      captureAt;   // values used after the loop -> offset of the capture
+  int exitAt = 0;  // offset of the exit decision
 
   bool contains(int block) const;
 };
@@ -102,14 +105,14 @@ struct BlockSchedule;
 // Finds the innermost loops with a pipeline request, tries to modulo-schedule
 // each one and, on success, replaces the list schedule of its blocks. Loops
 // that cannot be pipelined keep the list schedule and carry the reason.
-std::vector<LoopPipeline> pipelineLoops(const Cdfg& cdfg, const MemoryMap& memories, const DelayModel& model,
-                                        Schedule& schedule);
+std::vector<LoopPipeline> pipelineLoops(const Cdfg& cdfg, const MemoryMap& memories,
+                                        const DelayModel& model, Schedule& schedule);
 
 // The smallest II the resources allow: memory ports, the binary64 unit
 // limits (unit_limits.h), and the latency of a binary64 divider or square
 // root in the loop (each its own unit). Exposed for tests.
-int resourceMII(const Cdfg& cdfg, const LoopPipeline& loop, const MemoryMap& memories, std::string* why = nullptr,
-                const DelayModel& model = DelayModel{});
+int resourceMII(const Cdfg& cdfg, const LoopPipeline& loop, const MemoryMap& memories,
+                std::string* why = nullptr, const DelayModel& model = DelayModel{});
 
 // file:line: note: ... lines for the report on stderr.
 std::string loopNote(const LoopPipeline& loop);

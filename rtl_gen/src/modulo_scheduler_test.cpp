@@ -20,8 +20,8 @@ const LoopPipeline& onlyLoop(const testing::Compiled& c) {
 }
 
 std::string hashKernel(int ii, const char* type) {
-  return std::string("#include <cstdint>\n") + type + " top(const " + type + "* a, int n) {\n  " + type +
-         " h = 7;\n#pragma clang loop pipeline_initiation_interval(" + std::to_string(ii) +
+  return std::string("#include <cstdint>\n") + type + " top(const " + type + "* a, int n) {\n  " +
+         type + " h = 7;\n#pragma clang loop pipeline_initiation_interval(" + std::to_string(ii) +
          ")\n  for (int i = 0; i < n; ++i) h = h * 0x9e3779b1u + a[i];\n  return h;\n}\n";
 }
 
@@ -45,7 +45,8 @@ TEST(ModuloScheduler, RecurrenceThroughAMultiplierIsItsLatencyPlusOne) {
 
 TEST(ModuloScheduler, ChainedRecurrenceFitsOneCycle) {
   auto c = compileSnippet(
-      "int top(const int* a, int n) { int s = 0;\n#pragma clang loop pipeline_initiation_interval(1)\n"
+      "int top(const int* a, int n) { int s = 0;\n#pragma clang loop "
+      "pipeline_initiation_interval(1)\n"
       "  for (int i = 0; i < n; ++i) s = (s ^ a[i]) + (s >> 3);\n  return s; }\n",
       "top");
   const LoopPipeline& L = onlyLoop(*c);
@@ -60,21 +61,30 @@ TEST(ModuloScheduler, ChainedRecurrenceFitsOneCycle) {
 TEST(ModuloScheduler, ResMIIIsTheAccessesOfTheBusiestPort) {
   for (int reads : {2, 3, 4}) {
     std::string sum;
-    for (int k = 0; k < reads; ++k) sum += std::string(k ? " + " : "") + "a[" + std::to_string(reads) + " * i + " + std::to_string(k) + "]";
-    auto c = compileSnippet("int top(const int* a, int* b, int n) {\n#pragma clang loop pipeline_initiation_interval(1)\n"
-                            "  for (int i = 0; i < n; ++i) b[i] = " + sum + ";\n  return 0; }\n",
-                            "top");
+    for (int k = 0; k < reads; ++k)
+      sum += std::string(k ? " + " : "") + "a[" + std::to_string(reads) + " * i + " +
+             std::to_string(k) + "]";
+    auto c = compileSnippet(
+        "int top(const int* a, int* b, int n) {\n#pragma clang loop "
+        "pipeline_initiation_interval(1)\n"
+        "  for (int i = 0; i < n; ++i) b[i] = " +
+            sum + ";\n  return 0; }\n",
+        "top");
     const LoopPipeline& L = onlyLoop(*c);
     EXPECT_EQ(L.resMII, reads) << L.reason;
     EXPECT_EQ(L.iiAchieved, reads);
-    EXPECT_NE(L.reason.find("memory port: 'a' has " + std::to_string(reads) + " accesses"), std::string::npos) << L.reason;
+    EXPECT_NE(L.reason.find("memory port: 'a' has " + std::to_string(reads) + " accesses"),
+              std::string::npos)
+        << L.reason;
   }
 }
 
 TEST(ModuloScheduler, AccessesOfExclusiveBranchesShareThePort) {
   auto c = compileSnippet(
-      "int top(const int* a, const int* m, int n) { int s = 0;\n#pragma clang loop pipeline_initiation_interval(1)\n"
-      "  for (int i = 0; i < n; ++i) { if (m[i] & 1) s += a[i]; else s -= a[n - 1 - i]; }\n  return s; }\n",
+      "int top(const int* a, const int* m, int n) { int s = 0;\n#pragma clang loop "
+      "pipeline_initiation_interval(1)\n"
+      "  for (int i = 0; i < n; ++i) { if (m[i] & 1) s += a[i]; else s -= a[n - 1 - i]; }\n  "
+      "return s; }\n",
       "top");
   const LoopPipeline& L = onlyLoop(*c);
   EXPECT_EQ(L.resMII, 1) << L.reason;
@@ -123,7 +133,8 @@ TEST(ModuloScheduler, IndependentLoopDropsTheMemoryRecurrence) {
 
 TEST(ModuloScheduler, KeepsALargerRequestedII) {
   auto c = compileSnippet(
-      "int top(const int* a, int n) { int s = 0;\n#pragma clang loop pipeline_initiation_interval(3)\n"
+      "int top(const int* a, int n) { int s = 0;\n#pragma clang loop "
+      "pipeline_initiation_interval(3)\n"
       "  for (int i = 0; i < 40; ++i) s += a[i];\n  return s; }\n",
       "top");
   const LoopPipeline& L = onlyLoop(*c);
@@ -135,19 +146,22 @@ TEST(ModuloScheduler, KeepsALargerRequestedII) {
 
 TEST(ModuloScheduler, NestedLoopKeepsTheSequentialScheduleAndSaysWhy) {
   auto c = compileSnippet(
-      "int top(const int* a, int n) { int s = 0;\n#pragma clang loop pipeline_initiation_interval(1)\n"
+      "int top(const int* a, int n) { int s = 0;\n#pragma clang loop "
+      "pipeline_initiation_interval(1)\n"
       "  for (int i = 0; i < n; ++i) for (int j = 0; j < i; ++j) s += a[j];\n  return s; }\n",
       "top");
   const LoopPipeline& L = onlyLoop(*c);
   EXPECT_EQ(L.iiAchieved, 0);
   EXPECT_NE(L.reason.find("nested loop"), std::string::npos) << L.reason;
-  EXPECT_NE(loopNote(L).find("snippet.cpp:3: note: loop not pipelined"), std::string::npos) << loopNote(L);
+  EXPECT_NE(loopNote(L).find("snippet.cpp:3: note: loop not pipelined"), std::string::npos)
+      << loopNote(L);
   for (const BlockSchedule& b : c->result.schedule.blocks) EXPECT_EQ(b.initiationInterval, 0);
 }
 
 TEST(ModuloScheduler, LoopLabelNamesTheLoop) {
   auto c = compileSnippet(
-      "int top(const int* a, int n) { int s = 0;\nsum_all:\n#pragma clang loop pipeline_initiation_interval(1)\n"
+      "int top(const int* a, int n) { int s = 0;\nsum_all:\n#pragma clang loop "
+      "pipeline_initiation_interval(1)\n"
       "  for (int i = 0; i < n; ++i) s += a[i];\n  return s; }\n",
       "top");
   EXPECT_EQ(onlyLoop(*c).name, "sum_all");

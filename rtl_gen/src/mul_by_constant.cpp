@@ -19,8 +19,10 @@ std::vector<std::pair<unsigned, int>> naf(const llvm::APInt& c) {
   for (unsigned i = 0; !k.isZero() && i < w; ++i) {
     if (k[0]) {
       int d = k[1] ? -1 : 1;  // k mod 4 == 3 -> -1, == 1 -> +1
-      if (d > 0) k -= 1;
-      else k += 1;
+      if (d > 0)
+        k -= 1;
+      else
+        k += 1;
       digits.push_back({i, d});
     }
     k.lshrInPlace(1);
@@ -31,7 +33,8 @@ std::vector<std::pair<unsigned, int>> naf(const llvm::APInt& c) {
 llvm::Value* balancedSum(llvm::IRBuilder<>& b, std::vector<llvm::Value*> terms) {
   while (terms.size() > 1) {
     std::vector<llvm::Value*> next;
-    for (size_t i = 0; i + 1 < terms.size(); i += 2) next.push_back(b.CreateAdd(terms[i], terms[i + 1], "cmul.sum"));
+    for (size_t i = 0; i + 1 < terms.size(); i += 2)
+      next.push_back(b.CreateAdd(terms[i], terms[i + 1], "cmul.sum"));
     if (terms.size() % 2) next.push_back(terms.back());
     terms.swap(next);
   }
@@ -43,16 +46,17 @@ llvm::Value* balancedSum(llvm::IRBuilder<>& b, std::vector<llvm::Value*> terms) 
 int lowerMultipliesByConstants(llvm::Function& top, unsigned maxTerms) {
   std::vector<llvm::BinaryOperator*> work;
   for (llvm::Instruction& inst : llvm::instructions(top))
-    if (auto* bo = llvm::dyn_cast<llvm::BinaryOperator>(&inst); bo && bo->getOpcode() == llvm::Instruction::Mul &&
-                                                               bo->getType()->isIntegerTy() &&
-                                                               (llvm::isa<llvm::ConstantInt>(bo->getOperand(0)) ||
-                                                                llvm::isa<llvm::ConstantInt>(bo->getOperand(1))))
+    if (auto* bo = llvm::dyn_cast<llvm::BinaryOperator>(&inst);
+        bo && bo->getOpcode() == llvm::Instruction::Mul && bo->getType()->isIntegerTy() &&
+        (llvm::isa<llvm::ConstantInt>(bo->getOperand(0)) ||
+         llvm::isa<llvm::ConstantInt>(bo->getOperand(1))))
       work.push_back(bo);
   int count = 0;
   for (llvm::BinaryOperator* mul : work) {
     const bool constFirst = llvm::isa<llvm::ConstantInt>(mul->getOperand(0));
     llvm::Value* x = mul->getOperand(constFirst ? 1 : 0);
-    const llvm::APInt& c = llvm::cast<llvm::ConstantInt>(mul->getOperand(constFirst ? 0 : 1))->getValue();
+    const llvm::APInt& c =
+        llvm::cast<llvm::ConstantInt>(mul->getOperand(constFirst ? 0 : 1))->getValue();
     if (llvm::isa<llvm::Constant>(x)) continue;
     std::vector<std::pair<unsigned, int>> digits = naf(c);
     if (digits.empty() || digits.size() > maxTerms) continue;
@@ -63,9 +67,12 @@ int lowerMultipliesByConstants(llvm::Function& top, unsigned maxTerms) {
       (d > 0 ? pos : neg).push_back(t);
     }
     llvm::Value* r = nullptr;
-    if (pos.empty()) r = b.CreateNeg(balancedSum(b, neg), "cmul");
-    else if (neg.empty()) r = balancedSum(b, pos);
-    else r = b.CreateSub(balancedSum(b, pos), balancedSum(b, neg), "cmul");
+    if (pos.empty())
+      r = b.CreateNeg(balancedSum(b, neg), "cmul");
+    else if (neg.empty())
+      r = balancedSum(b, pos);
+    else
+      r = b.CreateSub(balancedSum(b, pos), balancedSum(b, neg), "cmul");
     if (auto* ri = llvm::dyn_cast<llvm::Instruction>(r)) ri->setDebugLoc(mul->getDebugLoc());
     r->takeName(mul);
     mul->replaceAllUsesWith(r);

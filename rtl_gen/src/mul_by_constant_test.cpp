@@ -23,14 +23,15 @@ struct Lowered {
   std::unique_ptr<llvm::Module> m = std::make_unique<llvm::Module>("t", ctx);
   llvm::Function* f = nullptr;
   int rewritten = 0;
-  int adders = 0;   // add / sub / neg
+  int adders = 0;  // add / sub / neg
   int mults = 0;
 };
 
 std::unique_ptr<Lowered> lower(unsigned w, const llvm::APInt& c, bool constFirst = false) {
   auto l = std::make_unique<Lowered>();
   llvm::Type* t = llvm::IntegerType::get(l->ctx, w);
-  l->f = llvm::Function::Create(llvm::FunctionType::get(t, {t}, false), llvm::Function::ExternalLinkage, "f", *l->m);
+  l->f = llvm::Function::Create(llvm::FunctionType::get(t, {t}, false),
+                                llvm::Function::ExternalLinkage, "f", *l->m);
   llvm::IRBuilder<> b(llvm::BasicBlock::Create(l->ctx, "e", l->f));
   llvm::Value* k = llvm::ConstantInt::get(t, c);
   llvm::Value* x = l->f->getArg(0);
@@ -39,7 +40,8 @@ std::unique_ptr<Lowered> lower(unsigned w, const llvm::APInt& c, bool constFirst
   l->rewritten = lowerMultipliesByConstants(*l->f);
   EXPECT_FALSE(llvm::verifyFunction(*l->f, &llvm::errs()));
   for (llvm::Instruction& i : l->f->getEntryBlock()) {
-    if (i.getOpcode() == llvm::Instruction::Add || i.getOpcode() == llvm::Instruction::Sub) ++l->adders;
+    if (i.getOpcode() == llvm::Instruction::Add || i.getOpcode() == llvm::Instruction::Sub)
+      ++l->adders;
     if (i.getOpcode() == llvm::Instruction::Mul) ++l->mults;
   }
   return l;
@@ -58,11 +60,21 @@ llvm::APInt evaluate(llvm::Function& f, const llvm::APInt& x) {
     if (auto* r = llvm::dyn_cast<llvm::ReturnInst>(&i)) return operand(r->getReturnValue(), vals);
     llvm::APInt a = operand(i.getOperand(0), vals), b = operand(i.getOperand(1), vals);
     switch (i.getOpcode()) {
-      case llvm::Instruction::Add: vals.emplace(&i, a + b); break;
-      case llvm::Instruction::Sub: vals.emplace(&i, a - b); break;
-      case llvm::Instruction::Mul: vals.emplace(&i, a * b); break;
-      case llvm::Instruction::Shl: vals.emplace(&i, a.shl(b)); break;
-      default: ADD_FAILURE() << "unexpected instruction " << i.getOpcodeName(); return llvm::APInt(x.getBitWidth(), 0);
+      case llvm::Instruction::Add:
+        vals.emplace(&i, a + b);
+        break;
+      case llvm::Instruction::Sub:
+        vals.emplace(&i, a - b);
+        break;
+      case llvm::Instruction::Mul:
+        vals.emplace(&i, a * b);
+        break;
+      case llvm::Instruction::Shl:
+        vals.emplace(&i, a.shl(b));
+        break;
+      default:
+        ADD_FAILURE() << "unexpected instruction " << i.getOpcodeName();
+        return llvm::APInt(x.getBitWidth(), 0);
     }
   }
   ADD_FAILURE() << "no return";
@@ -106,12 +118,15 @@ TEST(MulByConstant, EveryTwelveBitConstantIsExact) {
 
 TEST(MulByConstant, WideConstantsAndTheirDigitCount) {
   std::mt19937_64 rng(62);
-  const uint64_t cases[] = {3, 5, 7, 0xffffffffull, 0x80000001ull, 0x7fffffffull, 0xfffffffdull, 0x9e3779b1ull, 255, 0x10001};
+  const uint64_t cases[] = {
+      3,   5,      7, 0xffffffffull, 0x80000001ull, 0x7fffffffull, 0xfffffffdull, 0x9e3779b1ull,
+      255, 0x10001};
   for (unsigned w : {8u, 16u, 32u, 64u, 100u}) {
     for (uint64_t c : cases) {
       const llvm::APInt k(w, c);
       auto l = lower(w, k);
-      EXPECT_EQ(l->rewritten == 1, !k.isZero() && nafWeight(k) <= kMaxConstMulTerms) << "w=" << w << " c=" << c;
+      EXPECT_EQ(l->rewritten == 1, !k.isZero() && nafWeight(k) <= kMaxConstMulTerms)
+          << "w=" << w << " c=" << c;
       for (int r = 0; r < 50; ++r) {
         llvm::APInt x(w, rng());
         if (w > 64) x = x.shl(36) ^ llvm::APInt(w, rng());

@@ -6,23 +6,26 @@ namespace rtlgen {
 namespace {
 const std::set<std::string>& keywords() {
   static const std::set<std::string> k = {
-      "always", "and", "assign", "automatic", "begin", "buf", "case", "casex", "casez", "cell", "cmos", "config",
-      "deassign", "default", "defparam", "design", "disable", "edge", "else", "end", "endcase", "endconfig",
-      "endfunction", "endgenerate", "endmodule", "endprimitive", "endspecify", "endtable", "endtask", "event", "for",
-      "force", "forever", "fork", "function", "generate", "genvar", "highz0", "highz1", "if", "ifnone", "incdir",
-      "include", "initial", "inout", "input", "instance", "integer", "join", "large", "liblist", "library",
-      "localparam", "macromodule", "medium", "module", "nand", "negedge", "nmos", "nor", "noshowcancelled", "not",
-      "notif0", "notif1", "or", "output", "parameter", "pmos", "posedge", "primitive", "pull0", "pull1", "pulldown",
-      "pullup", "pulsestyle_onevent", "pulsestyle_ondetect", "rcmos", "real", "realtime", "reg", "release", "repeat",
-      "rnmos", "rpmos", "rtran", "rtranif0", "rtranif1", "scalared", "showcancelled", "signed", "small", "specify",
-      "specparam", "strong0", "strong1", "supply0", "supply1", "table", "task", "time", "tran", "tranif0", "tranif1",
-      "tri", "tri0", "tri1", "triand", "trior", "trireg", "unsigned", "use", "uwire", "vectored", "wait", "wand",
+      "always", "and", "assign", "automatic", "begin", "buf", "case", "casex", "casez", "cell",
+      "cmos", "config", "deassign", "default", "defparam", "design", "disable", "edge", "else",
+      "end", "endcase", "endconfig", "endfunction", "endgenerate", "endmodule", "endprimitive",
+      "endspecify", "endtable", "endtask", "event", "for", "force", "forever", "fork", "function",
+      "generate", "genvar", "highz0", "highz1", "if", "ifnone", "incdir", "include", "initial",
+      "inout", "input", "instance", "integer", "join", "large", "liblist", "library", "localparam",
+      "macromodule", "medium", "module", "nand", "negedge", "nmos", "nor", "noshowcancelled", "not",
+      "notif0", "notif1", "or", "output", "parameter", "pmos", "posedge", "primitive", "pull0",
+      "pull1", "pulldown", "pullup", "pulsestyle_onevent", "pulsestyle_ondetect", "rcmos", "real",
+      "realtime", "reg", "release", "repeat", "rnmos", "rpmos", "rtran", "rtranif0", "rtranif1",
+      "scalared", "showcancelled", "signed", "small", "specify", "specparam", "strong0", "strong1",
+      "supply0", "supply1", "table", "task", "time", "tran", "tranif0", "tranif1", "tri", "tri0",
+      "tri1", "triand", "trior", "trireg", "unsigned", "use", "uwire", "vectored", "wait", "wand",
       "weak0", "weak1", "while", "wire", "wor", "xnor", "xor",
       // SystemVerilog words Verilator and Yosys also reserve
-      "bit", "byte", "int", "logic", "longint", "shortint", "string", "struct", "union", "enum", "typedef", "class",
-      "package", "import", "export", "interface", "modport", "program", "property", "sequence", "type", "var", "void",
-      "const", "static", "local", "virtual", "new", "null", "this", "super", "return", "break", "continue", "do",
-      "final", "inside", "priority", "unique", "clk", "rst", "start", "done", "idle", "ap_return"};
+      "bit", "byte", "int", "logic", "longint", "shortint", "string", "struct", "union", "enum",
+      "typedef", "class", "package", "import", "export", "interface", "modport", "program",
+      "property", "sequence", "type", "var", "void", "const", "static", "local", "virtual", "new",
+      "null", "this", "super", "return", "break", "continue", "do", "final", "inside", "priority",
+      "unique", "clk", "rst", "start", "done", "idle", "ap_return"};
   return k;
 }
 }  // namespace

@@ -65,9 +65,11 @@ class ParamSplitter {
       if (depth) banks_ = std::min(banks_, depth);
     } else {
       if (depth == 0)
-        fail(accesses_.front().inst, what_ + ": " + kindName(kind_, factor_) +
-                                         " partitioning needs the array's length; declare the parameter as a reference "
-                                         "to an array (T (&" + name_ + ")[N])");
+        fail(accesses_.front().inst,
+             what_ + ": " + kindName(kind_, factor_) +
+                 " partitioning needs the array's length; declare the parameter as a reference "
+                 "to an array (T (&" +
+                 name_ + ")[N])");
       if (kind_ == kComplete) {
         banks_ = depth;
         words_ = 1;
@@ -83,7 +85,8 @@ class ParamSplitter {
     llvm::Type* i8 = eb.getInt8Ty();
     for (uint64_t k = 0; k < banks_; ++k) {
       uint64_t offset = kind_ == kCyclic ? k * e : kind_ == kBlock ? k * words_ * e : k * e;
-      llvm::Value* base = eb.CreateInBoundsGEP(i8, &arg_, eb.getInt64(offset), name_ + "_p" + std::to_string(k));
+      llvm::Value* base =
+          eb.CreateInBoundsGEP(i8, &arg_, eb.getInt64(offset), name_ + "_p" + std::to_string(k));
       FieldBase fb;
       fb.arg = &arg_;
       fb.offset = offset;
@@ -112,16 +115,21 @@ class ParamSplitter {
       }
       auto* inst = llvm::dyn_cast<llvm::Instruction>(u);
       llvm::Type* t = nullptr;
-      if (auto* ld = llvm::dyn_cast<llvm::LoadInst>(u); ld && ld->getPointerOperand() == p) t = ld->getType();
-      if (auto* st = llvm::dyn_cast<llvm::StoreInst>(u); st && st->getPointerOperand() == p) t = st->getValueOperand()->getType();
+      if (auto* ld = llvm::dyn_cast<llvm::LoadInst>(u); ld && ld->getPointerOperand() == p)
+        t = ld->getType();
+      if (auto* st = llvm::dyn_cast<llvm::StoreInst>(u); st && st->getPointerOperand() == p)
+        t = st->getValueOperand()->getType();
       if (!t) continue;
       if (!t->isIntegerTy()) fail(inst, what_ + " is accessed with a type that is not an integer");
-      if (elem_ && t != elem_) fail(inst, what_ + " is read or written with more than one element type");
+      if (elem_ && t != elem_)
+        fail(inst, what_ + " is read or written with more than one element type");
       elem_ = t;
     }
   }
 
-  llvm::Value* i64(llvm::IRBuilder<>& b, llvm::Value* v) { return b.CreateSExtOrTrunc(v, b.getInt64Ty()); }
+  llvm::Value* i64(llvm::IRBuilder<>& b, llvm::Value* v) {
+    return b.CreateSExtOrTrunc(v, b.getInt64Ty());
+  }
 
   // Every access through `p`, whose element index is `index` (nullptr: 0).
   void collect(llvm::Value* p, llvm::Value* index, llvm::Instruction* at) {
@@ -132,7 +140,8 @@ class ParamSplitter {
       if (auto* gep = llvm::dyn_cast<llvm::GetElementPtrInst>(inst)) {
         llvm::MapVector<llvm::Value*, llvm::APInt> vars;
         llvm::APInt c(64, 0);
-        if (!gep->collectOffset(dl_, 64, vars, c)) fail(gep, "cannot analyse this address into " + what_);
+        if (!gep->collectOffset(dl_, 64, vars, c))
+          fail(gep, "cannot analyse this address into " + what_);
         pendingGeps_.push_back({gep, index, vars, c});
         dead_.push_back(gep);
         continue;
@@ -141,14 +150,17 @@ class ParamSplitter {
         accesses_.push_back({ld, index});
         continue;
       }
-      if (auto* st = llvm::dyn_cast<llvm::StoreInst>(inst); st && st->getPointerOperand() == p && st->getValueOperand() != p) {
+      if (auto* st = llvm::dyn_cast<llvm::StoreInst>(inst);
+          st && st->getPointerOperand() == p && st->getValueOperand() != p) {
         accesses_.push_back({st, index});
         continue;
       }
-      if (auto* ii = llvm::dyn_cast<llvm::IntrinsicInst>(inst); ii && ii->isLifetimeStartOrEnd()) continue;
+      if (auto* ii = llvm::dyn_cast<llvm::IntrinsicInst>(inst); ii && ii->isLifetimeStartOrEnd())
+        continue;
       if (llvm::isa<llvm::PHINode>(inst) || llvm::isa<llvm::SelectInst>(inst))
-        fail(inst, "a pointer into " + what_ + " is carried through a phi or select; index the parameter directly (" + name_ +
-                       "[i])");
+        fail(inst, "a pointer into " + what_ +
+                       " is carried through a phi or select; index the parameter directly (" +
+                       name_ + "[i])");
       fail(inst, what_ + " is used other than by element reads and writes");
     }
     // GEPs: their element index, then their own users.
@@ -161,10 +173,12 @@ class ParamSplitter {
       auto add = [&](llvm::Value* term) { index = index ? b.CreateAdd(index, term) : term; };
       for (auto& [v, scale] : g.vars) {
         int64_t sc = scale.getSExtValue();
-        if (sc % e != 0) fail(g.gep, "an address into " + what_ + " is not a whole number of elements");
+        if (sc % e != 0)
+          fail(g.gep, "an address into " + what_ + " is not a whole number of elements");
         add(sc / e == 1 ? i64(b, v) : b.CreateMul(i64(b, v), b.getInt64(uint64_t(sc / e))));
       }
-      if (g.c.getSExtValue() % e != 0) fail(g.gep, "an address into " + what_ + " is not a whole number of elements");
+      if (g.c.getSExtValue() % e != 0)
+        fail(g.gep, "an address into " + what_ + " is not a whole number of elements");
       if (!g.c.isZero()) add(b.getInt64(uint64_t(g.c.getSExtValue() / e)));
       if (!index) index = b.getInt64(0);
       collect(g.gep, index, g.gep);
@@ -180,15 +194,22 @@ class ParamSplitter {
       return ib.CreateInBoundsGEP(elem_, bases_[k], word);
     };
     auto setPointer = [&](llvm::Value* p) {
-      if (auto* ld = llvm::dyn_cast<llvm::LoadInst>(inst)) ld->setOperand(0, p);
-      else llvm::cast<llvm::StoreInst>(inst)->setOperand(1, p);
+      if (auto* ld = llvm::dyn_cast<llvm::LoadInst>(inst))
+        ld->setOperand(0, p);
+      else
+        llvm::cast<llvm::StoreInst>(inst)->setOperand(1, p);
     };
-    auto bankOf = [&](uint64_t i) { return kind_ == kCyclic ? i % banks_ : kind_ == kBlock ? i / words_ : i; };
-    auto wordOf = [&](uint64_t i) { return kind_ == kCyclic ? i / banks_ : kind_ == kBlock ? i % words_ : 0; };
+    auto bankOf = [&](uint64_t i) {
+      return kind_ == kCyclic ? i % banks_ : kind_ == kBlock ? i / words_ : i;
+    };
+    auto wordOf = [&](uint64_t i) {
+      return kind_ == kCyclic ? i / banks_ : kind_ == kBlock ? i % words_ : 0;
+    };
     if (auto* ci = llvm::dyn_cast<llvm::ConstantInt>(idx)) {
       int64_t i = ci->getSExtValue();
       if (i < 0) fail(inst, "a negative constant index into " + what_);
-      if (kind_ != kCyclic && uint64_t(i) >= banks_ * words_) fail(inst, "a constant index past the end of " + what_);
+      if (kind_ != kCyclic && uint64_t(i) >= banks_ * words_)
+        fail(inst, "a constant index past the end of " + what_);
       setPointer(bankPtr(b, bankOf(uint64_t(i)), b.getInt64(wordOf(uint64_t(i)))));
       return;
     }
@@ -207,19 +228,24 @@ class ParamSplitter {
       bank = idx;
       word = b.getInt64(0);
     } else if (kind_ == kCyclic) {
-      if (!isPow2(banks_)) fail(inst, "a variable index into " + what_ + " needs a division; use a power-of-two factor");
+      if (!isPow2(banks_))
+        fail(inst,
+             "a variable index into " + what_ + " needs a division; use a power-of-two factor");
       bank = b.CreateAnd(idx, llvm::ConstantInt::get(it, banks_ - 1));
       word = b.CreateLShr(idx, llvm::ConstantInt::get(it, log2u(banks_)));
     } else {
       if (!isPow2(words_))
-        fail(inst, "a variable index into " + what_ + " needs a division; choose a factor that makes the banks a power of two long");
+        fail(inst,
+             "a variable index into " + what_ +
+                 " needs a division; choose a factor that makes the banks a power of two long");
       bank = b.CreateLShr(idx, llvm::ConstantInt::get(it, log2u(words_)));
       word = b.CreateAnd(idx, llvm::ConstantInt::get(it, words_ - 1));
     }
     if (auto* ld = llvm::dyn_cast<llvm::LoadInst>(inst)) {
       llvm::Value* v = nullptr;
       for (uint64_t k = banks_; k-- > 0;) {
-        llvm::LoadInst* lk = b.CreateLoad(elem_, bankPtr(b, k, word), ld->getName() + ".p" + std::to_string(k));
+        llvm::LoadInst* lk =
+            b.CreateLoad(elem_, bankPtr(b, k, word), ld->getName() + ".p" + std::to_string(k));
         lk->setDebugLoc(ld->getDebugLoc());
         lk->copyMetadata(*ld, {llvm::LLVMContext::MD_access_group});
         v = v ? b.CreateSelect(b.CreateICmpEQ(bank, llvm::ConstantInt::get(it, k)), lk, v) : lk;

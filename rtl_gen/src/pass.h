@@ -29,11 +29,11 @@ inline constexpr char kFactCdfg[] = "cdfg";             // the control/data-flow
 inline constexpr char kFactSchedule[] = "schedule";     // every block's FSM states
 inline constexpr char kFactLoops[] = "loop-pipelines";  // the modulo schedules of the loops
 inline constexpr char kFactQor[] = "qor";               // latency, loop and operator figures
-inline constexpr char kFactFsm[] = "fsm";               // the FSM structure (states, nodes, encoding)
-inline constexpr char kFactRegisters[] = "registers";   // which register holds each value
-inline constexpr char kFactVerilog[] = "verilog";       // the Verilog module
-inline constexpr char kFactSignature[] = "signature";   // the top's C++ signature
-inline constexpr char kFactWrapper[] = "wrapper";       // the Verilator wrapper
+inline constexpr char kFactFsm[] = "fsm";  // the FSM structure (states, nodes, encoding)
+inline constexpr char kFactRegisters[] = "registers";  // which register holds each value
+inline constexpr char kFactVerilog[] = "verilog";      // the Verilog module
+inline constexpr char kFactSignature[] = "signature";  // the top's C++ signature
+inline constexpr char kFactWrapper[] = "wrapper";      // the Verilator wrapper
 
 // Everything one kernel's compilation has built so far.
 struct CompileState {
@@ -42,8 +42,8 @@ struct CompileState {
   llvm::Function* top = nullptr;  // set by the pass establishing kFactTop
   int partitionedArrays = 0;      // arrays array-partition split (partition-cleanup runs when > 0)
   KernelResult result;
-  FsmPlan fsm;              // set by fsm (points into result.schedule.loops)
-  RegisterPlan registers;   // set by register-sharing
+  FsmPlan fsm;             // set by fsm (points into result.schedule.loops)
+  RegisterPlan registers;  // set by register-sharing
   std::set<std::string> facts;
 
   bool has(const std::string& fact) const { return facts.count(fact) != 0; }

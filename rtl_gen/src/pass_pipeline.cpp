@@ -25,22 +25,24 @@
 namespace rtlgen {
 
 const char* const kPassPipeline =
-    "always-inline,"           // every call inlined (legality.h marks all non-top functions always_inline)
-    "globaldce,"               // drop the inlined bodies
+    "always-inline,"  // every call inlined (legality.h marks all non-top functions always_inline)
+    "globaldce,"      // drop the inlined bodies
     "function("
     "sroa,early-cse,instcombine,simplifycfg<no-switch-to-lookup>,"
-    "navion-lower-mem-intrinsics,"  // llvm.memcpy/memmove/memset -> typed loops
+    "navion-lower-mem-intrinsics,"    // llvm.memcpy/memmove/memset -> typed loops
     "navion-speculate-alloca-loads,"  // load (phi/select of local addresses) -> phi/select of loads
     "navion-widen-punned-allocas,"  // small objects read with several integer types -> one integer
     "sroa,instcombine,"
     "loop-simplify,lcssa,loop(loop-rotate),loop-mssa(licm),loop(indvars),"
-    "navion-unroll-forced,"    // full/partial unrolling only where a pragma asks
+    "navion-unroll-forced,"  // full/partial unrolling only where a pragma asks
     "sroa,navion-speculate-alloca-loads,navion-widen-punned-allocas,"
     "navion-split-aggregates,"  // local structs of mixed fields -> one object per field
-    "sroa,navion-widen-punned-allocas,sroa,early-cse,instcombine,simplifycfg<no-switch-to-lookup>,adce"
+    "sroa,navion-widen-punned-allocas,sroa,early-cse,instcombine,simplifycfg<no-switch-to-lookup>,"
+    "adce"
     ")";
 
-const char* const kCleanupPipeline = "function(instcombine,adce,simplifycfg<no-switch-to-lookup>,dce)";
+const char* const kCleanupPipeline =
+    "function(instcombine,adce,simplifycfg<no-switch-to-lookup>,dce)";
 
 namespace {
 
@@ -100,7 +102,8 @@ void lowerOne(llvm::MemIntrinsic* mi) {
   uint64_t known = eDst && eSrc ? std::min(eDst, eSrc) : (eDst ? eDst : eSrc);
   uint64_t unit = 1;
   if (constLen) {
-    unit = known ? copyUnit(constLen->getZExtValue(), known, known) : copyUnit(constLen->getZExtValue(), dstAlign, srcAlign);
+    unit = known ? copyUnit(constLen->getZExtValue(), known, known)
+                 : copyUnit(constLen->getZExtValue(), dstAlign, srcAlign);
   } else {
     // A run-time length that is a known multiple of the element size (n * sizeof(T)).
     unsigned tz = llvm::computeKnownBits(mi->getLength(), dl).countMinTrailingZeros();
@@ -132,8 +135,11 @@ void lowerOne(llvm::MemIntrinsic* mi) {
   if (llvm::isa<llvm::MemMoveInst>(mi)) {
     const llvm::Value* od = llvm::getUnderlyingObject(mi->getDest(), 0);
     const llvm::Value* os = llvm::getUnderlyingObject(xfer->getSource(), 0);
-    overlapping = od == os || !(llvm::isa<llvm::AllocaInst>(od) || llvm::isa<llvm::GlobalVariable>(od) || llvm::isa<llvm::Argument>(od)) ||
-                  !(llvm::isa<llvm::AllocaInst>(os) || llvm::isa<llvm::GlobalVariable>(os) || llvm::isa<llvm::Argument>(os));
+    overlapping = od == os ||
+                  !(llvm::isa<llvm::AllocaInst>(od) || llvm::isa<llvm::GlobalVariable>(od) ||
+                    llvm::isa<llvm::Argument>(od)) ||
+                  !(llvm::isa<llvm::AllocaInst>(os) || llvm::isa<llvm::GlobalVariable>(os) ||
+                    llvm::isa<llvm::Argument>(os));
   }
   if (constLen && constLen->getZExtValue() / unit <= kStraightLineUnits) {
     uint64_t n = constLen->getZExtValue() / unit;
@@ -142,7 +148,8 @@ void lowerOne(llvm::MemIntrinsic* mi) {
       std::vector<llvm::Value*> vals;
       for (uint64_t i = 0; i < n; ++i) {
         llvm::Value* src = b.CreateGEP(ty, xfer->getSource(), llvm::ConstantInt::get(i64, i));
-        vals.push_back(b.CreateAlignedLoad(ty, src, llvm::Align(std::min<uint64_t>(srcAlign, unit))));
+        vals.push_back(
+            b.CreateAlignedLoad(ty, src, llvm::Align(std::min<uint64_t>(srcAlign, unit))));
       }
       for (uint64_t i = 0; i < n; ++i) {
         llvm::Value* dst = b.CreateGEP(ty, mi->getDest(), llvm::ConstantInt::get(i64, i));
@@ -155,8 +162,10 @@ void lowerOne(llvm::MemIntrinsic* mi) {
     return;
   }
   // A counted loop: pre -> loop -> post.
-  llvm::Value* count = constLen ? static_cast<llvm::Value*>(llvm::ConstantInt::get(i64, constLen->getZExtValue() / unit))
-                                : b.CreateLShr(b.CreateZExtOrTrunc(mi->getLength(), i64), llvm::Log2_64(unit));
+  llvm::Value* count =
+      constLen
+          ? static_cast<llvm::Value*>(llvm::ConstantInt::get(i64, constLen->getZExtValue() / unit))
+          : b.CreateLShr(b.CreateZExtOrTrunc(mi->getLength(), i64), llvm::Log2_64(unit));
   llvm::BasicBlock* pre = mi->getParent();
   llvm::BasicBlock* post = pre->splitBasicBlock(mi, "mem.post");
   llvm::Function* fn = pre->getParent();
@@ -166,7 +175,8 @@ void lowerOne(llvm::MemIntrinsic* mi) {
   pb.SetCurrentDebugLocation(mi->getDebugLoc());
   // Overlapping memmove: copy backwards when the destination starts after
   // the source (a word-index comparison after memory lowering).
-  llvm::Value* backward = overlapping ? pb.CreateICmpUGT(mi->getDest(), xfer->getSource(), "mem.backward") : nullptr;
+  llvm::Value* backward =
+      overlapping ? pb.CreateICmpUGT(mi->getDest(), xfer->getSource(), "mem.backward") : nullptr;
   pb.CreateCondBr(pb.CreateICmpNE(count, llvm::ConstantInt::get(i64, 0)), loop, post);
   llvm::IRBuilder<> lb(loop);
   lb.SetCurrentDebugLocation(mi->getDebugLoc());
@@ -209,8 +219,8 @@ struct WidenPunnedAllocasPass : llvm::PassInfoMixin<WidenPunnedAllocasPass> {
     uint64_t offset;
   };
 
-  static bool collect(llvm::Value* ptr, uint64_t base, const llvm::DataLayout& dl, std::vector<Use>& uses,
-                      std::vector<llvm::Instruction*>& dead) {
+  static bool collect(llvm::Value* ptr, uint64_t base, const llvm::DataLayout& dl,
+                      std::vector<Use>& uses, std::vector<llvm::Instruction*>& dead) {
     for (llvm::User* u : ptr->users()) {
       auto* inst = llvm::dyn_cast<llvm::Instruction>(u);
       if (!inst) return false;
@@ -218,7 +228,8 @@ struct WidenPunnedAllocasPass : llvm::PassInfoMixin<WidenPunnedAllocasPass> {
         if (!ld->getType()->isIntegerTy() || ld->isVolatile()) return false;
         uses.push_back({ld, base});
       } else if (auto* st = llvm::dyn_cast<llvm::StoreInst>(inst)) {
-        if (st->getPointerOperand() != ptr || !st->getValueOperand()->getType()->isIntegerTy() || st->isVolatile())
+        if (st->getPointerOperand() != ptr || !st->getValueOperand()->getType()->isIntegerTy() ||
+            st->isVolatile())
           return false;
         uses.push_back({st, base});
       } else if (auto* gep = llvm::dyn_cast<llvm::GetElementPtrInst>(inst)) {
@@ -240,11 +251,14 @@ struct WidenPunnedAllocasPass : llvm::PassInfoMixin<WidenPunnedAllocasPass> {
     const llvm::DataLayout& dl = f.getParent()->getDataLayout();
     std::vector<llvm::AllocaInst*> allocas;
     for (llvm::Instruction& inst : f.getEntryBlock())
-      if (auto* a = llvm::dyn_cast<llvm::AllocaInst>(&inst); a && a->isStaticAlloca()) allocas.push_back(a);
+      if (auto* a = llvm::dyn_cast<llvm::AllocaInst>(&inst); a && a->isStaticAlloca())
+        allocas.push_back(a);
     bool changed = false;
     for (llvm::AllocaInst* a : allocas) {
       std::optional<llvm::TypeSize> size = a->getAllocationSize(dl);
-      if (!size || size->isScalable() || size->getFixedValue() == 0 || size->getFixedValue() > kWidenMaxBytes) continue;
+      if (!size || size->isScalable() || size->getFixedValue() == 0 ||
+          size->getFixedValue() > kWidenMaxBytes)
+        continue;
       uint64_t bytes = size->getFixedValue();
       std::vector<Use> uses;
       std::vector<llvm::Instruction*> dead;
@@ -253,8 +267,9 @@ struct WidenPunnedAllocasPass : llvm::PassInfoMixin<WidenPunnedAllocasPass> {
       llvm::Type* first = nullptr;
       bool inBounds = true;
       for (const Use& u : uses) {
-        llvm::Type* t = llvm::isa<llvm::LoadInst>(u.inst) ? u.inst->getType()
-                                                          : llvm::cast<llvm::StoreInst>(u.inst)->getValueOperand()->getType();
+        llvm::Type* t = llvm::isa<llvm::LoadInst>(u.inst)
+                            ? u.inst->getType()
+                            : llvm::cast<llvm::StoreInst>(u.inst)->getValueOperand()->getType();
         if (first && t != first) mixed = true;
         if (u.offset != 0) mixed = true;
         // _BitInt(66) and the like: SROA only promotes types without padding bits.
@@ -286,7 +301,8 @@ struct WidenPunnedAllocasPass : llvm::PassInfoMixin<WidenPunnedAllocasPass> {
       }
       for (const Use& u : uses) u.inst->eraseFromParent();
       for (auto it = dead.rbegin(); it != dead.rend(); ++it) {
-        if (!(*it)->use_empty()) (*it)->replaceAllUsesWith(llvm::PoisonValue::get((*it)->getType()));
+        if (!(*it)->use_empty())
+          (*it)->replaceAllUsesWith(llvm::PoisonValue::get((*it)->getType()));
         (*it)->eraseFromParent();
       }
       if (!a->use_empty()) a->replaceAllUsesWith(llvm::PoisonValue::get(a->getType()));
@@ -302,13 +318,15 @@ struct WidenPunnedAllocasPass : llvm::PassInfoMixin<WidenPunnedAllocasPass> {
 
 struct SpeculateAllocaLoadsPass : llvm::PassInfoMixin<SpeculateAllocaLoadsPass> {
   llvm::PreservedAnalyses run(llvm::Function& f, llvm::FunctionAnalysisManager&) {
-    return speculateAllocaLoads(f) ? llvm::PreservedAnalyses::none() : llvm::PreservedAnalyses::all();
+    return speculateAllocaLoads(f) ? llvm::PreservedAnalyses::none()
+                                   : llvm::PreservedAnalyses::all();
   }
 };
 
 struct SplitAggregatesPass : llvm::PassInfoMixin<SplitAggregatesPass> {
   llvm::PreservedAnalyses run(llvm::Function& f, llvm::FunctionAnalysisManager&) {
-    return splitAggregateAllocas(f) ? llvm::PreservedAnalyses::none() : llvm::PreservedAnalyses::all();
+    return splitAggregateAllocas(f) ? llvm::PreservedAnalyses::none()
+                                    : llvm::PreservedAnalyses::all();
   }
 };
 
@@ -332,30 +350,30 @@ void runPipeline(llvm::Module& module, const std::string& pipeline) {
   llvm::CGSCCAnalysisManager cgam;
   llvm::ModuleAnalysisManager mam;
   llvm::PassBuilder pb;
-  pb.registerPipelineParsingCallback(
-      [](llvm::StringRef name, llvm::FunctionPassManager& fpm, llvm::ArrayRef<llvm::PassBuilder::PipelineElement>) {
-        if (name == "navion-lower-mem-intrinsics") {
-          fpm.addPass(LowerMemIntrinsicsPass());
-          return true;
-        }
-        if (name == "navion-widen-punned-allocas") {
-          fpm.addPass(WidenPunnedAllocasPass());
-          return true;
-        }
-        if (name == "navion-speculate-alloca-loads") {
-          fpm.addPass(SpeculateAllocaLoadsPass());
-          return true;
-        }
-        if (name == "navion-split-aggregates") {
-          fpm.addPass(SplitAggregatesPass());
-          return true;
-        }
-        if (name == "navion-unroll-forced") {
-          fpm.addPass(llvm::LoopUnrollPass(llvm::LoopUnrollOptions(2, /*OnlyWhenForced=*/true, false)));
-          return true;
-        }
-        return false;
-      });
+  pb.registerPipelineParsingCallback([](llvm::StringRef name, llvm::FunctionPassManager& fpm,
+                                        llvm::ArrayRef<llvm::PassBuilder::PipelineElement>) {
+    if (name == "navion-lower-mem-intrinsics") {
+      fpm.addPass(LowerMemIntrinsicsPass());
+      return true;
+    }
+    if (name == "navion-widen-punned-allocas") {
+      fpm.addPass(WidenPunnedAllocasPass());
+      return true;
+    }
+    if (name == "navion-speculate-alloca-loads") {
+      fpm.addPass(SpeculateAllocaLoadsPass());
+      return true;
+    }
+    if (name == "navion-split-aggregates") {
+      fpm.addPass(SplitAggregatesPass());
+      return true;
+    }
+    if (name == "navion-unroll-forced") {
+      fpm.addPass(llvm::LoopUnrollPass(llvm::LoopUnrollOptions(2, /*OnlyWhenForced=*/true, false)));
+      return true;
+    }
+    return false;
+  });
   pb.registerModuleAnalyses(mam);
   pb.registerCGSCCAnalyses(cgam);
   pb.registerFunctionAnalyses(fam);
@@ -363,7 +381,8 @@ void runPipeline(llvm::Module& module, const std::string& pipeline) {
   pb.crossRegisterProxies(lam, fam, cgam, mam);
   llvm::ModulePassManager mpm;
   if (llvm::Error err = pb.parsePassPipeline(mpm, pipeline)) {
-    throw CompileError("rtl_gen: error: the pass pipeline does not parse: " + llvm::toString(std::move(err)));
+    throw CompileError("rtl_gen: error: the pass pipeline does not parse: " +
+                       llvm::toString(std::move(err)));
   }
   mpm.run(module, mam);
 }

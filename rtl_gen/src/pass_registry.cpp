@@ -138,7 +138,8 @@ void printFsm(const CompileState& s, llvm::raw_ostream& os) {
   for (size_t b = 0; b < f.firstState.size(); ++b) {
     os << "  block " << b << ": states " << f.firstState[b] << ".."
        << f.firstState[b] + f.blockStates[b] - 1;
-    if (f.blockLoop[b] >= 0) os << " (pipelined loop " << f.pipes[size_t(f.blockLoop[b])]->name << ")";
+    if (f.blockLoop[b] >= 0)
+      os << " (pipelined loop " << f.pipes[size_t(f.blockLoop[b])]->name << ")";
     os << "\n";
   }
 }
@@ -389,9 +390,8 @@ const std::vector<Pass>& registry() {
            srcs += (srcs.empty() ? "" : ", ") + base;
          }
          eo.sourceDescription = (srcs.empty() ? std::string("IR") : srcs) + " (top " + o.top + ")";
-         s.result.verilog =
-             emitVerilog(s.result.cdfg, s.result.schedule, s.result.memories, o.delay, s.fsm,
-                         s.registers, eo);
+         s.result.verilog = emitVerilog(s.result.cdfg, s.result.schedule, s.result.memories,
+                                        o.delay, s.fsm, s.registers, eo);
        },
        printVerilog},
       {"signature",

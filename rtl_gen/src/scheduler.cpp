@@ -48,7 +48,8 @@ Schedule scheduleCdfg(const Cdfg& cdfg, const DelayModel& model) {
       bool isTerminator = i + 1 == block.ops.size();
       int earliest = 0;
       for (int d : op.deps) earliest = std::max(earliest, bs.ops[d].endState);
-      if (op.bank >= 0 && lastAccess.count(op.bank)) earliest = std::max(earliest, lastAccess[op.bank] + 1);
+      if (op.bank >= 0 && lastAccess.count(op.bank))
+        earliest = std::max(earliest, lastAccess[op.bank] + 1);
       if (isTerminator) earliest = std::max(earliest, lastEnd);
       const UnitClass cls = unitClassOf(op.kind);
       const int unitMax = model.units.of(op.kind);

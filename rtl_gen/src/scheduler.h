@@ -27,8 +27,8 @@ struct OpSchedule {
 
 struct BlockSchedule {
   int numStates = 1;
-  int initiationInterval = 0;  // 0: not pipelined (one block visit at a time)
-  std::vector<OpSchedule> ops; // parallel to CdfgBlock::ops
+  int initiationInterval = 0;   // 0: not pipelined (one block visit at a time)
+  std::vector<OpSchedule> ops;  // parallel to CdfgBlock::ops
 };
 
 struct Schedule {

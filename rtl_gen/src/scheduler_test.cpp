@@ -13,7 +13,8 @@ namespace {
 
 using testing::compileSnippet;
 
-const char* kChain = "unsigned top(unsigned a, unsigned b, unsigned c, unsigned d) { return ((a + b) ^ c) + d; }\n";
+const char* kChain =
+    "unsigned top(unsigned a, unsigned b, unsigned c, unsigned d) { return ((a + b) ^ c) + d; }\n";
 
 TEST(Scheduler, ChainsAddsIntoOneStateAtTenNanoseconds) {
   auto c = compileSnippet(kChain, "top", 10.0);
@@ -31,7 +32,8 @@ TEST(Scheduler, SplitsTheChainWhenTheClockIsShort) {
 }
 
 TEST(Scheduler, PipelinedMultiplierResultIsLater) {
-  auto c = compileSnippet("unsigned top(unsigned a, unsigned b) { return a * b + 1; }\n", "top", 10.0);
+  auto c =
+      compileSnippet("unsigned top(unsigned a, unsigned b) { return a * b + 1; }\n", "top", 10.0);
   const CdfgBlock& b = c->result.cdfg.blocks[0];
   const BlockSchedule& s = c->result.schedule.blocks[0];
   int mul = -1, add = -1;
@@ -41,7 +43,8 @@ TEST(Scheduler, PipelinedMultiplierResultIsLater) {
   }
   ASSERT_GE(mul, 0);
   ASSERT_GE(add, 0);
-  EXPECT_EQ(s.ops[size_t(mul)].endState - s.ops[size_t(mul)].state, 1);  // 32x32 at 10 ns: one stage
+  EXPECT_EQ(s.ops[size_t(mul)].endState - s.ops[size_t(mul)].state,
+            1);  // 32x32 at 10 ns: one stage
   EXPECT_EQ(s.ops[size_t(add)].state, s.ops[size_t(mul)].endState);
   EXPECT_EQ(c->result.verilog.stats.multipliers, 1);
 }

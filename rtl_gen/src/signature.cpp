@@ -102,9 +102,11 @@ CppSignature cppSignature(const llvm::Function& top, const std::vector<std::stri
   CppSignature sig;
   sig.name = sourceName(&top);
   const llvm::DISubprogram* sp = top.getSubprogram();
-  if (!sp) throw CompileError(sig.name + ": error: the kernel was compiled without debug information");
+  if (!sp)
+    throw CompileError(sig.name + ": error: the kernel was compiled without debug information");
   llvm::DITypeRefArray types = sp->getType()->getTypeArray();
-  unsigned retWidth = top.getReturnType()->isIntegerTy() ? top.getReturnType()->getIntegerBitWidth() : 0;
+  unsigned retWidth =
+      top.getReturnType()->isIntegerTy() ? top.getReturnType()->getIntegerBitWidth() : 0;
   sig.returnType = types.size() ? spell(types[0], retWidth) : "void";
 
   std::vector<std::string> demangledParams;
@@ -124,7 +126,8 @@ CppSignature cppSignature(const llvm::Function& top, const std::vector<std::stri
   }
   size_t nparams = types.size() ? types.size() - 1 : 0;
   if (top.arg_size() != nparams || top.hasStructRetAttr()) {
-    throw CompileError(locationOf(&top) + ": error: the top function passes or returns a struct by value in several "
+    throw CompileError(locationOf(&top) +
+                       ": error: the top function passes or returns a struct by value in several "
                        "registers; pass it through a pointer parameter instead");
   }
   NameTable names;
@@ -132,7 +135,9 @@ CppSignature cppSignature(const llvm::Function& top, const std::vector<std::stri
     CppParam p;
     const llvm::Argument* arg = top.getArg(unsigned(i));
     unsigned w = arg->getType()->isIntegerTy() ? arg->getType()->getIntegerBitWidth() : 0;
-    p.type = haveMangled && i < demangledParams.size() ? "navion::rtl::id<" + demangledParams[i] + ">" : spell(types[i + 1], w);
+    p.type = haveMangled && i < demangledParams.size()
+                 ? "navion::rtl::id<" + demangledParams[i] + ">"
+                 : spell(types[i + 1], w);
     std::string src = sourceName(arg);
     p.name = names.unique(verilogIdentifier(src.empty() ? "arg" + std::to_string(i) : src, "arg"));
     sig.params.push_back(p);

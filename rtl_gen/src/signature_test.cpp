@@ -20,7 +20,8 @@ TEST(Signature, SplitsTopLevelCommasOnly) {
 TEST(Signature, FromMangledNameAndDebugInfo) {
   auto c = testing::compileSnippet(
       "#include <cstdint>\nnamespace ns { struct Q { int v; }; }\n"
-      "uint32_t top(const uint8_t img[4][8], ns::Q* q, unsigned _BitInt(24) w) { q->v = img[1][2]; return uint32_t(w); }\n",
+      "uint32_t top(const uint8_t img[4][8], ns::Q* q, unsigned _BitInt(24) w) { q->v = img[1][2]; "
+      "return uint32_t(w); }\n",
       "top");
   const CppSignature& s = c->result.signature;
   EXPECT_EQ(s.name, "top");
@@ -35,7 +36,9 @@ TEST(Signature, FromMangledNameAndDebugInfo) {
 }
 
 TEST(Signature, ExternCFromDebugInfo) {
-  auto c = testing::compileSnippet("#include <cstdint>\nextern \"C\" int16_t top(const int16_t* a, int n) { return a[n]; }\n", "top");
+  auto c = testing::compileSnippet(
+      "#include <cstdint>\nextern \"C\" int16_t top(const int16_t* a, int n) { return a[n]; }\n",
+      "top");
   const CppSignature& s = c->result.signature;
   EXPECT_EQ(s.returnType, "int16_t");
   ASSERT_EQ(s.params.size(), 2u);

@@ -46,8 +46,8 @@ std::string memberName(llvm::Argument* arg, uint64_t offset) {
     if (!ct) return {};
     for (const llvm::DINode* e : ct->getElements()) {
       auto* m = llvm::dyn_cast<llvm::DIDerivedType>(e);
-      if (m && m->getTag() == llvm::dwarf::DW_TAG_member && !m->isStaticMember() && m->getOffsetInBits() == offset * 8 &&
-          !m->getName().empty())
+      if (m && m->getTag() == llvm::dwarf::DW_TAG_member && !m->isStaticMember() &&
+          m->getOffsetInBits() == offset * 8 && !m->getName().empty())
         return m->getName().str();
     }
   }
@@ -107,10 +107,11 @@ bool splitPointer(llvm::Function& top, llvm::Value* ptr, llvm::Argument* arg, ui
       auto* first = llvm::dyn_cast<llvm::ConstantInt>(gep->getOperand(1));
       uint64_t f0 = dl.getTypeAllocSize(st->getElementType(0));
       // gep [N x T], p, 0, %i or gep T, p, %i (a decayed pointer to field 0's elements)
-      bool walksField0 = (src->isArrayTy() && first && first->isZero() && dl.getTypeAllocSize(src) <= f0) ||
-                         (gep->getNumIndices() == 1 && st->getElementType(0)->isArrayTy() &&
-                          (!src->isAggregateType() || st->getElementType(0)->getArrayElementType() == src) &&
-                          dl.getTypeAllocSize(src) <= f0);
+      bool walksField0 =
+          (src->isArrayTy() && first && first->isZero() && dl.getTypeAllocSize(src) <= f0) ||
+          (gep->getNumIndices() == 1 && st->getElementType(0)->isArrayTy() &&
+           (!src->isAggregateType() || st->getElementType(0)->getArrayElementType() == src) &&
+           dl.getTypeAllocSize(src) <= f0);
       if (!gep->hasAllConstantIndices() && walksField0) {
         // gep [N x T], p, 0, %i: walks field 0 (its leading struct index folded away)
         uses.push_back({gep, 0, -2});

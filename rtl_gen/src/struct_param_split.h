@@ -21,8 +21,8 @@ namespace rtlgen {
 
 struct FieldBase {
   llvm::Argument* arg = nullptr;
-  uint64_t offset = 0;  // bytes from the start of the struct
-  std::string name;     // <parameter>_<member> (or _f<offset> without debug info)
+  uint64_t offset = 0;      // bytes from the start of the struct
+  std::string name;         // <parameter>_<member> (or _f<offset> without debug info)
   uint64_t hostStride = 0;  // bytes between words in the caller's object; 0: the element size
 };
 

@@ -26,7 +26,8 @@ struct Compiled {
   KernelResult result;
 };
 
-inline std::unique_ptr<Compiled> compileSnippet(const std::string& code, const std::string& top, double clockNs = 10.0,
+inline std::unique_ptr<Compiled> compileSnippet(const std::string& code, const std::string& top,
+                                                double clockNs = 10.0,
                                                 const UnitLimits& units = {}) {
   auto c = std::make_unique<Compiled>();
   FrontendOptions fe;

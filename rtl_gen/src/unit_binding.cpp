@@ -15,8 +15,8 @@ unsigned operandWidth(const CdfgOp& op) {
 }
 
 bool isIterative(OpKind k) {
-  return k == OpKind::FDiv || k == OpKind::FSqrt || k == OpKind::UDiv || k == OpKind::SDiv || k == OpKind::URem ||
-         k == OpKind::SRem;
+  return k == OpKind::FDiv || k == OpKind::FSqrt || k == OpKind::UDiv || k == OpKind::SDiv ||
+         k == OpKind::URem || k == OpKind::SRem;
 }
 
 // A quotient and a remainder of the same operands, started together, come from one divider.
@@ -31,29 +31,41 @@ std::string unitKind(const CdfgOp& op, const OpSchedule& os, const DelayModel& m
   auto signedness = [&] { return std::string(op.isSigned ? "s" : "u"); };
   switch (op.kind) {
     case OpKind::FAdd:
-    case OpKind::FSub: return "fp64_add";
-    case OpKind::FMul: return "fp64_mul";
-    case OpKind::FDiv: return "fp64_div";
-    case OpKind::FSqrt: return "fp64_sqrt";
-    case OpKind::FCmp: return "fp64_cmp";
-    case OpKind::FFromInt: return "fp64_from_int_" + std::to_string(operandWidth(op)) + signedness();
-    case OpKind::FToInt: return "fp64_to_int_" + std::to_string(op.width) + signedness();
-    case OpKind::FFromF32: return "fp64_from_f32";
-    case OpKind::FToF32: return "fp64_to_f32";
+    case OpKind::FSub:
+      return "fp64_add";
+    case OpKind::FMul:
+      return "fp64_mul";
+    case OpKind::FDiv:
+      return "fp64_div";
+    case OpKind::FSqrt:
+      return "fp64_sqrt";
+    case OpKind::FCmp:
+      return "fp64_cmp";
+    case OpKind::FFromInt:
+      return "fp64_from_int_" + std::to_string(operandWidth(op)) + signedness();
+    case OpKind::FToInt:
+      return "fp64_to_int_" + std::to_string(op.width) + signedness();
+    case OpKind::FFromF32:
+      return "fp64_from_f32";
+    case OpKind::FToF32:
+      return "fp64_to_f32";
     case OpKind::Mul:
       if (op.width < model.mulPipelineWidth) return "";
-      return "navion_mul_" + std::to_string(op.width) + "_" + std::to_string(os.endState - os.state);
+      return "navion_mul_" + std::to_string(op.width) + "_" +
+             std::to_string(os.endState - os.state);
     case OpKind::UDiv:
     case OpKind::SDiv:
     case OpKind::URem:
     case OpKind::SRem:
       if (op.width <= 1) return "";
       return "navion_div_" + std::to_string(op.width) + signedness();
-    default: return "";
+    default:
+      return "";
   }
 }
 
-UnitBinding bindUnits(const Cdfg& cdfg, const Schedule& schedule, const DelayModel& model, bool share) {
+UnitBinding bindUnits(const Cdfg& cdfg, const Schedule& schedule, const DelayModel& model,
+                      bool share) {
   // Pipelined loops: block -> (loop index, II).
   std::vector<int> loopOf(cdfg.blocks.size(), -1);
   for (size_t k = 0; k < schedule.loops.size(); ++k)
@@ -94,8 +106,9 @@ UnitBinding bindUnits(const Cdfg& cdfg, const Schedule& schedule, const DelayMod
 
   UnitBinding out;
   struct Busy {
-    std::set<std::pair<int, int>> slots;                  // pipelined: (owner, slot)
-    std::vector<std::tuple<int, int, int, const llvm::Instruction*>> intervals;  // iterative: (block, from, to, op)
+    std::set<std::pair<int, int>> slots;  // pipelined: (owner, slot)
+    std::vector<std::tuple<int, int, int, const llvm::Instruction*>>
+        intervals;  // iterative: (block, from, to, op)
     bool exclusive = false;
   };
   std::vector<Busy> busy;
@@ -107,7 +120,9 @@ UnitBinding bindUnits(const Cdfg& cdfg, const Schedule& schedule, const DelayMod
       if (!iter) return !busy[u].slots.count({c.owner, c.from});
       const llvm::Instruction* mine = cdfg.blocks[size_t(c.block)].ops[size_t(c.op)].inst;
       for (auto& [blk, from, to, other] : busy[u].intervals)
-        if (blk == c.block && c.from < to && from < c.to && !(from == c.from && sameOperands(mine, other))) return false;
+        if (blk == c.block && c.from < to && from < c.to &&
+            !(from == c.from && sameOperands(mine, other)))
+          return false;
       return true;
     };
     size_t u = 0;
@@ -118,8 +133,11 @@ UnitBinding bindUnits(const Cdfg& cdfg, const Schedule& schedule, const DelayMod
       busy.back().exclusive = c.exclusive;
     }
     out.units[u].ops.push_back({c.block, c.op});
-    if (iter) busy[u].intervals.emplace_back(c.block, c.from, c.to, cdfg.blocks[size_t(c.block)].ops[size_t(c.op)].inst);
-    else busy[u].slots.insert({c.owner, c.from});
+    if (iter)
+      busy[u].intervals.emplace_back(c.block, c.from, c.to,
+                                     cdfg.blocks[size_t(c.block)].ops[size_t(c.op)].inst);
+    else
+      busy[u].slots.insert({c.owner, c.from});
     out.unitOf[{c.block, c.op}] = int(u);
   }
   return out;

@@ -34,7 +34,7 @@
 namespace rtlgen {
 
 struct BoundUnit {
-  std::string kind;                     // "fp64_add", "navion_mul", ... with parameters: key of sharing
+  std::string kind;  // "fp64_add", "navion_mul", ... with parameters: key of sharing
   bool iterative = false;
   std::vector<std::pair<int, int>> ops;  // (block, op) in schedule order
 };
@@ -53,6 +53,7 @@ struct UnitBinding {
 std::string unitKind(const CdfgOp& op, const OpSchedule& os, const DelayModel& model);
 
 // share = false: every operation gets a unit of its own.
-UnitBinding bindUnits(const Cdfg& cdfg, const Schedule& schedule, const DelayModel& model, bool share = true);
+UnitBinding bindUnits(const Cdfg& cdfg, const Schedule& schedule, const DelayModel& model,
+                      bool share = true);
 
 }  // namespace rtlgen

@@ -43,13 +43,16 @@ std::map<std::string, size_t> checkBinding(const KernelResult& r, const UnitBind
           EXPECT_NE(slot(bx, ix), slot(by, iy)) << u.kind << ": two operations start in one state";
           continue;
         }
-        EXPECT_FALSE(loopOf.count(bx) || loopOf.count(by)) << u.kind << ": iterative unit shared in a pipelined loop";
+        EXPECT_FALSE(loopOf.count(bx) || loopOf.count(by))
+            << u.kind << ": iterative unit shared in a pipelined loop";
         if (bx != by) continue;
-        // (A quotient and a remainder started together: their operands are checked by the cosim tests.)
+        // (A quotient and a remainder started together: their operands are checked by the cosim
+        // tests.)
         bool apart = ox.endState <= oy.state || oy.endState <= ox.state;
         bool pair = ox.state == oy.state;
-        EXPECT_TRUE(apart || pair) << u.kind << ": busy intervals [" << ox.state << ", " << ox.endState << ") and ["
-                                   << oy.state << ", " << oy.endState << ") overlap";
+        EXPECT_TRUE(apart || pair)
+            << u.kind << ": busy intervals [" << ox.state << ", " << ox.endState << ") and ["
+            << oy.state << ", " << oy.endState << ") overlap";
       }
     }
   }
@@ -66,7 +69,8 @@ size_t unitsOf(const UnitBinding& ub, const std::string& kind) {
 }
 
 TEST(UnitBinding, DependentMultipliesShareOneUnit) {
-  auto c = compileSnippet("double top(double a, double b, double c, double d) { return ((a * b) * c) * d; }\n", "top");
+  auto c = compileSnippet(
+      "double top(double a, double b, double c, double d) { return ((a * b) * c) * d; }\n", "top");
   const KernelResult& r = c->result;
   const UnitBinding& ub = r.verilog.binding;
   auto lower = checkBinding(r, ub);
@@ -77,7 +81,8 @@ TEST(UnitBinding, DependentMultipliesShareOneUnit) {
 }
 
 TEST(UnitBinding, OperationsOfOneStateGetUnitsOfTheirOwn) {
-  auto c = compileSnippet("double top(double a, double b, double c, double d) { return a * b + c * d; }\n", "top");
+  auto c = compileSnippet(
+      "double top(double a, double b, double c, double d) { return a * b + c * d; }\n", "top");
   const KernelResult& r = c->result;
   const UnitBinding& ub = r.verilog.binding;
   auto lower = checkBinding(r, ub);
@@ -88,20 +93,23 @@ TEST(UnitBinding, OperationsOfOneStateGetUnitsOfTheirOwn) {
 
 TEST(UnitBinding, IterativeDividersShareWhenTheirIntervalsDoNotOverlap) {
   // Two dependent divisions: the second starts after the first's result.
-  auto c = compileSnippet("double top(double a, double b, double c) { return (a / b) / c; }\n", "top");
+  auto c =
+      compileSnippet("double top(double a, double b, double c) { return (a / b) / c; }\n", "top");
   const KernelResult& r = c->result;
   const UnitBinding& ub = r.verilog.binding;
   checkBinding(r, ub);
   EXPECT_EQ(unitsOf(ub, "fp64_div"), 1u);
   // Two independent divisions start together: two dividers.
-  auto d = compileSnippet("double top(double a, double b, double c) { return a / b + a / c; }\n", "top");
+  auto d =
+      compileSnippet("double top(double a, double b, double c) { return a / b + a / c; }\n", "top");
   const UnitBinding& ud = d->result.verilog.binding;
   checkBinding(d->result, ud);
   EXPECT_EQ(unitsOf(ud, "fp64_div"), 2u);
 }
 
 TEST(UnitBinding, QuotientAndRemainderOfTheSameOperandsShareADivider) {
-  auto c = compileSnippet("unsigned top(unsigned a, unsigned b) { return (a / b) ^ (a % b); }\n", "top");
+  auto c =
+      compileSnippet("unsigned top(unsigned a, unsigned b) { return (a / b) ^ (a % b); }\n", "top");
   const KernelResult& r = c->result;
   const UnitBinding& ub = r.verilog.binding;
   checkBinding(r, ub);
@@ -112,7 +120,8 @@ TEST(UnitBinding, QuotientAndRemainderOfTheSameOperandsShareADivider) {
 }
 
 TEST(UnitBinding, WithoutSharingEveryOperationHasAUnit) {
-  auto c = compileSnippet("double top(double a, double b, double c, double d) { return ((a * b) * c) * d; }\n", "top");
+  auto c = compileSnippet(
+      "double top(double a, double b, double c, double d) { return ((a * b) * c) * d; }\n", "top");
   const KernelResult& r = c->result;
   // Multiplies: bindUnits reads only the schedule, kinds and widths (the IR is gone).
   UnitBinding ub = bindUnits(r.cdfg, r.schedule, DelayModel{}, /*share=*/false);

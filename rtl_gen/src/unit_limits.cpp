@@ -9,11 +9,16 @@ namespace rtlgen {
 UnitClass unitClassOf(OpKind kind) {
   switch (kind) {
     case OpKind::FAdd:
-    case OpKind::FSub: return UnitClass::Add;
-    case OpKind::FMul: return UnitClass::Mul;
-    case OpKind::FDiv: return UnitClass::Div;
-    case OpKind::FSqrt: return UnitClass::Sqrt;
-    default: return UnitClass::None;
+    case OpKind::FSub:
+      return UnitClass::Add;
+    case OpKind::FMul:
+      return UnitClass::Mul;
+    case OpKind::FDiv:
+      return UnitClass::Div;
+    case OpKind::FSqrt:
+      return UnitClass::Sqrt;
+    default:
+      return UnitClass::None;
   }
 }
 
@@ -21,11 +26,16 @@ bool isIterativeClass(UnitClass c) { return c == UnitClass::Div || c == UnitClas
 
 const char* unitClassName(UnitClass c) {
   switch (c) {
-    case UnitClass::Add: return "add";
-    case UnitClass::Mul: return "mul";
-    case UnitClass::Div: return "div";
-    case UnitClass::Sqrt: return "sqrt";
-    default: return "none";
+    case UnitClass::Add:
+      return "add";
+    case UnitClass::Mul:
+      return "mul";
+    case UnitClass::Div:
+      return "div";
+    case UnitClass::Sqrt:
+      return "sqrt";
+    default:
+      return "none";
   }
 }
 

@@ -31,7 +31,8 @@ int peakStarts(const KernelResult& r, OpKind a, OpKind b) {
     for (size_t i = 0; i < bs.ops.size(); ++i) {
       const OpKind kind = r.cdfg.blocks[k].ops[i].kind;
       if (kind != a && kind != b) continue;
-      const int s = bs.initiationInterval > 0 ? bs.ops[i].state % bs.initiationInterval : bs.ops[i].state;
+      const int s =
+          bs.initiationInterval > 0 ? bs.ops[i].state % bs.initiationInterval : bs.ops[i].state;
       peak = std::max(peak, ++n[{int(k), s}]);
     }
   }
@@ -59,10 +60,13 @@ TEST(UnitLimits, ParsesClassesAndRejectsBadItems) {
   EXPECT_NE(why.find("'add=-1'"), std::string::npos) << why;
   EXPECT_FALSE(parseUnitLimits("add=2x", l, why));
   EXPECT_NE(why.find("'add=2x'"), std::string::npos) << why;
-  for (int c = 0; c < kUnitClasses; ++c) EXPECT_EQ(l.max[c], keep.max[c]) << "a failed parse changed the limits";
+  for (int c = 0; c < kUnitClasses; ++c)
+    EXPECT_EQ(l.max[c], keep.max[c]) << "a failed parse changed the limits";
   ASSERT_TRUE(parseUnitLimits("", l, why));
-  for (int c = 0; c < kUnitClasses; ++c) EXPECT_EQ(l.max[c], keep.max[c]) << "an empty list changed the limits";
-  for (int c = 0; c < kUnitClasses; ++c) EXPECT_EQ(UnitLimits{}.max[c], 0) << "a default limit is not 0 (none)";
+  for (int c = 0; c < kUnitClasses; ++c)
+    EXPECT_EQ(l.max[c], keep.max[c]) << "an empty list changed the limits";
+  for (int c = 0; c < kUnitClasses; ++c)
+    EXPECT_EQ(UnitLimits{}.max[c], 0) << "a default limit is not 0 (none)";
 }
 
 // Scalar operands (a port delivers one array element per state).
@@ -78,7 +82,8 @@ TEST(UnitLimits, SequentialBlockKeepsToTheMultiplierLimit) {
   lim.max[int(UnitClass::Add)] = 1;
   auto capped = compileSnippet(kProducts, "top", 10.0, lim);
   const KernelResult &f = free->result, &c = capped->result;
-  EXPECT_GT(unitsOf(f, "fp64_mul"), 2u) << "the unlimited schedule should start more than two products at once";
+  EXPECT_GT(unitsOf(f, "fp64_mul"), 2u)
+      << "the unlimited schedule should start more than two products at once";
   EXPECT_LE(peakStarts(c, OpKind::FMul, OpKind::FMul), 2);
   EXPECT_LE(peakStarts(c, OpKind::FAdd, OpKind::FSub), 1);
   EXPECT_EQ(unitsOf(c, "fp64_mul"), 2u);
@@ -88,7 +93,8 @@ TEST(UnitLimits, SequentialBlockKeepsToTheMultiplierLimit) {
 }
 
 TEST(UnitLimits, IterativeUnitsAreBusyForTheirLatency) {
-  const char* code = "double top(double a, double b, double c, double d) { return a / b + c / d; }\n";
+  const char* code =
+      "double top(double a, double b, double c, double d) { return a / b + c / d; }\n";
   auto free = compileSnippet(code, "top");
   UnitLimits lim;
   lim.max[int(UnitClass::Div)] = 1;
@@ -121,7 +127,9 @@ TEST(UnitLimits, PipelinedLoopTakesItsIIFromTheLimit) {
   EXPECT_EQ(lf.iiAchieved, 1);
   EXPECT_EQ(lc.resMII, 3) << lc.reason;
   EXPECT_EQ(lc.iiAchieved, 3) << lc.reason;
-  EXPECT_NE(lc.reason.find("unit limit: 3 fp64 mul operations per iteration on 1 units"), std::string::npos) << lc.reason;
+  EXPECT_NE(lc.reason.find("unit limit: 3 fp64 mul operations per iteration on 1 units"),
+            std::string::npos)
+      << lc.reason;
   EXPECT_EQ(unitsOf(capped->result, "fp64_mul"), 1u);
   EXPECT_EQ(unitsOf(free->result, "fp64_mul"), 3u);
   EXPECT_LE(peakStarts(capped->result, OpKind::FMul, OpKind::FMul), 1);

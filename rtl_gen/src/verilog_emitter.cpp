@@ -20,25 +20,45 @@ namespace rtlgen {
 
 const char* fp64Module(OpKind k) {
   switch (k) {
-    case OpKind::FAdd: case OpKind::FSub: return "fp64_add";
-    case OpKind::FMul: return "fp64_mul";
-    case OpKind::FDiv: return "fp64_div";
-    case OpKind::FSqrt: return "fp64_sqrt";
-    case OpKind::FCmp: return "fp64_cmp";
-    case OpKind::FFromInt: return "fp64_from_int";
-    case OpKind::FToInt: return "fp64_to_int";
-    case OpKind::FFromF32: return "fp64_from_f32";
-    case OpKind::FToF32: return "fp64_to_f32";
-    default: return "";
+    case OpKind::FAdd:
+    case OpKind::FSub:
+      return "fp64_add";
+    case OpKind::FMul:
+      return "fp64_mul";
+    case OpKind::FDiv:
+      return "fp64_div";
+    case OpKind::FSqrt:
+      return "fp64_sqrt";
+    case OpKind::FCmp:
+      return "fp64_cmp";
+    case OpKind::FFromInt:
+      return "fp64_from_int";
+    case OpKind::FToInt:
+      return "fp64_to_int";
+    case OpKind::FFromF32:
+      return "fp64_from_f32";
+    case OpKind::FToF32:
+      return "fp64_to_f32";
+    default:
+      return "";
   }
 }
 std::vector<std::string> fp64Needs(OpKind k) {
   switch (k) {
-    case OpKind::FAdd: case OpKind::FSub: case OpKind::FMul: return {"fp64_stage", "fp64_lzc_norm", "fp64_round_pack"};
-    case OpKind::FDiv: case OpKind::FSqrt: case OpKind::FFromInt: return {"fp64_lzc_norm", "fp64_round_pack"};
-    case OpKind::FFromF32: return {"fp64_lzc_norm"};
-    case OpKind::FToF32: return {"fp64_round_pack"};
-    default: return {};
+    case OpKind::FAdd:
+    case OpKind::FSub:
+    case OpKind::FMul:
+      return {"fp64_stage", "fp64_lzc_norm", "fp64_round_pack"};
+    case OpKind::FDiv:
+    case OpKind::FSqrt:
+    case OpKind::FFromInt:
+      return {"fp64_lzc_norm", "fp64_round_pack"};
+    case OpKind::FFromF32:
+      return {"fp64_lzc_norm"};
+    case OpKind::FToF32:
+      return {"fp64_round_pack"};
+    default:
+      return {};
   }
 }
 
@@ -49,14 +69,17 @@ std::string EmitContext::ref(const llvm::Value* v, int block, int state) {
   if (auto* arg = llvm::dyn_cast<llvm::Argument>(v)) return argReg.at(arg);
   if (auto* phi = llvm::dyn_cast<llvm::PHINode>(v)) return valueName.at(phi);
   auto* inst = llvm::dyn_cast<llvm::Instruction>(v);
-  if (!inst) throw CompileError(locationOf(g.function) + ": error: a constant expression rtl_gen cannot build");
+  if (!inst)
+    throw CompileError(locationOf(g.function) +
+                       ": error: a constant expression rtl_gen cannot build");
   auto it = g.opIndex.find(inst);
   const OpSchedule& os = s.blocks[it->second.first].ops[it->second.second];
   if (it->second.first == block && os.endState == state) return valueName.at(inst);
   return valueName.at(inst) + "_q";
 }
 
-std::string EmitContext::bitsOf(const llvm::Value* v, int block, int state, unsigned hi, unsigned lo) {
+std::string EmitContext::bitsOf(const llvm::Value* v, int block, int state, unsigned hi,
+                                unsigned lo) {
   return expr.bits(v, hi, lo, [&](const llvm::Value* x) { return ref(x, block, state); });
 }
 
@@ -69,14 +92,15 @@ namespace {
 
 class Emitter {
  public:
-  Emitter(const Cdfg& g, const Schedule& s, const MemoryMap& m, const DelayModel& model, const FsmPlan& fsm,
-          const RegisterPlan& regs, const EmitOptions& o)
+  Emitter(const Cdfg& g, const Schedule& s, const MemoryMap& m, const DelayModel& model,
+          const FsmPlan& fsm, const RegisterPlan& regs, const EmitOptions& o)
       : c_(g, s, m, model, o, fsm, regs), pl_(c_), units_(c_) {
     c_.pipelines = &pl_;
   }
 
   VerilogModule run() {
-    for (const char* n : {"clk", "rst", "start", "done", "idle", "return_value", "state"}) c_.names.reserve(n);
+    for (const char* n : {"clk", "rst", "start", "done", "idle", "return_value", "state"})
+      c_.names.reserve(n);
     c_.names.reserve(c_.o.moduleName);
     c_.names.reserve(c_.o.moduleName + "_q");
     c_.binding = bindUnits(c_.g, c_.s, c_.model, c_.o.shareUnits);
@@ -108,7 +132,8 @@ class Emitter {
  private:
   // ---- values -------------------------------------------------------------
   // Signals derived from a value's name (register, divider outputs, unit status).
-  static constexpr const char* kSuffixes[] = {"", "_q", "_rem", "_quo", "_valid", "_eq", "_lt", "_gt", "_un"};
+  static constexpr const char* kSuffixes[] = {"",    "_q",  "_rem", "_quo", "_valid",
+                                              "_eq", "_lt", "_gt",  "_un"};
 
   std::string baseName(const llvm::Value* v, const std::string& fallback) {
     std::string n = v->hasName() ? v->getName().str() : fallback;
@@ -128,7 +153,8 @@ class Emitter {
     llvm::Function* fn = c_.g.function;
     for (const MemoryBank& bank : c_.m.banks) {
       c_.names.reserve(bank.name);
-      for (const char* sfx : {"_addr", "_ce", "_we", "_wdata", "_rdata", "_mem", "_waddr"}) c_.names.reserve(bank.name + sfx);
+      for (const char* sfx : {"_addr", "_ce", "_we", "_wdata", "_rdata", "_mem", "_waddr"})
+        c_.names.reserve(bank.name + sfx);
     }
     std::set<int> memArgs;
     for (const MemoryBank& bank : c_.m.banks)
@@ -140,9 +166,11 @@ class Emitter {
         }
         continue;
       }
-      if (!arg.getType()->isIntegerTy() && !arg.getType()->isDoubleTy() && !arg.getType()->isFloatTy()) {
-        throw CompileError(locationOf(fn) + ": error: parameter " + std::to_string(arg.getArgNo() + 1) + " of " +
-                           sourceName(fn) + " has a type rtl_gen cannot pass (floating point or aggregate)");
+      if (!arg.getType()->isIntegerTy() && !arg.getType()->isDoubleTy() &&
+          !arg.getType()->isFloatTy()) {
+        throw CompileError(locationOf(fn) + ": error: parameter " +
+                           std::to_string(arg.getArgNo() + 1) + " of " + sourceName(fn) +
+                           " has a type rtl_gen cannot pass (floating point or aggregate)");
       }
       std::string src = sourceName(&arg);
       std::string n = baseName(&arg, src.empty() ? "arg" + std::to_string(arg.getArgNo()) : src);
@@ -155,33 +183,46 @@ class Emitter {
     }
     int counter = 0;
     for (const CdfgBlock& b : c_.g.blocks) {
-      for (llvm::Instruction* phi : b.phis) c_.valueName[phi] = baseName(phi, "phi" + std::to_string(counter++));
+      for (llvm::Instruction* phi : b.phis)
+        c_.valueName[phi] = baseName(phi, "phi" + std::to_string(counter++));
       for (const CdfgOp& op : b.ops)
-        if (op.width && op.kind != OpKind::Store) c_.valueName[op.inst] = baseName(op.inst, "t" + std::to_string(counter++));
+        if (op.width && op.kind != OpKind::Store)
+          c_.valueName[op.inst] = baseName(op.inst, "t" + std::to_string(counter++));
     }
   }
 
   // ---- the module ---------------------------------------------------------
   void emitHeader(std::ostream& os, VerilogModule& out) {
-    os << "// " << c_.o.moduleName << ": generated by rtl_gen from " << c_.o.sourceDescription << "\n"
-       << "// Target clock " << c_.model.clockNs << " ns; " << c_.fsm.numStates << " states; " << c_.registerBits
-       << " register bits; " << c_.m.totalBits() << " on-chip memory bits.\n"
-       << "// Handshake: pulse start while idle; done is high for one cycle when the result is ready.\n"
-       << "// Memory ports: address and enables are driven in a cycle, read data is expected one cycle later.\n"
+    os << "// " << c_.o.moduleName << ": generated by rtl_gen from " << c_.o.sourceDescription
+       << "\n"
+       << "// Target clock " << c_.model.clockNs << " ns; " << c_.fsm.numStates << " states; "
+       << c_.registerBits << " register bits; " << c_.m.totalBits() << " on-chip memory bits.\n"
+       << "// Handshake: pulse start while idle; done is high for one cycle when the result is "
+          "ready.\n"
+       << "// Memory ports: address and enables are driven in a cycle, read data is expected one "
+          "cycle later.\n"
        << "`default_nettype none\n"
        << "module " << c_.o.moduleName << " (\n"
-       << "  input  wire clk,\n  input  wire rst,\n  input  wire start,\n  output wire done,\n  output wire idle";
-    for (const ScalarPort& p : scalars_) os << ",\n  input  wire " << verilogRange(p.width) << p.name;
+       << "  input  wire clk,\n  input  wire rst,\n  input  wire start,\n  output wire done,\n  "
+          "output wire idle";
+    for (const ScalarPort& p : scalars_)
+      os << ",\n  input  wire " << verilogRange(p.width) << p.name;
     if (returnWidth_) os << ",\n  output wire " << verilogRange(returnWidth_) << "return_value";
     for (const MemoryBank& bank : c_.m.banks) {
       if (bank.kind != MemoryKind::Port) continue;
-      os << ",\n  output reg  " << verilogRange(bank.addrWidth) << bank.name << "_addr,\n  output reg  " << bank.name << "_ce";
-      if (bank.written && bank.dualPort) os << ",\n  output reg  " << verilogRange(bank.addrWidth) << bank.name << "_waddr";
-      if (bank.written) os << ",\n  output reg  " << bank.name << "_we,\n  output reg  " << verilogRange(bank.width) << bank.name << "_wdata";
-      if (bank.written && bank.byteLanes) os << ",\n  output reg  " << verilogRange(unsigned(bank.storeBytes)) << bank.name << "_be";
+      os << ",\n  output reg  " << verilogRange(bank.addrWidth) << bank.name
+         << "_addr,\n  output reg  " << bank.name << "_ce";
+      if (bank.written && bank.dualPort)
+        os << ",\n  output reg  " << verilogRange(bank.addrWidth) << bank.name << "_waddr";
+      if (bank.written)
+        os << ",\n  output reg  " << bank.name << "_we,\n  output reg  " << verilogRange(bank.width)
+           << bank.name << "_wdata";
+      if (bank.written && bank.byteLanes)
+        os << ",\n  output reg  " << verilogRange(unsigned(bank.storeBytes)) << bank.name << "_be";
       // A kernel may read only some bits of a port's words (a 20-bit field of a 32-bit word).
       if (bank.read)
-        os << ",\n  /* verilator lint_off UNUSEDSIGNAL */\n  input  wire " << verilogRange(bank.width) << bank.name
+        os << ",\n  /* verilator lint_off UNUSEDSIGNAL */\n  input  wire "
+           << verilogRange(bank.width) << bank.name
            << "_rdata\n  /* verilator lint_on UNUSEDSIGNAL */";
       out.interface.memoryPorts.push_back(bank);
     }
@@ -197,17 +238,21 @@ class Emitter {
   void emitBody(std::ostream& os, VerilogModule& out) {
     (void)out;
     llvm::Type* rt = c_.g.function->getReturnType();
-    if (rt->isIntegerTy()) returnWidth_ = rt->getIntegerBitWidth();
-    else if (rt->isDoubleTy() || rt->isFloatTy()) returnWidth_ = unsigned(rt->getPrimitiveSizeInBits());
+    if (rt->isIntegerTy())
+      returnWidth_ = rt->getIntegerBitWidth();
+    else if (rt->isDoubleTy() || rt->isFloatTy())
+      returnWidth_ = unsigned(rt->getPrimitiveSizeInBits());
     else if (!rt->isVoidTy()) {
-      throw CompileError(locationOf(c_.g.function) + ": error: the top function returns a type rtl_gen cannot pass "
+      throw CompileError(locationOf(c_.g.function) +
+                         ": error: the top function returns a type rtl_gen cannot pass "
                          "(floating point or aggregate); return through a pointer parameter");
     }
     std::ostringstream decl, logic;
     // State register.
     decl << "  // ---- control\n";
     for (int i = 0; i < c_.fsm.numStates; ++i) {
-      decl << "  localparam [" << c_.fsm.stateWidth - 1 << ":0] " << c_.fsm.stateNames[i] << " = " << c_.fsm.stateWidth << "'d" << i << ";\n";
+      decl << "  localparam [" << c_.fsm.stateWidth - 1 << ":0] " << c_.fsm.stateNames[i] << " = "
+           << c_.fsm.stateWidth << "'d" << i << ";\n";
     }
     decl << "  reg [" << c_.fsm.stateWidth - 1 << ":0] state;\n";
     c_.registerBits += c_.fsm.stateWidth;
@@ -230,15 +275,18 @@ class Emitter {
     for (const MemoryBank& bank : c_.m.banks) {
       if (bank.kind == MemoryKind::Port) continue;
       std::string n = bank.name;
-      decl << "  // " << (bank.kind == MemoryKind::Rom ? "ROM" : "RAM") << " '" << bank.sourceName << "': " << bank.depth
-           << " x " << bank.width << " bits\n";
+      decl << "  // " << (bank.kind == MemoryKind::Rom ? "ROM" : "RAM") << " '" << bank.sourceName
+           << "': " << bank.depth << " x " << bank.width << " bits\n";
       decl << "  reg " << verilogRange(bank.width) << n << "_mem [0:" << bank.depth - 1 << "];\n";
       if (bank.depth > 1) decl << "  reg " << verilogRange(bank.addrWidth) << n << "_addr;\n";
       const bool dual = c_.fsm.isDualPort(bank.id);
-      if (dual && bank.depth > 1) decl << "  reg " << verilogRange(bank.addrWidth) << n << "_waddr;\n";
+      if (dual && bank.depth > 1)
+        decl << "  reg " << verilogRange(bank.addrWidth) << n << "_waddr;\n";
       decl << "  reg " << n << "_ce;\n";
-      if (bank.written) decl << "  reg " << n << "_we;\n  reg " << verilogRange(bank.width) << n << "_wdata;\n";
-      if (bank.written && bank.byteLanes) decl << "  reg " << verilogRange(unsigned(bank.storeBytes)) << n << "_be;\n";
+      if (bank.written)
+        decl << "  reg " << n << "_we;\n  reg " << verilogRange(bank.width) << n << "_wdata;\n";
+      if (bank.written && bank.byteLanes)
+        decl << "  reg " << verilogRange(unsigned(bank.storeBytes)) << n << "_be;\n";
       if (bank.read) {
         // Byte-lane banks may never read some lanes back, other banks some bits.
         decl << "  /* verilator lint_off UNUSEDSIGNAL */\n";
@@ -249,31 +297,34 @@ class Emitter {
       std::string at = bank.depth > 1 ? n + "_addr" : "0";
       if (bank.written && bank.byteLanes) {
         // Byte-enabled writes, one lane per generate iteration.
-        mems << "  generate\n    genvar " << n << "_lane;\n    for (" << n << "_lane = 0; " << n << "_lane < "
-             << bank.storeBytes << "; " << n << "_lane = " << n << "_lane + 1) begin : g_" << n << "_lanes\n"
-             << "      always @(posedge clk) begin\n        if (" << n << "_ce && " << n << "_we && " << n << "_be[" << n
-             << "_lane]) " << n << "_mem[" << at << "][" << n << "_lane * 8 +: 8] <= " << n << "_wdata[" << n
+        mems << "  generate\n    genvar " << n << "_lane;\n    for (" << n << "_lane = 0; " << n
+             << "_lane < " << bank.storeBytes << "; " << n << "_lane = " << n
+             << "_lane + 1) begin : g_" << n << "_lanes\n"
+             << "      always @(posedge clk) begin\n        if (" << n << "_ce && " << n
+             << "_we && " << n << "_be[" << n << "_lane]) " << n << "_mem[" << at << "][" << n
+             << "_lane * 8 +: 8] <= " << n << "_wdata[" << n
              << "_lane * 8 +: 8];\n      end\n    end\n  endgenerate\n";
         if (bank.read) {
-          mems << "  always @(posedge clk) begin\n    if (" << n << "_ce && !" << n << "_we) " << n << "_rdata <= " << n
-               << "_mem[" << at << "];\n  end\n";
+          mems << "  always @(posedge clk) begin\n    if (" << n << "_ce && !" << n << "_we) " << n
+               << "_rdata <= " << n << "_mem[" << at << "];\n  end\n";
         }
       } else if (dual) {
         // One read port and one write port (a loop pipelined across iterations).
         std::string wat = bank.depth > 1 ? n + "_waddr" : "0";
-        mems << "  always @(posedge clk) begin\n    if (" << n << "_we) " << n << "_mem[" << wat << "] <= " << n
-             << "_wdata;\n    if (" << n << "_ce) " << n << "_rdata <= " << n << "_mem[" << at << "];\n  end\n";
+        mems << "  always @(posedge clk) begin\n    if (" << n << "_we) " << n << "_mem[" << wat
+             << "] <= " << n << "_wdata;\n    if (" << n << "_ce) " << n << "_rdata <= " << n
+             << "_mem[" << at << "];\n  end\n";
       } else {
-      mems << "  always @(posedge clk) begin\n    if (" << n << "_ce) begin\n";
-      if (bank.written && bank.read) {
-        mems << "      if (" << n << "_we) " << n << "_mem[" << at << "] <= " << n << "_wdata;\n      else " << n
-             << "_rdata <= " << n << "_mem[" << at << "];\n";
-      } else if (bank.written) {
-        mems << "      if (" << n << "_we) " << n << "_mem[" << at << "] <= " << n << "_wdata;\n";
-      } else {
-        mems << "      " << n << "_rdata <= " << n << "_mem[" << at << "];\n";
-      }
-      mems << "    end\n  end\n";
+        mems << "  always @(posedge clk) begin\n    if (" << n << "_ce) begin\n";
+        if (bank.written && bank.read) {
+          mems << "      if (" << n << "_we) " << n << "_mem[" << at << "] <= " << n
+               << "_wdata;\n      else " << n << "_rdata <= " << n << "_mem[" << at << "];\n";
+        } else if (bank.written) {
+          mems << "      if (" << n << "_we) " << n << "_mem[" << at << "] <= " << n << "_wdata;\n";
+        } else {
+          mems << "      " << n << "_rdata <= " << n << "_mem[" << at << "];\n";
+        }
+        mems << "    end\n  end\n";
       }
       if (!bank.init.empty()) {
         mems << "  initial begin\n";
@@ -291,7 +342,12 @@ class Emitter {
         c_.registerBits += key.first;
       }
     std::map<int, std::vector<std::string>> regWrites;  // global state index -> statements
-    struct MemAccess { int state; std::string addr, wdata, be; bool write; std::string cond; };
+    struct MemAccess {
+      int state;
+      std::string addr, wdata, be;
+      bool write;
+      std::string cond;
+    };
     std::map<unsigned, std::vector<MemAccess>> bankAccesses;
     for (size_t b = 0; b < c_.g.blocks.size(); ++b) {
       const CdfgBlock& block = c_.g.blocks[b];
@@ -300,22 +356,25 @@ class Emitter {
       if (piped && int(b) != pl->header) {
         pl_.emitPipelineMerge(wires, int(b));
       } else {
-      for (llvm::Instruction* phi : block.phis) {
-        if (c_.regs.sharedPhi.count(phi)) {
-          aliases << "  wire " << verilogRange(valueWidth(phi)) << c_.valueName.at(phi) << " = " << c_.phiReg(phi) << ";\n";
-          continue;
+        for (llvm::Instruction* phi : block.phis) {
+          if (c_.regs.sharedPhi.count(phi)) {
+            aliases << "  wire " << verilogRange(valueWidth(phi)) << c_.valueName.at(phi) << " = "
+                    << c_.phiReg(phi) << ";\n";
+            continue;
+          }
+          regs << "  reg " << verilogRange(valueWidth(phi)) << c_.valueName.at(phi) << ";\n";
+          c_.registerBits += valueWidth(phi);
         }
-        regs << "  reg " << verilogRange(valueWidth(phi)) << c_.valueName.at(phi) << ";\n";
-        c_.registerBits += valueWidth(phi);
-      }
       }
       for (size_t i = 0; i < block.ops.size(); ++i) {
         const CdfgOp& op = block.ops[i];
         const OpSchedule& os2 = c_.s.blocks[b].ops[i];
         int st = os2.state, gs = c_.fsm.firstState[b] + os2.endState;
-        const int accessState = piped ? c_.fsm.firstState[b] + st % pl->iiAchieved : c_.fsm.firstState[b] + st;
+        const int accessState =
+            piped ? c_.fsm.firstState[b] + st % pl->iiAchieved : c_.fsm.firstState[b] + st;
         llvm::Instruction* inst = op.inst;
-        if (op.kind == OpKind::Br || op.kind == OpKind::Switch || op.kind == OpKind::Ret || op.kind == OpKind::Unreachable)
+        if (op.kind == OpKind::Br || op.kind == OpKind::Switch || op.kind == OpKind::Ret ||
+            op.kind == OpKind::Unreachable)
           continue;
         if (op.kind == OpKind::Load || op.kind == OpKind::Store) {
           const MemoryBank& bank = c_.m.banks[unsigned(op.bank)];
@@ -325,7 +384,8 @@ class Emitter {
           unsigned lane = memoryLaneOf(call);
           if (bank.kind == MemoryKind::Port || bank.depth > 1) {
             llvm::Value* idx = memoryIndexOf(call);
-            acc.addr = bank.addrWidth >= 32 ? c_.ref(idx, int(b), st) : c_.bitsOf(idx, int(b), st, bank.addrWidth - 1, 0);
+            acc.addr = bank.addrWidth >= 32 ? c_.ref(idx, int(b), st)
+                                            : c_.bitsOf(idx, int(b), st, bank.addrWidth - 1, 0);
           }
           if (acc.write) {
             acc.wdata = c_.ref(memoryStoredValue(call), int(b), st);
@@ -346,9 +406,11 @@ class Emitter {
             std::string src = bank.name + "_rdata";
             if (bank.byteLanes && (lane != 0 || op.width != bank.width)) {
               unsigned lo = lane * 8, hi = lo + op.width - 1;
-              src += hi == lo ? "[" + std::to_string(lo) + "]" : "[" + std::to_string(hi) + ":" + std::to_string(lo) + "]";
+              src += hi == lo ? "[" + std::to_string(lo) + "]"
+                              : "[" + std::to_string(hi) + ":" + std::to_string(lo) + "]";
             }
-            wires << "  wire " << verilogRange(op.width) << c_.valueName.at(inst) << " = " << src << ";\n";
+            wires << "  wire " << verilogRange(op.width) << c_.valueName.at(inst) << " = " << src
+                  << ";\n";
           }
         } else if (units_.sharedUnit(int(b), int(i))) {
           units_.emitSharedUse(int(b), int(i), wires, units);
@@ -356,29 +418,36 @@ class Emitter {
         } else if (op.kind == OpKind::Mul && op.width >= c_.model.mulPipelineWidth) {
           unsigned stages = unsigned(os2.endState - os2.state);
           wires << "  wire " << verilogRange(op.width) << c_.valueName.at(inst) << ";\n";
-          units << "  navion_mul #(.W(" << op.width << "), .STAGES(" << stages << ")) u_" << c_.valueName.at(inst)
-                << " (.clk(clk), .a(" << c_.ref(inst->getOperand(0), int(b), st) << "), .b("
-                << c_.ref(inst->getOperand(1), int(b), st) << "), .p(" << c_.valueName.at(inst) << "));\n";
+          units << "  navion_mul #(.W(" << op.width << "), .STAGES(" << stages << ")) u_"
+                << c_.valueName.at(inst) << " (.clk(clk), .a("
+                << c_.ref(inst->getOperand(0), int(b), st) << "), .b("
+                << c_.ref(inst->getOperand(1), int(b), st) << "), .p(" << c_.valueName.at(inst)
+                << "));\n";
           c_.libs.insert("navion_mul");
           c_.registerBits += uint64_t(stages) * op.width;
           ++c_.multipliers;
-        } else if ((op.kind == OpKind::UDiv || op.kind == OpKind::SDiv || op.kind == OpKind::URem || op.kind == OpKind::SRem) &&
+        } else if ((op.kind == OpKind::UDiv || op.kind == OpKind::SDiv || op.kind == OpKind::URem ||
+                    op.kind == OpKind::SRem) &&
                    op.width > 1) {
           std::string v = c_.valueName.at(inst);
           bool quotient = op.kind == OpKind::UDiv || op.kind == OpKind::SDiv;
-          wires << "  wire " << verilogRange(op.width) << v << ";\n  wire " << verilogRange(op.width) << v << (quotient ? "_rem" : "_quo")
-                << ";\n";
-          units << "  navion_div #(.W(" << op.width << "), .SIGNED(" << (op.isSigned ? 1 : 0) << ")) u_" << v
-                << " (.clk(clk), .start(" << c_.inState(int(b), st) << "), .a(" << c_.ref(inst->getOperand(0), int(b), st)
-                << "), .b(" << c_.ref(inst->getOperand(1), int(b), st) << "), .q(" << v << (quotient ? "" : "_quo")
-                << "), .r(" << v << (quotient ? "_rem" : "") << "));\n";
+          wires << "  wire " << verilogRange(op.width) << v << ";\n  wire "
+                << verilogRange(op.width) << v << (quotient ? "_rem" : "_quo") << ";\n";
+          units << "  navion_div #(.W(" << op.width << "), .SIGNED(" << (op.isSigned ? 1 : 0)
+                << ")) u_" << v << " (.clk(clk), .start(" << c_.inState(int(b), st) << "), .a("
+                << c_.ref(inst->getOperand(0), int(b), st) << "), .b("
+                << c_.ref(inst->getOperand(1), int(b), st) << "), .q(" << v
+                << (quotient ? "" : "_quo") << "), .r(" << v << (quotient ? "_rem" : "") << "));\n";
           c_.libs.insert("navion_div");
           c_.registerBits += 3ull * op.width + 8;
           ++c_.dividers;
         } else if (isFp64Kind(op.kind)) {
           units_.emitFp64Unit(op, int(b), st, os2, wires, units);
         } else {
-          wires << "  wire " << verilogRange(op.width) << c_.valueName.at(inst) << " = " << c_.expr.expression(op, [&](const llvm::Value* v) { return c_.ref(v, int(b), st); }) << ";";
+          wires << "  wire " << verilogRange(op.width) << c_.valueName.at(inst) << " = "
+                << c_.expr.expression(op,
+                                      [&](const llvm::Value* v) { return c_.ref(v, int(b), st); })
+                << ";";
           if (inst->getDebugLoc()) {
             std::string loc = locationOf(inst);
             wires << "  // " << loc.substr(loc.find_last_of('/') + 1);
@@ -389,7 +458,8 @@ class Emitter {
           auto sh = c_.regs.sharedValue.find(inst);
           if (sh != c_.regs.sharedValue.end()) {
             const std::string& r = c_.sharedRegName.at(sh->second);
-            aliases << "  wire " << verilogRange(op.width) << c_.valueName.at(inst) << "_q = " << r << ";\n";
+            aliases << "  wire " << verilogRange(op.width) << c_.valueName.at(inst) << "_q = " << r
+                    << ";\n";
             regWrites[gs].push_back(r + " <= " + c_.valueName.at(inst) + ";");
           } else {
             regs << "  reg " << verilogRange(op.width) << c_.valueName.at(inst) << "_q;\n";
@@ -407,14 +477,21 @@ class Emitter {
       std::string n = bank.name;
       bool hasAddr = bank.kind == MemoryKind::Port || bank.depth > 1;
       muxes << "  always @(*) begin\n";
-      if (hasAddr) muxes << "    " << n << "_addr = " << verilogLiteral(llvm::APInt(bank.addrWidth, 0)) << ";\n";
+      if (hasAddr)
+        muxes << "    " << n << "_addr = " << verilogLiteral(llvm::APInt(bank.addrWidth, 0))
+              << ";\n";
       muxes << "    " << n << "_ce = 1'b0;\n";
       if (bank.written) {
-        muxes << "    " << n << "_we = 1'b0;\n    " << n << "_wdata = " << verilogLiteral(llvm::APInt(bank.width, 0)) << ";\n";
-        if (bank.byteLanes) muxes << "    " << n << "_be = " << verilogLiteral(llvm::APInt(unsigned(bank.storeBytes), 0)) << ";\n";
+        muxes << "    " << n << "_we = 1'b0;\n    " << n
+              << "_wdata = " << verilogLiteral(llvm::APInt(bank.width, 0)) << ";\n";
+        if (bank.byteLanes)
+          muxes << "    " << n
+                << "_be = " << verilogLiteral(llvm::APInt(unsigned(bank.storeBytes), 0)) << ";\n";
       }
       const bool dual = c_.fsm.isDualPort(bank.id) || (bank.dualPort && bank.written);
-      if (dual && hasAddr) muxes << "    " << n << "_waddr = " << verilogLiteral(llvm::APInt(bank.addrWidth, 0)) << ";\n";
+      if (dual && hasAddr)
+        muxes << "    " << n << "_waddr = " << verilogLiteral(llvm::APInt(bank.addrWidth, 0))
+              << ";\n";
       muxes << "    case (state)\n";
       if (it != bankAccesses.end()) {
         // Accesses grouped by state; in a pipelined loop several (of blocks
@@ -439,7 +516,8 @@ class Emitter {
                 if (hasAddr) muxes << " " << n << "_addr = " << a.addr << ";";
                 muxes << " " << n << "_ce = 1'b1;";
               }
-              if (a.write) muxes << " " << n << "_we = 1'b1; " << n << "_wdata = " << a.wdata << ";";
+              if (a.write)
+                muxes << " " << n << "_we = 1'b1; " << n << "_wdata = " << a.wdata << ";";
               if (a.write && bank.byteLanes) muxes << " " << n << "_be = " << a.be << ";";
               if (!a.cond.empty()) muxes << " end";
               first = false;
@@ -453,22 +531,28 @@ class Emitter {
 
     // FSM with phi copies on the edges.
     std::ostringstream fsm;
-    fsm << "  always @(posedge clk) begin\n    if (rst) begin\n      state <= S_IDLE;\n    end else begin\n"
+    fsm << "  always @(posedge clk) begin\n    if (rst) begin\n      state <= S_IDLE;\n    end "
+           "else begin\n"
         << "      case (state)\n        S_IDLE: if (start) begin\n";
-    for (const ScalarPort& p : scalars_) fsm << "          " << p.name << "_q <= " << p.name << ";\n";
+    for (const ScalarPort& p : scalars_)
+      fsm << "          " << p.name << "_q <= " << p.name << ";\n";
     fsm << "          state <= " << c_.stateOf(0, 0) << ";\n        end\n";
     for (size_t b = 0; b < c_.g.blocks.size(); ++b) {
       if (c_.fsm.blockLoop[b] >= 0) {
-        if (int(b) == c_.fsm.pipes[size_t(c_.fsm.blockLoop[b])]->header) pl_.emitPipelineStates(fsm, c_.fsm.blockLoop[b]);
+        if (int(b) == c_.fsm.pipes[size_t(c_.fsm.blockLoop[b])]->header)
+          pl_.emitPipelineStates(fsm, c_.fsm.blockLoop[b]);
         continue;
       }
       int last = c_.lastState(int(b));
-      for (int k = 0; k < last; ++k) fsm << "        " << c_.stateOf(int(b), k) << ": state <= " << c_.stateOf(int(b), k + 1) << ";\n";
+      for (int k = 0; k < last; ++k)
+        fsm << "        " << c_.stateOf(int(b), k) << ": state <= " << c_.stateOf(int(b), k + 1)
+            << ";\n";
       fsm << "        " << c_.stateOf(int(b), last) << ": begin\n";
       emitTerminator(fsm, int(b), "          ");
       fsm << "        end\n";
     }
-    fsm << "        S_DONE: state <= S_IDLE;\n        default: state <= S_IDLE;\n      endcase\n    end\n  end\n";
+    fsm << "        S_DONE: state <= S_IDLE;\n        default: state <= S_IDLE;\n      endcase\n   "
+           " end\n  end\n";
 
     std::ostringstream rw;
     if (!regWrites.empty()) {
@@ -487,11 +571,13 @@ class Emitter {
     std::ostringstream fns;
     c_.expr.emitHelpers(fns);
     if (!fns.str().empty()) {
-      os << "  /* verilator lint_off UNUSEDSIGNAL */\n" << fns.str() << "  /* verilator lint_on UNUSEDSIGNAL */\n";
+      os << "  /* verilator lint_off UNUSEDSIGNAL */\n"
+         << fns.str() << "  /* verilator lint_on UNUSEDSIGNAL */\n";
     }
     os << "  // ---- datapath (wires whose upper bits are unused are trimmed by synthesis)\n"
        << "  /* verilator lint_off UNUSEDSIGNAL */\n"
-       << regs.str() << aliases.str() << pipeDecl.str() << wires.str() << pipeLogic.str() << "  /* verilator lint_on UNUSEDSIGNAL */\n";
+       << regs.str() << aliases.str() << pipeDecl.str() << wires.str() << pipeLogic.str()
+       << "  /* verilator lint_on UNUSEDSIGNAL */\n";
     os << units.str() << mems.str() << muxes.str() << logic.str() << rw.str() << fsm.str();
   }
 
@@ -503,7 +589,8 @@ class Emitter {
       llvm::Value* in = p->getIncomingValueForBlock(c_.g.blocks[from].bb);
       os << indent << c_.phiReg(phi) << " <= " << c_.ref(in, from, last) << ";\n";
     }
-    if (c_.fsm.blockLoop[size_t(to)] >= 0 && c_.fsm.blockLoop[size_t(from)] != c_.fsm.blockLoop[size_t(to)])
+    if (c_.fsm.blockLoop[size_t(to)] >= 0 &&
+        c_.fsm.blockLoop[size_t(from)] != c_.fsm.blockLoop[size_t(to)])
       os << indent << pl_.runSignal(c_.fsm.blockLoop[size_t(to)]) << " <= 1'b1;\n";
     os << indent << "state <= " << c_.stateOf(to, 0) << ";\n";
   }
@@ -553,8 +640,8 @@ class Emitter {
   // The names of the registers several values share (register_sharing.h).
   void nameSharedRegisters() {
     for (const SharedRegister& r : c_.regs.shared)
-      (r.phi ? c_.sharedPhiName : c_.sharedRegName)[{r.width, r.index}] =
-          c_.names.unique((r.phi ? "rp_w" : "rq_w") + std::to_string(r.width) + "_" + std::to_string(r.ordinal));
+      (r.phi ? c_.sharedPhiName : c_.sharedRegName)[{r.width, r.index}] = c_.names.unique(
+          (r.phi ? "rp_w" : "rq_w") + std::to_string(r.width) + "_" + std::to_string(r.ordinal));
   }
 
   EmitContext c_;
@@ -567,8 +654,8 @@ class Emitter {
 }  // namespace
 
 VerilogModule emitVerilog(const Cdfg& cdfg, const Schedule& schedule, const MemoryMap& memories,
-                          const DelayModel& model, const FsmPlan& fsm, const RegisterPlan& registers,
-                          const EmitOptions& options) {
+                          const DelayModel& model, const FsmPlan& fsm,
+                          const RegisterPlan& registers, const EmitOptions& options) {
   return Emitter(cdfg, schedule, memories, model, fsm, registers, options).run();
 }
 

@@ -39,9 +39,9 @@ struct ScalarPort {
 struct ModuleInterface {
   std::string moduleName;
   std::vector<ScalarPort> scalars;
-  unsigned returnWidth = 0;            // 0: void
-  std::vector<MemoryBank> memoryPorts; // banks of kind Port, with their Verilog names
-  int states = 0;                      // FSM states (S_IDLE = 0 .. S_DONE = states - 1)
+  unsigned returnWidth = 0;             // 0: void
+  std::vector<MemoryBank> memoryPorts;  // banks of kind Port, with their Verilog names
+  int states = 0;                       // FSM states (S_IDLE = 0 .. S_DONE = states - 1)
 };
 
 struct ModuleStats {
@@ -50,7 +50,7 @@ struct ModuleStats {
   uint64_t memoryBits = 0;
   int multipliers = 0;
   int dividers = 0;
-  int fp64Units = 0;   // binary64 operator instances (rtl_gen/lib/fp64)
+  int fp64Units = 0;       // binary64 operator instances (rtl_gen/lib/fp64)
   int fp64Operations = 0;  // binary64 operations bound to them (unit_binding.h)
   double criticalPathNs = 0;
 };
@@ -67,14 +67,15 @@ struct EmitOptions {
   std::string moduleName;
   std::string sourceDescription;  // for the header comment
   bool shareUnits = true;         // false: one library unit per operation
-  bool shareRegisters = true;     // false: every value its own register (no chains shared across loops, no FSM pools)
+  bool shareRegisters =
+      true;  // false: every value its own register (no chains shared across loops, no FSM pools)
 };
 
 // Prints the module from the FSM structure and the register plan (made
 // with options.shareRegisters: planRegisters(cdfg, schedule, fsm, share)).
 VerilogModule emitVerilog(const Cdfg& cdfg, const Schedule& schedule, const MemoryMap& memories,
-                          const DelayModel& model, const FsmPlan& fsm, const RegisterPlan& registers,
-                          const EmitOptions& options);
+                          const DelayModel& model, const FsmPlan& fsm,
+                          const RegisterPlan& registers, const EmitOptions& options);
 
 // The same, building the FSM structure and the register plan first.
 VerilogModule emitVerilog(const Cdfg& cdfg, const Schedule& schedule, const MemoryMap& memories,

@@ -10,7 +10,9 @@ namespace {
 
 using testing::compileSnippet;
 
-bool has(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
+bool has(const std::string& text, const std::string& what) {
+  return text.find(what) != std::string::npos;
+}
 
 TEST(VerilogEmitter, Literals) {
   EXPECT_EQ(verilogLiteral(llvm::APInt(1, 1)), "1'b1");
@@ -19,9 +21,10 @@ TEST(VerilogEmitter, Literals) {
 }
 
 TEST(VerilogEmitter, PortsFollowTheSignature) {
-  auto c = compileSnippet("unsigned short top(const unsigned char* in, int* out, unsigned _BitInt(13) k, bool f) {\n"
-                          "  out[k] = in[k] + f; return (unsigned short)(in[0] * 3); }\n",
-                          "top");
+  auto c = compileSnippet(
+      "unsigned short top(const unsigned char* in, int* out, unsigned _BitInt(13) k, bool f) {\n"
+      "  out[k] = in[k] + f; return (unsigned short)(in[0] * 3); }\n",
+      "top");
   const std::string& v = c->result.verilog.text;
   EXPECT_TRUE(has(v, "module m ("));
   EXPECT_TRUE(has(v, "input  wire start"));

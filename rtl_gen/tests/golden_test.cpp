@@ -37,7 +37,8 @@ TEST_P(Golden, VerilogMatches) {
   llvm::LLVMContext ctx;
   KernelResult r = compileKernel(fe, ko, ctx);
   const std::string path = std::string(RTL_GEN_GOLDEN_DIR) + "/" + k + ".v";
-  if (const char* update = std::getenv("RTL_GEN_UPDATE_GOLDEN"); update && std::string(update) == "1") {
+  if (const char* update = std::getenv("RTL_GEN_UPDATE_GOLDEN");
+      update && std::string(update) == "1") {
     std::ofstream(path) << r.verilog.text;
     std::printf("updated %s\n", path.c_str());
     return;
@@ -50,12 +51,14 @@ TEST_P(Golden, VerilogMatches) {
     std::string la, lb;
     int line = 1;
     while (std::getline(a, la) && std::getline(b, lb) && la == lb) ++line;
-    FAIL() << k << ".v differs from " << path << " at line " << line << ":\n  golden:    " << la << "\n  generated: " << lb;
+    FAIL() << k << ".v differs from " << path << " at line " << line << ":\n  golden:    " << la
+           << "\n  generated: " << lb;
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(Kernels, Golden,
-                         ::testing::Values("arith_mix", "switch_case", "struct_array", "global_rom", "div_rem"));
+                         ::testing::Values("arith_mix", "switch_case", "struct_array", "global_rom",
+                                           "div_rem"));
 
 }  // namespace
 }  // namespace rtlgen

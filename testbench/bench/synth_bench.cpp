@@ -37,7 +37,8 @@ void BM_RenderStereo(benchmark::State& state) {
     ++k;
   }
   state.SetLabel(kPresets[state.range(0)]);
-  state.counters["stereo_fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["stereo_fps"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void BM_RenderStereoAndEncodePng(benchmark::State& state) {
@@ -52,13 +53,18 @@ void BM_RenderStereoAndEncodePng(benchmark::State& state) {
     benchmark::DoNotOptimize(buf.data());
     ++k;
   }
-  state.SetLabel(std::string(kPresets[state.range(0)]) + ", png level " + std::to_string(state.range(1)));
-  state.counters["stereo_fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.SetLabel(std::string(kPresets[state.range(0)]) + ", png level " +
+                 std::to_string(state.range(1)));
+  state.counters["stereo_fps"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 }  // namespace
 
-BENCHMARK(BM_RenderStereo)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+BENCHMARK(BM_RenderStereo)
+    ->DenseRange(0, 2)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
 BENCHMARK(BM_RenderStereoAndEncodePng)
     ->ArgsProduct({{0, 1, 2}, {0, 1}})
     ->Unit(benchmark::kMillisecond)

@@ -192,8 +192,8 @@ int main() {
   // selection with no tracked features), golden's defaults (40 iterations,
   // epsilon 0.001 px: eps2_raw = round(1e-6 * 2^24) = 17).
   std::vector<std::uint16_t> gx(kFdFeatures), gy(kFdFeatures);
-  const int ng = navion_fd_select_top(cx.data(), cy.data(), cc.data(), ex.data(), ey.data(), 0,
-                                      200, gx.data(), gy.data(), 100 * 65536);
+  const int ng = navion_fd_select_top(cx.data(), cy.data(), cc.data(), ex.data(), ey.data(), 0, 200,
+                                      gx.data(), gy.data(), 100 * 65536);
   std::vector<fd_coord> fx(kFdFeatures), fy(kFdFeatures), fx2(kFdFeatures), fy2(kFdFeatures);
   navion_fd_refine_top(seq.left[1].ptr<std::uint8_t>(), gx.data(), gy.data(), ng, fx.data(),
                        fy.data(), 40, 17);

@@ -47,16 +47,23 @@ void BM_GoldenVio(benchmark::State& state) {
   state.counters["frames"] = static_cast<double>(r.frames);
   state.counters["keyframes"] = static_cast<double>(r.be_keyframes);
   state.counters["fps_tracking"] = r.fps_tracking;
-  state.counters["fps_no_png"] = 1000.0 * static_cast<double>(r.frames) / (t.total_ms - t.image_load_ms);
+  state.counters["fps_no_png"] =
+      1000.0 * static_cast<double>(r.frames) / (t.total_ms - t.image_load_ms);
   state.counters["ms_per_kf"] = r.ms_per_keyframe;
   state.counters["vfe_kf_ms"] = t.vfe_keyframe_ms / kf;
-  state.counters["vfe_frame_ms"] = t.vfe_ms / static_cast<double>(std::max<std::size_t>(r.frames, 1));
+  state.counters["vfe_frame_ms"] =
+      t.vfe_ms / static_cast<double>(std::max<std::size_t>(r.frames, 1));
   state.counters["be_linearize_ms"] = t.be_linearize_ms / kf;
   state.counters["be_solve_ms"] = t.be_solve_ms / kf;
   state.counters["be_marginalize_ms"] = t.be_marginalize_ms / kf;
-  state.counters["png_ms"] = t.image_load_ms / static_cast<double>(std::max<std::size_t>(r.frames, 1));
+  state.counters["png_ms"] =
+      t.image_load_ms / static_cast<double>(std::max<std::size_t>(r.frames, 1));
 }
-BENCHMARK(BM_GoldenVio)->ArgsProduct({{0, 1, 2}, {1}})->Args({0, 0})->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_GoldenVio)
+    ->ArgsProduct({{0, 1, 2}, {1}})
+    ->Args({0, 0})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
 
 }  // namespace
 

@@ -14,7 +14,8 @@ std::vector<Command>& registry() {
 
 bool register_command(Command command) {
   registry().push_back(std::move(command));
-  std::sort(registry().begin(), registry().end(), [](const Command& a, const Command& b) { return a.name < b.name; });
+  std::sort(registry().begin(), registry().end(),
+            [](const Command& a, const Command& b) { return a.name < b.name; });
   return true;
 }
 

@@ -29,4 +29,5 @@ const std::vector<Command>& commands();
 }  // namespace navion::cli
 
 #define NAVION_REGISTER_COMMAND(ident, name, description, setup) \
-  static const bool navion_cli_command_##ident = ::navion::cli::register_command({name, description, setup})
+  static const bool navion_cli_command_##ident =                 \
+      ::navion::cli::register_command({name, description, setup})

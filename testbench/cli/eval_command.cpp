@@ -18,7 +18,9 @@ struct EvalArgs {
 
 navion::cli::Action setup(CLI::App& app) {
   auto a = std::make_shared<EvalArgs>();
-  app.add_option("--est", a->est, "Estimated trajectory (TUM or EuRoC CSV)")->required()->check(CLI::ExistingFile);
+  app.add_option("--est", a->est, "Estimated trajectory (TUM or EuRoC CSV)")
+      ->required()
+      ->check(CLI::ExistingFile);
   app.add_option("--gt", a->gt, "Ground truth (TUM, or EuRoC state_groundtruth_estimate0/data.csv)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -26,9 +28,12 @@ navion::cli::Action setup(CLI::App& app) {
       ->check(CLI::IsMember({"none", "se3", "sim3", "posyaw"}))
       ->capture_default_str();
   app.add_option("--out", a->out, "Folder for metrics.json, aligned_est.tum and plot.png");
-  app.add_flag("--nearest", a->nearest, "Associate with the nearest ground-truth stamp instead of interpolating");
-  app.add_option("--max-dt", a->max_dt, "Nearest association: largest stamp difference [s]")->capture_default_str();
-  app.add_option("--max-gap", a->max_gap, "Interpolation: largest ground-truth gap [s]")->capture_default_str();
+  app.add_flag("--nearest", a->nearest,
+               "Associate with the nearest ground-truth stamp instead of interpolating");
+  app.add_option("--max-dt", a->max_dt, "Nearest association: largest stamp difference [s]")
+      ->capture_default_str();
+  app.add_option("--max-gap", a->max_gap, "Interpolation: largest ground-truth gap [s]")
+      ->capture_default_str();
   return [a] {
     const navion::Trajectory est = navion::eval::read_trajectory(a->est);
     const navion::Trajectory gt = navion::eval::read_trajectory(a->gt);
@@ -39,10 +44,12 @@ navion::cli::Action setup(CLI::App& app) {
     opt.association.max_gap_s = a->max_gap;
     const navion::eval::Metrics m = navion::eval::evaluate(est, gt, opt);
     const nlohmann::json j = navion::eval::to_json(m);
-    std::cout << "matched " << m.matched << " of " << m.est_poses << " poses, alignment " << a->align << "\n"
-              << "ATE RMSE " << m.ate_rmse_m << " m, path length " << m.path_length_m << " m, normalized error "
-              << m.normalized_error_pct << " %\n"
-              << "relative error " << m.rpe_trans_mean_pct << " % / " << m.rpe_rot_mean_deg << " deg\n";
+    std::cout << "matched " << m.matched << " of " << m.est_poses << " poses, alignment "
+              << a->align << "\n"
+              << "ATE RMSE " << m.ate_rmse_m << " m, path length " << m.path_length_m
+              << " m, normalized error " << m.normalized_error_pct << " %\n"
+              << "relative error " << m.rpe_trans_mean_pct << " % / " << m.rpe_rot_mean_deg
+              << " deg\n";
     if (!a->out.empty()) {
       const std::filesystem::path dir(a->out);
       std::filesystem::create_directories(dir);
@@ -57,5 +64,6 @@ navion::cli::Action setup(CLI::App& app) {
 
 }  // namespace
 
-NAVION_REGISTER_COMMAND(eval, "eval", "Trajectory error (ATE, relative error, normalized error) against ground truth",
-                        setup);
+NAVION_REGISTER_COMMAND(
+    eval, "eval", "Trajectory error (ATE, relative error, normalized error) against ground truth",
+    setup);

@@ -23,8 +23,8 @@ navion::cli::Action setup(CLI::App& app) {
               << "  ground truth " << seq.ground_truth.size() << " states\n";
     for (int c = 0; c < 2; ++c) {
       const auto& cam = seq.calibration.cameras[static_cast<std::size_t>(c)];
-      std::cout << "  cam" << c << " " << cam.width << "x" << cam.height << " @ " << cam.rate_hz << " Hz, fu "
-                << cam.intrinsics[0] << "\n";
+      std::cout << "  cam" << c << " " << cam.width << "x" << cam.height << " @ " << cam.rate_hz
+                << " Hz, fu " << cam.intrinsics[0] << "\n";
     }
     if (*check) {
       for (std::size_t i = 0; i < seq.frames.size(); ++i) {
@@ -33,7 +33,8 @@ navion::cli::Action setup(CLI::App& app) {
       }
       std::cout << "  all " << 2 * seq.frames.size() << " images decoded\n";
     }
-    for (const auto& w : seq.warnings) std::cout << "  warning: " << navion::dataset::to_string(w) << "\n";
+    for (const auto& w : seq.warnings)
+      std::cout << "  warning: " << navion::dataset::to_string(w) << "\n";
     return 0;
   };
 }

@@ -95,7 +95,8 @@ nlohmann::json stages_json(const navion::golden::vio::StageSelection& sel,
     nlohmann::json e = {{"implementation", s->implementation}, {"calls", s->calls}};
     if (s->implementation == "rtl") {
       e["cycles"] = s->cycles;
-      e["cycles_per_call"] = s->calls > 0 ? static_cast<double>(s->cycles) / static_cast<double>(s->calls) : 0.0;
+      e["cycles_per_call"] =
+          s->calls > 0 ? static_cast<double>(s->cycles) / static_cast<double>(s->calls) : 0.0;
       e["max_cycles_per_call"] = s->max_cycles;
       for (const auto& [part, n] : s->part_cycles) e["cycles_by_part"][part] = n;
     }
@@ -120,7 +121,8 @@ void print_rtl_cycles(const navion::golden::ife::StageStats& s) {
               static_cast<double>(s.max_cycles) / 1e6);
   const char* sep = ": ";
   for (const auto& [part, n] : s.part_cycles) {
-    const double share = s.cycles ? 100.0 * static_cast<double>(n) / static_cast<double>(s.cycles) : 0.0;
+    const double share =
+        s.cycles ? 100.0 * static_cast<double>(n) / static_cast<double>(s.cycles) : 0.0;
     std::printf("%s%s %.1f %%", sep, part.c_str(), share);
     sep = ", ";
   }
@@ -174,10 +176,14 @@ int run(const RunArgs& a) {
   j["resets"] = r.resets;
   j["map_points"] = r.map.size();
   const auto& t = r.times;
-  j["times_ms"] = {{"image_load", t.image_load_ms},        {"vfe", t.vfe_ms},
-                   {"vfe_keyframes", t.vfe_keyframe_ms},   {"ife", t.ife_ms},
-                   {"be_linearize", t.be_linearize_ms},    {"be_solve", t.be_solve_ms},
-                   {"be_marginalize", t.be_marginalize_ms}, {"be_retract", t.be_retract_ms},
+  j["times_ms"] = {{"image_load", t.image_load_ms},
+                   {"vfe", t.vfe_ms},
+                   {"vfe_keyframes", t.vfe_keyframe_ms},
+                   {"ife", t.ife_ms},
+                   {"be_linearize", t.be_linearize_ms},
+                   {"be_solve", t.be_solve_ms},
+                   {"be_marginalize", t.be_marginalize_ms},
+                   {"be_retract", t.be_retract_ms},
                    {"total", t.total_ms}};
   j["stages"] = stages_json(cfg.stages, r);
 
@@ -201,35 +207,41 @@ int run(const RunArgs& a) {
     std::printf("no ground truth: trajectory written without evaluation\n");
   }
   std::ofstream(out / "metrics.json") << j.dump(2) << "\n";
-  std::printf("%zu frames, %zu keyframes, %.1f frames/s tracking, %.1f ms per keyframe\n",
-              r.frames, r.be_keyframes, r.fps_tracking, r.ms_per_keyframe);
+  std::printf("%zu frames, %zu keyframes, %.1f frames/s tracking, %.1f ms per keyframe\n", r.frames,
+              r.be_keyframes, r.fps_tracking, r.ms_per_keyframe);
   print_rtl_cycles(r.ife_stage);
   print_rtl_cycles(r.be_stage);
-  std::printf("wrote %s/{keyframes,smoothed_keyframes,tracking}.tum, map.ply, metrics.json, plot.png\n",
-              out.string().c_str());
+  std::printf(
+      "wrote %s/{keyframes,smoothed_keyframes,tracking}.tum, map.ply, metrics.json, plot.png\n",
+      out.string().c_str());
   return 0;
 }
 
 navion::cli::Action setup_run(CLI::App& app) {
   auto a = std::make_shared<RunArgs>();
-  app.add_option("--dataset", a->dataset, "EuRoC ASL sequence folder (holding mav0/); default: a synthetic one")
+  app.add_option("--dataset", a->dataset,
+                 "EuRoC ASL sequence folder (holding mav0/); default: a synthetic one")
       ->check(CLI::ExistingDirectory);
-  app.add_option("--config", a->config, "VIO configuration YAML (default: the chip's maximum configuration)")
+  app.add_option("--config", a->config,
+                 "VIO configuration YAML (default: the chip's maximum configuration)")
       ->check(CLI::ExistingFile);
   app.add_option("--out", a->out, "Output folder")->capture_default_str();
   app.add_flag("--mono", a->mono, "Monocular mode (left camera only)");
-  app.add_option("--vfe", a->vfe, "Implementation of every VFE stage (ft fd ur sm gv fc): golden | csim | rtl")
+  app.add_option("--vfe", a->vfe,
+                 "Implementation of every VFE stage (ft fd ur sm gv fc): golden | csim | rtl")
       ->check(CLI::IsMember({"golden", "csim", "rtl"}));
-  app.add_option("--stage", a->stages,
-                 "Implementation of one stage, STAGE=IMPL (stages ft fd ur sm gv fc ife be; golden | csim | "
-                 "rtl), repeatable, applied after --vfe and the config's stages section");
+  app.add_option(
+      "--stage", a->stages,
+      "Implementation of one stage, STAGE=IMPL (stages ft fd ur sm gv fc ife be; golden | csim | "
+      "rtl), repeatable, applied after --vfe and the config's stages section");
   app.add_option("--preset", a->preset, "Preset of the default synthetic sequence")
       ->check(CLI::IsMember({"easy", "medium", "difficult"}))
       ->capture_default_str();
   app.add_option("--duration", a->duration_s, "Length of the default synthetic sequence [s]")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_option("--seed", a->seed, "Seed of the default synthetic sequence")->capture_default_str();
+  app.add_option("--seed", a->seed, "Seed of the default synthetic sequence")
+      ->capture_default_str();
   app.add_option("--cache", a->cache, "Folder of generated sequences")->capture_default_str();
   return [a] { return run(*a); };
 }

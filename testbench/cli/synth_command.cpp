@@ -23,13 +23,14 @@ navion::cli::Action setup(CLI::App& app) {
   app.add_option("--out", *out, "Output folder (mav0/ is written inside)")->required();
   return [opt, out] {
     navion::synth::Generator gen(*opt);
-    std::cout << "navion synth: preset " << opt->preset << ", " << opt->duration_s << " s, seed " << opt->seed
-              << " -> " << *out << "\n";
+    std::cout << "navion synth: preset " << opt->preset << ", " << opt->duration_s << " s, seed "
+              << opt->seed << " -> " << *out << "\n";
     const navion::synth::GeneratorStats st = gen.write(*out);
-    std::cout << "  stereo frames " << st.frames << ", IMU samples " << st.imu_samples << ", ground truth "
-              << st.ground_truth << "\n"
-              << "  rendering " << st.frames / st.render_cpu_s << " stereo frames/s of processor time ("
-              << st.frames / st.render_s << " wall), with PNG writing " << st.frames / (st.render_cpu_s + st.write_cpu_s)
+    std::cout << "  stereo frames " << st.frames << ", IMU samples " << st.imu_samples
+              << ", ground truth " << st.ground_truth << "\n"
+              << "  rendering " << st.frames / st.render_cpu_s
+              << " stereo frames/s of processor time (" << st.frames / st.render_s
+              << " wall), with PNG writing " << st.frames / (st.render_cpu_s + st.write_cpu_s)
               << " (" << st.frames / (st.render_s + st.write_s) << " wall)\n";
     return 0;
   };
@@ -37,4 +38,5 @@ navion::cli::Action setup(CLI::App& app) {
 
 }  // namespace
 
-NAVION_REGISTER_COMMAND(synth, "synth", "Generate a synthetic stereo-inertial sequence (EuRoC ASL format)", setup);
+NAVION_REGISTER_COMMAND(synth, "synth",
+                        "Generate a synthetic stereo-inertial sequence (EuRoC ASL format)", setup);

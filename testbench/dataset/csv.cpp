@@ -17,8 +17,9 @@ std::string_view trim(std::string_view s) {
 void expect_fields(const CsvRow& row, std::size_t n, const std::string& file, const char* what) {
   if (row.fields.size() != n) {
     throw DatasetError(file, row.line,
-                       "malformed row: expected " + std::to_string(n) + " comma-separated fields (" +
-                           what + "), found " + std::to_string(row.fields.size()));
+                       "malformed row: expected " + std::to_string(n) +
+                           " comma-separated fields (" + what + "), found " +
+                           std::to_string(row.fields.size()));
   }
 }
 
@@ -28,15 +29,17 @@ void check_increasing(std::int64_t prev, std::int64_t t, bool have_prev, const s
   if (!have_prev) return;
   if (t == prev) throw DatasetError(file, line, "duplicated timestamp " + std::to_string(t));
   if (t < prev) {
-    throw DatasetError(file, line,
-                       "non-monotonic timestamp " + std::to_string(t) + " after " + std::to_string(prev));
+    throw DatasetError(
+        file, line,
+        "non-monotonic timestamp " + std::to_string(t) + " after " + std::to_string(prev));
   }
 }
 
 Eigen::Vector3d vec3(const CsvRow& row, std::size_t first, const std::string& file,
                      const char* const* names) {
   Eigen::Vector3d v;
-  for (int i = 0; i < 3; ++i) v[i] = parse_double_field(row.fields[first + i], file, row.line, names[i]);
+  for (int i = 0; i < 3; ++i)
+    v[i] = parse_double_field(row.fields[first + i], file, row.line, names[i]);
   return v;
 }
 
@@ -45,7 +48,8 @@ Eigen::Vector3d vec3(const CsvRow& row, std::size_t first, const std::string& fi
 std::vector<CsvRow> parse_csv(std::string_view content, const std::string& file) {
   std::vector<CsvRow> rows;
   if (content.size() >= 3 && static_cast<unsigned char>(content[0]) == 0xEF &&
-      static_cast<unsigned char>(content[1]) == 0xBB && static_cast<unsigned char>(content[2]) == 0xBF) {
+      static_cast<unsigned char>(content[1]) == 0xBB &&
+      static_cast<unsigned char>(content[2]) == 0xBF) {
     content.remove_prefix(3);  // UTF-8 byte order mark
   }
   std::size_t line_no = 0;
@@ -59,7 +63,8 @@ std::vector<CsvRow> parse_csv(std::string_view content, const std::string& file)
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     std::string_view body = trim(line);
     if (body.empty() || body.front() == '#') continue;
-    if (body.find('\0') != std::string_view::npos) throw DatasetError(file, line_no, "NUL byte in row");
+    if (body.find('\0') != std::string_view::npos)
+      throw DatasetError(file, line_no, "NUL byte in row");
     if (body.find('\r') != std::string_view::npos) {
       throw DatasetError(file, line_no, "stray carriage return inside a row");
     }
@@ -68,7 +73,8 @@ std::vector<CsvRow> parse_csv(std::string_view content, const std::string& file)
     std::size_t f = 0;
     while (true) {
       std::size_t comma = body.find(',', f);
-      std::string_view field = body.substr(f, comma == std::string_view::npos ? body.size() - f : comma - f);
+      std::string_view field =
+          body.substr(f, comma == std::string_view::npos ? body.size() - f : comma - f);
       row.fields.emplace_back(trim(field));
       if (comma == std::string_view::npos) break;
       f = comma + 1;
@@ -121,12 +127,14 @@ std::vector<CameraRow> parse_camera_csv(std::string_view content, const std::str
     CameraRow r;
     r.line = row.line;
     r.timestamp_ns = parse_int64_field(row.fields[0], file, row.line, "timestamp");
-    check_increasing(out.empty() ? 0 : out.back().timestamp_ns, r.timestamp_ns, !out.empty(), file, row.line);
+    check_increasing(out.empty() ? 0 : out.back().timestamp_ns, r.timestamp_ns, !out.empty(), file,
+                     row.line);
     r.filename = row.fields[1];
     if (r.filename.empty()) throw DatasetError(file, row.line, "field 'filename' is empty");
     if (r.filename.find('/') != std::string::npos || r.filename.find('\\') != std::string::npos ||
         r.filename == "." || r.filename == "..") {
-      throw DatasetError(file, row.line, "field 'filename' must be a plain file name: '" + r.filename + "'");
+      throw DatasetError(file, row.line,
+                         "field 'filename' must be a plain file name: '" + r.filename + "'");
     }
     out.push_back(std::move(r));
   }
@@ -149,7 +157,8 @@ std::vector<ImuSample> parse_imu_csv(std::string_view content, const std::string
   return out;
 }
 
-std::vector<GroundTruthState> parse_groundtruth_csv(std::string_view content, const std::string& file) {
+std::vector<GroundTruthState> parse_groundtruth_csv(std::string_view content,
+                                                    const std::string& file) {
   static const char* const kP[] = {"p_RS_R_x", "p_RS_R_y", "p_RS_R_z"};
   static const char* const kV[] = {"v_RS_R_x", "v_RS_R_y", "v_RS_R_z"};
   static const char* const kBw[] = {"b_w_RS_S_x", "b_w_RS_S_y", "b_w_RS_S_z"};
@@ -160,14 +169,16 @@ std::vector<GroundTruthState> parse_groundtruth_csv(std::string_view content, co
     expect_fields(row, 17, file, "timestamp, p xyz, q wxyz, v xyz, b_w xyz, b_a xyz");
     GroundTruthState s;
     s.timestamp_ns = parse_int64_field(row.fields[0], file, row.line, "timestamp");
-    check_increasing(out.empty() ? 0 : out.back().timestamp_ns, s.timestamp_ns, !out.empty(), file, row.line);
+    check_increasing(out.empty() ? 0 : out.back().timestamp_ns, s.timestamp_ns, !out.empty(), file,
+                     row.line);
     s.p_w_b = vec3(row, 1, file, kP);
     double q[4];
     for (int i = 0; i < 4; ++i) q[i] = parse_double_field(row.fields[4 + i], file, row.line, kQ[i]);
     s.q_w_b = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
     const double n = s.q_w_b.norm();
     if (std::abs(n - 1.0) > 1e-3) {
-      throw DatasetError(file, row.line, "quaternion q_RS is not unit (norm " + format_double(n) + ")");
+      throw DatasetError(file, row.line,
+                         "quaternion q_RS is not unit (norm " + format_double(n) + ")");
     }
     s.v_w_b = vec3(row, 8, file, kV);
     s.gyro_bias = vec3(row, 11, file, kBw);

@@ -10,10 +10,12 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path find_mav0(const fs::path& folder) {
-  if (!fs::is_directory(folder)) throw DatasetError(folder.string(), 0, "dataset folder does not exist");
+  if (!fs::is_directory(folder))
+    throw DatasetError(folder.string(), 0, "dataset folder does not exist");
   if (fs::is_directory(folder / "mav0")) return folder / "mav0";
   if (fs::is_directory(folder / "cam0")) return folder;
-  throw DatasetError(folder.string(), 0, "no mav0 folder (expected <folder>/mav0/cam0, cam1, imu0)");
+  throw DatasetError(folder.string(), 0,
+                     "no mav0 folder (expected <folder>/mav0/cam0, cam1, imu0)");
 }
 
 fs::path require_dir(const fs::path& p) {
@@ -32,7 +34,8 @@ std::optional<std::pair<int, int>> png_size(const fs::path& p) {
   unsigned char h[24];
   if (!in.read(reinterpret_cast<char*>(h), sizeof(h))) return std::nullopt;
   static const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  if (!std::equal(sig, sig + 8, h) || h[12] != 'I' || h[13] != 'H' || h[14] != 'D' || h[15] != 'R') {
+  if (!std::equal(sig, sig + 8, h) || h[12] != 'I' || h[13] != 'H' || h[14] != 'D' ||
+      h[15] != 'R') {
     return std::nullopt;
   }
   auto be32 = [&](int o) {
@@ -72,8 +75,9 @@ Sequence read_sequence(const fs::path& folder, const ReadOptions& options) {
   for (std::size_t i = 0; i < n; ++i) {
     if (rows[0][i].timestamp_ns != rows[1][i].timestamp_ns) {
       throw DatasetError(csv_name[1], rows[1][i].line,
-                         "stereo timestamp " + std::to_string(rows[1][i].timestamp_ns) + " does not match " +
-                             csv_name[0] + ":" + std::to_string(rows[0][i].line) + " (" +
+                         "stereo timestamp " + std::to_string(rows[1][i].timestamp_ns) +
+                             " does not match " + csv_name[0] + ":" +
+                             std::to_string(rows[0][i].line) + " (" +
                              std::to_string(rows[0][i].timestamp_ns) + ")");
     }
   }
@@ -81,8 +85,8 @@ Sequence read_sequence(const fs::path& folder, const ReadOptions& options) {
     const int longer = rows[0].size() > rows[1].size() ? 0 : 1;
     const CameraRow& extra = rows[longer][n];
     throw DatasetError(csv_name[longer], extra.line,
-                       "stereo timestamp " + std::to_string(extra.timestamp_ns) + " has no partner in " +
-                           csv_name[1 - longer]);
+                       "stereo timestamp " + std::to_string(extra.timestamp_ns) +
+                           " has no partner in " + csv_name[1 - longer]);
   }
   if (rows[0].empty()) throw DatasetError(csv_name[0], 0, "no images listed");
 
@@ -104,9 +108,10 @@ Sequence read_sequence(const fs::path& folder, const ReadOptions& options) {
         const CameraCalibration& cal = seq.calibration.cameras[c];
         if (auto wh = png_size(img); wh && (wh->first != cal.width || wh->second != cal.height)) {
           throw DatasetError(img.string(), 0,
-                             "image is " + std::to_string(wh->first) + "x" + std::to_string(wh->second) +
-                                 ", sensor.yaml says " + std::to_string(cal.width) + "x" +
-                                 std::to_string(cal.height) + " (listed at " + csv_name[c] + ":" +
+                             "image is " + std::to_string(wh->first) + "x" +
+                                 std::to_string(wh->second) + ", sensor.yaml says " +
+                                 std::to_string(cal.width) + "x" + std::to_string(cal.height) +
+                                 " (listed at " + csv_name[c] + ":" +
                                  std::to_string(rows[c][i].line) + ")");
         }
       }
@@ -125,7 +130,8 @@ Sequence read_sequence(const fs::path& folder, const ReadOptions& options) {
   const fs::path gt_file = gt_dir / "data.csv";
   if (fs::is_regular_file(gt_file)) {
     seq.ground_truth = parse_groundtruth_csv(read_text_file(gt_file.string()), gt_file.string());
-    if (!seq.ground_truth.empty() && seq.ground_truth.front().timestamp_ns > seq.frames.front().timestamp_ns) {
+    if (!seq.ground_truth.empty() &&
+        seq.ground_truth.front().timestamp_ns > seq.frames.front().timestamp_ns) {
       seq.warnings.push_back(
           {gt_file.string(), 0,
            "ground truth starts " +

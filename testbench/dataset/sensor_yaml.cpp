@@ -59,10 +59,12 @@ double scalar(const YAML::Node& n, const std::string& what, const std::string& f
 std::vector<double> numbers(const YAML::Node& n, std::size_t count, const std::string& what,
                             const std::string& file) {
   if (!n.IsSequence() || n.size() != count) {
-    throw DatasetError(file, line_of(n), "'" + what + "' must be a list of " + std::to_string(count) + " numbers");
+    throw DatasetError(file, line_of(n),
+                       "'" + what + "' must be a list of " + std::to_string(count) + " numbers");
   }
   std::vector<double> v;
-  for (std::size_t i = 0; i < count; ++i) v.push_back(scalar(n[i], what + "[" + std::to_string(i) + "]", file));
+  for (std::size_t i = 0; i < count; ++i)
+    v.push_back(scalar(n[i], what + "[" + std::to_string(i) + "]", file));
   return v;
 }
 
@@ -83,10 +85,12 @@ Eigen::Matrix4d transform(const YAML::Node& root, const std::string& file) {
   const Eigen::Matrix3d R = m.topLeftCorner<3, 3>();
   const double ortho = (R * R.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
   if (ortho > 1e-3 || R.determinant() < 0) {
-    throw DatasetError(file, line_of(data), "'T_BS.data' rotation is not orthonormal (max |R R^T - I| = " +
-                                                format_double(ortho) + ")");
+    throw DatasetError(
+        file, line_of(data),
+        "'T_BS.data' rotation is not orthonormal (max |R R^T - I| = " + format_double(ortho) + ")");
   }
-  if (std::abs(m(3, 0)) + std::abs(m(3, 1)) + std::abs(m(3, 2)) > 1e-9 || std::abs(m(3, 3) - 1.0) > 1e-9) {
+  if (std::abs(m(3, 0)) + std::abs(m(3, 1)) + std::abs(m(3, 2)) > 1e-9 ||
+      std::abs(m(3, 3) - 1.0) > 1e-9) {
     throw DatasetError(file, line_of(data), "'T_BS.data' last row must be 0 0 0 1");
   }
   return m;
@@ -94,7 +98,8 @@ Eigen::Matrix4d transform(const YAML::Node& root, const std::string& file) {
 
 std::string text(const YAML::Node& root, const char* key, const std::string& file) {
   const YAML::Node n = require(root, key, file);
-  if (!n.IsScalar()) throw DatasetError(file, line_of(n), std::string("'") + key + "' is not a string");
+  if (!n.IsScalar())
+    throw DatasetError(file, line_of(n), std::string("'") + key + "' is not a string");
   return n.Scalar();
 }
 
@@ -134,9 +139,11 @@ CameraCalibration parse_camera_yaml(std::string_view content, const std::string&
   const YAML::Node root = load(content, file);
   CameraCalibration cam;
   cam.comment = comment_of(root);
-  if (root["sensor_type"] && root["sensor_type"].IsScalar() && root["sensor_type"].Scalar() != "camera") {
-    throw DatasetError(file, line_of(root["sensor_type"]),
-                       "'sensor_type' is '" + root["sensor_type"].Scalar() + "', expected 'camera'");
+  if (root["sensor_type"] && root["sensor_type"].IsScalar() &&
+      root["sensor_type"].Scalar() != "camera") {
+    throw DatasetError(
+        file, line_of(root["sensor_type"]),
+        "'sensor_type' is '" + root["sensor_type"].Scalar() + "', expected 'camera'");
   }
   cam.T_B_S = transform(root, file);
   cam.rate_hz = positive(root, "rate_hz", file);
@@ -155,15 +162,17 @@ CameraCalibration parse_camera_yaml(std::string_view content, const std::string&
   }
   const YAML::Node intr = require(root, "intrinsics", file);
   const std::vector<double> k = numbers(intr, 4, "intrinsics", file);
-  if (!(k[0] > 0 && k[1] > 0)) throw DatasetError(file, line_of(intr), "'intrinsics' focal lengths must be positive");
+  if (!(k[0] > 0 && k[1] > 0))
+    throw DatasetError(file, line_of(intr), "'intrinsics' focal lengths must be positive");
   std::copy(k.begin(), k.end(), cam.intrinsics.begin());
   cam.distortion_model = text(root, "distortion_model", file);
   if (cam.distortion_model != "radial-tangential" && cam.distortion_model != "radtan") {
     throw DatasetError(file, line_of(root["distortion_model"]),
-                       "'distortion_model' is '" + cam.distortion_model + "', only 'radial-tangential' is supported");
+                       "'distortion_model' is '" + cam.distortion_model +
+                           "', only 'radial-tangential' is supported");
   }
-  const std::vector<double> d = numbers(require(root, "distortion_coefficients", file), 4,
-                                        "distortion_coefficients", file);
+  const std::vector<double> d =
+      numbers(require(root, "distortion_coefficients", file), 4, "distortion_coefficients", file);
   std::copy(d.begin(), d.end(), cam.distortion.begin());
   return cam;
 }
@@ -172,7 +181,8 @@ ImuCalibration parse_imu_yaml(std::string_view content, const std::string& file)
   const YAML::Node root = load(content, file);
   ImuCalibration imu;
   imu.comment = comment_of(root);
-  if (root["sensor_type"] && root["sensor_type"].IsScalar() && root["sensor_type"].Scalar() != "imu") {
+  if (root["sensor_type"] && root["sensor_type"].IsScalar() &&
+      root["sensor_type"].Scalar() != "imu") {
     throw DatasetError(file, line_of(root["sensor_type"]),
                        "'sensor_type' is '" + root["sensor_type"].Scalar() + "', expected 'imu'");
   }
@@ -187,24 +197,28 @@ ImuCalibration parse_imu_yaml(std::string_view content, const std::string& file)
 
 std::string camera_yaml(const CameraCalibration& cam) {
   std::ostringstream out;
-  out << "# General sensor definitions.\nsensor_type: camera\ncomment: " << quoted(cam.comment) << "\n\n";
+  out << "# General sensor definitions.\nsensor_type: camera\ncomment: " << quoted(cam.comment)
+      << "\n\n";
   out << "# Sensor extrinsics wrt. the body-frame.\n";
   emit_transform(out, cam.T_B_S);
   out << "\n# Camera specific definitions.\n";
   out << "rate_hz: " << format_double(cam.rate_hz) << "\n";
   out << "resolution: [" << cam.width << ", " << cam.height << "]\n";
   out << "camera_model: " << cam.camera_model << "\n";
-  out << "intrinsics: [" << format_double(cam.intrinsics[0]) << ", " << format_double(cam.intrinsics[1]) << ", "
-      << format_double(cam.intrinsics[2]) << ", " << format_double(cam.intrinsics[3]) << "] #fu, fv, cu, cv\n";
+  out << "intrinsics: [" << format_double(cam.intrinsics[0]) << ", "
+      << format_double(cam.intrinsics[1]) << ", " << format_double(cam.intrinsics[2]) << ", "
+      << format_double(cam.intrinsics[3]) << "] #fu, fv, cu, cv\n";
   out << "distortion_model: " << cam.distortion_model << "\n";
-  out << "distortion_coefficients: [" << format_double(cam.distortion[0]) << ", " << format_double(cam.distortion[1])
-      << ", " << format_double(cam.distortion[2]) << ", " << format_double(cam.distortion[3]) << "]\n";
+  out << "distortion_coefficients: [" << format_double(cam.distortion[0]) << ", "
+      << format_double(cam.distortion[1]) << ", " << format_double(cam.distortion[2]) << ", "
+      << format_double(cam.distortion[3]) << "]\n";
   return out.str();
 }
 
 std::string imu_yaml(const ImuCalibration& imu) {
   std::ostringstream out;
-  out << "#Default imu sensor yaml file\nsensor_type: imu\ncomment: " << quoted(imu.comment) << "\n\n";
+  out << "#Default imu sensor yaml file\nsensor_type: imu\ncomment: " << quoted(imu.comment)
+      << "\n\n";
   out << "# Sensor extrinsics wrt. the body-frame.\n";
   emit_transform(out, imu.T_B_S);
   out << "rate_hz: " << format_double(imu.rate_hz) << "\n\n";

@@ -16,8 +16,8 @@ cv::Mat load_image(const std::filesystem::path& file, int expected_width, int ex
   if (img.empty()) throw DatasetError(file.string(), 0, "cannot read image");
   if (img.type() != CV_8UC1) {
     throw DatasetError(file.string(), 0,
-                       "image is not 8-bit grey (" + std::to_string(img.channels()) + " channels, depth " +
-                           std::to_string(img.depth()) + ")");
+                       "image is not 8-bit grey (" + std::to_string(img.channels()) +
+                           " channels, depth " + std::to_string(img.depth()) + ")");
   }
   if (img.cols != expected_width || img.rows != expected_height) {
     throw DatasetError(file.string(), 0,
@@ -30,7 +30,8 @@ cv::Mat load_image(const std::filesystem::path& file, int expected_width, int ex
 
 cv::Mat Sequence::image(std::size_t frame, int cam) const {
   if (frame >= frames.size() || cam < 0 || cam > 1) {
-    throw std::out_of_range("Sequence::image: frame " + std::to_string(frame) + " cam " + std::to_string(cam));
+    throw std::out_of_range("Sequence::image: frame " + std::to_string(frame) + " cam " +
+                            std::to_string(cam));
   }
   const CameraCalibration& c = calibration.cameras[static_cast<std::size_t>(cam)];
   return load_image(frames[frame].image_paths[static_cast<std::size_t>(cam)], c.width, c.height);
@@ -44,15 +45,18 @@ std::span<const ImuSample> Sequence::imu_between(std::int64_t t0_ns, std::int64_
 }
 
 std::optional<GroundTruthState> Sequence::ground_truth_at(std::int64_t t_ns) const {
-  if (ground_truth.empty() || t_ns < ground_truth.front().timestamp_ns || t_ns > ground_truth.back().timestamp_ns) {
+  if (ground_truth.empty() || t_ns < ground_truth.front().timestamp_ns ||
+      t_ns > ground_truth.back().timestamp_ns) {
     return std::nullopt;
   }
-  auto it = std::lower_bound(ground_truth.begin(), ground_truth.end(), t_ns,
-                             [](const GroundTruthState& s, std::int64_t t) { return s.timestamp_ns < t; });
+  auto it = std::lower_bound(
+      ground_truth.begin(), ground_truth.end(), t_ns,
+      [](const GroundTruthState& s, std::int64_t t) { return s.timestamp_ns < t; });
   if (it->timestamp_ns == t_ns) return *it;
   const GroundTruthState& b = *it;
   const GroundTruthState& a = *(it - 1);
-  const double f = static_cast<double>(t_ns - a.timestamp_ns) / static_cast<double>(b.timestamp_ns - a.timestamp_ns);
+  const double f = static_cast<double>(t_ns - a.timestamp_ns) /
+                   static_cast<double>(b.timestamp_ns - a.timestamp_ns);
   GroundTruthState s;
   s.timestamp_ns = t_ns;
   s.p_w_b = a.p_w_b + f * (b.p_w_b - a.p_w_b);

@@ -28,7 +28,8 @@ void put3(std::ofstream& out, const Eigen::Vector3d& v) {
 
 }  // namespace
 
-SequenceWriter::SequenceWriter(const fs::path& folder, const Calibration& calibration, int png_compression)
+SequenceWriter::SequenceWriter(const fs::path& folder, const Calibration& calibration,
+                               int png_compression)
     : mav0_(folder / "mav0"), calibration_(calibration), png_compression_(png_compression) {
   for (int c = 0; c < 2; ++c) {
     const fs::path dir = mav0_ / ("cam" + std::to_string(c));
@@ -42,11 +43,12 @@ SequenceWriter::SequenceWriter(const fs::path& folder, const Calibration& calibr
                       "#timestamp [ns],w_RS_S_x [rad s^-1],w_RS_S_y [rad s^-1],w_RS_S_z [rad s^-1],"
                       "a_RS_S_x [m s^-2],a_RS_S_y [m s^-2],a_RS_S_z [m s^-2]");
   fs::create_directories(mav0_ / "state_groundtruth_estimate0");
-  gt_csv_ = open_csv(mav0_ / "state_groundtruth_estimate0" / "data.csv",
-                     "#timestamp, p_RS_R_x [m], p_RS_R_y [m], p_RS_R_z [m], q_RS_w [], q_RS_x [], q_RS_y [], "
-                     "q_RS_z [], v_RS_R_x [m s^-1], v_RS_R_y [m s^-1], v_RS_R_z [m s^-1], "
-                     "b_w_RS_S_x [rad s^-1], b_w_RS_S_y [rad s^-1], b_w_RS_S_z [rad s^-1], "
-                     "b_a_RS_S_x [m s^-2], b_a_RS_S_y [m s^-2], b_a_RS_S_z [m s^-2]");
+  gt_csv_ = open_csv(
+      mav0_ / "state_groundtruth_estimate0" / "data.csv",
+      "#timestamp, p_RS_R_x [m], p_RS_R_y [m], p_RS_R_z [m], q_RS_w [], q_RS_x [], q_RS_y [], "
+      "q_RS_z [], v_RS_R_x [m s^-1], v_RS_R_y [m s^-1], v_RS_R_z [m s^-1], "
+      "b_w_RS_S_x [rad s^-1], b_w_RS_S_y [rad s^-1], b_w_RS_S_z [rad s^-1], "
+      "b_a_RS_S_x [m s^-2], b_a_RS_S_y [m s^-2], b_a_RS_S_z [m s^-2]");
 }
 
 SequenceWriter::~SequenceWriter() {
@@ -59,8 +61,9 @@ SequenceWriter::~SequenceWriter() {
 void SequenceWriter::write_image(int cam, std::int64_t t, const cv::Mat& img) {
   const CameraCalibration& cal = calibration_.cameras[cam];
   if (img.type() != CV_8UC1 || img.cols != cal.width || img.rows != cal.height) {
-    throw std::invalid_argument("SequenceWriter: cam" + std::to_string(cam) + " image must be 8-bit grey " +
-                                std::to_string(cal.width) + "x" + std::to_string(cal.height));
+    throw std::invalid_argument("SequenceWriter: cam" + std::to_string(cam) +
+                                " image must be 8-bit grey " + std::to_string(cal.width) + "x" +
+                                std::to_string(cal.height));
   }
   const std::string name = std::to_string(t) + ".png";
   const fs::path p = mav0_ / ("cam" + std::to_string(cam)) / "data" / name;
@@ -106,12 +109,14 @@ void SequenceWriter::close() {
 }
 
 std::vector<int> png_params(int compression) {
-  return {cv::IMWRITE_PNG_COMPRESSION, compression, cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_HUFFMAN_ONLY};
+  return {cv::IMWRITE_PNG_COMPRESSION, compression, cv::IMWRITE_PNG_STRATEGY,
+          cv::IMWRITE_PNG_STRATEGY_HUFFMAN_ONLY};
 }
 
 void write_sequence(const Sequence& seq, const fs::path& folder) {
   SequenceWriter w(folder, seq.calibration);
-  for (std::size_t i = 0; i < seq.frames.size(); ++i) w.add_frame(seq.frames[i].timestamp_ns, seq.left(i), seq.right(i));
+  for (std::size_t i = 0; i < seq.frames.size(); ++i)
+    w.add_frame(seq.frames[i].timestamp_ns, seq.left(i), seq.right(i));
   for (const ImuSample& s : seq.imu) w.add_imu(s);
   for (const GroundTruthState& s : seq.ground_truth) w.add_ground_truth(s);
   w.close();

@@ -12,15 +12,20 @@ Alignment parse_alignment(const std::string& name) {
   if (name == "se3") return Alignment::kSE3;
   if (name == "sim3") return Alignment::kSim3;
   if (name == "posyaw") return Alignment::kPosYaw;
-  throw std::invalid_argument("unknown alignment '" + name + "' (choose none, se3, sim3 or posyaw)");
+  throw std::invalid_argument("unknown alignment '" + name +
+                              "' (choose none, se3, sim3 or posyaw)");
 }
 
 std::string to_string(Alignment a) {
   switch (a) {
-    case Alignment::kNone: return "none";
-    case Alignment::kSE3: return "se3";
-    case Alignment::kSim3: return "sim3";
-    case Alignment::kPosYaw: return "posyaw";
+    case Alignment::kNone:
+      return "none";
+    case Alignment::kSE3:
+      return "se3";
+    case Alignment::kSim3:
+      return "sim3";
+    case Alignment::kPosYaw:
+      return "posyaw";
   }
   return "?";
 }
@@ -65,10 +70,14 @@ Similarity align_position_yaw(const Eigen::Matrix3Xd& est, const Eigen::Matrix3X
 
 Similarity align(const Eigen::Matrix3Xd& est, const Eigen::Matrix3Xd& gt, Alignment how) {
   switch (how) {
-    case Alignment::kNone: return {};
-    case Alignment::kSE3: return umeyama(est, gt, false);
-    case Alignment::kSim3: return umeyama(est, gt, true);
-    case Alignment::kPosYaw: return align_position_yaw(est, gt);
+    case Alignment::kNone:
+      return {};
+    case Alignment::kSE3:
+      return umeyama(est, gt, false);
+    case Alignment::kSim3:
+      return umeyama(est, gt, true);
+    case Alignment::kPosYaw:
+      return align_position_yaw(est, gt);
   }
   return {};
 }

@@ -23,7 +23,8 @@ double median(std::vector<double> v) {
   const std::size_t m = v.size() / 2;
   std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(m), v.end());
   double med = v[m];
-  if (v.size() % 2 == 0) med = 0.5 * (med + *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(m)));
+  if (v.size() % 2 == 0)
+    med = 0.5 * (med + *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(m)));
   return med;
 }
 
@@ -40,7 +41,8 @@ Association associate(const Trajectory& est, const Trajectory& gt, const Associa
   const auto max_gap = static_cast<std::int64_t>(std::llround(opt.max_gap_s * 1e9));
   const auto max_dt = static_cast<std::int64_t>(std::llround(opt.max_dt_s * 1e9));
   for (const Pose& e : est) {
-    auto it = std::lower_bound(gt.begin(), gt.end(), e.t_ns, [](const Pose& p, std::int64_t t) { return p.t_ns < t; });
+    auto it = std::lower_bound(gt.begin(), gt.end(), e.t_ns,
+                               [](const Pose& p, std::int64_t t) { return p.t_ns < t; });
     if (it != gt.end() && it->t_ns == e.t_ns) {
       a.est.push_back(e);
       a.gt.push_back(*it);
@@ -67,7 +69,8 @@ Association associate(const Trajectory& est, const Trajectory& gt, const Associa
 }
 
 std::vector<RelativeError> relative_errors(const Trajectory& est, const Trajectory& gt,
-                                           const std::vector<double>& distances_m, double path_length_m) {
+                                           const std::vector<double>& distances_m,
+                                           double path_length_m) {
   std::vector<double> cum(gt.size(), 0.0);
   for (std::size_t i = 1; i < gt.size(); ++i) cum[i] = cum[i - 1] + (gt[i].p - gt[i - 1].p).norm();
   std::vector<RelativeError> out;
@@ -127,7 +130,8 @@ Metrics evaluate(const Trajectory& est, const Trajectory& gt, const EvalOptions&
   // The closed form is optimal up to rounding; never keep a transform that does worse
   // than the identity (which every alignment family contains), e.g. on identical input.
   double cost_aligned = 0;
-  for (Eigen::Index i = 0; i < pe.cols(); ++i) cost_aligned += (m.transform(pe.col(i)) - pg.col(i)).squaredNorm();
+  for (Eigen::Index i = 0; i < pe.cols(); ++i)
+    cost_aligned += (m.transform(pe.col(i)) - pg.col(i)).squaredNorm();
   if ((pe - pg).squaredNorm() <= cost_aligned) m.transform = Similarity{};
   const Eigen::Quaterniond qT(m.transform.R);
   const bool identity = m.transform.R.isIdentity(0.0);
@@ -211,7 +215,8 @@ nlohmann::json to_json(const Metrics& m) {
   }
   j["rpe"] = rpe;
   nlohmann::json R = nlohmann::json::array();
-  for (int r = 0; r < 3; ++r) R.push_back({m.transform.R(r, 0), m.transform.R(r, 1), m.transform.R(r, 2)});
+  for (int r = 0; r < 3; ++r)
+    R.push_back({m.transform.R(r, 0), m.transform.R(r, 1), m.transform.R(r, 2)});
   j["transform"] = {{"R", R},
                     {"t", {m.transform.t.x(), m.transform.t.y(), m.transform.t.z()}},
                     {"s", m.transform.s}};

@@ -35,23 +35,28 @@ struct Panel {
     return {box.x + static_cast<int>(std::lround((x - x0) / (x1 - x0) * box.width)),
             box.y + box.height - static_cast<int>(std::lround((y - y0) / (y1 - y0) * box.height))};
   }
-  void axes(cv::Mat& img, const std::string& xl, const std::string& yl, const std::string& title) const {
+  void axes(cv::Mat& img, const std::string& xl, const std::string& yl,
+            const std::string& title) const {
     const double sx = nice_step(x1 - x0), sy = nice_step(y1 - y0);
     for (double x = std::ceil(x0 / sx) * sx; x <= x1 + 1e-12; x += sx) {
       cv::line(img, to_px(x, y0), to_px(x, y1), kGrid, 1);
       const cv::Point p = to_px(x, y0);
-      cv::putText(img, label(x, sx), {p.x - 14, p.y + 20}, cv::FONT_HERSHEY_SIMPLEX, 0.45, kAxis, 1, cv::LINE_AA);
+      cv::putText(img, label(x, sx), {p.x - 14, p.y + 20}, cv::FONT_HERSHEY_SIMPLEX, 0.45, kAxis, 1,
+                  cv::LINE_AA);
     }
     for (double y = std::ceil(y0 / sy) * sy; y <= y1 + 1e-12; y += sy) {
       cv::line(img, to_px(x0, y), to_px(x1, y), kGrid, 1);
       const cv::Point p = to_px(x0, y);
-      cv::putText(img, label(y, sy), {p.x - 52, p.y + 5}, cv::FONT_HERSHEY_SIMPLEX, 0.45, kAxis, 1, cv::LINE_AA);
+      cv::putText(img, label(y, sy), {p.x - 52, p.y + 5}, cv::FONT_HERSHEY_SIMPLEX, 0.45, kAxis, 1,
+                  cv::LINE_AA);
     }
     cv::rectangle(img, box, kAxis, 1);
-    cv::putText(img, xl, {box.x + box.width / 2 - 30, box.y + box.height + 42}, cv::FONT_HERSHEY_SIMPLEX, 0.55, kAxis,
-                1, cv::LINE_AA);
-    cv::putText(img, yl, {box.x - 60, box.y - 10}, cv::FONT_HERSHEY_SIMPLEX, 0.55, kAxis, 1, cv::LINE_AA);
-    cv::putText(img, title, {box.x, box.y - 32}, cv::FONT_HERSHEY_SIMPLEX, 0.65, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+    cv::putText(img, xl, {box.x + box.width / 2 - 30, box.y + box.height + 42},
+                cv::FONT_HERSHEY_SIMPLEX, 0.55, kAxis, 1, cv::LINE_AA);
+    cv::putText(img, yl, {box.x - 60, box.y - 10}, cv::FONT_HERSHEY_SIMPLEX, 0.55, kAxis, 1,
+                cv::LINE_AA);
+    cv::putText(img, title, {box.x, box.y - 32}, cv::FONT_HERSHEY_SIMPLEX, 0.65,
+                cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   }
   void polyline(cv::Mat& img, const std::vector<cv::Point2d>& pts, const cv::Scalar& color) const {
     std::vector<cv::Point> px;
@@ -69,14 +74,16 @@ cv::Mat plot_metrics(const Metrics& m, const Trajectory& full_gt) {
   for (const Pose& p : m.aligned_est) est_xy.emplace_back(p.p.x(), p.p.y());
   const std::int64_t t0 = m.aligned_est.empty() ? 0 : m.aligned_est.front().t_ns;
   for (std::size_t i = 0; i < m.aligned_est.size(); ++i) {
-    err.emplace_back(1e-9 * static_cast<double>(m.aligned_est[i].t_ns - t0), m.position_errors_m[i]);
+    err.emplace_back(1e-9 * static_cast<double>(m.aligned_est[i].t_ns - t0),
+                     m.position_errors_m[i]);
   }
 
   // Top view with equal scales on both axes.
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
   for (const auto* v : {&gt_xy, &est_xy})
     for (const cv::Point2d& p : *v) {
-      x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+      x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y),
+      y1 = std::max(y1, p.y);
     }
   if (x0 > x1) x0 = y0 = -1, x1 = y1 = 1;
   const cv::Rect top_box(90, 80, 640, 640);
@@ -95,26 +102,30 @@ cv::Mat plot_metrics(const Metrics& m, const Trajectory& full_gt) {
 
   std::vector<std::string> lines;
   char buf[256];
-  std::snprintf(buf, sizeof(buf), "alignment %s, %zu matched poses", to_string(m.alignment).c_str(), m.matched);
+  std::snprintf(buf, sizeof(buf), "alignment %s, %zu matched poses", to_string(m.alignment).c_str(),
+                m.matched);
   lines.emplace_back(buf);
-  std::snprintf(buf, sizeof(buf), "ATE RMSE %.4f m (mean %.4f, max %.4f)", m.ate_rmse_m, m.ate_mean_m, m.ate_max_m);
+  std::snprintf(buf, sizeof(buf), "ATE RMSE %.4f m (mean %.4f, max %.4f)", m.ate_rmse_m,
+                m.ate_mean_m, m.ate_max_m);
   lines.emplace_back(buf);
   std::snprintf(buf, sizeof(buf), "path length %.2f m, normalized error %.3f %%", m.path_length_m,
                 m.normalized_error_pct);
   lines.emplace_back(buf);
-  std::snprintf(buf, sizeof(buf), "relative error %.3f %%, %.3f deg (10-50%% of path)", m.rpe_trans_mean_pct,
-                m.rpe_rot_mean_deg);
+  std::snprintf(buf, sizeof(buf), "relative error %.3f %%, %.3f deg (10-50%% of path)",
+                m.rpe_trans_mean_pct, m.rpe_rot_mean_deg);
   lines.emplace_back(buf);
   int y = 580;
   for (const std::string& l : lines) {
-    cv::putText(img, l, {860, y}, cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+    cv::putText(img, l, {860, y}, cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 0), 1,
+                cv::LINE_AA);
     y += 34;
   }
   return img;
 }
 
 void write_plot(const std::filesystem::path& png, const Metrics& m, const Trajectory& full_gt) {
-  if (!cv::imwrite(png.string(), plot_metrics(m, full_gt))) throw std::runtime_error("cannot write " + png.string());
+  if (!cv::imwrite(png.string(), plot_metrics(m, full_gt)))
+    throw std::runtime_error("cannot write " + png.string());
 }
 
 }  // namespace navion::eval

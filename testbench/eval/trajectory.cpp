@@ -10,11 +10,13 @@ namespace {
 
 using dataset::DatasetError;
 
-Eigen::Quaterniond unit_quaternion(double w, double x, double y, double z, const std::string& file, std::size_t line) {
+Eigen::Quaterniond unit_quaternion(double w, double x, double y, double z, const std::string& file,
+                                   std::size_t line) {
   Eigen::Quaterniond q(w, x, y, z);
   const double n = q.norm();
   if (std::abs(n - 1.0) > 1e-3) {
-    throw DatasetError(file, line, "quaternion is not unit (norm " + dataset::format_double(n) + ")");
+    throw DatasetError(file, line,
+                       "quaternion is not unit (norm " + dataset::format_double(n) + ")");
   }
   return q.normalized();
 }
@@ -31,7 +33,8 @@ void check_order(const Trajectory& t, const std::string& file, std::size_t line)
 std::int64_t parse_seconds_ns(const std::string& text, const std::string& file, std::size_t line) {
   if (text.find_first_of("eE") != std::string::npos) {
     const double s = dataset::parse_double_field(text, file, line, "timestamp");
-    if (s < 0 || s > 9.2e9) throw DatasetError(file, line, "timestamp out of range: '" + text + "'");
+    if (s < 0 || s > 9.2e9)
+      throw DatasetError(file, line, "timestamp out of range: '" + text + "'");
     return std::llround(s * 1e9);
   }
   const std::size_t dot = text.find('.');
@@ -39,7 +42,8 @@ std::int64_t parse_seconds_ns(const std::string& text, const std::string& file, 
   std::string frac = dot == std::string::npos ? "" : text.substr(dot + 1);
   if (whole.empty() && frac.empty()) throw DatasetError(file, line, "field 'timestamp' is empty");
   for (char c : whole + frac)
-    if (c < '0' || c > '9') throw DatasetError(file, line, "field 'timestamp' is not a time in seconds: '" + text + "'");
+    if (c < '0' || c > '9')
+      throw DatasetError(file, line, "field 'timestamp' is not a time in seconds: '" + text + "'");
   // Whole seconds up to 9223372035 keep the nanosecond count inside int64.
   if (whole.size() > 10 || (!whole.empty() && std::stoll(whole) > 9223372035LL)) {
     throw DatasetError(file, line, "timestamp out of range: '" + text + "'");
@@ -67,8 +71,9 @@ Trajectory parse_tum(const std::string& content, const std::string& file) {
     std::vector<std::string> f;
     for (std::string w; ls >> w;) f.push_back(w);
     if (f.size() != 8) {
-      throw DatasetError(file, no, "malformed TUM row: expected 8 fields (t x y z qx qy qz qw), found " +
-                                       std::to_string(f.size()));
+      throw DatasetError(file, no,
+                         "malformed TUM row: expected 8 fields (t x y z qx qy qz qw), found " +
+                             std::to_string(f.size()));
     }
     Pose p;
     p.t_ns = parse_seconds_ns(f[0], file, no);
@@ -93,11 +98,13 @@ Trajectory parse_euroc_csv(const std::string& content, const std::string& file) 
     }
     Pose p;
     const std::string& t = row.fields[0];
-    p.t_ns = t.find('.') != std::string::npos ? parse_seconds_ns(t, file, row.line)
-                                              : dataset::parse_int64_field(t, file, row.line, "timestamp");
+    p.t_ns = t.find('.') != std::string::npos
+                 ? parse_seconds_ns(t, file, row.line)
+                 : dataset::parse_int64_field(t, file, row.line, "timestamp");
     static const char* kNames[] = {"p_x", "p_y", "p_z", "q_w", "q_x", "q_y", "q_z"};
     double v[7];
-    for (int i = 0; i < 7; ++i) v[i] = dataset::parse_double_field(row.fields[1 + i], file, row.line, kNames[i]);
+    for (int i = 0; i < 7; ++i)
+      v[i] = dataset::parse_double_field(row.fields[1 + i], file, row.line, kNames[i]);
     p.p = Eigen::Vector3d(v[0], v[1], v[2]);
     p.q = unit_quaternion(v[3], v[4], v[5], v[6], file, row.line);
     out.push_back(p);
@@ -113,7 +120,7 @@ Trajectory read_trajectory(const std::filesystem::path& file) {
     const std::size_t first = line.find_first_not_of(" \t\r");
     if (first == std::string::npos || line[first] == '#') continue;
     Trajectory t = line.find(',') != std::string::npos ? parse_euroc_csv(content, file.string())
-                                                        : parse_tum(content, file.string());
+                                                       : parse_tum(content, file.string());
     return t;
   }
   throw DatasetError(file.string(), 0, "no poses in file");
@@ -136,7 +143,8 @@ void write_tum(const std::filesystem::path& file, const Trajectory& traj) {
 Trajectory from_ground_truth(const std::vector<dataset::GroundTruthState>& gt) {
   Trajectory t;
   t.reserve(gt.size());
-  for (const dataset::GroundTruthState& s : gt) t.push_back({s.timestamp_ns, s.p_w_b, s.q_w_b.normalized()});
+  for (const dataset::GroundTruthState& s : gt)
+    t.push_back({s.timestamp_ns, s.p_w_b, s.q_w_b.normalized()});
   return t;
 }
 

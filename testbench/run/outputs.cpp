@@ -11,7 +11,8 @@ void write_ply(const std::filesystem::path& file, const std::vector<golden::be::
   std::ofstream os(file);
   if (!os) throw std::runtime_error(file.string() + ": cannot open for writing");
   os << "ply\nformat ascii 1.0\ncomment navion golden VIO sparse map (world frame, metres)\n"
-     << "element vertex " << points.size() << "\nproperty float x\nproperty float y\nproperty float z\n"
+     << "element vertex " << points.size()
+     << "\nproperty float x\nproperty float y\nproperty float z\n"
      << "property int observations\nend_header\n";
   for (const auto& p : points)
     os << static_cast<float>(p.p_w.x()) << ' ' << static_cast<float>(p.p_w.y()) << ' '

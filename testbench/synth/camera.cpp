@@ -67,17 +67,21 @@ RayTable RayTable::build(const PinholeRadTan& cam, double vignetting) {
   t.width = cam.width;
   t.height = cam.height;
   const std::size_t n = static_cast<std::size_t>(cam.width) * static_cast<std::size_t>(cam.height);
-  for (auto* v : {&t.x, &t.y, &t.j00, &t.j01, &t.j10, &t.j11, &t.footprint, &t.vignette}) v->resize(n);
-  const double half_diag2 = 0.25 * (double(cam.width) * cam.width + double(cam.height) * cam.height);
+  for (auto* v : {&t.x, &t.y, &t.j00, &t.j01, &t.j10, &t.j11, &t.footprint, &t.vignette})
+    v->resize(n);
+  const double half_diag2 =
+      0.25 * (double(cam.width) * cam.width + double(cam.height) * cam.height);
   std::vector<Eigen::Vector3d> unit(n);
   std::vector<double> angle(n);
   for (int v = 0; v < cam.height; ++v) {
     for (int u = 0; u < cam.width; ++u) {
       const std::size_t i = static_cast<std::size_t>(v) * cam.width + u;
       std::optional<Eigen::Vector2d> xy = cam.undistort({double(u), double(v)});
-      if (!xy) throw std::runtime_error("camera model does not invert at pixel " + std::to_string(u) + "," +
-                                        std::to_string(v));
-      const Eigen::Matrix2d Jd = Eigen::DiagonalMatrix<double, 2>(cam.fu, cam.fv) * cam.distort_jacobian(*xy);
+      if (!xy)
+        throw std::runtime_error("camera model does not invert at pixel " + std::to_string(u) +
+                                 "," + std::to_string(v));
+      const Eigen::Matrix2d Jd =
+          Eigen::DiagonalMatrix<double, 2>(cam.fu, cam.fv) * cam.distort_jacobian(*xy);
       t.x[i] = static_cast<float>(xy->x());
       t.y[i] = static_cast<float>(xy->y());
       t.j00[i] = static_cast<float>(Jd(0, 0));
@@ -105,9 +109,11 @@ RayTable RayTable::build(const PinholeRadTan& cam, double vignetting) {
   for (int ty = 0; ty < t.tiles_y; ++ty) {
     for (int tx = 0; tx < t.tiles_x; ++tx) {
       Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      const int u1 = std::min(cam.width, (tx + 1) * kTile), v1 = std::min(cam.height, (ty + 1) * kTile);
+      const int u1 = std::min(cam.width, (tx + 1) * kTile),
+                v1 = std::min(cam.height, (ty + 1) * kTile);
       for (int v = ty * kTile; v < v1; ++v)
-        for (int u = tx * kTile; u < u1; ++u) sum += unit[static_cast<std::size_t>(v) * cam.width + u];
+        for (int u = tx * kTile; u < u1; ++u)
+          sum += unit[static_cast<std::size_t>(v) * cam.width + u];
       const Eigen::Vector3d axis = sum.normalized();
       double half = 0;
       for (int v = ty * kTile; v < v1; ++v) {

@@ -34,7 +34,8 @@ Generator::Generator(const GeneratorOptions& options)
   if (!(options.duration_s > 0)) throw std::invalid_argument("duration must be positive");
   for (int c = 0; c < 2; ++c) {
     renderers_[static_cast<std::size_t>(c)] = std::make_unique<Renderer>(
-        *scene_, PinholeRadTan::from(calibration_.cameras[static_cast<std::size_t>(c)]), preset_.vignetting);
+        *scene_, PinholeRadTan::from(calibration_.cameras[static_cast<std::size_t>(c)]),
+        preset_.vignetting);
   }
 }
 
@@ -80,8 +81,8 @@ std::size_t Generator::frame_count() const {
 GeneratorStats Generator::write(const std::filesystem::path& out) {
   GeneratorStats st;
   dataset::SequenceWriter writer(out, calibration_, options_.png_compression);
-  const InertialStreams inertial = synthesize_inertial(trajectory_, calibration_.imu, options_.start_ns,
-                                                       options_.duration_s, options_.seed);
+  const InertialStreams inertial = synthesize_inertial(
+      trajectory_, calibration_.imu, options_.start_ns, options_.duration_s, options_.seed);
   for (const ImuSample& m : inertial.imu) writer.add_imu(m);
   for (const dataset::GroundTruthState& g : inertial.ground_truth) writer.add_ground_truth(g);
   st.imu_samples = inertial.imu.size();

@@ -11,7 +11,8 @@ InertialStreams synthesize_inertial(const Trajectory& traj, const ImuCalibration
                                     std::int64_t start_ns, double duration_s, std::uint64_t seed,
                                     const ImuSynthOptions& options) {
   if (!imu.T_B_S.isIdentity(1e-12)) {
-    throw std::invalid_argument("synthesize_inertial: the IMU must define the body frame (T_BS = identity)");
+    throw std::invalid_argument(
+        "synthesize_inertial: the IMU must define the body frame (T_BS = identity)");
   }
   const double dt = 1.0 / imu.rate_hz;
   const std::int64_t dt_ns = std::llround(1e9 * dt);

@@ -39,7 +39,8 @@ struct Renderer::Frame {
 
 Renderer::Renderer(const Scene& scene, const PinholeRadTan& camera, double vignetting)
     : scene_(scene), camera_(camera), rays_(RayTable::build(camera, vignetting)) {
-  const std::size_t n = static_cast<std::size_t>(camera.width) * static_cast<std::size_t>(camera.height);
+  const std::size_t n =
+      static_cast<std::size_t>(camera.width) * static_cast<std::size_t>(camera.height);
   sharp_.resize(n);
   depth_.resize(n);
   id_.resize(n);
@@ -49,8 +50,8 @@ Renderer::Renderer(const Scene& scene, const PinholeRadTan& camera, double vigne
 }
 
 // Casts the world ray through normalized camera coordinates (x, y) and shades the hit.
-inline float Renderer::shade(const Frame& f, const BoxF* boxes, int nboxes, float x, float y, float fp, float& z,
-                             std::uint8_t& id) const {
+inline float Renderer::shade(const Frame& f, const BoxF* boxes, int nboxes, float x, float y,
+                             float fp, float& z, std::uint8_t& id) const {
   const float d[3] = {f.c0[0] * x + f.c1[0] * y + f.c2[0], f.c0[1] * x + f.c1[1] * y + f.c2[1],
                       f.c0[2] * x + f.c1[2] * y + f.c2[2]};
   const float inv[3] = {1.0f / d[0], 1.0f / d[1], 1.0f / d[2]};
@@ -87,8 +88,8 @@ inline float Renderer::shade(const Frame& f, const BoxF* boxes, int nboxes, floa
   return surface(f, d, t, object, face, fp, z, id);
 }
 
-inline float Renderer::surface(const Frame& f, const float* d, float t, int object, int face, float fp, float& z,
-                               std::uint8_t& id) const {
+inline float Renderer::surface(const Frame& f, const float* d, float t, int object, int face,
+                               float fp, float& z, std::uint8_t& id) const {
   const FaceLook& look = scene_.look(object, face);
   const int axis = face >> 1;
   const float p[3] = {f.o[0] + t * d[0], f.o[1] + t * d[1], f.o[2] + t * d[2]};
@@ -98,7 +99,8 @@ inline float Renderer::surface(const Frame& f, const float* d, float t, int obje
   const float lod = log2_fast(footprint * look.inv_texel);
   const float albedo = scene_.textures[static_cast<std::size_t>(look.texture)].sample(tu, tv, lod);
   const float lx = p[0] - f.lamp[0], ly = p[1] - f.lamp[1], lz = p[2] - f.lamp[2];
-  const float light = look.light + scene_.lamp_power / (1.0f + (lx * lx + ly * ly + lz * lz) * scene_.lamp_inv_r2);
+  const float light =
+      look.light + scene_.lamp_power / (1.0f + (lx * lx + ly * ly + lz * lz) * scene_.lamp_inv_r2);
   z = t;
   id = static_cast<std::uint8_t>(((object + 1) << 3) | face);
   return albedo * light * f.gain;
@@ -106,7 +108,8 @@ inline float Renderer::surface(const Frame& f, const float* d, float t, int obje
 
 void Renderer::trace_tile(const Frame& f, int tx, int ty, const BoxF* local, int n) {
   const int w = rays_.width;
-  const int u1 = std::min(w, (tx + 1) * RayTable::kTile), v1 = std::min(rays_.height, (ty + 1) * RayTable::kTile);
+  const int u1 = std::min(w, (tx + 1) * RayTable::kTile),
+            v1 = std::min(rays_.height, (ty + 1) * RayTable::kTile);
   const float* __restrict rx = rays_.x.data();
   const float* __restrict ry = rays_.y.data();
   const float* __restrict fp = rays_.footprint.data();
@@ -128,7 +131,12 @@ void Renderer::trace_tile(const Frame& f, int tx, int ty, const BoxF* local, int
     };
     const int um = (u0 + u1 - 1) / 2, vm = (v0 + v1 - 1) / 2;
     plane = room_face(u0, v0);
-    for (auto [u, v] : {std::pair{u1 - 1, v0}, {u0, v1 - 1}, {u1 - 1, v1 - 1}, {um, v0}, {um, v1 - 1}, {u0, vm},
+    for (auto [u, v] : {std::pair{u1 - 1, v0},
+                        {u0, v1 - 1},
+                        {u1 - 1, v1 - 1},
+                        {um, v0},
+                        {um, v1 - 1},
+                        {u0, vm},
                         {u1 - 1, vm}})
       if (room_face(u, v) != plane) plane = -1;
   }
@@ -140,7 +148,8 @@ void Renderer::trace_tile(const Frame& f, int tx, int ty, const BoxF* local, int
       for (int u = u0; u < u1; ++u) {
         const std::size_t i = static_cast<std::size_t>(v) * w + u;
         const float x = rx[i], y = ry[i];
-        const float d[3] = {f.c0[0] * x + f.c1[0] * y + f.c2[0], f.c0[1] * x + f.c1[1] * y + f.c2[1],
+        const float d[3] = {f.c0[0] * x + f.c1[0] * y + f.c2[0],
+                            f.c0[1] * x + f.c1[1] * y + f.c2[1],
                             f.c0[2] * x + f.c1[2] * y + f.c2[2]};
         const float t = dist / (ca * x + cb * y + cc);
         out[i] = surface(f, d, t, -1, plane, fp[i], z[i], id[i]) * vig[i];
@@ -173,7 +182,8 @@ void Renderer::shade_face(const Frame& f, float x, float y, float& z, std::uint8
   id = static_cast<std::uint8_t>(face);
 }
 
-cv::Mat Renderer::render(const Eigen::Isometry3d& T_w_c, const CameraVelocity& vel, const RenderSettings& s) {
+cv::Mat Renderer::render(const Eigen::Isometry3d& T_w_c, const CameraVelocity& vel,
+                         const RenderSettings& s) {
   Frame f;
   const Eigen::Matrix3f R = T_w_c.linear().cast<float>();
   const Eigen::Vector3f o = T_w_c.translation().cast<float>();
@@ -213,7 +223,8 @@ cv::Mat Renderer::render(const Eigen::Isometry3d& T_w_c, const CameraVelocity& v
 
   // Candidate boxes of every tile, kept for the silhouette pass.
   std::vector<BoxF> tile_boxes;
-  std::vector<std::pair<int, int>> tile_range(static_cast<std::size_t>(rays_.tiles_x * rays_.tiles_y));
+  std::vector<std::pair<int, int>> tile_range(
+      static_cast<std::size_t>(rays_.tiles_x * rays_.tiles_y));
   std::vector<int> candidates;
   for (int ty = 0; ty < rays_.tiles_y; ++ty) {
     for (int tx = 0; tx < rays_.tiles_x; ++tx) {
@@ -226,7 +237,8 @@ cv::Mat Renderer::render(const Eigen::Isometry3d& T_w_c, const CameraVelocity& v
           continue;
         }
         const float ang = std::acos(std::clamp(rays_.tile_axis[ti].dot(sp.c) / sp.dist, -1.f, 1.f));
-        if (ang - sp.ang_r <= rays_.tile_half_angle[ti] + 1e-3f) candidates.push_back(static_cast<int>(b));
+        if (ang - sp.ang_r <= rays_.tile_half_angle[ti] + 1e-3f)
+          candidates.push_back(static_cast<int>(b));
       }
       tile_range[ti].first = static_cast<int>(tile_boxes.size());
       for (int c : candidates) tile_boxes.push_back(f.boxes[static_cast<std::size_t>(c)]);
@@ -249,12 +261,15 @@ cv::Mat Renderer::render(const Eigen::Isometry3d& T_w_c, const CameraVelocity& v
     auto lerp_table = [&](const std::vector<float>& t, float uf, float vf) {
       uf = std::clamp(uf, 0.f, float(w - 1));
       vf = std::clamp(vf, 0.f, float(h - 1));
-      const int u0 = std::min(static_cast<int>(uf), w - 2), v0 = std::min(static_cast<int>(vf), h - 2);
+      const int u0 = std::min(static_cast<int>(uf), w - 2),
+                v0 = std::min(static_cast<int>(vf), h - 2);
       const float a = uf - u0, b = vf - v0;
       const std::size_t i = static_cast<std::size_t>(v0) * w + u0;
-      return (1 - b) * ((1 - a) * t[i] + a * t[i + 1]) + b * ((1 - a) * t[i + w] + a * t[i + w + 1]);
+      return (1 - b) * ((1 - a) * t[i] + a * t[i + 1]) +
+             b * ((1 - a) * t[i + w] + a * t[i + w + 1]);
     };
-    static const float kOff[4][2] = {{-0.25f, -0.25f}, {0.25f, -0.25f}, {-0.25f, 0.25f}, {0.25f, 0.25f}};
+    static const float kOff[4][2] = {
+        {-0.25f, -0.25f}, {0.25f, -0.25f}, {-0.25f, 0.25f}, {0.25f, 0.25f}};
     for (int v = 0; v < h; ++v) {
       for (int u = 0; u < w; ++u) {
         const std::size_t i = static_cast<std::size_t>(v) * w + u;
@@ -264,9 +279,10 @@ cv::Mat Renderer::render(const Eigen::Isometry3d& T_w_c, const CameraVelocity& v
         for (const auto& off : kOff) {
           const float uf = u + off[0], vf = v + off[1];
           // Sub-pixel rays stay inside the tile's cone (its half-angle has a pixel of margin).
-          const auto& r = tile_range[static_cast<std::size_t>((v / RayTable::kTile) * rays_.tiles_x + u / RayTable::kTile)];
-          sum += shade(f, tile_boxes.data() + r.first, r.second, lerp_table(rays_.x, uf, vf), lerp_table(rays_.y, uf, vf),
-                       rays_.footprint[i], z, id);
+          const auto& r = tile_range[static_cast<std::size_t>(
+              (v / RayTable::kTile) * rays_.tiles_x + u / RayTable::kTile)];
+          sum += shade(f, tile_boxes.data() + r.first, r.second, lerp_table(rays_.x, uf, vf),
+                       lerp_table(rays_.y, uf, vf), rays_.footprint[i], z, id);
         }
         sharp_[i] = 0.25f * sum * rays_.vignette[i];
       }
@@ -288,7 +304,8 @@ cv::Mat Renderer::render(const Eigen::Isometry3d& T_w_c, const CameraVelocity& v
   const bool noisy = s.noise_sigma > 0 || s.shot_noise > 0;
   Rng rng(s.noise_seed);
   cv::Mat out(h, w, CV_8UC1);
-  constexpr float kIrwinHallScale = 1.7320508f / 65536.0f;  // sum of 4 uniform 16-bit values -> unit variance
+  constexpr float kIrwinHallScale =
+      1.7320508f / 65536.0f;  // sum of 4 uniform 16-bit values -> unit variance
   for (int v = 0; v < h; ++v) {
     std::uint8_t* row = out.ptr<std::uint8_t>(v);
     for (int u = 0; u < w; ++u) {
@@ -322,10 +339,12 @@ void Renderer::motion_blur(const CameraVelocity& vel, double exposure_s) {
   auto sample = [&](float uf, float vf) {
     uf = std::clamp(uf, 0.f, float(w - 1));
     vf = std::clamp(vf, 0.f, float(h - 1));
-    const int u0 = std::min(static_cast<int>(uf), w - 2), v0 = std::min(static_cast<int>(vf), h - 2);
+    const int u0 = std::min(static_cast<int>(uf), w - 2),
+              v0 = std::min(static_cast<int>(vf), h - 2);
     const float a = uf - u0, b = vf - v0;
     const std::size_t i = static_cast<std::size_t>(v0) * w + u0;
-    return (1 - b) * ((1 - a) * sharp_[i] + a * sharp_[i + 1]) + b * ((1 - a) * sharp_[i + w] + a * sharp_[i + w + 1]);
+    return (1 - b) * ((1 - a) * sharp_[i] + a * sharp_[i + 1]) +
+           b * ((1 - a) * sharp_[i + w] + a * sharp_[i + w + 1]);
   };
   auto taps_for = [](float len) { return std::min(16, static_cast<int>(len) + 2); };
   const int K = RayTable::kTile;
@@ -351,10 +370,13 @@ void Renderer::motion_blur(const CameraVelocity& vel, double exposure_s) {
       const float su = fu / taps, sv = fv / taps;
       const float ou = -0.5f * fu + 0.5f * su, ov = -0.5f * fv + 0.5f * sv;
       const float reach_u = std::abs(fu) * 0.5f + 1.f, reach_v = std::abs(fv) * 0.5f + 1.f;
-      const bool inside = u0 - reach_u >= 0 && u1 - 1 + reach_u < w - 1 && v0 - reach_v >= 0 && v1 - 1 + reach_v < h - 1;
+      const bool inside = u0 - reach_u >= 0 && u1 - 1 + reach_u < w - 1 && v0 - reach_v >= 0 &&
+                          v1 - 1 + reach_v < h - 1;
       if (dev < 0.25f && len < 0.25f) {
         for (int v = v0; v < v1; ++v)
-          for (int u = u0; u < u1; ++u) blurred_[static_cast<std::size_t>(v) * w + u] = sharp_[static_cast<std::size_t>(v) * w + u];
+          for (int u = u0; u < u1; ++u)
+            blurred_[static_cast<std::size_t>(v) * w + u] =
+                sharp_[static_cast<std::size_t>(v) * w + u];
       } else if (dev < 0.25f && inside) {
         // One kernel for the whole tile: fixed offsets and bilinear weights per tap.
         float acc[RayTable::kTile * RayTable::kTile] = {};
@@ -372,7 +394,8 @@ void Renderer::motion_blur(const CameraVelocity& vel, double exposure_s) {
         }
         const float inv = 1.0f / taps;
         for (int v = v0; v < v1; ++v)
-          for (int u = u0; u < u1; ++u) blurred_[static_cast<std::size_t>(v) * w + u] = acc[(v - v0) * K + (u - u0)] * inv;
+          for (int u = u0; u < u1; ++u)
+            blurred_[static_cast<std::size_t>(v) * w + u] = acc[(v - v0) * K + (u - u0)] * inv;
       } else {
         for (int v = v0; v < v1; ++v) {
           for (int u = u0; u < u1; ++u) {

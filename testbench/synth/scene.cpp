@@ -40,9 +40,12 @@ bool overlaps(const Box& a, const Box& b, float gap) {
 Scene Scene::generate(std::uint64_t seed, const Preset& preset) {
   Scene s;
   Rng rng(hash_combine(seed, 0x5CE7E));
-  s.textures.push_back(Texture::generate(rng.next(), TextureKind::kWall, preset.texture_detail, 1024));
-  s.textures.push_back(Texture::generate(rng.next(), TextureKind::kFloor, preset.texture_detail, 1024));
-  s.textures.push_back(Texture::generate(rng.next(), TextureKind::kObject, preset.texture_detail, 512));
+  s.textures.push_back(
+      Texture::generate(rng.next(), TextureKind::kWall, preset.texture_detail, 1024));
+  s.textures.push_back(
+      Texture::generate(rng.next(), TextureKind::kFloor, preset.texture_detail, 1024));
+  s.textures.push_back(
+      Texture::generate(rng.next(), TextureKind::kObject, preset.texture_detail, 512));
 
   s.room.lo = Eigen::Vector3f(-kHalfX, -kHalfY, 0.f);
   s.room.hi = Eigen::Vector3f(kHalfX, kHalfY, kHeight);
@@ -52,8 +55,10 @@ Scene Scene::generate(std::uint64_t seed, const Preset& preset) {
         make_look(rng, floor ? kFloorTex : kWallTex, floor ? 0.008f : 0.007f, f, true);
   }
 
-  const Box free_zone{Eigen::Vector3f(-kFreeX, -kFreeY, -1.f), Eigen::Vector3f(kFreeX, kFreeY, kHeight + 1.f), {}};
-  for (int attempt = 0; attempt < 2000 && static_cast<int>(s.objects.size()) < preset.objects; ++attempt) {
+  const Box free_zone{
+      Eigen::Vector3f(-kFreeX, -kFreeY, -1.f), Eigen::Vector3f(kFreeX, kFreeY, kHeight + 1.f), {}};
+  for (int attempt = 0; attempt < 2000 && static_cast<int>(s.objects.size()) < preset.objects;
+       ++attempt) {
     Box b;
     const bool pillar = rng.uniform() < 0.25;
     const float sx = static_cast<float>(rng.uniform(0.35, pillar ? 0.6 : 1.4));
@@ -69,10 +74,12 @@ Scene Scene::generate(std::uint64_t seed, const Preset& preset) {
     if (clash) continue;
     const int tex = rng.uniform() < 0.7 ? kObjectTex : kWallTex;
     for (int f = 0; f < 6; ++f)
-      b.faces[static_cast<std::size_t>(f)] = make_look(rng, tex, tex == kObjectTex ? 0.005f : 0.007f, f, false);
+      b.faces[static_cast<std::size_t>(f)] =
+          make_look(rng, tex, tex == kObjectTex ? 0.005f : 0.007f, f, false);
     s.objects.push_back(b);
   }
-  s.lamp = Eigen::Vector3f(static_cast<float>(rng.uniform(-2, 2)), static_cast<float>(rng.uniform(-1.5, 1.5)), 3.2f);
+  s.lamp = Eigen::Vector3f(static_cast<float>(rng.uniform(-2, 2)),
+                           static_cast<float>(rng.uniform(-1.5, 1.5)), 3.2f);
   s.lamp_power = 0.5f;
   s.lamp_inv_r2 = 1.0f / 9.0f;
   return s;
@@ -91,7 +98,8 @@ std::optional<Hit> Scene::intersect(const Eigen::Vector3d& o, const Eigen::Vecto
     }
   }
   for (std::size_t b = 0; b < objects.size(); ++b) {
-    double tn = -std::numeric_limits<double>::infinity(), tf = std::numeric_limits<double>::infinity();
+    double tn = -std::numeric_limits<double>::infinity(),
+           tf = std::numeric_limits<double>::infinity();
     int axis = 0;
     for (int k = 0; k < 3; ++k) {
       const double lo = objects[b].lo[k], hi = objects[b].hi[k];

@@ -12,7 +12,8 @@ namespace {
 // Periodic value noise on a lattice of `cells` x `cells`, smooth (cubic fade), in [0, 1].
 class SmoothNoise {
  public:
-  SmoothNoise(std::uint64_t seed, int cells) : cells_(cells), v_(static_cast<std::size_t>(cells * cells)) {
+  SmoothNoise(std::uint64_t seed, int cells)
+      : cells_(cells), v_(static_cast<std::size_t>(cells * cells)) {
     Rng rng(seed);
     for (double& x : v_) x = rng.uniform();
   }
@@ -38,10 +39,10 @@ class SmoothNoise {
 };
 
 struct Octave {
-  int log2_w, log2_h;   // cell size (powers of two keep the texture periodic)
-  int off_x, off_y;     // grid offset
+  int log2_w, log2_h;  // cell size (powers of two keep the texture periodic)
+  int off_x, off_y;    // grid offset
   double weight;
-  bool fine;            // subject to the detail mask
+  bool fine;  // subject to the detail mask
   std::uint64_t salt;
 };
 
@@ -53,9 +54,12 @@ double cell_value(const Octave& o, int x, int y, int size_mask) {
 }
 
 // Anti-aliased disc drawn into a periodic image (coverage from the distance to the rim).
-void draw_disc(std::vector<float>& img, int size, double cx, double cy, double r, float value, float alpha) {
-  const int x0 = static_cast<int>(std::floor(cx - r - 1)), x1 = static_cast<int>(std::ceil(cx + r + 1));
-  const int y0 = static_cast<int>(std::floor(cy - r - 1)), y1 = static_cast<int>(std::ceil(cy + r + 1));
+void draw_disc(std::vector<float>& img, int size, double cx, double cy, double r, float value,
+               float alpha) {
+  const int x0 = static_cast<int>(std::floor(cx - r - 1)),
+            x1 = static_cast<int>(std::ceil(cx + r + 1));
+  const int y0 = static_cast<int>(std::floor(cy - r - 1)),
+            y1 = static_cast<int>(std::ceil(cy + r + 1));
   const int mask = size - 1;
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
@@ -75,20 +79,23 @@ void blur121_wrap(std::vector<float>& img, int size) {
   for (int y = 0; y < size; ++y)
     for (int x = 0; x < size; ++x) {
       const std::size_t r = static_cast<std::size_t>(y) * size;
-      tmp[r + x] = 0.25f * img[r + ((x - 1) & m)] + 0.5f * img[r + x] + 0.25f * img[r + ((x + 1) & m)];
+      tmp[r + x] =
+          0.25f * img[r + ((x - 1) & m)] + 0.5f * img[r + x] + 0.25f * img[r + ((x + 1) & m)];
     }
   for (int y = 0; y < size; ++y)
     for (int x = 0; x < size; ++x) {
-      img[static_cast<std::size_t>(y) * size + x] = 0.25f * tmp[static_cast<std::size_t>((y - 1) & m) * size + x] +
-                                                    0.5f * tmp[static_cast<std::size_t>(y) * size + x] +
-                                                    0.25f * tmp[static_cast<std::size_t>((y + 1) & m) * size + x];
+      img[static_cast<std::size_t>(y) * size + x] =
+          0.25f * tmp[static_cast<std::size_t>((y - 1) & m) * size + x] +
+          0.5f * tmp[static_cast<std::size_t>(y) * size + x] +
+          0.25f * tmp[static_cast<std::size_t>((y + 1) & m) * size + x];
     }
 }
 
 }  // namespace
 
 Texture Texture::generate(std::uint64_t seed, TextureKind kind, double detail, int size) {
-  if (size < 16 || (size & (size - 1)) != 0) throw std::invalid_argument("texture size must be a power of two >= 16");
+  if (size < 16 || (size & (size - 1)) != 0)
+    throw std::invalid_argument("texture size must be a power of two >= 16");
   int log2_size = 0;
   while ((1 << log2_size) < size) ++log2_size;
   Rng rng(seed);
@@ -125,16 +132,21 @@ Texture Texture::generate(std::uint64_t seed, TextureKind kind, double detail, i
   const double inv = 1.0 / size;
   for (int y = 0; y < size; ++y) {
     for (int x = 0; x < size; ++x) {
-      const double m = detail >= 1.0 ? 1.0 : std::clamp((detail_mask.at(x * inv, y * inv) - (1.0 - detail)) * 6.0 + 0.5, 0.0, 1.0);
+      const double m =
+          detail >= 1.0
+              ? 1.0
+              : std::clamp((detail_mask.at(x * inv, y * inv) - (1.0 - detail)) * 6.0 + 0.5, 0.0,
+                           1.0);
       double v = 0;
-      for (const Octave& o : octaves) v += (o.fine ? m : 1.0) * o.weight * cell_value(o, x, y, mask);
+      for (const Octave& o : octaves)
+        v += (o.fine ? m : 1.0) * o.weight * cell_value(o, x, y, mask);
       v += 1.5 * (shading.at(x * inv, y * inv) - 0.5);
       img[static_cast<std::size_t>(y) * size + x] = static_cast<float>(v);
     }
   }
   // Blobs: round edges and isolated spots at several radii.
-  const int blobs = static_cast<int>((kind == TextureKind::kObject ? 500 : 250) * (size / 2048.0) * (size / 2048.0) *
-                                     (0.3 + 0.7 * detail));
+  const int blobs = static_cast<int>((kind == TextureKind::kObject ? 500 : 250) * (size / 2048.0) *
+                                     (size / 2048.0) * (0.3 + 0.7 * detail));
   for (int b = 0; b < blobs; ++b) {
     const double r = std::exp(rng.uniform(std::log(2.5), std::log(size / 24.0)));
     const double cx = rng.uniform(0, size), cy = rng.uniform(0, size);
@@ -146,9 +158,11 @@ Texture Texture::generate(std::uint64_t seed, TextureKind kind, double detail, i
   // Contrast stretch between the 1st and 99th percentiles into [16, 240].
   std::vector<float> sorted(img.begin(), img.end());
   const std::size_t lo_i = sorted.size() / 100, hi_i = sorted.size() - 1 - sorted.size() / 100;
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(lo_i), sorted.end());
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(lo_i),
+                   sorted.end());
   const float lo = sorted[lo_i];
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(hi_i), sorted.end());
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(hi_i),
+                   sorted.end());
   const float hi = sorted[hi_i];
   const float scale = hi > lo ? 224.0f / (hi - lo) : 1.0f;
 
@@ -157,7 +171,8 @@ Texture Texture::generate(std::uint64_t seed, TextureKind kind, double detail, i
   t.log2_size_ = log2_size;
   std::vector<std::uint8_t> l0(img.size());
   for (std::size_t i = 0; i < img.size(); ++i) {
-    l0[i] = static_cast<std::uint8_t>(std::clamp(std::lround(16.0f + (img[i] - lo) * scale), 0L, 255L));
+    l0[i] =
+        static_cast<std::uint8_t>(std::clamp(std::lround(16.0f + (img[i] - lo) * scale), 0L, 255L));
   }
   // Mip levels: 2x2 box filter (periodic because the size is a power of two).
   std::vector<std::vector<std::uint8_t>> dense{std::move(l0)};
@@ -167,7 +182,8 @@ Texture Texture::generate(std::uint64_t seed, TextureKind kind, double detail, i
     const int ps = s * 2;
     for (int y = 0; y < s; ++y)
       for (int x = 0; x < s; ++x) {
-        const int sum = prev[static_cast<std::size_t>(2 * y) * ps + 2 * x] + prev[static_cast<std::size_t>(2 * y) * ps + 2 * x + 1] +
+        const int sum = prev[static_cast<std::size_t>(2 * y) * ps + 2 * x] +
+                        prev[static_cast<std::size_t>(2 * y) * ps + 2 * x + 1] +
                         prev[static_cast<std::size_t>(2 * y + 1) * ps + 2 * x] +
                         prev[static_cast<std::size_t>(2 * y + 1) * ps + 2 * x + 1];
         next[static_cast<std::size_t>(y) * s + x] = static_cast<std::uint8_t>((sum + 2) / 4);
@@ -180,7 +196,8 @@ Texture Texture::generate(std::uint64_t seed, TextureKind kind, double detail, i
     std::vector<std::uint8_t> padded(static_cast<std::size_t>(s + 1) * (s + 1));
     for (int y = 0; y <= s; ++y)
       for (int x = 0; x <= s; ++x)
-        padded[static_cast<std::size_t>(y) * (s + 1) + x] = dense[l][static_cast<std::size_t>(y & m) * s + (x & m)];
+        padded[static_cast<std::size_t>(y) * (s + 1) + x] =
+            dense[l][static_cast<std::size_t>(y & m) * s + (x & m)];
     t.levels_.push_back(std::move(padded));
     t.scale_.push_back(1.0f / static_cast<float>(1 << l));
   }

@@ -71,13 +71,15 @@ class Recorder final : public gb::BackEnd {
 };
 
 TEST(BeRtlE2e, StereoStatesBitExactWithCsim) {
-  const auto dir = std::filesystem::temp_directory_path() / ("navion_be_rtl_e2e_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("navion_be_rtl_e2e_" + std::to_string(::getpid()));
   synth::GeneratorOptions o;
   o.preset = "easy";
   o.duration_s = 2.0;
   o.seed = 3;
   synth::Generator(o).write(dir);
-  const dataset::Sequence seq = dataset::read_sequence(dir);  // frames are read from dir during the runs
+  const dataset::Sequence seq =
+      dataset::read_sequence(dir);  // frames are read from dir during the runs
   struct Cleanup {
     std::filesystem::path d;
     ~Cleanup() { std::filesystem::remove_all(d); }
@@ -90,7 +92,8 @@ TEST(BeRtlE2e, StereoStatesBitExactWithCsim) {
   cc.stages.set_from_assignment("be=csim");
   rc.stages.set_from_assignment("be=rtl");
   ASSERT_TRUE(stages::available("be", "rtl"));
-  const golden::vio::VioResult c = run::run_vio(seq, cc, {}, stages::make_pipeline_stages(cc.stages));
+  const golden::vio::VioResult c =
+      run::run_vio(seq, cc, {}, stages::make_pipeline_stages(cc.stages));
   std::vector<stages::BeCycles> cycles;
   golden::vio::PipelineStages rs = stages::make_pipeline_stages(rc.stages);
   const gb::BackEndFactory inner = rs.be;
@@ -112,35 +115,39 @@ TEST(BeRtlE2e, StereoStatesBitExactWithCsim) {
     ASSERT_EQ(rt.size(), ct.size()) << what;
     for (std::size_t i = 0; i < ct.size(); ++i) {
       ASSERT_EQ(rt[i].t_ns, ct[i].t_ns) << what << " " << i;
-      const double wr[7] = {rt[i].p[0], rt[i].p[1], rt[i].p[2], rt[i].q.w(), rt[i].q.x(), rt[i].q.y(), rt[i].q.z()};
-      const double wc[7] = {ct[i].p[0], ct[i].p[1], ct[i].p[2], ct[i].q.w(), ct[i].q.x(), ct[i].q.y(), ct[i].q.z()};
+      const double wr[7] = {rt[i].p[0],  rt[i].p[1],  rt[i].p[2], rt[i].q.w(),
+                            rt[i].q.x(), rt[i].q.y(), rt[i].q.z()};
+      const double wc[7] = {ct[i].p[0],  ct[i].p[1],  ct[i].p[2], ct[i].q.w(),
+                            ct[i].q.x(), ct[i].q.y(), ct[i].q.z()};
       int b = 0;
       for (int k = 0; k < 7; ++k) b += !same_bits(wr[k], wc[k]);
       if (b && bad < 4)
-        std::printf("%s %zu: rtl p (%.17g %.17g %.17g) csim (%.17g %.17g %.17g)\n", what, i, wr[0], wr[1], wr[2], wc[0],
-                    wc[1], wc[2]);
+        std::printf("%s %zu: rtl p (%.17g %.17g %.17g) csim (%.17g %.17g %.17g)\n", what, i, wr[0],
+                    wr[1], wr[2], wc[0], wc[1], wc[2]);
       bad += b;
     }
   };
   compare("keyframe", r.keyframes, c.keyframes);
   compare("smoothed keyframe", r.smoothed_keyframes, c.smoothed_keyframes);
   compare("tracking", r.tracking, c.tracking);
-  std::printf("compared %zu keyframe, %zu smoothed keyframe and %zu tracking poses\n", c.keyframes.size(),
-              c.smoothed_keyframes.size(), c.tracking.size());
+  std::printf("compared %zu keyframe, %zu smoothed keyframe and %zu tracking poses\n",
+              c.keyframes.size(), c.smoothed_keyframes.size(), c.tracking.size());
   EXPECT_EQ(bad, 0) << bad << " pose words differ between be=rtl and be=csim";
 
   ASSERT_EQ(cycles.size(), r.be_keyframes);
   std::uint64_t sum = 0, most = 0, marginalized = 0;
   stages::BeCycles parts;
-  std::printf("be=rtl, %zu keyframes (stereo, easy, seed 3, %.1f s, horizon %d): RTL cycles per keyframe\n",
-              cycles.size(), o.duration_s, kHorizon);
+  std::printf(
+      "be=rtl, %zu keyframes (stereo, easy, seed 3, %.1f s, horizon %d): RTL cycles per keyframe\n",
+      cycles.size(), o.duration_s, kHorizon);
   std::printf("  kf  linearize       step    retract  marginalize  predict      total\n");
   for (std::size_t i = 0; i < cycles.size(); ++i) {
     const stages::BeCycles& k = cycles[i];
-    std::printf("  %2zu %10llu %10llu %10llu %12llu %8llu %10llu\n", i, static_cast<unsigned long long>(k.linearize),
-                static_cast<unsigned long long>(k.step), static_cast<unsigned long long>(k.retract),
-                static_cast<unsigned long long>(k.marginalize), static_cast<unsigned long long>(k.predict),
-                static_cast<unsigned long long>(k.total()));
+    std::printf(
+        "  %2zu %10llu %10llu %10llu %12llu %8llu %10llu\n", i,
+        static_cast<unsigned long long>(k.linearize), static_cast<unsigned long long>(k.step),
+        static_cast<unsigned long long>(k.retract), static_cast<unsigned long long>(k.marginalize),
+        static_cast<unsigned long long>(k.predict), static_cast<unsigned long long>(k.total()));
     EXPECT_GT(k.linearize, 0u);
     EXPECT_GT(k.step, 0u);
     marginalized += k.marginalize > 0;
@@ -154,11 +161,12 @@ TEST(BeRtlE2e, StereoStatesBitExactWithCsim) {
   EXPECT_EQ(r.be_stage.cycles, sum);
   EXPECT_EQ(r.be_stage.max_cycles, most);
   // The run's cycles by top (metrics.json "cycles_by_part", navion run's summary line).
-  const std::vector<std::pair<std::string, std::uint64_t>> want = {{"linearize", parts.linearize},
-                                                                   {"step", parts.step},
-                                                                   {"retract", parts.retract},
-                                                                   {"marginalize", parts.marginalize},
-                                                                   {"predict", parts.predict}};
+  const std::vector<std::pair<std::string, std::uint64_t>> want = {
+      {"linearize", parts.linearize},
+      {"step", parts.step},
+      {"retract", parts.retract},
+      {"marginalize", parts.marginalize},
+      {"predict", parts.predict}};
   EXPECT_EQ(r.be_stage.part_cycles, want);
 }
 

@@ -30,7 +30,8 @@ constexpr double kBoundM = 1e-6;
 class BeStagesE2e : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = std::filesystem::temp_directory_path() / ("navion_be_stages_e2e_" + std::to_string(::getpid()));
+    dir_ = std::filesystem::temp_directory_path() /
+           ("navion_be_stages_e2e_" + std::to_string(::getpid()));
     synth::GeneratorOptions o;
     o.preset = "easy";
     o.duration_s = 10.0;
@@ -50,13 +51,15 @@ class BeStagesE2e : public ::testing::Test {
     golden::vio::VioConfig kc = cfg;
     kc.stages.set_from_assignment("be=csim");
     kc.stages.set_from_assignment("ife=csim");
-    const golden::vio::VioResult k = run::run_vio(*seq_, kc, {}, stages::make_pipeline_stages(kc.stages));
+    const golden::vio::VioResult k =
+        run::run_vio(*seq_, kc, {}, stages::make_pipeline_stages(kc.stages));
     EXPECT_EQ(k.be_stage.implementation, "csim");
     EXPECT_EQ(k.ife_stage.implementation, "csim");
     EXPECT_EQ(g.be_stage.implementation, "golden");
     EXPECT_EQ(k.be_stage.calls, k.be_keyframes);
     EXPECT_GT(k.ife_stage.calls, k.be_keyframes) << "the top runs for every frame's prediction too";
-    ASSERT_GT(g.be_keyframes, 30u) << "the sequence must exercise the full window and its marginalization";
+    ASSERT_GT(g.be_keyframes, 30u)
+        << "the sequence must exercise the full window and its marginalization";
     EXPECT_EQ(k.init_mode, g.init_mode);
     EXPECT_EQ(k.resets, g.resets);
     EXPECT_EQ(k.vision_factors, g.vision_factors);
@@ -71,13 +74,16 @@ class BeStagesE2e : public ::testing::Test {
     ASSERT_EQ(k.tracking.size(), g.tracking.size());
     for (std::size_t i = 0; i < g.tracking.size(); ++i)
       worst_tracking = std::max(worst_tracking, (k.tracking[i].p - g.tracking[i].p).norm());
-    std::printf("%s: %zu keyframes, largest keyframe position difference csim vs golden %.2e m (rotation %.2e rad), "
-                "tracking %.2e m; BE %.2f ms/keyframe csim vs %.2f golden\n",
-                stereo ? "stereo" : "mono", g.keyframes.size(), worst, worst_rot, worst_tracking,
-                k.times.be_ms() / static_cast<double>(k.be_keyframes),
-                g.times.be_ms() / static_cast<double>(g.be_keyframes));
+    std::printf(
+        "%s: %zu keyframes, largest keyframe position difference csim vs golden %.2e m (rotation "
+        "%.2e rad), "
+        "tracking %.2e m; BE %.2f ms/keyframe csim vs %.2f golden\n",
+        stereo ? "stereo" : "mono", g.keyframes.size(), worst, worst_rot, worst_tracking,
+        k.times.be_ms() / static_cast<double>(k.be_keyframes),
+        g.times.be_ms() / static_cast<double>(g.be_keyframes));
     EXPECT_LE(worst, kBoundM) << "largest keyframe position difference " << worst << " m";
-    EXPECT_LE(worst_tracking, kBoundM) << "largest tracking position difference " << worst_tracking << " m";
+    EXPECT_LE(worst_tracking, kBoundM)
+        << "largest tracking position difference " << worst_tracking << " m";
   }
 
   static std::filesystem::path dir_;

@@ -45,9 +45,10 @@ constexpr double kPosTol = 1e-6;
 
 double state_error(const gb::KeyframeState& k, const gb::KeyframeState& g) {
   const double d = (k.R_w_b - g.R_w_b).squaredNorm() + (k.p_w_b - g.p_w_b).squaredNorm() +
-                   (k.v_w_b - g.v_w_b).squaredNorm() + (k.bg - g.bg).squaredNorm() + (k.ba - g.ba).squaredNorm();
-  const double s = g.R_w_b.squaredNorm() + g.p_w_b.squaredNorm() + g.v_w_b.squaredNorm() + g.bg.squaredNorm() +
-                   g.ba.squaredNorm();
+                   (k.v_w_b - g.v_w_b).squaredNorm() + (k.bg - g.bg).squaredNorm() +
+                   (k.ba - g.ba).squaredNorm();
+  const double s = g.R_w_b.squaredNorm() + g.p_w_b.squaredNorm() + g.v_w_b.squaredNorm() +
+                   g.bg.squaredNorm() + g.ba.squaredNorm();
   return std::sqrt(d / s);
 }
 
@@ -56,7 +57,8 @@ struct Worst {
   int keyframes = 0, marginalized = 0, damped = 0, resets = 0, messages = 0;
 };
 
-void expect_same_points(std::vector<gb::MapPoint> g, std::vector<gb::MapPoint> k, Worst& w, const char* what) {
+void expect_same_points(std::vector<gb::MapPoint> g, std::vector<gb::MapPoint> k, Worst& w,
+                        const char* what) {
   const auto by_id = [](const gb::MapPoint& a, const gb::MapPoint& b) { return a.id < b.id; };
   std::sort(g.begin(), g.end(), by_id);
   std::sort(k.begin(), k.end(), by_id);
@@ -69,7 +71,8 @@ void expect_same_points(std::vector<gb::MapPoint> g, std::vector<gb::MapPoint> k
 }
 
 // Both back ends over `keyframes` keyframes of one simulated world.
-Worst run_both(gb::test::SimOptions o, gb::BeParams p, int keyframes, const gb::Mat15* prior = nullptr) {
+Worst run_both(gb::test::SimOptions o, gb::BeParams p, int keyframes,
+               const gb::Mat15* prior = nullptr) {
   gb::test::SimWorld world(o);
   p.pixel_sigma = o.pixel_noise;
   p.huber_pixels = 3.0 * o.pixel_noise;
@@ -119,10 +122,13 @@ Worst run_both(gb::test::SimOptions o, gb::BeParams p, int keyframes, const gb::
     for (std::size_t m = 0; m < std::min(rk.messages.size(), rg.messages.size()); ++m) {
       // Numbers in the messages (pivot ratios, step sizes) may differ in the
       // last digits; the words and the decision may not.
-      const auto words = [](const std::string& s) { return s.substr(0, s.find_first_of("0123456789")); };
+      const auto words = [](const std::string& s) {
+        return s.substr(0, s.find_first_of("0123456789"));
+      };
       EXPECT_EQ(words(rk.messages[m]), words(rg.messages[m])) << "keyframe " << kf;
     }
-    EXPECT_NEAR(rk.initial_cost, rg.initial_cost, kTol * std::abs(rg.initial_cost)) << "keyframe " << kf;
+    EXPECT_NEAR(rk.initial_cost, rg.initial_cost, kTol * std::abs(rg.initial_cost))
+        << "keyframe " << kf;
     EXPECT_EQ(k->first_id(), g->first_id()) << "keyframe " << kf;
     const auto& sg = g->states();
     const auto& sk = k->states();
@@ -144,9 +150,11 @@ Worst run_both(gb::test::SimOptions o, gb::BeParams p, int keyframes, const gb::
   EXPECT_LE(w.state, kTol);
   EXPECT_LE(w.position, kPosTol);
   EXPECT_LE(w.points, kTol);
-  std::printf("%d keyframes (%d marginalizations, %d damped, %d resets, %d messages): worst state relative error "
-              "%.1e, largest position difference %.1e m, map points %.1e relative\n",
-              w.keyframes, w.marginalized, w.damped, w.resets, w.messages, w.state, w.position, w.points);
+  std::printf(
+      "%d keyframes (%d marginalizations, %d damped, %d resets, %d messages): worst state relative "
+      "error "
+      "%.1e, largest position difference %.1e m, map points %.1e relative\n",
+      w.keyframes, w.marginalized, w.damped, w.resets, w.messages, w.state, w.position, w.points);
   return w;
 }
 
@@ -230,9 +238,10 @@ double rel(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
 
 double preint_error(const gi::Preintegration& k, const gi::Preintegration& g) {
   EXPECT_EQ(k.steps(), g.steps());
-  return std::max({rel(k.delta_R(), g.delta_R()), rel(k.delta_v(), g.delta_v()), rel(k.delta_p(), g.delta_p()),
-                   std::abs(k.delta_t() - g.delta_t()) / g.delta_t(), rel(k.dR_dbg(), g.dR_dbg()),
-                   rel(k.dv_dbg(), g.dv_dbg()), rel(k.dv_dba(), g.dv_dba()), rel(k.dp_dbg(), g.dp_dbg()),
+  return std::max({rel(k.delta_R(), g.delta_R()), rel(k.delta_v(), g.delta_v()),
+                   rel(k.delta_p(), g.delta_p()), std::abs(k.delta_t() - g.delta_t()) / g.delta_t(),
+                   rel(k.dR_dbg(), g.dR_dbg()), rel(k.dv_dbg(), g.dv_dbg()),
+                   rel(k.dv_dba(), g.dv_dba()), rel(k.dp_dbg(), g.dp_dbg()),
                    rel(k.dp_dba(), g.dp_dba()), rel(k.covariance(), g.covariance()),
                    rel(k.covariance15(), g.covariance15()), rel(k.bias_gyro(), g.bias_gyro()),
                    rel(k.bias_accel(), g.bias_accel())});
@@ -262,8 +271,10 @@ TEST(IfeStage, CsimMatchesGoldenFrameByFrame) {
     EXPECT_GT(k->keyframe().steps(), 40);
   }
   EXPECT_LE(worst, kTol);
-  EXPECT_EQ(k->stats().calls, static_cast<std::uint64_t>(reads)) << "one top call per read after new samples";
-  std::printf("ife=csim: %d reads over 3 keyframe intervals, worst relative error %.1e\n", reads, worst);
+  EXPECT_EQ(k->stats().calls, static_cast<std::uint64_t>(reads))
+      << "one top call per read after new samples";
+  std::printf("ife=csim: %d reads over 3 keyframe intervals, worst relative error %.1e\n", reads,
+              worst);
 }
 
 TEST(IfeStage, ResetWithoutSamplesIsTheBiasPoint) {
@@ -276,14 +287,16 @@ TEST(IfeStage, ResetWithoutSamplesIsTheBiasPoint) {
 }
 
 TEST(BackEndSelection, ConfigAndErrors) {
-  const auto dir = std::filesystem::temp_directory_path() / ("navion_be_stages_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("navion_be_stages_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto file = [&](const std::string& text) {
     const auto path = dir / "vio.yaml";
     std::ofstream(path) << text;
     return path.string();
   };
-  const golden::vio::VioConfig c = golden::vio::load_vio_config(file("stages: {ife: csim, be: csim}\n"));
+  const golden::vio::VioConfig c =
+      golden::vio::load_vio_config(file("stages: {ife: csim, be: csim}\n"));
   EXPECT_EQ(c.stages.ife, "csim");
   EXPECT_EQ(c.stages.be, "csim");
   const golden::vio::PipelineStages ps = stages::make_pipeline_stages(c.stages);
@@ -311,10 +324,12 @@ TEST(BackEndSelection, ConfigAndErrors) {
     stages::make_pipeline_stages(s);
     FAIL() << "be=rtl accepted";
   } catch (const stages::StageError& e) {
-    EXPECT_NE(std::string(e.what()).find("stage be=rtl: this navion was built without the BE tops' RTL models"),
+    EXPECT_NE(std::string(e.what()).find(
+                  "stage be=rtl: this navion was built without the BE tops' RTL models"),
               std::string::npos)
         << e.what();
-    EXPECT_NE(std::string(e.what()).find("-DNAVION_BE_WINDOW_RTL=ON"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("-DNAVION_BE_WINDOW_RTL=ON"), std::string::npos)
+        << e.what();
   }
 #endif
   EXPECT_TRUE(stages::available("be", "csim"));

@@ -36,7 +36,9 @@ TEST(NavionCli, SynthInfoEvalOfGroundTruthIsZero) {
   EXPECT_EQ(navion::eval::read_trajectory(out + "/aligned_est.tum").size(), 401u);
   EXPECT_FALSE(cv::imread(out + "/plot.png").empty());
   // The aligned TUM output evaluates against the EuRoC ground truth, with sim3 too.
-  ASSERT_EQ(run("eval --align sim3 --est " + out + "/aligned_est.tum --gt " + gt + " --out " + out + "2"), 0);
+  ASSERT_EQ(
+      run("eval --align sim3 --est " + out + "/aligned_est.tum --gt " + gt + " --out " + out + "2"),
+      0);
   const nlohmann::json m2 = nlohmann::json::parse(std::ifstream(out + "2/metrics.json"));
   EXPECT_LT(m2.at("ate_rmse_m").get<double>(), 1e-9);
 }
@@ -48,7 +50,9 @@ TEST(NavionCli, RejectsBadArguments) {
   EXPECT_NE(run("synth"), 0);
   EXPECT_NE(run("info " + (dir.path() / "nothing").string()), 0);
   navion::test::write_file(dir.path() / "e.tum", "1 0 0 0 0 0 0 1\n2 0 0 nan 0 0 0 1\n");
-  EXPECT_NE(run("eval --est " + (dir.path() / "e.tum").string() + " --gt " + (dir.path() / "e.tum").string()), 0);
+  EXPECT_NE(run("eval --est " + (dir.path() / "e.tum").string() + " --gt " +
+                (dir.path() / "e.tum").string()),
+            0);
 }
 
 }  // namespace

@@ -16,7 +16,8 @@ void expect_error(F&& f, const std::string& file, std::size_t line, const std::s
   } catch (const DatasetError& e) {
     EXPECT_EQ(e.file(), file) << e.what();
     EXPECT_EQ(e.line(), line) << e.what();
-    EXPECT_NE(e.message().find(what), std::string::npos) << "message: " << e.what() << "\nexpected: " << what;
+    EXPECT_NE(e.message().find(what), std::string::npos)
+        << "message: " << e.what() << "\nexpected: " << what;
   }
 }
 
@@ -53,20 +54,24 @@ TEST(DatasetCsv, ImuAndGroundTruthRows) {
 }
 
 TEST(DatasetCsv, RejectsMalformedFields) {
-  expect_error([] { parse_imu_csv("#h\n10,0.1,0.2,0.3,1,2\n", "imu0/data.csv"); }, "imu0/data.csv", 2,
-               "expected 7 comma-separated fields");
-  expect_error([] { parse_imu_csv("10,0.1,0.2,0.3,1,2,3x\n", "imu0/data.csv"); }, "imu0/data.csv", 1,
-               "'a_RS_S_z' is not a number");
+  expect_error([] { parse_imu_csv("#h\n10,0.1,0.2,0.3,1,2\n", "imu0/data.csv"); }, "imu0/data.csv",
+               2, "expected 7 comma-separated fields");
+  expect_error([] { parse_imu_csv("10,0.1,0.2,0.3,1,2,3x\n", "imu0/data.csv"); }, "imu0/data.csv",
+               1, "'a_RS_S_z' is not a number");
   expect_error([] { parse_imu_csv("10,0.1,,0.3,1,2,3\n", "imu0/data.csv"); }, "imu0/data.csv", 1,
                "'w_RS_S_y' is empty");
-  expect_error([] { parse_imu_csv("10.5,0.1,0.2,0.3,1,2,3\n", "imu0/data.csv"); }, "imu0/data.csv", 1,
-               "'timestamp' is not an integer");
-  expect_error([] { parse_imu_csv("99999999999999999999,0,0,0,0,0,0\n", "imu0/data.csv"); }, "imu0/data.csv", 1,
+  expect_error([] { parse_imu_csv("10.5,0.1,0.2,0.3,1,2,3\n", "imu0/data.csv"); }, "imu0/data.csv",
+               1, "'timestamp' is not an integer");
+  expect_error([] { parse_imu_csv("99999999999999999999,0,0,0,0,0,0\n", "imu0/data.csv"); },
+               "imu0/data.csv", 1, "out of range");
+  expect_error([] { parse_imu_csv("1,0,0,0,0,0,1e999\n", "imu0/data.csv"); }, "imu0/data.csv", 1,
                "out of range");
-  expect_error([] { parse_imu_csv("1,0,0,0,0,0,1e999\n", "imu0/data.csv"); }, "imu0/data.csv", 1, "out of range");
-  expect_error([] { parse_camera_csv("1,\n", "cam0/data.csv"); }, "cam0/data.csv", 1, "'filename' is empty");
-  expect_error([] { parse_camera_csv("1,../x.png\n", "cam0/data.csv"); }, "cam0/data.csv", 1, "plain file name");
-  expect_error([] { parse_camera_csv("1,a\rb.png\n", "cam0/data.csv"); }, "cam0/data.csv", 1, "carriage return");
+  expect_error([] { parse_camera_csv("1,\n", "cam0/data.csv"); }, "cam0/data.csv", 1,
+               "'filename' is empty");
+  expect_error([] { parse_camera_csv("1,../x.png\n", "cam0/data.csv"); }, "cam0/data.csv", 1,
+               "plain file name");
+  expect_error([] { parse_camera_csv("1,a\rb.png\n", "cam0/data.csv"); }, "cam0/data.csv", 1,
+               "carriage return");
 }
 
 TEST(DatasetCsv, RejectsNanAndInf) {
@@ -74,21 +79,25 @@ TEST(DatasetCsv, RejectsNanAndInf) {
                "'w_RS_S_y' is not finite");
   expect_error([] { parse_imu_csv("1,0,0,0,0,0,-inf\n", "imu0/data.csv"); }, "imu0/data.csv", 1,
                "'a_RS_S_z' is not finite");
-  expect_error([] { parse_groundtruth_csv("5,1,2,3,1,0,0,0,4,5,6,7,8,9,10,11,NaN\n", "gt.csv"); }, "gt.csv", 1,
-               "'b_a_RS_S_z' is not finite");
+  expect_error([] { parse_groundtruth_csv("5,1,2,3,1,0,0,0,4,5,6,7,8,9,10,11,NaN\n", "gt.csv"); },
+               "gt.csv", 1, "'b_a_RS_S_z' is not finite");
 }
 
 TEST(DatasetCsv, RejectsNonMonotonicAndDuplicatedStamps) {
-  expect_error([] { parse_imu_csv("#h\n10,0,0,0,0,0,0\n20,0,0,0,0,0,0\n15,0,0,0,0,0,0\n", "imu0/data.csv"); },
-               "imu0/data.csv", 4, "non-monotonic timestamp 15 after 20");
-  expect_error([] { parse_camera_csv("10,a.png\n10,b.png\n", "cam0/data.csv"); }, "cam0/data.csv", 2,
-               "duplicated timestamp 10");
-  expect_error([] { parse_camera_csv("-10,a.png\n", "cam0/data.csv"); }, "cam0/data.csv", 1, "negative timestamp");
+  expect_error(
+      [] {
+        parse_imu_csv("#h\n10,0,0,0,0,0,0\n20,0,0,0,0,0,0\n15,0,0,0,0,0,0\n", "imu0/data.csv");
+      },
+      "imu0/data.csv", 4, "non-monotonic timestamp 15 after 20");
+  expect_error([] { parse_camera_csv("10,a.png\n10,b.png\n", "cam0/data.csv"); }, "cam0/data.csv",
+               2, "duplicated timestamp 10");
+  expect_error([] { parse_camera_csv("-10,a.png\n", "cam0/data.csv"); }, "cam0/data.csv", 1,
+               "negative timestamp");
 }
 
 TEST(DatasetCsv, RejectsNonUnitQuaternion) {
-  expect_error([] { parse_groundtruth_csv("5,1,2,3,0.9,0,0,0,4,5,6,7,8,9,10,11,12\n", "gt.csv"); }, "gt.csv", 1,
-               "quaternion q_RS is not unit");
+  expect_error([] { parse_groundtruth_csv("5,1,2,3,0.9,0,0,0,4,5,6,7,8,9,10,11,12\n", "gt.csv"); },
+               "gt.csv", 1, "quaternion q_RS is not unit");
 }
 
 TEST(DatasetCsv, FormatDoubleRoundTripsExactly) {
@@ -140,10 +149,11 @@ TEST(DatasetSensorYaml, ErrorsNameFileLineAndKey) {
     EXPECT_GT(e.line(), 1u) << e.what();
     EXPECT_NE(e.message().find("intrinsics[0]"), std::string::npos) << e.what();
   }
-  expect_error([] { parse_camera_yaml("a: [1, 2\nb: 3\n", "cam0/sensor.yaml"); }, "cam0/sensor.yaml", 2,
-               "YAML syntax");
-  expect_error([] { parse_camera_yaml(std::string(100, '[') + "1" + std::string(100, ']'), "y.yaml"); }, "y.yaml", 1,
-               "nesting deeper than 64");
+  expect_error([] { parse_camera_yaml("a: [1, 2\nb: 3\n", "cam0/sensor.yaml"); },
+               "cam0/sensor.yaml", 2, "YAML syntax");
+  expect_error(
+      [] { parse_camera_yaml(std::string(100, '[') + "1" + std::string(100, ']'), "y.yaml"); },
+      "y.yaml", 1, "nesting deeper than 64");
   std::string model = text;
   model.replace(model.find("radial-tangential"), 17, "equidistant");
   expect_error([&] { parse_camera_yaml(model, "cam0/sensor.yaml"); }, "cam0/sensor.yaml", 19,

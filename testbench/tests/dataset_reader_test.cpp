@@ -53,7 +53,8 @@ struct Fixture {
         GroundTruthState g;
         g.timestamp_ns = s.t_ns;
         g.p_w_b = Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
-        g.q_w_b = Eigen::Quaterniond(Eigen::Vector4d(rng.normal(), rng.normal(), rng.normal(), rng.normal()).normalized());
+        g.q_w_b = Eigen::Quaterniond(
+            Eigen::Vector4d(rng.normal(), rng.normal(), rng.normal(), rng.normal()).normalized());
         g.v_w_b = Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
         g.gyro_bias = 1e-3 * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
         g.accel_bias = 1e-2 * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
@@ -78,16 +79,19 @@ bool same_image(const cv::Mat& a, const cv::Mat& b) {
 
 // Expects read_sequence(dir) to throw a DatasetError whose file ends with `file_suffix`,
 // at `line`, with `what` in the message.
-void expect_read_error(const fs::path& dir, const std::string& file_suffix, std::size_t line, const std::string& what) {
+void expect_read_error(const fs::path& dir, const std::string& file_suffix, std::size_t line,
+                       const std::string& what) {
   try {
     read_sequence(dir);
     ADD_FAILURE() << "read succeeded; expected " << file_suffix << ":" << line << " " << what;
   } catch (const DatasetError& e) {
     EXPECT_TRUE(e.file().size() >= file_suffix.size() &&
-                e.file().compare(e.file().size() - file_suffix.size(), file_suffix.size(), file_suffix) == 0)
+                e.file().compare(e.file().size() - file_suffix.size(), file_suffix.size(),
+                                 file_suffix) == 0)
         << "file " << e.file() << " does not end with " << file_suffix;
     EXPECT_EQ(e.line(), line) << e.what();
-    EXPECT_NE(e.message().find(what), std::string::npos) << "message: " << e.what() << "\nexpected: " << what;
+    EXPECT_NE(e.message().find(what), std::string::npos)
+        << "message: " << e.what() << "\nexpected: " << what;
   }
 }
 
@@ -111,9 +115,12 @@ TEST(DatasetReader, RoundTripIsIdentical) {
   write_sequence(s, dir.path() / "b");
   for (const char* file : {"cam0/data.csv", "cam1/sensor.yaml", "imu0/data.csv", "imu0/sensor.yaml",
                            "state_groundtruth_estimate0/data.csv"}) {
-    EXPECT_EQ(test::read_file(dir.path() / "a/mav0" / file), test::read_file(dir.path() / "b/mav0" / file)) << file;
+    EXPECT_EQ(test::read_file(dir.path() / "a/mav0" / file),
+              test::read_file(dir.path() / "b/mav0" / file))
+        << file;
   }
-  const Sequence s2 = read_sequence(dir.path() / "b/mav0");  // the mav0 folder itself is accepted too
+  const Sequence s2 =
+      read_sequence(dir.path() / "b/mav0");  // the mav0 folder itself is accepted too
   EXPECT_EQ(s2.imu, s.imu);
   EXPECT_EQ(s2.ground_truth, s.ground_truth);
   EXPECT_TRUE(same_image(s2.right(3), f.right[3]));
@@ -123,7 +130,8 @@ TEST(DatasetReader, SurvivesHeaderLinesAndCrlf) {
   ScratchDir dir("crlf");
   const Fixture f;
   const fs::path mav0 = f.write(dir.path());
-  for (const char* file : {"cam0/data.csv", "cam1/data.csv", "imu0/data.csv", "state_groundtruth_estimate0/data.csv"}) {
+  for (const char* file : {"cam0/data.csv", "cam1/data.csv", "imu0/data.csv",
+                           "state_groundtruth_estimate0/data.csv"}) {
     std::string text = test::read_file(mav0 / file), crlf = "# extra header line\r\n";
     for (char c : text) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
     test::write_file(mav0 / file, crlf);
@@ -143,7 +151,8 @@ TEST(DatasetReader, SkipsListedButMissingImageWithWarning) {
   ASSERT_EQ(s.frames.size(), f.stamps.size() - 1);
   for (const StereoFrame& fr : s.frames) EXPECT_NE(fr.timestamp_ns, f.stamps[2]);
   ASSERT_EQ(s.warnings.size(), 1u);
-  EXPECT_NE(s.warnings[0].file.find("cam1/data.csv"), std::string::npos) << to_string(s.warnings[0]);
+  EXPECT_NE(s.warnings[0].file.find("cam1/data.csv"), std::string::npos)
+      << to_string(s.warnings[0]);
   EXPECT_EQ(s.warnings[0].line, 4u) << to_string(s.warnings[0]);  // header + third row
   EXPECT_NE(s.warnings[0].message.find("missing"), std::string::npos);
 }
@@ -158,7 +167,8 @@ TEST(DatasetReader, ImuPastImagesAndLateGroundTruth) {
   ASSERT_EQ(s.ground_truth.size(), f.gt.size());
   EXPECT_EQ(s.ground_truth.front().timestamp_ns, kT0 + 25 * kImuNs);
   ASSERT_EQ(s.warnings.size(), 1u);
-  EXPECT_NE(s.warnings[0].message.find("ground truth starts 0.125 s after the first image"), std::string::npos)
+  EXPECT_NE(s.warnings[0].message.find("ground truth starts 0.125 s after the first image"),
+            std::string::npos)
       << to_string(s.warnings[0]);
   EXPECT_FALSE(s.ground_truth_at(kT0).has_value());
   // Interpolation half-way between two states; exact at a state.
@@ -197,12 +207,14 @@ TEST(DatasetReader, RejectsMalformedRows) {
   ScratchDir dir("malformed");
   const Fixture f;
   const fs::path mav0 = f.write(dir.path());
-  test::replace_data_line(mav0 / "imu0/data.csv", 7, std::to_string(kT0 + 7 * kImuNs) + ",0.1,0.2,0.3,1,2");
+  test::replace_data_line(mav0 / "imu0/data.csv", 7,
+                          std::to_string(kT0 + 7 * kImuNs) + ",0.1,0.2,0.3,1,2");
   expect_read_error(dir.path(), "imu0/data.csv", 9, "expected 7 comma-separated fields");
   f.write(dir.path());
   test::replace_data_line(mav0 / "state_groundtruth_estimate0/data.csv", 2,
                           std::to_string(kT0 + 2 * kImuNs) + ",1,2,abc,1,0,0,0,0,0,0,0,0,0,0,0,0");
-  expect_read_error(dir.path(), "state_groundtruth_estimate0/data.csv", 4, "'p_RS_R_z' is not a number");
+  expect_read_error(dir.path(), "state_groundtruth_estimate0/data.csv", 4,
+                    "'p_RS_R_z' is not a number");
 }
 
 TEST(DatasetReader, RejectsNonMonotonicAndDuplicatedTimestamps) {
@@ -221,12 +233,14 @@ TEST(DatasetReader, RejectsNanAndInf) {
   ScratchDir dir("nan");
   const Fixture f;
   const fs::path mav0 = f.write(dir.path());
-  test::replace_data_line(mav0 / "imu0/data.csv", 3, std::to_string(kT0 + 3 * kImuNs) + ",0,0,inf,0,0,9.8");
+  test::replace_data_line(mav0 / "imu0/data.csv", 3,
+                          std::to_string(kT0 + 3 * kImuNs) + ",0,0,inf,0,0,9.8");
   expect_read_error(dir.path(), "imu0/data.csv", 5, "'w_RS_S_z' is not finite");
   f.write(dir.path());
   test::replace_data_line(mav0 / "state_groundtruth_estimate0/data.csv", 0,
                           std::to_string(kT0) + ",nan,0,0,1,0,0,0,0,0,0,0,0,0,0,0,0");
-  expect_read_error(dir.path(), "state_groundtruth_estimate0/data.csv", 2, "'p_RS_R_x' is not finite");
+  expect_read_error(dir.path(), "state_groundtruth_estimate0/data.csv", 2,
+                    "'p_RS_R_x' is not finite");
 }
 
 TEST(DatasetReader, RejectsMismatchedStereoStamps) {
@@ -234,7 +248,8 @@ TEST(DatasetReader, RejectsMismatchedStereoStamps) {
   const Fixture f;
   const fs::path mav0 = f.write(dir.path());
   const std::int64_t odd = f.stamps[3] + 1000;
-  test::replace_data_line(mav0 / "cam1/data.csv", 3, std::to_string(odd) + "," + std::to_string(f.stamps[3]) + ".png");
+  test::replace_data_line(mav0 / "cam1/data.csv", 3,
+                          std::to_string(odd) + "," + std::to_string(f.stamps[3]) + ".png");
   expect_read_error(dir.path(), "cam1/data.csv", 5, "does not match");
   f.write(dir.path());
   std::string cam1 = test::read_file(mav0 / "cam1/data.csv");
@@ -249,7 +264,8 @@ TEST(DatasetReader, RejectsWrongImageSize) {
   const fs::path mav0 = f.write(dir.path());
   const fs::path img = mav0 / "cam0/data" / (std::to_string(f.stamps[1]) + ".png");
   cv::imwrite(img.string(), cv::Mat(20, 32, CV_8UC1, cv::Scalar(7)));
-  expect_read_error(dir.path(), std::to_string(f.stamps[1]) + ".png", 0, "image is 32x20, sensor.yaml says 32x24");
+  expect_read_error(dir.path(), std::to_string(f.stamps[1]) + ".png", 0,
+                    "image is 32x20, sensor.yaml says 32x24");
   // Without the header check, the lazy load reports it.
   ReadOptions lazy;
   lazy.check_image_headers = false;

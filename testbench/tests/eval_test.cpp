@@ -12,7 +12,8 @@ namespace navion::eval {
 namespace {
 
 Eigen::Quaterniond random_rotation(synth::Rng& rng) {
-  return Eigen::Quaterniond(Eigen::Vector4d(rng.normal(), rng.normal(), rng.normal(), rng.normal()).normalized());
+  return Eigen::Quaterniond(
+      Eigen::Vector4d(rng.normal(), rng.normal(), rng.normal(), rng.normal()).normalized());
 }
 
 // A curvy 3D ground truth at 20 Hz.
@@ -22,7 +23,8 @@ Trajectory curvy(std::size_t n = 400) {
     const double s = 0.05 * static_cast<double>(i);
     Pose p;
     p.t_ns = 1403636579763555584 + static_cast<std::int64_t>(i) * 50000000;
-    p.p = Eigen::Vector3d(2 * std::sin(0.3 * s), 1.5 * std::cos(0.21 * s), 1 + 0.3 * std::sin(0.5 * s));
+    p.p = Eigen::Vector3d(2 * std::sin(0.3 * s), 1.5 * std::cos(0.21 * s),
+                          1 + 0.3 * std::sin(0.5 * s));
     p.q = Eigen::Quaterniond(Eigen::AngleAxisd(0.2 * s, Eigen::Vector3d::UnitZ()) *
                              Eigen::AngleAxisd(0.1 * std::sin(s), Eigen::Vector3d::UnitX()));
     t.push_back(p);
@@ -30,7 +32,8 @@ Trajectory curvy(std::size_t n = 400) {
   return t;
 }
 
-Trajectory transformed(const Trajectory& in, const Eigen::Quaterniond& q, const Eigen::Vector3d& t, double s) {
+Trajectory transformed(const Trajectory& in, const Eigen::Quaterniond& q, const Eigen::Vector3d& t,
+                       double s) {
   Trajectory out = in;
   for (Pose& p : out) {
     p.p = s * (q * p.p) + t;
@@ -43,7 +46,8 @@ TEST(EvalAlign, UmeyamaRecoversRandomSe3AndSim3) {
   synth::Rng rng(17);
   for (int trial = 0; trial < 20; ++trial) {
     Eigen::Matrix3Xd gt(3, 50);
-    for (int i = 0; i < 50; ++i) gt.col(i) = Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()) * 3;
+    for (int i = 0; i < 50; ++i)
+      gt.col(i) = Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()) * 3;
     const Eigen::Matrix3d R = random_rotation(rng).toRotationMatrix();
     const Eigen::Vector3d t(rng.normal(), rng.normal(), rng.normal());
     const double s = std::exp(rng.uniform(-1, 1));
@@ -71,7 +75,8 @@ TEST(EvalAlign, PositionYawRecoversYawAndTranslation) {
     const double yaw = rng.uniform(-M_PI, M_PI);
     const Eigen::Vector3d t(rng.normal(), rng.normal(), rng.normal());
     const Eigen::Quaterniond q(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
-    const Trajectory est = transformed(gt, q.conjugate(), -(q.conjugate() * t), 1.0);  // gt = q est + t
+    const Trajectory est =
+        transformed(gt, q.conjugate(), -(q.conjugate() * t), 1.0);  // gt = q est + t
     EvalOptions opt;
     opt.alignment = Alignment::kPosYaw;
     const Metrics m = evaluate(est, gt, opt);
@@ -105,7 +110,8 @@ TEST(EvalEvaluate, KnownNoiseGivesKnownAte) {
   const Trajectory gt = curvy(2000);
   Trajectory est = gt;
   const double sigma = 0.05;
-  for (Pose& p : est) p.p += sigma * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()).normalized();
+  for (Pose& p : est)
+    p.p += sigma * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()).normalized();
   EvalOptions opt;
   opt.alignment = Alignment::kNone;
   const Metrics m = evaluate(est, gt, opt);
@@ -122,7 +128,10 @@ TEST(EvalEvaluate, KnownNoiseGivesKnownAte) {
 TEST(EvalEvaluate, RelativeErrorOfScaleDriftAndYawDrift) {
   // Straight line along x at 1 m/s, samples every 0.1 m.
   Trajectory gt;
-  for (int i = 0; i <= 1000; ++i) gt.push_back({static_cast<std::int64_t>(i) * 100000000, {0.1 * i, 0, 1}, Eigen::Quaterniond::Identity()});
+  for (int i = 0; i <= 1000; ++i)
+    gt.push_back({static_cast<std::int64_t>(i) * 100000000,
+                  {0.1 * i, 0, 1},
+                  Eigen::Quaterniond::Identity()});
   Trajectory scaled = gt;
   for (Pose& p : scaled) p.p.x() *= 1.02;
   const std::vector<RelativeError> r = relative_errors(scaled, gt, {10.05, 50.05}, path_length(gt));
@@ -135,7 +144,8 @@ TEST(EvalEvaluate, RelativeErrorOfScaleDriftAndYawDrift) {
   Trajectory yawed = gt;
   const double rate = 0.001;  // rad per second of heading drift
   for (Pose& p : yawed) {
-    p.q = Eigen::Quaterniond(Eigen::AngleAxisd(rate * 1e-9 * static_cast<double>(p.t_ns), Eigen::Vector3d::UnitZ()));
+    p.q = Eigen::Quaterniond(
+        Eigen::AngleAxisd(rate * 1e-9 * static_cast<double>(p.t_ns), Eigen::Vector3d::UnitZ()));
   }
   const std::vector<RelativeError> y = relative_errors(yawed, gt, {10.05}, path_length(gt));
   EXPECT_NEAR(y[0].rot_mean_deg, rate * 10.1 * 180 / M_PI, 1e-9);
@@ -152,9 +162,14 @@ TEST(EvalEvaluate, RelativeErrorOfScaleDriftAndYawDrift) {
 
 TEST(EvalAssociate, InterpolatesBetweenStampsAndHonoursLimits) {
   Trajectory gt;
-  for (int i = 0; i <= 200; ++i) gt.push_back({static_cast<std::int64_t>(i) * 5000000, {0.01 * i, 0, 0}, Eigen::Quaterniond::Identity()});
+  for (int i = 0; i <= 200; ++i)
+    gt.push_back(
+        {static_cast<std::int64_t>(i) * 5000000, {0.01 * i, 0, 0}, Eigen::Quaterniond::Identity()});
   Trajectory est;
-  for (int i = 0; i < 40; ++i) est.push_back({static_cast<std::int64_t>(i) * 25000000 + 2500000, {0.05 * i + 0.005, 0, 0}, Eigen::Quaterniond::Identity()});
+  for (int i = 0; i < 40; ++i)
+    est.push_back({static_cast<std::int64_t>(i) * 25000000 + 2500000,
+                   {0.05 * i + 0.005, 0, 0},
+                   Eigen::Quaterniond::Identity()});
   const Association a = associate(est, gt);
   ASSERT_EQ(a.est.size(), 40u);
   for (std::size_t i = 0; i < a.gt.size(); ++i) EXPECT_NEAR(a.gt[i].p.x(), a.est[i].p.x(), 1e-12);
@@ -184,7 +199,8 @@ TEST(EvalTrajectoryIo, TumAndEurocRoundTripExactly) {
     EXPECT_LT(back[i].q.angularDistance(t[i].q), 1e-15);
   }
   test::write_file(dir.path() / "gt.csv",
-                   "#timestamp, p_RS_R_x [m], p_RS_R_y [m], p_RS_R_z [m], q_RS_w [], q_RS_x [], q_RS_y [], q_RS_z []\r\n"
+                   "#timestamp, p_RS_R_x [m], p_RS_R_y [m], p_RS_R_z [m], q_RS_w [], q_RS_x [], "
+                   "q_RS_y [], q_RS_z []\r\n"
                    "1403636579763555584,1,2,3,1,0,0,0,0,0,0,0,0,0,0,0,0\r\n"
                    "1403636579768555584,1.5,2,3,0,1,0,0,0,0,0,0,0,0,0,0,0\r\n");
   const Trajectory e = read_trajectory(dir.path() / "gt.csv");
@@ -198,7 +214,8 @@ TEST(EvalTrajectoryIo, TumAndEurocRoundTripExactly) {
   // Found by navion_fuzz_csv: whole seconds whose nanosecond count overflows int64.
   EXPECT_THROW(parse_seconds_ns("9403636579.773555584", "f", 7), dataset::DatasetError);
   EXPECT_THROW(parse_seconds_ns("9223372036", "f", 7), dataset::DatasetError);
-  test::write_file(dir.path() / "bad.tum", "# t x y z qx qy qz qw\n1.0 0 0 0 0 0 0 1\n2.0 0 0 0 0 0 1\n");
+  test::write_file(dir.path() / "bad.tum",
+                   "# t x y z qx qy qz qw\n1.0 0 0 0 0 0 0 1\n2.0 0 0 0 0 0 1\n");
   try {
     read_trajectory(dir.path() / "bad.tum");
     ADD_FAILURE() << "short TUM row accepted";
@@ -210,7 +227,8 @@ TEST(EvalTrajectoryIo, TumAndEurocRoundTripExactly) {
 TEST(EvalPlot, DrawsBothPanels) {
   const Trajectory gt = curvy();
   Trajectory est = gt;
-  for (std::size_t i = 0; i < est.size(); ++i) est[i].p.x() += 0.1 * std::sin(0.05 * static_cast<double>(i));
+  for (std::size_t i = 0; i < est.size(); ++i)
+    est[i].p.x() += 0.1 * std::sin(0.05 * static_cast<double>(i));
   const Metrics m = evaluate(est, gt);
   const cv::Mat img = plot_metrics(m, gt);
   ASSERT_EQ(img.type(), CV_8UC3);

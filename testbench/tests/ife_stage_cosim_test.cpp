@@ -31,7 +31,8 @@ TEST(IfeStageCosim, RtlEqualsCsimBitForBit) {
   for (int k = 0; k < 12; ++k) {
     ImuSample x;
     x.t_ns = 1'000'000'000LL + 5'000'000LL * k + static_cast<std::int64_t>(300'000 * u(rng));
-    for (int a = 0; a < 3; ++a) x.gyro[a] = 1.2 * u(rng), x.accel[a] = (a == 2 ? 9.81 : 0.0) + 2.0 * u(rng);
+    for (int a = 0; a < 3; ++a)
+      x.gyro[a] = 1.2 * u(rng), x.accel[a] = (a == 2 ? 9.81 : 0.0) + 2.0 * u(rng);
     s.push_back(x);
   }
   const gi::Vec3 bg(0.01, -0.02, 0.005), ba(0.1, -0.05, 0.2);
@@ -51,8 +52,11 @@ TEST(IfeStageCosim, RtlEqualsCsimBitForBit) {
   EXPECT_TRUE(same_bits(pr.delta_v(), pc.delta_v()));
   EXPECT_TRUE(same_bits(pr.delta_p(), pc.delta_p()));
   EXPECT_EQ(std::bit_cast<std::uint64_t>(pr.delta_t()), std::bit_cast<std::uint64_t>(pc.delta_t()));
-  for (const auto& [x, y] : {std::pair{&pr.dR_dbg(), &pc.dR_dbg()}, {&pr.dv_dbg(), &pc.dv_dbg()},
-                             {&pr.dv_dba(), &pc.dv_dba()}, {&pr.dp_dbg(), &pc.dp_dbg()}, {&pr.dp_dba(), &pc.dp_dba()}})
+  for (const auto& [x, y] : {std::pair{&pr.dR_dbg(), &pc.dR_dbg()},
+                             {&pr.dv_dbg(), &pc.dv_dbg()},
+                             {&pr.dv_dba(), &pc.dv_dba()},
+                             {&pr.dp_dbg(), &pc.dp_dbg()},
+                             {&pr.dp_dba(), &pc.dp_dba()}})
     EXPECT_TRUE(same_bits(*x, *y));
   EXPECT_TRUE(same_bits(pr.covariance(), pc.covariance()));
   EXPECT_TRUE(same_bits(pr.covariance15(), pc.covariance15()));

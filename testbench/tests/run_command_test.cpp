@@ -33,15 +33,16 @@ TEST(NavionRun, DefaultSyntheticSequenceIsCachedAndAccurate) {
   const auto stamp = std::filesystem::last_write_time(seq / ".complete");
 
   const nlohmann::json m = nlohmann::json::parse(std::ifstream(out + "/metrics.json"));
-  for (const char* key : {"frames", "keyframes", "ate_rmse_m", "path_length_m", "normalized_error_pct",
-                          "fps_tracking", "ms_per_keyframe"}) {
+  for (const char* key : {"frames", "keyframes", "ate_rmse_m", "path_length_m",
+                          "normalized_error_pct", "fps_tracking", "ms_per_keyframe"}) {
     EXPECT_TRUE(m.contains(key)) << "metrics.json lacks " << key;
   }
   EXPECT_EQ(m.at("frames").get<int>(), 120);
   EXPECT_GE(m.at("keyframes").get<int>(), 20);  // a keyframe every 0.2 s after initialization
   // Stereo, easy preset, 6 s: the bound for the full-length presets is 0.5 %.
   EXPECT_LT(m.at("normalized_error_pct").get<double>(), 1.0)
-      << "ATE " << m.at("ate_rmse_m").get<double>() << " m over " << m.at("path_length_m").get<double>() << " m";
+      << "ATE " << m.at("ate_rmse_m").get<double>() << " m over "
+      << m.at("path_length_m").get<double>() << " m";
   EXPECT_GT(navion::eval::read_trajectory(out + "/keyframes.tum").size(), 20u);
   EXPECT_GT(navion::eval::read_trajectory(out + "/tracking.tum").size(), 100u);
   EXPECT_TRUE(std::filesystem::file_size(out + "/map.ply") > 100);

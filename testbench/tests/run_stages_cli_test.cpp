@@ -43,7 +43,9 @@ class RunStagesCli : public ::testing::Test {
     EXPECT_FALSE(std::filesystem::exists(cache_)) << "no sequence is generated for a bad selection";
     std::filesystem::remove_all(cache_);
   }
-  std::string common() const { return "run --duration 1 --cache " + cache_.string() + " --out " + cache_.string() + "-out"; }
+  std::string common() const {
+    return "run --duration 1 --cache " + cache_.string() + " --out " + cache_.string() + "-out";
+  }
   std::filesystem::path cache_;
 };
 
@@ -53,7 +55,8 @@ TEST_F(RunStagesCli, UnknownStageValueOrFormIsRefused) {
   EXPECT_NE(a.output.find("unknown stage 'xx'"), std::string::npos) << a.output;
   const Result b = navion(common() + " --stage ft=fpga");
   EXPECT_NE(b.status, 0);
-  EXPECT_NE(b.output.find("stage 'ft': unknown implementation 'fpga'"), std::string::npos) << b.output;
+  EXPECT_NE(b.output.find("stage 'ft': unknown implementation 'fpga'"), std::string::npos)
+      << b.output;
   const Result c = navion(common() + " --stage ftcsim");
   EXPECT_NE(c.status, 0);
   EXPECT_NE(c.output.find("STAGE=IMPLEMENTATION"), std::string::npos) << c.output;
@@ -65,9 +68,11 @@ TEST_F(RunStagesCli, UnknownStageValueOrFormIsRefused) {
   if (!navion::stages::available("be", "rtl")) {
     const Result e = navion(common() + " --stage be=rtl");
     EXPECT_NE(e.status, 0);
-    EXPECT_NE(e.output.find("stage be=rtl: this navion was built without the BE tops' RTL models; reconfigure "
-                            "with -DNAVION_BE_WINDOW_RTL=ON"),
-              std::string::npos)
+    EXPECT_NE(
+        e.output.find(
+            "stage be=rtl: this navion was built without the BE tops' RTL models; reconfigure "
+            "with -DNAVION_BE_WINDOW_RTL=ON"),
+        std::string::npos)
         << e.output;
   }
 }
@@ -76,7 +81,8 @@ TEST_F(RunStagesCli, RtlWithoutTheModelsSaysHowToBuildThem) {
   if (navion::stages::available("ft", "rtl")) GTEST_SKIP() << "this build has the RTL stages";
   const Result r = navion(common() + " --vfe rtl");
   EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.output.find("reconfigure with -DNAVION_RTL_STAGES=ON"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("reconfigure with -DNAVION_RTL_STAGES=ON"), std::string::npos)
+      << r.output;
 }
 
 }  // namespace

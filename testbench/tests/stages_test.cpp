@@ -60,9 +60,8 @@ golden::PinholeRadtan camera(int w = 752, int h = 480, double baseline = 0.0) {
 
 TEST(StageSelection, DefaultsAreGoldenAndAssignmentsParse) {
   StageSelection s;
-  StageSelection::fields(s, [](const char* name, const std::string& v) {
-    EXPECT_EQ(v, "golden") << name;
-  });
+  StageSelection::fields(
+      s, [](const char* name, const std::string& v) { EXPECT_EQ(v, "golden") << name; });
   EXPECT_TRUE(stages::all_golden(s));
   s.set_from_assignment("ft=csim");
   s.set_from_assignment("sm=rtl");
@@ -130,9 +129,11 @@ TEST(StageRegistry, AvailabilityAndErrors) {
     EXPECT_TRUE(stages::make_pipeline_stages(s).be);
   } else {
     const std::string be = error_of<stages::StageError>([&] { stages::make_vfe_stages(s); });
-    EXPECT_NE(be.find("stage be=rtl: this navion was built without the BE tops' RTL models; reconfigure with "
-                      "-DNAVION_BE_WINDOW_RTL=ON"),
-              std::string::npos)
+    EXPECT_NE(
+        be.find(
+            "stage be=rtl: this navion was built without the BE tops' RTL models; reconfigure with "
+            "-DNAVION_BE_WINDOW_RTL=ON"),
+        std::string::npos)
         << be;
   }
 
@@ -163,19 +164,19 @@ TEST(StageRegistry, AdaptersCheckTheConfigurationAgainstTheTops) {
 
   golden::vfe::VfeParams w = p;
   w.ft.window = 11;
-  const std::string e = error_of<stages::StageError>(
-      [&] { golden::vfe::VisionFrontEnd(w, cam, cam, factory); });
+  const std::string e =
+      error_of<stages::StageError>([&] { golden::vfe::VisionFrontEnd(w, cam, cam, factory); });
   EXPECT_NE(e.find("stage ft=csim: ft.window must be 15"), std::string::npos) << e;
 
   golden::vfe::VfeParams g = p;
   g.fd.grid_cols = 8;
-  const std::string gf = error_of<stages::StageError>(
-      [&] { golden::vfe::VisionFrontEnd(g, cam, cam, factory); });
+  const std::string gf =
+      error_of<stages::StageError>([&] { golden::vfe::VisionFrontEnd(g, cam, cam, factory); });
   EXPECT_NE(gf.find("stage fd=csim: fd.grid_cols"), std::string::npos) << gf;
 
   const auto small = camera(640, 480);
-  const std::string f = error_of<stages::StageError>(
-      [&] { golden::vfe::VisionFrontEnd(p, small, small, factory); });
+  const std::string f =
+      error_of<stages::StageError>([&] { golden::vfe::VisionFrontEnd(p, small, small, factory); });
   EXPECT_NE(f.find("frames must be 752x480, the sequence's are 640x480"), std::string::npos) << f;
 }
 
@@ -223,9 +224,10 @@ TEST(StageAdapters, CsimFtTracksAKnownShift) {
   }
   std::sort(errors.begin(), errors.end());
   const double median = errors.empty() ? 1e9 : errors[errors.size() / 2];
-  std::printf("[ measured ] csim FT on a (3, 2) px shift: %d of %zu tracked by both, median %.4f px, "
-              "worst %.4f px from the truth, worst %.4f px from golden\n",
-              both, prev.size(), median, worst_truth, worst_golden);
+  std::printf(
+      "[ measured ] csim FT on a (3, 2) px shift: %d of %zu tracked by both, median %.4f px, "
+      "worst %.4f px from the truth, worst %.4f px from golden\n",
+      both, prev.size(), median, worst_truth, worst_golden);
   // The photometric check (max_residual) sees the compression error on a
   // few high-contrast windows: at least 90 % must be tracked by both.
   EXPECT_GE(both, 54);
@@ -246,7 +248,7 @@ TEST(StageAdapters, GoldenFcEqualsTheCompressionKernel) {
   cv::Mat img(480, 752, CV_8UC1);
   cv::RNG rng(3);
   rng.fill(img, cv::RNG::UNIFORM, 0, 256);
-  img(cv::Rect(0, 0, 200, 120)).setTo(77);  // flat blocks
+  img(cv::Rect(0, 0, 200, 120)).setTo(77);                    // flat blocks
   for (int c = 300; c < 752; ++c) img.col(c).setTo(c % 256);  // ramps
   const auto g = stages::make_fc_golden();
   const auto k = stages::make_fc_csim();
@@ -298,11 +300,13 @@ TEST(StageAdapters, CsimGvMatchesGoldenRansac) {
   int diff = 0;
   for (std::size_t i = 0; i < km.inliers.size(); ++i) diff += km.inliers[i] != gm.inliers[i];
   EXPECT_LE(diff, 2) << "mono inlier flags (the fixed-point threshold is within 1 %)";
-  const double deg = std::acos(std::clamp(km.translation.dot(gm.translation), -1.0, 1.0)) * 180 / M_PI;
+  const double deg =
+      std::acos(std::clamp(km.translation.dot(gm.translation), -1.0, 1.0)) * 180 / M_PI;
   EXPECT_LT(deg, 0.1) << "mono direction, degrees";
-  std::printf("[ measured ] csim GV: stereo t %.2e m from golden, mono %d flags differ, direction "
-              "%.4f deg\n",
-              (ks.translation - gs.translation).norm(), diff, deg);
+  std::printf(
+      "[ measured ] csim GV: stereo t %.2e m from golden, mono %d flags differ, direction "
+      "%.4f deg\n",
+      (ks.translation - gs.translation).norm(), diff, deg);
 }
 
 }  // namespace

@@ -10,10 +10,12 @@ namespace navion::synth {
 namespace {
 
 cv::Mat K_of(const CameraCalibration& c) {
-  return (cv::Mat_<double>(3, 3) << c.intrinsics[0], 0, c.intrinsics[2], 0, c.intrinsics[1], c.intrinsics[3], 0, 0, 1);
+  return (cv::Mat_<double>(3, 3) << c.intrinsics[0], 0, c.intrinsics[2], 0, c.intrinsics[1],
+          c.intrinsics[3], 0, 0, 1);
 }
 cv::Mat D_of(const CameraCalibration& c) {
-  return (cv::Mat_<double>(1, 4) << c.distortion[0], c.distortion[1], c.distortion[2], c.distortion[3]);
+  return (cv::Mat_<double>(1, 4) << c.distortion[0], c.distortion[1], c.distortion[2],
+          c.distortion[3]);
 }
 
 TEST(SynthCamera, ProjectionMatchesOpenCV) {
@@ -21,7 +23,8 @@ TEST(SynthCamera, ProjectionMatchesOpenCV) {
     const PinholeRadTan cam = PinholeRadTan::from(cal);
     Rng rng(3);
     std::vector<cv::Point3d> pts;
-    for (int i = 0; i < 500; ++i) pts.emplace_back(rng.uniform(-3, 3), rng.uniform(-2, 2), rng.uniform(1.5, 8));
+    for (int i = 0; i < 500; ++i)
+      pts.emplace_back(rng.uniform(-3, 3), rng.uniform(-2, 2), rng.uniform(1.5, 8));
     std::vector<cv::Point2d> ref;
     cv::projectPoints(pts, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), K_of(cal), D_of(cal), ref);
     double worst = 0;
@@ -42,8 +45,9 @@ TEST(SynthCamera, UndistortionMatchesOpenCV) {
   px.emplace_back(0, 0);
   px.emplace_back(cal.width - 1, cal.height - 1);
   std::vector<cv::Point2d> ref;
-  cv::undistortPoints(px, ref, K_of(cal), D_of(cal), cv::noArray(), cv::noArray(),
-                      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 200, 1e-15));
+  cv::undistortPoints(
+      px, ref, K_of(cal), D_of(cal), cv::noArray(), cv::noArray(),
+      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 200, 1e-15));
   double worst = 0, worst_rt = 0;
   for (std::size_t i = 0; i < px.size(); ++i) {
     const auto xy = cam.undistort({px[i].x, px[i].y});
@@ -69,7 +73,8 @@ TEST(SynthCamera, DistortionJacobianMatchesNumericalDerivative) {
       d[k] = h;
       num.col(k) = (cam.distort(xy + d) - cam.distort(xy - d)) / (2 * h);
     }
-    EXPECT_LT((num - cam.distort_jacobian(xy)).cwiseAbs().maxCoeff(), 1e-8) << "at " << xy.transpose();
+    EXPECT_LT((num - cam.distort_jacobian(xy)).cwiseAbs().maxCoeff(), 1e-8)
+        << "at " << xy.transpose();
   }
 }
 
@@ -85,8 +90,11 @@ TEST(SynthCamera, RayTableHoldsUndistortedRays) {
       worst = std::max(worst, (uv - Eigen::Vector2d(u, v)).norm());
       // The pixel's angular size against the angle between neighbouring pixels' rays.
       if (u > 0 && u + 1 < 752 && v > 0 && v + 1 < 480) {
-        auto unit = [&](std::size_t k) { return Eigen::Vector3d(t.x[k], t.y[k], 1.0).normalized(); };
-        const double ax = std::acos(unit(i - 1).dot(unit(i + 1))) / 2, ay = std::acos(unit(i - 752).dot(unit(i + 752))) / 2;
+        auto unit = [&](std::size_t k) {
+          return Eigen::Vector3d(t.x[k], t.y[k], 1.0).normalized();
+        };
+        const double ax = std::acos(unit(i - 1).dot(unit(i + 1))) / 2,
+                     ay = std::acos(unit(i - 752).dot(unit(i + 752))) / 2;
         const double rn = Eigen::Vector3d(t.x[i], t.y[i], 1.0).norm();
         const double angle = t.footprint[i] / std::pow(rn, 1.5);
         worst_fp = std::max(worst_fp, std::abs(angle / std::sqrt(ax * ay) - 1.0));
@@ -95,7 +103,9 @@ TEST(SynthCamera, RayTableHoldsUndistortedRays) {
   }
   EXPECT_LT(worst, 2e-3) << "max reprojection of the float ray table = " << worst << " px";
   EXPECT_LT(worst_fp, 0.02) << "pixel angular size off by " << worst_fp * 100 << " %";
-  EXPECT_FLOAT_EQ(t.vignette[240 * 752 + 367], 1.0f - 0.2f * (0.215f * 0.215f + 8.375f * 8.375f) / (0.25f * (752.f * 752.f + 480.f * 480.f)));
+  EXPECT_FLOAT_EQ(t.vignette[240 * 752 + 367],
+                  1.0f - 0.2f * (0.215f * 0.215f + 8.375f * 8.375f) /
+                             (0.25f * (752.f * 752.f + 480.f * 480.f)));
 }
 
 }  // namespace

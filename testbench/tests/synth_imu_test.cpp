@@ -44,8 +44,10 @@ TEST(SynthTrajectory, StartsAtRestAndStaysInsideTheRoom) {
       double max_v = 0, max_w = 0;
       for (double t = 0; t < 120; t += 0.05) {
         const BodyState s = traj.at(t);
-        EXPECT_LT(std::abs(s.p_w_b.x()), Scene::kFreeX - 0.3) << name << " seed " << seed << " t " << t;
-        EXPECT_LT(std::abs(s.p_w_b.y()), Scene::kFreeY - 0.3) << name << " seed " << seed << " t " << t;
+        EXPECT_LT(std::abs(s.p_w_b.x()), Scene::kFreeX - 0.3)
+            << name << " seed " << seed << " t " << t;
+        EXPECT_LT(std::abs(s.p_w_b.y()), Scene::kFreeY - 0.3)
+            << name << " seed " << seed << " t " << t;
         EXPECT_GT(s.p_w_b.z(), 0.1);
         EXPECT_LT(s.p_w_b.z(), Scene::kHeight - 0.8);
         max_v = std::max(max_v, s.v_w_b.norm());
@@ -83,7 +85,8 @@ TEST(SynthImu, NoiseFreeIntegrationReproducesGroundTruth) {
   const Eigen::Vector3d g(0, 0, -kGravity);
   auto meas = [&](std::size_t k) {
     Eigen::Matrix<double, 6, 1> m;
-    m << st.imu[k].gyro - st.ground_truth[k].gyro_bias, st.imu[k].accel - st.ground_truth[k].accel_bias;
+    m << st.imu[k].gyro - st.ground_truth[k].gyro_bias,
+        st.imu[k].accel - st.ground_truth[k].accel_bias;
     return m;
   };
   auto deriv = [&](const State& s, const Eigen::Matrix<double, 6, 1>& m, State& d) {
@@ -97,8 +100,10 @@ TEST(SynthImu, NoiseFreeIntegrationReproducesGroundTruth) {
   const std::size_t steps = static_cast<std::size_t>(std::llround(10.0 / dt));
   for (std::size_t k = 0; k < steps; ++k) {
     const auto m0 = meas(k), m1 = meas(k + 1);
-    const auto mm1 = k > 0 ? meas(k - 1) : Eigen::Matrix<double, 6, 1>(2 * m0 - m1), m2 = meas(k + 2);
-    const Eigen::Matrix<double, 6, 1> mid = (-mm1 + 9 * m0 + 9 * m1 - m2) / 16;  // cubic at the midpoint
+    const auto mm1 = k > 0 ? meas(k - 1) : Eigen::Matrix<double, 6, 1>(2 * m0 - m1),
+               m2 = meas(k + 2);
+    const Eigen::Matrix<double, 6, 1> mid =
+        (-mm1 + 9 * m0 + 9 * m1 - m2) / 16;  // cubic at the midpoint
     auto add = [](const State& a, const State& d, double h) {
       State r;
       r.q.coeffs() = a.q.coeffs() + h * d.q.coeffs();
@@ -111,7 +116,8 @@ TEST(SynthImu, NoiseFreeIntegrationReproducesGroundTruth) {
     deriv(add(s, k1, dt / 2), mid, k2);
     deriv(add(s, k2, dt / 2), mid, k3);
     deriv(add(s, k3, dt), m1, k4);
-    s.q.coeffs() += dt / 6 * (k1.q.coeffs() + 2 * k2.q.coeffs() + 2 * k3.q.coeffs() + k4.q.coeffs());
+    s.q.coeffs() +=
+        dt / 6 * (k1.q.coeffs() + 2 * k2.q.coeffs() + 2 * k3.q.coeffs() + k4.q.coeffs());
     s.q.normalize();
     s.v += dt / 6 * (k1.v + 2 * k2.v + 2 * k3.v + k4.v);
     s.p += dt / 6 * (k1.p + 2 * k2.p + 2 * k3.p + k4.p);
@@ -121,7 +127,9 @@ TEST(SynthImu, NoiseFreeIntegrationReproducesGroundTruth) {
   }
   EXPECT_LT(worst, 1e-3) << "position drift over 10 s: " << worst << " m";
   EXPECT_LT(worst_rot, 1e-5) << "rotation drift over 10 s: " << worst_rot << " rad";
-  std::printf("noise-free IMU integration over 10 s: max position error %.3g m, rotation %.3g rad\n", worst, worst_rot);
+  std::printf(
+      "noise-free IMU integration over 10 s: max position error %.3g m, rotation %.3g rad\n", worst,
+      worst_rot);
 }
 
 TEST(SynthImu, NoiseStatisticsMatchTheDiscreteModel) {
@@ -147,31 +155,44 @@ TEST(SynthImu, NoiseStatisticsMatchTheDiscreteModel) {
         if (k > 0) lag += e * prev;
         prev = e;
       }
-      const double N = static_cast<double>(count), mean = sum / N, sigma = std::sqrt(sq / N - mean * mean);
+      const double N = static_cast<double>(count), mean = sum / N,
+                   sigma = std::sqrt(sq / N - mean * mean);
       const double rho = (lag / (N - 1) - mean * mean) / (sigma * sigma);
-      EXPECT_NEAR(sigma / expected_sigma, 1.0, 0.03) << what << " axis " << axis << ": sigma " << sigma
-                                                     << " expected " << expected_sigma;
-      EXPECT_LT(std::abs(mean), 4 * expected_sigma / std::sqrt(N)) << what << " axis " << axis << ": mean " << mean;
-      EXPECT_LT(std::abs(rho), 4 / std::sqrt(N)) << what << " axis " << axis << ": lag-1 correlation " << rho;
+      EXPECT_NEAR(sigma / expected_sigma, 1.0, 0.03)
+          << what << " axis " << axis << ": sigma " << sigma << " expected " << expected_sigma;
+      EXPECT_LT(std::abs(mean), 4 * expected_sigma / std::sqrt(N))
+          << what << " axis " << axis << ": mean " << mean;
+      EXPECT_LT(std::abs(rho), 4 / std::sqrt(N))
+          << what << " axis " << axis << ": lag-1 correlation " << rho;
     }
   };
-  check("gyro white noise", cal.gyroscope_noise_density / std::sqrt(dt),
-        [&](std::size_t k) { return Eigen::Vector3d(b.imu[k].gyro - a.imu[k].gyro); }, n);
-  check("accel white noise", cal.accelerometer_noise_density / std::sqrt(dt),
-        [&](std::size_t k) { return Eigen::Vector3d(b.imu[k].accel - a.imu[k].accel); }, n);
-  check("gyro bias walk step", cal.gyroscope_random_walk * std::sqrt(dt),
-        [&](std::size_t k) { return Eigen::Vector3d(c.ground_truth[k + 1].gyro_bias - c.ground_truth[k].gyro_bias); },
-        n - 1);
-  check("accel bias walk step", cal.accelerometer_random_walk * std::sqrt(dt),
-        [&](std::size_t k) { return Eigen::Vector3d(c.ground_truth[k + 1].accel_bias - c.ground_truth[k].accel_bias); },
-        n - 1);
+  check(
+      "gyro white noise", cal.gyroscope_noise_density / std::sqrt(dt),
+      [&](std::size_t k) { return Eigen::Vector3d(b.imu[k].gyro - a.imu[k].gyro); }, n);
+  check(
+      "accel white noise", cal.accelerometer_noise_density / std::sqrt(dt),
+      [&](std::size_t k) { return Eigen::Vector3d(b.imu[k].accel - a.imu[k].accel); }, n);
+  check(
+      "gyro bias walk step", cal.gyroscope_random_walk * std::sqrt(dt),
+      [&](std::size_t k) {
+        return Eigen::Vector3d(c.ground_truth[k + 1].gyro_bias - c.ground_truth[k].gyro_bias);
+      },
+      n - 1);
+  check(
+      "accel bias walk step", cal.accelerometer_random_walk * std::sqrt(dt),
+      [&](std::size_t k) {
+        return Eigen::Vector3d(c.ground_truth[k + 1].accel_bias - c.ground_truth[k].accel_bias);
+      },
+      n - 1);
   // Without white noise the measurement is the ideal value plus the recorded bias.
   double worst = 0;
   for (std::size_t k = 0; k < n; ++k) {
     worst = std::max(worst, (c.imu[k].gyro - c.ground_truth[k].gyro_bias - a.imu[k].gyro).norm());
-    worst = std::max(worst, (c.imu[k].accel - c.ground_truth[k].accel_bias - a.imu[k].accel).norm());
+    worst =
+        std::max(worst, (c.imu[k].accel - c.ground_truth[k].accel_bias - a.imu[k].accel).norm());
   }
-  EXPECT_LT(worst, 1e-12) << "measurement minus ground-truth bias differs from the ideal IMU by " << worst;
+  EXPECT_LT(worst, 1e-12) << "measurement minus ground-truth bias differs from the ideal IMU by "
+                          << worst;
 }
 
 }  // namespace

@@ -14,10 +14,12 @@ namespace navion::synth {
 namespace {
 
 cv::Mat K_of(const CameraCalibration& c) {
-  return (cv::Mat_<double>(3, 3) << c.intrinsics[0], 0, c.intrinsics[2], 0, c.intrinsics[1], c.intrinsics[3], 0, 0, 1);
+  return (cv::Mat_<double>(3, 3) << c.intrinsics[0], 0, c.intrinsics[2], 0, c.intrinsics[1],
+          c.intrinsics[3], 0, 0, 1);
 }
 cv::Mat D_of(const CameraCalibration& c) {
-  return (cv::Mat_<double>(1, 4) << c.distortion[0], c.distortion[1], c.distortion[2], c.distortion[3]);
+  return (cv::Mat_<double>(1, 4) << c.distortion[0], c.distortion[1], c.distortion[2],
+          c.distortion[3]);
 }
 
 double percentile(std::vector<double> v, double p) {
@@ -39,10 +41,11 @@ Generator& generator() {
 
 // World point seen at camera-frame normalized coordinates (x, y), if the surface around
 // it is one face (no silhouette within `margin` of the ray).
-std::optional<Eigen::Vector3d> surface_point(const Scene& scene, const Eigen::Isometry3d& T_w_c, double x, double y,
-                                             double margin) {
+std::optional<Eigen::Vector3d> surface_point(const Scene& scene, const Eigen::Isometry3d& T_w_c,
+                                             double x, double y, double margin) {
   auto cast = [&](double dx, double dy) {
-    return scene.intersect(T_w_c.translation(), T_w_c.linear() * Eigen::Vector3d(x + dx, y + dy, 1.0));
+    return scene.intersect(T_w_c.translation(),
+                           T_w_c.linear() * Eigen::Vector3d(x + dx, y + dy, 1.0));
   };
   const auto h = cast(0, 0);
   if (!h) return std::nullopt;
@@ -65,8 +68,9 @@ TEST(SynthRender, LucasKanadeFollowsProjectedMotion) {
     std::vector<cv::Point2f> p1;
     cv::goodFeaturesToTrack(I1, p1, 300, 0.01, 12, cv::noArray(), 5);
     std::vector<cv::Point2d> p1d(p1.begin(), p1.end()), xy;
-    cv::undistortPoints(p1d, xy, K_of(cal), D_of(cal), cv::noArray(), cv::noArray(),
-                        cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-14));
+    cv::undistortPoints(
+        p1d, xy, K_of(cal), D_of(cal), cv::noArray(), cv::noArray(),
+        cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-14));
     const Eigen::Isometry3d T1 = g.T_w_c(0, t1), T2 = g.T_w_c(0, t2);
     std::vector<cv::Point2f> good1;
     std::vector<cv::Point3d> world_in_c2;
@@ -79,15 +83,17 @@ TEST(SynthRender, LucasKanadeFollowsProjectedMotion) {
     }
     candidates += good1.size();
     std::vector<cv::Point2d> predicted;
-    cv::projectPoints(world_in_c2, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), K_of(cal), D_of(cal), predicted);
+    cv::projectPoints(world_in_c2, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), K_of(cal), D_of(cal),
+                      predicted);
     std::vector<cv::Point2f> p2;
     std::vector<unsigned char> status;
     std::vector<float> err;
-    cv::calcOpticalFlowPyrLK(I1, I2, good1, p2, status, err, cv::Size(21, 21), 3,
-                             cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 50, 1e-4));
+    cv::calcOpticalFlowPyrLK(
+        I1, I2, good1, p2, status, err, cv::Size(21, 21), 3,
+        cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 50, 1e-4));
     for (std::size_t i = 0; i < good1.size(); ++i) {
-      if (!status[i] || predicted[i].x < 10 || predicted[i].y < 10 || predicted[i].x > cal.width - 11 ||
-          predicted[i].y > cal.height - 11) {
+      if (!status[i] || predicted[i].x < 10 || predicted[i].y < 10 ||
+          predicted[i].x > cal.width - 11 || predicted[i].y > cal.height - 11) {
         continue;
       }
       ++tracked;
@@ -96,7 +102,8 @@ TEST(SynthRender, LucasKanadeFollowsProjectedMotion) {
   }
   ASSERT_GT(tracked, 300u) << "too few trackable corners (" << candidates << " candidates)";
   const double med = percentile(errors, 0.5), p90 = percentile(errors, 0.9);
-  std::printf("LK vs projected motion: %zu features, median %.4f px, 90%% %.4f px\n", tracked, med, p90);
+  std::printf("LK vs projected motion: %zu features, median %.4f px, 90%% %.4f px\n", tracked, med,
+              p90);
   EXPECT_LT(med, 0.1) << "median |LK - projection| over " << tracked << " features";
   EXPECT_LT(p90, 0.3) << "90th percentile |LK - projection|";
 }
@@ -113,7 +120,8 @@ TEST(SynthRender, RectifiedStereoDisparityIsFocalTimesBaselineOverDepth) {
     for (int c = 0; c < 3; ++c) R.at<double>(r, c) = T_c1_c0.linear()(r, c);
   }
   cv::Mat R1, R2, P1, P2, Q;
-  cv::stereoRectify(K_of(c0), D_of(c0), K_of(c1), D_of(c1), size, R, T, R1, R2, P1, P2, Q, cv::CALIB_ZERO_DISPARITY, 0);
+  cv::stereoRectify(K_of(c0), D_of(c0), K_of(c1), D_of(c1), size, R, T, R1, R2, P1, P2, Q,
+                    cv::CALIB_ZERO_DISPARITY, 0);
   cv::Mat m0x, m0y, m1x, m1y;
   cv::initUndistortRectifyMap(K_of(c0), D_of(c0), R1, P1, size, CV_32FC1, m0x, m0y);
   cv::initUndistortRectifyMap(K_of(c1), D_of(c1), R2, P2, size, CV_32FC1, m1x, m1y);
@@ -140,7 +148,8 @@ TEST(SynthRender, RectifiedStereoDisparityIsFocalTimesBaselineOverDepth) {
       // Rectified ray -> cam0 ray (R1 rotates cam0 into the rectified frame).
       const Eigen::Vector3d ray_rect((p.x - cx) / f, (p.y - cy) / f, 1.0);
       const Eigen::Vector3d ray_c0 = R1e.transpose() * ray_rect;
-      const auto P = surface_point(g.scene(), T_w_c0, ray_c0.x() / ray_c0.z(), ray_c0.y() / ray_c0.z(), 12.0 / f);
+      const auto P = surface_point(g.scene(), T_w_c0, ray_c0.x() / ray_c0.z(),
+                                   ray_c0.y() / ray_c0.z(), 12.0 / f);
       if (!P) continue;
       const double z = (R1e * (T_w_c0.inverse() * *P)).z();
       keep.push_back(p);
@@ -149,8 +158,9 @@ TEST(SynthRender, RectifiedStereoDisparityIsFocalTimesBaselineOverDepth) {
     std::vector<cv::Point2f> pr;
     std::vector<unsigned char> status;
     std::vector<float> err;
-    cv::calcOpticalFlowPyrLK(rl, rr, keep, pr, status, err, cv::Size(21, 21), 4,
-                             cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 50, 1e-4));
+    cv::calcOpticalFlowPyrLK(
+        rl, rr, keep, pr, status, err, cv::Size(21, 21), 4,
+        cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 50, 1e-4));
     for (std::size_t i = 0; i < keep.size(); ++i) {
       if (!status[i]) continue;
       errors.push_back(std::abs((keep[i].x - pr[i].x) - expected[i]));
@@ -158,9 +168,12 @@ TEST(SynthRender, RectifiedStereoDisparityIsFocalTimesBaselineOverDepth) {
     }
   }
   ASSERT_GT(errors.size(), 300u);
-  const double med = percentile(errors, 0.5), p90 = percentile(errors, 0.9), row = percentile(row_errors, 0.5);
-  std::printf("stereo disparity vs fx*b/z: %zu features, median %.4f px, 90%% %.4f px, row offset median %.4f px\n",
-              errors.size(), med, p90, row);
+  const double med = percentile(errors, 0.5), p90 = percentile(errors, 0.9),
+               row = percentile(row_errors, 0.5);
+  std::printf(
+      "stereo disparity vs fx*b/z: %zu features, median %.4f px, 90%% %.4f px, row offset median "
+      "%.4f px\n",
+      errors.size(), med, p90, row);
   EXPECT_LT(med, 0.1) << "median |disparity - f b / z|";
   EXPECT_LT(p90, 0.3);
   EXPECT_LT(row, 0.1) << "median vertical offset after rectification";
@@ -168,7 +181,8 @@ TEST(SynthRender, RectifiedStereoDisparityIsFocalTimesBaselineOverDepth) {
 
 TEST(SynthRender, DeterministicPerSeedAndFrame) {
   Generator& g = generator();
-  const auto a = g.render_stereo(5.0, 100), b = g.render_stereo(5.0, 100), c = g.render_stereo(5.0, 101);
+  const auto a = g.render_stereo(5.0, 100), b = g.render_stereo(5.0, 100),
+             c = g.render_stereo(5.0, 101);
   EXPECT_EQ(cv::countNonZero(a.first != b.first), 0);
   EXPECT_EQ(cv::countNonZero(a.second != b.second), 0);
   EXPECT_GT(cv::countNonZero(a.first != c.first), 1000) << "noise must change with the frame index";

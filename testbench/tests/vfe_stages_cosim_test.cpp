@@ -40,8 +40,8 @@ VfeRun run_vfe(const test::RenderedSequence& seq, const golden::vio::StageSelect
       const Eigen::Matrix3d b = seq.T_w_c0[k].rotation() * R_c_b;
       R = a.transpose() * b;
     }
-    r.out.push_back(fe.process(static_cast<std::int64_t>(k) * 50'000'000, seq.left[k],
-                               seq.right[k], R));
+    r.out.push_back(
+        fe.process(static_cast<std::int64_t>(k) * 50'000'000, seq.left[k], seq.right[k], R));
   }
   r.stats = fe.stage_stats();
   return r;
@@ -109,11 +109,11 @@ TEST_F(VfeRtlStages, GvInRtlEqualsCsim) {
     if (st.stage == "gv") {
       EXPECT_EQ(st.implementation, "rtl");
       EXPECT_GT(st.cycles, 0u);
-      std::printf("[ measured ] gv=rtl: %zu features compared over 3 frames, %llu RANSAC calls, "
-                  "%llu cycles (largest frame %llu)\n",
-                  n, static_cast<unsigned long long>(st.calls),
-                  static_cast<unsigned long long>(st.cycles),
-                  static_cast<unsigned long long>(st.max_cycles));
+      std::printf(
+          "[ measured ] gv=rtl: %zu features compared over 3 frames, %llu RANSAC calls, "
+          "%llu cycles (largest frame %llu)\n",
+          n, static_cast<unsigned long long>(st.calls), static_cast<unsigned long long>(st.cycles),
+          static_cast<unsigned long long>(st.max_cycles));
     }
 }
 

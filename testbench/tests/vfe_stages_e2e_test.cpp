@@ -48,12 +48,10 @@ TEST(VfeStagesE2e, CsimVfeErrorStaysNearGolden) {
   golden::vio::VioConfig kc = cfg;
   kc.stages.set_vfe("csim");
   kc.stages.ft = "golden";
-  const golden::vio::VioResult k =
-      run::run_vio(seq, kc, {}, stages::make_vfe_stages(kc.stages));
+  const golden::vio::VioResult k = run::run_vio(seq, kc, {}, stages::make_vfe_stages(kc.stages));
   golden::vio::VioConfig vc = cfg;
   vc.stages.set_vfe("csim");
-  const golden::vio::VioResult c =
-      run::run_vio(seq, vc, {}, stages::make_vfe_stages(vc.stages));
+  const golden::vio::VioResult c = run::run_vio(seq, vc, {}, stages::make_vfe_stages(vc.stages));
   std::filesystem::remove_all(dir);
 
   const eval::Metrics mg = eval::evaluate(g.keyframes, gt);

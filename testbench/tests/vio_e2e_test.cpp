@@ -32,7 +32,8 @@ constexpr double kMonoBoundPct = 1.0;
 class VioE2e : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = std::filesystem::temp_directory_path() / ("navion_vio_e2e_" + std::to_string(::getpid()));
+    dir_ =
+        std::filesystem::temp_directory_path() / ("navion_vio_e2e_" + std::to_string(::getpid()));
     synth::GeneratorOptions o;
     o.preset = "easy";
     o.duration_s = kDuration;
@@ -56,15 +57,16 @@ TEST_F(VioE2e, StereoErrorIsBounded) {
   EXPECT_GT(callbacks, 0u);
   EXPECT_EQ(r.init_mode, "rest") << "the sequence starts at rest";
   EXPECT_EQ(r.resets, 0u);
-  EXPECT_GE(r.tracking.size(), seq.frames.size() * 9 / 10) << "tracking-rate poses after initialization";
+  EXPECT_GE(r.tracking.size(), seq.frames.size() * 9 / 10)
+      << "tracking-rate poses after initialization";
   EXPECT_GT(r.map.size(), 100u);
 
   const Trajectory gt = eval::from_ground_truth(seq.ground_truth);
   const eval::Metrics kf = eval::evaluate(r.keyframes, gt);
   const eval::Metrics tr = eval::evaluate(r.tracking, gt);
   const eval::Metrics sm = eval::evaluate(r.smoothed_keyframes, gt);
-  std::printf("keyframes: %zu poses, ATE %.4f m over %.2f m, normalized %.3f %%\n", kf.matched, kf.ate_rmse_m,
-              kf.path_length_m, kf.normalized_error_pct);
+  std::printf("keyframes: %zu poses, ATE %.4f m over %.2f m, normalized %.3f %%\n", kf.matched,
+              kf.ate_rmse_m, kf.path_length_m, kf.normalized_error_pct);
   std::printf("smoothed:  %zu poses, ATE %.4f m, normalized %.3f %%\n", sm.matched, sm.ate_rmse_m,
               sm.normalized_error_pct);
   std::printf("tracking:  %zu poses, ATE %.4f m, normalized %.3f %%\n", tr.matched, tr.ate_rmse_m,
@@ -93,8 +95,8 @@ TEST_F(VioE2e, MonoErrorIsBounded) {
   eval::EvalOptions eo;
   eo.alignment = eval::Alignment::kSim3;
   const eval::Metrics kf = eval::evaluate(r.keyframes, gt, eo);
-  std::printf("mono keyframes: %zu poses, ATE %.4f m (Sim(3), scale %.4f), normalized %.3f %%\n", kf.matched,
-              kf.ate_rmse_m, kf.transform.s, kf.normalized_error_pct);
+  std::printf("mono keyframes: %zu poses, ATE %.4f m (Sim(3), scale %.4f), normalized %.3f %%\n",
+              kf.matched, kf.ate_rmse_m, kf.transform.s, kf.normalized_error_pct);
   EXPECT_LT(kf.normalized_error_pct, kMonoBoundPct);
   EXPECT_NEAR(kf.transform.s, 1.0, 0.05) << "metric scale from the IMU";
 }
@@ -120,11 +122,13 @@ TEST_F(VioE2e, VisionLossIsBridgedByTheImu) {
   golden::vio::VioConfig cfg;
   golden::vio::VioPipeline vio(cfg, seq.calibration);
   const std::int64_t t0 = seq.frames.front().timestamp_ns;
-  const cv::Mat flat(seq.calibration.cameras[0].height, seq.calibration.cameras[0].width, CV_8UC1, cv::Scalar(128));
+  const cv::Mat flat(seq.calibration.cameras[0].height, seq.calibration.cameras[0].width, CV_8UC1,
+                     cv::Scalar(128));
   for (std::size_t i = 0; i < seq.frames.size(); ++i) {
     const double t = (seq.frames[i].timestamp_ns - t0) * 1e-9;
     const bool blind = t >= 6.0 && t < 8.0;
-    vio.process(seq.frames[i].timestamp_ns, blind ? flat : seq.left(i), blind ? flat : seq.right(i), seq.imu);
+    vio.process(seq.frames[i].timestamp_ns, blind ? flat : seq.left(i), blind ? flat : seq.right(i),
+                seq.imu);
   }
   const golden::vio::VioResult r = vio.finish();
   std::size_t imu_only = 0;
@@ -132,8 +136,9 @@ TEST_F(VioE2e, VisionLossIsBridgedByTheImu) {
   EXPECT_GE(imu_only, 5u) << "keyframes without vision are reported";
   EXPECT_EQ(r.resets, 0u);
   const eval::Metrics kf = eval::evaluate(r.keyframes, eval::from_ground_truth(seq.ground_truth));
-  std::printf("with 2 s of vision loss: normalized %.3f %%, max error %.4f m, %zu IMU-only keyframes\n",
-              kf.normalized_error_pct, kf.ate_max_m, imu_only);
+  std::printf(
+      "with 2 s of vision loss: normalized %.3f %%, max error %.4f m, %zu IMU-only keyframes\n",
+      kf.normalized_error_pct, kf.ate_max_m, imu_only);
   // The IMU alone drifts over 2 s; the bound is twice the stereo bound.
   EXPECT_LT(kf.normalized_error_pct, 2 * kKeyframeBoundPct);
 }

@@ -17,10 +17,10 @@ struct Warm {
   test::SimWorld world;
   Smoother smoother;
   int next = 0;
-  explicit Warm(int horizon)
-      : world(options()), smoother(params(horizon), world.camera(), true) {
+  explicit Warm(int horizon) : world(options()), smoother(params(horizon), world.camera(), true) {
     smoother.initialize(world.truth(0).t_ns, world.truth(0),
-                        Smoother::prior_information(params(horizon), world.truth(0).R_w_b), world.features(0));
+                        Smoother::prior_information(params(horizon), world.truth(0).R_w_b),
+                        world.features(0));
     next = 1;
     while (next <= horizon) step();
   }
@@ -40,8 +40,8 @@ struct Warm {
   }
   const KeyframeReport& step() {
     const KeyframeState& x = smoother.latest();
-    const auto& r = smoother.add_keyframe(world.truth(next).t_ns, world.preintegrate(next, {}, x.bg, x.ba),
-                                          world.features(next));
+    const auto& r = smoother.add_keyframe(
+        world.truth(next).t_ns, world.preintegrate(next, {}, x.bg, x.ba), world.features(next));
     ++next;
     return r;
   }

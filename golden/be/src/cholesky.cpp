@@ -8,9 +8,12 @@ namespace navion::golden::be {
 
 const char* to_string(CholeskyStatus s) {
   switch (s) {
-    case CholeskyStatus::kOk: return "ok";
-    case CholeskyStatus::kNotPositive: return "not positive definite";
-    case CholeskyStatus::kIllConditioned: return "ill-conditioned";
+    case CholeskyStatus::kOk:
+      return "ok";
+    case CholeskyStatus::kNotPositive:
+      return "not positive definite";
+    case CholeskyStatus::kIllConditioned:
+      return "ill-conditioned";
   }
   return "?";
 }
@@ -41,7 +44,8 @@ void finish(CholeskyReport& rep, double condition_limit) {
 
 }  // namespace
 
-CholeskyReport BlockCholesky::factor(const BlockSystem& H, double pivot_floor, double condition_limit) {
+CholeskyReport BlockCholesky::factor(const BlockSystem& H, double pivot_floor,
+                                     double condition_limit) {
   CholeskyReport rep;
   PivotCheck check{pivot_floor, rep};
   n_ = H.blocks();
@@ -128,7 +132,8 @@ Eigen::VectorXd BlockCholesky::solve(const Eigen::VectorXd& e) const {
   for (int i = n_ - 1; i >= 0; --i) {
     Vec15 xi = y.segment<kStateDim>(i * kStateDim);
     for (int k = i + 1; k < n_; ++k)
-      if (nz_[idx(k, i)]) xi.noalias() -= L_[idx(k, i)].transpose() * y.segment<kStateDim>(k * kStateDim);
+      if (nz_[idx(k, i)])
+        xi.noalias() -= L_[idx(k, i)].transpose() * y.segment<kStateDim>(k * kStateDim);
     L_[idx(i, i)].transpose().triangularView<Eigen::Upper>().solveInPlace(xi);
     y.segment<kStateDim>(i * kStateDim) = xi;
   }
@@ -139,11 +144,13 @@ Eigen::MatrixXd BlockCholesky::L_dense() const {
   Eigen::MatrixXd L = Eigen::MatrixXd::Zero(n_ * kStateDim, n_ * kStateDim);
   for (int i = 0; i < n_; ++i)
     for (int j = 0; j <= i; ++j)
-      if (nz_[idx(i, j)]) L.block<kStateDim, kStateDim>(i * kStateDim, j * kStateDim) = L_[idx(i, j)];
+      if (nz_[idx(i, j)])
+        L.block<kStateDim, kStateDim>(i * kStateDim, j * kStateDim) = L_[idx(i, j)];
   return L;
 }
 
-CholeskyReport DenseCholesky::factor(const Eigen::MatrixXd& H, double pivot_floor, double condition_limit) {
+CholeskyReport DenseCholesky::factor(const Eigen::MatrixXd& H, double pivot_floor,
+                                     double condition_limit) {
   CholeskyReport rep;
   PivotCheck check{pivot_floor, rep};
   const Eigen::Index n = H.rows();

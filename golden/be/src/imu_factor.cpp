@@ -56,7 +56,8 @@ Vec15 ImuFactor::linearize(const KeyframeState& i, const KeyframeState& j, Mat15
   J.block<3, 3>(rR, kRot) = -Jri * j.R_w_b.transpose() * i.R_w_b;
   J.block<3, 3>(rR, j0 + kRot) = Jri;
   // dR(bg) = dR0 Exp(Jg dbg): d rR / d bg_i = -Jri Exp(rR)^T Jr(Jg dbg) Jg.
-  J.block<3, 3>(rR, kBg) = -Jri * so3::Exp(phi).transpose() * so3::right_jacobian(pim_.dR_dbg() * dbg) * pim_.dR_dbg();
+  J.block<3, 3>(rR, kBg) =
+      -Jri * so3::Exp(phi).transpose() * so3::right_jacobian(pim_.dR_dbg() * dbg) * pim_.dR_dbg();
   // Velocity residual.
   J.block<3, 3>(rV, kRot) = so3::hat(RiT * dv_w);
   J.block<3, 3>(rV, kVel) = -RiT;

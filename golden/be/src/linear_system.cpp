@@ -6,7 +6,8 @@ namespace navion::golden::be {
 
 void BlockSystem::reset(int blocks) {
   n_ = blocks;
-  const std::size_t count = static_cast<std::size_t>(blocks) * static_cast<std::size_t>(blocks + 1) / 2;
+  const std::size_t count =
+      static_cast<std::size_t>(blocks) * static_cast<std::size_t>(blocks + 1) / 2;
   blocks_.assign(count, Mat15::Zero());
   nz_.assign(count, 0);
   e_.setZero(dim());
@@ -33,7 +34,8 @@ void BlockSystem::add(int i, int ri, int j, int ci, const Eigen::Ref<const Eigen
   }
 }
 
-void BlockSystem::add_dense(const std::vector<int>& slots, const Eigen::Ref<const Eigen::MatrixXd>& m) {
+void BlockSystem::add_dense(const std::vector<int>& slots,
+                            const Eigen::Ref<const Eigen::MatrixXd>& m) {
   for (std::size_t a = 0; a < slots.size(); ++a) {
     for (std::size_t b = 0; b <= a; ++b) {
       const auto ra = static_cast<Eigen::Index>(a) * kStateDim;

@@ -23,7 +23,8 @@ std::optional<Vec3> triangulate_midpoint(const std::vector<Ray>& rays, double* p
     const Mat3 P = Mat3::Identity() - rays[k].direction * rays[k].direction.transpose();
     A += P;
     b += P * rays[k].origin;
-    for (std::size_t l = 0; l < k; ++l) min_cos = std::min(min_cos, rays[k].direction.dot(rays[l].direction));
+    for (std::size_t l = 0; l < k; ++l)
+      min_cos = std::min(min_cos, rays[k].direction.dot(rays[l].direction));
   }
   const double parallax = std::acos(std::clamp(min_cos, -1.0, 1.0)) * 180.0 / std::numbers::pi;
   if (parallax_deg) *parallax_deg = parallax;
@@ -50,7 +51,8 @@ LandmarkLinearization MonoFactor::linearize(const std::vector<const KeyframeStat
   for (const auto& m : obs) out.slots.push_back(m.slot);
   if (obs.size() < 2) return out;
   std::vector<Ray> rays;
-  for (std::size_t k = 0; k < obs.size(); ++k) rays.push_back(observation_ray(core_.camera(), *states[k], obs[k]));
+  for (std::size_t k = 0; k < obs.size(); ++k)
+    rays.push_back(observation_ray(core_.camera(), *states[k], obs[k]));
   double parallax = 0;
   const auto p = triangulate_midpoint(rays, &parallax);
   if (!p || parallax < core_.params().min_parallax_deg) {

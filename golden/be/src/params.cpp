@@ -12,9 +12,11 @@ void BeParams::check(const YamlReader& r) const {
   r.require(outlier_pixels > 0, "outlier_pixels", "must be positive");
   r.require(min_depth > 0, "min_depth", "must be positive");
   r.require(max_depth > min_depth, "max_depth", "must exceed min_depth");
-  r.require(min_parallax_deg >= 0 && min_parallax_deg < 90, "min_parallax_deg", "must be in [0, 90)");
+  r.require(min_parallax_deg >= 0 && min_parallax_deg < 90, "min_parallax_deg",
+            "must be in [0, 90)");
   r.require(triangulation_iterations >= 0, "triangulation_iterations", "must not be negative");
-  r.require(landmark_condition >= 0 && landmark_condition < 1, "landmark_condition", "must be in [0, 1)");
+  r.require(landmark_condition >= 0 && landmark_condition < 1, "landmark_condition",
+            "must be in [0, 1)");
   r.require(prior_roll_pitch_sigma > 0, "prior_roll_pitch_sigma", "must be positive");
   r.require(prior_yaw_sigma > 0, "prior_yaw_sigma", "must be positive");
   r.require(prior_position_sigma > 0, "prior_position_sigma", "must be positive");
@@ -32,7 +34,8 @@ void BeParams::check(const YamlReader& r) const {
 
 BeParams load_be_params(const std::string& path) {
   const YAML::Node root = load_yaml_file(path);
-  if (root && !root.IsNull() && !root.IsMap()) throw ParamError(path + ": expected a map of sections");
+  if (root && !root.IsNull() && !root.IsMap())
+    throw ParamError(path + ": expected a map of sections");
   BeParams p;
   YamlReader top(root, path, "");
   top.known("be");

@@ -4,11 +4,12 @@
 
 namespace navion::golden::be {
 
-LinearPrior::LinearPrior(std::vector<std::uint64_t> ids, std::vector<KeyframeState> lin, Eigen::MatrixXd H,
-                         Eigen::VectorXd e)
+LinearPrior::LinearPrior(std::vector<std::uint64_t> ids, std::vector<KeyframeState> lin,
+                         Eigen::MatrixXd H, Eigen::VectorXd e)
     : ids_(std::move(ids)), lin_(std::move(lin)), H_(std::move(H)), e_(std::move(e)) {}
 
-LinearPrior LinearPrior::on_state(std::uint64_t id, const KeyframeState& x0, const Mat15& information) {
+LinearPrior LinearPrior::on_state(std::uint64_t id, const KeyframeState& x0,
+                                  const Mat15& information) {
   return LinearPrior({id}, {x0}, information, Eigen::VectorXd::Zero(kStateDim));
 }
 

@@ -12,12 +12,18 @@ namespace navion::golden::be {
 
 const char* to_string(LandmarkStatus s) {
   switch (s) {
-    case LandmarkStatus::kValid: return "valid";
-    case LandmarkStatus::kTooFewObservations: return "too few observations";
-    case LandmarkStatus::kDegenerate: return "degenerate";
-    case LandmarkStatus::kBehindCamera: return "behind camera";
-    case LandmarkStatus::kTooFar: return "too far";
-    case LandmarkStatus::kOutlier: return "outlier";
+    case LandmarkStatus::kValid:
+      return "valid";
+    case LandmarkStatus::kTooFewObservations:
+      return "too few observations";
+    case LandmarkStatus::kDegenerate:
+      return "degenerate";
+    case LandmarkStatus::kBehindCamera:
+      return "behind camera";
+    case LandmarkStatus::kTooFar:
+      return "too far";
+    case LandmarkStatus::kOutlier:
+      return "outlier";
   }
   return "?";
 }
@@ -26,7 +32,8 @@ Vec3 SmartVisionFactor::to_camera(const KeyframeState& x, const Vec3& p_w) const
   return cam_.R_c_b * (x.R_w_b.transpose() * (p_w - x.p_w_b)) + cam_.t_c_b;
 }
 
-Vec3 SmartVisionFactor::residual(const KeyframeState& x, const Vec3& p_w, const VisionMeasurement& m) const {
+Vec3 SmartVisionFactor::residual(const KeyframeState& x, const Vec3& p_w,
+                                 const VisionMeasurement& m) const {
   const Vec3 c = to_camera(x, p_w);
   const double iz = 1.0 / c.z();
   Vec3 r;
@@ -36,8 +43,8 @@ Vec3 SmartVisionFactor::residual(const KeyframeState& x, const Vec3& p_w, const 
   return r;
 }
 
-Vec3 SmartVisionFactor::linearize_observation(const KeyframeState& x, const Vec3& p_w, const VisionMeasurement& m,
-                                              Mat36& F, Mat3& E) const {
+Vec3 SmartVisionFactor::linearize_observation(const KeyframeState& x, const Vec3& p_w,
+                                              const VisionMeasurement& m, Mat36& F, Mat3& E) const {
   const Vec3 p_b = x.R_w_b.transpose() * (p_w - x.p_w_b);
   const Vec3 c = cam_.R_c_b * p_b + cam_.t_c_b;
   const double iz = 1.0 / c.z();
@@ -145,13 +152,16 @@ LandmarkLinearization SmartVisionFactor::linearize(const std::vector<const Keyfr
     out.status = LandmarkStatus::kDegenerate;
     return out;
   }
-  const Mat3 Ainv = eig.eigenvectors() * eig.eigenvalues().cwiseInverse().asDiagonal() * eig.eigenvectors().transpose();
+  const Mat3 Ainv = eig.eigenvectors() * eig.eigenvalues().cwiseInverse().asDiagonal() *
+                    eig.eigenvectors().transpose();
   const Vec3 Ainv_b = Ainv * b;
 
   const auto dim = static_cast<Eigen::Index>(kPoseDim * n);
   out.H.setZero(dim, dim);
   out.e.setZero(dim);
-  std::vector<Eigen::Matrix<double, 6, 3>, Eigen::aligned_allocator<Eigen::Matrix<double, 6, 3>>> C(n), CA(n);
+  std::vector<Eigen::Matrix<double, 6, 3>, Eigen::aligned_allocator<Eigen::Matrix<double, 6, 3>>> C(
+      n),
+      CA(n);
   for (std::size_t a = 0; a < n; ++a) {
     C[a] = Fs[a].transpose() * Es[a];
     CA[a] = C[a] * Ainv;

@@ -10,12 +10,16 @@
 namespace navion::golden::be {
 
 Smoother::Smoother(const BeParams& params, const VisionCamera& camera, bool stereo)
-    : params_(params), stereo_(stereo), stereo_factor_(camera, params), mono_factor_(camera, params) {}
+    : params_(params),
+      stereo_(stereo),
+      stereo_factor_(camera, params),
+      mono_factor_(camera, params) {}
 
 Mat15 Smoother::prior_information(const BeParams& p, const Mat3& R_w_b) {
   Mat15 I = Mat15::Zero();
   const auto inv2 = [](double s) { return 1.0 / (s * s); };
-  const Eigen::Vector3d w(inv2(p.prior_roll_pitch_sigma), inv2(p.prior_roll_pitch_sigma), inv2(p.prior_yaw_sigma));
+  const Eigen::Vector3d w(inv2(p.prior_roll_pitch_sigma), inv2(p.prior_roll_pitch_sigma),
+                          inv2(p.prior_yaw_sigma));
   // d_theta is in the body frame; the world-frame error is R d_theta.
   I.block<3, 3>(kRot, kRot) = R_w_b.transpose() * w.asDiagonal() * R_w_b;
   I.block<3, 3>(kPos, kPos).diagonal().setConstant(inv2(p.prior_position_sigma));
@@ -25,7 +29,8 @@ Mat15 Smoother::prior_information(const BeParams& p, const Mat3& R_w_b) {
   return I;
 }
 
-void Smoother::initialize(std::int64_t t_ns, const KeyframeState& x0, const Mat15& prior_information,
+void Smoother::initialize(std::int64_t t_ns, const KeyframeState& x0,
+                          const Mat15& prior_information,
                           const std::vector<FeatureObservation>& features) {
   states_.clear();
   imu_.clear();
@@ -61,7 +66,8 @@ LandmarkLinearization Smoother::linearize_landmark(Landmark& l) const {
     xs.push_back(&states_[static_cast<std::size_t>(s)]);
     ms.push_back({s, o.z, o.has_right});
   }
-  LandmarkLinearization lin = stereo_ ? stereo_factor_.linearize(xs, ms) : mono_factor_.linearize(xs, ms);
+  LandmarkLinearization lin =
+      stereo_ ? stereo_factor_.linearize(xs, ms) : mono_factor_.linearize(xs, ms);
   l.valid = lin.status == LandmarkStatus::kValid;
   if (l.valid) l.p_w = lin.p_w;
   return lin;
@@ -86,14 +92,15 @@ double Smoother::linearize(BlockSystem& H, bool only_oldest) {
     cost += prior_.linearize(xs, Hp, ep);
     H.add_dense(slots, Hp);
     for (std::size_t k = 0; k < slots.size(); ++k)
-      H.e().segment<kStateDim>(slots[k] * kStateDim) += ep.segment<kStateDim>(static_cast<Eigen::Index>(kStateDim * k));
+      H.e().segment<kStateDim>(slots[k] * kStateDim) +=
+          ep.segment<kStateDim>(static_cast<Eigen::Index>(kStateDim * k));
   }
 
   for (int k = 0; k + 1 < n; ++k) {
     if (only_oldest && k > 0) break;
     Mat15x30 J;
-    const Vec15 r = imu_[static_cast<std::size_t>(k)].linearize(states_[static_cast<std::size_t>(k)],
-                                                                 states_[static_cast<std::size_t>(k) + 1], J);
+    const Vec15 r = imu_[static_cast<std::size_t>(k)].linearize(
+        states_[static_cast<std::size_t>(k)], states_[static_cast<std::size_t>(k) + 1], J);
     const Mat15& S = imu_[static_cast<std::size_t>(k)].sqrt_information();
     const Mat15x30 Jw = S * J;
     const Vec15 rw = S * r;
@@ -147,8 +154,8 @@ bool Smoother::solve_step(BlockSystem& H, Eigen::VectorXd& dx) {
       if (dx.allFinite() && rot <= params_.max_step_rotation && pos <= params_.max_step_position) {
         if (attempt > 0) {
           std::ostringstream os;
-          os << "back end: solved with damping " << lambda / params_.damping_factor << " after " << attempt
-             << " retr" << (attempt == 1 ? "y" : "ies");
+          os << "back end: solved with damping " << lambda / params_.damping_factor << " after "
+             << attempt << " retr" << (attempt == 1 ? "y" : "ies");
           report_.messages.push_back(os.str());
         }
         return true;
@@ -159,7 +166,8 @@ bool Smoother::solve_step(BlockSystem& H, Eigen::VectorXd& dx) {
     } else {
       why << "H ill-conditioned (pivot ratio " << report_.cholesky.condition() << ")";
     }
-    report_.messages.push_back("back end: " + why.str() + (attempt < params_.damping_retries ? ", damping" : ""));
+    report_.messages.push_back("back end: " + why.str() +
+                               (attempt < params_.damping_retries ? ", damping" : ""));
   }
   return false;
 }
@@ -235,7 +243,8 @@ const KeyframeReport& Smoother::add_keyframe(std::int64_t t_ns, const ife::Prein
     }
     const CpuTimer t_retract;
     for (std::size_t k = 0; k < states_.size(); ++k)
-      states_[k] = states_[k].retract(dx.segment<kStateDim>(static_cast<Eigen::Index>(kStateDim * k)));
+      states_[k] =
+          states_[k].retract(dx.segment<kStateDim>(static_cast<Eigen::Index>(kStateDim * k)));
     report_.retract_ms += t_retract.ms();
     report_.step_norm = dx.norm();
     if (report_.step_norm < params_.step_tolerance) break;
@@ -261,13 +270,18 @@ void Smoother::marginalize_oldest() {
   std::vector<int> order{0};
   order.insert(order.end(), keep.begin(), keep.end());
   for (std::size_t a = 0; a < order.size(); ++a) {
-    e.segment<kStateDim>(static_cast<Eigen::Index>(kStateDim * a)) = H.e().segment<kStateDim>(order[a] * kStateDim);
+    e.segment<kStateDim>(static_cast<Eigen::Index>(kStateDim * a)) =
+        H.e().segment<kStateDim>(order[a] * kStateDim);
     for (std::size_t b = 0; b < order.size(); ++b)
-      D.block<kStateDim, kStateDim>(static_cast<Eigen::Index>(kStateDim * a), static_cast<Eigen::Index>(kStateDim * b)) =
+      D.block<kStateDim, kStateDim>(static_cast<Eigen::Index>(kStateDim * a),
+                                    static_cast<Eigen::Index>(kStateDim * b)) =
           full.block<kStateDim, kStateDim>(order[a] * kStateDim, order[b] * kStateDim);
   }
   const SchurComplement sc = schur_complement(D, e, kStateDim);
-  if (sc.regularized) report_.messages.push_back("back end: oldest keyframe's block not positive definite, marginalized on its positive eigenvalues");
+  if (sc.regularized)
+    report_.messages.push_back(
+        "back end: oldest keyframe's block not positive definite, marginalized on its positive "
+        "eigenvalues");
   std::vector<std::uint64_t> ids;
   std::vector<KeyframeState> lin;
   for (int s : keep) {

@@ -7,7 +7,8 @@ namespace {
 
 class GoldenBackEnd final : public BackEnd {
  public:
-  GoldenBackEnd(const BeParams& p, const VisionCamera& c, bool stereo) : BackEnd("golden"), s_(p, c, stereo) {}
+  GoldenBackEnd(const BeParams& p, const VisionCamera& c, bool stereo)
+      : BackEnd("golden"), s_(p, c, stereo) {}
   bool initialized() const override { return s_.initialized(); }
   void initialize(std::int64_t t_ns, const KeyframeState& x0, const Mat15& prior,
                   const std::vector<FeatureObservation>& features) override {
@@ -31,7 +32,8 @@ class GoldenBackEnd final : public BackEnd {
 
 }  // namespace
 
-std::unique_ptr<BackEnd> golden_backend(const BeParams& params, const VisionCamera& camera, bool stereo) {
+std::unique_ptr<BackEnd> golden_backend(const BeParams& params, const VisionCamera& camera,
+                                        bool stereo) {
   return std::make_unique<GoldenBackEnd>(params, camera, stereo);
 }
 

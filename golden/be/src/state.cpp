@@ -28,7 +28,8 @@ Vec15 KeyframeState::local(const KeyframeState& o) const {
 }
 
 bool KeyframeState::finite() const {
-  return R_w_b.allFinite() && p_w_b.allFinite() && v_w_b.allFinite() && bg.allFinite() && ba.allFinite();
+  return R_w_b.allFinite() && p_w_b.allFinite() && v_w_b.allFinite() && bg.allFinite() &&
+         ba.allFinite();
 }
 
 }  // namespace navion::golden::be

@@ -4,7 +4,8 @@
 
 namespace navion::golden::be {
 
-std::optional<Vec3> stereo_point(const VisionCamera& cam, const KeyframeState& x, const VisionMeasurement& m) {
+std::optional<Vec3> stereo_point(const VisionCamera& cam, const KeyframeState& x,
+                                 const VisionMeasurement& m) {
   if (!m.has_right) return std::nullopt;
   const double d = (m.z(0) - cam.cx) - (m.z(2) - cam.cx_right);
   if (!(d > 0)) return std::nullopt;
@@ -17,10 +18,12 @@ std::optional<Vec3> stereo_point(const VisionCamera& cam, const KeyframeState& x
 LandmarkLinearization StereoFactor::linearize(const std::vector<const KeyframeState*>& states,
                                               const std::vector<VisionMeasurement>& obs) const {
   std::optional<Vec3> p;
-  for (std::size_t k = obs.size(); k-- > 0 && !p;) p = stereo_point(core_.camera(), *states[k], obs[k]);
+  for (std::size_t k = obs.size(); k-- > 0 && !p;)
+    p = stereo_point(core_.camera(), *states[k], obs[k]);
   if (!p && obs.size() >= 2) {
     std::vector<Ray> rays;
-    for (std::size_t k = 0; k < obs.size(); ++k) rays.push_back(observation_ray(core_.camera(), *states[k], obs[k]));
+    for (std::size_t k = 0; k < obs.size(); ++k)
+      rays.push_back(observation_ray(core_.camera(), *states[k], obs[k]));
     double parallax = 0;
     p = triangulate_midpoint(rays, &parallax);
     if (p && parallax < core_.params().min_parallax_deg) p.reset();

@@ -71,7 +71,8 @@ TEST(BlockCholesky, AgreesWithDenseAndEigen) {
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(S);
     ASSERT_EQ(llt.info(), Eigen::Success);
     ASSERT_EQ(ldlt.info(), Eigen::Success);
-    const Eigen::VectorXd xl = llt.solve(H.e()), xldl = ldlt.solve(H.e()), xe = Hd.llt().solve(H.e());
+    const Eigen::VectorXd xl = llt.solve(H.e()), xldl = ldlt.solve(H.e()),
+                          xe = Hd.llt().solve(H.e());
 
     EXPECT_LT(rel(xb, xe), 1e-9) << "block vs Eigen LLT";
     EXPECT_LT(rel(xd, xe), 1e-9) << "dense vs Eigen LLT";
@@ -79,7 +80,8 @@ TEST(BlockCholesky, AgreesWithDenseAndEigen) {
     EXPECT_LT(rel(xldl, xe), 1e-9) << "SimplicialLDLT vs Eigen LLT";
     EXPECT_LT(rel(xb, xl), 1e-9) << "block vs SimplicialLLT";
     EXPECT_LT((Hd * xb - H.e()).norm() / H.e().norm(), 1e-9) << "residual of the block solve";
-    const double dL = (block.L_dense() - dense.L()).cwiseAbs().maxCoeff() / dense.L().cwiseAbs().maxCoeff();
+    const double dL =
+        (block.L_dense() - dense.L()).cwiseAbs().maxCoeff() / dense.L().cwiseAbs().maxCoeff();
     EXPECT_LT(dL, 1e-10) << "L differs between block and dense";
     EXPECT_NEAR(rb.condition(), rd.condition(), 1e-6 * rd.condition());
   }
@@ -104,9 +106,11 @@ TEST(BlockCholesky, SkipsStructuralZerosAndKeepsTheBand) {
     for (int j = 0; j + age <= i; ++j)
       EXPECT_EQ((L.block(15 * i, 15 * j, 15, 15).cwiseAbs().maxCoeff()), 0.0);
   EXPECT_GT(r.skipped_products, 0);
-  long dense_products = 0;  // a dense block algorithm: j products per block of column j, plus one solve
+  long dense_products =
+      0;  // a dense block algorithm: j products per block of column j, plus one solve
   for (int j = 0; j < n; ++j) dense_products += j + static_cast<long>(n - 1 - j) * (j + 1);
-  EXPECT_LT(r.block_products, dense_products) << "performed " << r.block_products << " skipped " << r.skipped_products;
+  EXPECT_LT(r.block_products, dense_products)
+      << "performed " << r.block_products << " skipped " << r.skipped_products;
   std::printf("n=%d: %d of %d blocks of L nonzero, %ld block products performed, %ld skipped\n", n,
               r.nonzero_blocks_L, n * (n + 1) / 2, r.block_products, r.skipped_products);
 }

@@ -25,7 +25,7 @@ TEST(ImuFactor, ResidualVanishesOnTheTrueTrajectory) {
   for (int kf = 1; kf <= 5; ++kf) {
     const ImuFactor f(w.preintegrate(kf, ImuParams{}, o.bg, o.ba));
     const Vec15 r = f.residual(w.truth(kf - 1), w.truth(kf));
-    
+
     EXPECT_LT(r.segment<3>(0).norm(), 1e-5) << "rotation residual " << r.segment<3>(0).transpose();
     EXPECT_LT(r.segment<3>(3).norm(), 1e-4) << "velocity residual " << r.segment<3>(3).transpose();
     EXPECT_LT(r.segment<3>(6).norm(), 1e-5) << "position residual " << r.segment<3>(6).transpose();
@@ -43,12 +43,16 @@ TEST(ImuFactor, JacobianMatchesCentralDifferences) {
     return x.retract(d);
   };
   for (int trial = 0; trial < 5; ++trial) {
-    const ImuFactor f(w.preintegrate(trial + 1, ImuParams{}, Vec3(0.01, 0, -0.01), Vec3(0.05, 0.1, 0)));
+    const ImuFactor f(
+        w.preintegrate(trial + 1, ImuParams{}, Vec3(0.01, 0, -0.01), Vec3(0.05, 0.1, 0)));
     std::vector<KeyframeState> x = {perturb(w.truth(trial), 0.1), perturb(w.truth(trial + 1), 0.1)};
     Mat15x30 J;
     f.linearize(x[0], x[1], J);
     const Eigen::MatrixXd num = test::numerical_jacobian(
-        [&](const std::vector<KeyframeState>& s) -> Eigen::VectorXd { return f.residual(s[0], s[1]); }, x);
+        [&](const std::vector<KeyframeState>& s) -> Eigen::VectorXd {
+          return f.residual(s[0], s[1]);
+        },
+        x);
     const double d = test::relative_difference(J, num);
     EXPECT_LT(d, 1e-6) << "trial " << trial << "\nanalytic\n" << J << "\nnumerical\n" << num;
   }

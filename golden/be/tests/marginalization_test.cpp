@@ -63,7 +63,8 @@ TEST(LinearPrior, GradientMatchesCentralDifferences) {
       },
       x);
   // H dx = e with e = -gradient.
-  EXPECT_LT(test::relative_difference(-e.transpose(), grad), 1e-6) << "e " << e.transpose() << "\ngrad " << grad;
+  EXPECT_LT(test::relative_difference(-e.transpose(), grad), 1e-6)
+      << "e " << e.transpose() << "\ngrad " << grad;
 }
 
 TEST(SmootherMarginalization, PriorEqualsDenseSchurOfTheWindow) {
@@ -73,8 +74,10 @@ TEST(SmootherMarginalization, PriorEqualsDenseSchurOfTheWindow) {
   BeParams p;
   p.horizon = 6;
   Smoother s(p, w.camera(), true);
-  s.initialize(w.truth(0).t_ns, w.truth(0), Smoother::prior_information(p, w.truth(0).R_w_b), w.features(0));
-  for (int kf = 1; kf < p.horizon; ++kf) s.add_keyframe(w.truth(kf).t_ns, w.preintegrate(kf, {}), w.features(kf));
+  s.initialize(w.truth(0).t_ns, w.truth(0), Smoother::prior_information(p, w.truth(0).R_w_b),
+               w.features(0));
+  for (int kf = 1; kf < p.horizon; ++kf)
+    s.add_keyframe(w.truth(kf).t_ns, w.preintegrate(kf, {}), w.features(kf));
   ASSERT_EQ(static_cast<int>(s.states().size()), p.horizon);
 
   // The whole window, then its dense Schur complement on all but the oldest.
@@ -83,8 +86,10 @@ TEST(SmootherMarginalization, PriorEqualsDenseSchurOfTheWindow) {
   const Eigen::MatrixXd Hf = full.dense();
   const Eigen::Index m = 15, r = Hf.rows() - 15;
   const Eigen::MatrixXd Hmm_inv = Hf.topLeftCorner(m, m).inverse();
-  const Eigen::MatrixXd Hs = Hf.bottomRightCorner(r, r) - Hf.bottomLeftCorner(r, m) * Hmm_inv * Hf.topRightCorner(m, r);
-  const Eigen::VectorXd es = full.e().tail(r) - Hf.bottomLeftCorner(r, m) * Hmm_inv * full.e().head(m);
+  const Eigen::MatrixXd Hs =
+      Hf.bottomRightCorner(r, r) - Hf.bottomLeftCorner(r, m) * Hmm_inv * Hf.topRightCorner(m, r);
+  const Eigen::VectorXd es =
+      full.e().tail(r) - Hf.bottomLeftCorner(r, m) * Hmm_inv * full.e().head(m);
 
   // After marginalization the window's system (new prior + remaining
   // factors, same linearization point) must be exactly that.
@@ -92,7 +97,8 @@ TEST(SmootherMarginalization, PriorEqualsDenseSchurOfTheWindow) {
   ASSERT_EQ(static_cast<int>(s.states().size()), p.horizon - 1);
   BlockSystem after;
   s.linearize(after);
-  EXPECT_LT(test::relative_difference(after.dense(), Hs), 1e-8) << "H after marginalization differs";
+  EXPECT_LT(test::relative_difference(after.dense(), Hs), 1e-8)
+      << "H after marginalization differs";
   EXPECT_LT(test::relative_difference(after.e(), es), 1e-8) << "e after marginalization differs";
   EXPECT_GE(s.prior().ids().size(), 1u);
   EXPECT_EQ(s.prior().ids().front(), s.first_id());

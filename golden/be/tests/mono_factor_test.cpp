@@ -24,7 +24,8 @@ struct MonoCase {
     return o;
   }
   MonoFactor factor() const { return MonoFactor(world.camera(), params); }
-  std::vector<VisionMeasurement> measure(const Vec3& p, double noise_px, std::uint32_t seed = 1) const {
+  std::vector<VisionMeasurement> measure(const Vec3& p, double noise_px,
+                                         std::uint32_t seed = 1) const {
     std::mt19937 rng(seed);
     std::normal_distribution<double> n(0.0, 1.0);
     const MonoFactor f = factor();
@@ -78,7 +79,8 @@ TEST(MonoFactor, MidpointTriangulationRecoversThePoint) {
   const Vec3 p = s.point();
   const auto obs = s.measure(p, 0.0);
   std::vector<Ray> rays;
-  for (std::size_t k = 0; k < obs.size(); ++k) rays.push_back(observation_ray(s.factor().core().camera(), s.states[k], obs[k]));
+  for (std::size_t k = 0; k < obs.size(); ++k)
+    rays.push_back(observation_ray(s.factor().core().camera(), s.states[k], obs[k]));
   double parallax = 0;
   const auto q = triangulate_midpoint(rays, &parallax);
   ASSERT_TRUE(q.has_value());
@@ -103,7 +105,8 @@ TEST(MonoFactor, OutlierIsRejected) {
   auto obs = s.measure(s.point(), 0.3);
   obs[2].z(1) += 25.0;
   const LandmarkLinearization lin = s.factor().linearize(s.ptrs(), obs);
-  EXPECT_EQ(lin.status, LandmarkStatus::kOutlier) << to_string(lin.status) << " error " << lin.max_error_px;
+  EXPECT_EQ(lin.status, LandmarkStatus::kOutlier)
+      << to_string(lin.status) << " error " << lin.max_error_px;
 }
 
 }  // namespace

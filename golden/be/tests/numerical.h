@@ -12,8 +12,8 @@ namespace navion::golden::be::test {
 
 // d f(x_0 (+) d0, x_1 (+) d1, ...) / d [d0, d1, ...] at 0.
 inline Eigen::MatrixXd numerical_jacobian(
-    const std::function<Eigen::VectorXd(const std::vector<KeyframeState>&)>& f, const std::vector<KeyframeState>& x,
-    double h = 1e-6) {
+    const std::function<Eigen::VectorXd(const std::vector<KeyframeState>&)>& f,
+    const std::vector<KeyframeState>& x, double h = 1e-6) {
   const Eigen::VectorXd f0 = f(x);
   Eigen::MatrixXd J(f0.size(), static_cast<Eigen::Index>(kStateDim * x.size()));
   for (std::size_t s = 0; s < x.size(); ++s) {

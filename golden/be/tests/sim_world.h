@@ -31,10 +31,18 @@ struct SimTrajectory {
       const double x = w[k] * t + ph[k];
       const double wk = std::pow(w[k], derivative);
       switch (derivative % 4) {
-        case 0: out[k] = a[k] * wk * std::sin(x); break;
-        case 1: out[k] = a[k] * wk * std::cos(x); break;
-        case 2: out[k] = -a[k] * wk * std::sin(x); break;
-        default: out[k] = -a[k] * wk * std::cos(x); break;
+        case 0:
+          out[k] = a[k] * wk * std::sin(x);
+          break;
+        case 1:
+          out[k] = a[k] * wk * std::cos(x);
+          break;
+        case 2:
+          out[k] = -a[k] * wk * std::sin(x);
+          break;
+        default:
+          out[k] = -a[k] * wk * std::cos(x);
+          break;
       }
     }
     return out;
@@ -47,7 +55,8 @@ struct SimTrajectory {
   Vec3 gyro(double t) const { return so3::right_jacobian(phi(t)) * sines(A, W, P, t, 1); }
   Vec3 accel(double t) const { return R(t).transpose() * (a(t) - g()); }
 
-  KeyframeState state(double t, const Vec3& bg = Vec3::Zero(), const Vec3& ba = Vec3::Zero()) const {
+  KeyframeState state(double t, const Vec3& bg = Vec3::Zero(),
+                      const Vec3& ba = Vec3::Zero()) const {
     KeyframeState s;
     s.t_ns = std::llround(t * 1e9);
     s.R_w_b = R(t);
@@ -61,16 +70,16 @@ struct SimTrajectory {
 
 struct SimOptions {
   bool stereo = true;
-  double pixel_noise = 0.5;     // pixels
-  double gyro_noise = 0.0;      // per-sample sigma, rad/s
-  double accel_noise = 0.0;     // per-sample sigma, m/s^2
-  Vec3 bg = Vec3::Zero();       // constant biases added to the IMU
+  double pixel_noise = 0.5;  // pixels
+  double gyro_noise = 0.0;   // per-sample sigma, rad/s
+  double accel_noise = 0.0;  // per-sample sigma, m/s^2
+  Vec3 bg = Vec3::Zero();    // constant biases added to the IMU
   Vec3 ba = Vec3::Zero();
   int landmarks = 1500;
-  int max_features = 120;       // per keyframe
-  int track_length = 8;         // keyframes per track id
-  double kf_interval = 0.2;     // s
-  double imu_rate = 200.0;      // Hz
+  int max_features = 120;    // per keyframe
+  int track_length = 8;      // keyframes per track id
+  double kf_interval = 0.2;  // s
+  double imu_rate = 200.0;   // Hz
   std::uint32_t seed = 7;
 };
 
@@ -104,7 +113,8 @@ class SimWorld {
   KeyframeState truth(int kf) const { return traj_.state(time(kf), o_.bg, o_.ba); }
 
   // Preintegration from keyframe kf - 1 to kf, IMU sampled at mid-interval.
-  ife::Preintegration preintegrate(int kf, const ife::ImuParams& params, const Vec3& bg_lin = Vec3::Zero(),
+  ife::Preintegration preintegrate(int kf, const ife::ImuParams& params,
+                                   const Vec3& bg_lin = Vec3::Zero(),
                                    const Vec3& ba_lin = Vec3::Zero()) {
     ife::Preintegration pim(params, bg_lin, ba_lin);
     const double t0 = time(kf - 1);
@@ -128,7 +138,8 @@ class SimWorld {
     std::normal_distribution<double> noise(0.0, o_.pixel_noise);
     std::vector<FeatureObservation> out;
     const SmartVisionFactor proj(cam_, BeParams{});
-    for (std::size_t j = 0; j < points_.size() && static_cast<int>(out.size()) < o_.max_features; ++j) {
+    for (std::size_t j = 0; j < points_.size() && static_cast<int>(out.size()) < o_.max_features;
+         ++j) {
       const Vec3 c = proj.to_camera(x, points_[j]);
       if (c.z() < 0.5) continue;
       const double ul = cam_.f * c.x() / c.z() + cam_.cx, v = cam_.f * c.y() / c.z() + cam_.cy;
@@ -138,7 +149,8 @@ class SimWorld {
       if (o_.stereo && (ur < 0 || ur >= 752)) continue;
       FeatureObservation f;
       // A new id every track_length keyframes, phase shifted per landmark.
-      const int segment = (kf + static_cast<int>(j % static_cast<std::size_t>(o_.track_length))) / o_.track_length;
+      const int segment =
+          (kf + static_cast<int>(j % static_cast<std::size_t>(o_.track_length))) / o_.track_length;
       f.id = static_cast<std::uint64_t>(j) * 100000u + static_cast<std::uint64_t>(segment);
       f.z = Vec3(ul + noise(rng_), v + noise(rng_), o_.stereo ? ur + noise(rng_) : 0.0);
       f.has_right = o_.stereo;

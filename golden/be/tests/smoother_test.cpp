@@ -17,7 +17,8 @@ namespace so3 = navion::golden::so3;
 using navion::golden::ife::ImuParams;
 
 struct RunResult {
-  double max_position_error = 0, final_position_error = 0, max_rotation_error_deg = 0, final_velocity_error = 0;
+  double max_position_error = 0, final_position_error = 0, max_rotation_error_deg = 0,
+         final_velocity_error = 0;
   Vec3 final_ba = Vec3::Zero(), final_bg = Vec3::Zero();
   std::vector<std::string> messages;
   int resets = 0;
@@ -39,7 +40,8 @@ RunResult run(test::SimOptions o, BeParams p, int keyframes, int blind_from = -1
   KeyframeState x0 = w.truth(0);
   x0.bg.setZero();
   x0.ba.setZero();
-  s.initialize(x0.t_ns, x0, prior ? *prior : Smoother::prior_information(p, x0.R_w_b), w.features(0));
+  s.initialize(x0.t_ns, x0, prior ? *prior : Smoother::prior_information(p, x0.R_w_b),
+               w.features(0));
   RunResult out;
   for (int kf = 1; kf < keyframes; ++kf) {
     const KeyframeState& last = s.latest();
@@ -52,8 +54,8 @@ RunResult run(test::SimOptions o, BeParams p, int keyframes, int blind_from = -1
     const KeyframeState t = w.truth(kf);
     const KeyframeState& e = s.latest();
     out.max_position_error = std::max(out.max_position_error, (e.p_w_b - t.p_w_b).norm());
-    out.max_rotation_error_deg =
-        std::max(out.max_rotation_error_deg, so3::Log(t.R_w_b.transpose() * e.R_w_b).norm() * 180 / M_PI);
+    out.max_rotation_error_deg = std::max(
+        out.max_rotation_error_deg, so3::Log(t.R_w_b.transpose() * e.R_w_b).norm() * 180 / M_PI);
     out.final_position_error = (e.p_w_b - t.p_w_b).norm();
     out.final_velocity_error = (e.v_w_b - t.v_w_b).norm();
     out.final_ba = e.ba;
@@ -71,8 +73,11 @@ TEST(Smoother, StereoTracksTheTruth) {
   o.bg = Vec3(0.004, -0.003, 0.002);
   o.ba = Vec3(0.05, -0.04, 0.03);
   const RunResult r = run(o, BeParams{}, 50);
-  std::printf("stereo: max position error %.4f m, final %.4f m, max rotation error %.3f deg, velocity %.4f m/s\n",
-              r.max_position_error, r.final_position_error, r.max_rotation_error_deg, r.final_velocity_error);
+  std::printf(
+      "stereo: max position error %.4f m, final %.4f m, max rotation error %.3f deg, velocity %.4f "
+      "m/s\n",
+      r.max_position_error, r.final_position_error, r.max_rotation_error_deg,
+      r.final_velocity_error);
   EXPECT_LT(r.max_position_error, 0.05);
   EXPECT_LT(r.max_rotation_error_deg, 0.5);
   EXPECT_LT(r.final_velocity_error, 0.05);
@@ -88,8 +93,8 @@ TEST(Smoother, MonoTracksTheTruth) {
   o.accel_noise = 2e-2;
   BeParams p;
   const RunResult r = run(o, p, 50);
-  std::printf("mono: max position error %.4f m, final %.4f m, max rotation error %.3f deg\n", r.max_position_error,
-              r.final_position_error, r.max_rotation_error_deg);
+  std::printf("mono: max position error %.4f m, final %.4f m, max rotation error %.3f deg\n",
+              r.max_position_error, r.final_position_error, r.max_rotation_error_deg);
   EXPECT_LT(r.max_position_error, 0.15);
   EXPECT_LT(r.max_rotation_error_deg, 1.0);
 }

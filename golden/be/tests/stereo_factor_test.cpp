@@ -19,7 +19,8 @@ struct StereoCase {
     for (int k = 0; k < 6; ++k) states.push_back(world.truth(k));
   }
   // Landmark j's measurements from every keyframe (noise-free unless offsets are given).
-  std::vector<VisionMeasurement> measure(const Vec3& p, double noise_px = 0.0, std::uint32_t seed = 1) const {
+  std::vector<VisionMeasurement> measure(const Vec3& p, double noise_px = 0.0,
+                                         std::uint32_t seed = 1) const {
     std::mt19937 rng(seed);
     std::normal_distribution<double> n(0.0, 1.0);
     const SmartVisionFactor core(world.camera(), params);
@@ -82,13 +83,15 @@ TEST(StereoFactor, TriangulatesTheTruePointAndRejectsOutliers) {
   const StereoFactor f(s.world.camera(), s.params);
   LandmarkLinearization lin = f.linearize(s.ptrs(), s.measure(p));
   ASSERT_EQ(lin.status, LandmarkStatus::kValid);
-  EXPECT_LT((lin.p_w - p).norm(), 1e-8) << "triangulated " << lin.p_w.transpose() << " true " << p.transpose();
+  EXPECT_LT((lin.p_w - p).norm(), 1e-8)
+      << "triangulated " << lin.p_w.transpose() << " true " << p.transpose();
   EXPECT_LT(lin.e.norm(), 1e-6) << "gradient at the truth";
   // One observation 20 px off: the landmark is rejected.
   auto bad = s.measure(p, 0.3);
   bad[3].z(0) += 20.0;
   lin = f.linearize(s.ptrs(), bad);
-  EXPECT_EQ(lin.status, LandmarkStatus::kOutlier) << to_string(lin.status) << ", largest error " << lin.max_error_px;
+  EXPECT_EQ(lin.status, LandmarkStatus::kOutlier)
+      << to_string(lin.status) << ", largest error " << lin.max_error_px;
   // Behind the camera.
   const Vec3 behind = 2 * s.states[0].p_w_b - p;
   auto obs = s.measure(p);

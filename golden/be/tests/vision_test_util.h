@@ -15,15 +15,21 @@
 namespace navion::golden::be::test {
 
 // F (3x6 in [dtheta, dp]) and E (3x3 in p_w) against central differences.
-inline void expect_observation_jacobians(const SmartVisionFactor& f, const KeyframeState& x, const Vec3& p_w,
-                                         const VisionMeasurement& m) {
+inline void expect_observation_jacobians(const SmartVisionFactor& f, const KeyframeState& x,
+                                         const Vec3& p_w, const VisionMeasurement& m) {
   Mat36 F;
   Mat3 E;
   f.linearize_observation(x, p_w, m, F, E);
   const Eigen::MatrixXd num = numerical_jacobian(
-      [&](const std::vector<KeyframeState>& s) -> Eigen::VectorXd { return f.residual(s[0], p_w, m); }, {x});
-  EXPECT_LT(relative_difference(F, num.leftCols(6)), 1e-6) << "analytic F\n" << F << "\nnumerical\n" << num.leftCols(6);
-  EXPECT_LT(num.rightCols(9).cwiseAbs().maxCoeff(), 1e-6) << "depends on velocity or bias:\n" << num;
+      [&](const std::vector<KeyframeState>& s) -> Eigen::VectorXd {
+        return f.residual(s[0], p_w, m);
+      },
+      {x});
+  EXPECT_LT(relative_difference(F, num.leftCols(6)), 1e-6) << "analytic F\n"
+                                                           << F << "\nnumerical\n"
+                                                           << num.leftCols(6);
+  EXPECT_LT(num.rightCols(9).cwiseAbs().maxCoeff(), 1e-6) << "depends on velocity or bias:\n"
+                                                          << num;
   Mat3 numE;
   const double h = 1e-6;
   for (int k = 0; k < 3; ++k) {
@@ -58,7 +64,8 @@ inline void expect_elimination_matches_nullspace(const SmartVisionFactor& f,
   const Eigen::MatrixXd H = F.transpose() * Q * F;
   const Eigen::VectorXd e = -F.transpose() * Q * r;
   EXPECT_LT(relative_difference(lin.H, H), 1e-9) << "H\n" << lin.H << "\nreference\n" << H;
-  EXPECT_LT(relative_difference(lin.e, e), 1e-9) << "e " << lin.e.transpose() << "\nreference " << e.transpose();
+  EXPECT_LT(relative_difference(lin.e, e), 1e-9)
+      << "e " << lin.e.transpose() << "\nreference " << e.transpose();
   // The eliminated cost is half the squared projected residual.
   EXPECT_NEAR(lin.cost, 0.5 * r.dot(Q * r), 1e-9 * (1.0 + lin.cost));
 }

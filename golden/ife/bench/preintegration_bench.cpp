@@ -19,7 +19,8 @@ std::vector<ImuSample> samples(int n) {
     const double t = k / 200.0;
     s[k].t_ns = static_cast<std::int64_t>(k) * 5000000;
     s[k].gyro = Vec3(0.5 * std::sin(2.1 * t), 0.3 * std::cos(1.3 * t), 0.8 * std::sin(0.7 * t + 1));
-    s[k].accel = Vec3(0.4 * std::cos(1.1 * t), -0.2 * std::sin(0.9 * t), 9.81 + 0.3 * std::sin(2.3 * t));
+    s[k].accel =
+        Vec3(0.4 * std::cos(1.1 * t), -0.2 * std::sin(0.9 * t), 9.81 + 0.3 * std::sin(2.3 * t));
   }
   return s;
 }
@@ -41,7 +42,8 @@ void per_sample(benchmark::State& state, bool random_walk) {
   }
   state.SetItemsProcessed(state.iterations());
   state.counters["ns_per_sample"] =
-      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+      benchmark::Counter(static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void BM_IntegrateSample9(benchmark::State& state) { per_sample(state, false); }

@@ -18,7 +18,8 @@ void ImuParams::check(const YamlReader& r) const {
 
 ImuParams load_ife_params(const std::string& path) {
   const YAML::Node root = load_yaml_file(path);
-  if (root && !root.IsNull() && !root.IsMap()) throw ParamError(path + ": expected a map of sections");
+  if (root && !root.IsNull() && !root.IsMap())
+    throw ParamError(path + ": expected a map of sections");
   ImuParams p;
   YamlReader top(root, path, "");
   top.known("imu");

@@ -42,7 +42,8 @@ Mat12 step_noise(const ImuParams& p, double dt) {
   return q;
 }
 
-Preintegration::Preintegration(const ImuParams& params, const Vec3& bias_gyro, const Vec3& bias_accel)
+Preintegration::Preintegration(const ImuParams& params, const Vec3& bias_gyro,
+                               const Vec3& bias_accel)
     : params_(params) {
   reset(bias_gyro, bias_accel);
 }
@@ -105,7 +106,8 @@ Deltas Preintegration::corrected(const Vec3& bias_gyro, const Vec3& bias_accel) 
   return d;
 }
 
-NavState Preintegration::predict(const NavState& i, const Vec3& bias_gyro, const Vec3& bias_accel) const {
+NavState Preintegration::predict(const NavState& i, const Vec3& bias_gyro,
+                                 const Vec3& bias_accel) const {
   const Deltas d = corrected(bias_gyro, bias_accel);
   const Vec3 g(0.0, 0.0, -params_.gravity);
   const double T = dt_sum_;
@@ -160,7 +162,8 @@ IntegrationReport interval(Hold&& hold, double max_gap, std::span<const ImuSampl
   // Integrates [cursor, to) with the sample in force.
   const auto segment = [&](std::int64_t to) {
     if (to <= cursor) return;
-    const std::int64_t stale = h.t_ns <= cursor ? to - h.t_ns : std::max(h.t_ns - cursor, to - h.t_ns);
+    const std::int64_t stale =
+        h.t_ns <= cursor ? to - h.t_ns : std::max(h.t_ns - cursor, to - h.t_ns);
     rep.largest_hold = std::max(rep.largest_hold, stale * 1e-9);
     if (stale > max_gap_ns) rep.issues |= kImuGap;
     hold(h, cursor, to);
@@ -216,23 +219,25 @@ IntegrationReport interval(Hold&& hold, double max_gap, std::span<const ImuSampl
 
 IntegrationReport integrate_interval(Preintegration& pim, std::span<const ImuSample> samples,
                                      std::int64_t t_begin_ns, std::int64_t t_end_ns) {
-  return interval(
-      [&](const ImuSample& h, std::int64_t from, std::int64_t to) {
-        pim.integrate(h.gyro, h.accel, (to - from) * 1e-9);
-      },
-      pim.params().max_gap, samples, t_begin_ns, t_end_ns);
+  return interval([&](const ImuSample& h, std::int64_t from,
+                      std::int64_t to) { pim.integrate(h.gyro, h.accel, (to - from) * 1e-9); },
+                  pim.params().max_gap, samples, t_begin_ns, t_end_ns);
 }
 
 IntegrationReport interval_holds(const ImuParams& params, std::span<const ImuSample> samples,
-                                 std::int64_t t_begin_ns, std::int64_t t_end_ns, std::vector<HeldSample>& out) {
+                                 std::int64_t t_begin_ns, std::int64_t t_end_ns,
+                                 std::vector<HeldSample>& out) {
   return interval(
-      [&](const ImuSample& h, std::int64_t from, std::int64_t to) { out.push_back({h, from, to}); },
+      [&](const ImuSample& h, std::int64_t from, std::int64_t to) {
+        out.push_back({h, from, to});
+      },
       params.max_gap, samples, t_begin_ns, t_end_ns);
 }
 
-void Preintegration::assign(const Vec3& bias_gyro, const Vec3& bias_accel, const Mat3& dR, const Vec3& dv,
-                            const Vec3& dp, double dt_sum, int steps, const Mat3& dR_dbg, const Mat3& dv_dbg,
-                            const Mat3& dv_dba, const Mat3& dp_dbg, const Mat3& dp_dba, const Mat9& cov9,
+void Preintegration::assign(const Vec3& bias_gyro, const Vec3& bias_accel, const Mat3& dR,
+                            const Vec3& dv, const Vec3& dp, double dt_sum, int steps,
+                            const Mat3& dR_dbg, const Mat3& dv_dbg, const Mat3& dv_dba,
+                            const Mat3& dp_dbg, const Mat3& dp_dba, const Mat9& cov9,
                             const Mat15& cov15) {
   bg_ = bias_gyro;
   ba_ = bias_accel;

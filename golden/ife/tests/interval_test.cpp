@@ -57,7 +57,8 @@ TEST(ImuInterval, UnalignedIntervalSplitsTheEndSamples) {
   const auto s = regular(100);
   Preintegration pim{ImuParams{}};
   // From 2 ms after sample 10 to 3 ms after sample 20.
-  const IntegrationReport r = integrate_interval(pim, s, 10 * kPeriod + 2 * kMs, 20 * kPeriod + 3 * kMs);
+  const IntegrationReport r =
+      integrate_interval(pim, s, 10 * kPeriod + 2 * kMs, 20 * kPeriod + 3 * kMs);
   EXPECT_TRUE(r.ok()) << r.describe();
   EXPECT_EQ(r.used, 11);
   std::vector<std::pair<const ImuSample*, double>> h = {{&s[10], 0.003}};
@@ -107,7 +108,8 @@ TEST(ImuInterval, GapIsBridgedAndReported) {
 TEST(ImuInterval, LeadingAndTrailingGaps) {
   const auto s = regular(20, 100 * kMs);  // data from 100 ms to 195 ms
   Preintegration pim{ImuParams{}};
-  IntegrationReport r = integrate_interval(pim, s, 50 * kMs, 150 * kMs);  // starts 50 ms before the data
+  IntegrationReport r =
+      integrate_interval(pim, s, 50 * kMs, 150 * kMs);  // starts 50 ms before the data
   EXPECT_EQ(r.issues, kImuGap) << r.describe();
   EXPECT_NEAR(r.largest_hold, 0.05, 1e-12);
   EXPECT_NEAR(pim.delta_t(), 0.1, 1e-12);
@@ -121,9 +123,9 @@ TEST(ImuInterval, LeadingAndTrailingGaps) {
 TEST(ImuInterval, OutOfOrderDuplicateAndNonFiniteSamplesAreSkipped) {
   const auto clean = regular(60);
   auto s = clean;
-  s.insert(s.begin() + 21, s[20]);                    // duplicate of sample 20
-  s.insert(s.begin() + 31, clean[25]);                 // an old sample arriving late
-  s.insert(s.begin() + 41, clean[35]);                 // and another
+  s.insert(s.begin() + 21, s[20]);      // duplicate of sample 20
+  s.insert(s.begin() + 31, clean[25]);  // an old sample arriving late
+  s.insert(s.begin() + 41, clean[35]);  // and another
   ImuSample bad = clean[45];
   bad.t_ns += 1 * kMs;
   bad.gyro.x() = std::numeric_limits<double>::quiet_NaN();
@@ -135,7 +137,8 @@ TEST(ImuInterval, OutOfOrderDuplicateAndNonFiniteSamplesAreSkipped) {
   EXPECT_EQ(r.out_of_order, 2);
   EXPECT_EQ(r.non_finite, 1);
   EXPECT_FALSE(r.ok());
-  EXPECT_NE(r.describe().find("2 out-of-order sample(s) skipped"), std::string::npos) << r.describe();
+  EXPECT_NE(r.describe().find("2 out-of-order sample(s) skipped"), std::string::npos)
+      << r.describe();
   // What remains is exactly the clean stream.
   const IntegrationReport rc = integrate_interval(ref, clean, 10 * kPeriod, 55 * kPeriod);
   EXPECT_TRUE(rc.ok());

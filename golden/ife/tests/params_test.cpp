@@ -14,7 +14,9 @@ using navion::golden::ParamError;
 using navion::golden::ife::ImuParams;
 using navion::golden::ife::load_ife_params;
 
-std::string write_temp(const std::string& text) { return navion::test::write_temp("navion_ife_params", text); }
+std::string write_temp(const std::string& text) {
+  return navion::test::write_temp("navion_ife_params", text);
+}
 
 std::string error_of(const std::string& text) {
   const std::string path = write_temp(text);
@@ -40,7 +42,8 @@ TEST(IfeParams, ShippedFileEqualsDefaults) {
 }
 
 TEST(IfeParams, ReadsValuesAndPrints) {
-  const ImuParams p = load_ife_params(write_temp("imu:\n  rate_hz: 400\n  bias_random_walk: false\n"));
+  const ImuParams p =
+      load_ife_params(write_temp("imu:\n  rate_hz: 400\n  bias_random_walk: false\n"));
   ImuParams expect;
   expect.rate_hz = 400;
   expect.bias_random_walk = false;
@@ -78,7 +81,8 @@ TEST(IfeParams, BadFieldsNameFileAndField) {
     load_ife_params("/nonexistent/ife.yaml");
     ADD_FAILURE() << "no error for a missing file";
   } catch (const ParamError& err) {
-    EXPECT_NE(std::string(err.what()).find("/nonexistent/ife.yaml"), std::string::npos) << err.what();
+    EXPECT_NE(std::string(err.what()).find("/nonexistent/ife.yaml"), std::string::npos)
+        << err.what();
   }
 }
 

@@ -26,15 +26,16 @@ constexpr double kDt = 1.0 / kRate;
 
 std::vector<ImuSample> interval_samples(int n = 40) { return Trajectory().samples(0.5, kRate, n); }
 
-Preintegration run(const std::vector<ImuSample>& s, const Vec3& bg, const Vec3& ba, ImuParams params = {}) {
+Preintegration run(const std::vector<ImuSample>& s, const Vec3& bg, const Vec3& ba,
+                   ImuParams params = {}) {
   Preintegration pim(params, bg, ba);
   for (const ImuSample& x : s) pim.integrate(x.gyro, x.accel, kDt);
   return pim;
 }
 
 // Error of (R, v, p) relative to a nominal, as the 9-vector [dphi, dv, dp].
-Eigen::Matrix<double, 9, 1> error9(const Mat3& R0, const Vec3& v0, const Vec3& p0, const Mat3& R, const Vec3& v,
-                                   const Vec3& p) {
+Eigen::Matrix<double, 9, 1> error9(const Mat3& R0, const Vec3& v0, const Vec3& p0, const Mat3& R,
+                                   const Vec3& v, const Vec3& p) {
   Eigen::Matrix<double, 9, 1> e;
   e << so3::Log(R0.transpose() * R), v - v0, p - p0;
   return e;
@@ -52,9 +53,10 @@ TEST(PreintegrationJacobians, BiasJacobiansMatchCentralDifferences) {
     Vec3 dg = Vec3::Zero(), da = Vec3::Zero();
     (k < 3 ? dg[k] : da[k - 3]) = h;
     const Preintegration plus = run(s, bg + dg, ba + da), minus = run(s, bg - dg, ba - da);
-    const auto ep = error9(pim.delta_R(), pim.delta_v(), pim.delta_p(), plus.delta_R(), plus.delta_v(), plus.delta_p());
-    const auto em =
-        error9(pim.delta_R(), pim.delta_v(), pim.delta_p(), minus.delta_R(), minus.delta_v(), minus.delta_p());
+    const auto ep = error9(pim.delta_R(), pim.delta_v(), pim.delta_p(), plus.delta_R(),
+                           plus.delta_v(), plus.delta_p());
+    const auto em = error9(pim.delta_R(), pim.delta_v(), pim.delta_p(), minus.delta_R(),
+                           minus.delta_v(), minus.delta_p());
     num.col(k) = (ep - em) / (2 * h);
   }
   Eigen::Matrix<double, 9, 6> an = Eigen::Matrix<double, 9, 6>::Zero();
@@ -64,7 +66,8 @@ TEST(PreintegrationJacobians, BiasJacobiansMatchCentralDifferences) {
   an.block<3, 3>(6, 0) = pim.dp_dbg();
   an.block<3, 3>(6, 3) = pim.dp_dba();
   const double err = max_abs(an - num);
-  std::printf("bias Jacobians: max |analytic - numeric| %.2e (largest entry %.2e)\n", err, max_abs(an));
+  std::printf("bias Jacobians: max |analytic - numeric| %.2e (largest entry %.2e)\n", err,
+              max_abs(an));
   // Central differences at h = 1e-5 are good to ~1e-9 here; an error in
   // any term of the recursions is of the size of the entries (1e-3..0.2).
   EXPECT_LT(err, 1e-7) << "analytic\n" << an << "\nnumeric\n" << num;
@@ -73,11 +76,12 @@ TEST(PreintegrationJacobians, BiasJacobiansMatchCentralDifferences) {
 // The nonlinear step that A and B linearize: nominal (dR, dv, dp), unbiased
 // measurements (w, a); error state eta = [dphi dv dp dbg dba] and noise
 // n = [ng na nbg nba]. Returns eta after the step.
-Eigen::Matrix<double, 15, 1> perturbed_step(const Mat3& dR, const Vec3& dv, const Vec3& dp, const Vec3& w,
-                                            const Vec3& a, double dt, const Eigen::Matrix<double, 15, 1>& eta,
+Eigen::Matrix<double, 15, 1> perturbed_step(const Mat3& dR, const Vec3& dv, const Vec3& dp,
+                                            const Vec3& w, const Vec3& a, double dt,
+                                            const Eigen::Matrix<double, 15, 1>& eta,
                                             const Eigen::Matrix<double, 12, 1>& n) {
-  const auto step = [dt](const Mat3& R, const Vec3& v, const Vec3& p, const Vec3& ww, const Vec3& aa, Mat3& R1,
-                         Vec3& v1, Vec3& p1) {
+  const auto step = [dt](const Mat3& R, const Vec3& v, const Vec3& p, const Vec3& ww,
+                         const Vec3& aa, Mat3& R1, Vec3& v1, Vec3& p1) {
     p1 = p + v * dt + 0.5 * R * aa * dt * dt;
     v1 = v + R * aa * dt;
     R1 = R * so3::Exp(ww * dt);
@@ -86,8 +90,8 @@ Eigen::Matrix<double, 15, 1> perturbed_step(const Mat3& dR, const Vec3& dv, cons
   Vec3 v0, p0, v1, p1;
   step(dR, dv, dp, w, a, R0, v0, p0);
   const Vec3 dbg = eta.segment<3>(9), dba = eta.segment<3>(12);
-  step(dR * so3::Exp(eta.segment<3>(0)), dv + eta.segment<3>(3), dp + eta.segment<3>(6), w + n.segment<3>(0) - dbg,
-       a + n.segment<3>(3) - dba, R1, v1, p1);
+  step(dR * so3::Exp(eta.segment<3>(0)), dv + eta.segment<3>(3), dp + eta.segment<3>(6),
+       w + n.segment<3>(0) - dbg, a + n.segment<3>(3) - dba, R1, v1, p1);
   Eigen::Matrix<double, 15, 1> out;
   out << error9(R0, v0, p0, R1, v1, p1), dbg + n.segment<3>(6), dba + n.segment<3>(9);
   return out;
@@ -110,17 +114,22 @@ TEST(PreintegrationJacobians, StepMatricesMatchCentralDifferences) {
     for (int k = 0; k < 15; ++k) {
       Eigen::Matrix<double, 15, 1> d = z15;
       d[k] = h;
-      numA.col(k) = (perturbed_step(dR, dv, dp, w, a, dt, d, z12) - perturbed_step(dR, dv, dp, w, a, dt, -d, z12)) / (2 * h);
+      numA.col(k) = (perturbed_step(dR, dv, dp, w, a, dt, d, z12) -
+                     perturbed_step(dR, dv, dp, w, a, dt, -d, z12)) /
+                    (2 * h);
     }
     for (int k = 0; k < 12; ++k) {
       Eigen::Matrix<double, 12, 1> d = z12;
       d[k] = h;
-      numB.col(k) = (perturbed_step(dR, dv, dp, w, a, dt, z15, d) - perturbed_step(dR, dv, dp, w, a, dt, z15, -d)) / (2 * h);
+      numB.col(k) = (perturbed_step(dR, dv, dp, w, a, dt, z15, d) -
+                     perturbed_step(dR, dv, dp, w, a, dt, z15, -d)) /
+                    (2 * h);
     }
     const double eA = max_abs(m.A - numA), eB = max_abs(m.B - numB);
     EXPECT_LT(eA, 1e-8) << "trial " << trial << "\nA\n" << m.A << "\nnumeric\n" << numA;
     EXPECT_LT(eB, 1e-8) << "trial " << trial << "\nB\n" << m.B << "\nnumeric\n" << numB;
-    if (trial == 0) std::printf("step matrices: max |A - numeric| %.2e, max |B - numeric| %.2e\n", eA, eB);
+    if (trial == 0)
+      std::printf("step matrices: max |A - numeric| %.2e, max |B - numeric| %.2e\n", eA, eB);
   }
 }
 
@@ -152,7 +161,8 @@ TEST(PreintegrationJacobians, CovarianceMatchesNumericalLinearization) {
       }
     }
     Eigen::Matrix<double, 15, 1> e;
-    e << error9(pim.delta_R(), pim.delta_v(), pim.delta_p(), p.delta_R(), p.delta_v(), p.delta_p()), dbg, dba;
+    e << error9(pim.delta_R(), pim.delta_v(), pim.delta_p(), p.delta_R(), p.delta_v(), p.delta_p()),
+        dbg, dba;
     return e;
   };
 
@@ -184,7 +194,9 @@ TEST(PreintegrationJacobians, CovarianceMatchesNumericalLinearization) {
     return worst;
   };
   const double e9 = rel_error(pim.covariance(), cov9_num), e15 = rel_error(pim.covariance15(), cov);
-  std::printf("covariance vs numerical linearization: 9x9 %.2e, 15x15 %.2e (relative to sqrt(S_rr S_cc))\n", e9, e15);
+  std::printf(
+      "covariance vs numerical linearization: 9x9 %.2e, 15x15 %.2e (relative to sqrt(S_rr S_cc))\n",
+      e9, e15);
   EXPECT_LT(e9, 1e-6) << "propagated\n" << pim.covariance() << "\nnumerical\n" << cov9_num;
   EXPECT_LT(e15, 1e-6) << "propagated\n" << pim.covariance15() << "\nnumerical\n" << cov;
 }
@@ -201,17 +213,19 @@ TEST(PreintegrationJacobians, CovarianceMatchesMonteCarloOfANoisySensor) {
   const Preintegration nominal = run(s, Vec3::Zero(), Vec3::Zero(), params);
   std::mt19937 rng(23);
   std::normal_distribution<double> nd(0.0, 1.0);
-  const double sg = params.gyro_noise_density / std::sqrt(kDt), sa = params.accel_noise_density / std::sqrt(kDt);
+  const double sg = params.gyro_noise_density / std::sqrt(kDt),
+               sa = params.accel_noise_density / std::sqrt(kDt);
   const int runs = 2000;
   Mat9 acc = Mat9::Zero();
   for (int r = 0; r < runs; ++r) {
     Preintegration p(params);
     for (const ImuSample& x : s) {
-      const Vec3 ng(sg * nd(rng), sg * nd(rng), sg * nd(rng)), na(sa * nd(rng), sa * nd(rng), sa * nd(rng));
+      const Vec3 ng(sg * nd(rng), sg * nd(rng), sg * nd(rng)),
+          na(sa * nd(rng), sa * nd(rng), sa * nd(rng));
       p.integrate(x.gyro + ng, x.accel + na, kDt);
     }
-    const auto e = error9(nominal.delta_R(), nominal.delta_v(), nominal.delta_p(), p.delta_R(), p.delta_v(),
-                          p.delta_p());
+    const auto e = error9(nominal.delta_R(), nominal.delta_v(), nominal.delta_p(), p.delta_R(),
+                          p.delta_v(), p.delta_p());
     acc += e * e.transpose();
   }
   const Mat9 mc = acc / runs;
@@ -225,8 +239,10 @@ TEST(PreintegrationJacobians, CovarianceMatchesMonteCarloOfANoisySensor) {
       worst_corr = std::max(worst_corr, std::abs(c_mc - c_an));
     }
   }
-  std::printf("Monte Carlo (%d runs) vs propagated 9x9: worst variance ratio error %.3f, worst correlation error %.3f\n",
-              runs, worst_var, worst_corr);
+  std::printf(
+      "Monte Carlo (%d runs) vs propagated 9x9: worst variance ratio error %.3f, worst correlation "
+      "error %.3f\n",
+      runs, worst_var, worst_corr);
   EXPECT_LT(worst_var, 0.12) << "Monte Carlo\n" << mc << "\npropagated\n" << cov;
   EXPECT_LT(worst_corr, 0.12);
 }
@@ -245,8 +261,10 @@ TEST(PreintegrationJacobians, BiasCorrectionIsFirstOrderAccurate) {
     const double ev = (again.delta_v() - c.v).norm(), ep = (again.delta_p() - c.p).norm();
     const double ur = so3::Log(again.delta_R().transpose() * pim.delta_R()).norm();
     const double uv = (again.delta_v() - pim.delta_v()).norm();
-    std::printf("bias step %.0e rad/s: corrected error rot %.2e vel %.2e pos %.2e; uncorrected rot %.2e vel %.2e\n",
-                step, er, ev, ep, ur, uv);
+    std::printf(
+        "bias step %.0e rad/s: corrected error rot %.2e vel %.2e pos %.2e; uncorrected rot %.2e "
+        "vel %.2e\n",
+        step, er, ev, ep, ur, uv);
     // The correction removes the first-order change...
     EXPECT_LT(er, 0.01 * ur);
     EXPECT_LT(ev, 0.01 * uv);

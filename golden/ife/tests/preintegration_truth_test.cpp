@@ -36,7 +36,9 @@ Deltas rk4(const Trajectory& tr, double ti, double tj, double h) {
   const auto deriv = [&](const S& s, double t) {
     return S{s.R * so3::hat(tr.gyro(t)), s.R * tr.accel(t), s.v};
   };
-  const auto add = [](const S& s, const S& d, double k) { return S{s.R + k * d.R, s.v + k * d.v, s.p + k * d.p}; };
+  const auto add = [](const S& s, const S& d, double k) {
+    return S{s.R + k * d.R, s.v + k * d.v, s.p + k * d.p};
+  };
   S s{Mat3::Identity(), Vec3::Zero(), Vec3::Zero()};
   const int n = static_cast<int>(std::llround((tj - ti) / h));
   for (int k = 0; k < n; ++k) {
@@ -52,12 +54,14 @@ Deltas rk4(const Trajectory& tr, double ti, double tj, double h) {
   return Deltas{s.R, s.v, s.p};
 }
 
-Deltas preintegrate(const Trajectory& tr, double ti, double T, double rate, const Vec3& bg, const Vec3& ba) {
+Deltas preintegrate(const Trajectory& tr, double ti, double T, double rate, const Vec3& bg,
+                    const Vec3& ba) {
   ImuParams params;
   params.rate_hz = rate;
   Preintegration pim(params, bg, ba);
   const int n = static_cast<int>(std::llround(T * rate));
-  for (const ImuSample& s : tr.samples(ti, rate, n, bg, ba)) pim.integrate(s.gyro, s.accel, 1.0 / rate);
+  for (const ImuSample& s : tr.samples(ti, rate, n, bg, ba))
+    pim.integrate(s.gyro, s.accel, 1.0 / rate);
   EXPECT_NEAR(pim.delta_t(), T, 1e-12);
   return Deltas{pim.delta_R(), pim.delta_v(), pim.delta_p()};
 }
@@ -65,7 +69,8 @@ Deltas preintegrate(const Trajectory& tr, double ti, double T, double rate, cons
 TEST(PreintegrationTruth, ClosedFormAgreesWithRk4) {
   const Trajectory tr;
   const Errors e = errors(tr.deltas(0.3, 1.3), rk4(tr, 0.3, 1.3, 1e-5));
-  std::printf("closed form vs RK4 (10 us): rot %.2e rad, vel %.2e m/s, pos %.2e m\n", e.rot, e.vel, e.pos);
+  std::printf("closed form vs RK4 (10 us): rot %.2e rad, vel %.2e m/s, pos %.2e m\n", e.rot, e.vel,
+              e.pos);
   EXPECT_LT(e.rot, 1e-10);
   EXPECT_LT(e.vel, 1e-10);
   EXPECT_LT(e.pos, 1e-10);
@@ -80,8 +85,8 @@ TEST(PreintegrationTruth, MatchesTrajectoryAt200HzAndConvergesFirstOrder) {
   const double rates[3] = {200, 400, 800};
   for (int k = 0; k < 3; ++k) {
     e[k] = errors(truth, preintegrate(tr, ti, T, rates[k], bg, ba));
-    std::printf("%4.0f Hz over %.1f s: rot %.3e rad, vel %.3e m/s, pos %.3e m\n", rates[k], T, e[k].rot, e[k].vel,
-                e[k].pos);
+    std::printf("%4.0f Hz over %.1f s: rot %.3e rad, vel %.3e m/s, pos %.3e m\n", rates[k], T,
+                e[k].rot, e[k].vel, e[k].pos);
   }
   // Measured at 200 Hz: rot 9.1e-3 rad, vel 4.0e-2 m/s, pos 1.4e-2 m over
   // 1 s, the zero-order hold's own error on a motion of up to 2.5 rad/s and
@@ -90,8 +95,10 @@ TEST(PreintegrationTruth, MatchesTrajectoryAt200HzAndConvergesFirstOrder) {
   EXPECT_LT(e[0].vel, 4.8e-2);
   EXPECT_LT(e[0].pos, 1.7e-2);
   for (int k = 0; k < 2; ++k) {
-    const double r_rot = e[k].rot / e[k + 1].rot, r_vel = e[k].vel / e[k + 1].vel, r_pos = e[k].pos / e[k + 1].pos;
-    EXPECT_NEAR(r_rot, 2.0, 0.15) << "rotation error ratio " << rates[k] << " / " << rates[k + 1] << " Hz";
+    const double r_rot = e[k].rot / e[k + 1].rot, r_vel = e[k].vel / e[k + 1].vel,
+                 r_pos = e[k].pos / e[k + 1].pos;
+    EXPECT_NEAR(r_rot, 2.0, 0.15) << "rotation error ratio " << rates[k] << " / " << rates[k + 1]
+                                  << " Hz";
     EXPECT_NEAR(r_vel, 2.0, 0.15) << "velocity error ratio";
     EXPECT_NEAR(r_pos, 2.0, 0.15) << "position error ratio";
   }
@@ -107,7 +114,8 @@ TEST(PreintegrationTruth, PredictsTheNextKeyframeState) {
   const NavState truth = tr.state(ti + T);
   const double rot = so3::Log(truth.R_w_b.transpose() * j.R_w_b).norm();
   const double vel = (truth.v_w - j.v_w).norm(), pos = (truth.p_w - j.p_w).norm();
-  std::printf("0.2 s keyframe interval at 200 Hz: rot %.2e rad, vel %.2e m/s, pos %.2e m\n", rot, vel, pos);
+  std::printf("0.2 s keyframe interval at 200 Hz: rot %.2e rad, vel %.2e m/s, pos %.2e m\n", rot,
+              vel, pos);
   // Measured: rot 1.8e-3 rad, vel 2.1e-3 m/s, pos 1.8e-4 m; limits 1.25x.
   EXPECT_LT(rot, 2.2e-3);
   EXPECT_LT(vel, 2.6e-3);

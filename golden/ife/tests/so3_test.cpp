@@ -19,7 +19,8 @@ std::vector<Vec3> test_vectors() {
   std::mt19937 rng(3);
   std::normal_distribution<double> n(0.0, 1.0);
   std::vector<Vec3> out = {Vec3::Zero()};
-  for (double len : {1e-12, 1e-7, 9.9e-6, 1.01e-5, 1e-3, 9.9e-3, 1.01e-2, 0.1, 0.7, 1.5, 2.5, 3.0, M_PI - 1e-4}) {
+  for (double len : {1e-12, 1e-7, 9.9e-6, 1.01e-5, 1e-3, 9.9e-3, 1.01e-2, 0.1, 0.7, 1.5, 2.5, 3.0,
+                     M_PI - 1e-4}) {
     for (int k = 0; k < 8; ++k) out.push_back(len * Vec3(n(rng), n(rng), n(rng)).normalized());
   }
   return out;
@@ -42,7 +43,8 @@ TEST(So3, ExpMatchesAngleAxis) {
 TEST(So3, LogInvertsExp) {
   for (const Vec3& phi : test_vectors()) {
     const Vec3 back = so3::Log(so3::Exp(phi));
-    EXPECT_LT((back - phi).norm(), 1e-12 * std::max(1.0, phi.norm()) + 1e-15) << "phi " << phi.transpose();
+    EXPECT_LT((back - phi).norm(), 1e-12 * std::max(1.0, phi.norm()) + 1e-15)
+        << "phi " << phi.transpose();
   }
   // Exactly pi: the axis up to sign.
   const Vec3 axis = Vec3(1, 2, -2).normalized();
@@ -69,8 +71,10 @@ TEST(So3, RightJacobianIsTheDerivative) {
     if (phi.norm() > 3.0) continue;  // Log of the difference stays far from pi
     const Mat3 R = so3::Exp(phi);
     const Mat3 num =
-        numeric_jacobian([&](const Vec3& d) { return so3::Log(R.transpose() * so3::Exp(phi + d)); }, Vec3::Zero(), 1e-6);
-    EXPECT_LT((num - so3::right_jacobian(phi)).cwiseAbs().maxCoeff(), 1e-8) << "phi " << phi.transpose();
+        numeric_jacobian([&](const Vec3& d) { return so3::Log(R.transpose() * so3::Exp(phi + d)); },
+                         Vec3::Zero(), 1e-6);
+    EXPECT_LT((num - so3::right_jacobian(phi)).cwiseAbs().maxCoeff(), 1e-8)
+        << "phi " << phi.transpose();
   }
 }
 
@@ -79,7 +83,8 @@ TEST(So3, InverseRightJacobianIsTheLogDerivative) {
   for (const Vec3& phi : test_vectors()) {
     if (phi.norm() > 3.0) continue;
     const Mat3 R = so3::Exp(phi);
-    const Mat3 num = numeric_jacobian([&](const Vec3& d) { return so3::Log(R * so3::Exp(d)); }, Vec3::Zero(), 1e-6);
+    const Mat3 num = numeric_jacobian([&](const Vec3& d) { return so3::Log(R * so3::Exp(d)); },
+                                      Vec3::Zero(), 1e-6);
     const Mat3 inv = so3::right_jacobian_inverse(phi);
     EXPECT_LT((num - inv).cwiseAbs().maxCoeff(), 1e-7) << "phi " << phi.transpose();
     EXPECT_LT((inv * so3::right_jacobian(phi) - Mat3::Identity()).cwiseAbs().maxCoeff(), 1e-11);

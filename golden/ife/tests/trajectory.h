@@ -22,7 +22,8 @@ struct Trajectory {
 
   Vec3 g() const { return Vec3(0, 0, -gravity); }
   Vec3 phi(double t) const {
-    return Vec3(A[0] * std::sin(W[0] * t + P[0]), A[1] * std::sin(W[1] * t + P[1]), A[2] * std::sin(W[2] * t + P[2]));
+    return Vec3(A[0] * std::sin(W[0] * t + P[0]), A[1] * std::sin(W[1] * t + P[1]),
+                A[2] * std::sin(W[2] * t + P[2]));
   }
   Vec3 phi_dot(double t) const {
     return Vec3(A[0] * W[0] * std::cos(W[0] * t + P[0]), A[1] * W[1] * std::cos(W[1] * t + P[1]),
@@ -30,14 +31,16 @@ struct Trajectory {
   }
   Mat3 R(double t) const { return so3::Exp(phi(t)); }
   Vec3 p(double t) const {
-    return Vec3(B[0] * std::sin(V[0] * t + Q[0]), B[1] * std::sin(V[1] * t + Q[1]), B[2] * std::sin(V[2] * t + Q[2]));
+    return Vec3(B[0] * std::sin(V[0] * t + Q[0]), B[1] * std::sin(V[1] * t + Q[1]),
+                B[2] * std::sin(V[2] * t + Q[2]));
   }
   Vec3 v(double t) const {
     return Vec3(B[0] * V[0] * std::cos(V[0] * t + Q[0]), B[1] * V[1] * std::cos(V[1] * t + Q[1]),
                 B[2] * V[2] * std::cos(V[2] * t + Q[2]));
   }
   Vec3 a(double t) const {
-    return Vec3(-B[0] * V[0] * V[0] * std::sin(V[0] * t + Q[0]), -B[1] * V[1] * V[1] * std::sin(V[1] * t + Q[1]),
+    return Vec3(-B[0] * V[0] * V[0] * std::sin(V[0] * t + Q[0]),
+                -B[1] * V[1] * V[1] * std::sin(V[1] * t + Q[1]),
                 -B[2] * V[2] * V[2] * std::sin(V[2] * t + Q[2]));
   }
   // What an ideal IMU measures.
@@ -63,7 +66,8 @@ struct Trajectory {
     std::vector<ImuSample> out;
     for (int k = 0; k < n; ++k) {
       const double t = t0 + k / rate_hz;
-      out.push_back(ImuSample{static_cast<std::int64_t>(std::llround(t * 1e9)), gyro(t) + bg, accel(t) + ba});
+      out.push_back(
+          ImuSample{static_cast<std::int64_t>(std::llround(t * 1e9)), gyro(t) + bg, accel(t) + ba});
     }
     return out;
   }

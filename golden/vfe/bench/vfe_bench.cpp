@@ -97,7 +97,8 @@ void BM_Tracking(benchmark::State& state) {
     cur ^= 1;
     ++frames;
   }
-  state.counters["fps"] = benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
   state.counters["features/frame"] = static_cast<double>(features) / static_cast<double>(frames);
   state.counters["tracked/frame"] = static_cast<double>(tracked) / static_cast<double>(frames);
   state.counters["L0 iters/feature"] =

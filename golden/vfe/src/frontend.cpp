@@ -21,7 +21,8 @@ const char* to_string(FrameStatus s) {
 VisionFrontEnd::VisionFrontEnd(const VfeParams& params, const PinholeRadtan& left,
                                const PinholeRadtan& right, const StageFactory& stages)
     : params_(params), left_(left), right_(right), R_b_c_(left.T_b_c.rotation()) {
-  if (params_.keyframe.stereo) rectifier_ = std::make_unique<StereoRectifier>(left_, right_, params_.ur);
+  if (params_.keyframe.stereo)
+    rectifier_ = std::make_unique<StereoRectifier>(left_, right_, params_.ur);
   const StageContext ctx{params_, left_, right_, rectifier_.get()};
   if (stages) stages_ = stages(ctx);
   if (!stages_.ft) stages_.ft = golden_ft(ctx);

@@ -104,10 +104,20 @@ class GoldenGv final : public VerifyStage {
 
 }  // namespace
 
-std::unique_ptr<TrackStage> golden_ft(const StageContext& c) { return std::make_unique<GoldenFt>(c); }
-std::unique_ptr<DetectStage> golden_fd(const StageContext& c) { return std::make_unique<GoldenFd>(c); }
-std::unique_ptr<RectifyStage> golden_ur(const StageContext& c) { return std::make_unique<GoldenUr>(c); }
-std::unique_ptr<MatchStage> golden_sm(const StageContext& c) { return std::make_unique<GoldenSm>(c); }
-std::unique_ptr<VerifyStage> golden_gv(const StageContext& c) { return std::make_unique<GoldenGv>(c); }
+std::unique_ptr<TrackStage> golden_ft(const StageContext& c) {
+  return std::make_unique<GoldenFt>(c);
+}
+std::unique_ptr<DetectStage> golden_fd(const StageContext& c) {
+  return std::make_unique<GoldenFd>(c);
+}
+std::unique_ptr<RectifyStage> golden_ur(const StageContext& c) {
+  return std::make_unique<GoldenUr>(c);
+}
+std::unique_ptr<MatchStage> golden_sm(const StageContext& c) {
+  return std::make_unique<GoldenSm>(c);
+}
+std::unique_ptr<VerifyStage> golden_gv(const StageContext& c) {
+  return std::make_unique<GoldenGv>(c);
+}
 
 }  // namespace navion::golden::vfe

@@ -12,7 +12,9 @@ using namespace navion::golden::vfe;
 
 namespace {
 
-std::string write_temp(const std::string& text) { return navion::test::write_temp("navion_vfe_params", text); }
+std::string write_temp(const std::string& text) {
+  return navion::test::write_temp("navion_vfe_params", text);
+}
 
 }  // namespace
 

@@ -5,7 +5,8 @@
 namespace navion::golden::vio {
 
 void VioParams::check(const YamlReader& r) const {
-  r.require(init == "auto" || init == "rest" || init == "motion", "init", "must be auto, rest or motion");
+  r.require(init == "auto" || init == "rest" || init == "motion", "init",
+            "must be auto, rest or motion");
   r.require(rest_window > 0, "rest_window", "must be positive");
   r.require(rest_gyro_std > 0, "rest_gyro_std", "must be positive");
   r.require(rest_accel_std > 0, "rest_accel_std", "must be positive");
@@ -30,8 +31,8 @@ void StageSelection::set(const std::string& stage, const std::string& implementa
     throw std::invalid_argument("unknown stage '" + stage +
                                 "' (stages: ft, fd, ur, sm, gv, fc, ife, be)");
   if (!valid_implementation(implementation))
-    throw std::invalid_argument("stage '" + stage + "': unknown implementation '" +
-                                implementation + "' (golden, csim or rtl)");
+    throw std::invalid_argument("stage '" + stage + "': unknown implementation '" + implementation +
+                                "' (golden, csim or rtl)");
   *slot = implementation;
 }
 
@@ -63,7 +64,8 @@ void StageSelection::set_vfe(const std::string& implementation) {
 
 VioConfig load_vio_config(const std::string& path) {
   const YAML::Node root = load_yaml_file(path);
-  if (root && !root.IsNull() && !root.IsMap()) throw ParamError(path + ": expected a map of sections");
+  if (root && !root.IsNull() && !root.IsMap())
+    throw ParamError(path + ": expected a map of sections");
   VioConfig c;
   YamlReader top(root, path, "");
   const auto section = [&](const char* name, auto& params) {

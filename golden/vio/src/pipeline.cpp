@@ -24,7 +24,8 @@ Eigen::Isometry3d iso(const Eigen::Matrix4d& m) {
 
 // The samples needed to integrate [t0, t1]: from the last one at or before t0
 // to the first one at or after t1.
-std::span<const ImuSample> samples_for(std::span<const ImuSample> imu, std::int64_t t0, std::int64_t t1) {
+std::span<const ImuSample> samples_for(std::span<const ImuSample> imu, std::int64_t t0,
+                                       std::int64_t t1) {
   const auto by_time = [](const ImuSample& s, std::int64_t t) { return s.t_ns < t; };
   auto lo = std::lower_bound(imu.begin(), imu.end(), t0, by_time);
   if (lo != imu.begin() && (lo == imu.end() || lo->t_ns > t0)) --lo;
@@ -88,7 +89,8 @@ void VioPipeline::message(const std::string& m) {
   }
 }
 
-Pose VioPipeline::to_pose(std::int64_t t_ns, const Eigen::Matrix3d& R_w_b, const Eigen::Vector3d& p_w_b) const {
+Pose VioPipeline::to_pose(std::int64_t t_ns, const Eigen::Matrix3d& R_w_b,
+                          const Eigen::Vector3d& p_w_b) const {
   Eigen::Isometry3d T_w_imu = Eigen::Isometry3d::Identity();
   T_w_imu.linear() = R_w_b;
   T_w_imu.translation() = p_w_b;
@@ -100,14 +102,16 @@ Pose VioPipeline::to_pose(std::int64_t t_ns, const Eigen::Matrix3d& R_w_b, const
   return p;
 }
 
-std::vector<be::FeatureObservation> VioPipeline::features_for_backend(const vfe::FrameOutput& out) const {
+std::vector<be::FeatureObservation> VioPipeline::features_for_backend(
+    const vfe::FrameOutput& out) const {
   std::vector<be::FeatureObservation> f;
   f.reserve(out.features.size());
   for (const vfe::Observation& o : out.features) {
     be::FeatureObservation b;
     b.id = o.id;
     if (config_.stereo()) {
-      b.z = Eigen::Vector3d(o.stereo.left_rect.x(), o.stereo.left_rect.y(), o.stereo.right_rect.x());
+      b.z =
+          Eigen::Vector3d(o.stereo.left_rect.x(), o.stereo.left_rect.y(), o.stereo.right_rect.x());
       b.has_right = o.stereo.status == vfe::StereoStatus::kValid;
     } else {
       b.z = Eigen::Vector3d(be_camera_.f * o.xn.x(), be_camera_.f * o.xn.y(), 0.0);
@@ -146,12 +150,14 @@ bool VioPipeline::try_initialize(const vfe::FrameOutput& out, std::span<const Im
       be::BeParams p = config_.be;
       p.prior_velocity_sigma = std::min(p.prior_velocity_sigma, 0.01);  // standing still
       result_.init_mode = "rest";
-      start(out.timestamp_ns, *x, be::Smoother::prior_information(p, x->R_w_b), features_for_backend(out));
+      start(out.timestamp_ns, *x, be::Smoother::prior_information(p, x->R_w_b),
+            features_for_backend(out));
       return true;
     }
   }
   if (mode == "rest") {
-    if (!waiting_reported_) message("initialization from rest: the IMU is not at rest yet, waiting");
+    if (!waiting_reported_)
+      message("initialization from rest: the IMU is not at rest yet, waiting");
     waiting_reported_ = true;
     ife_->reset(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
     return false;
@@ -185,7 +191,8 @@ bool VioPipeline::try_initialize(const vfe::FrameOutput& out, std::span<const Im
   p.prior_velocity_sigma = 1.0;
   p.prior_roll_pitch_sigma = std::max(p.prior_roll_pitch_sigma, 0.1);
   result_.init_mode = "gravity";
-  start(out.timestamp_ns, *x, be::Smoother::prior_information(p, x->R_w_b), features_for_backend(out));
+  start(out.timestamp_ns, *x, be::Smoother::prior_information(p, x->R_w_b),
+        features_for_backend(out));
   return true;
 }
 
@@ -202,7 +209,8 @@ void VioPipeline::process(std::int64_t t_ns, const cv::Mat& left, const cv::Mat&
     ife::Preintegration step(imu_params_, bg, ba);
     const ife::IntegrationReport rep = ife::integrate_interval(step, span, prev_t_ns_, t_ns);
     ife_->integrate(span, prev_t_ns_, t_ns);
-    if (!rep.ok()) message("IMU between frames at t = " + format_seconds(t_ns) + " s: " + rep.describe());
+    if (!rep.ok())
+      message("IMU between frames at t = " + format_seconds(t_ns) + " s: " + rep.describe());
     if (rep.used > 0) R_prev_curr = step.delta_R();
   }
   result_.times.ife_ms += t_ife.ms();
@@ -253,8 +261,9 @@ void VioPipeline::process(std::int64_t t_ns, const cv::Mat& left, const cv::Mat&
   for (const auto& m : rep.messages) message("t = " + format_seconds(t_ns) + " s: " + m);
   if (out.status != vfe::FrameStatus::kOk || rep.vision_factors == 0) {
     std::ostringstream os;
-    os << "t = " << format_seconds(t_ns) << " s: keyframe with " << out.features.size() << " features ("
-       << vfe::to_string(out.status) << "), " << rep.vision_factors << " vision factors: IMU-only propagation";
+    os << "t = " << format_seconds(t_ns) << " s: keyframe with " << out.features.size()
+       << " features (" << vfe::to_string(out.status) << "), " << rep.vision_factors
+       << " vision factors: IMU-only propagation";
     message(os.str());
   }
   // States that left the window, as the smoother last estimated them.
@@ -288,8 +297,10 @@ VioResult VioPipeline::finish() {
   result_.vfe_frame_keyframes = vfe_->keyframes();
   const StageTimes& t = result_.times;
   if (result_.be_keyframes > 0)
-    result_.ms_per_keyframe = (t.vfe_keyframe_ms + t.be_ms()) / static_cast<double>(result_.be_keyframes);
-  if (t.total_ms > 0) result_.fps_tracking = 1000.0 * static_cast<double>(result_.frames) / t.total_ms;
+    result_.ms_per_keyframe =
+        (t.vfe_keyframe_ms + t.be_ms()) / static_cast<double>(result_.be_keyframes);
+  if (t.total_ms > 0)
+    result_.fps_tracking = 1000.0 * static_cast<double>(result_.frames) / t.total_ms;
   VioResult out = std::move(result_);
   result_ = VioResult{};
   return out;

@@ -43,14 +43,16 @@ inline int diff_preint(const char* name, const be_preint& c, const be_preint& r)
 }
 
 inline int diff_window(const be_window& c, const be_window& r) {
-  int bad = diff_ints("n", &c.n, &r.n, 1) + diff_ints("oldest_row", &c.oldest_row, &r.oldest_row, 1);
+  int bad =
+      diff_ints("n", &c.n, &r.n, 1) + diff_ints("oldest_row", &c.oldest_row, &r.oldest_row, 1);
   for (int k = 0; k < 20; ++k) bad += diff_doubles("x", c.x[k].R, r.x[k].R, 21);
   for (int k = 0; k < 19; ++k) bad += diff_preint("imu", c.imu[k], r.imu[k]);
   using PS = decltype(c.prior.sys);
   bad += diff_doubles("prior.h", c.prior.sys.h, r.prior.sys.h, PS::layout::kSize);
   bad += diff_doubles("prior.e", c.prior.sys.e, r.prior.sys.e, PS::kSlots * 15);
   for (int k = 0; k < PS::kSlots; ++k) bad += c.prior.sys.touched[k] != r.prior.sys.touched[k];
-  for (int k = 0; k < PS::kSlots; ++k) bad += diff_doubles("prior.lin", c.prior.lin[k].R, r.prior.lin[k].R, 21);
+  for (int k = 0; k < PS::kSlots; ++k)
+    bad += diff_doubles("prior.lin", c.prior.lin[k].R, r.prior.lin[k].R, 21);
   return bad;
 }
 

@@ -60,8 +60,8 @@ void golden_prior(const gb::Smoother& s, int n, Eigen::MatrixXd& H, Eigen::Vecto
     e.segment<15>(15 * sa) = s.prior().e().segment<15>(static_cast<Eigen::Index>(15 * a));
     for (std::size_t b = 0; b < ids.size(); ++b) {
       const auto sb = static_cast<Eigen::Index>(ids[b] - s.first_id());
-      H.block<15, 15>(15 * sa, 15 * sb) =
-          s.prior().H().block<15, 15>(static_cast<Eigen::Index>(15 * a), static_cast<Eigen::Index>(15 * b));
+      H.block<15, 15>(15 * sa, 15 * sb) = s.prior().H().block<15, 15>(
+          static_cast<Eigen::Index>(15 * a), static_cast<Eigen::Index>(15 * b));
     }
   }
 }
@@ -69,10 +69,12 @@ void golden_prior(const gb::Smoother& s, int n, Eigen::MatrixXd& H, Eigen::Vecto
 double state_error(const be_state& k, const gb::KeyframeState& g) {
   double d = 0, s = 0;
   for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) d += std::pow(k.R[3 * r + c] - g.R_w_b(r, c), 2), s += std::pow(g.R_w_b(r, c), 2);
-    d += std::pow(k.p[r] - g.p_w_b[r], 2) + std::pow(k.v[r] - g.v_w_b[r], 2) + std::pow(k.bg[r] - g.bg[r], 2) +
-         std::pow(k.ba[r] - g.ba[r], 2);
-    s += std::pow(g.p_w_b[r], 2) + std::pow(g.v_w_b[r], 2) + std::pow(g.bg[r], 2) + std::pow(g.ba[r], 2);
+    for (int c = 0; c < 3; ++c)
+      d += std::pow(k.R[3 * r + c] - g.R_w_b(r, c), 2), s += std::pow(g.R_w_b(r, c), 2);
+    d += std::pow(k.p[r] - g.p_w_b[r], 2) + std::pow(k.v[r] - g.v_w_b[r], 2) +
+         std::pow(k.bg[r] - g.bg[r], 2) + std::pow(k.ba[r] - g.ba[r], 2);
+    s += std::pow(g.p_w_b[r], 2) + std::pow(g.v_w_b[r], 2) + std::pow(g.bg[r], 2) +
+         std::pow(g.ba[r], 2);
   }
   return std::sqrt(d / s);
 }
@@ -113,17 +115,21 @@ TEST_P(BeBackend, EveryStageMatchesGolden) {
   for (int k = 0; k + 1 < n; ++k) {
     gb::Mat15x30 J;
     const auto& f = g.imu_factors()[static_cast<std::size_t>(k)];
-    const gb::Vec15 r = f.linearize(st[static_cast<std::size_t>(k)], st[static_cast<std::size_t>(k + 1)], J);
+    const gb::Vec15 r =
+        f.linearize(st[static_cast<std::size_t>(k)], st[static_cast<std::size_t>(k + 1)], J);
     const Eigen::MatrixXd Jg = f.sqrt_information() * J;
     const Eigen::VectorXd rg = f.sqrt_information() * r;
     e_scale.segment<30>(15 * k) += (Jg.transpose() * rg).cwiseAbs();
     double Jw[450], rw[15], cost = 0;
-    ASSERT_EQ(navion_be_imu_factor_top(&w->imu[k], &h.params(), &w->x[k], &w->x[k + 1], Jw, rw, &cost), 1);
+    ASSERT_EQ(
+        navion_be_imu_factor_top(&w->imu[k], &h.params(), &w->x[k], &w->x[k + 1], Jw, rw, &cost),
+        1);
     const Eigen::Map<const Eigen::Matrix<double, 15, 30, Eigen::RowMajor>> Jk(Jw);
     const Eigen::Map<const Eigen::Matrix<double, 15, 1>> rk(rw);
-    e_imu = std::max({e_imu, rel(Jk, Jg), rel(rk, rg), std::abs(cost - f.cost(st[static_cast<std::size_t>(k)],
-                                                                            st[static_cast<std::size_t>(k + 1)])) /
-                                                           std::max(cost, 1e-300)});
+    e_imu = std::max({e_imu, rel(Jk, Jg), rel(rk, rg),
+                      std::abs(cost - f.cost(st[static_cast<std::size_t>(k)],
+                                             st[static_cast<std::size_t>(k + 1)])) /
+                          std::max(cost, 1e-300)});
   }
   EXPECT_LE(e_imu, kTol);
 
@@ -143,10 +149,10 @@ TEST_P(BeBackend, EveryStageMatchesGolden) {
       right[k] = t.right[k];
       for (int c = 0; c < 3; ++c) z[3 * k + c] = t.z[k][c];
     }
-    const gb::LandmarkLinearization gl = h.stereo() ? h.stereo_factor().linearize(xs, ms)
-                                                    : h.mono_factor().linearize(xs, ms);
-    navion_be_vision_factor_top(&h.camera(), &h.params(), w->x, slot, z, right, static_cast<int>(t.slots.size()),
-                                lm.get());
+    const gb::LandmarkLinearization gl =
+        h.stereo() ? h.stereo_factor().linearize(xs, ms) : h.mono_factor().linearize(xs, ms);
+    navion_be_vision_factor_top(&h.camera(), &h.params(), w->x, slot, z, right,
+                                static_cast<int>(t.slots.size()), lm.get());
     ++total;
     if (lm->status != static_cast<int>(gl.status)) {
       ++mismatched;
@@ -155,7 +161,8 @@ TEST_P(BeBackend, EveryStageMatchesGolden) {
     if (gl.status != gb::LandmarkStatus::kValid) continue;
     ++valid;
     for (std::size_t a = 0; a < t.slots.size(); ++a)
-      e_scale.segment<6>(15 * t.slots[a]) += gl.e.segment<6>(6 * static_cast<Eigen::Index>(a)).cwiseAbs();
+      e_scale.segment<6>(15 * t.slots[a]) +=
+          gl.e.segment<6>(6 * static_cast<Eigen::Index>(a)).cwiseAbs();
     const int m = 6 * lm->n;
     Eigen::MatrixXd Hk(m, m);
     for (int a = 0; a < m; ++a)
@@ -166,7 +173,8 @@ TEST_P(BeBackend, EveryStageMatchesGolden) {
         Hk(c, a) = lower_block && a / 6 == c / 6 ? lm->H[c * 60 + a] : Hk(a, c);
       }
     const Eigen::Map<const Eigen::VectorXd> ek(lm->e, m);
-    e_vis = std::max({e_vis, rel(Hk, gl.H), rel(ek, gl.e), std::abs(lm->cost - gl.cost) / std::abs(gl.cost)});
+    e_vis = std::max(
+        {e_vis, rel(Hk, gl.H), rel(ek, gl.e), std::abs(lm->cost - gl.cost) / std::abs(gl.cost)});
   }
   EXPECT_EQ(mismatched, 0) << "landmarks whose status differs from golden's";
   EXPECT_GT(valid, 100);
@@ -178,10 +186,12 @@ TEST_P(BeBackend, EveryStageMatchesGolden) {
   auto sys = std::make_unique<be_system>();
   int rep[9];
   double cost_k = 0;
-  navion_be_linearize_top(w.get(), &h.tracks(), &h.camera(), &h.params(), 0, sys.get(), rep, &cost_k);
+  navion_be_linearize_top(w.get(), &h.tracks(), &h.camera(), &h.params(), 0, sys.get(), rep,
+                          &cost_k);
   const Eigen::MatrixXd Hgd = Hg.dense();
   auto probe = std::make_unique<be_system>();
-  EXPECT_EQ(band_from_dense(*probe, Hgd, Hg.e(), n), 0) << "golden's H has entries outside the fixed pattern";
+  EXPECT_EQ(band_from_dense(*probe, Hgd, Hg.e(), n), 0)
+      << "golden's H has entries outside the fixed pattern";
   const double e_H = rel(band_to_dense(*sys, n), Hgd);
   const double e_e = (band_e(*sys, n) - Hg.e()).norm() / e_scale.norm();
   const double e_e_plain = rel(band_e(*sys, n), Hg.e());
@@ -189,14 +199,16 @@ TEST_P(BeBackend, EveryStageMatchesGolden) {
   EXPECT_LE(e_H, kTol);
   EXPECT_LE(e_e, kTol);
   EXPECT_LE(e_cost, kTol);
-  for (int s = 0; s < 6; ++s) EXPECT_EQ(rep[s], g_lin.report().landmark_status[static_cast<std::size_t>(s)]) << s;
+  for (int s = 0; s < 6; ++s)
+    EXPECT_EQ(rep[s], g_lin.report().landmark_status[static_cast<std::size_t>(s)]) << s;
   EXPECT_EQ(rep[6], 0) << "landmarks outside the fixed pattern";
   EXPECT_EQ(rep[7], g_lin.report().vision_factors);
 
   // Solve and retract.
   gb::BlockCholesky chol;
-  ASSERT_EQ(chol.factor(Hg, h.golden_params().pivot_floor, h.golden_params().condition_limit).status,
-            gb::CholeskyStatus::kOk);
+  ASSERT_EQ(
+      chol.factor(Hg, h.golden_params().pivot_floor, h.golden_params().condition_limit).status,
+      gb::CholeskyStatus::kOk);
   const Eigen::VectorXd dx_g = chol.solve(Hg.e());
   int crep[2];
   double piv[2];
@@ -212,8 +224,9 @@ TEST_P(BeBackend, EveryStageMatchesGolden) {
   // products sum in another order; the two differ by about
   // pivot ratio x 1e-16, so their normwise backward errors are compared).
   gb::DenseCholesky dchol;
-  ASSERT_EQ(dchol.factor(Hgd, h.golden_params().pivot_floor, h.golden_params().condition_limit).status,
-            gb::CholeskyStatus::kOk);
+  ASSERT_EQ(
+      dchol.factor(Hgd, h.golden_params().pivot_floor, h.golden_params().condition_limit).status,
+      gb::CholeskyStatus::kOk);
   const Eigen::VectorXd dx_gd = dchol.solve(Hg.e());
   const double e_dx = rel(dx_k, dx_gd), e_dx_block = rel(dx_k, dx_g);
   EXPECT_LE(e_dx, kTol);
@@ -233,8 +246,9 @@ TEST_P(BeBackend, EveryStageMatchesGolden) {
   navion_be_retract_top(wr.get(), dx_in.data());
   double e_ret = 0;
   for (int k = 0; k < n; ++k)
-    e_ret = std::max(e_ret, state_error(wr->x[k], st[static_cast<std::size_t>(k)].retract(
-                                                      dx_g.segment<15>(15 * static_cast<Eigen::Index>(k)))));
+    e_ret = std::max(
+        e_ret, state_error(wr->x[k], st[static_cast<std::size_t>(k)].retract(
+                                         dx_g.segment<15>(15 * static_cast<Eigen::Index>(k)))));
   EXPECT_LE(e_ret, kTol);
 
   // Marginalization.
@@ -244,7 +258,8 @@ TEST_P(BeBackend, EveryStageMatchesGolden) {
   auto tracks = std::make_unique<be_track_store>(h.tracks());
   int mrep[2], lrep[9];
   double lcost = 0;
-  navion_be_linearize_top(wm.get(), tracks.get(), &h.camera(), &h.params(), 1, probe.get(), lrep, &lcost);
+  navion_be_linearize_top(wm.get(), tracks.get(), &h.camera(), &h.params(), 1, probe.get(), lrep,
+                          &lcost);
   navion_be_marginalize_top(wm.get(), tracks.get(), probe.get(), mrep);
   Eigen::MatrixXd Hp_g;
   Eigen::VectorXd ep_g;
@@ -259,13 +274,18 @@ TEST_P(BeBackend, EveryStageMatchesGolden) {
   EXPECT_LE(e_ep, kTol);
   EXPECT_EQ(wm->n, static_cast<int>(g_marg.states().size()));
 
-  std::printf("%s: %d landmarks (%d valid), %d vision factors in H, %d of 210 blocks touched by golden\n",
-              stereo ? "stereo" : "mono", total, valid, rep[7], Hg.nonzero_blocks());
-  std::printf("  relative error: IMU factors %.1e, vision factors %.1e, H %.1e, e %.1e of its contributions "
-              "(%.1e of |e|, which cancels by %.0fx), cost %.1e, dx %.1e (golden block form: %.1e, pivot ratio %.1e, backward "
-              "errors %.1e kernel / %.1e golden; from the kernels' own H, e: %.1e), retracted states %.1e, prior H %.1e, prior e %.1e (prior on %d keyframes)\n",
-              e_imu, e_vis, e_H, e_e, e_e_plain, e_scale.norm() / Hg.e().norm(), e_cost, e_dx, e_dx_block, pivot_ratio, eta_k, eta_g, e_dx_chain, e_ret,
-              e_Hp, e_ep, mrep[0]);
+  std::printf(
+      "%s: %d landmarks (%d valid), %d vision factors in H, %d of 210 blocks touched by golden\n",
+      stereo ? "stereo" : "mono", total, valid, rep[7], Hg.nonzero_blocks());
+  std::printf(
+      "  relative error: IMU factors %.1e, vision factors %.1e, H %.1e, e %.1e of its "
+      "contributions "
+      "(%.1e of |e|, which cancels by %.0fx), cost %.1e, dx %.1e (golden block form: %.1e, pivot "
+      "ratio %.1e, backward "
+      "errors %.1e kernel / %.1e golden; from the kernels' own H, e: %.1e), retracted states %.1e, "
+      "prior H %.1e, prior e %.1e (prior on %d keyframes)\n",
+      e_imu, e_vis, e_H, e_e, e_e_plain, e_scale.norm() / Hg.e().norm(), e_cost, e_dx, e_dx_block,
+      pivot_ratio, eta_k, eta_g, e_dx_chain, e_ret, e_Hp, e_ep, mrep[0]);
 }
 
 TEST_P(BeBackend, KeyframesRunIndependentlyAsGolden) {
@@ -285,19 +305,23 @@ TEST_P(BeBackend, KeyframesRunIndependentlyAsGolden) {
     auto before = std::make_unique<be_track_store>(h.tracks());
     int mrep[2], lrep[9];
     double lcost = 0;
-    navion_be_linearize_top(w.get(), before.get(), &h.camera(), &h.params(), 1, scratch.get(), lrep, &lcost);
+    navion_be_linearize_top(w.get(), before.get(), &h.camera(), &h.params(), 1, scratch.get(), lrep,
+                            &lcost);
     navion_be_marginalize_top(w.get(), before.get(), scratch.get(), mrep);
     const gb::KeyframeReport& gr = h.step(in);
     ASSERT_FALSE(gr.reset);
-    ASSERT_EQ(gr.damping_retries, 0) << "golden damped the solve; the comparison assumes a plain step";
+    ASSERT_EQ(gr.damping_retries, 0)
+        << "golden damped the solve; the comparison assumes a plain step";
     const be_preint pim = to_kernel(in.pim);
     ASSERT_EQ(navion_be_predict_top(w.get(), &pim, &h.params()), 1);
     int rep[9];
     double cost = 0;
-    navion_be_linearize_top(w.get(), &h.tracks(), &h.camera(), &h.params(), 0, sys.get(), rep, &cost);
+    navion_be_linearize_top(w.get(), &h.tracks(), &h.camera(), &h.params(), 0, sys.get(), rep,
+                            &cost);
     int crep[2];
     double piv[2];
-    navion_be_solve_top(sys.get(), w->n, h.params().pivot_floor, h.params().condition_limit, crep, piv);
+    navion_be_solve_top(sys.get(), w->n, h.params().pivot_floor, h.params().condition_limit, crep,
+                        piv);
     ASSERT_EQ(crep[0], 0);
     navion_be_retract_top(w.get(), sys->e);
     const auto& st = h.golden().states();
@@ -306,19 +330,22 @@ TEST_P(BeBackend, KeyframesRunIndependentlyAsGolden) {
     double em = 0;
     for (int s = 0; s < w->n; ++s) {
       e = std::max(e, state_error(w->x[s], st[static_cast<std::size_t>(s)]));
-      for (int c = 0; c < 3; ++c) em = std::max(em, std::abs(w->x[s].p[c] - st[static_cast<std::size_t>(s)].p_w_b[c]));
+      for (int c = 0; c < 3; ++c)
+        em = std::max(em, std::abs(w->x[s].p[c] - st[static_cast<std::size_t>(s)].p_w_b[c]));
     }
     worst_m = std::max(worst_m, em);
-    std::printf("%s keyframe %d: %d vision factors, prior on %d keyframes, worst state relative error %.1e, "
-                "largest position difference %.1e m\n",
-                stereo ? "stereo" : "mono", h.keyframe(), rep[7], mrep[0], e, em);
+    std::printf(
+        "%s keyframe %d: %d vision factors, prior on %d keyframes, worst state relative error "
+        "%.1e, "
+        "largest position difference %.1e m\n",
+        stereo ? "stereo" : "mono", h.keyframe(), rep[7], mrep[0], e, em);
     worst = std::max(worst, e);
     EXPECT_LE(e, kTol);
   }
   // The end-to-end bound for the whole back end in C-sim.
   EXPECT_LE(worst_m, 1e-6);
-  std::printf("%s: 10 keyframes, largest position difference to golden %.1e m\n", stereo ? "stereo" : "mono",
-              worst_m);
+  std::printf("%s: 10 keyframes, largest position difference to golden %.1e m\n",
+              stereo ? "stereo" : "mono", worst_m);
 }
 
 INSTANTIATE_TEST_SUITE_P(StereoAndMono, BeBackend, ::testing::Values(true, false),

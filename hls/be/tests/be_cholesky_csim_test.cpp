@@ -48,7 +48,8 @@ Eigen::MatrixXd window_h(int n, int age, std::uint32_t seed) {
     const Eigen::MatrixXd J = random(rng, 3 * cnt, 6 * cnt, 0.3);
     const Eigen::MatrixXd JJ = J.transpose() * J;
     for (int a = 0; a < cnt; ++a)
-      for (int c = 0; c < cnt; ++c) H.block(15 * (s + a), 15 * (s + c), 6, 6) += JJ.block(6 * a, 6 * c, 6, 6);
+      for (int c = 0; c < cnt; ++c)
+        H.block(15 * (s + a), 15 * (s + c), 6, 6) += JJ.block(6 * a, 6 * c, 6, 6);
   }
   // Prior: keyframe 0 in full and the poses of keyframes 1 .. age - 2, plus
   // an IMU-like full coupling of 0 and 1.
@@ -85,7 +86,8 @@ Result band_run(const Eigen::MatrixXd& H, const Eigen::VectorXd& e, int n, doubl
 Result dense_run(const Eigen::MatrixXd& H, const Eigen::VectorXd& e, int n, double floor = 1e-12,
                  double limit = 1e14) {
   const int m = 15 * n;
-  std::vector<double> A(static_cast<std::size_t>(kBeDenseDim) * kBeDenseDim, 0.0), x(kBeDenseDim, 0.0);
+  std::vector<double> A(static_cast<std::size_t>(kBeDenseDim) * kBeDenseDim, 0.0),
+      x(kBeDenseDim, 0.0);
   for (int r = 0; r < m; ++r) {
     x[static_cast<std::size_t>(r)] = e(r);
     for (int c = 0; c < m; ++c) A[static_cast<std::size_t>(r * m + c)] = H(r, c);
@@ -116,9 +118,11 @@ TEST(BeCholesky, BandDenseAndGoldenAgree) {
     const double eLb = rel_fro(b.L, gc.L_dense()), eLd = rel_fro(d.L, b.L);
     const double exb = (b.x - xg).norm() / xg.norm(), exd = (d.x - b.x).norm() / b.x.norm();
     const double res = (H * b.x - e).norm() / e.norm();
-    std::printf("n = %2d: L band vs golden %.1e, dense vs band %.1e; x band vs golden %.1e, dense vs band %.1e; "
-                "residual %.1e\n",
-                n, eLb, eLd, exb, exd, res);
+    std::printf(
+        "n = %2d: L band vs golden %.1e, dense vs band %.1e; x band vs golden %.1e, dense vs band "
+        "%.1e; "
+        "residual %.1e\n",
+        n, eLb, eLd, exb, exd, res);
     EXPECT_LE(eLb, 1e-12);
     EXPECT_LE(eLd, 1e-12);
     EXPECT_LE(exb, 1e-12);
@@ -157,8 +161,8 @@ TEST(BeCholesky, NonPositiveAndIllConditionedAsGolden) {
   ASSERT_EQ(gi.status, gb::CholeskyStatus::kIllConditioned);
   EXPECT_EQ(band_run(Hi, e, n).status, 2);
   EXPECT_EQ(dense_run(Hi, e, n).status, 2);
-  std::printf("not positive at row %d (golden %d); ill-conditioned, golden pivot ratio %.2e\n", b.row,
-              gr.failed_row, gi.condition());
+  std::printf("not positive at row %d (golden %d); ill-conditioned, golden pivot ratio %.2e\n",
+              b.row, gr.failed_row, gi.condition());
 }
 
 }  // namespace

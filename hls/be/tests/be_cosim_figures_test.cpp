@@ -65,8 +65,9 @@ SolveCycles solve_cycles(const Figures& f, int n) {
   rtl::navion_be_solve_top(sr.get(), n, floor, limit, rr, pr);
   out.band = rtl::navion_be_solve_top_cycles();
   EXPECT_EQ(rc[0], 0);
-  EXPECT_EQ(diff_doubles("h", sc->h, sr->h, be_system::layout::kSize) + diff_doubles("e", sc->e, sr->e, 300) +
-                diff_ints("rep", rc, rr, 2) + diff_doubles("piv", pc, pr, 2),
+  EXPECT_EQ(diff_doubles("h", sc->h, sr->h, be_system::layout::kSize) +
+                diff_doubles("e", sc->e, sr->e, 300) + diff_ints("rep", rc, rr, 2) +
+                diff_doubles("piv", pc, pr, 2),
             0)
       << "band n=" << n;
   const int m = 15 * n;
@@ -79,8 +80,9 @@ SolveCycles solve_cycles(const Figures& f, int n) {
   navion_be_dense_solve_top(Hc.data(), xc.data(), n, floor, limit, rc, pc);
   rtl::navion_be_dense_solve_top(Hr.data(), xr.data(), n, floor, limit, rr, pr);
   out.dense = rtl::navion_be_dense_solve_top_cycles();
-  EXPECT_EQ(diff_doubles("H", Hc.data(), Hr.data(), 90000) + diff_doubles("x", xc.data(), xr.data(), 300) +
-                diff_ints("rep", rc, rr, 2) + diff_doubles("piv", pc, pr, 2),
+  EXPECT_EQ(diff_doubles("H", Hc.data(), Hr.data(), 90000) +
+                diff_doubles("x", xc.data(), xr.data(), 300) + diff_ints("rep", rc, rr, 2) +
+                diff_doubles("piv", pc, pr, 2),
             0)
       << "dense n=" << n;
   return out;
@@ -95,11 +97,13 @@ TEST(BeCosimFigures, CyclesPerKeyframeAtHorizon20) {
   unsigned long long imu = 0;
   for (int k = 0; k + 1 < w.n; ++k) {
     double Jc[450], Jr[450], rc[15], rr[15], cc = 0, cr = 0;
-    const int oc = navion_be_imu_factor_top(&w.imu[k], &f.h->params(), &w.x[k], &w.x[k + 1], Jc, rc, &cc);
-    const int orr = rtl::navion_be_imu_factor_top(&w.imu[k], &f.h->params(), &w.x[k], &w.x[k + 1], Jr, rr, &cr);
+    const int oc =
+        navion_be_imu_factor_top(&w.imu[k], &f.h->params(), &w.x[k], &w.x[k + 1], Jc, rc, &cc);
+    const int orr =
+        rtl::navion_be_imu_factor_top(&w.imu[k], &f.h->params(), &w.x[k], &w.x[k + 1], Jr, rr, &cr);
     imu += rtl::navion_be_imu_factor_top_cycles();
-    EXPECT_EQ(diff_doubles("Jw", Jc, Jr, 450) + diff_doubles("rw", rc, rr, 15) + diff_doubles("cost", &cc, &cr, 1) +
-                  diff_ints("ok", &oc, &orr, 1),
+    EXPECT_EQ(diff_doubles("Jw", Jc, Jr, 450) + diff_doubles("rw", rc, rr, 15) +
+                  diff_doubles("cost", &cc, &cr, 1) + diff_ints("ok", &oc, &orr, 1),
               0)
         << "IMU factor " << k;
   }
@@ -119,12 +123,14 @@ TEST(BeCosimFigures, CyclesPerKeyframeAtHorizon20) {
     std::memset(static_cast<void*>(oc.get()), 0, sizeof(be_landmark));
     std::memset(static_cast<void*>(orr.get()), 0, sizeof(be_landmark));
     navion_be_vision_factor_top(&f.h->camera(), &f.h->params(), w.x, slot, z, right, n, oc.get());
-    rtl::navion_be_vision_factor_top(&f.h->camera(), &f.h->params(), w.x, slot, z, right, n, orr.get());
+    rtl::navion_be_vision_factor_top(&f.h->camera(), &f.h->params(), w.x, slot, z, right, n,
+                                     orr.get());
     vis += rtl::navion_be_vision_factor_top_cycles();
     ++tracks;
     valid += oc->status == 0;
-    EXPECT_EQ(diff_ints("status", &oc->status, &orr->status, 1) + diff_doubles("H", oc->H, orr->H, 3600) +
-                  diff_doubles("e", oc->e, orr->e, 60) + diff_doubles("cost", &oc->cost, &orr->cost, 1) +
+    EXPECT_EQ(diff_ints("status", &oc->status, &orr->status, 1) +
+                  diff_doubles("H", oc->H, orr->H, 3600) + diff_doubles("e", oc->e, orr->e, 60) +
+                  diff_doubles("cost", &oc->cost, &orr->cost, 1) +
                   diff_doubles("p_w", oc->p_w, orr->p_w, 3),
               0)
         << "track " << tracks;
@@ -138,7 +144,8 @@ TEST(BeCosimFigures, CyclesPerKeyframeAtHorizon20) {
     band_from_dense(*sys, f.H, f.e, 20);
     int rep[2];
     double piv[2];
-    navion_be_solve_top(sys.get(), 20, f.h->params().pivot_floor, f.h->params().condition_limit, rep, piv);
+    navion_be_solve_top(sys.get(), 20, f.h->params().pivot_floor, f.h->params().condition_limit,
+                        rep, piv);
     std::memcpy(dx.data(), sys->e, sizeof(double) * 300);
   }
   navion_be_retract_top(wc.get(), dx.data());
@@ -147,8 +154,9 @@ TEST(BeCosimFigures, CyclesPerKeyframeAtHorizon20) {
   int bad = 0;
   for (int k = 0; k < 20; ++k) bad += diff_doubles("x", wc->x[k].R, wr->x[k].R, 21);
   EXPECT_EQ(bad, 0) << "retraction";
-  std::printf("RTL cycles per keyframe, horizon 20, up to 200 features, age 10 (%d tracks, %d valid):\n", tracks,
-              valid);
+  std::printf(
+      "RTL cycles per keyframe, horizon 20, up to 200 features, age 10 (%d tracks, %d valid):\n",
+      tracks, valid);
   std::printf("  linearization: 19 IMU factors      %12llu\n", imu);
   std::printf("  linearization: %3d vision factors  %12llu\n", tracks, vis);
   std::printf("  solve: band Cholesky + substitutions %10llu\n", s.band);
@@ -168,7 +176,8 @@ TEST(BeCosimFigures, SolveAndRetractAtHorizon20) {
     band_from_dense(*sys, f.H, f.e, 20);
     int rep[2];
     double piv[2];
-    navion_be_solve_top(sys.get(), 20, f.h->params().pivot_floor, f.h->params().condition_limit, rep, piv);
+    navion_be_solve_top(sys.get(), 20, f.h->params().pivot_floor, f.h->params().condition_limit,
+                        rep, piv);
     std::memcpy(dx.data(), sys->e, sizeof(double) * 300);
   }
   navion_be_retract_top(wc.get(), dx.data());
@@ -176,8 +185,9 @@ TEST(BeCosimFigures, SolveAndRetractAtHorizon20) {
   int bad = 0;
   for (int k = 0; k < 20; ++k) bad += diff_doubles("x", wc->x[k].R, wr->x[k].R, 21);
   EXPECT_EQ(bad, 0) << "retraction";
-  std::printf("horizon 20: band solve %llu cycles, dense solve %llu cycles, retraction %llu cycles\n", s.band,
-              s.dense, static_cast<unsigned long long>(rtl::navion_be_retract_top_cycles()));
+  std::printf(
+      "horizon 20: band solve %llu cycles, dense solve %llu cycles, retraction %llu cycles\n",
+      s.band, s.dense, static_cast<unsigned long long>(rtl::navion_be_retract_top_cycles()));
 }
 
 TEST(BeCosimFigures, BandAgainstDenseSolver) {

@@ -33,7 +33,8 @@ TEST(BeFactorCosim, ImuFactorBitExact) {
     be_state xi, xj;
   };
   std::vector<C> cs;
-  for (int k = 0; k + 1 < w.n; ++k) cs.push_back({"factor " + std::to_string(k), w.imu[k], w.x[k], w.x[k + 1]});
+  for (int k = 0; k + 1 < w.n; ++k)
+    cs.push_back({"factor " + std::to_string(k), w.imu[k], w.x[k], w.x[k + 1]});
   C zero = cs[0];
   for (double& v : zero.pim.cov9) v = 0.0;
   zero.label = "zero covariance";
@@ -51,12 +52,15 @@ TEST(BeFactorCosim, ImuFactorBitExact) {
     std::memcpy(rr, rc, sizeof rc);
     cr = cc;
     const int okc = navion_be_imu_factor_top(&c.pim, &g.h->params(), &c.xi, &c.xj, Jc, rc, &cc);
-    const int okr = rtl::navion_be_imu_factor_top(&c.pim, &g.h->params(), &c.xi, &c.xj, Jr, rr, &cr);
+    const int okr =
+        rtl::navion_be_imu_factor_top(&c.pim, &g.h->params(), &c.xi, &c.xj, Jr, rr, &cr);
     const auto cycles = rtl::navion_be_imu_factor_top_cycles();
-    int bad = diff_doubles("Jw", Jc, Jr, 450) + diff_doubles("rw", rc, rr, 15) + diff_doubles("cost", &cc, &cr, 1);
+    int bad = diff_doubles("Jw", Jc, Jr, 450) + diff_doubles("rw", rc, rr, 15) +
+              diff_doubles("cost", &cc, &cr, 1);
     bad += diff_ints("return", &okc, &okr, 1);
     EXPECT_EQ(bad, 0) << c.label << ": " << bad << " output words differ";
-    std::printf("imu factor %-16s ok %d: %llu cycles\n", c.label.c_str(), okc, static_cast<unsigned long long>(cycles));
+    std::printf("imu factor %-16s ok %d: %llu cycles\n", c.label.c_str(), okc,
+                static_cast<unsigned long long>(cycles));
   }
 }
 
@@ -72,7 +76,8 @@ TEST(BeFactorCosim, VisionFactorBitExact) {
   std::vector<C> cs;
   int longest = 0;
   for (std::size_t t = 0; t < g.tracks.size(); ++t)
-    if (g.tracks[t].slots.size() > g.tracks[static_cast<std::size_t>(longest)].slots.size()) longest = static_cast<int>(t);
+    if (g.tracks[t].slots.size() > g.tracks[static_cast<std::size_t>(longest)].slots.size())
+      longest = static_cast<int>(t);
   const auto from_track = [](const Harness::Track& t, const std::string& label) {
     C c;
     c.label = label;
@@ -113,16 +118,19 @@ TEST(BeFactorCosim, VisionFactorBitExact) {
     std::memset(static_cast<void*>(oc.get()), 0x5a, sizeof(be_landmark));
     fill_nan(oc->H, 3600, 0x21);
     *orr = *oc;
-    navion_be_vision_factor_top(&g.h->camera(), &g.h->params(), g.w->x, c.slot, c.z, c.right, c.n, oc.get());
-    rtl::navion_be_vision_factor_top(&g.h->camera(), &g.h->params(), g.w->x, c.slot, c.z, c.right, c.n, orr.get());
+    navion_be_vision_factor_top(&g.h->camera(), &g.h->params(), g.w->x, c.slot, c.z, c.right, c.n,
+                                oc.get());
+    rtl::navion_be_vision_factor_top(&g.h->camera(), &g.h->params(), g.w->x, c.slot, c.z, c.right,
+                                     c.n, orr.get());
     const auto cycles = rtl::navion_be_vision_factor_top_cycles();
-    int bad = diff_ints("status", &oc->status, &orr->status, 1) + diff_ints("n", &oc->n, &orr->n, 1);
+    int bad =
+        diff_ints("status", &oc->status, &orr->status, 1) + diff_ints("n", &oc->n, &orr->n, 1);
     bad += diff_doubles("p_w", oc->p_w, orr->p_w, 3) + diff_doubles("H", oc->H, orr->H, 3600);
     bad += diff_doubles("e", oc->e, orr->e, 60) + diff_doubles("cost", &oc->cost, &orr->cost, 1);
     bad += diff_doubles("max_error_px", &oc->max_error_px, &orr->max_error_px, 1);
     EXPECT_EQ(bad, 0) << c.label << ": " << bad << " output words differ";
-    std::printf("vision factor %-20s n %d status %d: %llu cycles\n", c.label.c_str(), c.n, oc->status,
-                static_cast<unsigned long long>(cycles));
+    std::printf("vision factor %-20s n %d status %d: %llu cycles\n", c.label.c_str(), c.n,
+                oc->status, static_cast<unsigned long long>(cycles));
   }
 }
 

@@ -72,8 +72,9 @@ inline be_camera to_kernel(const gb::VisionCamera& c) {
 
 inline be_params to_kernel(const gb::BeParams& p, const gi::ImuParams& imu, bool stereo) {
   be_params k;
-  k.vision = {p.pixel_sigma,     p.huber_pixels, p.outlier_pixels, p.min_depth, p.max_depth,
-              p.min_parallax_deg, p.landmark_condition, p.triangulation_iterations, stereo ? 1 : 0};
+  k.vision = {p.pixel_sigma, p.huber_pixels,     p.outlier_pixels,     p.min_depth,
+              p.max_depth,   p.min_parallax_deg, p.landmark_condition, p.triangulation_iterations,
+              stereo ? 1 : 0};
   k.gyro_random_walk = imu.gyro_random_walk;
   k.accel_random_walk = imu.accel_random_walk;
   k.gravity = imu.gravity;
@@ -124,7 +125,8 @@ class Harness {
 
   // Feeds golden one keyframe and mirrors its track bookkeeping.
   const gb::KeyframeReport& step(const Input& in) {
-    if (static_cast<int>(smoother_->states().size()) >= params_.horizon) age_out(smoother_->first_id());
+    if (static_cast<int>(smoother_->states().size()) >= params_.horizon)
+      age_out(smoother_->first_id());
     ++kf_;
     const gb::KeyframeReport& r = smoother_->add_keyframe(in.t_ns, in.pim, in.features);
     add_tracks(static_cast<std::uint64_t>(kf_), in.features);
@@ -138,7 +140,8 @@ class Harness {
     w.n = static_cast<int>(st.size());
     w.oldest_row = static_cast<int>(smoother_->first_id() % kRows);
     for (int k = 0; k < w.n; ++k) w.x[k] = to_kernel(st[static_cast<std::size_t>(k)]);
-    for (int k = 0; k + 1 < w.n; ++k) w.imu[k] = to_kernel(smoother_->imu_factors()[static_cast<std::size_t>(k)].preintegration());
+    for (int k = 0; k + 1 < w.n; ++k)
+      w.imu[k] = to_kernel(smoother_->imu_factors()[static_cast<std::size_t>(k)].preintegration());
     const gb::LinearPrior& p = smoother_->prior();
     navion::kernels::be::band_clear(w.prior.sys);
     using PL = std::remove_reference_t<decltype(w.prior.sys)>::layout;
@@ -149,14 +152,16 @@ class Harness {
       if (sa >= PL::kBand + 1 || sa < 0) return 1 << 20;
       w.prior.sys.touched[sa] = true;
       w.prior.lin[sa] = to_kernel(p.linearization_point()[a]);
-      for (int r = 0; r < 15; ++r) w.prior.sys.e[15 * sa + r] = p.e()(static_cast<Eigen::Index>(15 * a) + r);
+      for (int r = 0; r < 15; ++r)
+        w.prior.sys.e[15 * sa + r] = p.e()(static_cast<Eigen::Index>(15 * a) + r);
       for (std::size_t b = 0; b <= a; ++b) {
         const int sb = static_cast<int>(ids[b] - smoother_->first_id());
         const int i = std::max(sa, sb), j = std::min(sa, sb);
         const std::size_t ai = sa >= sb ? a : b, bj = sa >= sb ? b : a;
         for (int r = 0; r < 15; ++r)
           for (int c = 0; c < 15; ++c) {
-            const double v = p.H()(static_cast<Eigen::Index>(15 * ai) + r, static_cast<Eigen::Index>(15 * bj) + c);
+            const double v = p.H()(static_cast<Eigen::Index>(15 * ai) + r,
+                                   static_cast<Eigen::Index>(15 * bj) + c);
             if (PL::in_band(i, j) && r < PL::rows(i, j)) {
               w.prior.sys.h[PL::offset(i, j) + 15 * r + c] = v;
             } else if (v != 0.0) {
@@ -210,7 +215,8 @@ class Harness {
     return p;
   }
 
-  static golden::be::test::SimOptions options(bool stereo, std::uint32_t seed, int max_features, int track_length) {
+  static golden::be::test::SimOptions options(bool stereo, std::uint32_t seed, int max_features,
+                                              int track_length) {
     golden::be::test::SimOptions o;
     o.max_features = max_features;
     o.track_length = track_length;
@@ -242,13 +248,16 @@ class Harness {
         it = live_.emplace(ft.id, Live{row, next_f_[row]++, {}}).first;
       }
       Live& l = it->second;
-      ASSERT_LT(static_cast<int>(l.obs.size()), be_track_store::kAge) << "a track longer than the track age";
+      ASSERT_LT(static_cast<int>(l.obs.size()), be_track_store::kAge)
+          << "a track longer than the track age";
       const int right = opt_.stereo && ft.has_right && params_.stereo_right_rows ? 1 : 0;
-      const std::uint64_t z[3] = {std::bit_cast<std::uint64_t>(ft.z[0]), std::bit_cast<std::uint64_t>(ft.z[1]),
+      const std::uint64_t z[3] = {std::bit_cast<std::uint64_t>(ft.z[0]),
+                                  std::bit_cast<std::uint64_t>(ft.z[1]),
                                   std::bit_cast<std::uint64_t>(ft.z[2])};
-      ASSERT_EQ(navion::kernels::be::track_insert(*tracks_, l.row, l.f, static_cast<int>(l.obs.size()),
-                                                  static_cast<int>(kf % kRows), z, right != 0),
-                navion::kernels::be::kTrackOk);
+      ASSERT_EQ(
+          navion::kernels::be::track_insert(*tracks_, l.row, l.f, static_cast<int>(l.obs.size()),
+                                            static_cast<int>(kf % kRows), z, right != 0),
+          navion::kernels::be::kTrackOk);
       l.obs.push_back({kf, ft.z, right});
     }
   }

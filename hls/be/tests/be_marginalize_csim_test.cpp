@@ -111,7 +111,8 @@ void check(const Case& c, bool expect_regularized) {
     const int sa = keep[a] - 1;
     EXPECT_TRUE(prior->sys.touched[sa]);
     EXPECT_EQ(prior->lin[sa].p[0], keep[a]);
-    for (int r2 = 0; r2 < 15; ++r2) ek(15 * static_cast<Eigen::Index>(a) + r2) = prior->sys.e[15 * sa + r2];
+    for (int r2 = 0; r2 < 15; ++r2)
+      ek(15 * static_cast<Eigen::Index>(a) + r2) = prior->sys.e[15 * sa + r2];
     for (std::size_t b = 0; b < keep.size(); ++b) {
       const int sb = keep[b] - 1;
       for (int r2 = 0; r2 < 15; ++r2)
@@ -123,7 +124,8 @@ void check(const Case& c, bool expect_regularized) {
   EXPECT_FALSE(prior->sys.touched[kGap - 1]);
   const double eH = rel_fro(Hk, sc.H), ee = rel_fro(ek, sc.e);
   std::printf("%s: prior on %d keyframes, relative error H %.1e, e %.1e\n",
-              expect_regularized ? "indefinite H_00 (regularized)" : "positive definite H_00", r.kept, eH, ee);
+              expect_regularized ? "indefinite H_00 (regularized)" : "positive definite H_00",
+              r.kept, eH, ee);
   EXPECT_LE(eH, 1e-9);
   EXPECT_LE(ee, 1e-9);
 }

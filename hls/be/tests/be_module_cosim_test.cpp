@@ -49,14 +49,15 @@ TEST(BeModuleCosim, EveryPhaseOfAKeyframeBitExact) {
   const be_step_params sprm = step_params_of(f.h->golden_params());
   const be_preint pim = to_kernel(f.h->next_input().pim);
   auto wc = std::make_unique<be_window>(*f.w), wr = std::make_unique<be_window>(*f.w);
-  auto tc = std::make_unique<be_track_store>(f.h->tracks()), tr = std::make_unique<be_track_store>(f.h->tracks());
+  auto tc = std::make_unique<be_track_store>(f.h->tracks()),
+       tr = std::make_unique<be_track_store>(f.h->tracks());
   auto sc = std::make_unique<be_system>(), sr = std::make_unique<be_system>();
   nan_system(*sc, 0x71);
   nan_system(*sr, 0x71);
   unsigned long long cyc[6];
   auto module = [&](int phase, int n, int only_oldest, Io& io) {
-    return rtl::navion_be_module_top(phase, wr.get(), tr.get(), &cam, &prm, &sprm, &pim, n, only_oldest, sr.get(),
-                                     io.work.get(), io.dx, io.rep, io.val);
+    return rtl::navion_be_module_top(phase, wr.get(), tr.get(), &cam, &prm, &sprm, &pim, n,
+                                     only_oldest, sr.get(), io.work.get(), io.dx, io.rep, io.val);
   };
 
   // Linearization of the window.
@@ -91,7 +92,8 @@ TEST(BeModuleCosim, EveryPhaseOfAKeyframeBitExact) {
   navion_be_linearize_top(wc.get(), tc.get(), &cam, &prm, 1, sc.get(), oc.rep, oc.val);
   module(kBePhaseLinearize, 0, 1, orr);
   cyc[3] = rtl::navion_be_module_top_cycles();
-  EXPECT_EQ(diff_system("oldest", *sc, *sr, 20) + diff_io("oldest", oc, orr, 9, 1), 0) << "oldest factors";
+  EXPECT_EQ(diff_system("oldest", *sc, *sr, 20) + diff_io("oldest", oc, orr, 9, 1), 0)
+      << "oldest factors";
   Io mc(0xc0), mr(0xc0);
   navion_be_marginalize_top(wc.get(), tc.get(), sc.get(), mc.rep);
   module(kBePhaseMarginalize, 0, 0, mr);
@@ -115,11 +117,14 @@ TEST(BeModuleCosim, EveryPhaseOfAKeyframeBitExact) {
   auto before = std::make_unique<be_window>(*wr);
   Io uc(0xe0), ur(0xe0);
   EXPECT_EQ(module(7, 20, 0, ur), 0);
-  EXPECT_EQ(diff_window(*before, *wr) + diff_io("unknown", uc, ur, kRep, kVal) + diff_doubles("dx", uc.dx, ur.dx, 300),
+  EXPECT_EQ(diff_window(*before, *wr) + diff_io("unknown", uc, ur, kRep, kVal) +
+                diff_doubles("dx", uc.dx, ur.dx, 300),
             0);
 
-  const char* names[6] = {"linearization", "step", "retraction", "oldest factors", "marginalization", "prediction"};
-  std::printf("navion_be_module_top, one keyframe (%d vision factors), RTL cycles per phase:\n", lc.rep[7]);
+  const char* names[6] = {"linearization",   "step",      "retraction", "oldest factors",
+                          "marginalization", "prediction"};
+  std::printf("navion_be_module_top, one keyframe (%d vision factors), RTL cycles per phase:\n",
+              lc.rep[7]);
   unsigned long long sum = 0;
   for (int k = 0; k < 6; ++k) {
     std::printf("  %-16s %10llu\n", names[k], cyc[k]);

@@ -97,24 +97,29 @@ SolverOps solver_ops(int n) {
     for (int j = std::max(0, i - PL::kBand); j <= i; ++j)
       for (int r = 0; r < PL::rows(i, j); ++r)
         for (int c = 0; c < 15; ++c)
-          s->h[PL::offset(i, j) + 15 * r + c] = (i == j && r == c) ? 1000.0 : 0.01 * ((r + c + i + j) % 7 - 3);
+          s->h[PL::offset(i, j) + 15 * r + c] =
+              (i == j && r == c) ? 1000.0 : 0.01 * ((r + c + i + j) % 7 - 3);
   for (int k = 0; k < 15 * n; ++k) s->e[k] = 1.0;
   const Eigen::MatrixXd Hd = band_to_dense(*s, n);
   auto cs = as_counted<csys>(*s);
   SolverOps o;
-  o.band_factor = measure([&] { EXPECT_EQ(bk::band_cholesky<C>(*cs, n, C(1e-12), C(1e14)).status, 0); });
+  o.band_factor =
+      measure([&] { EXPECT_EQ(bk::band_cholesky<C>(*cs, n, C(1e-12), C(1e14)).status, 0); });
   o.band_solve = measure([&] { bk::band_solve<C>(*cs, n, cs->e); });
   const int m = 15 * n;
   std::vector<C> A(static_cast<std::size_t>(m) * m), x(static_cast<std::size_t>(m), C(1.0));
   for (int r = 0; r < m; ++r)
     for (int c = 0; c < m; ++c) A[static_cast<std::size_t>(r * m + c)] = Hd(r, c);
-  o.dense_factor = measure([&] { EXPECT_EQ(bk::dense_cholesky<C>(A.data(), m, C(1e-12), C(1e14)).status, 0); });
+  o.dense_factor =
+      measure([&] { EXPECT_EQ(bk::dense_cholesky<C>(A.data(), m, C(1e-12), C(1e14)).status, 0); });
   o.dense_solve = measure([&] { bk::dense_solve<C>(A.data(), m, x.data()); });
   return o;
 }
 
 TEST(BeOps, SolverCountsMatchTheirReferences) {
-  std::printf("horizon | band factor+solve: mul div sqrt | dense factor+solve: mul div sqrt | dense/band flops\n");
+  std::printf(
+      "horizon | band factor+solve: mul div sqrt | dense factor+solve: mul div sqrt | dense/band "
+      "flops\n");
   for (int n : {5, 10, 15, 20}) {
     const SolverOps o = solver_ops(n);
     const std::int64_t m = 15 * n;
@@ -136,15 +141,17 @@ TEST(BeOps, SolverCountsMatchTheirReferences) {
     std::printf("%7d | %9lld %6lld %4lld | %9lld %6lld %4lld | %.2f\n", n,
                 static_cast<long long>(o.band_factor.mul + o.band_solve.mul),
                 static_cast<long long>(o.band_factor.div + o.band_solve.div),
-                static_cast<long long>(o.band_factor.sqrt), static_cast<long long>(o.dense_factor.mul + o.dense_solve.mul),
+                static_cast<long long>(o.band_factor.sqrt),
+                static_cast<long long>(o.dense_factor.mul + o.dense_solve.mul),
                 static_cast<long long>(o.dense_factor.div + o.dense_solve.div),
                 static_cast<long long>(o.dense_factor.sqrt), ratio);
   }
 }
 
 void print_ops(const char* what, const op_counts& c) {
-  std::printf("  %-34s mul %9lld  add %9lld  div %6lld  sqrt %5lld  cmp %6lld\n", what, static_cast<long long>(c.mul),
-              static_cast<long long>(c.add), static_cast<long long>(c.div), static_cast<long long>(c.sqrt),
+  std::printf("  %-34s mul %9lld  add %9lld  div %6lld  sqrt %5lld  cmp %6lld\n", what,
+              static_cast<long long>(c.mul), static_cast<long long>(c.add),
+              static_cast<long long>(c.div), static_cast<long long>(c.sqrt),
               static_cast<long long>(c.cmp));
 }
 
@@ -159,8 +166,10 @@ TEST(BeOps, PerKeyframeAtTheMaximumConfiguration) {
   auto lm = std::make_unique<bk::landmark_lin<C, kBeAge>>();
   bk::vision_camera cam = h.camera();
   bk::lin_report<C> rep{};
-  const op_counts lin = measure([&] { rep = bk::linearize_window(*cw, h.tracks(), cam, h.params(), false, *cs, *lm); });
-  const op_counts fac = measure([&] { EXPECT_EQ(bk::band_cholesky<C>(*cs, 20, C(1e-12), C(1e14)).status, 0); });
+  const op_counts lin = measure(
+      [&] { rep = bk::linearize_window(*cw, h.tracks(), cam, h.params(), false, *cs, *lm); });
+  const op_counts fac =
+      measure([&] { EXPECT_EQ(bk::band_cholesky<C>(*cs, 20, C(1e-12), C(1e14)).status, 0); });
   const op_counts sol = measure([&] { bk::band_solve<C>(*cs, 20, cs->e); });
   std::vector<C> dx(cs->e, cs->e + 300);
   auto cm = std::make_unique<csys>();
@@ -179,15 +188,18 @@ TEST(BeOps, PerKeyframeAtTheMaximumConfiguration) {
     counts() = op_counts{};
     for (int k = 0; k < 19; ++k) {
       C U[225], Jw[450], rw[15];
-      bk::imu_sqrt_information(cw->imu[k], C(h.params().gyro_random_walk), C(h.params().accel_random_walk), U);
+      bk::imu_sqrt_information(cw->imu[k], C(h.params().gyro_random_walk),
+                               C(h.params().accel_random_walk), U);
       bk::imu_linearize(cw->imu[k], U, C(h.params().gravity), cw->x[k], cw->x[k + 1], Jw, rw);
       bk::imu_accumulate(*cs, k, Jw, rw);
     }
     imu = counts();
   }
-  std::printf("per keyframe, horizon 20, up to 200 features, track age 10 (stereo, %d vision factors, %d "
-              "landmarks with one observation, %d rejected):\n",
-              rep.vision_factors, rep.status[1], rep.status[2] + rep.status[3] + rep.status[4] + rep.status[5]);
+  std::printf(
+      "per keyframe, horizon 20, up to 200 features, track age 10 (stereo, %d vision factors, %d "
+      "landmarks with one observation, %d rejected):\n",
+      rep.vision_factors, rep.status[1],
+      rep.status[2] + rep.status[3] + rep.status[4] + rep.status[5]);
   print_ops("linearization", lin);
   print_ops("  of which the prior", prior);
   print_ops("  of which 19 IMU factors", imu);
@@ -196,8 +208,10 @@ TEST(BeOps, PerKeyframeAtTheMaximumConfiguration) {
   print_ops("marginalization: its factors", mlin);
   print_ops("marginalization: Schur complement", msc);
   print_ops("retraction", ret);
-  const std::int64_t total = lin.flops() + fac.flops() + sol.flops() + mlin.flops() + msc.flops() + ret.flops();
-  std::printf("  total %lld floating-point operations (mul + add + div + sqrt)\n", static_cast<long long>(total));
+  const std::int64_t total =
+      lin.flops() + fac.flops() + sol.flops() + mlin.flops() + msc.flops() + ret.flops();
+  std::printf("  total %lld floating-point operations (mul + add + div + sqrt)\n",
+              static_cast<long long>(total));
   EXPECT_GT(rep.vision_factors, 300);
   EXPECT_EQ(rep.status[6], 0);
 }
@@ -217,18 +231,24 @@ TEST(BeOps, MemoryBits) {
   // observation (24 each), E (9) and the whitened residual (3) per
   // observation.
   const long landmark = 64L * 10 * (4 * 24 + 9 + 3);
-  std::printf("memory (bits; kB = 1024 bytes, as the paper's Table IV: 40,000 x 197 bits = 962 kB):\n");
-  std::printf("  linear solver: H/L fixed pattern %ld words = %ld bits + e %ld = %.1f kB "
-              "(dense 300x300 %.1f kB, its triangle %.1f kB; Table IV 163.5 kB after, 882.4 before)\n",
-              static_cast<long>(PL::kSize), h_bits, e_bits, (h_bits + e_bits) / 8192.0, dense_h / 8192.0,
-              lower_h / 8192.0);
-  std::printf("  factor graph: track memory %.1f kB (pointers %.1f, observations %.1f, free list %.1f), IMU factors "
-              "%.1f kB, prior %.1f kB, landmark scratch %.1f kB: %.1f kB (Table IV 205.6 kB)\n",
-              tracks / 8192.0, TL::bits_sparse() / 8192.0, TL::bits_dense() / 8192.0, TL::bits_free_list() / 8192.0,
-              imu / 8192.0, prior / 8192.0, landmark / 8192.0, (tracks + imu + prior + landmark) / 8192.0);
+  std::printf(
+      "memory (bits; kB = 1024 bytes, as the paper's Table IV: 40,000 x 197 bits = 962 kB):\n");
+  std::printf(
+      "  linear solver: H/L fixed pattern %ld words = %ld bits + e %ld = %.1f kB "
+      "(dense 300x300 %.1f kB, its triangle %.1f kB; Table IV 163.5 kB after, 882.4 before)\n",
+      static_cast<long>(PL::kSize), h_bits, e_bits, (h_bits + e_bits) / 8192.0, dense_h / 8192.0,
+      lower_h / 8192.0);
+  std::printf(
+      "  factor graph: track memory %.1f kB (pointers %.1f, observations %.1f, free list %.1f), "
+      "IMU factors "
+      "%.1f kB, prior %.1f kB, landmark scratch %.1f kB: %.1f kB (Table IV 205.6 kB)\n",
+      tracks / 8192.0, TL::bits_sparse() / 8192.0, TL::bits_dense() / 8192.0,
+      TL::bits_free_list() / 8192.0, imu / 8192.0, prior / 8192.0, landmark / 8192.0,
+      (tracks + imu + prior + landmark) / 8192.0);
   std::printf("  horizon states: 20 x 21 doubles = %.1f kB (Table IV 5.2 kB)\n", states / 8192.0);
-  std::printf("  track memory against one memory of 40,000 full observations (%.1f kB): %.2fx smaller\n",
-              40000.0 * 197 / 8192.0, 40000.0 * 197 / tracks);
+  std::printf(
+      "  track memory against one memory of 40,000 full observations (%.1f kB): %.2fx smaller\n",
+      40000.0 * 197 / 8192.0, 40000.0 * 197 / tracks);
   // The pattern's share of the lower triangle (the paper: 38 %).
   long lower_words = 0, pattern_words = 0;
   for (int a = 0; a < 300; ++a)
@@ -236,7 +256,8 @@ TEST(BeOps, MemoryBits) {
       ++lower_words;
       pattern_words += in_pattern(a, b) || (a / 15 == b / 15);
     }
-  std::printf("  pattern: %.1f %% of the lower triangle of H\n", 100.0 * pattern_words / lower_words);
+  std::printf("  pattern: %.1f %% of the lower triangle of H\n",
+              100.0 * pattern_words / lower_words);
   EXPECT_EQ(PL::kSize, 20 * 225 + 19 * 225 + 116 * 90);
 }
 

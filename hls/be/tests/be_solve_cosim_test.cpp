@@ -79,8 +79,8 @@ TEST(BeSolverCosim, BandBitExact) {
     bad += diff_doubles("piv", pc, pr, 2);
     bad += diff_ints("rep", rc, rr, 2);
     EXPECT_EQ(bad, 0) << c.label << ": " << bad << " output words differ";
-    std::printf("band  %-22s n=%d status %d row %d: %llu cycles\n", c.label.c_str(), c.n, rc[0], rc[1],
-                static_cast<unsigned long long>(cycles));
+    std::printf("band  %-22s n=%d status %d row %d: %llu cycles\n", c.label.c_str(), c.n, rc[0],
+                rc[1], static_cast<unsigned long long>(cycles));
   }
 }
 
@@ -105,8 +105,8 @@ TEST(BeSolverCosim, DenseBitExact) {
     bad += diff_doubles("piv", pc, pr, 2);
     bad += diff_ints("rep", rc, rr, 2);
     EXPECT_EQ(bad, 0) << c.label << ": " << bad << " output words differ";
-    std::printf("dense %-22s n=%d status %d row %d: %llu cycles\n", c.label.c_str(), c.n, rc[0], rc[1],
-                static_cast<unsigned long long>(cycles));
+    std::printf("dense %-22s n=%d status %d row %d: %llu cycles\n", c.label.c_str(), c.n, rc[0],
+                rc[1], static_cast<unsigned long long>(cycles));
   }
 }
 

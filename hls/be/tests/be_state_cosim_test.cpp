@@ -29,11 +29,13 @@ TEST(BeStateCosim, PredictBitExact) {
     std::string label;
     int n;
   };
-  const std::vector<C> cs = {{"window of 5", g.w->n}, {"full window", 20}, {"empty window", 0}, {"one keyframe", 1}};
+  const std::vector<C> cs = {
+      {"window of 5", g.w->n}, {"full window", 20}, {"empty window", 0}, {"one keyframe", 1}};
   for (const C& c : cs) {
     auto wc = std::make_unique<be_window>(*g.w);
     wc->n = c.n;
-    for (int k = g.w->n; k < 20; ++k) fill_nan(wc->x[k].R, 21, 0x30 + static_cast<std::uint64_t>(k));
+    for (int k = g.w->n; k < 20; ++k)
+      fill_nan(wc->x[k].R, 21, 0x30 + static_cast<std::uint64_t>(k));
     auto wr = std::make_unique<be_window>(*wc);
     const be_preint& pim = g.w->imu[2];
     const int rc = navion_be_predict_top(wc.get(), &pim, &g.h->params());
@@ -41,7 +43,8 @@ TEST(BeStateCosim, PredictBitExact) {
     const auto cycles = rtl::navion_be_predict_top_cycles();
     int bad = diff_window(*wc, *wr) + diff_ints("return", &rc, &rr, 1);
     EXPECT_EQ(bad, 0) << c.label << ": " << bad << " output words differ";
-    std::printf("predict %-14s returns %d: %llu cycles\n", c.label.c_str(), rc, static_cast<unsigned long long>(cycles));
+    std::printf("predict %-14s returns %d: %llu cycles\n", c.label.c_str(), rc,
+                static_cast<unsigned long long>(cycles));
   }
 }
 
@@ -77,7 +80,8 @@ TEST(BeStateCosim, RetractBitExact) {
     const auto cycles = rtl::navion_be_retract_top_cycles();
     const int bad = diff_window(*wc, *wr);
     EXPECT_EQ(bad, 0) << c.label << ": " << bad << " output words differ";
-    std::printf("retract %-14s n %d: %llu cycles\n", c.label.c_str(), c.n, static_cast<unsigned long long>(cycles));
+    std::printf("retract %-14s n %d: %llu cycles\n", c.label.c_str(), c.n,
+                static_cast<unsigned long long>(cycles));
   }
 }
 

@@ -51,8 +51,8 @@ TEST(BeStepCosim, BitExact) {
     bad += diff_doubles("work.e", wc->e, wr->e, 300);
     for (int k = 0; k < navion::tops::kBeHorizon; ++k) bad += wc->touched[k] != wr->touched[k];
     EXPECT_EQ(bad, 0) << c.label << ": " << bad << " output words differ";
-    std::printf("%-24s n=%d ok %d attempts %d: %llu cycles\n", c.label.c_str(), c.n, rc[bk::kStepOk],
-                rc[bk::kStepAttempts], static_cast<unsigned long long>(cycles));
+    std::printf("%-24s n=%d ok %d attempts %d: %llu cycles\n", c.label.c_str(), c.n,
+                rc[bk::kStepOk], rc[bk::kStepAttempts], static_cast<unsigned long long>(cycles));
   }
 }
 

@@ -49,25 +49,30 @@ void check(const StepCase& c, const gb::BeParams& p) {
     EXPECT_EQ(rep[bk::kStepReason + 2 * a], g.reason[a]);
     EXPECT_EQ(rep[bk::kStepReason + 2 * a + 1], g.row[a]);
     const double* v = &val[bk::kStepAttempt + 4 * a];
-    EXPECT_TRUE(close(v[0], g.min_pivot[a])) << "min pivot " << v[0] << " golden " << g.min_pivot[a];
-    EXPECT_TRUE(close(v[1], g.max_pivot[a])) << "max pivot " << v[1] << " golden " << g.max_pivot[a];
+    EXPECT_TRUE(close(v[0], g.min_pivot[a]))
+        << "min pivot " << v[0] << " golden " << g.min_pivot[a];
+    EXPECT_TRUE(close(v[1], g.max_pivot[a]))
+        << "max pivot " << v[1] << " golden " << g.max_pivot[a];
     EXPECT_TRUE(close(v[2], g.rot[a])) << "rotation " << v[2] << " golden " << g.rot[a];
     EXPECT_TRUE(close(v[3], g.pos[a])) << "position " << v[3] << " golden " << g.pos[a];
   }
-  EXPECT_TRUE(close(val[bk::kStepLambda], g.lambda)) << val[bk::kStepLambda] << " golden " << g.lambda;
+  EXPECT_TRUE(close(val[bk::kStepLambda], g.lambda))
+      << val[bk::kStepLambda] << " golden " << g.lambda;
   double worst = 0;
   if (g.ok) {
     const double scale = std::max(g.dx.cwiseAbs().maxCoeff(), 1e-300);
     for (int k = 0; k < 15 * m; ++k) worst = std::max(worst, std::abs(dx[k] - g.dx(k)) / scale);
     EXPECT_LE(worst, 1e-9) << "dx differs from golden's by " << worst << " of its largest entry";
-    EXPECT_TRUE(close(val[bk::kStepNorm], g.dx.norm())) << val[bk::kStepNorm] << " golden " << g.dx.norm();
+    EXPECT_TRUE(close(val[bk::kStepNorm], g.dx.norm()))
+        << val[bk::kStepNorm] << " golden " << g.dx.norm();
     EXPECT_EQ(rep[bk::kStepConverged], g.dx.norm() < p.step_tolerance ? 1 : 0);
   } else {
     EXPECT_EQ(rep[bk::kStepConverged], 0);
     EXPECT_EQ(val[bk::kStepNorm], 0.0);
   }
   for (int k = g.ok ? 15 * m : 0; k < 300; ++k) ASSERT_EQ(dx[k], 0.0) << "dx[" << k << "]";
-  std::printf("%-24s ok %d attempts %d reasons", c.label.c_str(), rep[bk::kStepOk], rep[bk::kStepAttempts]);
+  std::printf("%-24s ok %d attempts %d reasons", c.label.c_str(), rep[bk::kStepOk],
+              rep[bk::kStepAttempts]);
   for (int a = 0; a < rep[bk::kStepAttempts]; ++a) std::printf(" %d", rep[bk::kStepReason + 2 * a]);
   std::printf("  |dx| %.6g, dx rel. error %.3g\n", val[bk::kStepNorm], worst);
 }
@@ -95,7 +100,8 @@ TEST(BeStep, AgainstGoldenFewRetriesTightBounds) {
 // Every branch is reached by the cases (else the comparison proves less).
 TEST(BeStep, CasesReachEveryBranch) {
   const gb::BeParams p;
-  bool good0 = false, damped_good = false, exhausted = false, implausible = false, notpos = false, ill = false;
+  bool good0 = false, damped_good = false, exhausted = false, implausible = false, notpos = false,
+       ill = false;
   for (const StepCase& c : step_cases()) {
     const GoldenStep g = golden_step(c.H.topLeftCorner(15 * c.m, 15 * c.m), c.e.head(15 * c.m), p);
     good0 = good0 || (g.ok && g.attempts == 1);

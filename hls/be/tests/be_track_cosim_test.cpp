@@ -21,14 +21,14 @@ struct Ports {
   be_track_store s;
 };
 
-void call(bool use_rtl, int op, int k, int f, int a, int okf, const std::uint64_t z[3], int right, be_track_store& s,
-          int* ok_out, std::uint64_t* z_out, int* r_out, int* res) {
+void call(bool use_rtl, int op, int k, int f, int a, int okf, const std::uint64_t z[3], int right,
+          be_track_store& s, int* ok_out, std::uint64_t* z_out, int* r_out, int* res) {
   if (use_rtl) {
-    rtl::navion_be_track_top(op, k, f, a, okf, z, right, s.sparse, &s.z[0][0], s.obs_kf, s.right, s.free_list,
-                             &s.free_count, ok_out, z_out, r_out, res);
+    rtl::navion_be_track_top(op, k, f, a, okf, z, right, s.sparse, &s.z[0][0], s.obs_kf, s.right,
+                             s.free_list, &s.free_count, ok_out, z_out, r_out, res);
   } else {
-    navion_be_track_top(op, k, f, a, okf, z, right, s.sparse, &s.z[0][0], s.obs_kf, s.right, s.free_list,
-                        &s.free_count, ok_out, z_out, r_out, res);
+    navion_be_track_top(op, k, f, a, okf, z, right, s.sparse, &s.z[0][0], s.obs_kf, s.right,
+                        s.free_list, &s.free_count, ok_out, z_out, r_out, res);
   }
 }
 
@@ -44,11 +44,13 @@ TEST(CosimBeTrackStore, RandomTrafficBitExact) {
   std::mt19937 rng(23);
   std::uniform_int_distribution<int> op(0, 99), kd(-1, 20), fd(0, 20), ad(-1, 10), kfd(0, 19);
   std::uniform_int_distribution<std::uint64_t> zd;
-  std::uint64_t cyc[4] = {init_cycles, 0, 0, 0}, calls[4] = {1, 0, 0, 0}, worst[4] = {init_cycles, 0, 0, 0};
+  std::uint64_t cyc[4] = {init_cycles, 0, 0, 0}, calls[4] = {1, 0, 0, 0},
+                worst[4] = {init_cycles, 0, 0, 0};
   for (int n = 0; n < 6000; ++n) {
     const int o = op(rng);
     const int kind = o < 70 ? kTrackInsert : (o < 98 ? kTrackLookup : kTrackAgeOut);
-    const int k = kd(rng), f = fd(rng), a = ad(rng), okf = kfd(rng), right = static_cast<int>(rng() & 1);
+    const int k = kd(rng), f = fd(rng), a = ad(rng), okf = kfd(rng),
+              right = static_cast<int>(rng() & 1);
     const std::uint64_t z[3] = {zd(rng), zd(rng), zd(rng)};
     okc = okr = rc = rr = -7;
     zc[0] = zc[1] = zc[2] = zr[0] = zr[1] = zr[2] = 0;

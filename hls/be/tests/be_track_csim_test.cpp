@@ -48,7 +48,8 @@ TEST(BeTrackStore, MatchesMapOnRandomTraffic) {
       const int k = kd(rng), f = fd(rng), a = ad(rng), okf = kfd(rng);
       const std::uint64_t z[3] = {zd(rng), zd(rng), zd(rng)};
       const int right = static_cast<int>(rng() & 1);
-      be_track_call(kTrackInsert, k, f, a, okf, z, right, store.get(), &out_kf, zo, &out_right, res);
+      be_track_call(kTrackInsert, k, f, a, okf, z, right, store.get(), &out_kf, zo, &out_right,
+                    res);
       int expect = bk::kTrackOk;
       const auto key = std::make_tuple(k, f, a);
       if (k < 0 || k >= 20 || f < 0 || f >= 200 || a < 0 || a >= 10) {
@@ -99,8 +100,8 @@ TEST(BeTrackStore, MatchesMapOnRandomTraffic) {
     }
     ASSERT_EQ(res[1], 4000 - static_cast<int>(ref.size())) << "free count after operation " << n;
   }
-  std::printf("inserts: %ld ok, %ld out of range, %ld occupied, %ld full; %zu live at the end\n", counts[0],
-              counts[1], counts[2], counts[3], ref.size());
+  std::printf("inserts: %ld ok, %ld out of range, %ld occupied, %ld full; %zu live at the end\n",
+              counts[0], counts[1], counts[2], counts[3], ref.size());
   EXPECT_GT(fills, 0) << "the traffic never filled the store";
 }
 

@@ -44,7 +44,9 @@ TEST(BeWindowCosim, KeyframeAtHorizon20BitExact) {
   navion_be_linearize_top(&w, &f.h->tracks(), &cam, &prm, 0, sc.get(), lc, &cc);
   rtl::navion_be_linearize_top(&w, &f.h->tracks(), &cam, &prm, 0, sr.get(), lr, &cr);
   const unsigned long long lin = rtl::navion_be_linearize_top_cycles();
-  EXPECT_EQ(diff_system("lin", *sc, *sr, 20) + diff_ints("report", lc, lr, 9) + diff_doubles("cost", &cc, &cr, 1), 0)
+  EXPECT_EQ(diff_system("lin", *sc, *sr, 20) + diff_ints("report", lc, lr, 9) +
+                diff_doubles("cost", &cc, &cr, 1),
+            0)
       << "linearization";
   EXPECT_GT(lc[7], 0) << "no vision factor in the window";
 
@@ -56,7 +58,9 @@ TEST(BeWindowCosim, KeyframeAtHorizon20BitExact) {
   rtl::navion_be_solve_top(qr.get(), 20, prm.pivot_floor, prm.condition_limit, rr, pr);
   const unsigned long long sol = rtl::navion_be_solve_top_cycles();
   EXPECT_EQ(rc[0], 0) << "the window's H is not positive definite";
-  EXPECT_EQ(diff_system("solve", *qc, *qr, 20) + diff_ints("rep", rc, rr, 2) + diff_doubles("piv", pc, pr, 2), 0)
+  EXPECT_EQ(diff_system("solve", *qc, *qr, 20) + diff_ints("rep", rc, rr, 2) +
+                diff_doubles("piv", pc, pr, 2),
+            0)
       << "solve";
 
   // Retraction by dx.
@@ -67,7 +71,8 @@ TEST(BeWindowCosim, KeyframeAtHorizon20BitExact) {
   EXPECT_EQ(diff_window(*wc, *wr), 0) << "retraction";
 
   // Marginalization of the oldest keyframe of the retracted window.
-  auto tc = std::make_unique<be_track_store>(f.h->tracks()), tr = std::make_unique<be_track_store>(f.h->tracks());
+  auto tc = std::make_unique<be_track_store>(f.h->tracks()),
+       tr = std::make_unique<be_track_store>(f.h->tracks());
   auto mc = std::make_unique<be_system>(), mr = std::make_unique<be_system>();
   nan_system(*mc, 0x61);
   nan_system(*mr, 0x61);
@@ -88,18 +93,27 @@ TEST(BeWindowCosim, KeyframeAtHorizon20BitExact) {
                 diff_ints("rep", mrc, mrr, 2),
             0)
       << "marginalization";
-  std::printf("marginalization: %llu cycles linearizing the oldest keyframe's factors, %llu marginalizing\n", mlin,
-              mar - mlin);
+  std::printf(
+      "marginalization: %llu cycles linearizing the oldest keyframe's factors, %llu "
+      "marginalizing\n",
+      mlin, mar - mlin);
   EXPECT_EQ(wc->n, 19);
   EXPECT_GT(mrc[0], 0) << "the prior keeps no keyframe";
 
   const unsigned long long sum = lin + sol + ret + mar;
-  std::printf("RTL cycles of one keyframe, horizon 20, up to 200 features, age 10 (%d vision factors):\n", lc[7]);
-  std::printf("  linearization    %12llu  %5.1f %%\n", lin, 100.0 * static_cast<double>(lin) / static_cast<double>(sum));
-  std::printf("  solve            %12llu  %5.1f %%\n", sol, 100.0 * static_cast<double>(sol) / static_cast<double>(sum));
-  std::printf("  marginalization  %12llu  %5.1f %%\n", mar, 100.0 * static_cast<double>(mar) / static_cast<double>(sum));
-  std::printf("  retraction       %12llu  %5.1f %%\n", ret, 100.0 * static_cast<double>(ret) / static_cast<double>(sum));
-  std::printf("  sum              %12llu  (%.1f keyframes/s at 83.3 MHz)\n", sum, 83.3e6 / static_cast<double>(sum));
+  std::printf(
+      "RTL cycles of one keyframe, horizon 20, up to 200 features, age 10 (%d vision factors):\n",
+      lc[7]);
+  std::printf("  linearization    %12llu  %5.1f %%\n", lin,
+              100.0 * static_cast<double>(lin) / static_cast<double>(sum));
+  std::printf("  solve            %12llu  %5.1f %%\n", sol,
+              100.0 * static_cast<double>(sol) / static_cast<double>(sum));
+  std::printf("  marginalization  %12llu  %5.1f %%\n", mar,
+              100.0 * static_cast<double>(mar) / static_cast<double>(sum));
+  std::printf("  retraction       %12llu  %5.1f %%\n", ret,
+              100.0 * static_cast<double>(ret) / static_cast<double>(sum));
+  std::printf("  sum              %12llu  (%.1f keyframes/s at 83.3 MHz)\n", sum,
+              83.3e6 / static_cast<double>(sum));
 }
 
 }  // namespace

@@ -22,7 +22,8 @@ inline int diff_doubles(const char* name, const double* c, const double* r, int 
     if (bits(c[k]) == bits(r[k])) continue;
     if (++bad <= 4) {
       std::printf("  %s[%d]: csim %.17g (0x%016llx) rtl %.17g (0x%016llx)\n", name, k, c[k],
-                  static_cast<unsigned long long>(bits(c[k])), r[k], static_cast<unsigned long long>(bits(r[k])));
+                  static_cast<unsigned long long>(bits(c[k])), r[k],
+                  static_cast<unsigned long long>(bits(r[k])));
     }
   }
   return bad;

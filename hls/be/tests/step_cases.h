@@ -74,8 +74,8 @@ inline std::vector<StepCase> step_cases() {
 }
 
 inline navion::kernels::be::step_params step_params_of(const gb::BeParams& p) {
-  return {p.pivot_floor,      p.condition_limit,   p.damping_initial,  p.damping_factor,
-          p.damping_retries,  p.max_step_rotation, p.max_step_position, p.step_tolerance};
+  return {p.pivot_floor,     p.condition_limit,   p.damping_initial,   p.damping_factor,
+          p.damping_retries, p.max_step_rotation, p.max_step_position, p.step_tolerance};
 }
 
 // Golden's damped step on H (n keyframes): the reason, failed row, pivots and
@@ -89,7 +89,8 @@ struct GoldenStep {
   Eigen::VectorXd dx;
 };
 
-inline GoldenStep golden_step(const Eigen::MatrixXd& H_dense, const Eigen::VectorXd& e, const gb::BeParams& p) {
+inline GoldenStep golden_step(const Eigen::MatrixXd& H_dense, const Eigen::VectorXd& e,
+                              const gb::BeParams& p) {
   namespace bk = navion::kernels::be;
   const gb::BlockSystem H = gb::BlockSystem::from_dense(H_dense, e);
   gb::BlockCholesky chol;

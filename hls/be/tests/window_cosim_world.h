@@ -31,7 +31,8 @@ inline Full& full() {
 }
 
 inline int diff_system(const char* name, const be_system& c, const be_system& r, int n) {
-  int bad = diff_doubles(name, c.h, r.h, be_system::layout::kSize) + diff_doubles(name, c.e, r.e, 15 * n);
+  int bad =
+      diff_doubles(name, c.h, r.h, be_system::layout::kSize) + diff_doubles(name, c.e, r.e, 15 * n);
   for (int k = 0; k < n; ++k) bad += c.touched[k] != r.touched[k];
   return bad;
 }

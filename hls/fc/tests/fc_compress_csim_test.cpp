@@ -27,7 +27,8 @@ struct ref_block {
   std::uint32_t bits;
 };
 
-std::vector<ref_block> reference_compress(const std::vector<std::uint8_t>& img, int rows, int cols) {
+std::vector<ref_block> reference_compress(const std::vector<std::uint8_t>& img, int rows,
+                                          int cols) {
   std::vector<ref_block> out;
   for (int br = 0; br < rows / 4; ++br) {
     for (int bc = 0; bc < cols / 4; ++bc) {
@@ -52,7 +53,8 @@ int reference_pixel(const ref_block& b, int k) {
   return level * 8 + 4;
 }
 
-std::vector<std::uint8_t> reference_decompress(const std::vector<ref_block>& blocks, int rows, int cols) {
+std::vector<std::uint8_t> reference_decompress(const std::vector<ref_block>& blocks, int rows,
+                                               int cols) {
   std::vector<std::uint8_t> out(static_cast<std::size_t>(rows) * cols);
   for (int r = 0; r < rows; ++r)
     for (int c = 0; c < cols; ++c)
@@ -93,9 +95,9 @@ void expect_matches_reference(const frame_run& f, const char* what) {
       ++word_mismatch;
     }
   }
-  EXPECT_EQ(word_mismatch, 0) << what << ": first mismatching block " << first << " kernel 0x" << std::hex
-                              << (first >= 0 ? word_bits(f.words[first]) : 0) << " reference 0x"
-                              << (first >= 0 ? reference_word(ref[first]) : 0);
+  EXPECT_EQ(word_mismatch, 0) << what << ": first mismatching block " << first << " kernel 0x"
+                              << std::hex << (first >= 0 ? word_bits(f.words[first]) : 0)
+                              << " reference 0x" << (first >= 0 ? reference_word(ref[first]) : 0);
   const auto back_ref = reference_decompress(ref, kRows, kCols);
   int pixel_mismatch = 0;
   for (int k = 0; k < kRows * kCols; ++k) pixel_mismatch += f.back[k] != back_ref[k];
@@ -109,7 +111,8 @@ TEST(FrameCompress, PackUnpackLayout) {
     const std::uint32_t bits = rng() & 0xffffu;
     const fc::block b{fc::level(mn), fc::level(thr), fc::mask(bits)};
     const fc::word w = fc::pack(b);
-    ASSERT_EQ(word_bits(w), static_cast<std::uint32_t>(thr) << 21 | static_cast<std::uint32_t>(mn) << 16 | bits);
+    ASSERT_EQ(word_bits(w),
+              static_cast<std::uint32_t>(thr) << 21 | static_cast<std::uint32_t>(mn) << 16 | bits);
     const fc::block u = fc::unpack(w);
     ASSERT_EQ(u.min.to_int64(), mn);
     ASSERT_EQ(u.thr.to_int64(), thr);
@@ -179,16 +182,17 @@ TEST(FrameCompress, RoundTripErrorAndRatio) {
   EXPECT_EQ(over_bound, 0) << "pixels whose error exceeds 8 * max(floor(range5 / 2), 1) + 4";
 
   std::vector<std::uint8_t> trunc(f.img.size());
-  for (std::size_t k = 0; k < trunc.size(); ++k) trunc[k] = static_cast<std::uint8_t>((f.img[k] & ~7) | 4);
+  for (std::size_t k = 0; k < trunc.size(); ++k)
+    trunc[k] = static_cast<std::uint8_t>((f.img[k] & ~7) | 4);
   const double p_block = psnr(f.img, f.back);
   const double p_trunc = psnr(f.img, trunc);
   const long raw_bits = 8L * kRows * kCols;
   const long packed_bits = navion::tops::frame_grid::kBits;
   const double ratio = double(raw_bits) / packed_bits;
-  std::printf("textured 752x480: max abs error %d, PSNR %.2f dB (5-bit truncation alone %.2f dB)\n", max_err,
-              p_block, p_trunc);
-  std::printf("bits: raw %ld, compressed %ld (%d blocks x 26), ratio %.3f\n", raw_bits, packed_bits, kBlocks,
-              ratio);
+  std::printf("textured 752x480: max abs error %d, PSNR %.2f dB (5-bit truncation alone %.2f dB)\n",
+              max_err, p_block, p_trunc);
+  std::printf("bits: raw %ld, compressed %ld (%d blocks x 26), ratio %.3f\n", raw_bits, packed_bits,
+              kBlocks, ratio);
   EXPECT_EQ(packed_bits, 22560L * 26);
   EXPECT_NEAR(ratio, 128.0 / 26.0, 1e-12);
   // Measured 30.2 dB on this frame; 26 dB leaves margin for the frame
@@ -203,8 +207,7 @@ TEST(FrameCompress, RandomAccessReadMatchesStream) {
   for (int n = 0; n < 50000; ++n) {
     const int r = rng() % kRows, c = rng() % kCols;
     const int v = navion::kernels::fc::read_pixel<kRows, kCols>(f.words.data(), r, c).to_int();
-    ASSERT_EQ(v, f.back[r * kCols + c])
-        << "pixel (" << r << ", " << c << ")";
+    ASSERT_EQ(v, f.back[r * kCols + c]) << "pixel (" << r << ", " << c << ")";
   }
 }
 
@@ -221,7 +224,8 @@ TEST(FrameCompress, SmallFrameTemplate) {
     navion::kernels::decompress_frame<R, C>(words, back);
     const auto ref = reference_compress(img, R, C);
     const auto back_ref = reference_decompress(ref, R, C);
-    for (int k = 0; k < fc::grid<R, C>::kBlocks; ++k) ASSERT_EQ(word_bits(words[k]), reference_word(ref[k]));
+    for (int k = 0; k < fc::grid<R, C>::kBlocks; ++k)
+      ASSERT_EQ(word_bits(words[k]), reference_word(ref[k]));
     for (int k = 0; k < R * C; ++k) ASSERT_EQ(back[k], back_ref[k]);
   }
 }

@@ -31,7 +31,8 @@ void check_frame(const std::vector<std::uint8_t>& pixels, const char* what) {
   int mismatches = 0;
   for (int i = 0; i < kBlocks; ++i) {
     if (bits(native[i]) != bits(rtl_words[i]) && ++mismatches <= 5) {
-      ADD_FAILURE() << what << ": block " << i << " C-sim 0x" << std::hex << bits(native[i]) << " RTL 0x" << bits(rtl_words[i]);
+      ADD_FAILURE() << what << ": block " << i << " C-sim 0x" << std::hex << bits(native[i])
+                    << " RTL 0x" << bits(rtl_words[i]);
     }
   }
   EXPECT_EQ(mismatches, 0) << what << ": block words differ";
@@ -45,13 +46,16 @@ void check_frame(const std::vector<std::uint8_t>& pixels, const char* what) {
   EXPECT_EQ(pixel_mismatches, 0) << what << ": decompressed pixels differ";
 
   const double secs = std::chrono::duration<double>(t1 - t0).count();
-  std::printf("%s: compress %llu cycles/frame (%.2f cycles/pixel, Verilator %.2f Mcycles/s), decompress %llu cycles/frame\n",
-              what, static_cast<unsigned long long>(ccycles), double(ccycles) / (kRows * kCols), ccycles / secs / 1e6,
-              static_cast<unsigned long long>(dcycles));
+  std::printf(
+      "%s: compress %llu cycles/frame (%.2f cycles/pixel, Verilator %.2f Mcycles/s), decompress "
+      "%llu cycles/frame\n",
+      what, static_cast<unsigned long long>(ccycles), double(ccycles) / (kRows * kCols),
+      ccycles / secs / 1e6, static_cast<unsigned long long>(dcycles));
 }
 
 TEST(CosimFrameCompress, RenderedFrameBitExact) {
-  check_frame(navion::test::to_vector(navion::test::textured_frame(kRows, kCols, 3)), "textured frame");
+  check_frame(navion::test::to_vector(navion::test::textured_frame(kRows, kCols, 3)),
+              "textured frame");
 }
 
 TEST(CosimFrameCompress, NoiseFrameBitExact) {
@@ -62,7 +66,8 @@ TEST(CosimFrameCompress, ReportsRegistersAndMemory) {
   for (const char* path : {NAVION_FC_COMPRESS_STATS, NAVION_FC_DECOMPRESS_STATS}) {
     const navion::cosim::ModuleFigures f = navion::cosim::read_stats(path);
     std::printf("%s: %d states, %llu register bits, %llu memory bits\n", path, f.states,
-                static_cast<unsigned long long>(f.register_bits), static_cast<unsigned long long>(f.memory_bits));
+                static_cast<unsigned long long>(f.register_bits),
+                static_cast<unsigned long long>(f.memory_bits));
     EXPECT_GT(f.register_bits, 0u);
   }
   // The compressor keeps three line buffers of 188 x 20 bits (the paper's 1.4 kB of 5-bit rows).

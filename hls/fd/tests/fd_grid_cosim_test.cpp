@@ -91,10 +91,10 @@ TEST(CosimFd, RefineBitExact) {
     navion_fd_detect_small_top(img.ptr<std::uint8_t>(), cx.data(), cy.data(), cand.data(),
                                cn.data(), 8, 1049, 19);
     std::vector<fd_coord> ex(kF), ey(kF);
-    int n = seed <= 1 ? 0
-                      : navion_fd_select_small_top(cx.data(), cy.data(), cn.data(), ex.data(),
-                                                   ey.data(), 0, kF - 4, x.data(), y.data(),
-                                                   6 * 6 * 65536);
+    int n = seed <= 1
+                ? 0
+                : navion_fd_select_small_top(cx.data(), cy.data(), cn.data(), ex.data(), ey.data(),
+                                             0, kF - 4, x.data(), y.data(), 6 * 6 * 65536);
     for (const auto& [bx, by] : {std::pair{0, 0}, {kCols - 1, kRows - 1}, {3, 40}, {60, 2}})
       if (n < kF) x[n] = std::uint16_t(bx), y[n] = std::uint16_t(by), ++n;
     if (seed == 1) {  // noise: corners spread over the frame
@@ -110,8 +110,8 @@ TEST(CosimFd, RefineBitExact) {
                                       by.data(), iters, eps2);
       int bad = 0;
       for (int i = 0; i < n; ++i) {
-        const bool diff = ax[i].to_double() != bx[i].to_double() ||
-                          ay[i].to_double() != by[i].to_double();
+        const bool diff =
+            ax[i].to_double() != bx[i].to_double() || ay[i].to_double() != by[i].to_double();
         bad += diff;
         if (diff)
           ADD_FAILURE() << "seed " << seed << " iterations " << iters << " corner " << i << " at ("

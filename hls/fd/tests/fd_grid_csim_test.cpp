@@ -137,7 +137,8 @@ void refine_run(const char* preset, int frame) {
     y[i] = static_cast<std::uint16_t>(corners[i].y);
   }
   std::vector<fd_coord> rx(kFdFeatures), ry(kFdFeatures);
-  const int eps2 = static_cast<int>(std::lround(p.subpixel_epsilon * p.subpixel_epsilon * (1 << 24)));
+  const int eps2 =
+      static_cast<int>(std::lround(p.subpixel_epsilon * p.subpixel_epsilon * (1 << 24)));
   navion_fd_refine_top(img.ptr<std::uint8_t>(), x.data(), y.data(), n, rx.data(), ry.data(),
                        p.subpixel_iterations, eps2);
   std::vector<double> err;
@@ -148,8 +149,8 @@ void refine_run(const char* preset, int frame) {
     err.push_back(std::max(ex, ey));
     within += ex <= 0.05 && ey <= 0.05;
     if (ex > 0.05 || ey > 0.05)
-      std::printf("  corner (%d, %d): golden (%.4f, %.4f), kernel (%.4f, %.4f)\n", x[i], y[i],
-                  g.x, g.y, rx[i].to_double(), ry[i].to_double());
+      std::printf("  corner (%d, %d): golden (%.4f, %.4f), kernel (%.4f, %.4f)\n", x[i], y[i], g.x,
+                  g.y, rx[i].to_double(), ry[i].to_double());
     moved += g != corners[i];
   }
   std::sort(err.begin(), err.end());
@@ -196,8 +197,9 @@ int reference_bit_length(std::uint64_t v) {
 
 template <int ROWS, int COLS, int HW, int MAXF>
 void reference_refine(const std::uint8_t in[ROWS * COLS], const std::uint16_t x[MAXF],
-               const std::uint16_t y[MAXF], int n, navion::kernels::fd::coord out_x[MAXF], navion::kernels::fd::coord out_y[MAXF],
-               const navion::kernels::fd::refine_params& prm) {
+                      const std::uint16_t y[MAXF], int n, navion::kernels::fd::coord out_x[MAXF],
+                      navion::kernels::fd::coord out_y[MAXF],
+                      const navion::kernels::fd::refine_params& prm) {
   using namespace navion::kernels::fd;
   using navion::integer;
   constexpr int kSide = 2 * HW + 3;  // patch side: the window and one pixel each side
@@ -273,8 +275,10 @@ void reference_refine(const std::uint8_t in[ROWS * COLS], const std::uint16_t x[
       const wide tr = wide(n11 + n22);
       if (!(det * wide(1000000000) > tr * tr)) break;  // no corner: keep the estimate
       // Step at 12 fraction bits, rounded to nearest: numerators < 2^54.
-      const wide nx = wide(wide(wide(wide(n22) * wide(m1)) - wide(wide(n12) * wide(m2))) << kRefineFrac);
-      const wide ny = wide(wide(wide(wide(n11) * wide(m2)) - wide(wide(n12) * wide(m1))) << kRefineFrac);
+      const wide nx =
+          wide(wide(wide(wide(n22) * wide(m1)) - wide(wide(n12) * wide(m2))) << kRefineFrac);
+      const wide ny =
+          wide(wide(wide(wide(n11) * wide(m2)) - wide(wide(n12) * wide(m1))) << kRefineFrac);
       const wide half = wide(det >> 1);
       const wide qx = wide(wide(nx >= wide(0) ? wide(nx + half) : wide(nx - half)) / det);
       const wide qy = wide(wide(ny >= wide(0) ? wide(ny + half) : wide(ny - half)) / det);
@@ -314,18 +318,17 @@ int expect_refine_bit_exact(Top top, const cv::Mat& img, const std::vector<std::
                             const char* what) {
   std::vector<fd_coord> ax(MAXF), ay(MAXF), bx(MAXF), by(MAXF);
   top(img.ptr<std::uint8_t>(), x.data(), y.data(), n, ax.data(), ay.data(), iterations, eps2);
-  reference_refine<ROWS, COLS, kFdRefineHalfWindow, MAXF>(img.ptr<std::uint8_t>(), x.data(),
-                                                          y.data(), n, bx.data(), by.data(),
-                                                          {iterations, eps2});
+  reference_refine<ROWS, COLS, kFdRefineHalfWindow, MAXF>(
+      img.ptr<std::uint8_t>(), x.data(), y.data(), n, bx.data(), by.data(), {iterations, eps2});
   int bad = 0, moved = 0;
   for (int i = 0; i < n; ++i) {
     const bool diff = ax[i].raw() != bx[i].raw() || ay[i].raw() != by[i].raw();
     moved += ax[i].to_double() != x[i] || ay[i].to_double() != y[i];
     if (diff && ++bad <= 5)
       ADD_FAILURE() << what << ", iterations " << iterations << ", eps2 " << eps2 << ", corner "
-                    << i << " at (" << x[i] << ", " << y[i] << "): kernel ("
-                    << ax[i].to_double() << ", " << ay[i].to_double() << "), reference ("
-                    << bx[i].to_double() << ", " << by[i].to_double() << ")";
+                    << i << " at (" << x[i] << ", " << y[i] << "): kernel (" << ax[i].to_double()
+                    << ", " << ay[i].to_double() << "), reference (" << bx[i].to_double() << ", "
+                    << by[i].to_double() << ")";
   }
   EXPECT_EQ(bad, 0) << what << ": " << bad << " of " << n << " corners differ";
   return moved;
@@ -336,9 +339,8 @@ int expect_refine_bit_exact(Top top, const cv::Mat& img, const std::vector<std::
 void random_corners(int rows, int cols, int n, std::uint64_t seed, std::vector<std::uint16_t>& x,
                     std::vector<std::uint16_t>& y) {
   cv::RNG rng(seed);
-  const int fixed[][2] = {{0, 0},           {cols - 1, 0}, {0, rows - 1}, {cols - 1, rows - 1},
-                          {cols / 2, 0},    {0, rows / 2}, {cols - 1, rows / 2},
-                          {cols / 2, rows - 1}};
+  const int fixed[][2] = {{0, 0},        {cols - 1, 0}, {0, rows - 1},        {cols - 1, rows - 1},
+                          {cols / 2, 0}, {0, rows / 2}, {cols - 1, rows / 2}, {cols / 2, rows - 1}};
   for (int i = 0; i < n; ++i) {
     x[i] = static_cast<std::uint16_t>(i < 8 ? fixed[i][0] : rng.uniform(0, cols));
     y[i] = static_cast<std::uint16_t>(i < 8 ? fixed[i][1] : rng.uniform(0, rows));
@@ -412,8 +414,9 @@ TEST(ShiTomasiGrid, RefineSmallBitExactAgainstSequentialForm) {
     std::vector<std::uint16_t> x(kF), y(kF);
     random_corners(kR, kC, kF, seed, x, y);
     for (const auto& [it, e2] : {std::pair{40, 17}, {3, 0}}) {
-      moved += expect_refine_bit_exact<kR, kC, kF>(navion_fd_refine_small_top, img, x, y, kF, it,
-                                                   e2, ("small texture " + std::to_string(seed)).c_str());
+      moved +=
+          expect_refine_bit_exact<kR, kC, kF>(navion_fd_refine_small_top, img, x, y, kF, it, e2,
+                                              ("small texture " + std::to_string(seed)).c_str());
       corners += kF;
     }
   }

@@ -45,7 +45,8 @@ TEST(ShiTomasiSqrt, Random50Bit) {
   std::mt19937_64 rng(21);
   std::vector<std::uint64_t> xs = {0, 1, 2, 3, (1ull << 50) - 1, (1ull << 49), (1ull << 48) - 1};
   for (std::uint64_t q = (1ull << 24) - 3; q < (1ull << 24) + 3; ++q)
-    for (std::uint64_t d : {std::uint64_t{0}, std::uint64_t{1}, q - 1, q, q + 1, 2 * q}) xs.push_back(q * q + d);
+    for (std::uint64_t d : {std::uint64_t{0}, std::uint64_t{1}, q - 1, q, q + 1, 2 * q})
+      xs.push_back(q * q + d);
   for (int n = 0; n < 200000; ++n) xs.push_back(rng() >> (14 + rng() % 40));
   for (std::uint64_t x : xs) {
     if (x >= (1ull << 50)) continue;
@@ -72,8 +73,11 @@ TEST(ShiTomasiWidths, ChosenFromBounds) {
 // the square root's rounding), with BORDER_REFLECT_101 indexes.
 int reflect101(int k, int n) { return k < 0 ? -k : (k >= n ? 2 * n - 2 - k : k); }
 
-std::vector<std::int64_t> reference_twice_lambda(const std::vector<std::uint8_t>& img, int rows, int cols) {
-  auto px = [&](int r, int c) { return int(img[reflect101(r, rows) * cols + reflect101(c, cols)]); };
+std::vector<std::int64_t> reference_twice_lambda(const std::vector<std::uint8_t>& img, int rows,
+                                                 int cols) {
+  auto px = [&](int r, int c) {
+    return int(img[reflect101(r, rows) * cols + reflect101(c, cols)]);
+  };
   std::vector<int> gx(rows * cols), gy(rows * cols);
   for (int r = 0; r < rows; ++r)
     for (int c = 0; c < cols; ++c) {
@@ -113,9 +117,10 @@ void expect_bit_exact(const std::vector<std::uint8_t>& img, const char* what) {
       ++mismatch;
     }
   }
-  ASSERT_EQ(mismatch, 0) << what << " " << R << "x" << C << ": first mismatch at (" << first / C << ", "
-                         << first % C << ") kernel " << (first >= 0 ? int64_t(out[first].raw()) : 0)
-                         << " reference " << (first >= 0 ? ref[first] : 0);
+  ASSERT_EQ(mismatch, 0) << what << " " << R << "x" << C << ": first mismatch at (" << first / C
+                         << ", " << first % C << ") kernel "
+                         << (first >= 0 ? int64_t(out[first].raw()) : 0) << " reference "
+                         << (first >= 0 ? ref[first] : 0);
   EXPECT_EQ(static_cast<std::int64_t>(best.raw()), ref_best) << what;
 }
 
@@ -192,7 +197,8 @@ TEST(ShiTomasi, MatchesOpenCvCornerMinEigenVal) {
     cv::cornerMinEigenVal(img, cv_score, 3, 3, cv::BORDER_REFLECT_101);
     cv::Mat ours(kRows, kCols, CV_32F);
     for (int k = 0; k < kRows * kCols; ++k)
-      ours.at<float>(k / kCols, k % kCols) = static_cast<float>(f.score[k].to_double() / (kCvScale * kCvScale));
+      ours.at<float>(k / kCols, k % kCols) =
+          static_cast<float>(f.score[k].to_double() / (kCvScale * kCvScale));
 
     double cv_max = 0;
     cv::minMaxLoc(cv_score, nullptr, &cv_max);
@@ -203,9 +209,10 @@ TEST(ShiTomasi, MatchesOpenCvCornerMinEigenVal) {
         max_abs = std::max(max_abs, std::abs(a - b));
         if (b > 0.01 * cv_max) max_rel = std::max(max_rel, std::abs(a - b) / b);
       }
-    std::printf("seed %d: OpenCV max %.6g; max |ours - OpenCV| %.3g (%.3g of max), max relative %.3g "
-                "where OpenCV > 1%% of max\n",
-                int(seed), cv_max, max_abs, max_abs / cv_max, max_rel);
+    std::printf(
+        "seed %d: OpenCV max %.6g; max |ours - OpenCV| %.3g (%.3g of max), max relative %.3g "
+        "where OpenCV > 1%% of max\n",
+        int(seed), cv_max, max_abs, max_abs / cv_max, max_rel);
     // OpenCV computes in float: its own error near the frame maximum is a
     // few 1e-7 of it. 1e-5 of the maximum absolute, 1e-4 relative above 1%.
     EXPECT_LT(max_abs, 1e-5 * cv_max);

@@ -223,8 +223,10 @@ TEST(LkSmooth, EqualsOpenCvBinomial) {
       off += diff != 0;
       worst = std::max(worst, diff);
     }
-  std::printf("[ measured ] smoothed level 0 against cv::GaussianBlur: %d of %d pixels differ, "
-              "max %d grey\n", off, kRows * kCols, worst);
+  std::printf(
+      "[ measured ] smoothed level 0 against cv::GaussianBlur: %d of %d pixels differ, "
+      "max %d grey\n",
+      off, kRows * kCols, worst);
   EXPECT_EQ(worst, 0) << off << " pixels differ";
 }
 

@@ -16,7 +16,8 @@ namespace km = navion::kernels::kmath;
 namespace {
 
 double ulps(double got, double ref) {
-  const double u = std::nextafter(std::abs(ref), std::numeric_limits<double>::infinity()) - std::abs(ref);
+  const double u =
+      std::nextafter(std::abs(ref), std::numeric_limits<double>::infinity()) - std::abs(ref);
   return std::abs(got - ref) / u;
 }
 
@@ -30,7 +31,8 @@ TEST(KernelMath, SinCosWithinTwoUlp) {
     if (es > worst_sin) worst_sin = es, at_sin = x;
     if (ec > worst_cos) worst_cos = ec, at_cos = x;
   }
-  std::printf("sin: worst %.2f ulp at %.17g; cos: worst %.2f ulp at %.17g\n", worst_sin, at_sin, worst_cos, at_cos);
+  std::printf("sin: worst %.2f ulp at %.17g; cos: worst %.2f ulp at %.17g\n", worst_sin, at_sin,
+              worst_cos, at_cos);
   EXPECT_LE(worst_sin, 2.0);
   EXPECT_LE(worst_cos, 2.0);
   EXPECT_EQ(km::ksin(0.0), 0.0);

@@ -43,7 +43,8 @@ Samples random_samples(int n, std::uint32_t seed, std::int64_t t0) {
   Samples s;
   s.n = n;
   for (int k = 0; k < n; ++k) {
-    s.t[k] = t0 + static_cast<std::int64_t>(k) * 5000000 + static_cast<std::int64_t>(std::llround(jitter(rng)));
+    s.t[k] = t0 + static_cast<std::int64_t>(k) * 5000000 +
+             static_cast<std::int64_t>(std::llround(jitter(rng)));
     for (int c = 0; c < 3; ++c) {
       s.g[3 * k + c] = static_cast<float>(w(rng));
       s.a[3 * k + c] = static_cast<float>(f(rng) + (c == 2 ? 9.81 : 0.0));
@@ -62,17 +63,18 @@ struct Outcome {
   std::uint64_t cycles = 0;
 };
 
-Outcome run(bool use_rtl, const ife_params& p, const double bg[3], const double ba[3], const Samples& s,
-        std::int64_t t_begin, std::int64_t t_end) {
+Outcome run(bool use_rtl, const ife_params& p, const double bg[3], const double ba[3],
+            const Samples& s, std::int64_t t_begin, std::int64_t t_end) {
   Outcome r;
   std::memset(&r.out, use_rtl ? 0x5a : 0xa5, sizeof r.out);
   std::memset(&r.rep, use_rtl ? 0x5a : 0xa5, sizeof r.rep);
   if (use_rtl) {
-    rtl::navion_ife_preintegrate_top(&p, bg, ba, s.t.data(), s.g.data(), s.a.data(), s.n, t_begin, t_end, &r.out,
-                                     &r.rep);
+    rtl::navion_ife_preintegrate_top(&p, bg, ba, s.t.data(), s.g.data(), s.a.data(), s.n, t_begin,
+                                     t_end, &r.out, &r.rep);
     r.cycles = rtl::navion_ife_preintegrate_top_cycles();
   } else {
-    navion_ife_preintegrate_top(&p, bg, ba, s.t.data(), s.g.data(), s.a.data(), s.n, t_begin, t_end, &r.out, &r.rep);
+    navion_ife_preintegrate_top(&p, bg, ba, s.t.data(), s.g.data(), s.a.data(), s.n, t_begin, t_end,
+                                &r.out, &r.rep);
   }
   return r;
 }
@@ -91,15 +93,16 @@ int compare(const char* name, const double* c, const double* r, int n) {
     if (bits(c[k]) == bits(r[k])) continue;
     if (++bad <= 4) {
       std::printf("  %s[%d]: csim %.17g (0x%016llx) rtl %.17g (0x%016llx)\n", name, k, c[k],
-                  static_cast<unsigned long long>(bits(c[k])), r[k], static_cast<unsigned long long>(bits(r[k])));
+                  static_cast<unsigned long long>(bits(c[k])), r[k],
+                  static_cast<unsigned long long>(bits(r[k])));
     }
   }
   return bad;
 }
 
 // Runs both sides and checks every output field; returns the RTL run.
-Outcome check(const char* label, const ife_params& p, const double bg[3], const double ba[3], const Samples& s,
-          std::int64_t t_begin, std::int64_t t_end) {
+Outcome check(const char* label, const ife_params& p, const double bg[3], const double ba[3],
+              const Samples& s, std::int64_t t_begin, std::int64_t t_end) {
   const Outcome c = run(false, p, bg, ba, s, t_begin, t_end);
   const Outcome r = run(true, p, bg, ba, s, t_begin, t_end);
   int bad = 0;
@@ -125,9 +128,9 @@ Outcome check(const char* label, const ife_params& p, const double bg[3], const 
   EXPECT_EQ(c.rep.non_finite, r.rep.non_finite) << label;
   EXPECT_EQ(c.rep.largest_hold_ns, r.rep.largest_hold_ns) << label;
   const int steps = r.out.steps > 0 ? r.out.steps : 1;
-  std::printf("%s: %d samples, %d steps, %llu cycles, %.0f cycles per step (%.1f us at 10 ns)\n", label, s.n,
-              r.out.steps, static_cast<unsigned long long>(r.cycles), static_cast<double>(r.cycles) / steps,
-              static_cast<double>(r.cycles) / steps * 1e-2);
+  std::printf("%s: %d samples, %d steps, %llu cycles, %.0f cycles per step (%.1f us at 10 ns)\n",
+              label, s.n, r.out.steps, static_cast<unsigned long long>(r.cycles),
+              static_cast<double>(r.cycles) / steps, static_cast<double>(r.cycles) / steps * 1e-2);
   return r;
 }
 
@@ -146,7 +149,8 @@ TEST(CosimIfePreintegration, ZeroRateZeroAccelBitExact) {
   Samples s;
   s.n = 6;
   for (int k = 0; k < s.n; ++k) s.t[k] = 2000000000 + static_cast<std::int64_t>(k) * 5000000;
-  const Outcome r = check("zero rate/accel, 9x9", params(false), zero, zero, s, 2000000000, 2025000000);
+  const Outcome r =
+      check("zero rate/accel, 9x9", params(false), zero, zero, s, 2000000000, 2025000000);
   // Exp(0) = I exactly; dv and dp stay zero.
   for (int k = 0; k < 9; ++k) EXPECT_EQ(r.out.dR[k], k % 4 == 0 ? 1.0 : 0.0) << "dR[" << k << "]";
   for (int k = 0; k < 3; ++k) {
@@ -161,10 +165,11 @@ TEST(CosimIfePreintegration, BadSamplesAndGapBitExact) {
   Samples s = random_samples(8, 7, t0);
   s.g[3 * 2 + 1] = std::numeric_limits<float>::quiet_NaN();  // non-finite
   s.a[3 * 4 + 0] = std::numeric_limits<float>::infinity();   // non-finite
-  s.t[5] = s.t[3];                                            // duplicate of an accepted time
-  s.t[6] = s.t[3] - 1000;                                     // out of order
+  s.t[5] = s.t[3];                                           // duplicate of an accepted time
+  s.t[6] = s.t[3] - 1000;                                    // out of order
   for (int k = 7; k < s.n; ++k) s.t[k] += 30000000;          // a 30 ms gap (max 20 ms)
-  const Outcome r = check("bad samples + gap, 15x15", params(true), bg, ba, s, t0, s.t[s.n - 1] + 2000000);
+  const Outcome r =
+      check("bad samples + gap, 15x15", params(true), bg, ba, s, t0, s.t[s.n - 1] + 2000000);
   EXPECT_NE(r.rep.issues & navion::kernels::ife::kImuNonFinite, 0u);
   EXPECT_NE(r.rep.issues & navion::kernels::ife::kImuGap, 0u);
   EXPECT_EQ(r.rep.non_finite, 2);

@@ -36,8 +36,10 @@ Samples make_samples(int n, std::uint32_t seed, double t0) {
   for (int k = 0; k < n; ++k) {
     const double t = t0 + k * 0.005;
     s.t.push_back(static_cast<std::int64_t>(std::llround(t * 1e9 + jitter(rng))));
-    const double w[3] = {0.6 * std::sin(1.3 * t), -0.4 * std::cos(0.7 * t + 0.2), 0.9 * std::sin(0.5 * t + 1.0)};
-    const double f[3] = {1.2 * std::sin(2.1 * t), 0.8 * std::cos(1.7 * t), 9.81 + 0.5 * std::sin(t)};
+    const double w[3] = {0.6 * std::sin(1.3 * t), -0.4 * std::cos(0.7 * t + 0.2),
+                         0.9 * std::sin(0.5 * t + 1.0)};
+    const double f[3] = {1.2 * std::sin(2.1 * t), 0.8 * std::cos(1.7 * t),
+                         9.81 + 0.5 * std::sin(t)};
     for (int c = 0; c < 3; ++c) {
       s.g.push_back(static_cast<float>(w[c]));
       s.a.push_back(static_cast<float>(f[c]));
@@ -59,8 +61,12 @@ std::vector<navion::ImuSample> to_golden(const Samples& s) {
 }
 
 ife_params kernel_params(const gi::ImuParams& p) {
-  return {p.gyro_noise_density, p.gyro_random_walk, p.accel_noise_density, p.accel_random_walk,
-          p.gravity,            static_cast<std::int64_t>(std::llround(p.max_gap * 1e9)),
+  return {p.gyro_noise_density,
+          p.gyro_random_walk,
+          p.accel_noise_density,
+          p.accel_random_walk,
+          p.gravity,
+          static_cast<std::int64_t>(std::llround(p.max_gap * 1e9)),
           p.bias_random_walk ? 1 : 0};
 }
 
@@ -80,8 +86,8 @@ struct KRun {
   ife_report rep;
 };
 
-KRun run_kernel(const gi::ImuParams& p, const Samples& s, const Eigen::Vector3d& bg, const Eigen::Vector3d& ba,
-               std::int64_t t0, std::int64_t t1) {
+KRun run_kernel(const gi::ImuParams& p, const Samples& s, const Eigen::Vector3d& bg,
+                const Eigen::Vector3d& ba, std::int64_t t0, std::int64_t t1) {
   std::vector<std::int64_t> t(kIfeMaxSamples, 0);
   std::vector<float> g(3 * kIfeMaxSamples, 0.f), a(3 * kIfeMaxSamples, 0.f);
   std::copy(s.t.begin(), s.t.end(), t.begin());
@@ -90,12 +96,13 @@ KRun run_kernel(const gi::ImuParams& p, const Samples& s, const Eigen::Vector3d&
   const ife_params kp = kernel_params(p);
   const double kbg[3] = {bg.x(), bg.y(), bg.z()}, kba[3] = {ba.x(), ba.y(), ba.z()};
   KRun r;
-  navion_ife_preintegrate_top(&kp, kbg, kba, t.data(), g.data(), a.data(), static_cast<int>(s.t.size()), t0, t1,
-                              &r.out, &r.rep);
+  navion_ife_preintegrate_top(&kp, kbg, kba, t.data(), g.data(), a.data(),
+                              static_cast<int>(s.t.size()), t0, t1, &r.out, &r.rep);
   return r;
 }
 
-void compare(const gi::ImuParams& p, const Samples& s, std::int64_t t0, std::int64_t t1, const char* what) {
+void compare(const gi::ImuParams& p, const Samples& s, std::int64_t t0, std::int64_t t1,
+             const char* what) {
   const Eigen::Vector3d bg(0.01, -0.02, 0.005), ba(0.1, 0.05, -0.2);
   gi::Preintegration pim(p, bg, ba);
   const std::vector<navion::ImuSample> gs = to_golden(s);
@@ -143,7 +150,8 @@ TEST(IfePreintegration, KeyframeIntervalMatchesGolden) {
 TEST(IfePreintegration, OneSecondMatchesGolden) {
   const gi::ImuParams p;
   const Samples s = make_samples(210, 2, 3.0);
-  compare(p, s, s.t[0] - 2000000, s.t[0] + 1000000000, "1 s interval, start before the first sample");
+  compare(p, s, s.t[0] - 2000000, s.t[0] + 1000000000,
+          "1 s interval, start before the first sample");
 }
 
 TEST(IfePreintegration, WithoutBiasRandomWalk) {
@@ -156,23 +164,27 @@ TEST(IfePreintegration, WithoutBiasRandomWalk) {
 TEST(IfePreintegration, BadSamplesFlaggedAsGolden) {
   const gi::ImuParams p;
   Samples s = make_samples(60, 4, 2.0);
-  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  const float nan = std::numeric_limits<float>::quiet_NaN(),
+              inf = std::numeric_limits<float>::infinity();
   s.g[3 * 10 + 1] = nan;  // non-finite
   s.a[3 * 20 + 2] = inf;
-  s.t[15] = s.t[14];      // duplicate
-  s.t[30] = s.t[28] - 5;  // out of order
+  s.t[15] = s.t[14];                                 // duplicate
+  s.t[30] = s.t[28] - 5;                             // out of order
   for (int k = 40; k < 60; ++k) s.t[k] += 30000000;  // a 30 ms gap
   compare(p, s, s.t[3], s.t[55], "bad samples");
-  const KRun k = run_kernel(p, s, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), s.t[3], s.t[55]);
+  const KRun k =
+      run_kernel(p, s, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), s.t[3], s.t[55]);
   const unsigned all = gi::kImuGap | gi::kImuOutOfOrder | gi::kImuDuplicate | gi::kImuNonFinite;
   EXPECT_EQ(k.rep.issues, all);
   EXPECT_EQ(k.rep.non_finite, 2);
   EXPECT_EQ(k.rep.duplicates, 1);
   EXPECT_EQ(k.rep.out_of_order, 1);
   // No sample before the end, and an empty interval.
-  const KRun none = run_kernel(p, s, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), s.t[0] - 100, s.t[0] - 10);
+  const KRun none =
+      run_kernel(p, s, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), s.t[0] - 100, s.t[0] - 10);
   EXPECT_EQ(none.rep.issues, static_cast<unsigned>(gi::kImuNoSamples));
-  const KRun bad = run_kernel(p, s, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), s.t[5], s.t[5]);
+  const KRun bad =
+      run_kernel(p, s, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), s.t[5], s.t[5]);
   EXPECT_EQ(bad.rep.issues, static_cast<unsigned>(gi::kImuBadInterval));
   EXPECT_EQ(bad.out.steps, 0);
 }

@@ -32,11 +32,13 @@ TEST(KernelSo3, MatchesGolden) {
   std::uniform_real_distribution<double> u(-1, 1), lg(-9, std::log10(3.0));
   double e_exp = 0, e_log = 0, e_jr = 0, e_jri = 0, e_q = 0;
   for (int n = 0; n < 20000; ++n) {
-    const Eigen::Vector3d phi = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized() * std::pow(10.0, lg(rng));
+    const Eigen::Vector3d phi =
+        Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized() * std::pow(10.0, lg(rng));
     const Eigen::Matrix3d R = g::Exp(phi);
     e_exp = std::max(e_exp, diff(k::Exp(kv(phi)), R));
     e_jr = std::max(e_jr, diff(k::right_jacobian(kv(phi)), g::right_jacobian(phi)));
-    e_jri = std::max(e_jri, diff(k::right_jacobian_inverse(kv(phi)), g::right_jacobian_inverse(phi)));
+    e_jri =
+        std::max(e_jri, diff(k::right_jacobian_inverse(kv(phi)), g::right_jacobian_inverse(phi)));
     k::m3<double> Rk;
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) Rk(r, c) = R(r, c);
@@ -46,8 +48,10 @@ TEST(KernelSo3, MatchesGolden) {
     const Eigen::Matrix3d Rq = Eigen::Quaterniond(R).normalized().toRotationMatrix();
     e_q = std::max(e_q, diff(k::to_matrix(k::normalized(k::to_quaternion(Rk))), Rq));
   }
-  std::printf("max |kernel - golden|: Exp %.2e, Log %.2e, Jr %.2e, Jr^-1 %.2e, quaternion round trip %.2e\n", e_exp,
-              e_log, e_jr, e_jri, e_q);
+  std::printf(
+      "max |kernel - golden|: Exp %.2e, Log %.2e, Jr %.2e, Jr^-1 %.2e, quaternion round trip "
+      "%.2e\n",
+      e_exp, e_log, e_jr, e_jri, e_q);
   EXPECT_LE(e_exp, 1e-14);
   EXPECT_LE(e_log, 1e-14);
   EXPECT_LE(e_jr, 1e-14);

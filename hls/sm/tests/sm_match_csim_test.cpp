@@ -29,10 +29,11 @@ using namespace navion;
 using namespace navion::kernels;
 
 template <int ROWS, int COLS, int TC, int TR, int SC, int SR, int MAXF>
-void reference_stereo_match(const navion::kernels::fc::word left[navion::kernels::fc::grid<ROWS, COLS>::kBlocks],
-                  const navion::kernels::fc::word right[navion::kernels::fc::grid<ROWS, COLS>::kBlocks], const sm::coord x[MAXF],
-                  const sm::coord y[MAXF], sm::disp disparity[MAXF], std::uint8_t row_offset[MAXF],
-                  std::uint8_t status[MAXF], int count, const sm::params& prm) {
+void reference_stereo_match(
+    const navion::kernels::fc::word left[navion::kernels::fc::grid<ROWS, COLS>::kBlocks],
+    const navion::kernels::fc::word right[navion::kernels::fc::grid<ROWS, COLS>::kBlocks],
+    const sm::coord x[MAXF], const sm::coord y[MAXF], sm::disp disparity[MAXF],
+    std::uint8_t row_offset[MAXF], std::uint8_t status[MAXF], int count, const sm::params& prm) {
   static_assert(TC % 2 == 1 && TR % 2 == 1 && SC >= TC && SR >= TR && (SR - TR) % 2 == 0,
                 "odd template sides, search region at least the template");
   using namespace sm;
@@ -69,7 +70,8 @@ match_features:
     sm_template_cols:
       NAVION_PIPELINE(1)
       for (int c = 0; c < TC; ++c) {
-        const pixel p = navion::kernels::fc::read_pixel<ROWS, COLS>(left, yi - HTR + r, xi - HTC + c);
+        const pixel p =
+            navion::kernels::fc::read_pixel<ROWS, COLS>(left, yi - HTR + r, xi - HTC + c);
         tmpl[r * TC + c] = p;
         s1 = typename W::sum(s1 + p);
         s2 = typename W::sum2(s2 + p * p);
@@ -90,8 +92,8 @@ match_features:
       NAVION_PIPELINE(1)
       for (int c = 0; c < SC; ++c) {
         if (c < n + TC - 1)
-          band[r * SC + c] =
-              navion::kernels::fc::read_pixel<ROWS, COLS>(right, yi - HTR - EXTRA + r, x_first - HTC + c);
+          band[r * SC + c] = navion::kernels::fc::read_pixel<ROWS, COLS>(
+              right, yi - HTR - EXTRA + r, x_first - HTC + c);
       }
     }
     // SSD curve, scanned row offset by row offset: the first minimum, and
@@ -318,8 +320,8 @@ int compare_with_reference(const cv::Mat& l, const cv::Mat& r, const std::vector
                     << ", reference status " << int(sb[i]) << " disparity raw "
                     << static_cast<long long>(db[i].raw()) << " row " << int(rb[i]);
   }
-  std::printf("[ measured ] %s: %d features, %d valid in the reference, %d differ\n", what, n, valid,
-              differ);
+  std::printf("[ measured ] %s: %d features, %d valid in the reference, %d differ\n", what, n,
+              valid, differ);
   return differ;
 }
 
@@ -356,8 +358,8 @@ TEST(StereoMatch, SameBitsAsReferenceFullSize) {
     }
     const auto x = random_coords(rng, kN, -2.0, kCols + 1.0);
     const auto y = random_coords(rng, kN, -2.0, kRows + 1.0);
-    auto prm = navion::kernels::sm::params_from(900, 2, 0.1, 15, pair % 2 == 0, 435.2047, 0.1101,
-                                                255);
+    auto prm =
+        navion::kernels::sm::params_from(900, 2, 0.1, 15, pair % 2 == 0, 435.2047, 0.1101, 255);
     if (pair == 3) prm.max_ssd = 255 * 60;
     char what[64];
     std::snprintf(what, sizeof what, "full-size pair %d", pair);
@@ -379,8 +381,8 @@ TEST(StereoMatch, SameBitsAsReferenceWithRowOffsets) {
     cv::warpAffine(l, r, m, l.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT_101);
     const auto x = random_coords(rng, M, 0.0, C);
     const auto y = random_coords(rng, M, 0.0, R);
-    const auto prm = navion::kernels::sm::params_from(900, 2, 0.1, 15, pair != 1, 435.2047,
-                                                      0.1101, 11 * 5);
+    const auto prm =
+        navion::kernels::sm::params_from(900, 2, 0.1, 15, pair != 1, 435.2047, 0.1101, 11 * 5);
     char what[64];
     std::snprintf(what, sizeof what, "11x5 template, 61x7 search, pair %d", pair);
     differ += compare_with_reference<R, C, 11, 5, 61, 7, M>(l, r, x, y, prm, what);

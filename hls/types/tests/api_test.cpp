@@ -29,9 +29,9 @@ static_assert((integer<12>(-7) % 3).to_int() == -1);
 TEST(Api, PrintsTheExactDecimalValue) {
   std::ostringstream os;
   os << fixed<8, 4>(-2.375) << " " << fixed<8, 4, false>(15.9375) << " " << integer<70>(-123456789)
-     << " " << fixed<4, 8>(-64) << " " << fixed<6, -2>(0.015625) << " " << fixed<130, 2>(std::ldexp(1.0, -20));
-  EXPECT_EQ(os.str(),
-            "-2.375 15.9375 -123456789 -64 0.015625 0.00000095367431640625");
+     << " " << fixed<4, 8>(-64) << " " << fixed<6, -2>(0.015625) << " "
+     << fixed<130, 2>(std::ldexp(1.0, -20));
+  EXPECT_EQ(os.str(), "-2.375 15.9375 -123456789 -64 0.015625 0.00000095367431640625");
 }
 
 TEST(Api, FixedBitAccessAndSlices) {
@@ -48,7 +48,7 @@ TEST(Api, ShiftsKeepTheType) {
   const fixed<8, 4> a = 1.25;
   static_assert(std::is_same_v<decltype(a << 2), fixed<8, 4>>);
   EXPECT_EQ((a << 2).to_double(), 5.0);
-  EXPECT_EQ((a << 3).to_double(), -6.0);  // 10.0 wrapped, not saturated
+  EXPECT_EQ((a << 3).to_double(), -6.0);   // 10.0 wrapped, not saturated
   EXPECT_EQ((a >> 3).to_double(), 0.125);  // bits fall off, not rounded
   fixed<8, 4, true, RND, SAT> s = 7.5;
   s <<= 1;

@@ -69,11 +69,15 @@ void check_pairs(Failures& fail) {
         using Q = decltype(a / b);
         expect("/", value_of(a / b), div_ref(va, vb, Q::f_width));
       }
-      expect("&", value_of(a & b), logic_ref(va, vb, Fmax, [](auto x, auto y) { return mpz_class(x & y); }));
-      expect("|", value_of(a | b), logic_ref(va, vb, Fmax, [](auto x, auto y) { return mpz_class(x | y); }));
-      expect("^", value_of(a ^ b), logic_ref(va, vb, Fmax, [](auto x, auto y) { return mpz_class(x ^ y); }));
-      const bool cmp_ok = (a == b) == (va == vb) && (a != b) == (va != vb) && (a < b) == (va < vb) &&
-                          (a <= b) == (va <= vb) && (a > b) == (va > vb) && (a >= b) == (va >= vb);
+      expect("&", value_of(a & b),
+             logic_ref(va, vb, Fmax, [](auto x, auto y) { return mpz_class(x & y); }));
+      expect("|", value_of(a | b),
+             logic_ref(va, vb, Fmax, [](auto x, auto y) { return mpz_class(x | y); }));
+      expect("^", value_of(a ^ b),
+             logic_ref(va, vb, Fmax, [](auto x, auto y) { return mpz_class(x ^ y); }));
+      const bool cmp_ok = (a == b) == (va == vb) && (a != b) == (va != vb) &&
+                          (a < b) == (va < vb) && (a <= b) == (va <= vb) && (a > b) == (va > vb) &&
+                          (a >= b) == (va >= vb);
       if (!cmp_ok) fail.add("comparison " + va.get_str() + " vs " + vb.get_str());
     }
   }

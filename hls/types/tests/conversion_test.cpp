@@ -74,9 +74,7 @@ TEST(Conversion, WideningIsExact) {
   expect_conversions<fixed<6, 3, false>, 10, 5, true>();
 }
 
-TEST(Conversion, IntegerTypes) {
-  expect_conversions<integer<7, false>, 5, 3, true>();
-}
+TEST(Conversion, IntegerTypes) { expect_conversions<integer<7, false>, 5, 3, true>(); }
 
 // The reference figures measured with ac_types (TOOLCHAIN.md).
 TEST(Conversion, MatchesAcTypesReferenceFigures) {

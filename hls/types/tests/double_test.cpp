@@ -24,8 +24,8 @@ using testref::value_of;
 // Doubles around the scale of a format: random mantissas, exponents over
 // the format's range and beyond, exact ties at the LSB, and the edges.
 std::vector<double> probe_doubles(int W, int I, std::mt19937_64& rng) {
-  std::vector<double> v = {0.0,      -0.0,    DBL_MIN,  -DBL_MIN, DBL_TRUE_MIN, -DBL_TRUE_MIN,
-                           DBL_MAX,  -DBL_MAX, 1.0,     -1.0,     0.5,          -0.5};
+  std::vector<double> v = {0.0,     -0.0,     DBL_MIN, -DBL_MIN, DBL_TRUE_MIN, -DBL_TRUE_MIN,
+                           DBL_MAX, -DBL_MAX, 1.0,     -1.0,     0.5,          -0.5};
   const int F = W - I;
   std::uniform_int_distribution<int> e(-F - 8, I + 8);
   for (int k = 0; k < 600; ++k) {
@@ -51,8 +51,9 @@ void expect_from_double() {
       const T y = x;
       const mpz_class want = convert_ref(mpq_class(x), W, I, S, qc.value, oc.value);
       if (raw_of(y) != want && bad++ == 0) {
-        first = testref::describe<T>() + " from " + std::to_string(x) + " (" + mpq_class(x).get_str() +
-                "): got raw " + raw_of(y).get_str() + ", want " + want.get_str();
+        first = testref::describe<T>() + " from " + std::to_string(x) + " (" +
+                mpq_class(x).get_str() + "): got raw " + raw_of(y).get_str() + ", want " +
+                want.get_str();
       }
     }
   });
@@ -79,7 +80,8 @@ TEST(FromDouble, NanAndInfinity) {
   using S = fixed<8, 4, true, TRN, SAT>;
   using Z = fixed<8, 4, true, TRN, SAT_ZERO>;
   using Y = fixed<8, 4, true, TRN, SAT_SYM>;
-  for (auto v : {W(nan).to_double(), S(nan).to_double(), Z(nan).to_double(), Y(nan).to_double()}) EXPECT_EQ(v, 0.0);
+  for (auto v : {W(nan).to_double(), S(nan).to_double(), Z(nan).to_double(), Y(nan).to_double()})
+    EXPECT_EQ(v, 0.0);
   EXPECT_EQ(W(inf), W::max());
   EXPECT_EQ(W(-inf), W::min());
   EXPECT_EQ(S(inf), S::max());
@@ -116,11 +118,14 @@ void expect_to_double(int samples) {
     // Short patterns too, so that values with few significant bits and
     // exact ties at 53 bits occur.
     if (k % 3 == 1) x = x >> (static_cast<int>(rng() % W));
-    if (k % 3 == 2) x = T::from_raw(detail::cast<W, S>((x >> (W > 60 ? W - 60 : 0)).raw())) << static_cast<int>(rng() % 8);
+    if (k % 3 == 2)
+      x = T::from_raw(detail::cast<W, S>((x >> (W > 60 ? W - 60 : 0)).raw()))
+          << static_cast<int>(rng() % 8);
     const double d = x.to_double();
     const mpq_class v = value_of(x);
     const bool ok = (v == 0) ? d == 0.0 : (std::fabs(d) >= DBL_MIN ? is_nearest_even(v, d) : true);
-    if (!ok && bad++ == 0) first = testref::describe<T>() + " value " + v.get_str() + " -> " + std::to_string(d);
+    if (!ok && bad++ == 0)
+      first = testref::describe<T>() + " value " + v.get_str() + " -> " + std::to_string(d);
   }
   EXPECT_EQ(bad, 0) << bad << " wrong conversions; first: " << first;
 }

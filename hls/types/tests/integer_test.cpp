@@ -28,7 +28,9 @@ long check_pairs(std::string& first) {
     for (mpz_class rb = lowest<B>(); rb < lowest<B>() + pow2(B::width); ++rb) {
       const B b = from_raw_mpz<B>(rb);
       auto expect = [&](const char* op, const mpz_class& got, const mpz_class& want) {
-        if (got != want) fail(ra.get_str() + " " + op + " " + rb.get_str() + ": got " + got.get_str() + ", want " + want.get_str());
+        if (got != want)
+          fail(ra.get_str() + " " + op + " " + rb.get_str() + ": got " + got.get_str() + ", want " +
+               want.get_str());
       };
       expect("+", raw_of(a + b), ra + rb);
       expect("-", raw_of(a - b), ra - rb);
@@ -86,9 +88,9 @@ TEST(Integer, ConversionsWrapAndFloor) {
 TEST(Integer, ShiftsKeepTheType) {
   const integer<8> a = -96;  // 0xa0
   static_assert(std::is_same_v<decltype(a << 1), integer<8>>);
-  EXPECT_EQ((a << 1).to_int(), 64);    // 0x140 wrapped to 8 bits
-  EXPECT_EQ((a >> 2).to_int(), -24);   // arithmetic
-  EXPECT_EQ((a >> 9).to_int(), -1);    // sign fill
+  EXPECT_EQ((a << 1).to_int(), 64);   // 0x140 wrapped to 8 bits
+  EXPECT_EQ((a >> 2).to_int(), -24);  // arithmetic
+  EXPECT_EQ((a >> 9).to_int(), -1);   // sign fill
   EXPECT_EQ((a << 8).to_int(), 0);
   EXPECT_EQ((a << -2).to_int(), -24);  // negative count shifts the other way
   const integer<8, false> u = 0xa0;
@@ -106,7 +108,7 @@ TEST(Integer, BitSlices) {
   x[15] = false;
   EXPECT_EQ(x.to_int(), 0x25cc);
   EXPECT_TRUE(x[2]);
-  const integer<8> s = -2;  // 0xfe
+  const integer<8> s = -2;              // 0xfe
   EXPECT_EQ(s.slc<4>(4).to_int(), -1);  // signed slice
   EXPECT_EQ(s.slc<4>(6).to_int(), -1);  // sign fill above the width
 }

@@ -50,11 +50,11 @@ std::map<std::string, std::string> functions(const std::string& ir) {
 class IrWidth : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    const std::string cmd = std::string(NAVION_CLANG) +
-                            " -std=c++20 -O1 -Xclang -disable-llvm-passes -S -emit-llvm -o - -I" +
-                            NAVION_TYPES_INCLUDE + " " + NAVION_IR_KERNEL +
-                            " | sed -e 's/-n8:16:32:64//' | " + NAVION_OPT +
-                            " -S -passes='inline,function(sroa,early-cse,instcombine,simplifycfg)' 2>&1";
+    const std::string cmd =
+        std::string(NAVION_CLANG) +
+        " -std=c++20 -O1 -Xclang -disable-llvm-passes -S -emit-llvm -o - -I" +
+        NAVION_TYPES_INCLUDE + " " + NAVION_IR_KERNEL + " | sed -e 's/-n8:16:32:64//' | " +
+        NAVION_OPT + " -S -passes='inline,function(sroa,early-cse,instcombine,simplifycfg)' 2>&1";
     ir_ = run(cmd);
     fns_ = functions(ir_);
   }

@@ -72,14 +72,22 @@ inline mpz_class quantize_ref(const mpq_class& y, bool negative, q_mode q) {
   const bool above = frac > half, tie = frac == half, any = frac > 0;
   const bool even = mpz_even_p(fl.get_mpz_t()) != 0;
   switch (q) {
-    case TRN: return fl;
-    case RND: return (above || tie) ? fl + 1 : fl;
-    case TRN_ZERO: return (negative && any) ? fl + 1 : fl;
-    case RND_ZERO: return (above || (tie && negative)) ? fl + 1 : fl;
-    case RND_INF: return (above || (tie && !negative)) ? fl + 1 : fl;
-    case RND_MIN_INF: return above ? fl + 1 : fl;
-    case RND_CONV: return (above || (tie && !even)) ? fl + 1 : fl;
-    case RND_CONV_ODD: return (above || (tie && even)) ? fl + 1 : fl;
+    case TRN:
+      return fl;
+    case RND:
+      return (above || tie) ? fl + 1 : fl;
+    case TRN_ZERO:
+      return (negative && any) ? fl + 1 : fl;
+    case RND_ZERO:
+      return (above || (tie && negative)) ? fl + 1 : fl;
+    case RND_INF:
+      return (above || (tie && !negative)) ? fl + 1 : fl;
+    case RND_MIN_INF:
+      return above ? fl + 1 : fl;
+    case RND_CONV:
+      return (above || (tie && !even)) ? fl + 1 : fl;
+    case RND_CONV_ODD:
+      return (above || (tie && even)) ? fl + 1 : fl;
   }
   return fl;
 }
@@ -96,8 +104,10 @@ inline mpz_class convert_ref(const mpq_class& x, int W, int I, bool S, q_mode q,
       if (S && m > hi) m -= pow2(W);
       return m;
     }
-    case SAT: return r > hi ? hi : (r < lo ? lo : r);
-    case SAT_ZERO: return (r > hi || r < lo) ? mpz_class(0) : r;
+    case SAT:
+      return r > hi ? hi : (r < lo ? lo : r);
+    case SAT_ZERO:
+      return (r > hi || r < lo) ? mpz_class(0) : r;
     case SAT_SYM: {
       const mpz_class l = S ? mpz_class(-hi) : lo;
       return r > hi ? hi : (r < l ? l : r);

@@ -33,7 +33,8 @@ void expect_random_ops(int samples) {
   auto check = [&](const char* op, const mpq_class& got, const mpq_class& want, const mpq_class& va,
                    const mpq_class& vb) {
     if (got != want && bad++ == 0)
-      first = va.get_str() + " " + op + " " + vb.get_str() + ": got " + got.get_str() + ", want " + want.get_str();
+      first = va.get_str() + " " + op + " " + vb.get_str() + ": got " + got.get_str() + ", want " +
+              want.get_str();
   };
   constexpr int Fm = std::max(A::f_width, B::f_width);
   for (int k = 0; k < samples; ++k) {

@@ -71,7 +71,8 @@ TEST(QorReport, JsonIsWellFormed) {
 // one text under both file names.
 TEST(QorReport, ModuleFiguresAndPipelinesInTheOneReport) {
   auto c = testing::compileSnippet(
-      "int top(const int* x, int* y) {\n  int s = 0;\nscale:\n#pragma clang loop pipeline_initiation_interval(1)\n"
+      "int top(const int* x, int* y) {\n  int s = 0;\nscale:\n#pragma clang loop "
+      "pipeline_initiation_interval(1)\n"
       "  for (int i = 0; i < 32; ++i) { y[i] = x[i] * 3; s += x[i]; }\n  return s;\n}\n",
       "top");
   Json j = report(*c, "top");
@@ -88,7 +89,8 @@ TEST(QorReport, ModuleFiguresAndPipelinesInTheOneReport) {
   EXPECT_EQ(j["fp64_operations"], s.fp64Operations);
   ASSERT_EQ(j["memories"].size(), c->result.memories.banks.size());
   for (size_t i = 0; i < j["memories"].size(); ++i)
-    EXPECT_EQ(j["memories"][i]["depth"], c->result.memories.banks[i].depth) << j["memories"][i].dump();
+    EXPECT_EQ(j["memories"][i]["depth"], c->result.memories.banks[i].depth)
+        << j["memories"][i].dump();
   ASSERT_EQ(j["pipelines"].size(), c->result.schedule.loops.size());
   ASSERT_EQ(j["pipelines"].size(), 1u) << j["pipelines"].dump(2);
   const LoopPipeline& l = c->result.schedule.loops[0];

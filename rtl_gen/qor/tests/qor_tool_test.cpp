@@ -123,16 +123,18 @@ TEST(QorGates, MemoriesAreNotMappedToFlipFlops) {
 TEST(QorGates, HierarchicalCountSumsInstancesAndAgreesWithFlat) {
   fs::path d = tempDir("hier");
   fs::create_directories(d / "lib");
-  std::ofstream(d / "lib" / "mac.v")
-      << "module mac #(parameter integer W = 8) (input clk, input [W-1:0] a, input [W-1:0] b, output reg [W-1:0] r);\n"
-         "  always @(posedge clk) r <= a * b + r;\nendmodule\n";
+  std::ofstream(d / "lib" / "mac.v") << "module mac #(parameter integer W = 8) (input clk, input "
+                                        "[W-1:0] a, input [W-1:0] b, output reg [W-1:0] r);\n"
+                                        "  always @(posedge clk) r <= a * b + r;\nendmodule\n";
   fs::path q = kernel(d, "two_macs",
-                      "module two_macs(input clk, input [15:0] a, input [15:0] b, input [15:0] c, output [15:0] s);\n"
+                      "module two_macs(input clk, input [15:0] a, input [15:0] b, input [15:0] c, "
+                      "output [15:0] s);\n"
                       "  wire [15:0] p, q;\n"
                       "  mac #(.W(16)) u_p (.clk(clk), .a(a), .b(b), .r(p));\n"
                       "  mac #(.W(16)) u_q (.clk(clk), .a(b ^ c), .b(a + c), .r(q));\n"
                       "  assign s = p ^ q;\nendmodule\n");
-  std::ofstream(d / "two_macs.f") << (d / "lib" / "mac.v").string() << "\n" << (d / "two_macs.v").string() << "\n";
+  std::ofstream(d / "two_macs.f") << (d / "lib" / "mac.v").string() << "\n"
+                                  << (d / "two_macs.v").string() << "\n";
   Options o = options();
   o.gatesCache = (d / "cache").string();
   Json h = runGates(q, "two_macs", o);
@@ -153,8 +155,8 @@ TEST(QorGates, HierarchicalCountSumsInstancesAndAgreesWithFlat) {
   ASSERT_EQ(f["status"], "ok") << f.dump(2);
   EXPECT_FALSE(f.contains("method"));
   const double flat = f["nand2_eq"].get<double>(), hier = h["nand2_eq"].get<double>();
-  std::printf("two_macs: hierarchical %.1f (own %.1f + 2 x %.1f), flat %.1f NAND2 eq. (%+.1f %%)\n", hier, own, mod,
-              flat, 100 * (hier - flat) / flat);
+  std::printf("two_macs: hierarchical %.1f (own %.1f + 2 x %.1f), flat %.1f NAND2 eq. (%+.1f %%)\n",
+              hier, own, mod, flat, 100 * (hier - flat) / flat);
   EXPECT_NEAR(hier, flat, 0.15 * flat);
   EXPECT_EQ(f["flip_flops"], 32);
 }

@@ -36,8 +36,8 @@ class DirLock {
   DirLock(const std::string& dir, const char* what, const std::string& module)
       : fd_(::open((dir + "/.measured.lock").c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644)) {
     if (fd_ < 0)
-      std::fprintf(stderr, "navion rtl: cannot open %s/.measured.lock; %s of %s not recorded\n", dir.c_str(),
-                   what, module.c_str());
+      std::fprintf(stderr, "navion rtl: cannot open %s/.measured.lock; %s of %s not recorded\n",
+                   dir.c_str(), what, module.c_str());
     else
       ::flock(fd_, LOCK_EX);
   }

@@ -14,8 +14,10 @@ std::uint64_t max_cycles() {
 }
 
 void cycle_limit_exceeded(const char* top, std::uint64_t cycles) {
-  std::fprintf(stderr, "rtl::%s: no done after %llu cycles (NAVION_RTL_MAX_CYCLES); the kernel does not terminate\n",
-               top, static_cast<unsigned long long>(cycles));
+  std::fprintf(
+      stderr,
+      "rtl::%s: no done after %llu cycles (NAVION_RTL_MAX_CYCLES); the kernel does not terminate\n",
+      top, static_cast<unsigned long long>(cycles));
   std::abort();
 }
 

@@ -41,8 +41,10 @@ void put_bits(Port& port, const void* src, std::size_t bytes, unsigned width) {
         if (at < bytes) v |= std::uint32_t(s[at]) << (8 * b);
       }
       unsigned lo = unsigned(w * 32);
-      if (width <= lo) v = 0;
-      else if (width - lo < 32) v &= (std::uint32_t(1) << (width - lo)) - 1;
+      if (width <= lo)
+        v = 0;
+      else if (width - lo < 32)
+        v &= (std::uint32_t(1) << (width - lo)) - 1;
       port[w] = v;
     }
   }
@@ -62,8 +64,10 @@ void get_bits(const Port& port, void* dst, std::size_t bytes, unsigned width) {
     for (std::size_t w = 0; w < words; ++w) {
       std::uint32_t v = port[w];
       unsigned lo = unsigned(w * 32);
-      if (width <= lo) v = 0;
-      else if (width - lo < 32) v &= (std::uint32_t(1) << (width - lo)) - 1;
+      if (width <= lo)
+        v = 0;
+      else if (width - lo < 32)
+        v &= (std::uint32_t(1) << (width - lo)) - 1;
       for (std::size_t b = 0; b < 4; ++b) {
         std::size_t at = w * 4 + b;
         if (at < bytes) d[at] = static_cast<unsigned char>(v >> (8 * b));
@@ -89,7 +93,8 @@ inline void sign_extend(void* dst, std::size_t bytes, unsigned width) {
   if (width == 0 || width >= bytes * 8) return;
   bool neg = (d[(width - 1) / 8] >> ((width - 1) % 8)) & 1;
   if (!neg) return;
-  for (unsigned bit = width; bit < bytes * 8; ++bit) d[bit / 8] |= static_cast<unsigned char>(1u << (bit % 8));
+  for (unsigned bit = width; bit < bytes * 8; ++bit)
+    d[bit / 8] |= static_cast<unsigned char>(1u << (bit % 8));
 }
 
 std::uint64_t max_cycles();  // NAVION_RTL_MAX_CYCLES, default 2^40

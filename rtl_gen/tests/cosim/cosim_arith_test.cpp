@@ -52,8 +52,10 @@ TEST(CosimArith, BitIntWidths) {
   bitint_widths(a.data(), b.data(), want.data(), n);
   rtl::bitint_widths(a.data(), b.data(), got.data(), n);
   for (int i = 0; i < n; ++i) {
-    ASSERT_TRUE(got[i] == want[i]) << "element " << i << " a=" << int(a[i]) << " b=" << (unsigned long)b[i]
-                                   << " low64 rtl=" << (unsigned long long)(got[i]) << " native=" << (unsigned long long)(want[i]);
+    ASSERT_TRUE(got[i] == want[i])
+        << "element " << i << " a=" << int(a[i]) << " b=" << (unsigned long)b[i]
+        << " low64 rtl=" << (unsigned long long)(got[i])
+        << " native=" << (unsigned long long)(want[i]);
   }
 }
 
@@ -112,7 +114,8 @@ TEST(CosimArith, BoolLogic) {
     for (bool& f : flags) f = rng() & 1;
     bool a = rng() & 1, b = rng() & 1;
     int32_t x = int32_t(rng() % 2000) - 500;
-    ASSERT_EQ(rtl::bool_logic(a, b, x, flags, n), bool_logic(a, b, x, flags, n)) << "trial " << trial;
+    ASSERT_EQ(rtl::bool_logic(a, b, x, flags, n), bool_logic(a, b, x, flags, n))
+        << "trial " << trial;
   }
 }
 
@@ -132,7 +135,8 @@ TEST(CosimArith, FixedPoint) {
   fixed_point(x.data(), k.data(), yw.data(), zw.data(), n);
   rtl::fixed_point(x.data(), k.data(), yg.data(), zg.data(), n);
   for (int i = 0; i < n; ++i) {
-    ASSERT_EQ(int(yg[size_t(i)].raw()), int(yw[size_t(i)].raw())) << "y[" << i << "] x=" << x[size_t(i)].to_double();
+    ASSERT_EQ(int(yg[size_t(i)].raw()), int(yw[size_t(i)].raw()))
+        << "y[" << i << "] x=" << x[size_t(i)].to_double();
     ASSERT_EQ(unsigned(zg[size_t(i)].raw()), unsigned(zw[size_t(i)].raw())) << "z[" << i << "]";
   }
 }

@@ -19,7 +19,8 @@ namespace {
 TEST(CosimControl, IfElse) {
   std::mt19937 rng(11);
   for (int i = 0; i < 400; ++i) {
-    int32_t a = int32_t(rng() % 200) - 100, b = int32_t(rng() % 200) - 100, c = int32_t(rng() % 1000) - 500;
+    int32_t a = int32_t(rng() % 200) - 100, b = int32_t(rng() % 200) - 100,
+            c = int32_t(rng() % 1000) - 500;
     if (i % 10 == 0) b = a;
     ASSERT_EQ(rtl::if_else(a, b, c), if_else(a, b, c)) << a << " " << b << " " << c;
   }
@@ -35,7 +36,8 @@ TEST(CosimControl, SwitchCase) {
       ops[size_t(i)] = uint8_t(rng());
       args[size_t(i)] = int32_t(rng());
     }
-    ASSERT_EQ(rtl::switch_case(ops.data(), args.data(), n), switch_case(ops.data(), args.data(), n)) << "trial " << trial;
+    ASSERT_EQ(rtl::switch_case(ops.data(), args.data(), n), switch_case(ops.data(), args.data(), n))
+        << "trial " << trial;
   }
 }
 
@@ -52,7 +54,8 @@ TEST(CosimControl, NestedLoops) {
   rtl::nested_loops(a, b, got);
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j) ASSERT_EQ(got[i][j], want[i][j]) << "c[" << i << "][" << j << "]";
-  std::printf("nested_loops: %llu cycles for a 6x6x6 multiply\n", (unsigned long long)rtl::nested_loops_cycles());
+  std::printf("nested_loops: %llu cycles for a 6x6x6 multiply\n",
+              (unsigned long long)rtl::nested_loops_cycles());
 }
 
 TEST(CosimControl, EarlyExit) {
@@ -71,14 +74,16 @@ TEST(CosimControl, InlinedCalls) {
   std::mt19937 rng(15);
   std::vector<uint32_t> v(33);
   for (uint32_t& x : v) x = rng();
-  for (int n : {0, 1, 7, 33}) ASSERT_EQ(rtl::inlined_calls(v.data(), n), inlined_calls(v.data(), n)) << "n=" << n;
+  for (int n : {0, 1, 7, 33})
+    ASSERT_EQ(rtl::inlined_calls(v.data(), n), inlined_calls(v.data(), n)) << "n=" << n;
 }
 
 TEST(CosimControl, SortSearch) {
   std::mt19937 rng(16);
   for (int trial = 0; trial < 6; ++trial) {
     int n = int(rng() % 30) + 1, m = 12;
-    std::vector<int32_t> v(static_cast<size_t>(n)), keys(static_cast<size_t>(m)), pos_got(static_cast<size_t>(m)), pos_want(static_cast<size_t>(m));
+    std::vector<int32_t> v(static_cast<size_t>(n)), keys(static_cast<size_t>(m)),
+        pos_got(static_cast<size_t>(m)), pos_want(static_cast<size_t>(m));
     for (int32_t& x : v) x = int32_t(rng() % 64) - 32;
     for (int32_t& k : keys) k = int32_t(rng() % 64) - 32;
     std::vector<int32_t> v_got = v, v_want = v;

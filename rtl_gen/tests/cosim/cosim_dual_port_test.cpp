@@ -50,8 +50,8 @@ TEST(DualPortCosim, AxpyBitExactAtIiOne) {
       EXPECT_EQ(bits(got[k]), bits(want[k])) << "plain n " << n << " y[" << k << "]";
       EXPECT_EQ(bits(got_dp[k]), bits(want[k])) << "dual port n " << n << " y[" << k << "]";
     }
-    std::printf("dual_axpy n %3d: one port %4llu cycles, dual port %4llu\n", n, (unsigned long long)c1,
-                (unsigned long long)c2);
+    std::printf("dual_axpy n %3d: one port %4llu cycles, dual port %4llu\n", n,
+                (unsigned long long)c1, (unsigned long long)c2);
     // One iteration per cycle against one per two (same depth within a few cycles).
     if (n >= 40) {
       EXPECT_LE(c2 + uint64_t(n) - 8, c1) << "n " << n;
@@ -88,7 +88,8 @@ TEST(DualPortCosim, TheDualPortHasAWriteAddress) {
   EXPECT_NE(dual.find("output reg  [31:0] y_waddr"), std::string::npos);
   // <build>/dual_axpy_dp_rtl/dual_axpy_dp.v -> <build>/dual_axpy_rtl/dual_axpy.v
   std::string path = DUAL_AXPY_DP_VERILOG;
-  for (size_t at; (at = path.find("dual_axpy_dp")) != std::string::npos;) path.replace(at, 12, "dual_axpy");
+  for (size_t at; (at = path.find("dual_axpy_dp")) != std::string::npos;)
+    path.replace(at, 12, "dual_axpy");
   const std::string single = text(path.c_str());
   EXPECT_NE(single.find("output reg  [31:0] y_addr"), std::string::npos) << path;
   EXPECT_EQ(single.find("y_waddr"), std::string::npos) << path;

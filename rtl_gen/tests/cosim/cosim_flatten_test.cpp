@@ -21,8 +21,8 @@
 
 namespace {
 
-using rtlgen_test::LoopFigures;
 using rtlgen_test::loop;
+using rtlgen_test::LoopFigures;
 using rtlgen_test::stats;
 
 nlohmann::json flatten(const nlohmann::json& s, const std::string& name) {
@@ -59,12 +59,14 @@ TEST(CosimFlatten, TransposeFlattenedAtIIOne) {
     ASSERT_EQ(rtl::flat_transpose_nested(in.data(), got2.data(), rows), sw) << "rows=" << rows;
     ASSERT_EQ(got2, want) << "rows=" << rows;
     const uint64_t nested = rtl::flat_transpose_nested_cycles();
-    std::printf("transpose %dx%d: flattened %llu cycles (II %d, depth %d), nested %llu cycles (depth %d)\n", rows,
-                kFlatCols, static_cast<unsigned long long>(cycles), f.ii, f.depth,
-                static_cast<unsigned long long>(nested), fn.depth);
+    std::printf(
+        "transpose %dx%d: flattened %llu cycles (II %d, depth %d), nested %llu cycles (depth %d)\n",
+        rows, kFlatCols, static_cast<unsigned long long>(cycles), f.ii, f.depth,
+        static_cast<unsigned long long>(nested), fn.depth);
     EXPECT_LE(cycles, flatBound(s, f, px)) << "rows=" << rows << ": " << cycles;
     // The nested version refills its pipeline at every row: rows x (cols + depth).
-    EXPECT_GE(nested, uint64_t(rows) * (kFlatCols + uint64_t(fn.depth)) - uint64_t(rows)) << "rows=" << rows;
+    EXPECT_GE(nested, uint64_t(rows) * (kFlatCols + uint64_t(fn.depth)) - uint64_t(rows))
+        << "rows=" << rows;
     if (rows >= 2) EXPECT_LT(cycles, nested) << "rows=" << rows;
   }
 }
@@ -120,7 +122,9 @@ TEST(CosimFlatten, NestsThatAreNotPerfectStayNestedAndSayWhy) {
   EXPECT_FALSE(a.value("flattened", true));
   EXPECT_NE(a.value("reason", "").find("between the loops"), std::string::npos) << a.dump();
   EXPECT_FALSE(b.value("flattened", true));
-  EXPECT_NE(b.value("reason", "").find("trip count is not a compile-time constant"), std::string::npos) << b.dump();
+  EXPECT_NE(b.value("reason", "").find("trip count is not a compile-time constant"),
+            std::string::npos)
+      << b.dump();
   const LoopFigures f = loop(s, "store_between");
   ASSERT_TRUE(f.found);
   EXPECT_FALSE(f.pipelined);

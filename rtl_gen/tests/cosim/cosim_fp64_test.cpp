@@ -44,9 +44,23 @@ const uint64_t kNaNs[] = {0x7ff8000000000000ull, 0x7ff4000000000001ull, 0xfff800
 // three (see NaNPayloadsOfCommutativeOperations below); otherwise all three.
 std::vector<double> edgeValues(int nan = 3) {
   const double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> v = {0.0, -0.0, 1.0, -1.0, 0.5, 3.0, -2.5, 1e300, -1e300, 1e-300, inf, -inf,
-                           std::numeric_limits<double>::denorm_min(), -4.9e-320, std::numeric_limits<double>::min(),
-                           std::numeric_limits<double>::max(), 1.0 + 0x1p-52};
+  std::vector<double> v = {0.0,
+                           -0.0,
+                           1.0,
+                           -1.0,
+                           0.5,
+                           3.0,
+                           -2.5,
+                           1e300,
+                           -1e300,
+                           1e-300,
+                           inf,
+                           -inf,
+                           std::numeric_limits<double>::denorm_min(),
+                           -4.9e-320,
+                           std::numeric_limits<double>::min(),
+                           std::numeric_limits<double>::max(),
+                           1.0 + 0x1p-52};
   for (int k = 0; k < 3; ++k) v.push_back(fromBits(kNaNs[nan < 3 ? nan : k]));
   return v;
 }
@@ -72,9 +86,12 @@ double randomDouble(std::mt19937_64& rng, int nan = 3) {
       const double x = fromBits(rng());  // any pattern
       return std::isnan(x) && nan < 3 ? fromBits(kNaNs[nan]) : x;
     }
-    case 1: return std::ldexp(double(int64_t(rng())) / 0x1p63, int(rng() % 40) - 20);  // moderate
-    case 2: return fromBits(rng() & 0x800fffffffffffffull);                          // subnormal
-    default: return double(int32_t(rng() % 2001) - 1000) / 8.0;                       // short significands
+    case 1:
+      return std::ldexp(double(int64_t(rng())) / 0x1p63, int(rng() % 40) - 20);  // moderate
+    case 2:
+      return fromBits(rng() & 0x800fffffffffffffull);  // subnormal
+    default:
+      return double(int32_t(rng() % 2001) - 1000) / 8.0;  // short significands
   }
 }
 
@@ -84,9 +101,10 @@ void expectSameBits(const std::vector<T>& got, const std::vector<T>& want, const
   int bad = 0;
   for (size_t i = 0; i < got.size(); ++i) {
     if (bitsOf(got[i]) != bitsOf(want[i])) {
-      if (bad++ < 8) ADD_FAILURE() << what << "[" << i << "]: rtl " << std::hexfloat << got[i] << " (0x" << std::hex
-                                   << uint64_t(bitsOf(got[i])) << ") native " << want[i] << " (0x"
-                                   << uint64_t(bitsOf(want[i])) << ")" << std::dec;
+      if (bad++ < 8)
+        ADD_FAILURE() << what << "[" << i << "]: rtl " << std::hexfloat << got[i] << " (0x"
+                      << std::hex << uint64_t(bitsOf(got[i])) << ") native " << want[i] << " (0x"
+                      << uint64_t(bitsOf(want[i])) << ")" << std::dec;
     }
   }
   EXPECT_EQ(bad, 0) << what << ": " << bad << " of " << got.size() << " differ";
@@ -164,17 +182,37 @@ TEST(CosimFp64, CompareSelectMinMax) {
   const int32_t cw = fp_compare(a.data(), b.data(), ow.data(), fw.data(), n);
   const int32_t cg = rtl::fp_compare(a.data(), b.data(), og.data(), fg.data(), n);
   EXPECT_EQ(cg, cw);
-  for (int i = 0; i < n; ++i) ASSERT_EQ(fg[size_t(i)], fw[size_t(i)]) << "flags of " << a[size_t(i)] << ", " << b[size_t(i)];
+  for (int i = 0; i < n; ++i)
+    ASSERT_EQ(fg[size_t(i)], fw[size_t(i)]) << "flags of " << a[size_t(i)] << ", " << b[size_t(i)];
   expectSameBits(og, ow, "compare");
 }
 
 TEST(CosimFp64, IntDoubleConversions) {
   std::mt19937_64 rng(74);
-  std::vector<double> in = {0.0, -0.0, 0.5, -0.5, 0.9999999999999999, -1.5, 2147483647.0, -2147483648.0,
-                            4294967295.0 / 2, 1e-310, 65536.0 * 3.75, -65536.0 * 7.25};
-  std::vector<int64_t> ints = {0, 1, -1, std::numeric_limits<int64_t>::max(), std::numeric_limits<int64_t>::min(),
-                               (int64_t(1) << 53) + 1, -((int64_t(1) << 53) + 1), 0x7fffffffLL, -0x80000000LL,
-                               int64_t(0x8000000000000401ull), 0xffffffffLL, 12345};
+  std::vector<double> in = {0.0,
+                            -0.0,
+                            0.5,
+                            -0.5,
+                            0.9999999999999999,
+                            -1.5,
+                            2147483647.0,
+                            -2147483648.0,
+                            4294967295.0 / 2,
+                            1e-310,
+                            65536.0 * 3.75,
+                            -65536.0 * 7.25};
+  std::vector<int64_t> ints = {0,
+                               1,
+                               -1,
+                               std::numeric_limits<int64_t>::max(),
+                               std::numeric_limits<int64_t>::min(),
+                               (int64_t(1) << 53) + 1,
+                               -((int64_t(1) << 53) + 1),
+                               0x7fffffffLL,
+                               -0x80000000LL,
+                               int64_t(0x8000000000000401ull),
+                               0xffffffffLL,
+                               12345};
   for (int i = 0; i < 40; ++i) {
     in.push_back(std::ldexp(double(int64_t(rng())) / 0x1p63, int(rng() % 32) - 1));  // |x| < 2^31
     ints.push_back(int64_t(rng()) >> (rng() % 64));
@@ -184,7 +222,9 @@ TEST(CosimFp64, IntDoubleConversions) {
   std::vector<double> bw(static_cast<size_t>(5 * n)), bg(static_cast<size_t>(5 * n));
   fp_convert(in.data(), ints.data(), ow.data(), bw.data(), n);
   rtl::fp_convert(in.data(), ints.data(), og.data(), bg.data(), n);
-  for (int i = 0; i < 6 * n; ++i) ASSERT_EQ(og[size_t(i)], ow[size_t(i)]) << "conversion " << i % 6 << " of " << in[size_t(i / 6)];
+  for (int i = 0; i < 6 * n; ++i)
+    ASSERT_EQ(og[size_t(i)], ow[size_t(i)])
+        << "conversion " << i % 6 << " of " << in[size_t(i / 6)];
   expectSameBits(bg, bw, "int to double");
 }
 
@@ -220,7 +260,8 @@ TEST(CosimFp64, FloatStructWidenedToDouble) {
 TEST(CosimFp64, AccumulateInArray) {
   std::mt19937_64 rng(76);
   for (int n : {1, 7, 32}) {
-    std::vector<double> x(static_cast<size_t>(n)), aw(static_cast<size_t>(n)), ag(static_cast<size_t>(n));
+    std::vector<double> x(static_cast<size_t>(n)), aw(static_cast<size_t>(n)),
+        ag(static_cast<size_t>(n));
     for (double& v : x) v = randomDouble(rng, n % 3);
     if (n == 7) x[3] = -x[2];  // exact cancellation
     const double mw = fp_accum(x.data(), aw.data(), n);

@@ -21,7 +21,9 @@ namespace {
 TEST(CosimMemory, StructArray) {
   std::mt19937 rng(21);
   std::vector<Particle> a(40);
-  for (Particle& p : a) p = {int32_t(rng() % 2000) - 1000, int16_t(int(rng() % 200) - 100), uint8_t(rng() & 1), uint8_t(rng() % 210)};
+  for (Particle& p : a)
+    p = {int32_t(rng() % 2000) - 1000, int16_t(int(rng() % 200) - 100), uint8_t(rng() & 1),
+         uint8_t(rng() % 210)};
   std::vector<Particle> b = a;
   for (int step = 0; step < 4; ++step) {
     int32_t rw = struct_array(a.data(), 40, 900);
@@ -39,7 +41,8 @@ TEST(CosimMemory, StructArray) {
 TEST(CosimMemory, PointerWalk) {
   std::mt19937 rng(22);
   for (int n : {2, 3, 17, 64}) {
-    std::vector<int16_t> in(static_cast<size_t>(n)), got(static_cast<size_t>(n)), want(static_cast<size_t>(n));
+    std::vector<int16_t> in(static_cast<size_t>(n)), got(static_cast<size_t>(n)),
+        want(static_cast<size_t>(n));
     for (int16_t& x : in) x = int16_t(rng());
     pointer_walk(in.data(), want.data(), n);
     rtl::pointer_walk(in.data(), got.data(), n);
@@ -52,8 +55,10 @@ TEST(CosimMemory, GlobalRom) {
   std::vector<uint8_t> d(100);
   for (uint8_t& x : d) x = uint8_t(rng());
   const char* check = "123456789";
-  EXPECT_EQ(rtl::global_rom(reinterpret_cast<const uint8_t*>(check), 9), 0xcbf43926u);  // the CRC-32 check value
-  for (int n : {0, 1, 50, 100}) ASSERT_EQ(rtl::global_rom(d.data(), n), global_rom(d.data(), n)) << "n=" << n;
+  EXPECT_EQ(rtl::global_rom(reinterpret_cast<const uint8_t*>(check), 9),
+            0xcbf43926u);  // the CRC-32 check value
+  for (int n : {0, 1, 50, 100})
+    ASSERT_EQ(rtl::global_rom(d.data(), n), global_rom(d.data(), n)) << "n=" << n;
 }
 
 TEST(CosimMemory, GlobalStatePersistsAcrossCalls) {
@@ -68,7 +73,8 @@ TEST(CosimMemory, LocalArrays) {
   std::mt19937 rng(25);
   std::vector<uint8_t> d(150);
   for (uint8_t& x : d) x = uint8_t(rng());
-  for (int n : {1, 20, 150}) ASSERT_EQ(rtl::local_arrays(d.data(), n), local_arrays(d.data(), n)) << "n=" << n;
+  for (int n : {1, 20, 150})
+    ASSERT_EQ(rtl::local_arrays(d.data(), n), local_arrays(d.data(), n)) << "n=" << n;
 }
 
 TEST(CosimMemory, MemCopy) {
@@ -120,7 +126,8 @@ TEST(CosimMemory, AdpcmCodec) {
   EXPECT_EQ(eg, ew);
   EXPECT_EQ(codes_g, codes_w);
   EXPECT_EQ(dec_g, dec_w);
-  std::printf("adpcm_codec: %llu cycles for %d samples\n", (unsigned long long)rtl::adpcm_codec_cycles(), n);
+  std::printf("adpcm_codec: %llu cycles for %d samples\n",
+              (unsigned long long)rtl::adpcm_codec_cycles(), n);
 }
 
 }  // namespace

@@ -38,13 +38,15 @@ std::vector<std::string> ports(const nlohmann::json& s) {
 
 TEST(CosimParamPartition, BanksArePortsAndTheLoopReachesIIOne) {
   const nlohmann::json s = stats(PART_PARAM_STATS), plain = stats(PART_PARAM_PLAIN_STATS);
-  EXPECT_EQ(ports(s), (std::vector<std::string>{"t_p0", "t_p1", "t_p2", "t_p3", "x_p0", "x_p1", "x_p2", "x_p3", "y_p0", "y_p1"}));
+  EXPECT_EQ(ports(s), (std::vector<std::string>{"t_p0", "t_p1", "t_p2", "t_p3", "x_p0", "x_p1",
+                                                "x_p2", "x_p3", "y_p0", "y_p1"}));
   EXPECT_EQ(ports(plain), (std::vector<std::string>{"t", "x", "y"}));
   const nlohmann::json q = loop(s, "quads"), qp = loop(plain, "quads");
   ASSERT_TRUE(q.value("pipelined", false)) << q.dump();
   ASSERT_TRUE(qp.value("pipelined", false)) << qp.dump();
-  std::printf("quads: II %d with x cyclic 4 / y cyclic 2, II %d without (%s)\n", q.value("ii_achieved", 0),
-              qp.value("ii_achieved", 0), qp.value("reason", "").c_str());
+  std::printf("quads: II %d with x cyclic 4 / y cyclic 2, II %d without (%s)\n",
+              q.value("ii_achieved", 0), qp.value("ii_achieved", 0),
+              qp.value("reason", "").c_str());
   EXPECT_EQ(q.value("ii_achieved", 0), 1) << q.dump();
   EXPECT_EQ(qp.value("ii_achieved", 0), 4) << qp.dump();  // four reads of x on one port
 }
@@ -74,10 +76,13 @@ TEST(CosimParamPartition, BitExactThroughEveryBank) {
       const int64_t rest = int64_t(cycles) - int64_t(n) * q.value("ii_achieved", 0);
       if (firstRest < 0) firstRest = rest;
       EXPECT_EQ(rest, firstRest) << "n=" << n << ": " << cycles << " cycles";
-      EXPECT_LE(uint64_t(rest), uint64_t(q.value("depth", 0)) + 8 * uint64_t(s.value("states", 0))) << "n=" << n;
+      EXPECT_LE(uint64_t(rest), uint64_t(q.value("depth", 0)) + 8 * uint64_t(s.value("states", 0)))
+          << "n=" << n;
       EXPECT_LT(cycles, plainCycles) << "n=" << n;
-      if (rep == 0) std::printf("n=%d: %llu cycles partitioned, %llu without\n", n, static_cast<unsigned long long>(cycles),
-                                static_cast<unsigned long long>(plainCycles));
+      if (rep == 0)
+        std::printf("n=%d: %llu cycles partitioned, %llu without\n", n,
+                    static_cast<unsigned long long>(cycles),
+                    static_cast<unsigned long long>(plainCycles));
     }
   }
 }

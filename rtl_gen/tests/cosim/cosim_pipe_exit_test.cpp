@@ -30,8 +30,8 @@
 
 namespace {
 
-using rtlgen_test::LoopFigures;
 using rtlgen_test::loop;
+using rtlgen_test::LoopFigures;
 using rtlgen_test::stats;
 
 // Cycles a run may take: each pipelined loop entry costs trips * II + depth,
@@ -65,9 +65,12 @@ TEST(CosimPipeExit, LinearSearchWithBreakStoresUpToTheExit) {
     std::vector<int32_t> a(static_cast<size_t>(n));
     for (int32_t& v : a) v = int32_t(rng() % 2000) - 1000;
     // Thresholds from below every value (exit at 0) to above all (no exit).
-    const int32_t threshold = trial % 8 == 0 ? 5000 : trial % 8 == 1 ? -5000 : int32_t(rng() % 2000) - 900 + trial * 3;
+    const int32_t threshold = trial % 8 == 0   ? 5000
+                              : trial % 8 == 1 ? -5000
+                                               : int32_t(rng() % 2000) - 900 + trial * 3;
     const int32_t sentinel = int32_t(0x5a5a5a5a);
-    std::vector<int32_t> want(size_t(n), sentinel), got(size_t(n), sentinel), seq(size_t(n), sentinel);
+    std::vector<int32_t> want(size_t(n), sentinel), got(size_t(n), sentinel),
+        seq(size_t(n), sentinel);
     const int iw = pipe_search(a.data(), n, threshold, want.data());
     const int ih = rtl::pipe_search(a.data(), n, threshold, got.data());
     const uint64_t cycles = rtl::pipe_search_cycles();
@@ -110,7 +113,9 @@ TEST(CosimPipeExit, TwoBreaksToDifferentBlocks) {
     ASSERT_EQ(ws, ww) << "trial " << trial;
     const int kind = ww < 0 ? 0 : ww >= 1000 ? 1 : 2;
     ++exits[kind];
-    const uint64_t trips = kind == 0 ? uint64_t(-1 - ww) + 1 : kind == 1 ? uint64_t(ww - 1000) + 1 : uint64_t(n);
+    const uint64_t trips = kind == 0   ? uint64_t(-1 - ww) + 1
+                           : kind == 1 ? uint64_t(ww - 1000) + 1
+                                       : uint64_t(n);
     EXPECT_LE(cycles, bound(s, f, trips)) << "trial " << trial << " trips " << trips;
   }
   // Every exit was taken in some trial.
@@ -185,7 +190,8 @@ TEST(CosimPipeExit, ArgMinSelectRecurrenceAtIIOne) {
       ASSERT_EQ(os[k], ow[k]) << "trial " << trial << " out[" << k << "]";
     }
     ASSERT_EQ(rs, rw) << "trial " << trial;
-    EXPECT_LE(cycles, s.value("states", 0) + uint64_t(n) + uint64_t(m) + uint64_t(f16.depth + f32.depth))
+    EXPECT_LE(cycles,
+              s.value("states", 0) + uint64_t(n) + uint64_t(m) + uint64_t(f16.depth + f32.depth))
         << "trial " << trial;
   }
   EXPECT_LT(tally.piped, tally.sequential);

@@ -33,13 +33,14 @@
 
 namespace {
 
-using rtlgen_test::LoopFigures;
 using rtlgen_test::loop;
+using rtlgen_test::LoopFigures;
 using rtlgen_test::stats;
 
 // Cycles a run may take: each pipelined loop entry costs trip * II + depth,
 // the rest of the FSM at most `states` cycles per call plus `extra`.
-uint64_t bound(const nlohmann::json& s, std::initializer_list<std::pair<LoopFigures, uint64_t>> loops, uint64_t extra = 0) {
+uint64_t bound(const nlohmann::json& s,
+               std::initializer_list<std::pair<LoopFigures, uint64_t>> loops, uint64_t extra = 0) {
   uint64_t b = s.value("states", 0) + extra;
   for (auto& [f, trips] : loops) b += trips * uint64_t(f.ii) + uint64_t(f.depth);
   return b;
@@ -72,7 +73,8 @@ TEST(CosimPipeline, MultiplierRecurrenceForcesIITwo) {
     std::vector<uint32_t> a(static_cast<size_t>(n));
     for (uint32_t& x : a) x = rng();
     const uint32_t seed = rng();
-    ASSERT_EQ(rtl::pipe_mul_recurrence(a.data(), n, seed), pipe_mul_recurrence(a.data(), n, seed)) << "n=" << n;
+    ASSERT_EQ(rtl::pipe_mul_recurrence(a.data(), n, seed), pipe_mul_recurrence(a.data(), n, seed))
+        << "n=" << n;
     const uint64_t cycles = rtl::pipe_mul_recurrence_cycles();
     EXPECT_LE(cycles, bound(s, {{f, uint64_t(n)}})) << "n=" << n << ": " << cycles << " cycles";
   }
@@ -80,7 +82,8 @@ TEST(CosimPipeline, MultiplierRecurrenceForcesIITwo) {
 
 TEST(CosimPipeline, HistogramReadModifyWriteAcrossIterations) {
   const nlohmann::json s = stats(PIPE_HISTOGRAM_STATS);
-  const LoopFigures count = loop(s, "count_bins"), clear = loop(s, "clear_bins"), copy = loop(s, "copy_bins");
+  const LoopFigures count = loop(s, "count_bins"), clear = loop(s, "clear_bins"),
+                    copy = loop(s, "copy_bins");
   ASSERT_TRUE(count.pipelined && clear.pipelined && copy.pipelined);
   EXPECT_EQ(count.ii, 2) << count.reason;  // the next iteration may read the bin just written
   EXPECT_NE(count.reason.find("memory recurrence"), std::string::npos) << count.reason;
@@ -96,7 +99,8 @@ TEST(CosimPipeline, HistogramReadModifyWriteAcrossIterations) {
     rtl::pipe_histogram(in.data(), n, got.data());
     ASSERT_EQ(got, want) << "n=" << n;
     const uint64_t cycles = rtl::pipe_histogram_cycles();
-    EXPECT_LE(cycles, bound(s, {{clear, 16}, {count, uint64_t(n)}, {copy, 16}})) << "n=" << n << ": " << cycles;
+    EXPECT_LE(cycles, bound(s, {{clear, 16}, {count, uint64_t(n)}, {copy, 16}}))
+        << "n=" << n << ": " << cycles;
   }
 }
 
@@ -150,7 +154,7 @@ TEST(CosimPipeline, FullAndPartialUnroll) {
   const nlohmann::json s = stats(PIPE_UNROLL_STATS);
   const LoopFigures filter = loop(s, "filter"), pairs = loop(s, "sum_pairs");
   ASSERT_TRUE(filter.pipelined && pairs.pipelined) << filter.reason << " / " << pairs.reason;
-  EXPECT_EQ(filter.ii, 1);  // the inner loops are unrolled away
+  EXPECT_EQ(filter.ii, 1);                 // the inner loops are unrolled away
   EXPECT_EQ(pairs.ii, 2) << pairs.reason;  // two reads of y per iteration, one port
   std::mt19937 rng(76);
   for (int n : {1, 2, 3, 8, 101}) {
@@ -164,7 +168,8 @@ TEST(CosimPipeline, FullAndPartialUnroll) {
     // The unrolled loop runs n / 2 times; the remainder (n odd) takes one
     // sequential iteration of at most `states` cycles, counted in the bound.
     const uint64_t cycles = rtl::pipe_unroll_cycles();
-    EXPECT_LE(cycles, bound(s, {{filter, uint64_t(n)}, {pairs, uint64_t(n / 2)}}, s.value("states", 0)))
+    EXPECT_LE(cycles,
+              bound(s, {{filter, uint64_t(n)}, {pairs, uint64_t(n / 2)}}, s.value("states", 0)))
         << "n=" << n << ": " << cycles;
   }
 }
@@ -178,7 +183,8 @@ TEST(CosimPipeline, PartitionedArraysGiveEachLoopItsPorts) {
   for (const char* b : {"table_p0", "table_p1", "table_p2", "table_p3", "halves_p0", "halves_p1"})
     EXPECT_NE(std::find(banks.begin(), banks.end(), b), banks.end()) << b;
   for (const std::string& b : banks) {
-    EXPECT_EQ(b.rfind("w", 0), std::string::npos) << "the completely partitioned window is still a memory: " << b;
+    EXPECT_EQ(b.rfind("w", 0), std::string::npos)
+        << "the completely partitioned window is still a memory: " << b;
     EXPECT_EQ(b.rfind("kCoef", 0), std::string::npos) << b;
   }
   for (const char* name : {"fill", "quads", "rest", "pairs", "filter"}) {
@@ -198,8 +204,11 @@ TEST(CosimPipeline, PartitionedArraysGiveEachLoopItsPorts) {
     ASSERT_EQ(sh, sw) << "n=" << n;
     ASSERT_EQ(got, want) << "n=" << n;
     const uint64_t cycles = rtl::pipe_partition_cycles();
-    EXPECT_LE(cycles, bound(s, {{loop(s, "fill"), 32}, {loop(s, "quads"), 8}, {loop(s, "rest"), 8},
-                                {loop(s, "pairs"), 16}, {loop(s, "filter"), uint64_t(n)}}))
+    EXPECT_LE(cycles, bound(s, {{loop(s, "fill"), 32},
+                                {loop(s, "quads"), 8},
+                                {loop(s, "rest"), 8},
+                                {loop(s, "pairs"), 16},
+                                {loop(s, "filter"), uint64_t(n)}}))
         << "n=" << n << ": " << cycles;
   }
 }
@@ -213,14 +222,16 @@ TEST(CosimPipeline, DivisionByPowersOfTwoIsShiftsAndMasks) {
   // both ways, against the host's C++ division.
   std::vector<int32_t> x;
   for (int32_t v = -32768; v < 32768; ++v) x.push_back(v);
-  for (int32_t v : {INT32_MIN, INT32_MIN + 1, INT32_MAX, INT32_MAX - 7, -65536, 65536, -65537}) x.push_back(v);
+  for (int32_t v : {INT32_MIN, INT32_MIN + 1, INT32_MAX, INT32_MAX - 7, -65536, 65536, -65537})
+    x.push_back(v);
   std::mt19937 rng(79);
   for (int k = 0; k < 4000; ++k) x.push_back(int32_t(rng()));
   const int n = int(x.size());
   std::vector<int32_t> want(8 * x.size()), got(8 * x.size());
   div_pow2(x.data(), want.data(), n);
   rtl::div_pow2(x.data(), got.data(), n);
-  for (size_t i = 0; i < want.size(); ++i) ASSERT_EQ(got[i], want[i]) << "x=" << x[i / 8] << " operation " << i % 8;
+  for (size_t i = 0; i < want.size(); ++i)
+    ASSERT_EQ(got[i], want[i]) << "x=" << x[i / 8] << " operation " << i % 8;
   EXPECT_LE(rtl::div_pow2_cycles(), bound(s, {{f, uint64_t(n)}}));
 }
 
@@ -251,18 +262,33 @@ TEST(CosimPipeline, FpOperationsShareAUnitAcrossSlotsOfTheII) {
   EXPECT_EQ(f.ii, 3) << f.reason;
   EXPECT_EQ(s.value("fp64_operations", 0), 4);
   EXPECT_EQ(s.value("fp64_units", 0), 2);
-  const double edge[] = {0.0, -0.0, 1.0, -1.5, 4.9e-324, -2.2250738585072014e-308, 1.7976931348623157e308,
-                         std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
-                         std::numeric_limits<double>::quiet_NaN(), 1e-160, 3e200};
+  const double edge[] = {0.0,
+                         -0.0,
+                         1.0,
+                         -1.5,
+                         4.9e-324,
+                         -2.2250738585072014e-308,
+                         1.7976931348623157e308,
+                         std::numeric_limits<double>::infinity(),
+                         -std::numeric_limits<double>::infinity(),
+                         std::numeric_limits<double>::quiet_NaN(),
+                         1e-160,
+                         3e200};
   std::mt19937_64 rng(75);
-  auto bits = [](double v) { uint64_t u; std::memcpy(&u, &v, 8); return u; };
+  auto bits = [](double v) {
+    uint64_t u;
+    std::memcpy(&u, &v, 8);
+    return u;
+  };
   for (int n : {1, 2, 3, 12, 97}) {
     std::vector<double> x(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) {
-      if (i < 12 && n == 12) x[size_t(i)] = edge[i];
+      if (i < 12 && n == 12)
+        x[size_t(i)] = edge[i];
       else {
         uint64_t u = rng();
-        u = (u & 0x800fffffffffffffull) | (uint64_t(1023 - 40 + rng() % 80) << 52);  // 2^-40 .. 2^40
+        u = (u & 0x800fffffffffffffull) |
+            (uint64_t(1023 - 40 + rng() % 80) << 52);  // 2^-40 .. 2^40
         std::memcpy(&x[size_t(i)], &u, 8);
       }
     }
@@ -272,8 +298,8 @@ TEST(CosimPipeline, FpOperationsShareAUnitAcrossSlotsOfTheII) {
       rtl::pipe_fp_share(x.data(), got.data(), n, c);
       for (int i = 0; i < n; ++i)
         ASSERT_EQ(bits(got[size_t(i)]), bits(want[size_t(i)]))
-            << "n=" << n << " i=" << i << " x=" << x[size_t(i)] << " c=" << c << ": rtl " << got[size_t(i)] << ", host "
-            << want[size_t(i)];
+            << "n=" << n << " i=" << i << " x=" << x[size_t(i)] << " c=" << c << ": rtl "
+            << got[size_t(i)] << ", host " << want[size_t(i)];
       const uint64_t cycles = rtl::pipe_fp_share_cycles();
       EXPECT_LE(cycles, bound(s, {{f, uint64_t(n)}})) << "n=" << n << ": " << cycles << " cycles";
     }
@@ -281,4 +307,3 @@ TEST(CosimPipeline, FpOperationsShareAUnitAcrossSlotsOfTheII) {
 }
 
 }  // namespace
-

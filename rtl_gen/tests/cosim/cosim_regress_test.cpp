@@ -36,8 +36,14 @@ TEST(CosimRegress, MixedStructKeepsWideFields) {
 TEST(CosimRegress, WideBitIntTemporaries) {
   std::mt19937_64 rng(62);
   std::vector<int64_t> a, b;
-  const int64_t edge[] = {0, 1, -1, std::numeric_limits<int64_t>::max(), std::numeric_limits<int64_t>::min(), 1 << 14,
-                          -(1 << 14), 12345678901234LL};
+  const int64_t edge[] = {0,
+                          1,
+                          -1,
+                          std::numeric_limits<int64_t>::max(),
+                          std::numeric_limits<int64_t>::min(),
+                          1 << 14,
+                          -(1 << 14),
+                          12345678901234LL};
   for (int64_t x : edge)
     for (int64_t y : edge) a.push_back(x), b.push_back(y);
   for (int i = 0; i < 36; ++i) {
@@ -49,15 +55,19 @@ TEST(CosimRegress, WideBitIntTemporaries) {
   wide_bitint(a.data(), b.data(), want.data(), n);
   rtl::wide_bitint(a.data(), b.data(), got.data(), n);
   for (int i = 0; i < 4 * n; ++i) {
-    ASSERT_EQ(got[size_t(i)], want[size_t(i)]) << "element " << i / 4 << " result " << i % 4 << " a=" << a[size_t(i / 4)]
-                                               << " b=" << b[size_t(i / 4)];
+    ASSERT_EQ(got[size_t(i)], want[size_t(i)])
+        << "element " << i / 4 << " result " << i % 4 << " a=" << a[size_t(i / 4)]
+        << " b=" << b[size_t(i / 4)];
   }
 }
 
 TEST(CosimRegress, MemmoveOverlapsBothWays) {
   std::mt19937 rng(63);
-  struct Case { int from, to, len; };
-  const Case cases[] = {{0, 1, 20}, {1, 0, 20}, {0, 5, 15}, {7, 2, 18}, {3, 3, 10}, {0, 19, 1}, {10, 0, 0}, {2, 9, 12}};
+  struct Case {
+    int from, to, len;
+  };
+  const Case cases[] = {{0, 1, 20}, {1, 0, 20}, {0, 5, 15}, {7, 2, 18},
+                        {3, 3, 10}, {0, 19, 1}, {10, 0, 0}, {2, 9, 12}};
   for (const Case& c : cases) {
     std::vector<int32_t> want(32), got(32);
     for (int32_t& v : want) v = int32_t(rng());
@@ -81,7 +91,8 @@ TEST(CosimRegress, StructCopyThroughPointer) {
     want.tag = int32_t(rng() & 0xffff);
     for (CopyState& s : want.x) {
       for (double& d : s.R) d = u(rng);
-      for (int k = 0; k < 3; ++k) s.v[k] = u(rng), s.p[k] = u(rng), s.bg[k] = u(rng), s.ba[k] = u(rng);
+      for (int k = 0; k < 3; ++k)
+        s.v[k] = u(rng), s.p[k] = u(rng), s.bg[k] = u(rng), s.ba[k] = u(rng);
       s.id[0] = int32_t(rng()), s.id[1] = int32_t(rng());
     }
     CopyWindow got = want;

@@ -55,9 +55,10 @@ TEST(ShareRegsCosim, BothBuildsBitExactInTheSameCycles) {
         EXPECT_EQ(zn[i], zw[i]) << "own registers n " << n << " z[" << i << "]";
       }
       for (int i = 0; i < 6; ++i) {
-        EXPECT_EQ(bits(og[i]), bits(ow[i])) << "shared n " << n << " out[" << i << "] " << og[i] << " vs " << ow[i];
-        EXPECT_EQ(bits(on[i]), bits(ow[i])) << "own registers n " << n << " out[" << i << "] " << on[i] << " vs "
-                                            << ow[i];
+        EXPECT_EQ(bits(og[i]), bits(ow[i]))
+            << "shared n " << n << " out[" << i << "] " << og[i] << " vs " << ow[i];
+        EXPECT_EQ(bits(on[i]), bits(ow[i]))
+            << "own registers n " << n << " out[" << i << "] " << on[i] << " vs " << ow[i];
       }
       EXPECT_EQ(cs, cn) << "n " << n;
       if (trial == 0) std::printf("share_regs n %2d: %llu cycles\n", n, (unsigned long long)cs);
@@ -112,8 +113,10 @@ TEST(ShareRegsCosim, AcrossBlocksBitExactInTheSameCycles) {
       rtl::share_regs_cfg_ns(a.data(), n, sel, yn.data(), on);
       const uint64_t cn = rtl::share_regs_cfg_ns_cycles();
       for (size_t i = 0; i < yw.size(); ++i) {
-        EXPECT_EQ(bits(yg[i]), bits(yw[i])) << "shared n " << n << " sel " << sel << " y[" << i << "]";
-        EXPECT_EQ(bits(yn[i]), bits(yw[i])) << "own registers n " << n << " sel " << sel << " y[" << i << "]";
+        EXPECT_EQ(bits(yg[i]), bits(yw[i]))
+            << "shared n " << n << " sel " << sel << " y[" << i << "]";
+        EXPECT_EQ(bits(yn[i]), bits(yw[i]))
+            << "own registers n " << n << " sel " << sel << " y[" << i << "]";
       }
       for (int i = 0; i < 8; ++i) {
         EXPECT_EQ(og[i], ow[i]) << "shared n " << n << " sel " << sel << " out[" << i << "]";
@@ -131,7 +134,8 @@ TEST(ShareRegsCosim, AcrossBlocksFewerRegisterBitsPhisShared) {
   const auto shared = stats(SHARE_REGS_CFG_STATS), own = stats(SHARE_REGS_CFG_NS_STATS);
   EXPECT_EQ(shared.value("states", 0), own.value("states", -1));
   const long rs = shared.value("register_bits", 0L), rn = own.value("register_bits", 0L);
-  std::printf("share_regs_cfg: %ld register bits shared, %ld with every register its own\n", rs, rn);
+  std::printf("share_regs_cfg: %ld register bits shared, %ld with every register its own\n", rs,
+              rn);
   EXPECT_GT(rs, 0);
   EXPECT_LT(rs, rn);
   const std::string s = text(SHARE_REGS_CFG_VERILOG), n = text(SHARE_REGS_CFG_NS_VERILOG);

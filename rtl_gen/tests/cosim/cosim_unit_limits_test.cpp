@@ -58,17 +58,18 @@ TEST(UnitLimitsCosim, BlockBitExactWithinTheLimits) {
   for (int t = 0; t < 200; ++t) {
     double x[8], want[5], got[5], lim[5];
     for (double& v : x) v = d(rng);
-    if (t == 0) x[1] = 0.0;                          // a quotient by zero
-    if (t == 1) x[4] = std::nan(""), x[3] = -0.0;    // NaN through the root, -0 divisor
+    if (t == 0) x[1] = 0.0;                        // a quotient by zero
+    if (t == 1) x[4] = std::nan(""), x[3] = -0.0;  // NaN through the root, -0 divisor
     fp_limit(x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], want);
     rtl::fp_limit(x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], got);
     freeCycles = rtl::fp_limit_cycles();
     rtl::fp_limit_lim(x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], lim);
     limCycles = rtl::fp_limit_lim_cycles();
     for (int k = 0; k < 5; ++k) {
-      ASSERT_EQ(bits(got[k]), bits(want[k])) << "trial " << t << " y[" << k << "]: rtl " << got[k] << ", host " << want[k];
-      ASSERT_EQ(bits(lim[k]), bits(want[k])) << "trial " << t << " y[" << k << "]: limited rtl " << lim[k] << ", host "
-                                             << want[k];
+      ASSERT_EQ(bits(got[k]), bits(want[k]))
+          << "trial " << t << " y[" << k << "]: rtl " << got[k] << ", host " << want[k];
+      ASSERT_EQ(bits(lim[k]), bits(want[k]))
+          << "trial " << t << " y[" << k << "]: limited rtl " << lim[k] << ", host " << want[k];
     }
   }
   EXPECT_LE(instances(FP_LIMIT_LIM_STATS, "fp64_mul"), 2u);
@@ -76,11 +77,13 @@ TEST(UnitLimitsCosim, BlockBitExactWithinTheLimits) {
   EXPECT_LE(instances(FP_LIMIT_LIM_STATS, "fp64_div"), 1u);
   EXPECT_GT(instances(FP_LIMIT_STATS, "fp64_mul"), 2u);
   EXPECT_GT(limCycles, freeCycles);
-  std::printf("fp_limit: %zu mul, %zu add, %zu div units, %llu cycles; limited: %zu, %zu, %zu, %llu cycles\n",
-              instances(FP_LIMIT_STATS, "fp64_mul"), instances(FP_LIMIT_STATS, "fp64_add"),
-              instances(FP_LIMIT_STATS, "fp64_div"), static_cast<unsigned long long>(freeCycles),
-              instances(FP_LIMIT_LIM_STATS, "fp64_mul"), instances(FP_LIMIT_LIM_STATS, "fp64_add"),
-              instances(FP_LIMIT_LIM_STATS, "fp64_div"), static_cast<unsigned long long>(limCycles));
+  std::printf(
+      "fp_limit: %zu mul, %zu add, %zu div units, %llu cycles; limited: %zu, %zu, %zu, %llu "
+      "cycles\n",
+      instances(FP_LIMIT_STATS, "fp64_mul"), instances(FP_LIMIT_STATS, "fp64_add"),
+      instances(FP_LIMIT_STATS, "fp64_div"), static_cast<unsigned long long>(freeCycles),
+      instances(FP_LIMIT_LIM_STATS, "fp64_mul"), instances(FP_LIMIT_LIM_STATS, "fp64_add"),
+      instances(FP_LIMIT_LIM_STATS, "fp64_div"), static_cast<unsigned long long>(limCycles));
 }
 
 TEST(UnitLimitsCosim, PipelinedLoopBitExactAtTheLimitedII) {
@@ -98,7 +101,8 @@ TEST(UnitLimitsCosim, PipelinedLoopBitExactAtTheLimitedII) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> d(-1e3, 1e3);
   for (int n : {0, 1, 7, 64}) {
-    std::vector<double> a(size_t(n) + 1), b(size_t(n) + 1), want(size_t(n) + 1), got(size_t(n) + 1), lim(size_t(n) + 1);
+    std::vector<double> a(size_t(n) + 1), b(size_t(n) + 1), want(size_t(n) + 1), got(size_t(n) + 1),
+        lim(size_t(n) + 1);
     for (int i = 0; i < n; ++i) a[size_t(i)] = d(rng), b[size_t(i)] = d(rng);
     pipe_fp_limit(a.data(), b.data(), want.data(), n);
     rtl::pipe_fp_limit(a.data(), b.data(), got.data(), n);
@@ -110,7 +114,8 @@ TEST(UnitLimitsCosim, PipelinedLoopBitExactAtTheLimitedII) {
       ASSERT_EQ(bits(lim[size_t(i)]), bits(want[size_t(i)])) << "limited, n=" << n << " i=" << i;
     }
     if (n == 64) {
-      EXPECT_GE(cl, cf + uint64_t(n) * uint64_t(fl.ii - 1) - uint64_t(fl.depth)) << cl << " against " << cf;
+      EXPECT_GE(cl, cf + uint64_t(n) * uint64_t(fl.ii - 1) - uint64_t(fl.depth))
+          << cl << " against " << cf;
       std::printf("pipe_fp_limit n=64: II %d, %llu cycles; limited II %d, %llu cycles\n", ff.ii,
                   static_cast<unsigned long long>(cf), fl.ii, static_cast<unsigned long long>(cl));
     }
@@ -141,7 +146,8 @@ TEST(UnitLimitsCosim, IterativeUnitsInAPipelinedLoop) {
           << "n=" << n << " i=" << i << ": rtl " << got[size_t(i)] << ", host " << want[size_t(i)];
       ASSERT_EQ(bits(lim[size_t(i)]), bits(want[size_t(i)])) << "limited, n=" << n << " i=" << i;
     }
-    std::printf("pipe_fp_div n=%d: %llu cycles\n", n, static_cast<unsigned long long>(rtl::pipe_fp_div_cycles()));
+    std::printf("pipe_fp_div n=%d: %llu cycles\n", n,
+                static_cast<unsigned long long>(rtl::pipe_fp_div_cycles()));
   }
 }
 
@@ -167,7 +173,8 @@ TEST(UnitLimitsCosim, CopiesOfIterativeUnitsLowerTheIi) {
     rtl::pipe_fp_div_cp(a.data(), b.data(), got.data(), n);
     for (int i = 0; i < n; ++i)
       ASSERT_EQ(bits(got[size_t(i)]), bits(want[size_t(i)]))
-          << "copies, n=" << n << " i=" << i << ": rtl " << got[size_t(i)] << ", host " << want[size_t(i)];
+          << "copies, n=" << n << " i=" << i << ": rtl " << got[size_t(i)] << ", host "
+          << want[size_t(i)];
     if (n == 40) {
       std::vector<double> one_unit(m);
       rtl::pipe_fp_div(a.data(), b.data(), one_unit.data(), n);
@@ -176,11 +183,12 @@ TEST(UnitLimitsCosim, CopiesOfIterativeUnitsLowerTheIi) {
       c3 = rtl::pipe_fp_div_cp_cycles();
     }
   }
-  std::printf("pipe_fp_div n=40: %llu cycles with one unit per operation, %llu with three copies (%d fp64 units)\n",
-              static_cast<unsigned long long>(c1), static_cast<unsigned long long>(c3), int(units));
+  std::printf(
+      "pipe_fp_div n=40: %llu cycles with one unit per operation, %llu with three copies (%d fp64 "
+      "units)\n",
+      static_cast<unsigned long long>(c1), static_cast<unsigned long long>(c3), int(units));
   // 39 more starts at II 10 instead of 30.
   EXPECT_LE(c3 + 39 * 20 - 8, c1);
 }
 
 }  // namespace
-

@@ -4,7 +4,7 @@
 
 uint64_t const_mul(const int32_t* a, int64_t* out, int n) {
   uint64_t h = 0;
-NAVION_KERNEL_BEGIN
+  NAVION_KERNEL_BEGIN
 products:
   for (int i = 0; i < n; ++i) {
     const int32_t x = a[i];
@@ -22,6 +22,6 @@ products:
     o[9] = int64_t(x) * 0x7fffffff;
     for (int k = 0; k < kConstMulOutputs; ++k) h = h * 31 + uint64_t(o[k]);
   }
-NAVION_KERNEL_END
+  NAVION_KERNEL_END
   return h;
 }

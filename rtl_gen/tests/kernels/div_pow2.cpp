@@ -3,7 +3,7 @@
 #include "navion/hls_pragmas.h"
 
 void div_pow2(const int32_t* x, int32_t* out, int n) {
-NAVION_KERNEL_BEGIN
+  NAVION_KERNEL_BEGIN
 divide:
   NAVION_PIPELINE(1)
   for (int i = 0; i < n; ++i) {
@@ -20,5 +20,5 @@ divide:
     out[8 * i + 6] = static_cast<int32_t>(wide % (int64_t(1) << 33) >> 2);
     out[8 * i + 7] = narrow / 4 + narrow % 4 * 1000 + v / 1;
   }
-NAVION_KERNEL_END
+  NAVION_KERNEL_END
 }

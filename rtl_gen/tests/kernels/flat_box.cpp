@@ -4,7 +4,7 @@
 
 uint32_t flat_box(const uint8_t* in, uint16_t* out, int rows) {
   uint32_t check = 0;
-NAVION_KERNEL_BEGIN
+  NAVION_KERNEL_BEGIN
 box_rows:
   NAVION_FLATTEN
   for (int r = 0; r < rows; ++r) {
@@ -20,6 +20,6 @@ box_rows:
       check += uint32_t(s ^ c) << (r & 3);
     }
   }
-NAVION_KERNEL_END
+  NAVION_KERNEL_END
   return check;
 }

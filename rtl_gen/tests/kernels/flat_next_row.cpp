@@ -4,7 +4,7 @@
 
 int32_t flat_next_row(const int16_t* in, int16_t* out, int rows) {
   int32_t peak = 0;
-NAVION_KERNEL_BEGIN
+  NAVION_KERNEL_BEGIN
 diff_rows:
   NAVION_FLATTEN
   NAVION_PIPELINE(1)
@@ -15,6 +15,6 @@ diff_rows:
       if (d > peak) peak = d;
     }
   }
-NAVION_KERNEL_END
+  NAVION_KERNEL_END
   return peak;
 }

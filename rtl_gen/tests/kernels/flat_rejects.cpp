@@ -4,7 +4,7 @@
 
 int32_t flat_rejects(const int16_t* in, int32_t* row_sums, int rows, int cols) {
   int32_t t = 0;
-NAVION_KERNEL_BEGIN
+  NAVION_KERNEL_BEGIN
 store_between:
   NAVION_FLATTEN
   NAVION_PIPELINE(1)
@@ -18,6 +18,6 @@ runtime_cols:
   for (int r = 0; r < rows; ++r) {
     for (int c = 0; c < cols; ++c) t += in[r * cols + c] * (c + 1);
   }
-NAVION_KERNEL_END
+  NAVION_KERNEL_END
   return t;
 }

@@ -4,7 +4,7 @@
 
 int32_t flat_transpose(const int16_t* in, int16_t* out, int rows) {
   int32_t sum = 0;
-NAVION_KERNEL_BEGIN
+  NAVION_KERNEL_BEGIN
 transpose_rows:
   NAVION_FLATTEN
   NAVION_PIPELINE(1)
@@ -15,6 +15,6 @@ transpose_rows:
       sum += v ^ (r + 3 * c);
     }
   }
-NAVION_KERNEL_END
+  NAVION_KERNEL_END
   return sum;
 }

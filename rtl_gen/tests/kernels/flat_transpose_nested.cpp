@@ -4,7 +4,7 @@
 
 int32_t flat_transpose_nested(const int16_t* in, int16_t* out, int rows) {
   int32_t sum = 0;
-NAVION_KERNEL_BEGIN
+  NAVION_KERNEL_BEGIN
   for (int r = 0; r < rows; ++r) {
   transpose_cols:
     NAVION_PIPELINE(1)
@@ -14,6 +14,6 @@ NAVION_KERNEL_BEGIN
       sum += v ^ (r + 3 * c);
     }
   }
-NAVION_KERNEL_END
+  NAVION_KERNEL_END
   return sum;
 }

@@ -5,4 +5,5 @@
 // eight products start in one state (eight fp64_mul units); built as
 // fp_limit_lim with add=1,mul=2,div=1,sqrt=1 the scheduler spreads them
 // over more states.
-void fp_limit(double a, double b, double c, double d, double e, double f, double g, double h, double* y);
+void fp_limit(double a, double b, double c, double d, double e, double f, double g, double h,
+              double* y);

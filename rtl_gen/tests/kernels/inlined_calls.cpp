@@ -2,7 +2,9 @@
 
 namespace {
 template <int SHIFT>
-uint32_t mix(uint32_t x) { return (x ^ (x >> SHIFT)) * 0x45d9f3bu; }
+uint32_t mix(uint32_t x) {
+  return (x ^ (x >> SHIFT)) * 0x45d9f3bu;
+}
 
 uint32_t clampu(uint32_t x, uint32_t hi) { return x > hi ? hi : x; }
 

@@ -46,7 +46,8 @@ int64_t mixed_struct(const uint16_t* in, int32_t* out) {
   load_window<16>(in, w);
   int32_t s = 0;
   for (int i = 0; i < 16; ++i) {
-    s += int32_t(w.t[15 - i].to_int64()) * int32_t(w.gx[i].to_int64()) - int32_t(w.gy[(i * 5) & 15].to_int64());
+    s += int32_t(w.t[15 - i].to_int64()) * int32_t(w.gx[i].to_int64()) -
+         int32_t(w.gy[(i * 5) & 15].to_int64());
   }
   out[0] = s;
   out[1] = int32_t(w.gxx.to_int64() >> 1);

@@ -3,9 +3,8 @@
 #include "navion/hls_pragmas.h"
 
 int32_t part_param_plain(const int16_t* x, int32_t* y, const uint8_t (&t)[16], int n) {
-
   int32_t s = 0;
-NAVION_KERNEL_BEGIN
+  NAVION_KERNEL_BEGIN
 quads:
   NAVION_PIPELINE(1)
   for (int i = 0; i < n; ++i) {
@@ -22,6 +21,6 @@ quads:
   y[2 * n - 1 - k] ^= s;
 table:
   for (int i = 0; i < 8; ++i) s += t[i] * t[15 - i] + t[(i * 5) & 15];
-NAVION_KERNEL_END
+  NAVION_KERNEL_END
   return s;
 }

@@ -5,7 +5,7 @@
 int32_t pipe_argmin(const int16_t* a, int n, const int32_t* b, int m, int32_t* out) {
   int16_t best16 = INT16_MAX;
   int idx16 = 0;
-NAVION_KERNEL_BEGIN
+  NAVION_KERNEL_BEGIN
 argmin16:
   NAVION_PIPELINE(1)
   for (int i = 0; i < n; ++i) {
@@ -26,7 +26,7 @@ argmin32:
       idx32 = i;
     }
   }
-NAVION_KERNEL_END
+  NAVION_KERNEL_END
   out[0] = best16;
   out[1] = idx16;
   out[2] = best32;

@@ -5,7 +5,7 @@
 int32_t pipe_argmin_packed(const uint32_t* a, int n, uint32_t word, uint32_t* best_cost) {
   uint32_t best = 0xffffffu;
   int idx = -1;
-NAVION_KERNEL_BEGIN
+  NAVION_KERNEL_BEGIN
 argmin_packed:
   NAVION_PIPELINE(1)
   for (int i = 0; i < n; ++i) {
@@ -30,7 +30,7 @@ argmin_packed:
       idx = i;
     }
   }
-NAVION_KERNEL_END
+  NAVION_KERNEL_END
   *best_cost = best;
   return idx;
 }

@@ -7,7 +7,7 @@ int pipe_early_exit(const int32_t* a, int n, int32_t limit, int32_t* sum) {
   int i = 0;
   if (n > 0) {
     bool go = true;
-NAVION_KERNEL_BEGIN
+    NAVION_KERNEL_BEGIN
   scan:
     NAVION_PIPELINE(1)
     while (go) {
@@ -15,7 +15,7 @@ NAVION_KERNEL_BEGIN
       ++i;
       go = (s <= limit) & (i < n);
     }
-NAVION_KERNEL_END
+    NAVION_KERNEL_END
   }
   *sum = s;
   return i;

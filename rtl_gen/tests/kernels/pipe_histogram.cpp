@@ -4,7 +4,7 @@
 
 void pipe_histogram(const uint8_t* in, int n, uint16_t* bins) {
   uint16_t hist[16];
-NAVION_KERNEL_BEGIN
+  NAVION_KERNEL_BEGIN
 clear_bins:
   NAVION_PIPELINE(1)
   for (int k = 0; k < 16; ++k) hist[k] = 0;
@@ -17,5 +17,5 @@ count_bins:
 copy_bins:
   NAVION_PIPELINE(1)
   for (int k = 0; k < 16; ++k) bins[k] = hist[k];
-NAVION_KERNEL_END
+  NAVION_KERNEL_END
 }

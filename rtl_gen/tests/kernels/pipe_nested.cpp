@@ -4,7 +4,7 @@
 
 int32_t pipe_nested(const int16_t* m, int rows, int cols) {
   int32_t best = -2147483647 - 1;
-NAVION_KERNEL_BEGIN
+  NAVION_KERNEL_BEGIN
 rows_loop:
   NAVION_PIPELINE(1)
   for (int r = 0; r < rows; ++r) {
@@ -20,6 +20,6 @@ cols_outer:
     NAVION_PIPELINE(1)
     for (int c = 0; c < cols; ++c) weighted += m[r * cols + c] * (c + r);
   }
-NAVION_KERNEL_END
+  NAVION_KERNEL_END
   return best ^ weighted;
 }

@@ -15,7 +15,7 @@ int32_t pipe_partition(const int16_t* x, int32_t* y, int n) {
   NAVION_ARRAY_PARTITION(w, complete, 0);
   NAVION_ARRAY_PARTITION(kCoef, complete, 0);
   int32_t s = 0;
-NAVION_KERNEL_BEGIN
+  NAVION_KERNEL_BEGIN
 fill:
   NAVION_PIPELINE(1)
   for (int i = 0; i < 32; ++i) table[i] = int16_t(i * 37 - n);
@@ -48,6 +48,6 @@ filter:
     for (int k = 0; k < 4; ++k) acc += int32_t(w[k]) * kCoef[k];
     y[i] = acc + s;
   }
-NAVION_KERNEL_END
+  NAVION_KERNEL_END
   return s;
 }

@@ -5,7 +5,7 @@
 int32_t pipe_return(const int16_t* a, int n, int32_t target, uint8_t* counts) {
   int32_t prev = 0;
   uint8_t odd = 0;
-NAVION_KERNEL_BEGIN
+  NAVION_KERNEL_BEGIN
 pairs:
   NAVION_PIPELINE(1)
   for (int i = 0; i < n; ++i) {
@@ -15,6 +15,6 @@ pairs:
     if (i > 0 && prev + x == target) return i;
     prev = x;
   }
-NAVION_KERNEL_END
+  NAVION_KERNEL_END
   return -1;
 }

@@ -4,7 +4,7 @@
 
 int pipe_search(const int32_t* a, int n, int32_t threshold, int32_t* out) {
   int found = -1;
-NAVION_KERNEL_BEGIN
+  NAVION_KERNEL_BEGIN
 search:
   NAVION_PIPELINE(1)
   for (int i = 0; i < n; ++i) {
@@ -15,6 +15,6 @@ search:
       break;
     }
   }
-NAVION_KERNEL_END
+  NAVION_KERNEL_END
   return found;
 }

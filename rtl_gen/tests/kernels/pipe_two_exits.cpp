@@ -6,7 +6,7 @@ int32_t pipe_two_exits(const int32_t* a, int n, int32_t lo, int32_t hi, int32_t*
   int32_t s = 0;
   int i = 0;
   int32_t low = 0;
-NAVION_KERNEL_BEGIN
+  NAVION_KERNEL_BEGIN
 sum_until:
   NAVION_PIPELINE(1)
   for (; i < n; ++i) {
@@ -18,7 +18,7 @@ sum_until:
     s += v;
     if (s > hi) goto too_high;
   }
-NAVION_KERNEL_END
+  NAVION_KERNEL_END
   *where = n;
   return s;
 too_low:

@@ -5,7 +5,7 @@
 int32_t pipe_unroll(const int16_t* x, int32_t* y, int n) {
   int16_t w[4] = {0, 0, 0, 0};
   int32_t s = 0;
-NAVION_KERNEL_BEGIN
+  NAVION_KERNEL_BEGIN
 filter:
   NAVION_PIPELINE(1)
   for (int i = 0; i < n; ++i) {
@@ -21,6 +21,6 @@ sum_pairs:
   NAVION_PIPELINE(1)
   NAVION_UNROLL(2)
   for (int i = 0; i < n; ++i) s += y[i];
-NAVION_KERNEL_END
+  NAVION_KERNEL_END
   return s;
 }

@@ -4,7 +4,7 @@
 
 int32_t profile_mix(const int16_t* x, int32_t* y, int n) {
   int32_t acc = x[0] >> 2;
-NAVION_KERNEL_BEGIN
+  NAVION_KERNEL_BEGIN
 rows:
   for (int i = 0; i < 4; ++i) {
   cols:
@@ -20,6 +20,6 @@ scan:
     else
       acc -= 1;
   }
-NAVION_KERNEL_END
+  NAVION_KERNEL_END
   return acc;
 }

@@ -3,7 +3,7 @@
 #include "navion/hls_pragmas.h"
 
 void share_mem(const uint32_t* x, int32_t mode, uint32_t out[4]) {
-NAVION_KERNEL_BEGIN
+  NAVION_KERNEL_BEGIN
   // Unsigned words: sums wrap (no overflow in the native build).
   uint32_t a[64], b[32], c[48], d[40];
 fill_a:
@@ -42,5 +42,5 @@ reduce_c:
   out[1] = s2;
   out[2] = s3;
   out[3] = s1 ^ s2 ^ s3;
-NAVION_KERNEL_END
+  NAVION_KERNEL_END
 }

@@ -3,7 +3,7 @@
 #include "navion/hls_pragmas.h"
 
 void share_regs(const double* x, const int32_t* k, int n, double* y, int32_t* z, double out[6]) {
-NAVION_KERNEL_BEGIN
+  NAVION_KERNEL_BEGIN
   // Straight-line: temporaries whose lives overlap in part.
   const double a = x[0], b = x[1];
   const double t1 = a * b + a;
@@ -15,7 +15,7 @@ NAVION_KERNEL_BEGIN
 scale:
   NAVION_PIPELINE(1)
   NAVION_INDEPENDENT  // one y per iteration
-  for (int i = 0; i < n; ++i) y[i] = ((x[i] * t1 + t4) * x[i] - t2) * x[i] + t5;
+      for (int i = 0; i < n; ++i) y[i] = ((x[i] * t1 + t4) * x[i] - t2) * x[i] + t5;
   double s = 0.0;
 dot:
   NAVION_PIPELINE(1)  // the sum's recurrence sets the II
@@ -24,7 +24,7 @@ dot:
 mix:
   NAVION_PIPELINE(1)
   NAVION_INDEPENDENT  // one z per iteration
-  for (int i = 0; i < n; ++i) {
+      for (int i = 0; i < n; ++i) {
     const int32_t v = k[i] * 3 + (k[i] >> 2);
     const int32_t w = (v ^ (k[i] << 1)) + i;
     z[i] = w > m ? w - m : m - w;
@@ -54,5 +54,5 @@ rounds:
   out[3] = double(hits);
   out[4] = s;
   out[5] = n > 0 ? double(z[n - 1]) + t3 : t3;
-NAVION_KERNEL_END
+  NAVION_KERNEL_END
 }

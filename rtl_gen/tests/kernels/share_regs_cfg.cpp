@@ -3,7 +3,7 @@
 #include "navion/hls_pragmas.h"
 
 void share_regs_cfg(const int32_t* a, int n, int32_t sel, double* y, int32_t out[8]) {
-NAVION_KERNEL_BEGIN
+  NAVION_KERNEL_BEGIN
   const int32_t b0 = a[0] * 3 + sel;  // read at the very end too
   const int32_t b1 = a[1] ^ sel;      // read only after the first loop
   const double g = double(b0) * 0.5 + double(b1);
@@ -31,7 +31,7 @@ scan:
 lift:
   NAVION_PIPELINE(1)
   NAVION_INDEPENDENT  // one y per iteration
-  for (int k = 0; k < n; ++k) y[k] = double(a[k]) * gc + g;
+      for (int k = 0; k < n; ++k) y[k] = double(a[k]) * gc + g;
   int32_t h = 0;
 rounds:
   NAVION_PIPELINE_OFF
@@ -44,10 +44,18 @@ rounds:
   }
   int32_t s;
   switch (sel & 3) {
-    case 0: s = h + b0; break;
-    case 1: s = h - c; break;
-    case 2: s = (h ^ mx) + i; break;
-    default: s = acc - h; break;
+    case 0:
+      s = h + b0;
+      break;
+    case 1:
+      s = h - c;
+      break;
+    case 2:
+      s = (h ^ mx) + i;
+      break;
+    default:
+      s = acc - h;
+      break;
   }
   out[0] = b0;
   out[1] = acc;
@@ -57,5 +65,5 @@ rounds:
   out[5] = h;
   out[6] = s;
   out[7] = int32_t(g * 4.0) + b0;
-NAVION_KERNEL_END
+  NAVION_KERNEL_END
 }

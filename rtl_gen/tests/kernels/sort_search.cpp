@@ -17,8 +17,10 @@ int find(const int32_t* v, int n, int32_t key) {
   while (lo <= hi) {
     int mid = lo + (hi - lo) / 2;
     if (v[mid] == key) return mid;
-    if (v[mid] < key) lo = mid + 1;
-    else hi = mid - 1;
+    if (v[mid] < key)
+      lo = mid + 1;
+    else
+      hi = mid - 1;
   }
   return -1;
 }

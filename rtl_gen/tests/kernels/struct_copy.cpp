@@ -2,8 +2,8 @@
 
 namespace {
 
-void predict(double dt, const double Ri[9], const double vi[3], const double pi[3], const double bg[3],
-             const double ba[3], double Rj[9], double vj[3], double pj[3]) {
+void predict(double dt, const double Ri[9], const double vi[3], const double pi[3],
+             const double bg[3], const double ba[3], double Rj[9], double vj[3], double pj[3]) {
   for (int k = 0; k < 9; ++k) Rj[k] = Ri[k] + dt * bg[k % 3];
   for (int k = 0; k < 3; ++k) {
     vj[k] = vi[k] + dt * ba[k];

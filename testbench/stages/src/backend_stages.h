@@ -26,10 +26,10 @@ namespace navion::stages {
 
 std::unique_ptr<golden::ife::PreintegrationStage> make_ife_csim(const golden::ife::ImuParams& p);
 std::unique_ptr<golden::ife::PreintegrationStage> make_ife_rtl(const golden::ife::ImuParams& p);
-std::unique_ptr<golden::be::BackEnd> make_be_csim(const golden::be::BeParams& p, const golden::be::VisionCamera& c,
-                                                  bool stereo);
-std::unique_ptr<golden::be::BackEnd> make_be_rtl(const golden::be::BeParams& p, const golden::be::VisionCamera& c,
-                                                 bool stereo);
+std::unique_ptr<golden::be::BackEnd> make_be_csim(const golden::be::BeParams& p,
+                                                  const golden::be::VisionCamera& c, bool stereo);
+std::unique_ptr<golden::be::BackEnd> make_be_rtl(const golden::be::BeParams& p,
+                                                 const golden::be::VisionCamera& c, bool stereo);
 
 tops::be_state to_kernel(const golden::be::KeyframeState& s);
 golden::be::KeyframeState from_kernel(const tops::be_state& k, std::int64_t t_ns);

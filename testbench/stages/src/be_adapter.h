@@ -3,9 +3,9 @@
 //   add_keyframe  marginalize when the window is full
 //                 (navion_be_linearize_top with only_oldest = 1: the oldest
 //                 track row's factors; navion_be_marginalize_top: Schur
-//                 complement into the prior, track age-out, window shift), predict (navion_be_predict_top), then `iterations`
-//                 Gauss-Newton steps: navion_be_linearize_top,
-//                 navion_be_step_top (the damped step of golden's
+//                 complement into the prior, track age-out, window shift), predict
+//                 (navion_be_predict_top), then `iterations` Gauss-Newton steps:
+//                 navion_be_linearize_top, navion_be_step_top (the damped step of golden's
 //                 solve_step: Levenberg retries on a copy of H, the band
 //                 solver, the finite / max_step_rotation / max_step_position
 //                 checks, |dx| and the convergence flag |dx| <
@@ -62,17 +62,29 @@ using golden::be::CpuTimer;
 struct BeCsim {
   static constexpr const char* kName = "csim";
   template <class... A>
-  static void linearize(A... a) { navion_be_linearize_top(a...); }
+  static void linearize(A... a) {
+    navion_be_linearize_top(a...);
+  }
   template <class... A>
-  static void step(A... a) { navion_be_step_top(a...); }
+  static void step(A... a) {
+    navion_be_step_top(a...);
+  }
   template <class... A>
-  static void retract(A... a) { navion_be_retract_top(a...); }
+  static void retract(A... a) {
+    navion_be_retract_top(a...);
+  }
   template <class... A>
-  static void marginalize(A... a) { navion_be_marginalize_top(a...); }
+  static void marginalize(A... a) {
+    navion_be_marginalize_top(a...);
+  }
   template <class... A>
-  static int predict(A... a) { return navion_be_predict_top(a...); }
+  static int predict(A... a) {
+    return navion_be_predict_top(a...);
+  }
   template <class... A>
-  static void vision(A... a) { navion_be_vision_factor_top(a...); }
+  static void vision(A... a) {
+    navion_be_vision_factor_top(a...);
+  }
   static std::uint64_t linearize_cycles() { return 0; }
   static std::uint64_t step_cycles() { return 0; }
   static std::uint64_t retract_cycles() { return 0; }
@@ -84,7 +96,11 @@ template <class Tops>
 class KernelBackEnd final : public gb::BackEnd, public BeCycleSource {
  public:
   KernelBackEnd(const gb::BeParams& p, const gb::VisionCamera& c, bool stereo)
-      : BackEnd(Tops::kName), p_(p), stereo_(stereo), cam_(to_kernel(c)), prm_(to_kernel(p, stereo)),
+      : BackEnd(Tops::kName),
+        p_(p),
+        stereo_(stereo),
+        cam_(to_kernel(c)),
+        prm_(to_kernel(p, stereo)),
         sprm_(to_kernel_step(p)) {
     const auto need = [](bool ok, const std::string& what) {
       if (!ok)
@@ -92,7 +108,8 @@ class KernelBackEnd final : public gb::BackEnd, public BeCycleSource {
                          " (the size the kernels' tops are built for)");
     };
     need(p.horizon >= 2 && p.horizon <= tops::kBeHorizon, "be.horizon must be 2 .. 20");
-    need(p.max_track_age >= 2 && p.max_track_age <= tops::kBeAge, "be.max_track_age must be 2 .. 10");
+    need(p.max_track_age >= 2 && p.max_track_age <= tops::kBeAge,
+         "be.max_track_age must be 2 .. 10");
     need(p.damping_retries >= 0 && p.damping_retries < bk::kStepMaxAttempts,
          "be.damping_retries must be 0 .. " + std::to_string(bk::kStepMaxAttempts - 1));
     w_ = std::make_unique<tops::be_window>();
@@ -124,8 +141,9 @@ class KernelBackEnd final : public gb::BackEnd, public BeCycleSource {
     sync();
   }
 
-  const gb::KeyframeReport& add_keyframe(std::int64_t t_ns, const golden::ife::Preintegration& pim,
-                                         const std::vector<gb::FeatureObservation>& features) override {
+  const gb::KeyframeReport& add_keyframe(
+      std::int64_t t_ns, const golden::ife::Preintegration& pim,
+      const std::vector<gb::FeatureObservation>& features) override {
     ++stats_.calls;
     cycles_ = BeCycles{};
     report_ = gb::KeyframeReport{};
@@ -141,7 +159,8 @@ class KernelBackEnd final : public gb::BackEnd, public BeCycleSource {
     const int predicted = Tops::predict(w_.get(), &kp, &prm_);
     cycles_.predict += Tops::predict_cycles();
     if (predicted != 1)
-      throw StageError(std::string("stage be=") + Tops::kName + ": the window is full before the prediction");
+      throw StageError(std::string("stage be=") + Tops::kName +
+                       ": the window is full before the prediction");
     t_.push_back(t_ns);
     add_features(first_id_ + static_cast<std::uint64_t>(w_->n) - 1, features);
     write_tracks();
@@ -158,14 +177,16 @@ class KernelBackEnd final : public gb::BackEnd, public BeCycleSource {
       Tops::linearize(w_.get(), tracks_.get(), &cam_, &prm_, 0, sys_.get(), rep, &cost);
       cycles_.linearize += Tops::linearize_cycles();
       report_.linearize_ms += t_lin.ms();
-      for (int s = 0; s < gb::kLandmarkStatusCount; ++s) report_.landmark_status[static_cast<std::size_t>(s)] = rep[s];
+      for (int s = 0; s < gb::kLandmarkStatusCount; ++s)
+        report_.landmark_status[static_cast<std::size_t>(s)] = rep[s];
       report_.vision_factors = rep[7];
       if (rep[6] > 0)
         report_.messages.push_back("back end: " + std::to_string(rep[6]) +
                                    " landmarks outside the fixed pattern of H, not used");
       if (rep[8] > 0)
-        report_.messages.push_back("back end: " + std::to_string(rep[8]) +
-                                   " IMU factors with a covariance that is not positive definite, not used");
+        report_.messages.push_back(
+            "back end: " + std::to_string(rep[8]) +
+            " IMU factors with a covariance that is not positive definite, not used");
       if (it == 0) report_.initial_cost = cost;
       report_.h_nonzero_blocks = nonzero_blocks(*sys_, n);
       report_.final_cost = cost;
@@ -211,7 +232,8 @@ class KernelBackEnd final : public gb::BackEnd, public BeCycleSource {
     if (!lin_valid_) return out;
     for (const auto& [id, l] : landmarks_) {
       double p[3];
-      if (triangulate(l, lin_x_, lin_first_, lin_n_, p)) out.push_back({id, gb::Vec3(p[0], p[1], p[2]), l.total});
+      if (triangulate(l, lin_x_, lin_first_, lin_n_, p))
+        out.push_back({id, gb::Vec3(p[0], p[1], p[2]), l.total});
     }
     return out;
   }
@@ -257,25 +279,28 @@ class KernelBackEnd final : public gb::BackEnd, public BeCycleSource {
                          ": more than 200 tracks start in one keyframe (the track memory's row)");
       for (std::size_t a = 0; a < l.obs.size(); ++a) {
         const Obs& o = l.obs[a];
-        const std::uint64_t z[3] = {std::bit_cast<std::uint64_t>(o.z[0]), std::bit_cast<std::uint64_t>(o.z[1]),
+        const std::uint64_t z[3] = {std::bit_cast<std::uint64_t>(o.z[0]),
+                                    std::bit_cast<std::uint64_t>(o.z[1]),
                                     std::bit_cast<std::uint64_t>(o.z[2])};
         const int r = bk::track_insert(*tracks_, row, f, static_cast<int>(a),
                                        static_cast<int>(o.kf % TrackStore::kKeyframes), z, o.right);
         if (r != bk::kTrackOk)
-          throw StageError(std::string("stage be=") + Tops::kName + ": track memory insert failed (status " +
-                         std::to_string(r) + ")");
+          throw StageError(std::string("stage be=") + Tops::kName +
+                           ": track memory insert failed (status " + std::to_string(r) + ")");
       }
     }
   }
 
   // The landmark triangulated at the states x (slot 0 = keyframe first);
   // false unless its vision factor is valid there.
-  bool triangulate(const Landmark& l, const tops::be_state* x, std::uint64_t first, int n, double p[3]) const {
+  bool triangulate(const Landmark& l, const tops::be_state* x, std::uint64_t first, int n,
+                   double p[3]) const {
     int slot[10] = {}, right[10] = {};
     double z[30] = {};
     int m = 0;
     for (const Obs& o : l.obs) {
-      if (o.kf < first || o.kf >= first + static_cast<std::uint64_t>(n) || m >= tops::kBeAge) return false;
+      if (o.kf < first || o.kf >= first + static_cast<std::uint64_t>(n) || m >= tops::kBeAge)
+        return false;
       slot[m] = static_cast<int>(o.kf - first);
       right[m] = o.right ? 1 : 0;
       for (int c = 0; c < 3; ++c) z[3 * m + c] = o.z[c];
@@ -296,7 +321,8 @@ class KernelBackEnd final : public gb::BackEnd, public BeCycleSource {
                                                            {"predict", cycles_.predict}};
     if (stats_.part_cycles.empty())
       for (const auto& [name, n] : parts) stats_.part_cycles.emplace_back(name, 0);
-    for (std::size_t k = 0; k < std::size(parts); ++k) stats_.part_cycles[k].second += parts[k].second;
+    for (std::size_t k = 0; k < std::size(parts); ++k)
+      stats_.part_cycles[k].second += parts[k].second;
   }
 
   void marginalize() {
@@ -305,7 +331,8 @@ class KernelBackEnd final : public gb::BackEnd, public BeCycleSource {
     for (const auto& [id, l] : landmarks_) {
       if (l.obs.empty() || l.obs.front().kf != first_id_) continue;
       double p[3];
-      if (triangulate(l, w_->x, first_id_, w_->n, p)) finished_.push_back({id, gb::Vec3(p[0], p[1], p[2]), l.total});
+      if (triangulate(l, w_->x, first_id_, w_->n, p))
+        finished_.push_back({id, gb::Vec3(p[0], p[1], p[2]), l.total});
     }
     int rep[2];
     if (w_->n >= 2) {
@@ -318,7 +345,8 @@ class KernelBackEnd final : public gb::BackEnd, public BeCycleSource {
     cycles_.marginalize += Tops::marginalize_cycles();
     if (rep[1])
       report_.messages.push_back(
-          "back end: oldest keyframe's block not positive definite, marginalized on its positive eigenvalues");
+          "back end: oldest keyframe's block not positive definite, marginalized on its positive "
+          "eigenvalues");
     for (auto it = landmarks_.begin(); it != landmarks_.end();) {
       if (it->second.obs.empty() || it->second.obs.front().kf == first_id_) {
         it = landmarks_.erase(it);
@@ -355,9 +383,10 @@ class KernelBackEnd final : public gb::BackEnd, public BeCycleSource {
       const int reason = srep_[bk::kStepReason + 2 * a];
       const double* v = &sval_[bk::kStepAttempt + 4 * a];
       report_.cholesky = gb::CholeskyReport{};
-      report_.cholesky.status = reason == bk::kStepNotPositive      ? gb::CholeskyStatus::kNotPositive
-                                : reason == bk::kStepIllConditioned ? gb::CholeskyStatus::kIllConditioned
-                                                                    : gb::CholeskyStatus::kOk;
+      report_.cholesky.status = reason == bk::kStepNotPositive ? gb::CholeskyStatus::kNotPositive
+                                : reason == bk::kStepIllConditioned
+                                    ? gb::CholeskyStatus::kIllConditioned
+                                    : gb::CholeskyStatus::kOk;
       report_.cholesky.failed_row = srep_[bk::kStepReason + 2 * a + 1];
       report_.cholesky.min_pivot = v[0];
       report_.cholesky.max_pivot = v[1];
@@ -365,8 +394,8 @@ class KernelBackEnd final : public gb::BackEnd, public BeCycleSource {
       if (reason == bk::kStepGood) {
         if (a > 0) {
           std::ostringstream os;
-          os << "back end: solved with damping " << sval_[bk::kStepLambda] << " after " << a << " retr"
-             << (a == 1 ? "y" : "ies");
+          os << "back end: solved with damping " << sval_[bk::kStepLambda] << " after " << a
+             << " retr" << (a == 1 ? "y" : "ies");
           report_.messages.push_back(os.str());
         }
         return srep_[bk::kStepOk] == 1;
@@ -378,7 +407,8 @@ class KernelBackEnd final : public gb::BackEnd, public BeCycleSource {
       } else {
         why << "H ill-conditioned (pivot ratio " << report_.cholesky.condition() << ")";
       }
-      report_.messages.push_back("back end: " + why.str() + (a < p_.damping_retries ? ", damping" : ""));
+      report_.messages.push_back("back end: " + why.str() +
+                                 (a < p_.damping_retries ? ", damping" : ""));
     }
     return false;
   }
@@ -413,7 +443,8 @@ class KernelBackEnd final : public gb::BackEnd, public BeCycleSource {
 
   void sync() {
     states_.clear();
-    for (int k = 0; k < w_->n; ++k) states_.push_back(from_kernel(w_->x[k], t_[static_cast<std::size_t>(k)]));
+    for (int k = 0; k < w_->n; ++k)
+      states_.push_back(from_kernel(w_->x[k], t_[static_cast<std::size_t>(k)]));
   }
 
   gb::BeParams p_;

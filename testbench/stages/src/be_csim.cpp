@@ -3,8 +3,8 @@
 
 namespace navion::stages {
 
-std::unique_ptr<golden::be::BackEnd> make_be_csim(const golden::be::BeParams& p, const golden::be::VisionCamera& c,
-                                                  bool stereo) {
+std::unique_ptr<golden::be::BackEnd> make_be_csim(const golden::be::BeParams& p,
+                                                  const golden::be::VisionCamera& c, bool stereo) {
   return std::make_unique<be_adapter::KernelBackEnd<be_adapter::BeCsim>>(p, c, stereo);
 }
 

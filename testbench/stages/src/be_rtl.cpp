@@ -31,35 +31,40 @@ struct BeRtl {
   static constexpr const char* kName = "rtl";
   using W = tops::be_window;
   static int run(int phase, const W* w, const tops::be_track_store* t, const tops::be_camera* cam,
-                 const tops::be_params* prm, const tops::be_step_params* sprm, const tops::be_preint* pim, int n,
-                 int only_oldest, const tops::be_system* sys, tops::be_system* work, const double* dx, int* rep,
-                 double* val) {
-    return ::rtl::navion_be_module_top(phase, const_cast<W*>(w), const_cast<tops::be_track_store*>(t), cam, prm, sprm,
-                                       pim, n, only_oldest, const_cast<tops::be_system*>(sys), work,
-                                       const_cast<double*>(dx), rep, val);
+                 const tops::be_params* prm, const tops::be_step_params* sprm,
+                 const tops::be_preint* pim, int n, int only_oldest, const tops::be_system* sys,
+                 tops::be_system* work, const double* dx, int* rep, double* val) {
+    return ::rtl::navion_be_module_top(
+        phase, const_cast<W*>(w), const_cast<tops::be_track_store*>(t), cam, prm, sprm, pim, n,
+        only_oldest, const_cast<tops::be_system*>(sys), work, const_cast<double*>(dx), rep, val);
   }
   static void linearize(const W* w, const tops::be_track_store* t, const tops::be_camera* cam,
-                        const tops::be_params* prm, int only_oldest, tops::be_system* sys, int* rep, double* cost) {
-    run(tops::kBePhaseLinearize, w, t, cam, prm, nullptr, nullptr, 0, only_oldest, sys, nullptr, nullptr, rep, cost);
+                        const tops::be_params* prm, int only_oldest, tops::be_system* sys, int* rep,
+                        double* cost) {
+    run(tops::kBePhaseLinearize, w, t, cam, prm, nullptr, nullptr, 0, only_oldest, sys, nullptr,
+        nullptr, rep, cost);
   }
-  static void step(const tops::be_system* sys, tops::be_system* work, int n, const tops::be_step_params* sprm,
-                   double* dx, int* rep, double* val) {
-    run(tops::kBePhaseStep, nullptr, nullptr, nullptr, nullptr, sprm, nullptr, n, 0, sys, work, dx, rep, val);
+  static void step(const tops::be_system* sys, tops::be_system* work, int n,
+                   const tops::be_step_params* sprm, double* dx, int* rep, double* val) {
+    run(tops::kBePhaseStep, nullptr, nullptr, nullptr, nullptr, sprm, nullptr, n, 0, sys, work, dx,
+        rep, val);
   }
   static void retract(W* w, const double* dx) {
-    run(tops::kBePhaseRetract, w, nullptr, nullptr, nullptr, nullptr, nullptr, 0, 0, nullptr, nullptr, dx, nullptr,
-        nullptr);
+    run(tops::kBePhaseRetract, w, nullptr, nullptr, nullptr, nullptr, nullptr, 0, 0, nullptr,
+        nullptr, dx, nullptr, nullptr);
   }
   static void marginalize(W* w, tops::be_track_store* t, tops::be_system* sys, int* rep) {
-    run(tops::kBePhaseMarginalize, w, t, nullptr, nullptr, nullptr, nullptr, 0, 0, sys, nullptr, nullptr, rep,
-        nullptr);
+    run(tops::kBePhaseMarginalize, w, t, nullptr, nullptr, nullptr, nullptr, 0, 0, sys, nullptr,
+        nullptr, rep, nullptr);
   }
   static int predict(W* w, const tops::be_preint* pim, const tops::be_params* prm) {
-    return run(tops::kBePhasePredict, w, nullptr, nullptr, prm, nullptr, pim, 0, 0, nullptr, nullptr, nullptr,
-               nullptr, nullptr);
+    return run(tops::kBePhasePredict, w, nullptr, nullptr, prm, nullptr, pim, 0, 0, nullptr,
+               nullptr, nullptr, nullptr, nullptr);
   }
   template <class... A>
-  static void vision(A... a) { navion_be_vision_factor_top(a...); }
+  static void vision(A... a) {
+    navion_be_vision_factor_top(a...);
+  }
   static std::uint64_t linearize_cycles() { return ::rtl::navion_be_module_top_cycles(); }
   static std::uint64_t step_cycles() { return ::rtl::navion_be_module_top_cycles(); }
   static std::uint64_t retract_cycles() { return ::rtl::navion_be_module_top_cycles(); }
@@ -70,17 +75,29 @@ struct BeRtl {
 struct BeRtl {
   static constexpr const char* kName = "rtl";
   template <class... A>
-  static void linearize(A... a) { ::rtl::navion_be_linearize_top(a...); }
+  static void linearize(A... a) {
+    ::rtl::navion_be_linearize_top(a...);
+  }
   template <class... A>
-  static void step(A... a) { ::rtl::navion_be_step_top(a...); }
+  static void step(A... a) {
+    ::rtl::navion_be_step_top(a...);
+  }
   template <class... A>
-  static void retract(A... a) { ::rtl::navion_be_retract_top(a...); }
+  static void retract(A... a) {
+    ::rtl::navion_be_retract_top(a...);
+  }
   template <class... A>
-  static void marginalize(A... a) { ::rtl::navion_be_marginalize_top(a...); }
+  static void marginalize(A... a) {
+    ::rtl::navion_be_marginalize_top(a...);
+  }
   template <class... A>
-  static int predict(A... a) { return ::rtl::navion_be_predict_top(a...); }
+  static int predict(A... a) {
+    return ::rtl::navion_be_predict_top(a...);
+  }
   template <class... A>
-  static void vision(A... a) { navion_be_vision_factor_top(a...); }
+  static void vision(A... a) {
+    navion_be_vision_factor_top(a...);
+  }
   static std::uint64_t linearize_cycles() { return ::rtl::navion_be_linearize_top_cycles(); }
   static std::uint64_t step_cycles() { return ::rtl::navion_be_step_top_cycles(); }
   static std::uint64_t retract_cycles() { return ::rtl::navion_be_retract_top_cycles(); }
@@ -90,8 +107,8 @@ struct BeRtl {
 #endif
 }  // namespace
 
-std::unique_ptr<golden::be::BackEnd> make_be_rtl(const golden::be::BeParams& p, const golden::be::VisionCamera& c,
-                                                 bool stereo) {
+std::unique_ptr<golden::be::BackEnd> make_be_rtl(const golden::be::BeParams& p,
+                                                 const golden::be::VisionCamera& c, bool stereo) {
   return std::make_unique<be_adapter::KernelBackEnd<BeRtl>>(p, c, stereo);
 }
 

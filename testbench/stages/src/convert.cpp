@@ -20,7 +20,8 @@ Eigen::Matrix3d get(const double* d) { return Eigen::Map<const RowMat3>(d); }
 tops::be_state to_kernel(const golden::be::KeyframeState& s) {
   tops::be_state k;
   put(k.R, s.R_w_b);
-  for (int r = 0; r < 3; ++r) k.p[r] = s.p_w_b[r], k.v[r] = s.v_w_b[r], k.bg[r] = s.bg[r], k.ba[r] = s.ba[r];
+  for (int r = 0; r < 3; ++r)
+    k.p[r] = s.p_w_b[r], k.v[r] = s.v_w_b[r], k.bg[r] = s.bg[r], k.ba[r] = s.ba[r];
   return k;
 }
 
@@ -28,7 +29,8 @@ golden::be::KeyframeState from_kernel(const tops::be_state& k, std::int64_t t_ns
   golden::be::KeyframeState s;
   s.t_ns = t_ns;
   s.R_w_b = get(k.R);
-  for (int r = 0; r < 3; ++r) s.p_w_b[r] = k.p[r], s.v_w_b[r] = k.v[r], s.bg[r] = k.bg[r], s.ba[r] = k.ba[r];
+  for (int r = 0; r < 3; ++r)
+    s.p_w_b[r] = k.p[r], s.v_w_b[r] = k.v[r], s.bg[r] = k.bg[r], s.ba[r] = k.ba[r];
   return s;
 }
 
@@ -55,8 +57,8 @@ tops::be_preint to_kernel(const golden::ife::Preintegration& p) {
 
 void from_kernel(const tops::ife_preint& k, golden::ife::Preintegration& p) {
   const auto v3 = [](const double* d) { return Eigen::Vector3d(d[0], d[1], d[2]); };
-  p.assign(v3(k.bg), v3(k.ba), get(k.dR), v3(k.dv), v3(k.dp), k.dt_sum, k.steps, get(k.dR_dbg), get(k.dv_dbg),
-           get(k.dv_dba), get(k.dp_dbg), get(k.dp_dba),
+  p.assign(v3(k.bg), v3(k.ba), get(k.dR), v3(k.dv), v3(k.dp), k.dt_sum, k.steps, get(k.dR_dbg),
+           get(k.dv_dbg), get(k.dv_dba), get(k.dp_dbg), get(k.dp_dba),
            Eigen::Map<const Eigen::Matrix<double, 9, 9, Eigen::RowMajor>>(k.cov9),
            Eigen::Map<const Eigen::Matrix<double, 15, 15, Eigen::RowMajor>>(k.cov15));
 }
@@ -71,8 +73,9 @@ tops::be_camera to_kernel(const golden::be::VisionCamera& c) {
 
 tops::be_params to_kernel(const golden::be::BeParams& p, bool stereo) {
   tops::be_params k{};
-  k.vision = {p.pixel_sigma,      p.huber_pixels,           p.outlier_pixels, p.min_depth, p.max_depth,
-              p.min_parallax_deg, p.landmark_condition, p.triangulation_iterations, stereo ? 1 : 0};
+  k.vision = {p.pixel_sigma, p.huber_pixels,     p.outlier_pixels,     p.min_depth,
+              p.max_depth,   p.min_parallax_deg, p.landmark_condition, p.triangulation_iterations,
+              stereo ? 1 : 0};
   k.pivot_floor = p.pivot_floor;
   k.condition_limit = p.condition_limit;
   to_kernel_imu(golden::ife::ImuParams{}, k);

@@ -10,6 +10,8 @@ struct FcCsim {
 };
 }  // namespace
 
-std::shared_ptr<FrameCompressor> make_fc_csim() { return std::make_shared<KernelFc<FcCsim>>("csim"); }
+std::shared_ptr<FrameCompressor> make_fc_csim() {
+  return std::make_shared<KernelFc<FcCsim>>("csim");
+}
 
 }  // namespace navion::stages

@@ -6,7 +6,9 @@ namespace navion::stages {
 
 namespace {
 struct FcRtl {
-  static void compress(const std::uint8_t* px, word* out) { ::rtl::navion_frame_compress_top(px, out); }
+  static void compress(const std::uint8_t* px, word* out) {
+    ::rtl::navion_frame_compress_top(px, out);
+  }
   static std::uint64_t cycles() { return ::rtl::navion_frame_compress_top_cycles(); }
 };
 }  // namespace

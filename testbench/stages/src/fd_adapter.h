@@ -36,15 +36,16 @@ class KernelFd final : public golden::vfe::DetectStage {
     if (subpixel_) {
       require(p.subpixel_half_window == tops::kFdRefineHalfWindow, "fd", impl,
               "fd.subpixel_half_window must be 5");
-      require(p.subpixel_iterations >= 0 &&
-                  p.subpixel_iterations <= kernels::fd::kMaxRefineIterations,
-              "fd", impl, "fd.subpixel_iterations must be in [0, 64]");
+      require(
+          p.subpixel_iterations >= 0 && p.subpixel_iterations <= kernels::fd::kMaxRefineIterations,
+          "fd", impl, "fd.subpixel_iterations must be in [0, 64]");
       iterations_ = p.subpixel_iterations;
-      eps2_raw_ = static_cast<int>(
-          std::lround(p.subpixel_epsilon * p.subpixel_epsilon * double(1 << 24)));
+      eps2_raw_ =
+          static_cast<int>(std::lround(p.subpixel_epsilon * p.subpixel_epsilon * double(1 << 24)));
     }
     border_ = p.border;
-    quality_raw_ = static_cast<int>(std::lround(p.quality_level * (1 << kernels::fd::kQualityFrac)));
+    quality_raw_ =
+        static_cast<int>(std::lround(p.quality_level * (1 << kernels::fd::kQualityFrac)));
     min_score_ = static_cast<int>(std::ceil(2 * p.min_score * 3060.0 * 3060.0));
     min_dist2_ = static_cast<int>(std::lround(p.min_distance * p.min_distance * 65536.0));
     cx_.resize(tops::kFdCandidates);
@@ -88,7 +89,8 @@ class KernelFd final : public golden::vfe::DetectStage {
                          static_cast<float>(ry_[i].to_double()));
       return out;
     }
-    for (int i = 0; i < n; ++i) out.emplace_back(static_cast<float>(ox_[i]), static_cast<float>(oy_[i]));
+    for (int i = 0; i < n; ++i)
+      out.emplace_back(static_cast<float>(ox_[i]), static_cast<float>(oy_[i]));
     return out;
   }
 

@@ -6,11 +6,17 @@ namespace navion::stages {
 namespace {
 struct FdCsim {
   template <class... A>
-  static int detect(A... a) { return navion_fd_detect_top(a...); }
+  static int detect(A... a) {
+    return navion_fd_detect_top(a...);
+  }
   template <class... A>
-  static int select(A... a) { return navion_fd_select_top(a...); }
+  static int select(A... a) {
+    return navion_fd_select_top(a...);
+  }
   template <class... A>
-  static void refine(A... a) { navion_fd_refine_top(a...); }
+  static void refine(A... a) {
+    navion_fd_refine_top(a...);
+  }
   static std::uint64_t detect_cycles() { return 0; }
   static std::uint64_t refine_cycles() { return 0; }
   static std::uint64_t select_cycles() { return 0; }

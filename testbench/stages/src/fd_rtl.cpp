@@ -10,11 +10,17 @@ namespace navion::stages {
 namespace {
 struct FdRtl {
   template <class... A>
-  static int detect(A... a) { return ::rtl::navion_fd_detect_top(a...); }
+  static int detect(A... a) {
+    return ::rtl::navion_fd_detect_top(a...);
+  }
   template <class... A>
-  static int select(A... a) { return ::rtl::navion_fd_select_top(a...); }
+  static int select(A... a) {
+    return ::rtl::navion_fd_select_top(a...);
+  }
   template <class... A>
-  static void refine(A... a) { ::rtl::navion_fd_refine_top(a...); }
+  static void refine(A... a) {
+    ::rtl::navion_fd_refine_top(a...);
+  }
   static std::uint64_t refine_cycles() { return ::rtl::navion_fd_refine_top_cycles(); }
   static std::uint64_t detect_cycles() { return ::rtl::navion_fd_detect_top_cycles(); }
   static std::uint64_t select_cycles() { return ::rtl::navion_fd_select_top_cycles(); }

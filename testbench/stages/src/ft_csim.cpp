@@ -6,9 +6,13 @@ namespace navion::stages {
 namespace {
 struct FtCsim {
   template <class... A>
-  static void pyramid(A... a) { navion_ft_pyramid_top(a...); }
+  static void pyramid(A... a) {
+    navion_ft_pyramid_top(a...);
+  }
   template <class... A>
-  static void track(A... a) { navion_ft_track_top(a...); }
+  static void track(A... a) {
+    navion_ft_track_top(a...);
+  }
   static std::uint64_t pyramid_cycles() { return 0; }
   static std::uint64_t track_cycles() { return 0; }
 };

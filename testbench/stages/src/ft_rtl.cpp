@@ -8,9 +8,13 @@ namespace navion::stages {
 namespace {
 struct FtRtl {
   template <class... A>
-  static void pyramid(A... a) { ::rtl::navion_ft_pyramid_top(a...); }
+  static void pyramid(A... a) {
+    ::rtl::navion_ft_pyramid_top(a...);
+  }
   template <class... A>
-  static void track(A... a) { ::rtl::navion_ft_track_top(a...); }
+  static void track(A... a) {
+    ::rtl::navion_ft_track_top(a...);
+  }
   static std::uint64_t pyramid_cycles() { return ::rtl::navion_ft_pyramid_top_cycles(); }
   static std::uint64_t track_cycles() { return ::rtl::navion_ft_track_top_cycles(); }
 };

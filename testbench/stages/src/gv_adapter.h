@@ -47,7 +47,8 @@ class KernelGv final : public golden::vfe::VerifyStage {
       }
     budget(n, 2);
     rotation(R_curr_prev);
-    const int thr2 = static_cast<int>(std::lround(p_.mono_threshold * p_.mono_threshold * 4294967296.0));
+    const int thr2 =
+        static_cast<int>(std::lround(p_.mono_threshold * p_.mono_threshold * 4294967296.0));
     Top::mono(fa_.data(), fb_.data(), R_.data(), n, p_.max_iterations, p_.min_inliers_mono, thr2,
               p_.seed, table_.data(), in_.data(), t_, res_);
     add_cycles(Top::mono_cycles());

@@ -6,9 +6,13 @@ namespace navion::stages {
 namespace {
 struct GvCsim {
   template <class... A>
-  static void mono(A... a) { navion_gv_mono_top(a...); }
+  static void mono(A... a) {
+    navion_gv_mono_top(a...);
+  }
   template <class... A>
-  static void stereo(A... a) { navion_gv_stereo_top(a...); }
+  static void stereo(A... a) {
+    navion_gv_stereo_top(a...);
+  }
   static std::uint64_t mono_cycles() { return 0; }
   static std::uint64_t stereo_cycles() { return 0; }
 };

@@ -9,9 +9,13 @@ namespace navion::stages {
 namespace {
 struct GvRtl {
   template <class... A>
-  static void mono(A... a) { ::rtl::navion_gv_mono_top(a...); }
+  static void mono(A... a) {
+    ::rtl::navion_gv_mono_top(a...);
+  }
   template <class... A>
-  static void stereo(A... a) { ::rtl::navion_gv_stereo_top(a...); }
+  static void stereo(A... a) {
+    ::rtl::navion_gv_stereo_top(a...);
+  }
   static std::uint64_t mono_cycles() { return ::rtl::navion_gv_mono_top_cycles(); }
   static std::uint64_t stereo_cycles() { return ::rtl::navion_gv_stereo_top_cycles(); }
 };

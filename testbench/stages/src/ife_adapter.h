@@ -54,7 +54,8 @@ class KernelIfe final : public golden::ife::PreintegrationStage {
   }
   const golden::ife::Preintegration& keyframe() override {
     // The same top computed the interval for current(): no second call.
-    if (have_ != kKeyframe && !(std::is_same_v<Keyframe, Current> && have_ == kCurrent)) run<Keyframe>(kKeyframe);
+    if (have_ != kKeyframe && !(std::is_same_v<Keyframe, Current> && have_ == kCurrent))
+      run<Keyframe>(kKeyframe);
     return pim_;
   }
 
@@ -75,9 +76,9 @@ class KernelIfe final : public golden::ife::PreintegrationStage {
     for (std::size_t i = 0; i < n; ++i) {
       const golden::ife::HeldSample& s = holds_[i];
       if (i > 0 && s.from_ns != holds_[i - 1].to_ns)
-        throw StageError("stage ife=" + stats_.implementation + ": no IMU sample between t = " +
-                         std::to_string(holds_[i - 1].to_ns) + " ns and " + std::to_string(s.from_ns) +
-                         " ns inside a keyframe interval");
+        throw StageError("stage ife=" + stats_.implementation +
+                         ": no IMU sample between t = " + std::to_string(holds_[i - 1].to_ns) +
+                         " ns and " + std::to_string(s.from_ns) + " ns inside a keyframe interval");
       t_[i] = s.from_ns;
       for (int c = 0; c < 3; ++c) {
         g_[3 * i + c] = static_cast<float>(s.h.gyro[c]);
@@ -85,8 +86,8 @@ class KernelIfe final : public golden::ife::PreintegrationStage {
       }
     }
     const double bg[3] = {bg_[0], bg_[1], bg_[2]}, ba[3] = {ba_[0], ba_[1], ba_[2]};
-    Top::call(&kp_, bg, ba, t_.data(), g_.data(), a_.data(), static_cast<int>(n), holds_.front().from_ns,
-              holds_.back().to_ns, &out_, &rep_);
+    Top::call(&kp_, bg, ba, t_.data(), g_.data(), a_.data(), static_cast<int>(n),
+              holds_.front().from_ns, holds_.back().to_ns, &out_, &rep_);
     ++stats_.calls;
     const std::uint64_t c = Top::cycles();
     stats_.cycles += c;
@@ -109,7 +110,9 @@ class KernelIfe final : public golden::ife::PreintegrationStage {
 // The C simulation of the top (no cycles).
 struct IfeCsim {
   template <class... A>
-  static void call(A... a) { navion_ife_preintegrate_top(a...); }
+  static void call(A... a) {
+    navion_ife_preintegrate_top(a...);
+  }
   static std::uint64_t cycles() { return 0; }
 };
 

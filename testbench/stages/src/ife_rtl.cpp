@@ -12,7 +12,9 @@ namespace navion::stages {
 namespace {
 struct IfeRtl {
   template <class... A>
-  static void call(A... a) { ::rtl::navion_ife_preintegrate_top(a...); }
+  static void call(A... a) {
+    ::rtl::navion_ife_preintegrate_top(a...);
+  }
   static std::uint64_t cycles() { return ::rtl::navion_ife_preintegrate_top_cycles(); }
 };
 }  // namespace

@@ -82,9 +82,8 @@ std::vector<std::string> available_list() {
 
 bool all_golden(const golden::vio::StageSelection& sel) {
   bool all = true;
-  golden::vio::StageSelection::fields(sel, [&](const char*, const std::string& v) {
-    all = all && v == "golden";
-  });
+  golden::vio::StageSelection::fields(
+      sel, [&](const char*, const std::string& v) { all = all && v == "golden"; });
   return all;
 }
 
@@ -110,7 +109,8 @@ golden::vfe::StageFactory make_vfe_stages(const golden::vio::StageSelection& sel
                      "-DNAVION_RTL_STAGES=ON (clang, without NAVION_SANITIZE)");
   });
   bool vfe_golden = true;
-  for (const char* v : golden::vio::StageSelection::kVfeStages) vfe_golden = vfe_golden && sel.get(v) == "golden";
+  for (const char* v : golden::vio::StageSelection::kVfeStages)
+    vfe_golden = vfe_golden && sel.get(v) == "golden";
   if (vfe_golden) return {};
   return [sel](const StageContext& c) {
     golden::vfe::VfeStages s;
@@ -121,17 +121,22 @@ golden::vfe::StageFactory make_vfe_stages(const golden::vio::StageSelection& sel
     const auto pick = [](const std::string& impl, auto golden, auto csim, auto rtl) {
       return impl == "csim" ? csim() : impl == "rtl" ? rtl() : golden();
     };
-    s.ft = pick(sel.ft, [&] { return golden::vfe::golden_ft(c); }, [&] { return make_ft_csim(c); },
-                [&] { return make_ft_rtl(c); });
-    s.fd = pick(sel.fd, [&] { return golden::vfe::golden_fd(c); }, [&] { return make_fd_csim(c); },
-                [&] { return make_fd_rtl(c); });
-    s.gv = pick(sel.gv, [&] { return golden::vfe::golden_gv(c); }, [&] { return make_gv_csim(c); },
-                [&] { return make_gv_rtl(c); });
+    s.ft = pick(
+        sel.ft, [&] { return golden::vfe::golden_ft(c); }, [&] { return make_ft_csim(c); },
+        [&] { return make_ft_rtl(c); });
+    s.fd = pick(
+        sel.fd, [&] { return golden::vfe::golden_fd(c); }, [&] { return make_fd_csim(c); },
+        [&] { return make_fd_rtl(c); });
+    s.gv = pick(
+        sel.gv, [&] { return golden::vfe::golden_gv(c); }, [&] { return make_gv_csim(c); },
+        [&] { return make_gv_rtl(c); });
     if (stereo) {
-      s.ur = pick(sel.ur, [&] { return golden::vfe::golden_ur(c); },
-                  [&] { return make_ur_csim(c, fc); }, [&] { return make_ur_rtl(c, fc); });
-      s.sm = pick(sel.sm, [&] { return golden::vfe::golden_sm(c); },
-                  [&] { return make_sm_csim(c, fc); }, [&] { return make_sm_rtl(c, fc); });
+      s.ur = pick(
+          sel.ur, [&] { return golden::vfe::golden_ur(c); }, [&] { return make_ur_csim(c, fc); },
+          [&] { return make_ur_rtl(c, fc); });
+      s.sm = pick(
+          sel.sm, [&] { return golden::vfe::golden_sm(c); }, [&] { return make_sm_csim(c, fc); },
+          [&] { return make_sm_rtl(c, fc); });
     }
     if (fc) s.extra.push_back(fc);
     return s;

@@ -29,7 +29,8 @@ std::unique_ptr<golden::vfe::MatchStage> make_sm_rtl(const StageContext&,
 }
 #endif
 #if !defined(NAVION_STAGES_RTL_BE)
-std::unique_ptr<golden::be::BackEnd> make_be_rtl(const golden::be::BeParams&, const golden::be::VisionCamera&, bool) {
+std::unique_ptr<golden::be::BackEnd> make_be_rtl(const golden::be::BeParams&,
+                                                 const golden::be::VisionCamera&, bool) {
   throw StageError(
       "stage be=rtl: this navion was built without the BE tops' RTL models; reconfigure with "
       "-DNAVION_BE_WINDOW_RTL=ON (clang, without NAVION_SANITIZE)");

@@ -58,7 +58,8 @@ class KernelSm final : public golden::vfe::MatchStage {
       return;
     }
     for (std::size_t first = 0; first < left_px.size(); first += tops::kSmFeatures) {
-      const int n = static_cast<int>(std::min<std::size_t>(tops::kSmFeatures, left_px.size() - first));
+      const int n =
+          static_cast<int>(std::min<std::size_t>(tops::kSmFeatures, left_px.size() - first));
       for (int i = 0; i < n; ++i) {
         x_[i] = tops::sm_coord(left_px[first + i].x());
         y_[i] = tops::sm_coord(left_px[first + i].y());

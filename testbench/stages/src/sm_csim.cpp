@@ -6,7 +6,9 @@ namespace navion::stages {
 namespace {
 struct SmCsim {
   template <class... A>
-  static void match(A... a) { navion_sm_top(a...); }
+  static void match(A... a) {
+    navion_sm_top(a...);
+  }
   static std::uint64_t cycles() { return 0; }
 };
 }  // namespace

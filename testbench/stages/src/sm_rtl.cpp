@@ -7,7 +7,9 @@ namespace navion::stages {
 namespace {
 struct SmRtl {
   template <class... A>
-  static void match(A... a) { ::rtl::navion_sm_top(a...); }
+  static void match(A... a) {
+    ::rtl::navion_sm_top(a...);
+  }
   static std::uint64_t cycles() { return ::rtl::navion_sm_top_cycles(); }
 };
 }  // namespace

@@ -6,7 +6,9 @@ namespace navion::stages {
 namespace {
 struct UrCsim {
   template <class... A>
-  static void rectify(A... a) { navion_ur_top(a...); }
+  static void rectify(A... a) {
+    navion_ur_top(a...);
+  }
   static std::uint64_t cycles() { return 0; }
 };
 }  // namespace

@@ -7,7 +7,9 @@ namespace navion::stages {
 namespace {
 struct UrRtl {
   template <class... A>
-  static void rectify(A... a) { ::rtl::navion_ur_top(a...); }
+  static void rectify(A... a) {
+    ::rtl::navion_ur_top(a...);
+  }
   static std::uint64_t cycles() { return ::rtl::navion_ur_top_cycles(); }
 };
 }  // namespace

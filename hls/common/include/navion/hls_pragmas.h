@@ -88,8 +88,9 @@
   NAVION_PRAGMA(HLS memory partition variable(var) type(kind) factor(factor))
 #elif defined(NAVION_SYNTHESIS) && defined(__clang__)
 extern "C" void navion_array_partition_marker(const volatile void* object, int kind, int factor);
-#define NAVION_ARRAY_PARTITION(var, kind, factor) \
-  navion_array_partition_marker(static_cast<const volatile void*>(var), NAVION_PARTITION_KIND_##kind, (factor))
+#define NAVION_ARRAY_PARTITION(var, kind, factor)                       \
+  navion_array_partition_marker(static_cast<const volatile void*>(var), \
+                                NAVION_PARTITION_KIND_##kind, (factor))
 #else
 #define NAVION_ARRAY_PARTITION(var, kind, factor) static_cast<void>(0)
 #endif

@@ -61,10 +61,12 @@ TEST(Fp64Add, BitExactAgainstHost) {
         m.add_b = b[t];
         m.add_sub = sub[t];
       },
-      [&](size_t i, size_t k) { (sub[k] ? subtract : add)[i].check(*outputs[i], host[k], {{"a", a[k]}, {"b", b[k]}}); });
+      [&](size_t i, size_t k) {
+        (sub[k] ? subtract : add)[i].check(*outputs[i], host[k], {{"a", a[k]}, {"b", b[k]}});
+      });
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("fp64_add: %llu cycles in %.2f s (%.2f M cycles/s)\n", static_cast<unsigned long long>(sim.cycles()), s,
-              sim.cycles() / s * 1e-6);
+  std::printf("fp64_add: %llu cycles in %.2f s (%.2f M cycles/s)\n",
+              static_cast<unsigned long long>(sim.cycles()), s, sim.cycles() / s * 1e-6);
   for (size_t i = 0; i < add.size(); ++i) {
     add[i].summary();
     subtract[i].summary();

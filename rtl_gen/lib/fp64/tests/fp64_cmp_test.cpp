@@ -50,11 +50,12 @@ TEST(Fp64Cmp, AllPredicatesAgainstHost) {
         relation.check(m.cmp_rel, rel, {{"a", a[k]}, {"b", b[k]}});
         for (int r = 0; r < 4; ++r) seen[r] += (rel >> r) & 1;
         signed_zeros += (rel & 1) && a[k] != b[k] && (a[k] << 1) == 0;
-        fcmp.check(m.cmp_r, host_fcmp(pred[k], a[k], b[k]) ? 1 : 0, {{"pred", pred[k]}, {"a", a[k]}, {"b", b[k]}});
+        fcmp.check(m.cmp_r, host_fcmp(pred[k], a[k], b[k]) ? 1 : 0,
+                   {{"pred", pred[k]}, {"a", a[k]}, {"b", b[k]}});
       });
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("fp64_cmp: %llu cycles in %.2f s (%.2f M cycles/s)\n", static_cast<unsigned long long>(sim.cycles()), s,
-              sim.cycles() / s * 1e-6);
+  std::printf("fp64_cmp: %llu cycles in %.2f s (%.2f M cycles/s)\n",
+              static_cast<unsigned long long>(sim.cycles()), s, sim.cycles() / s * 1e-6);
   relation.summary();
   fcmp.summary();
   std::printf("fp64_cmp coverage: eq %llu gt %llu lt %llu unordered %llu, +0 == -0 %llu\n",

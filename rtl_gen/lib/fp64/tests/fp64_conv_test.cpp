@@ -22,34 +22,42 @@ unsigned common_latency(const char* module, std::initializer_list<nlohmann::json
     const UnitTiming t = unit_timing(module, params);
     EXPECT_EQ(t.ii, 1u) << module << " " << params.dump();
     if (latency == 0) latency = t.latency;
-    EXPECT_EQ(t.latency, latency) << module << " " << params.dump() << ": the variants' latencies differ";
+    EXPECT_EQ(t.latency, latency) << module << " " << params.dump()
+                                  << ": the variants' latencies differ";
   }
   return latency;
 }
-const std::initializer_list<nlohmann::json> kIntVariants = {
-    {{"W", 32}, {"SIGNED", 1}}, {{"W", 32}, {"SIGNED", 0}}, {{"W", 64}, {"SIGNED", 1}}, {{"W", 64}, {"SIGNED", 0}}};
+const std::initializer_list<nlohmann::json> kIntVariants = {{{"W", 32}, {"SIGNED", 1}},
+                                                            {{"W", 32}, {"SIGNED", 0}},
+                                                            {{"W", 64}, {"SIGNED", 1}},
+                                                            {{"W", 64}, {"SIGNED", 0}}};
 constexpr size_t kRandom = 1200000;
 
-void report(const char* what, const Clocked<Vfp64_pipe_top>& sim, std::chrono::steady_clock::time_point t0) {
+void report(const char* what, const Clocked<Vfp64_pipe_top>& sim,
+            std::chrono::steady_clock::time_point t0) {
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("%s: %llu cycles in %.2f s (%.2f M cycles/s)\n", what, static_cast<unsigned long long>(sim.cycles()), s,
-              sim.cycles() / s * 1e-6);
+  std::printf("%s: %llu cycles in %.2f s (%.2f M cycles/s)\n", what,
+              static_cast<unsigned long long>(sim.cycles()), s, sim.cycles() / s * 1e-6);
 }
 
 // Doubles around the integer range limits and of integer-sized magnitude.
 uint64_t to_int_operand(Gen& g) {
-  static constexpr double kLimits[] = {0.0, 1.0, 2147483648.0, 4294967296.0, 9223372036854775808.0,
-                                       18446744073709551616.0};
+  static constexpr double kLimits[] = {
+      0.0, 1.0, 2147483648.0, 4294967296.0, 9223372036854775808.0, 18446744073709551616.0};
   const uint64_t s = g.bits() & 1;
   switch (g.below(5)) {
-    case 0: return g.operand();
+    case 0:
+      return g.operand();
     case 1: {  // a few ulps around a limit
       const uint64_t lim = u(kLimits[g.below(std::size(kLimits))]);
       return (s << 63) | (lim + g.below(9) - 4);
     }
-    case 2: return make(s, 1023 - 2 + g.below(70), g.bits());  // |x| in [0.25, 2^68)
-    case 3: return make(s, 1023 + g.below(64), g.short_frac(static_cast<unsigned>(g.below(53))));
-    default: return make(s, 1000 + g.below(23), g.bits());  // below one
+    case 2:
+      return make(s, 1023 - 2 + g.below(70), g.bits());  // |x| in [0.25, 2^68)
+    case 3:
+      return make(s, 1023 + g.below(64), g.short_frac(static_cast<unsigned>(g.below(53))));
+    default:
+      return make(s, 1000 + g.below(23), g.bits());  // below one
   }
 }
 
@@ -62,7 +70,8 @@ TEST(Fp64ToInt, BitExactAgainstHost) {
 
   Clocked<Vfp64_pipe_top> sim;
   auto& m = sim.io();
-  Mismatches s32("fptosi i32"), u32("fptoui i32"), s64("fptosi i64"), u64("fptoui i64"), ccast("C cast in range");
+  Mismatches s32("fptosi i32"), u32("fptoui i32"), s64("fptosi i64"), u64("fptoui i64"),
+      ccast("C cast in range");
   const auto t0 = std::chrono::steady_clock::now();
   run_pipelined(
       sim, x.size(), latency, [&](size_t t) { m.d = x[t]; },
@@ -76,10 +85,12 @@ TEST(Fp64ToInt, BitExactAgainstHost) {
         const double v = std::trunc(d(a));
         if (v >= -2147483648.0 && v < 2147483648.0)
           ccast.check(m.to_s32, static_cast<uint32_t>(static_cast<int32_t>(d(a))), {{"a", a}});
-        if (v >= 0.0 && v < 4294967296.0) ccast.check(m.to_u32, static_cast<uint32_t>(d(a)), {{"a", a}});
+        if (v >= 0.0 && v < 4294967296.0)
+          ccast.check(m.to_u32, static_cast<uint32_t>(d(a)), {{"a", a}});
         if (v >= -9223372036854775808.0 && v < 9223372036854775808.0)
           ccast.check(m.to_s64, static_cast<uint64_t>(static_cast<int64_t>(d(a))), {{"a", a}});
-        if (v >= 0.0 && v < 18446744073709551616.0) ccast.check(m.to_u64, static_cast<uint64_t>(d(a)), {{"a", a}});
+        if (v >= 0.0 && v < 18446744073709551616.0)
+          ccast.check(m.to_u64, static_cast<uint64_t>(d(a)), {{"a", a}});
       });
   report("fp64_to_int", sim, t0);
   for (const auto* mm : {&s32, &u32, &s64, &u64, &ccast}) mm->summary();
@@ -127,7 +138,8 @@ TEST(Fp64FromInt, BitExactAgainstHost) {
       sim, x.size(), latency, [&](size_t t) { m.i = x[t]; },
       [&](size_t k) {
         const uint64_t v = x[k];
-        s32.check(m.from_s32, host_cvtsi2sd64(static_cast<int32_t>(static_cast<uint32_t>(v))), {{"x", v}});
+        s32.check(m.from_s32, host_cvtsi2sd64(static_cast<int32_t>(static_cast<uint32_t>(v))),
+                  {{"x", v}});
         u32.check(m.from_u32, host_cvtsi2sd64(static_cast<uint32_t>(v)), {{"x", v}});
         s64.check(m.from_s64, host_cvtsi2sd64(static_cast<int64_t>(v)), {{"x", v}});
         u64.check(m.from_u64, u(static_cast<double>(v)), {{"x", v}});
@@ -145,11 +157,16 @@ uint32_t f32_operand(Gen& g) {
   const uint32_t s = static_cast<uint32_t>(g.bits() & 1) << 31;
   const uint32_t r = static_cast<uint32_t>(g.bits());
   switch (g.below(6)) {
-    case 0: return r;
-    case 1: return s | (r & 0x007FFFFFu) >> g.below(23);            // subnormal or zero
-    case 2: return s | 0x7F800000u | (g.coin() ? 0u : r & 0x007FFFFFu);  // inf or NaN
-    case 3: return s | 0x7F800000u | (r & 0x003FFFFFu) | 1u;         // signalling NaN
-    default: return s | ((1 + static_cast<uint32_t>(g.below(254))) << 23) | (r & 0x007FFFFFu);
+    case 0:
+      return r;
+    case 1:
+      return s | (r & 0x007FFFFFu) >> g.below(23);  // subnormal or zero
+    case 2:
+      return s | 0x7F800000u | (g.coin() ? 0u : r & 0x007FFFFFu);  // inf or NaN
+    case 3:
+      return s | 0x7F800000u | (r & 0x003FFFFFu) | 1u;  // signalling NaN
+    default:
+      return s | ((1 + static_cast<uint32_t>(g.below(254))) << 23) | (r & 0x007FFFFFu);
   }
 }
 
@@ -158,11 +175,17 @@ uint64_t to_f32_operand(Gen& g) {
   const uint64_t s = g.bits() & 1;
   const uint64_t e = 896 - 30 + g.below(290);  // binary32 subnormals .. overflow
   switch (g.below(5)) {
-    case 0: return g.operand();
-    case 1: return make(s, e, (g.bits() & ~0x1FFFFFFFull) | 0x10000000ull);  // tie
-    case 2: return make(s, e, (g.bits() & ~0x1FFFFFFFull) | 0x10000000ull | (g.coin() ? 1 : 0x0FFFFFFFull));
-    case 3: return make(s, 0x7FF, g.bits() | (g.coin() ? kQuiet : 1));       // NaN
-    default: return make(s, e, g.bits());
+    case 0:
+      return g.operand();
+    case 1:
+      return make(s, e, (g.bits() & ~0x1FFFFFFFull) | 0x10000000ull);  // tie
+    case 2:
+      return make(s, e,
+                  (g.bits() & ~0x1FFFFFFFull) | 0x10000000ull | (g.coin() ? 1 : 0x0FFFFFFFull));
+    case 3:
+      return make(s, 0x7FF, g.bits() | (g.coin() ? kQuiet : 1));  // NaN
+    default:
+      return make(s, e, g.bits());
   }
 }
 
@@ -170,7 +193,8 @@ TEST(Fp64Binary32, BitExactAgainstHost) {
   expect_default_mxcsr();
   const unsigned to_f32 = common_latency("fp64_to_f32", {nlohmann::json::object()});
   const unsigned from_f32 = common_latency("fp64_from_f32", {nlohmann::json::object()});
-  std::vector<uint32_t> f = {0, 0x80000000u, 1, 0x007FFFFFu, 0x00800000u, 0x7F7FFFFFu, 0x7F800000u, 0xFF800000u,
+  std::vector<uint32_t> f = {0,           0x80000000u, 1,           0x007FFFFFu,
+                             0x00800000u, 0x7F7FFFFFu, 0x7F800000u, 0xFF800000u,
                              0x7FC00000u, 0x7F800001u, 0xFFBFFFFFu};
   std::vector<uint64_t> x = edge_values();
   Gen g(0xF32);

@@ -43,8 +43,9 @@ struct Unit {
 
 // Runs the units until units[main] has done all n operands; host[k] is the
 // expected result of operands (a[k], b[k]).
-void run_streams(Clocked<Vfp64_iter_top>& sim, std::vector<Unit>& units, size_t main, const std::vector<uint64_t>& a,
-                 const std::vector<uint64_t>& b, const std::vector<uint64_t>& host, std::vector<Mismatches>& values,
+void run_streams(Clocked<Vfp64_iter_top>& sim, std::vector<Unit>& units, size_t main,
+                 const std::vector<uint64_t>& a, const std::vector<uint64_t>& b,
+                 const std::vector<uint64_t>& host, std::vector<Mismatches>& values,
                  Mismatches& timing) {
   const size_t n = a.size();
   while (units[main].next < n || units[main].busy) {
@@ -64,7 +65,8 @@ void run_streams(Clocked<Vfp64_iter_top>& sim, std::vector<Unit>& units, size_t 
       if (!u.busy) continue;
       ++u.age;
       const size_t k = u.current;
-      if (u.age + 1 == u.latency) timing.check(*u.valid, 0, {{"a", a[k]}, {"b", b[k]}, {"age", u.age}});
+      if (u.age + 1 == u.latency)
+        timing.check(*u.valid, 0, {{"a", a[k]}, {"b", b[k]}, {"age", u.age}});
       if (u.age == u.latency) {
         timing.check(*u.valid, 1, {{"a", a[k]}, {"b", b[k]}, {"age", u.age}});
         values[i].check(*u.r, host[k], {{"a", a[k]}, {"b", b[k]}});
@@ -74,10 +76,11 @@ void run_streams(Clocked<Vfp64_iter_top>& sim, std::vector<Unit>& units, size_t 
   }
 }
 
-void report(const char* what, const Clocked<Vfp64_iter_top>& sim, std::chrono::steady_clock::time_point t0) {
+void report(const char* what, const Clocked<Vfp64_iter_top>& sim,
+            std::chrono::steady_clock::time_point t0) {
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("%s: %llu cycles in %.2f s (%.2f M cycles/s)\n", what, static_cast<unsigned long long>(sim.cycles()), s,
-              sim.cycles() / s * 1e-6);
+  std::printf("%s: %llu cycles in %.2f s (%.2f M cycles/s)\n", what,
+              static_cast<unsigned long long>(sim.cycles()), s, sim.cycles() / s * 1e-6);
 }
 
 TEST(Fp64Div, BitExactAgainstHost) {
@@ -95,7 +98,9 @@ TEST(Fp64Div, BitExactAgainstHost) {
     uint64_t x = g.operand();
     uint64_t y;
     switch (g.below(6)) {
-      case 0: y = g.targeted(x, -1); break;
+      case 0:
+        y = g.targeted(x, -1);
+        break;
       case 5: {  // a quotient exactly halfway between two subnormals: odd * 2^-1075
         const double mb = static_cast<double>((g.bits() >> 44) | 1);
         const double odd = static_cast<double>((g.bits() >> 32) | 1);
@@ -106,11 +111,18 @@ TEST(Fp64Div, BitExactAgainstHost) {
         break;
       }
       case 1:  // exact quotient: x = q * y with short q and y
-        y = make(g.bits() & 1, 1023 - 20 + g.below(40), g.short_frac(static_cast<unsigned>(g.below(26))));
-        x = host_mul(make(g.bits() & 1, 1 + g.below(2046), g.short_frac(static_cast<unsigned>(g.below(26)))), y);
+        y = make(g.bits() & 1, 1023 - 20 + g.below(40),
+                 g.short_frac(static_cast<unsigned>(g.below(26))));
+        x = host_mul(
+            make(g.bits() & 1, 1 + g.below(2046), g.short_frac(static_cast<unsigned>(g.below(26)))),
+            y);
         break;
-      case 2: y = g.related(x); break;
-      default: y = g.operand(); break;
+      case 2:
+        y = g.related(x);
+        break;
+      default:
+        y = g.operand();
+        break;
     }
     a.push_back(x);
     b.push_back(y);
@@ -125,10 +137,12 @@ TEST(Fp64Div, BitExactAgainstHost) {
 
   Clocked<Vfp64_iter_top> sim;
   auto& m = sim.io();
-  std::vector<Unit> units = {
-      {"div BITS=1", latency("fp64_div", 1), &m.div1_start, &m.div1_a, &m.div1_b, &m.div1_r, &m.div1_valid},
-      {"div BITS=2", latency("fp64_div", 2), &m.div2_start, &m.div2_a, &m.div2_b, &m.div2_r, &m.div2_valid},
-      {"div BITS=4", latency("fp64_div", 4), &m.div4_start, &m.div4_a, &m.div4_b, &m.div4_r, &m.div4_valid}};
+  std::vector<Unit> units = {{"div BITS=1", latency("fp64_div", 1), &m.div1_start, &m.div1_a,
+                              &m.div1_b, &m.div1_r, &m.div1_valid},
+                             {"div BITS=2", latency("fp64_div", 2), &m.div2_start, &m.div2_a,
+                              &m.div2_b, &m.div2_r, &m.div2_valid},
+                             {"div BITS=4", latency("fp64_div", 4), &m.div4_start, &m.div4_a,
+                              &m.div4_b, &m.div4_r, &m.div4_valid}};
   std::vector<Mismatches> div;
   for (const Unit& unit : units) div.emplace_back(unit.name);
   Mismatches timing("div valid");
@@ -139,7 +153,8 @@ TEST(Fp64Div, BitExactAgainstHost) {
   timing.summary();
   // Quotients cannot tie in the normal range; the subnormal ties are built.
   cov.tie(false);
-  std::printf("div: %llu constructed subnormal halfway quotients\n", static_cast<unsigned long long>(constructed_ties));
+  std::printf("div: %llu constructed subnormal halfway quotients\n",
+              static_cast<unsigned long long>(constructed_ties));
   EXPECT_GE(constructed_ties, 1000u);
   cov.expect({kZero, kSubnormal, kNormal, kInf, kNaN}, 1000, 0);
   EXPECT_GE(div[1].checked(), 1000000u);
@@ -153,12 +168,17 @@ TEST(Fp64Sqrt, BitExactAgainstHost) {
   for (size_t i = 0; i < kRandom; ++i) {
     switch (g.below(4)) {
       case 0: {  // perfect squares of short significands (exact roots)
-        const uint64_t r = make(0, 512 + g.below(1024), g.short_frac(static_cast<unsigned>(g.below(27))));
+        const uint64_t r =
+            make(0, 512 + g.below(1024), g.short_frac(static_cast<unsigned>(g.below(27))));
         a.push_back(host_mul(r, r));
         break;
       }
-      case 1: a.push_back(make(0, g.below(3), g.bits())); break;  // subnormal and smallest normal
-      default: a.push_back(g.coin() ? g.operand() : g.operand() & ~kSign); break;
+      case 1:
+        a.push_back(make(0, g.below(3), g.bits()));
+        break;  // subnormal and smallest normal
+      default:
+        a.push_back(g.coin() ? g.operand() : g.operand() & ~kSign);
+        break;
     }
   }
 
@@ -172,10 +192,12 @@ TEST(Fp64Sqrt, BitExactAgainstHost) {
 
   Clocked<Vfp64_iter_top> sim;
   auto& m = sim.io();
-  std::vector<Unit> units = {
-      {"sqrt BITS=1", latency("fp64_sqrt", 1), &m.sqrt1_start, &m.sqrt1_a, nullptr, &m.sqrt1_r, &m.sqrt1_valid},
-      {"sqrt BITS=2", latency("fp64_sqrt", 2), &m.sqrt2_start, &m.sqrt2_a, nullptr, &m.sqrt2_r, &m.sqrt2_valid},
-      {"sqrt BITS=4", latency("fp64_sqrt", 4), &m.sqrt4_start, &m.sqrt4_a, nullptr, &m.sqrt4_r, &m.sqrt4_valid}};
+  std::vector<Unit> units = {{"sqrt BITS=1", latency("fp64_sqrt", 1), &m.sqrt1_start, &m.sqrt1_a,
+                              nullptr, &m.sqrt1_r, &m.sqrt1_valid},
+                             {"sqrt BITS=2", latency("fp64_sqrt", 2), &m.sqrt2_start, &m.sqrt2_a,
+                              nullptr, &m.sqrt2_r, &m.sqrt2_valid},
+                             {"sqrt BITS=4", latency("fp64_sqrt", 4), &m.sqrt4_start, &m.sqrt4_a,
+                              nullptr, &m.sqrt4_r, &m.sqrt4_valid}};
   std::vector<Mismatches> sq;
   for (const Unit& unit : units) sq.emplace_back(unit.name);
   Mismatches timing("sqrt valid");
@@ -210,16 +232,22 @@ TEST(Fp64Iterative, RestartWhileBusyAndHold) {
     const QData* r;
     const CData* valid;
   };
-  const Port ports[] = {
-      {"div BITS=1", latency("fp64_div", 1), &m.div1_start, &m.div1_a, &m.div1_b, &m.div1_r, &m.div1_valid},
-      {"div BITS=2", latency("fp64_div", 2), &m.div2_start, &m.div2_a, &m.div2_b, &m.div2_r, &m.div2_valid},
-      {"div BITS=4", latency("fp64_div", 4), &m.div4_start, &m.div4_a, &m.div4_b, &m.div4_r, &m.div4_valid},
-      {"sqrt BITS=1", latency("fp64_sqrt", 1), &m.sqrt1_start, &m.sqrt1_a, nullptr, &m.sqrt1_r, &m.sqrt1_valid},
-      {"sqrt BITS=2", latency("fp64_sqrt", 2), &m.sqrt2_start, &m.sqrt2_a, nullptr, &m.sqrt2_r, &m.sqrt2_valid},
-      {"sqrt BITS=4", latency("fp64_sqrt", 4), &m.sqrt4_start, &m.sqrt4_a, nullptr, &m.sqrt4_r, &m.sqrt4_valid}};
+  const Port ports[] = {{"div BITS=1", latency("fp64_div", 1), &m.div1_start, &m.div1_a, &m.div1_b,
+                         &m.div1_r, &m.div1_valid},
+                        {"div BITS=2", latency("fp64_div", 2), &m.div2_start, &m.div2_a, &m.div2_b,
+                         &m.div2_r, &m.div2_valid},
+                        {"div BITS=4", latency("fp64_div", 4), &m.div4_start, &m.div4_a, &m.div4_b,
+                         &m.div4_r, &m.div4_valid},
+                        {"sqrt BITS=1", latency("fp64_sqrt", 1), &m.sqrt1_start, &m.sqrt1_a,
+                         nullptr, &m.sqrt1_r, &m.sqrt1_valid},
+                        {"sqrt BITS=2", latency("fp64_sqrt", 2), &m.sqrt2_start, &m.sqrt2_a,
+                         nullptr, &m.sqrt2_r, &m.sqrt2_valid},
+                        {"sqrt BITS=4", latency("fp64_sqrt", 4), &m.sqrt4_start, &m.sqrt4_a,
+                         nullptr, &m.sqrt4_r, &m.sqrt4_valid}};
   Gen g(0x4E5);
   for (const Port& p : ports) {
-    Mismatches values(std::string(p.name) + " after restart"), timing(std::string(p.name) + " valid");
+    Mismatches values(std::string(p.name) + " after restart"),
+        timing(std::string(p.name) + " valid");
     const auto issue = [&](uint64_t x, uint64_t y) {
       *p.a = x;
       if (p.b) *p.b = y;
@@ -230,7 +258,8 @@ TEST(Fp64Iterative, RestartWhileBusyAndHold) {
     for (int rep = 0; rep < 3000; ++rep) {
       const uint64_t x0 = g.operand(), y0 = g.operand(), x1 = g.operand(), y1 = g.operand();
       issue(x0, y0);
-      const unsigned busy = static_cast<unsigned>(g.below(p.latency - 1));  // 0 .. latency - 2 more cycles
+      const unsigned busy =
+          static_cast<unsigned>(g.below(p.latency - 1));  // 0 .. latency - 2 more cycles
       for (unsigned c = 0; c < busy; ++c) sim.tick();
       issue(x1, y1);  // restart
       for (unsigned c = 1; c < p.latency; ++c) {

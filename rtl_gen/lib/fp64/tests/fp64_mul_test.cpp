@@ -46,11 +46,19 @@ TEST(Fp64Mul, BitExactAgainstHost) {
     }
     a.push_back(x);
     switch (g.below(4)) {
-      case 0: b.push_back(g.targeted(x, +1)); break;
-      case 1: b.push_back(make(g.bits() & 1, 1 + g.below(2046), g.short_frac(static_cast<unsigned>(g.below(30)))));
+      case 0:
+        b.push_back(g.targeted(x, +1));
         break;
-      case 2: b.push_back(g.related(x)); break;
-      default: b.push_back(g.operand()); break;
+      case 1:
+        b.push_back(make(g.bits() & 1, 1 + g.below(2046),
+                         g.short_frac(static_cast<unsigned>(g.below(30)))));
+        break;
+      case 2:
+        b.push_back(g.related(x));
+        break;
+      default:
+        b.push_back(g.operand());
+        break;
     }
   }
 
@@ -73,10 +81,12 @@ TEST(Fp64Mul, BitExactAgainstHost) {
         m.mul_a = a[t];
         m.mul_b = b[t];
       },
-      [&](size_t i, size_t k) { mul[i].check(*outputs[i], host[k], {{"a", a[k]}, {"b", b[k]}}); });
+      [&](size_t i, size_t k) {
+        mul[i].check(*outputs[i], host[k], {{"a", a[k]}, {"b", b[k]}});
+      });
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("fp64_mul: %llu cycles in %.2f s (%.2f M cycles/s)\n", static_cast<unsigned long long>(sim.cycles()), s,
-              sim.cycles() / s * 1e-6);
+  std::printf("fp64_mul: %llu cycles in %.2f s (%.2f M cycles/s)\n",
+              static_cast<unsigned long long>(sim.cycles()), s, sim.cycles() / s * 1e-6);
   for (const auto& mm : mul) {
     mm.summary();
     EXPECT_GE(mm.checked(), 1000000u);

@@ -112,29 +112,46 @@ inline bool host_fcmp(unsigned pred, uint64_t a, uint64_t b) {
   const double x = d(a), y = d(b);
   const bool uno = (x != x) || (y != y);
   switch (pred) {
-    case 0: return false;
-    case 1: return x == y;              // oeq
-    case 2: return x > y;               // ogt
-    case 3: return x >= y;              // oge
-    case 4: return x < y;               // olt
-    case 5: return x <= y;              // ole
-    case 6: return x < y || x > y;      // one
-    case 7: return !uno;                // ord
-    case 8: return uno;                 // uno
-    case 9: return x == y || uno;       // ueq
-    case 10: return !(x <= y);          // ugt
-    case 11: return !(x < y);           // uge
-    case 12: return !(x >= y);          // ult
-    case 13: return !(x > y);           // ule
-    case 14: return x != y;             // une
-    default: return true;
+    case 0:
+      return false;
+    case 1:
+      return x == y;  // oeq
+    case 2:
+      return x > y;  // ogt
+    case 3:
+      return x >= y;  // oge
+    case 4:
+      return x < y;  // olt
+    case 5:
+      return x <= y;  // ole
+    case 6:
+      return x < y || x > y;  // one
+    case 7:
+      return !uno;  // ord
+    case 8:
+      return uno;  // uno
+    case 9:
+      return x == y || uno;  // ueq
+    case 10:
+      return !(x <= y);  // ugt
+    case 11:
+      return !(x < y);  // uge
+    case 12:
+      return !(x >= y);  // ult
+    case 13:
+      return !(x > y);  // ule
+    case 14:
+      return x != y;  // une
+    default:
+      return true;
   }
 }
 
 // The host must round to nearest with subnormals kept (no FTZ / DAZ).
 inline void expect_default_mxcsr() {
   const unsigned csr = _mm_getcsr();
-  ASSERT_EQ(csr & 0x6000u, 0u) << "MXCSR rounding mode is not round to nearest: " << std::hex << csr;
+  ASSERT_EQ(csr & 0x6000u, 0u) << "MXCSR rounding mode is not round to nearest: " << std::hex
+                               << csr;
   ASSERT_EQ(csr & 0x8040u, 0u) << "MXCSR flushes subnormals (FTZ/DAZ): " << std::hex << csr;
 }
 
@@ -161,28 +178,41 @@ class Gen {
   uint64_t operand() {
     const uint64_t s = bits() & 1;
     switch (below(16)) {
-      case 0: return bits();                                           // any pattern
-      case 1: return make(s, 0, 0);                                    // +-0
-      case 2: return make(s, 0, bits() | 1);                           // subnormal
-      case 3: return make(s, 0, bits() >> (12 + below(52)) | 1);       // small subnormal
-      case 4: {                                                        // boundaries
+      case 0:
+        return bits();  // any pattern
+      case 1:
+        return make(s, 0, 0);  // +-0
+      case 2:
+        return make(s, 0, bits() | 1);  // subnormal
+      case 3:
+        return make(s, 0, bits() >> (12 + below(52)) | 1);  // small subnormal
+      case 4: {                                             // boundaries
         static constexpr uint64_t kEdges[] = {
-            0x0000000000000001ull, 0x000FFFFFFFFFFFFFull, 0x0010000000000000ull, 0x0010000000000001ull,
-            0x7FEFFFFFFFFFFFFFull, 0x7FEFFFFFFFFFFFFEull, 0x3FF0000000000000ull, 0x3FEFFFFFFFFFFFFFull,
-            0x3FF0000000000001ull, 0x7FE0000000000000ull, 0x001FFFFFFFFFFFFFull, 0x4340000000000000ull};
+            0x0000000000000001ull, 0x000FFFFFFFFFFFFFull, 0x0010000000000000ull,
+            0x0010000000000001ull, 0x7FEFFFFFFFFFFFFFull, 0x7FEFFFFFFFFFFFFEull,
+            0x3FF0000000000000ull, 0x3FEFFFFFFFFFFFFFull, 0x3FF0000000000001ull,
+            0x7FE0000000000000ull, 0x001FFFFFFFFFFFFFull, 0x4340000000000000ull};
         return (s << 63) | kEdges[below(std::size(kEdges))];
       }
-      case 5: return make(s, 0x7FF, 0);                                // inf
-      case 6: return make(s, 0x7FF, kQuiet | bits());                  // quiet NaN
-      case 7: return make(s, 0x7FF, (bits() & (kFrac >> 1)) | 1);      // signalling NaN
+      case 5:
+        return make(s, 0x7FF, 0);  // inf
+      case 6:
+        return make(s, 0x7FF, kQuiet | bits());  // quiet NaN
+      case 7:
+        return make(s, 0x7FF, (bits() & (kFrac >> 1)) | 1);  // signalling NaN
       case 8:
-      case 9: return make(s, 1 + below(2046), bits());                 // any normal
+      case 9:
+        return make(s, 1 + below(2046), bits());  // any normal
       case 10:
-      case 11: return make(s, 1023 - 40 + below(80), bits());          // near 1
+      case 11:
+        return make(s, 1023 - 40 + below(80), bits());  // near 1
       case 12:
-      case 13: return make(s, 1 + below(2046), short_frac(static_cast<unsigned>(below(53))));
-      case 14: return make(s, below(64), bits());                      // tiny
-      default: return make(s, 2046 - below(64), bits());               // huge
+      case 13:
+        return make(s, 1 + below(2046), short_frac(static_cast<unsigned>(below(53))));
+      case 14:
+        return make(s, below(64), bits());  // tiny
+      default:
+        return make(s, 2046 - below(64), bits());  // huge
     }
   }
 
@@ -192,20 +222,25 @@ class Gen {
     const uint64_t s = bits() & 1;
     const uint64_t ea = (a >> 52) & 0x7FF;
     switch (below(8)) {
-      case 0: return a;
-      case 1: return a ^ kSign;
-      case 2: return a + (below(5)) - 2;                               // a few ulps away
-      case 3: {                                                        // exponent within 3
+      case 0:
+        return a;
+      case 1:
+        return a ^ kSign;
+      case 2:
+        return a + (below(5)) - 2;  // a few ulps away
+      case 3: {                     // exponent within 3
         const int64_t e = static_cast<int64_t>(ea) + static_cast<int64_t>(below(7)) - 3;
         return make(s, static_cast<uint64_t>(std::clamp<int64_t>(e, 0, 2046)), bits());
       }
-      case 4: {                                                        // exponent within 60, short
+      case 4: {  // exponent within 60, short
         const int64_t e = static_cast<int64_t>(ea) + static_cast<int64_t>(below(121)) - 60;
         return make(s, static_cast<uint64_t>(std::clamp<int64_t>(e, 0, 2046)),
                     short_frac(static_cast<unsigned>(below(53))));
       }
-      case 5: return (a & ~kFrac) | (bits() & kFrac);                  // same exponent
-      default: return operand();
+      case 5:
+        return (a & ~kFrac) | (bits() & kFrac);  // same exponent
+      default:
+        return operand();
     }
   }
 
@@ -213,7 +248,8 @@ class Gen {
   // (sign -1) near the subnormal or overflow boundary.
   uint64_t targeted(uint64_t a, int sign) {
     const int64_t ea = static_cast<int64_t>((a >> 52) & 0x7FF);
-    const int64_t target = coin() ? -60 + static_cast<int64_t>(below(70)) : 2040 + static_cast<int64_t>(below(12));
+    const int64_t target =
+        coin() ? -60 + static_cast<int64_t>(below(70)) : 2040 + static_cast<int64_t>(below(12));
     const int64_t eb = sign > 0 ? target - ea + 1023 : ea - target + 1023;
     const uint64_t frac = coin() ? bits() : short_frac(static_cast<unsigned>(below(30)));
     return make(bits() & 1, static_cast<uint64_t>(std::clamp<int64_t>(eb, 0, 2046)), frac);
@@ -230,14 +266,16 @@ struct UnitTiming {
   unsigned latency = 0;
   unsigned ii = 0;
 };
-inline UnitTiming unit_timing(const std::string& module, const nlohmann::json& params = nlohmann::json::object()) {
+inline UnitTiming unit_timing(const std::string& module,
+                              const nlohmann::json& params = nlohmann::json::object()) {
   std::ifstream in(NAVION_FP64_UNITS_JSON);
   if (!in) throw std::runtime_error(std::string("cannot read ") + NAVION_FP64_UNITS_JSON);
   const nlohmann::json table = nlohmann::json::parse(in);
   for (const auto& u : table.at("units"))
     if (u.at("module") == module && u.at("params") == params)
       return {u.at("latency").get<unsigned>(), u.at("ii").get<unsigned>()};
-  throw std::runtime_error(std::string(NAVION_FP64_UNITS_JSON) + ": no entry for " + module + " " + params.dump());
+  throw std::runtime_error(std::string(NAVION_FP64_UNITS_JSON) + ": no entry for " + module + " " +
+                           params.dump());
 }
 
 // --------------------------------------------------------------- driving
@@ -275,7 +313,8 @@ class Mismatches {
  public:
   explicit Mismatches(std::string op) : op_(std::move(op)) {}
   // operands: names and values, e.g. {"a", a}, {"b", b}.
-  void check(uint64_t rtl, uint64_t host, std::initializer_list<std::pair<const char*, uint64_t>> operands) {
+  void check(uint64_t rtl, uint64_t host,
+             std::initializer_list<std::pair<const char*, uint64_t>> operands) {
     ++checked_;
     if (rtl == host) return;
     if (++count_ <= 10) {
@@ -287,9 +326,10 @@ class Mismatches {
   uint64_t count() const { return count_; }
   uint64_t checked() const { return checked_; }
   void summary() const {
-    std::printf("%s: %llu results checked, %llu mismatches\n", op_.c_str(), static_cast<unsigned long long>(checked_),
-                static_cast<unsigned long long>(count_));
-    EXPECT_EQ(count_, 0u) << op_ << ": " << count_ << " of " << checked_ << " results differ from the host";
+    std::printf("%s: %llu results checked, %llu mismatches\n", op_.c_str(),
+                static_cast<unsigned long long>(checked_), static_cast<unsigned long long>(count_));
+    EXPECT_EQ(count_, 0u) << op_ << ": " << count_ << " of " << checked_
+                          << " results differ from the host";
   }
 
  private:
@@ -347,9 +387,11 @@ class Coverage {
   void expect(std::initializer_list<ResultClass> need, uint64_t min, uint64_t min_ties) const {
     static constexpr const char* kNames[] = {"zero", "subnormal", "normal", "inf", "NaN"};
     std::printf("%s coverage:", op_.c_str());
-    for (int c = 0; c < kClasses; ++c) std::printf(" %s %llu", kNames[c], static_cast<unsigned long long>(count_[c]));
+    for (int c = 0; c < kClasses; ++c)
+      std::printf(" %s %llu", kNames[c], static_cast<unsigned long long>(count_[c]));
     std::printf(", halfway %llu\n", static_cast<unsigned long long>(ties_));
-    for (ResultClass c : need) EXPECT_GE(count_[c], min) << op_ << ": too few " << kNames[c] << " results";
+    for (ResultClass c : need)
+      EXPECT_GE(count_[c], min) << op_ << ": too few " << kNames[c] << " results";
     EXPECT_GE(ties_, min_ties) << op_ << ": too few halfway cases";
   }
 
@@ -384,8 +426,8 @@ inline std::vector<uint64_t> edge_values() {
 // operands of cycle t, check(i, k) reads unit i's result of operands k
 // latencies[i] clock edges after they were set.
 template <class Model, class Drive, class Check>
-void run_pipelined_multi(Clocked<Model>& sim, size_t n, const std::vector<size_t>& latencies, Drive drive,
-                         Check check) {
+void run_pipelined_multi(Clocked<Model>& sim, size_t n, const std::vector<size_t>& latencies,
+                         Drive drive, Check check) {
   size_t longest = 0;
   for (size_t l : latencies) longest = std::max(longest, l);
   for (size_t t = 0; t + 1 < n + longest; ++t) {

@@ -3,7 +3,7 @@
 #include "navion/hls_pragmas.h"
 
 int fsm_loops(const int* x, int* y, int n) {
-NAVION_KERNEL_BEGIN
+  NAVION_KERNEL_BEGIN
 scale:
   NAVION_PIPELINE(1)
   for (int i = 0; i < n; ++i) y[i] = x[i] * 3 + 1;
@@ -12,5 +12,5 @@ sum:
   NAVION_PIPELINE_OFF
   for (int i = 0; i < n; ++i) s += y[i] ^ i;
   return s;
-NAVION_KERNEL_END
+  NAVION_KERNEL_END
 }

@@ -4,7 +4,7 @@
 #include "navion/hls_pragmas.h"
 
 unsigned two_phases(const unsigned* x) {
-NAVION_KERNEL_BEGIN
+  NAVION_KERNEL_BEGIN
   unsigned a[24], b[40];
 fill_a:
   NAVION_PIPELINE_OFF
@@ -20,11 +20,11 @@ read_b:
   NAVION_PIPELINE_OFF
   for (int i = 0; i < 40; ++i) s += b[39 - i] * unsigned(i);
   return s;
-NAVION_KERNEL_END
+  NAVION_KERNEL_END
 }
 
 unsigned both_live(const unsigned* x) {
-NAVION_KERNEL_BEGIN
+  NAVION_KERNEL_BEGIN
   unsigned a[24], b[40];
 fill_a:
   NAVION_PIPELINE_OFF
@@ -37,5 +37,5 @@ read_both:
   NAVION_PIPELINE_OFF
   for (int i = 0; i < 24; ++i) s += a[23 - i] ^ b[i + 16];
   return s;
-NAVION_KERNEL_END
+  NAVION_KERNEL_END
 }

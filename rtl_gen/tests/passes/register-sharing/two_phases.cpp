@@ -4,7 +4,7 @@
 #include "navion/hls_pragmas.h"
 
 int two_phases(const int* x, int* y, int mode) {
-NAVION_KERNEL_BEGIN
+  NAVION_KERNEL_BEGIN
   const int a = x[0] * 5 + x[1];
   const int b = x[2] - x[3] * 7;
   y[0] = a ^ b;
@@ -14,5 +14,5 @@ NAVION_KERNEL_BEGIN
     y[1] = c ^ d;
   }
   return y[2] + mode;
-NAVION_KERNEL_END
+  NAVION_KERNEL_END
 }

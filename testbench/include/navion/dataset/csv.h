@@ -35,7 +35,8 @@ struct CameraRow {
 // strictly increasing.
 std::vector<CameraRow> parse_camera_csv(std::string_view content, const std::string& file);
 std::vector<ImuSample> parse_imu_csv(std::string_view content, const std::string& file);
-std::vector<GroundTruthState> parse_groundtruth_csv(std::string_view content, const std::string& file);
+std::vector<GroundTruthState> parse_groundtruth_csv(std::string_view content,
+                                                    const std::string& file);
 
 // Formatting used by the writer: shortest text that reads back to the same double.
 std::string format_double(double v);

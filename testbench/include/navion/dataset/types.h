@@ -32,11 +32,11 @@ struct StereoFrame {
 // state_groundtruth_estimate0/data.csv row (body frame R = world, S = body).
 struct GroundTruthState {
   std::int64_t timestamp_ns = 0;
-  Eigen::Vector3d p_w_b = Eigen::Vector3d::Zero();        // p_RS_R [m]
+  Eigen::Vector3d p_w_b = Eigen::Vector3d::Zero();            // p_RS_R [m]
   Eigen::Quaterniond q_w_b = Eigen::Quaterniond::Identity();  // q_RS (w, x, y, z in the file)
-  Eigen::Vector3d v_w_b = Eigen::Vector3d::Zero();        // v_RS_R [m/s]
-  Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero();    // b_w_RS_S [rad/s]
-  Eigen::Vector3d accel_bias = Eigen::Vector3d::Zero();   // b_a_RS_S [m/s^2]
+  Eigen::Vector3d v_w_b = Eigen::Vector3d::Zero();            // v_RS_R [m/s]
+  Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero();        // b_w_RS_S [rad/s]
+  Eigen::Vector3d accel_bias = Eigen::Vector3d::Zero();       // b_a_RS_S [m/s^2]
 
   bool operator==(const GroundTruthState& o) const;
 };

@@ -12,9 +12,9 @@
 namespace navion::eval {
 
 struct AssociationOptions {
-  bool interpolate = true;      // interpolate ground truth at estimate stamps (else nearest)
-  double max_gap_s = 0.1;       // interpolation: largest gap between bracketing GT samples
-  double max_dt_s = 0.02;       // nearest: largest stamp difference
+  bool interpolate = true;  // interpolate ground truth at estimate stamps (else nearest)
+  double max_gap_s = 0.1;   // interpolation: largest gap between bracketing GT samples
+  double max_dt_s = 0.02;   // nearest: largest stamp difference
 };
 
 // Pairs of poses at the estimate's stamps.
@@ -22,10 +22,11 @@ struct Association {
   Trajectory est, gt;
 };
 
-Association associate(const Trajectory& est, const Trajectory& gt, const AssociationOptions& opt = {});
+Association associate(const Trajectory& est, const Trajectory& gt,
+                      const AssociationOptions& opt = {});
 
 struct RelativeError {
-  double fraction = 0;      // sub-trajectory length as a fraction of the path length
+  double fraction = 0;  // sub-trajectory length as a fraction of the path length
   double distance_m = 0;
   std::size_t pairs = 0;
   double trans_rmse_m = 0, trans_mean_m = 0, trans_median_m = 0;
@@ -42,14 +43,15 @@ struct EvalOptions {
 struct Metrics {
   std::size_t est_poses = 0, gt_poses = 0, matched = 0;
   Alignment alignment = Alignment::kSE3;
-  Similarity transform;           // applied to the estimate
+  Similarity transform;  // applied to the estimate
   double ate_rmse_m = 0, ate_mean_m = 0, ate_median_m = 0, ate_max_m = 0, ate_std_m = 0;
   double ate_rot_rmse_deg = 0;
-  double path_length_m = 0;       // ground truth, over the matched time span
+  double path_length_m = 0;         // ground truth, over the matched time span
   double normalized_error_pct = 0;  // 100 * ate_rmse / path_length (the paper's metric)
   std::vector<RelativeError> rpe;
-  double rpe_trans_mean_m = 0, rpe_trans_mean_pct = 0, rpe_rot_mean_deg = 0;  // averaged over lengths
-  Trajectory aligned_est;         // aligned estimate at matched stamps
+  double rpe_trans_mean_m = 0, rpe_trans_mean_pct = 0,
+         rpe_rot_mean_deg = 0;  // averaged over lengths
+  Trajectory aligned_est;       // aligned estimate at matched stamps
   Trajectory matched_gt;
   std::vector<double> position_errors_m;
 };
@@ -58,7 +60,8 @@ Metrics evaluate(const Trajectory& est, const Trajectory& gt, const EvalOptions&
 
 // Relative error over sub-trajectories of the given lengths (pairs of aligned poses).
 std::vector<RelativeError> relative_errors(const Trajectory& est, const Trajectory& gt,
-                                           const std::vector<double>& distances_m, double path_length_m);
+                                           const std::vector<double>& distances_m,
+                                           double path_length_m);
 
 nlohmann::json to_json(const Metrics& m);
 

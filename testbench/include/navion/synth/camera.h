@@ -33,10 +33,10 @@ struct RayTable {
   static constexpr int kTile = 16;
 
   int width = 0, height = 0;
-  std::vector<float> x, y;                  // ray = (x, y, 1)
-  std::vector<float> j00, j01, j10, j11;    // d(u,v)/d(x,y)
-  std::vector<float> footprint;             // |ray|^1.5 * pixel angle: footprint = Z * this / sqrt(|d . n|)
-  std::vector<float> vignette;              // multiplicative, 1 at the centre
+  std::vector<float> x, y;                // ray = (x, y, 1)
+  std::vector<float> j00, j01, j10, j11;  // d(u,v)/d(x,y)
+  std::vector<float> footprint;  // |ray|^1.5 * pixel angle: footprint = Z * this / sqrt(|d . n|)
+  std::vector<float> vignette;   // multiplicative, 1 at the centre
   // Per 16x16 tile: unit axis of the cone holding every ray of the tile and its half-angle.
   int tiles_x = 0, tiles_y = 0;
   std::vector<Eigen::Vector3f> tile_axis;

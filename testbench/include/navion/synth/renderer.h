@@ -15,11 +15,11 @@
 namespace navion::synth {
 
 struct RenderSettings {
-  double gain = 1.0;             // global illumination x exposure gain
-  double exposure_s = 0.0;       // 0 = no motion blur
-  double noise_sigma = 0.0;      // read noise [grey levels]
-  double shot_noise = 0.0;       // variance per grey level
-  bool antialias = true;         // supersample silhouette pixels
+  double gain = 1.0;         // global illumination x exposure gain
+  double exposure_s = 0.0;   // 0 = no motion blur
+  double noise_sigma = 0.0;  // read noise [grey levels]
+  double shot_noise = 0.0;   // variance per grey level
+  bool antialias = true;     // supersample silhouette pixels
   std::uint64_t noise_seed = 0;
 };
 
@@ -34,7 +34,8 @@ class Renderer {
   Renderer(const Scene& scene, const PinholeRadTan& camera, double vignetting);
 
   // Renders an 8-bit grey image seen from camera pose T_w_c (camera in world).
-  cv::Mat render(const Eigen::Isometry3d& T_w_c, const CameraVelocity& vel, const RenderSettings& s);
+  cv::Mat render(const Eigen::Isometry3d& T_w_c, const CameraVelocity& vel,
+                 const RenderSettings& s);
 
   const PinholeRadTan& camera() const { return camera_; }
   const RayTable& rays() const { return rays_; }

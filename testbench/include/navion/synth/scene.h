@@ -18,7 +18,7 @@ struct FaceLook {
   int texture = 0;        // index into Scene::textures
   float inv_texel = 1.f;  // texels per metre
   float offset_u = 0.f, offset_v = 0.f;
-  float light = 1.f;      // diffuse + ambient term of this face
+  float light = 1.f;  // diffuse + ambient term of this face
 };
 
 // Axis-aligned box. Faces are ordered -x, +x, -y, +y, -z, +z (index 2 * axis + side).
@@ -28,19 +28,19 @@ struct Box {
 };
 
 struct Hit {
-  double t = 0;         // ray parameter: for a ray (x, y, 1) in the camera frame, the depth Z
-  int object = -1;      // -1 = the room, else index into Scene::objects
-  int face = 0;         // 2 * axis + side
+  double t = 0;     // ray parameter: for a ray (x, y, 1) in the camera frame, the depth Z
+  int object = -1;  // -1 = the room, else index into Scene::objects
+  int face = 0;     // 2 * axis + side
   Eigen::Vector3d point;
 };
 
 struct Scene {
-  Box room;                     // seen from inside
-  std::vector<Box> objects;     // seen from outside
+  Box room;                  // seen from inside
+  std::vector<Box> objects;  // seen from outside
   std::vector<Texture> textures;
   Eigen::Vector3f lamp = Eigen::Vector3f(0.f, 0.f, 3.f);  // point light position
-  float lamp_power = 0.6f;      // relative to the ambient/diffuse term
-  float lamp_inv_r2 = 0.1f;     // falloff 1 / (1 + |p - lamp|^2 * inv_r2)
+  float lamp_power = 0.6f;                                // relative to the ambient/diffuse term
+  float lamp_inv_r2 = 0.1f;                               // falloff 1 / (1 + |p - lamp|^2 * inv_r2)
 
   static constexpr float kHalfX = 5.0f, kHalfY = 4.0f, kHeight = 3.5f;
   // Flight envelope kept free of objects (|x| <= kFreeX, |y| <= kFreeY).
@@ -52,8 +52,9 @@ struct Scene {
   std::optional<Hit> intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir) const;
   // Albedo-times-light shading of a surface point on a face (no global gain, no lamp).
   const FaceLook& look(int object, int face) const {
-    return object < 0 ? room.faces[static_cast<std::size_t>(face)]
-                      : objects[static_cast<std::size_t>(object)].faces[static_cast<std::size_t>(face)];
+    return object < 0
+               ? room.faces[static_cast<std::size_t>(face)]
+               : objects[static_cast<std::size_t>(object)].faces[static_cast<std::size_t>(face)];
   }
 };
 

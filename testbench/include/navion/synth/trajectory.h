@@ -20,11 +20,13 @@ struct BodyState {
   double t = 0;
   Eigen::Vector3d p_w_b = Eigen::Vector3d::Zero();
   Eigen::Vector3d v_w_b = Eigen::Vector3d::Zero();
-  Eigen::Vector3d a_w_b = Eigen::Vector3d::Zero();      // acceleration in world
+  Eigen::Vector3d a_w_b = Eigen::Vector3d::Zero();  // acceleration in world
   Eigen::Matrix3d R_w_b = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d omega_b = Eigen::Vector3d::Zero();    // angular velocity in body
+  Eigen::Vector3d omega_b = Eigen::Vector3d::Zero();  // angular velocity in body
   // Specific force measured by an ideal accelerometer: R_w_b^T (a - g).
-  Eigen::Vector3d specific_force_b() const { return R_w_b.transpose() * (a_w_b + Eigen::Vector3d(0, 0, kGravity)); }
+  Eigen::Vector3d specific_force_b() const {
+    return R_w_b.transpose() * (a_w_b + Eigen::Vector3d(0, 0, kGravity));
+  }
 };
 
 class Trajectory {

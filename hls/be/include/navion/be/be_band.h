@@ -30,7 +30,9 @@ struct band_layout {
     const int d = below < kBand ? below : kBand;
     return d > 1 ? d - 1 : 0;
   }
-  static constexpr int col_size(int j) { return kS * kS + (j + 1 < N ? kS * kS : 0) + kPose * kS * far_count(j); }
+  static constexpr int col_size(int j) {
+    return kS * kS + (j + 1 < N ? kS * kS : 0) + kPose * kS * far_count(j);
+  }
   struct table {
     int v[N + 1];
   };
@@ -43,10 +45,13 @@ struct band_layout {
   static constexpr table kCol = make_offsets();
   static constexpr int kSize = kCol.v[N];
   // Is block (i, j), i >= j, in the pattern; its rows; its first word.
-  static constexpr bool in_band(int i, int j) { return i >= j && i - j <= kBand && i < N && j >= 0; }
+  static constexpr bool in_band(int i, int j) {
+    return i >= j && i - j <= kBand && i < N && j >= 0;
+  }
   static constexpr int rows(int i, int j) { return i - j <= 1 ? kS : kPose; }
   static constexpr int offset(int i, int j) {
-    return kCol.v[j] + (i == j ? 0 : (i == j + 1 ? kS * kS : 2 * kS * kS + (i - j - 2) * kPose * kS));
+    return kCol.v[j] +
+           (i == j ? 0 : (i == j + 1 ? kS * kS : 2 * kS * kS + (i - j - 2) * kPose * kS));
   }
 };
 

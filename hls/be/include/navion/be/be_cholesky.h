@@ -46,7 +46,8 @@ NAVION_INLINE bool chol_accept(chol_report<T>& rep, T d, T original_diag, T floo
 
 template <class T>
 NAVION_INLINE void chol_finish(chol_report<T>& rep, T condition_limit) {
-  if (rep.status == kCholOk && rep.min_pivot > T(0.0) && rep.max_pivot / rep.min_pivot > condition_limit)
+  if (rep.status == kCholOk && rep.min_pivot > T(0.0) &&
+      rep.max_pivot / rep.min_pivot > condition_limit)
     rep.status = kCholIllConditioned;
 }
 

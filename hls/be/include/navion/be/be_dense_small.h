@@ -66,7 +66,7 @@ chol_forward:
   chol_forward_cols:
     NAVION_PIPELINE(1)
     NAVION_INDEPENDENT  // B[i][j]: one word per iteration, rows k != i only read
-    for (int j = 0; j < cols; ++j) {
+        for (int j = 0; j < cols; ++j) {
       T s = B[At::at(i, j)];
       NAVION_UNROLL_FULL
       for (int k = 0; k < M; ++k) s = s - li[k] * B[At::at(k, j)];

@@ -45,7 +45,12 @@ struct step_params {
   double step_tolerance;
 };
 
-enum step_reason : int { kStepGood = 0, kStepNotPositive = 1, kStepIllConditioned = 2, kStepImplausible = 3 };
+enum step_reason : int {
+  kStepGood = 0,
+  kStepNotPositive = 1,
+  kStepIllConditioned = 2,
+  kStepImplausible = 3
+};
 
 // Indices into rep / val.
 inline constexpr int kStepOk = 0, kStepAttempts = 1, kStepConverged = 2, kStepReason = 3;
@@ -58,8 +63,10 @@ void gn_step(const Sys& sys, Sys& work, int n, const step_params& p, T* dx, int*
   using L = typename Sys::layout;
   constexpr int kDim = Sys::kSlots * kS;
   const int m = n < 1 ? 1 : (n > Sys::kSlots ? Sys::kSlots : n);
-  const int retries = p.damping_retries < 0 ? 0
-                      : (p.damping_retries > kStepMaxAttempts - 1 ? kStepMaxAttempts - 1 : p.damping_retries);
+  const int retries =
+      p.damping_retries < 0
+          ? 0
+          : (p.damping_retries > kStepMaxAttempts - 1 ? kStepMaxAttempts - 1 : p.damping_retries);
 step_clear:
   for (int k = 0; k < kStepRepWords; ++k) rep[k] = 0;
 step_clear_val:
@@ -94,7 +101,8 @@ step_attempts:
     val[kStepAttempt + 4 * a] = c.min_pivot;
     val[kStepAttempt + 4 * a + 1] = c.max_pivot;
     if (c.status != kCholOk) {
-      rep[kStepReason + 2 * a] = c.status == kCholNotPositive ? kStepNotPositive : kStepIllConditioned;
+      rep[kStepReason + 2 * a] =
+          c.status == kCholNotPositive ? kStepNotPositive : kStepIllConditioned;
       continue;
     }
     band_solve<T>(work, m, work.e);

@@ -44,7 +44,8 @@ bool imu_sqrt_information(const ife::preint<T>& pim, T gyro_rw, T accel_rw, T* U
   for (int r = 0; r < 9; ++r)
     for (int c = r; c < 9; ++c) U[r * 15 + c] = Linfo[c * 9 + r];
   const T T_ = pim.dt_sum;
-  const T ug = ksqrt(T(1.0) / (gyro_rw * gyro_rw * T_)), ua = ksqrt(T(1.0) / (accel_rw * accel_rw * T_));
+  const T ug = ksqrt(T(1.0) / (gyro_rw * gyro_rw * T_)),
+          ua = ksqrt(T(1.0) / (accel_rw * accel_rw * T_));
   for (int k = 0; k < 3; ++k) {
     U[(9 + k) * 15 + 9 + k] = ug;
     U[(12 + k) * 15 + 12 + k] = ua;
@@ -59,8 +60,8 @@ inline constexpr int kImuJs = 32;
 // Whitened Jacobian Jw (15 x 30: [dx_i, dx_j], row r at Jw[r * JS]) and
 // residual rw; returns the cost 0.5 |rw|^2.
 template <class T, int JS = 30>
-T imu_linearize(const ife::preint<T>& pim, const T* U, T gravity, const kf_state<T>& xi, const kf_state<T>& xj,
-                T* Jw, T* rw) {
+T imu_linearize(const ife::preint<T>& pim, const T* U, T gravity, const kf_state<T>& xi,
+                const kf_state<T>& xj, T* Jw, T* rw) {
   const T Tt = pim.dt_sum;
   const T g[3] = {T(0.0), T(0.0), -gravity};
   T dbg[3], dba[3];
@@ -119,8 +120,9 @@ imu_jacobian_clear:
   for (int k = 0; k < 9; ++k) A.a[k] = -A.a[k];
   put(0, kRot, A);
   put(0, 15 + kRot, Jri);
-  m3<T> Bg = so3k::mul(so3k::mul(so3k::mul(Jri, so3k::transpose(so3k::Exp(phi))), so3k::right_jacobian(dphi_b)),
-                       dRdbg);
+  m3<T> Bg = so3k::mul(
+      so3k::mul(so3k::mul(Jri, so3k::transpose(so3k::Exp(phi))), so3k::right_jacobian(dphi_b)),
+      dRdbg);
   for (int k = 0; k < 9; ++k) Bg.a[k] = -Bg.a[k];
   put(0, kBg, Bg);
   m3<T> negdvdbg, negdvdba, negdpdbg, negdpdba;
@@ -192,11 +194,12 @@ imu_gram:
   imu_gram_row:
     NAVION_PIPELINE(1)
     NAVION_INDEPENDENT  // one H entry per iteration
-    for (int b = 0; b < (a < 15 ? 15 : 30); ++b) {
+        for (int b = 0; b < (a < 15 ? 15 : 30); ++b) {
       T acc = T(0.0);
       NAVION_UNROLL_FULL
       for (int t = 0; t < 15; ++t) acc = acc + ja[t] * Jw[t * JS + b];
-      const int o = a < 15 ? oii + a * 15 + b : (b < 15 ? oji + (a - 15) * 15 + b : ojj + (a - 15) * 15 + b - 15);
+      const int o = a < 15 ? oii + a * 15 + b
+                           : (b < 15 ? oji + (a - 15) * 15 + b : ojj + (a - 15) * 15 + b - 15);
       s.h[o] = s.h[o] + acc;
     }
     T g = T(0.0);

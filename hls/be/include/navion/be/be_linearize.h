@@ -47,8 +47,9 @@ struct lin_report {
 };
 
 template <class T, int N, int AGE, class Sys, class Tracks>
-lin_report<T> linearize_window(const be_window<T, N, AGE>& w, const Tracks& tracks, const vision_camera& cam,
-                               const be_params& prm, bool only_oldest, Sys& sys, landmark_lin<T, AGE>& scratch) {
+lin_report<T> linearize_window(const be_window<T, N, AGE>& w, const Tracks& tracks,
+                               const vision_camera& cam, const be_params& prm, bool only_oldest,
+                               Sys& sys, landmark_lin<T, AGE>& scratch) {
   static_assert(Tracks::kAge == AGE, "track memory and pattern disagree on the track age");
   lin_report<T> rep;
   for (int k = 0; k < 7; ++k) rep.status[k] = 0;

@@ -26,7 +26,8 @@ struct marg_report {
 };
 
 template <class T, int AGE, class Sys>
-marg_report marginalize_oldest(const Sys& hm, int n, const kf_state<T>* x, prior_store<T, AGE>& out) {
+marg_report marginalize_oldest(const Sys& hm, int n, const kf_state<T>* x,
+                               prior_store<T, AGE>& out) {
   using L = typename Sys::layout;
   using PL = typename band_system<T, AGE - 1, AGE>::layout;
   constexpr int P = AGE - 1;
@@ -50,7 +51,8 @@ marg_report marginalize_oldest(const Sys& hm, int n, const kf_state<T>* x, prior
   NAVION_ARRAY_PARTITION(X, block, kS);  // row v of X in bank v
   const int o00 = L::offset(0, 0);
   for (int r = 0; r < kS; ++r)
-    for (int c = 0; c < kS; ++c) H00[r * kS + c] = T(0.5) * (hm.h[o00 + r * kS + c] + hm.h[o00 + c * kS + r]);
+    for (int c = 0; c < kS; ++c)
+      H00[r * kS + c] = T(0.5) * (hm.h[o00 + r * kS + c] + hm.h[o00 + c * kS + r]);
   for (int k = 0; k < kS * kCols; ++k) X[k] = T(0.0);
 marg_rhs:
   for (int s = 1; s <= P; ++s) {

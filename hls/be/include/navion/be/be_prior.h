@@ -39,7 +39,7 @@ band_matvec_cols:
       band_matvec_row:
         NAVION_PIPELINE(1)
         NAVION_INDEPENDENT  // y[j kS + c], c = 0..14: one word per iteration (i != j)
-        for (int c = 0; c < kS; ++c) {
+            for (int c = 0; c < kS; ++c) {
           const T h = s.h[o + r * kS + c];
           acc = acc + h * x[j * kS + c];
           if (i != j) y[j * kS + c] = y[j * kS + c] + h * xir;
@@ -97,7 +97,8 @@ prior_blocks:
       for (int k = 0; k < 9; ++k) jb[k] = Ji[b][k], ja[k] = Ji[a][k];
     prior_block_rows:
       for (int r = 0; r < rr; ++r) {
-        const T h0 = pr.sys.h[po + r * kS], h1 = pr.sys.h[po + r * kS + 1], h2 = pr.sys.h[po + r * kS + 2];
+        const T h0 = pr.sys.h[po + r * kS], h1 = pr.sys.h[po + r * kS + 1],
+                h2 = pr.sys.h[po + r * kS + 2];
         // (M J_b) columns of the rotation: M[:, 0:3] Jinv_b.
         T rot[3];
         NAVION_UNROLL_FULL
@@ -105,13 +106,16 @@ prior_blocks:
       prior_block_copy:
         NAVION_PIPELINE(1)
         for (int c = 0; c < kS; ++c)
-          M[r * kS + c] = c == 0 ? rot[0] : c == 1 ? rot[1] : c == 2 ? rot[2] : T(pr.sys.h[po + r * kS + c]);
+          M[r * kS + c] = c == 0   ? rot[0]
+                          : c == 1 ? rot[1]
+                          : c == 2 ? rot[2]
+                                   : T(pr.sys.h[po + r * kS + c]);
       }
       // J_a^T on the rotation rows: M's first three rows, column by column.
     prior_block_top:
       NAVION_PIPELINE(1)
       NAVION_INDEPENDENT  // column c only
-      for (int c = 0; c < kS; ++c) {
+          for (int c = 0; c < kS; ++c) {
         const T m0 = M[c], m1 = M[kS + c], m2 = M[2 * kS + c];
         NAVION_UNROLL_FULL
         for (int r = 0; r < 3; ++r) M[r * kS + c] = ja[r] * m0 + ja[3 + r] * m1 + ja[6 + r] * m2;
@@ -120,7 +124,7 @@ prior_blocks:
     prior_block_add:
       NAVION_PIPELINE(1)
       NAVION_INDEPENDENT  // one word of the block per iteration
-      for (int q = 0; q < rr * kS; ++q) {
+          for (int q = 0; q < rr * kS; ++q) {
         w.h[wo + r * kS + c] = w.h[wo + r * kS + c] + M[r * kS + c];
         if (c == kS - 1) {
           c = 0;

@@ -45,11 +45,11 @@ struct track_store {
   static constexpr int kEntries = KF * FEAT * AGE;
   static constexpr int kNull = (1 << PTR_BITS) - 1;
 
-  ptr sparse[kEntries];     // stage 1
+  ptr sparse[kEntries];       // stage 1
   std::uint64_t z[DENSE][3];  // stage 2: u_l, v, u_r (pixels), binary64 bits
-  kf_id obs_kf[DENSE];      // keyframe slot of the observation
+  kf_id obs_kf[DENSE];        // keyframe slot of the observation
   integer<1, false> right[DENSE];
-  ptr free_list[DENSE];     // stack of free dense words
+  ptr free_list[DENSE];  // stack of free dense words
   int free_count;
 
   static constexpr int index(int k, int f, int a) { return (k * FEAT + f) * AGE + a; }
@@ -76,9 +76,9 @@ NAVION_INLINE bool track_in_range(int k, int f, int a) {
 }
 
 template <class S>
-int track_insert(typename S::ptr* sparse, std::uint64_t (*zs)[3], typename S::kf_id* kfs, integer<1, false>* rights,
-                 typename S::ptr* free_list, int* free_count, int k, int f, int a, int obs_kf,
-                 const std::uint64_t z[3], bool right) {
+int track_insert(typename S::ptr* sparse, std::uint64_t (*zs)[3], typename S::kf_id* kfs,
+                 integer<1, false>* rights, typename S::ptr* free_list, int* free_count, int k,
+                 int f, int a, int obs_kf, const std::uint64_t z[3], bool right) {
   if (!track_in_range<S>(k, f, a) || obs_kf < 0 || obs_kf >= S::kKeyframes) return kTrackOutOfRange;
   const int e = S::index(k, f, a);
   if (static_cast<int>(sparse[e].to_int64()) != S::kNull) return kTrackOccupied;
@@ -96,9 +96,9 @@ int track_insert(typename S::ptr* sparse, std::uint64_t (*zs)[3], typename S::kf
 
 // Reads entry (k, f, a): its observation keyframe, measurement and flag.
 template <class S>
-int track_lookup(const typename S::ptr* sparse, const std::uint64_t (*zs)[3], const typename S::kf_id* kfs,
-                 const integer<1, false>* rights, int k, int f, int a, int* obs_kf, std::uint64_t z[3],
-                 bool* right) {
+int track_lookup(const typename S::ptr* sparse, const std::uint64_t (*zs)[3],
+                 const typename S::kf_id* kfs, const integer<1, false>* rights, int k, int f, int a,
+                 int* obs_kf, std::uint64_t z[3], bool* right) {
   if (!track_in_range<S>(k, f, a)) return kTrackOutOfRange;
   const int p = static_cast<int>(sparse[S::index(k, f, a)].to_int64());
   if (p == S::kNull) return kTrackMissing;
@@ -147,7 +147,8 @@ void track_init(S& s) {
 }
 template <class S>
 int track_insert(S& s, int k, int f, int a, int obs_kf, const std::uint64_t z[3], bool right) {
-  return track_insert<S>(s.sparse, s.z, s.obs_kf, s.right, s.free_list, &s.free_count, k, f, a, obs_kf, z, right);
+  return track_insert<S>(s.sparse, s.z, s.obs_kf, s.right, s.free_list, &s.free_count, k, f, a,
+                         obs_kf, z, right);
 }
 template <class S>
 int track_lookup(const S& s, int k, int f, int a, int* obs_kf, std::uint64_t z[3], bool* right) {

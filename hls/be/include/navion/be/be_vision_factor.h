@@ -99,7 +99,8 @@ NAVION_INLINE v3<T> to_camera(const vision_camera& cam, const kf_state<T>& x, co
 
 // The reprojection residual of the point at c in the camera frame, iz = 1 / c_z.
 template <class T>
-NAVION_INLINE v3<T> residual_at(const vision_camera& cam, const v3<T>& c, T iz, const vision_obs<T>& m) {
+NAVION_INLINE v3<T> residual_at(const vision_camera& cam, const v3<T>& c, T iz,
+                                const vision_obs<T>& m) {
   const T f = T(cam.f);
   v3<T> r;
   r.a[0] = f * c.a[0] * iz + T(cam.cx) - m.z[0];
@@ -318,8 +319,10 @@ NAVION_INLINE void sym3_eigen_extremes(const T A[9], T& lmin, T& lmax) {
 // returns det(A), and the leading 2 x 2 minor in *minor2.
 template <class T>
 NAVION_INLINE T sym3_inverse(const T A[9], T Ai[9], T* minor2) {
-  const T c00 = A[4] * A[8] - A[5] * A[5], c01 = A[5] * A[2] - A[1] * A[8], c02 = A[1] * A[5] - A[4] * A[2];
-  const T c11 = A[0] * A[8] - A[2] * A[2], c12 = A[1] * A[2] - A[0] * A[5], c22 = A[0] * A[4] - A[1] * A[1];
+  const T c00 = A[4] * A[8] - A[5] * A[5], c01 = A[5] * A[2] - A[1] * A[8],
+          c02 = A[1] * A[5] - A[4] * A[2];
+  const T c11 = A[0] * A[8] - A[2] * A[2], c12 = A[1] * A[2] - A[0] * A[5],
+          c22 = A[0] * A[4] - A[1] * A[1];
   const T det = A[0] * c00 + A[1] * c01 + A[2] * c02;
   const T id = T(1.0) / det;
   *minor2 = c22;
@@ -340,7 +343,7 @@ NAVION_INLINE bool sym3_conditioned(const T A[9], const T Ai[9], T det, T minor2
   const bool pd = A[0] > T(0.0) && minor2 > T(0.0) && det > T(0.0);
   const T x = (A[0] + A[4] + A[8]) * (Ai[0] + Ai[4] + Ai[8]);
   if (pd && x < T(1e15) && x * cond < T(1.0 - 1e-6)) return true;  // k <= x < 1 / cond
-  if (pd && x * cond > T(9.0 * (1.0 + 1e-6))) return false;          // k >= x / 9 > 1 / cond
+  if (pd && x * cond > T(9.0 * (1.0 + 1e-6))) return false;        // k >= x / 9 > 1 / cond
   T lmin, lmax;
   sym3_eigen_extremes(A, lmin, lmax);
   return lmin > cond * lmax && lmax > T(0.0);
@@ -356,7 +359,9 @@ template <class T, int AGE>
 struct landmark_sink {
   landmark_lin<T, AGE>& l;
   bool accept(const vision_obs<T>*, int) { return true; }
-  NAVION_INLINE void h(int a, int c, int i, int j, T v) { l.H[(6 * a + i) * (6 * AGE) + 6 * c + j] = v; }
+  NAVION_INLINE void h(int a, int c, int i, int j, T v) {
+    l.H[(6 * a + i) * (6 * AGE) + 6 * c + j] = v;
+  }
   NAVION_INLINE void e(int a, int i, T v) { l.e[6 * a + i] = v; }
 };
 
@@ -372,7 +377,8 @@ struct band_sink {
   int block[Sys::kAge * Sys::kAge];  // first word of block (a, c), c <= a
   bool accept(const vision_obs<T>* obs, int n) {
     for (int a = 0; a < n; ++a)
-      if (obs[a].slot - obs[0].slot > L::kBand || (a > 0 && obs[a].slot <= obs[a - 1].slot)) return false;
+      if (obs[a].slot - obs[0].slot > L::kBand || (a > 0 && obs[a].slot <= obs[a - 1].slot))
+        return false;
     for (int a = 0; a < n; ++a) {
       slot[a] = obs[a].slot;
       s.touched[obs[a].slot] = true;
@@ -525,7 +531,8 @@ vision_rows:
         if (j < i) {
           A[i * 3 + j] = A[j * 3 + i];  // symmetric: the same bits
         } else {
-          A[i * 3 + j] = A[i * 3 + j] + (Eo[i] * Eo[j] + Eo[3 + i] * Eo[3 + j] + Eo[6 + i] * Eo[6 + j]);
+          A[i * 3 + j] =
+              A[i * 3 + j] + (Eo[i] * Eo[j] + Eo[3 + i] * Eo[3 + j] + Eo[6 + i] * Eo[6 + j]);
         }
       }
       b[i] = b[i] + (Eo[i] * ro[0] + Eo[3 + i] * ro[1] + Eo[6 + i] * ro[2]);
@@ -594,13 +601,14 @@ vision_schur_c:
 vision_schur:
   NAVION_PIPELINE(1)
   NAVION_INDEPENDENT  // one entry per iteration
-  for (int q = 0; q < 18 * n * (n + 1); ++q) {
+      for (int q = 0; q < 18 * n * (n + 1); ++q) {
     T hd = T(0.0);
     hd = hd + F[vis::b63(a, i, 0)] * Fd[vis::b63(a, j, 0)];
     hd = hd + F[vis::b63(a, i, 1)] * Fd[vis::b63(a, j, 1)];
     hd = hd + F[vis::b63(a, i, 2)] * Fd[vis::b63(a, j, 2)];
     const T h = c == a ? hd : T(0.0);
-    const T sc = CA[vis::b63(a, i, 0)] * C[vis::b63(c, j, 0)] + CA[vis::b63(a, i, 1)] * C[vis::b63(c, j, 1)] +
+    const T sc = CA[vis::b63(a, i, 0)] * C[vis::b63(c, j, 0)] +
+                 CA[vis::b63(a, i, 1)] * C[vis::b63(c, j, 1)] +
                  CA[vis::b63(a, i, 2)] * C[vis::b63(c, j, 2)];
     sink.h(a, c, i, j, h - sc);
     if (j == 5) {
@@ -623,7 +631,7 @@ vision_schur:
 vision_gradient:
   NAVION_PIPELINE(1)
   NAVION_INDEPENDENT  // one observation's six entries per iteration
-  for (int k = 0; k < n; ++k) {
+      for (int k = 0; k < n; ++k) {
     T rk[3];  // read once
     NAVION_UNROLL_FULL
     for (int t = 0; t < 3; ++t) rk[t] = r[k][t];
@@ -632,7 +640,8 @@ vision_gradient:
       T g = T(0.0);
       NAVION_UNROLL_FULL
       for (int t = 0; t < 3; ++t) g = g + F[vis::b63(k, r6, t)] * rk[t];
-      g = g - (C[vis::b63(k, r6, 0)] * Ab[0] + C[vis::b63(k, r6, 1)] * Ab[1] + C[vis::b63(k, r6, 2)] * Ab[2]);
+      g = g - (C[vis::b63(k, r6, 0)] * Ab[0] + C[vis::b63(k, r6, 1)] * Ab[1] +
+               C[vis::b63(k, r6, 2)] * Ab[2]);
       sink.e(k, r6, -g);
     }
   }

@@ -45,8 +45,8 @@ namespace navion::kernels {
 
 namespace fc {
 
-inline constexpr int kBlock = 4;          // block side, pixels
-inline constexpr int kLevelBits = 5;      // bits per pixel after truncation
+inline constexpr int kBlock = 4;      // block side, pixels
+inline constexpr int kLevelBits = 5;  // bits per pixel after truncation
 inline constexpr int kDropBits = 8 - kLevelBits;
 inline constexpr int kMaskBits = kBlock * kBlock;
 inline constexpr int kWordBits = kMaskBits + 2 * kLevelBits;  // 26
@@ -77,12 +77,8 @@ struct grid {
   static constexpr int kBlocks = kBlockRows * kBlockCols;
   static constexpr long kBits = static_cast<long>(kBlocks) * kWordBits;
 
-  static constexpr int word_index(int r, int c) {
-    return (r / kBlock) * kBlockCols + c / kBlock;
-  }
-  static constexpr int bit_index(int r, int c) {
-    return (r % kBlock) * kBlock + c % kBlock;
-  }
+  static constexpr int word_index(int r, int c) { return (r / kBlock) * kBlockCols + c / kBlock; }
+  static constexpr int bit_index(int r, int c) { return (r % kBlock) * kBlock + c % kBlock; }
 };
 
 NAVION_INLINE word pack(const block& b) {

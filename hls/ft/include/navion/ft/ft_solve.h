@@ -239,9 +239,9 @@ gmatrix load_template(const fc::word l0[], const std::uint8_t l1[], const std::u
   pixel sb[E];                       // raw row ri - 2
   vsum v1 = 0, v2 = 0;               // vertical sums at raw columns rj - 1, rj - 2
   int ri = 0, rj = 0;
-  pixel la[P];                       // patch row i - 1
-  pixel lb[P];                       // patch row i - 2
-  gpair lq[WIN + 1];                 // gradient row gi - 1
+  pixel la[P];        // patch row i - 1
+  pixel lb[P];        // patch row i - 2
+  gpair lq[WIN + 1];  // gradient row gi - 1
   // Taps of rows i - 2 (a), i - 1 (b), i (c) at columns j - 2 (0), j - 1 (1).
   pixel a0 = 0, a1 = 0, b0 = 0, b1 = 0, c0 = 0, c1 = 0;
   grad qxl = 0, qyl = 0, qxul = 0, qyul = 0;  // gradients at (gi, gj - 1), (gi - 1, gj - 1)
@@ -252,10 +252,10 @@ gmatrix load_template(const fc::word l0[], const std::uint8_t l1[], const std::u
 tmpl_pixels:
   NAVION_PIPELINE(1)
   for (int n = 0; n < count; ++n) {
-    const int r = smooth ? clamp_index(s.iy - 1 - kSmoothBorder + ri, lrows)
-                         : reflect1(s.iy - 1 + ri, lrows);
-    const int c = smooth ? clamp_index(s.ix - 1 - kSmoothBorder + rj, lcols)
-                         : reflect1(s.ix - 1 + rj, lcols);
+    const int r =
+        smooth ? clamp_index(s.iy - 1 - kSmoothBorder + ri, lrows) : reflect1(s.iy - 1 + ri, lrows);
+    const int c =
+        smooth ? clamp_index(s.ix - 1 - kSmoothBorder + rj, lcols) : reflect1(s.ix - 1 + rj, lcols);
     const pixel raw = level_pixel<ROWS, COLS>(l0, l1, l2, level, r, c);
     pixel p = 0;
     if (!smooth_step(raw, smooth, side, sa, sb, v1, v2, ri, rj, p)) continue;

@@ -88,7 +88,8 @@ NAVION_INLINE T reduce_pio2(T x, int& quadrant) {
   // Outside +-2^52 (or NaN) there is no meaningful reduction: k = 0 keeps
   // the conversion defined and lets NaN and infinity propagate.
   const bool in_range = fk < T(4503599627370496.0) && fk > T(-4503599627370496.0);
-  const long long k = in_range ? static_cast<long long>(fk < T(0.0) ? fk - T(0.5) : fk + T(0.5)) : 0;
+  const long long k =
+      in_range ? static_cast<long long>(fk < T(0.0) ? fk - T(0.5) : fk + T(0.5)) : 0;
   const T kd = T(static_cast<double>(k));
   quadrant = static_cast<int>(k & 3);
   return (x - kd * T(kPio2Hi)) - kd * T(kPio2Lo);
@@ -126,7 +127,7 @@ T atan_unit(T z) {
   T p = T(1.0 / 25.0);
 atan_series:
   NAVION_UNROLL_FULL  // a chain of 12 multiply-adds, no loop overhead
-  for (int k = 11; k >= 0; --k) {
+      for (int k = 11; k >= 0; --k) {
     const T c = T((k & 1) ? -1.0 / (2 * k + 1) : 1.0 / (2 * k + 1));
     p = p * s + c;
   }

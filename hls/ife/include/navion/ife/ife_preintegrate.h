@@ -100,7 +100,8 @@ cov_apat:
     }
   }
   const T dt2 = dt * dt;
-  const T gq = qg * dt2, a11 = qa * dt2, a12 = T(0.5) * qa * dt2 * dt, a22 = T(0.25) * qa * dt2 * dt2;
+  const T gq = qg * dt2, a11 = qa * dt2, a12 = T(0.5) * qa * dt2 * dt,
+          a22 = T(0.25) * qa * dt2 * dt2;
 cov_noise:
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c <= r; ++c) {
@@ -163,7 +164,8 @@ void preint_step(preint<T>& s, const imu_params& prm, const T gyro[3], const T a
   const T qbg = T(prm.gyro_random_walk) * T(prm.gyro_random_walk) * dt;
   const T qba = T(prm.accel_random_walk) * T(prm.accel_random_walk) * dt;
   propagate_covariance<T, 9>(s.cov9, Ablk, Anz, JrJrT, dRdRT, qg, qa, qbg, qba, dt);
-  if (prm.bias_random_walk) propagate_covariance<T, 15>(s.cov15, Ablk, Anz, JrJrT, dRdRT, qg, qa, qbg, qba, dt);
+  if (prm.bias_random_walk)
+    propagate_covariance<T, 15>(s.cov15, Ablk, Anz, JrJrT, dRdRT, qg, qa, qbg, qba, dt);
 
   // Bias Jacobians, p before v before R (step-k values on the right).
   m3<T> dRdbg, dvdbg;
@@ -194,8 +196,8 @@ void preint_step(preint<T>& s, const imu_params& prm, const T gyro[3], const T a
 // state j predicted from state i (world frame, gravity along -z):
 //   R_j = R_i dR(b),  v_j = v_i + g T + R_i dv(b),  p_j = p_i + v_i T + 1/2 g T^2 + R_i dp(b).
 template <class T>
-void preint_predict(const preint<T>& s, T gravity, const T Ri[9], const T vi[3], const T pi[3], const T bg[3],
-                    const T ba[3], T Rj[9], T vj[3], T pj[3]) {
+void preint_predict(const preint<T>& s, T gravity, const T Ri[9], const T vi[3], const T pi[3],
+                    const T bg[3], const T ba[3], T Rj[9], T vj[3], T pj[3]) {
   T dbg[3], dba[3];
   for (int k = 0; k < 3; ++k) dbg[k] = bg[k] - s.bg[k], dba[k] = ba[k] - s.ba[k];
   m3<T> J, dR, R;
@@ -248,9 +250,11 @@ NAVION_INLINE bool finite_f(float x) {
 // Samples k = 0 .. n-1 in arrival order: t_ns[k], gyro[3k..], accel[3k..]
 // (float, rad/s and m/s^2). s must be reset by the caller (bias point).
 template <class T, int MAX_SAMPLES>
-interval_report preintegrate_interval(preint<T>& s, const imu_params& prm, const std::int64_t t_ns[MAX_SAMPLES],
-                                      const float gyro[3 * MAX_SAMPLES], const float accel[3 * MAX_SAMPLES],
-                                      int n, std::int64_t t_begin, std::int64_t t_end) {
+interval_report preintegrate_interval(preint<T>& s, const imu_params& prm,
+                                      const std::int64_t t_ns[MAX_SAMPLES],
+                                      const float gyro[3 * MAX_SAMPLES],
+                                      const float accel[3 * MAX_SAMPLES], int n,
+                                      std::int64_t t_begin, std::int64_t t_end) {
   interval_report rep{kImuOk, 0, 0, 0, 0, 0};
   if (t_end <= t_begin) {
     rep.issues |= kImuBadInterval;
@@ -300,7 +304,8 @@ interval_samples:
     std::int64_t to = t_end, ts = 0;
     if (sample) {
       bool fin = true;
-      for (int c = 0; c < 3; ++c) fin = fin && finite_f(gyro[3 * k + c]) && finite_f(accel[3 * k + c]);
+      for (int c = 0; c < 3; ++c)
+        fin = fin && finite_f(gyro[3 * k + c]) && finite_f(accel[3 * k + c]);
       ts = t_ns[k];
       if (!fin) {
         ++rep.non_finite;

@@ -246,8 +246,8 @@ match_features:
         NAVION_UNROLL_FULL
         for (int i = 0; i < TREE; ++i) {
           if (i < AREA) {
-            const integer<9, true> d = integer<9, true>(integer<8, false>(tmpl[i]) -
-                                                        integer<8, false>(win[i]));
+            const integer<9, true> d =
+                integer<9, true>(integer<8, false>(tmpl[i]) - integer<8, false>(win[i]));
             const integer<8, false> a =
                 d < integer<9, true>(0) ? integer<8, false>(-d) : integer<8, false>(d);
             v[i] = ssd(a * a);

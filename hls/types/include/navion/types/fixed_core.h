@@ -69,7 +69,7 @@ class fixed {
             detail::cast<detail::int_format<T>::w, detail::int_format<T>::s>(x))) {}
 
   constexpr fixed(double x) : v_(detail::from_double<W, I, S, Q, O>(x)) {}  // NOLINT
-  constexpr fixed(float x) : fixed(static_cast<double>(x)) {}              // NOLINT
+  constexpr fixed(float x) : fixed(static_cast<double>(x)) {}               // NOLINT
 
   static constexpr fixed from_raw(const raw_type& r) {
     fixed f;
@@ -110,7 +110,10 @@ class fixed {
       f_.set_bit(k_, b);
       return *this;
     }
-    constexpr bit_ref& operator=(const bit_ref& o) { *this = static_cast<bool>(o); return *this; }
+    constexpr bit_ref& operator=(const bit_ref& o) {
+      *this = static_cast<bool>(o);
+      return *this;
+    }
 
    private:
     fixed& f_;
@@ -149,19 +152,33 @@ class fixed {
   // Compound assignment: the full-precision result is quantized back into
   // this type with its own Q and O.
   template <class T>
-  constexpr fixed& operator+=(const T& b) { return *this = *this + b; }
+  constexpr fixed& operator+=(const T& b) {
+    return *this = *this + b;
+  }
   template <class T>
-  constexpr fixed& operator-=(const T& b) { return *this = *this - b; }
+  constexpr fixed& operator-=(const T& b) {
+    return *this = *this - b;
+  }
   template <class T>
-  constexpr fixed& operator*=(const T& b) { return *this = *this * b; }
+  constexpr fixed& operator*=(const T& b) {
+    return *this = *this * b;
+  }
   template <class T>
-  constexpr fixed& operator/=(const T& b) { return *this = *this / b; }
+  constexpr fixed& operator/=(const T& b) {
+    return *this = *this / b;
+  }
   template <class T>
-  constexpr fixed& operator&=(const T& b) { return *this = *this & b; }
+  constexpr fixed& operator&=(const T& b) {
+    return *this = *this & b;
+  }
   template <class T>
-  constexpr fixed& operator|=(const T& b) { return *this = *this | b; }
+  constexpr fixed& operator|=(const T& b) {
+    return *this = *this | b;
+  }
   template <class T>
-  constexpr fixed& operator^=(const T& b) { return *this = *this ^ b; }
+  constexpr fixed& operator^=(const T& b) {
+    return *this = *this ^ b;
+  }
   constexpr fixed& operator++() { return *this += 1; }
   constexpr fixed& operator--() { return *this -= 1; }
   constexpr fixed operator++(int) {
@@ -176,8 +193,12 @@ class fixed {
   }
 
   // Largest and smallest representable values.
-  static constexpr fixed max() { return from_raw(detail::cast<W, S>(detail::max_value<W + 1, W, S>())); }
-  static constexpr fixed min() { return from_raw(detail::cast<W, S>(detail::min_value<W + 1, W, S>())); }
+  static constexpr fixed max() {
+    return from_raw(detail::cast<W, S>(detail::max_value<W + 1, W, S>()));
+  }
+  static constexpr fixed min() {
+    return from_raw(detail::cast<W, S>(detail::min_value<W + 1, W, S>()));
+  }
 
  private:
   raw_type v_;
@@ -185,7 +206,8 @@ class fixed {
 
 // The fixed-point view of a C++ integer.
 template <class T>
-using fixed_of_int = fixed<detail::int_format<T>::w, detail::int_format<T>::w, detail::int_format<T>::s>;
+using fixed_of_int =
+    fixed<detail::int_format<T>::w, detail::int_format<T>::w, detail::int_format<T>::s>;
 
 namespace detail {
 
@@ -204,15 +226,15 @@ constexpr raw_t<Wt, St> align(const fixed<W, I, S, Q, O>& a) {
 
 // Sum, difference and bitwise results: both operands are aligned exactly to
 // the result format, where the operation cannot overflow.
-#define NAVION_FIXED_ALIGNED_OP(op, kind)                                                   \
-  template <NAVION_FIXED_PARAMS1, NAVION_FIXED_PARAMS2>                                     \
+#define NAVION_FIXED_ALIGNED_OP(op, kind)                                                     \
+  template <NAVION_FIXED_PARAMS1, NAVION_FIXED_PARAMS2>                                       \
   constexpr fixed<NAVION_RT::kind##_w, NAVION_RT::kind##_i, NAVION_RT::kind##_s> operator op( \
-      NAVION_FIXED_A, NAVION_FIXED_B) {                                                     \
-    constexpr int Wr = NAVION_RT::kind##_w, Ir = NAVION_RT::kind##_i;                       \
-    constexpr bool Sr = NAVION_RT::kind##_s;                                                \
-    using Rt = fixed<Wr, Ir, Sr>;                                                           \
-    return Rt::from_raw(detail::align<W1, I1, S1, Wr, Ir, Sr>(a)                            \
-                            op detail::align<W2, I2, S2, Wr, Ir, Sr>(b));                   \
+      NAVION_FIXED_A, NAVION_FIXED_B) {                                                       \
+    constexpr int Wr = NAVION_RT::kind##_w, Ir = NAVION_RT::kind##_i;                         \
+    constexpr bool Sr = NAVION_RT::kind##_s;                                                  \
+    using Rt = fixed<Wr, Ir, Sr>;                                                             \
+    return Rt::from_raw(detail::align<W1, I1, S1, Wr, Ir, Sr>(a)                              \
+                            op detail::align<W2, I2, S2, Wr, Ir, Sr>(b));                     \
   }
 
 NAVION_FIXED_ALIGNED_OP(+, plus)
@@ -225,7 +247,7 @@ NAVION_FIXED_ALIGNED_OP(^, logic)
 // Product: both raws extended to W1+W2 bits, where the product is exact.
 template <NAVION_FIXED_PARAMS1, NAVION_FIXED_PARAMS2>
 constexpr fixed<NAVION_RT::mult_w, NAVION_RT::mult_i, NAVION_RT::mult_s> operator*(NAVION_FIXED_A,
-                                                                                  NAVION_FIXED_B) {
+                                                                                   NAVION_FIXED_B) {
   constexpr int Wr = NAVION_RT::mult_w;
   constexpr bool Sr = NAVION_RT::mult_s;
   using Rt = fixed<Wr, NAVION_RT::mult_i, Sr>;
@@ -237,7 +259,7 @@ constexpr fixed<NAVION_RT::mult_w, NAVION_RT::mult_i, NAVION_RT::mult_s> operato
 // and the smallest when a < 0.
 template <NAVION_FIXED_PARAMS1, NAVION_FIXED_PARAMS2>
 constexpr fixed<NAVION_RT::div_w, NAVION_RT::div_i, NAVION_RT::div_s> operator/(NAVION_FIXED_A,
-                                                                               NAVION_FIXED_B) {
+                                                                                NAVION_FIXED_B) {
   constexpr int Wr = NAVION_RT::div_w;
   constexpr bool Sr = NAVION_RT::div_s;
   constexpr int F2 = W2 - I2;
@@ -251,16 +273,18 @@ constexpr fixed<NAVION_RT::div_w, NAVION_RT::div_i, NAVION_RT::div_s> operator/(
   // A divisor of 1 in place of 0 keeps the divider defined; the select
   // below replaces its quotient.
   const R q = n / (by_zero ? detail::one<K, true>() : d);
-  const R sat = n < detail::zero<K, true>() ? detail::min_value<K, Wr, Sr>() : detail::max_value<K, Wr, Sr>();
+  const R sat =
+      n < detail::zero<K, true>() ? detail::min_value<K, Wr, Sr>() : detail::max_value<K, Wr, Sr>();
   return Rt::from_raw(detail::cast<Wr, Sr>(by_zero ? sat : q));
 }
 
 // Comparisons in the common (sum) format, where both values are exact.
-#define NAVION_FIXED_CMP(op)                                                           \
-  template <NAVION_FIXED_PARAMS1, NAVION_FIXED_PARAMS2>                                \
-  constexpr bool operator op(NAVION_FIXED_A, NAVION_FIXED_B) {                         \
-    constexpr int Wr = NAVION_RT::plus_w, Ir = NAVION_RT::plus_i;                      \
-    return detail::align<W1, I1, S1, Wr, Ir, true>(a) op detail::align<W2, I2, S2, Wr, Ir, true>(b); \
+#define NAVION_FIXED_CMP(op)                                      \
+  template <NAVION_FIXED_PARAMS1, NAVION_FIXED_PARAMS2>           \
+  constexpr bool operator op(NAVION_FIXED_A, NAVION_FIXED_B) {    \
+    constexpr int Wr = NAVION_RT::plus_w, Ir = NAVION_RT::plus_i; \
+    return detail::align<W1, I1, S1, Wr, Ir, true>(a)             \
+        op detail::align<W2, I2, S2, Wr, Ir, true>(b);            \
   }
 NAVION_FIXED_CMP(==)
 NAVION_FIXED_CMP(!=)
@@ -272,14 +296,14 @@ NAVION_FIXED_CMP(>=)
 
 // Mixed operation with C++ integers: the integer takes its own format
 // (int is fixed<32, 32, true>, unsigned char fixed<8, 8, false>, ...).
-#define NAVION_FIXED_INT_OP(op)                                                                \
-  template <NAVION_FIXED_PARAMS1, class T, std::enable_if_t<detail::is_cpp_int<T>, int> = 0>   \
-  constexpr auto operator op(NAVION_FIXED_A, T b) {                                            \
-    return a op fixed_of_int<T>(b);                                                            \
-  }                                                                                            \
-  template <NAVION_FIXED_PARAMS1, class T, std::enable_if_t<detail::is_cpp_int<T>, int> = 0>   \
-  constexpr auto operator op(T b, NAVION_FIXED_A) {                                            \
-    return fixed_of_int<T>(b) op a;                                                            \
+#define NAVION_FIXED_INT_OP(op)                                                              \
+  template <NAVION_FIXED_PARAMS1, class T, std::enable_if_t<detail::is_cpp_int<T>, int> = 0> \
+  constexpr auto operator op(NAVION_FIXED_A, T b) {                                          \
+    return a op fixed_of_int<T>(b);                                                          \
+  }                                                                                          \
+  template <NAVION_FIXED_PARAMS1, class T, std::enable_if_t<detail::is_cpp_int<T>, int> = 0> \
+  constexpr auto operator op(T b, NAVION_FIXED_A) {                                          \
+    return fixed_of_int<T>(b) op a;                                                          \
   }
 NAVION_FIXED_INT_OP(+)
 NAVION_FIXED_INT_OP(-)

@@ -19,7 +19,7 @@ class integer : public fixed<W, W, S, TRN, WRAP> {
   template <int W2, int I2, bool S2, q_mode Q2, o_mode O2>
   constexpr integer(const fixed<W2, I2, S2, Q2, O2>& o) : base(o) {}  // NOLINT
   template <class T, std::enable_if_t<detail::is_cpp_int<T>, int> = 0>
-  constexpr integer(T x) : base(x) {}  // NOLINT
+  constexpr integer(T x) : base(x) {}       // NOLINT
   constexpr integer(double x) : base(x) {}  // NOLINT
   constexpr integer(float x) : base(x) {}   // NOLINT
 
@@ -50,21 +50,37 @@ class integer : public fixed<W, W, S, TRN, WRAP> {
   constexpr integer<W + !S, true> operator~() const { return base::operator~(); }
 
   template <class T>
-  constexpr integer& operator+=(const T& b) { return *this = *this + b; }
+  constexpr integer& operator+=(const T& b) {
+    return *this = *this + b;
+  }
   template <class T>
-  constexpr integer& operator-=(const T& b) { return *this = *this - b; }
+  constexpr integer& operator-=(const T& b) {
+    return *this = *this - b;
+  }
   template <class T>
-  constexpr integer& operator*=(const T& b) { return *this = *this * b; }
+  constexpr integer& operator*=(const T& b) {
+    return *this = *this * b;
+  }
   template <class T>
-  constexpr integer& operator/=(const T& b) { return *this = *this / b; }
+  constexpr integer& operator/=(const T& b) {
+    return *this = *this / b;
+  }
   template <class T>
-  constexpr integer& operator%=(const T& b) { return *this = *this % b; }
+  constexpr integer& operator%=(const T& b) {
+    return *this = *this % b;
+  }
   template <class T>
-  constexpr integer& operator&=(const T& b) { return *this = *this & b; }
+  constexpr integer& operator&=(const T& b) {
+    return *this = *this & b;
+  }
   template <class T>
-  constexpr integer& operator|=(const T& b) { return *this = *this | b; }
+  constexpr integer& operator|=(const T& b) {
+    return *this = *this | b;
+  }
   template <class T>
-  constexpr integer& operator^=(const T& b) { return *this = *this ^ b; }
+  constexpr integer& operator^=(const T& b) {
+    return *this = *this ^ b;
+  }
   constexpr integer& operator++() { return *this += 1; }
   constexpr integer& operator--() { return *this -= 1; }
   constexpr integer operator++(int) {
@@ -87,19 +103,19 @@ template <class T>
 using integer_of_int = integer<detail::int_format<T>::w, detail::int_format<T>::s>;
 
 // Among integers the results are integers of the same widths fixed gives.
-#define NAVION_INT_OP(op)                                                                 \
-  template <int W1, bool S1, int W2, bool S2>                                             \
-  constexpr auto operator op(const integer<W1, S1>& a, const integer<W2, S2>& b) {        \
-    using F = decltype(fixed<W1, W1, S1>(a) op fixed<W2, W2, S2>(b));                     \
-    return integer<F::width, F::sign>(fixed<W1, W1, S1>(a) op fixed<W2, W2, S2>(b));      \
-  }                                                                                       \
-  template <int W1, bool S1, class T, std::enable_if_t<detail::is_cpp_int<T>, int> = 0>   \
-  constexpr auto operator op(const integer<W1, S1>& a, T b) {                             \
-    return a op integer_of_int<T>(b);                                                     \
-  }                                                                                       \
-  template <int W1, bool S1, class T, std::enable_if_t<detail::is_cpp_int<T>, int> = 0>   \
-  constexpr auto operator op(T b, const integer<W1, S1>& a) {                             \
-    return integer_of_int<T>(b) op a;                                                     \
+#define NAVION_INT_OP(op)                                                               \
+  template <int W1, bool S1, int W2, bool S2>                                           \
+  constexpr auto operator op(const integer<W1, S1>& a, const integer<W2, S2>& b) {      \
+    using F = decltype(fixed<W1, W1, S1>(a) op fixed<W2, W2, S2>(b));                   \
+    return integer<F::width, F::sign>(fixed<W1, W1, S1>(a) op fixed<W2, W2, S2>(b));    \
+  }                                                                                     \
+  template <int W1, bool S1, class T, std::enable_if_t<detail::is_cpp_int<T>, int> = 0> \
+  constexpr auto operator op(const integer<W1, S1>& a, T b) {                           \
+    return a op integer_of_int<T>(b);                                                   \
+  }                                                                                     \
+  template <int W1, bool S1, class T, std::enable_if_t<detail::is_cpp_int<T>, int> = 0> \
+  constexpr auto operator op(T b, const integer<W1, S1>& a) {                           \
+    return integer_of_int<T>(b) op a;                                                   \
   }
 NAVION_INT_OP(+)
 NAVION_INT_OP(-)
@@ -115,7 +131,7 @@ NAVION_INT_OP(^)
 // into that width (the dividend, as a restoring divider leaves it).
 template <int W1, bool S1, int W2, bool S2>
 constexpr integer<detail::imin(W1, W2 + (!S2 && S1)), S1> operator%(const integer<W1, S1>& a,
-                                                                  const integer<W2, S2>& b) {
+                                                                    const integer<W2, S2>& b) {
   constexpr int Wr = detail::imin(W1, W2 + (!S2 && S1));
   constexpr int K = detail::imax(W1, W2) + 2;
   using R = detail::raw_t<K, true>;
@@ -147,7 +163,8 @@ template <int W2, bool S2>
 constexpr void fixed<W, I, S, Q, O>::set_slc(int lsb, const integer<W2, S2>& v) {
   using U = detail::raw_t<W, false>;
   const U field = detail::shl<W, false>(detail::ones<W, false>(W2), lsb);
-  const U bits = detail::shl<W, false>(detail::cast<W, false>(detail::cast<W2, false>(v.raw())), lsb);
+  const U bits =
+      detail::shl<W, false>(detail::cast<W, false>(detail::cast<W2, false>(v.raw())), lsb);
   const U u = detail::cast<W, false>(v_);
   v_ = detail::cast<W, S>((u & ~field) | (bits & field));
 }

@@ -50,9 +50,7 @@ class wide {
     return static_cast<T>(limb[0]);
   }
 
-  constexpr bool negative() const {
-    return S && (static_cast<std::int64_t>(limb[kLimbs - 1]) < 0);
-  }
+  constexpr bool negative() const { return S && (static_cast<std::int64_t>(limb[kLimbs - 1]) < 0); }
 
   constexpr void normalize() {
     constexpr int top_bits = N - 64 * (kLimbs - 1);  // 1..64
@@ -91,8 +89,8 @@ class wide {
     for (int i = 0; i < kLimbs; ++i) {
       std::uint64_t carry = 0;
       for (int j = 0; i + j < kLimbs; ++j) {
-        const unsigned __int128 p = static_cast<unsigned __int128>(a.limb[i]) * b.limb[j] +
-                                    acc[i + j] + carry;
+        const unsigned __int128 p =
+            static_cast<unsigned __int128>(a.limb[i]) * b.limb[j] + acc[i + j] + carry;
         acc[i + j] = static_cast<std::uint64_t>(p);
         carry = static_cast<std::uint64_t>(p >> 64);
       }

@@ -25,18 +25,19 @@ const char* to_string(CholeskyStatus s);
 
 struct CholeskyReport {
   CholeskyStatus status = CholeskyStatus::kOk;
-  int failed_row = -1;         // row of the first bad pivot (kNotPositive)
+  int failed_row = -1;  // row of the first bad pivot (kNotPositive)
   double min_pivot = 0, max_pivot = 0;
   double condition() const { return min_pivot > 0 ? max_pivot / min_pivot : 0.0; }
   // Work of the block form, in 15x15 block operations.
-  long block_products = 0;     // L_ik L_jk^T products performed
-  long skipped_products = 0;   // products a dense block algorithm would do on structural zeros
-  int nonzero_blocks_L = 0;    // in L's lower triangle, diagonal included
+  long block_products = 0;    // L_ik L_jk^T products performed
+  long skipped_products = 0;  // products a dense block algorithm would do on structural zeros
+  int nonzero_blocks_L = 0;   // in L's lower triangle, diagonal included
 };
 
 class BlockCholesky {
  public:
-  CholeskyReport factor(const BlockSystem& H, double pivot_floor = 1e-12, double condition_limit = 1e14);
+  CholeskyReport factor(const BlockSystem& H, double pivot_floor = 1e-12,
+                        double condition_limit = 1e14);
   // Solves H dx = e with the last successful factor.
   Eigen::VectorXd solve(const Eigen::VectorXd& e) const;
   Eigen::MatrixXd L_dense() const;
@@ -45,7 +46,8 @@ class BlockCholesky {
 
  private:
   static std::size_t idx(int i, int j) {
-    return static_cast<std::size_t>(i) * static_cast<std::size_t>(i + 1) / 2 + static_cast<std::size_t>(j);
+    return static_cast<std::size_t>(i) * static_cast<std::size_t>(i + 1) / 2 +
+           static_cast<std::size_t>(j);
   }
   int n_ = 0;
   std::vector<Mat15, Eigen::aligned_allocator<Mat15>> L_;
@@ -54,7 +56,8 @@ class BlockCholesky {
 
 class DenseCholesky {
  public:
-  CholeskyReport factor(const Eigen::MatrixXd& H, double pivot_floor = 1e-12, double condition_limit = 1e14);
+  CholeskyReport factor(const Eigen::MatrixXd& H, double pivot_floor = 1e-12,
+                        double condition_limit = 1e14);
   Eigen::VectorXd solve(const Eigen::VectorXd& e) const;
   const Eigen::MatrixXd& L() const { return L_; }
 

@@ -28,7 +28,9 @@ class BlockSystem {
   int blocks() const { return n_; }
   int dim() const { return n_ * kStateDim; }
 
-  bool nonzero(int i, int j) const { return i >= j ? nz_[index(i, j)] != 0 : nz_[index(j, i)] != 0; }
+  bool nonzero(int i, int j) const {
+    return i >= j ? nz_[index(i, j)] != 0 : nz_[index(j, i)] != 0;
+  }
   // Lower-triangle block, i >= j.
   const Mat15& block(int i, int j) const { return blocks_[index(i, j)]; }
   Mat15& block(int i, int j);  // marks it nonzero
@@ -48,7 +50,7 @@ class BlockSystem {
   // Adds lambda_rel * diag(H) + lambda_abs to the diagonal.
   void damp(double lambda_rel, double lambda_abs);
 
-  int nonzero_blocks() const;  // in the lower triangle, diagonal included
+  int nonzero_blocks() const;     // in the lower triangle, diagonal included
   Eigen::MatrixXd dense() const;  // full symmetric H
   // A system from a dense symmetric matrix; blocks whose entries are all zero
   // stay structural zeros.
@@ -56,7 +58,8 @@ class BlockSystem {
 
  private:
   static std::size_t index(int i, int j) {
-    return static_cast<std::size_t>(i) * static_cast<std::size_t>(i + 1) / 2 + static_cast<std::size_t>(j);
+    return static_cast<std::size_t>(i) * static_cast<std::size_t>(i + 1) / 2 +
+           static_cast<std::size_t>(j);
   }
   int n_ = 0;
   std::vector<Mat15, Eigen::aligned_allocator<Mat15>> blocks_;

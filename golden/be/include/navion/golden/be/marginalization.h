@@ -11,7 +11,8 @@ namespace navion::golden::be {
 struct SchurComplement {
   Eigen::MatrixXd H;
   Eigen::VectorXd e;
-  bool regularized = false;  // H_mm was not positive definite: inverted on its positive eigenvalues only
+  bool regularized =
+      false;  // H_mm was not positive definite: inverted on its positive eigenvalues only
 };
 
 SchurComplement schur_complement(const Eigen::MatrixXd& H, const Eigen::VectorXd& e, int m);

@@ -20,7 +20,8 @@ Ray observation_ray(const VisionCamera& cam, const KeyframeState& x, const Visio
 
 // Point closest to all rays (least squares), and the largest angle between
 // two of them in degrees. nullopt when the rays are (nearly) parallel.
-std::optional<Vec3> triangulate_midpoint(const std::vector<Ray>& rays, double* parallax_deg = nullptr);
+std::optional<Vec3> triangulate_midpoint(const std::vector<Ray>& rays,
+                                         double* parallax_deg = nullptr);
 
 class MonoFactor {
  public:

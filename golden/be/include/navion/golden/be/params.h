@@ -11,20 +11,25 @@
 namespace navion::golden::be {
 
 struct BeParams {
-  int horizon = 20;                 // keyframes in the window (H is 15 * horizon square)
-  int iterations = 1;               // Gauss-Newton iterations per keyframe
-  double step_tolerance = 1e-6;     // stop iterating when |dx| drops below this
-  int max_track_age = 10;           // a landmark uses at most this many (newest) observations
+  int horizon = 20;              // keyframes in the window (H is 15 * horizon square)
+  int iterations = 1;            // Gauss-Newton iterations per keyframe
+  double step_tolerance = 1e-6;  // stop iterating when |dx| drops below this
+  int max_track_age = 10;        // a landmark uses at most this many (newest) observations
   // Vision measurement model.
-  double pixel_sigma = 0.2;         // standard deviation of a feature position, pixels (LK on the rectified pair)
-  double huber_pixels = 1.0;        // robust (Huber) threshold on an observation's error, pixels; 0 = off
-  double outlier_pixels = 6.0;      // a landmark with an observation this far off after triangulation is dropped
-  double min_depth = 0.1;           // landmarks nearer than this to any observing camera are dropped, m
-  double max_depth = 40.0;          // landmarks farther than this are dropped, m
-  double min_parallax_deg = 1.0;    // mono: largest angle between the bearings of a landmark at least this
+  double pixel_sigma =
+      0.2;  // standard deviation of a feature position, pixels (LK on the rectified pair)
+  double huber_pixels = 1.0;  // robust (Huber) threshold on an observation's error, pixels; 0 = off
+  double outlier_pixels =
+      6.0;  // a landmark with an observation this far off after triangulation is dropped
+  double min_depth = 0.1;   // landmarks nearer than this to any observing camera are dropped, m
+  double max_depth = 40.0;  // landmarks farther than this are dropped, m
+  double min_parallax_deg =
+      1.0;  // mono: largest angle between the bearings of a landmark at least this
   int triangulation_iterations = 3;  // Gauss-Newton steps on the landmark before eliminating it
-  double landmark_condition = 1e-6;  // smallest / largest eigenvalue of the landmark's 3x3 information, at least
-  bool stereo_right_rows = true;    // stereo: use the right image coordinate (false: left only, as mono)
+  double landmark_condition =
+      1e-6;  // smallest / largest eigenvalue of the landmark's 3x3 information, at least
+  bool stereo_right_rows =
+      true;  // stereo: use the right image coordinate (false: left only, as mono)
   // Prior on the first keyframe (the gauge: position and yaw are unobservable).
   double prior_roll_pitch_sigma = 0.02;  // rad
   double prior_yaw_sigma = 1e-4;         // rad
@@ -33,13 +38,15 @@ struct BeParams {
   double prior_gyro_bias_sigma = 5e-3;   // rad/s
   double prior_accel_bias_sigma = 0.1;   // m/s^2
   // Numerical safeguards.
-  double pivot_floor = 1e-12;       // a Cholesky pivot below this (relative to the diagonal) is a failure
-  double condition_limit = 1e14;    // (largest / smallest Cholesky pivot)^2 above this is ill-conditioned
-  double damping_initial = 1e-6;    // first Levenberg damping, relative to diag(H)
-  double damping_factor = 100.0;    // damping grows by this on every retry
-  int damping_retries = 4;          // after this many failed retries the window is reset
-  double max_step_rotation = 0.5;   // a step rotating a keyframe more than this is rejected, rad
-  double max_step_position = 5.0;   // a step moving a keyframe more than this is rejected, m
+  double pivot_floor =
+      1e-12;  // a Cholesky pivot below this (relative to the diagonal) is a failure
+  double condition_limit =
+      1e14;  // (largest / smallest Cholesky pivot)^2 above this is ill-conditioned
+  double damping_initial = 1e-6;   // first Levenberg damping, relative to diag(H)
+  double damping_factor = 100.0;   // damping grows by this on every retry
+  int damping_retries = 4;         // after this many failed retries the window is reset
+  double max_step_rotation = 0.5;  // a step rotating a keyframe more than this is rejected, rad
+  double max_step_position = 5.0;  // a step moving a keyframe more than this is rejected, m
 
   template <class S, class V>
   static void fields(S& s, V&& v) {

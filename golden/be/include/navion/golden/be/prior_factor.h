@@ -18,7 +18,8 @@ namespace navion::golden::be {
 class LinearPrior {
  public:
   LinearPrior() = default;
-  LinearPrior(std::vector<std::uint64_t> ids, std::vector<KeyframeState> lin, Eigen::MatrixXd H, Eigen::VectorXd e);
+  LinearPrior(std::vector<std::uint64_t> ids, std::vector<KeyframeState> lin, Eigen::MatrixXd H,
+              Eigen::VectorXd e);
 
   // A prior x ~ N(x0, information^-1) on one keyframe.
   static LinearPrior on_state(std::uint64_t id, const KeyframeState& x0, const Mat15& information);
@@ -31,7 +32,8 @@ class LinearPrior {
   const Eigen::VectorXd& e() const { return e_; }
 
   // Contribution at x (x[k] is the keyframe ids()[k]); returns the cost.
-  double linearize(const std::vector<const KeyframeState*>& x, Eigen::MatrixXd& H, Eigen::VectorXd& e) const;
+  double linearize(const std::vector<const KeyframeState*>& x, Eigen::MatrixXd& H,
+                   Eigen::VectorXd& e) const;
   double cost(const std::vector<const KeyframeState*>& x) const;
 
  private:

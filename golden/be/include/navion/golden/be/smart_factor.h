@@ -67,25 +67,27 @@ struct LandmarkLinearization {
 
 class SmartVisionFactor {
  public:
-  SmartVisionFactor(const VisionCamera& camera, const BeParams& params) : cam_(camera), params_(params) {}
+  SmartVisionFactor(const VisionCamera& camera, const BeParams& params)
+      : cam_(camera), params_(params) {}
 
   // Point in the camera frame of keyframe x.
   Vec3 to_camera(const KeyframeState& x, const Vec3& p_w) const;
   // Unwhitened residual (predicted - measured), pixels; third row 0 without a right image.
   Vec3 residual(const KeyframeState& x, const Vec3& p_w, const VisionMeasurement& m) const;
   // Residual with its Jacobians in [dtheta, dp] of x (F) and in p_w (E).
-  Vec3 linearize_observation(const KeyframeState& x, const Vec3& p_w, const VisionMeasurement& m, Mat36& F,
-                             Mat3& E) const;
+  Vec3 linearize_observation(const KeyframeState& x, const Vec3& p_w, const VisionMeasurement& m,
+                             Mat36& F, Mat3& E) const;
 
   // Gauss-Newton on the landmark alone (poses fixed) from p_w; returns false
   // if its 3x3 information is singular.
-  bool refine(const std::vector<const KeyframeState*>& states, const std::vector<VisionMeasurement>& obs,
-              Vec3& p_w) const;
+  bool refine(const std::vector<const KeyframeState*>& states,
+              const std::vector<VisionMeasurement>& obs, Vec3& p_w) const;
 
   // Triangulates from p_init, checks the landmark, and eliminates it.
   // states[k] is the keyframe of obs[k].
   LandmarkLinearization linearize(const std::vector<const KeyframeState*>& states,
-                                  const std::vector<VisionMeasurement>& obs, const Vec3& p_init) const;
+                                  const std::vector<VisionMeasurement>& obs,
+                                  const Vec3& p_init) const;
 
   const VisionCamera& camera() const { return cam_; }
   const BeParams& params() const { return params_; }

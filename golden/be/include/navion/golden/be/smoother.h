@@ -50,19 +50,20 @@ struct MapPoint {
 
 struct KeyframeReport {
   std::int64_t t_ns = 0;
-  int window = 0;                 // keyframes in the window after this one was added
-  int landmarks = 0;              // landmarks with at least one observation in the window
-  int vision_factors = 0;         // landmarks that entered H (last linearization)
-  std::array<int, kLandmarkStatusCount> landmark_status{};  // by LandmarkStatus (last linearization)
-  int h_nonzero_blocks = 0;       // 15x15 blocks of H's lower triangle that factors touched
+  int window = 0;          // keyframes in the window after this one was added
+  int landmarks = 0;       // landmarks with at least one observation in the window
+  int vision_factors = 0;  // landmarks that entered H (last linearization)
+  std::array<int, kLandmarkStatusCount>
+      landmark_status{};     // by LandmarkStatus (last linearization)
+  int h_nonzero_blocks = 0;  // 15x15 blocks of H's lower triangle that factors touched
   int iterations = 0;
   int damping_retries = 0;
   bool marginalized = false;
   bool reset = false;
-  CholeskyReport cholesky;        // of the last solve
-  double initial_cost = 0;        // at the first linearization
-  double final_cost = 0;          // at the last linearization
-  double step_norm = 0;           // |dx| of the last step
+  CholeskyReport cholesky;  // of the last solve
+  double initial_cost = 0;  // at the first linearization
+  double final_cost = 0;    // at the last linearization
+  double step_norm = 0;     // |dx| of the last step
   double linearize_ms = 0, solve_ms = 0, marginalize_ms = 0, retract_ms = 0;
   std::vector<std::string> messages;
 };
@@ -117,8 +118,8 @@ class Smoother {
   struct Landmark {
     std::vector<Obs> obs;  // oldest first, at most max_track_age
     Vec3 p_w = Vec3::Zero();
-    bool valid = false;    // p_w from a valid triangulation
-    int total = 0;         // observations ever added
+    bool valid = false;  // p_w from a valid triangulation
+    int total = 0;       // observations ever added
   };
 
   void add_features(std::uint64_t kf, const std::vector<FeatureObservation>& features);

@@ -24,14 +24,15 @@ class BackEnd {
   virtual ~BackEnd() = default;
   virtual bool initialized() const = 0;
   // Starts the window with the first keyframe and a prior on it.
-  virtual void initialize(std::int64_t t_ns, const KeyframeState& x0, const Mat15& prior_information,
+  virtual void initialize(std::int64_t t_ns, const KeyframeState& x0,
+                          const Mat15& prior_information,
                           const std::vector<FeatureObservation>& features) = 0;
   // Adds a keyframe; `pim` integrates from the previous keyframe to this one.
   virtual const KeyframeReport& add_keyframe(std::int64_t t_ns, const ife::Preintegration& pim,
                                              const std::vector<FeatureObservation>& features) = 0;
   virtual const KeyframeState& latest() const = 0;
   virtual const std::deque<KeyframeState>& states() const = 0;  // oldest first
-  virtual std::uint64_t first_id() const = 0;                    // keyframe id of states()[0]
+  virtual std::uint64_t first_id() const = 0;                   // keyframe id of states()[0]
   virtual const KeyframeReport& report() const = 0;
   // Landmarks that left the window since the last call.
   virtual std::vector<MapPoint> take_finished_points() = 0;
@@ -50,10 +51,11 @@ class BackEnd {
 // Builds the back end for the pipeline: parameters, the camera of the
 // vision factors (rectified left with baseline, or undistorted left for
 // mono) and the mode.
-using BackEndFactory =
-    std::function<std::unique_ptr<BackEnd>(const BeParams& params, const VisionCamera& camera, bool stereo)>;
+using BackEndFactory = std::function<std::unique_ptr<BackEnd>(
+    const BeParams& params, const VisionCamera& camera, bool stereo)>;
 
 // The Smoother: the golden back end.
-std::unique_ptr<BackEnd> golden_backend(const BeParams& params, const VisionCamera& camera, bool stereo);
+std::unique_ptr<BackEnd> golden_backend(const BeParams& params, const VisionCamera& camera,
+                                        bool stereo);
 
 }  // namespace navion::golden::be

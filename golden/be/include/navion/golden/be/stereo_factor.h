@@ -14,7 +14,8 @@ namespace navion::golden::be {
 
 // Point in the world from one rectified stereo observation; nullopt for a
 // non-positive disparity.
-std::optional<Vec3> stereo_point(const VisionCamera& cam, const KeyframeState& x, const VisionMeasurement& m);
+std::optional<Vec3> stereo_point(const VisionCamera& cam, const KeyframeState& x,
+                                 const VisionMeasurement& m);
 
 class StereoFactor {
  public:

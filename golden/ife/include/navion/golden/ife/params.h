@@ -17,8 +17,8 @@ struct ImuParams {
   double accel_random_walk = 3.0e-3;      // accelerometer bias random walk, m/s^3/sqrt(Hz)
   double rate_hz = 200.0;                 // nominal sample rate, Hz
   double gravity = 9.81;                  // gravity magnitude, along -z of the world frame, m/s^2
-  double max_gap = 0.02;                  // a longer interval between samples is reported as a gap, s
-  bool bias_random_walk = true;           // also propagate the 15x15 covariance with bias random walk
+  double max_gap = 0.02;         // a longer interval between samples is reported as a gap, s
+  bool bias_random_walk = true;  // also propagate the 15x15 covariance with bias random walk
 
   template <class S, class V>
   static void fields(S& s, V&& v) {

@@ -111,9 +111,10 @@ class Preintegration {
 
   // Sets every value at once (an interval preintegrated elsewhere, e.g. by
   // the IFE kernel; params stay).
-  void assign(const Vec3& bias_gyro, const Vec3& bias_accel, const Mat3& dR, const Vec3& dv, const Vec3& dp,
-              double dt_sum, int steps, const Mat3& dR_dbg, const Mat3& dv_dbg, const Mat3& dv_dba,
-              const Mat3& dp_dbg, const Mat3& dp_dba, const Mat9& cov9, const Mat15& cov15);
+  void assign(const Vec3& bias_gyro, const Vec3& bias_accel, const Mat3& dR, const Vec3& dv,
+              const Vec3& dp, double dt_sum, int steps, const Mat3& dR_dbg, const Mat3& dv_dbg,
+              const Mat3& dv_dba, const Mat3& dp_dbg, const Mat3& dp_dba, const Mat9& cov9,
+              const Mat15& cov15);
 
  private:
   ImuParams params_;
@@ -130,12 +131,12 @@ class Preintegration {
 // What integrate_interval found in the samples. Flags combine.
 enum ImuIssue : unsigned {
   kImuOk = 0,
-  kImuNoSamples = 1u << 0,      // no usable sample at or before the interval's end
-  kImuGap = 1u << 1,            // some held interval exceeded params.max_gap
-  kImuOutOfOrder = 1u << 2,     // a sample older than its predecessor (skipped)
-  kImuDuplicate = 1u << 3,      // a sample with its predecessor's timestamp (skipped)
-  kImuNonFinite = 1u << 4,      // a sample with NaN or infinite values (skipped)
-  kImuBadInterval = 1u << 5,    // t_end <= t_begin: nothing integrated
+  kImuNoSamples = 1u << 0,    // no usable sample at or before the interval's end
+  kImuGap = 1u << 1,          // some held interval exceeded params.max_gap
+  kImuOutOfOrder = 1u << 2,   // a sample older than its predecessor (skipped)
+  kImuDuplicate = 1u << 3,    // a sample with its predecessor's timestamp (skipped)
+  kImuNonFinite = 1u << 4,    // a sample with NaN or infinite values (skipped)
+  kImuBadInterval = 1u << 5,  // t_end <= t_begin: nothing integrated
 };
 
 struct IntegrationReport {
@@ -169,6 +170,7 @@ struct HeldSample {
 // The segments integrate_interval would integrate (appended to `out`, in
 // order), with the same report; nothing is integrated.
 IntegrationReport interval_holds(const ImuParams& params, std::span<const ImuSample> samples,
-                                 std::int64_t t_begin_ns, std::int64_t t_end_ns, std::vector<HeldSample>& out);
+                                 std::int64_t t_begin_ns, std::int64_t t_end_ns,
+                                 std::vector<HeldSample>& out);
 
 }  // namespace navion::golden::ife

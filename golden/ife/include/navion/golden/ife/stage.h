@@ -23,10 +23,10 @@ namespace navion::golden::ife {
 // What a stage of the IFE or the BE reports: its implementation, calls and,
 // for RTL stages, the clock cycles of the Verilated model (0 otherwise).
 struct StageStats {
-  std::string stage;           // ife, be
-  std::string implementation;  // golden, csim, rtl
-  std::uint64_t calls = 0;     // ife: intervals preintegrated; be: keyframes
-  std::uint64_t cycles = 0;    // RTL clock cycles over the run
+  std::string stage;             // ife, be
+  std::string implementation;    // golden, csim, rtl
+  std::uint64_t calls = 0;       // ife: intervals preintegrated; be: keyframes
+  std::uint64_t cycles = 0;      // RTL clock cycles over the run
   std::uint64_t max_cycles = 0;  // largest cycle count of one call
   // RTL clock cycles over the run by part, in the stage's order (be: its
   // tops); empty when the stage has no parts. They sum to cycles.
@@ -40,7 +40,8 @@ class PreintegrationStage {
   virtual void reset(const Vec3& bias_gyro, const Vec3& bias_accel) = 0;
   // Appends [t_begin, t_end] from the samples (integrate_interval's rules;
   // consecutive calls continue where the previous one ended).
-  virtual void integrate(std::span<const ImuSample> samples, std::int64_t t_begin_ns, std::int64_t t_end_ns) = 0;
+  virtual void integrate(std::span<const ImuSample> samples, std::int64_t t_begin_ns,
+                         std::int64_t t_end_ns) = 0;
   // The interval so far, for the prediction of a frame between keyframes.
   virtual const Preintegration& current() = 0;
   // The whole interval at a keyframe: what the back end and the

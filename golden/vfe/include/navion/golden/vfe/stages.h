@@ -37,8 +37,9 @@ namespace navion::golden::vfe {
 struct StageStats {
   std::string stage;           // ft, fd, ur, sm, gv
   std::string implementation;  // golden, csim, rtl
-  std::uint64_t calls = 0;     // frames (ft), keyframes (fd, ur), batches (sm), RANSAC runs (gv), frames (fc)
-  std::uint64_t cycles = 0;    // RTL clock cycles over the run
+  std::uint64_t calls =
+      0;  // frames (ft), keyframes (fd, ur), batches (sm), RANSAC runs (gv), frames (fc)
+  std::uint64_t cycles = 0;      // RTL clock cycles over the run
   std::uint64_t max_cycles = 0;  // largest cycle count of one frame's calls
 };
 

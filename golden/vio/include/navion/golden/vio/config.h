@@ -1,9 +1,9 @@
 // Configuration of the golden VIO pipeline: one YAML file with the sections
 // vio (this module), be (back end), imu (IMU front end), the vision front
-// end's ft, fd, ur, sm, gv, keyframe, and stages (implementation per stage). Every section and field is optional;
-// the defaults are the chip's maximum configuration. config/vio.yaml lists
-// the vio section; config/be.yaml, golden/ife/ife.yaml and config/vfe.yaml
-// hold the others in the same format.
+// end's ft, fd, ur, sm, gv, keyframe, and stages (implementation per stage). Every section and
+// field is optional; the defaults are the chip's maximum configuration. config/vio.yaml lists the
+// vio section; config/be.yaml, golden/ife/ife.yaml and config/vfe.yaml hold the others in the same
+// format.
 #pragma once
 
 #include <ostream>
@@ -17,15 +17,19 @@
 namespace navion::golden::vio {
 
 struct VioParams {
-  std::string init = "auto";         // auto | rest | motion: how the first state is found
-  double rest_window = 0.2;          // s of IMU before the first keyframe used for the rest check and gravity
-  double rest_gyro_std = 0.02;       // at rest: gyro standard deviation per axis below this, rad/s
-  double rest_accel_std = 0.15;      // at rest: accel standard deviation per axis below this, m/s^2
-  int motion_keyframes = 4;          // keyframe intervals of stereo motion for the initialization from motion
-  double motion_velocity_sigma = 0.1;  // prior velocity sigma after the initialization from motion, m/s
-  bool imu_noise_from_dataset = true;  // IMU noise densities and rate from the sequence's imu0/sensor.yaml
-  int progress_every = 20;           // frames between progress callbacks
-  int max_messages = 200;            // messages kept in the result (the rest are counted)
+  std::string init = "auto";  // auto | rest | motion: how the first state is found
+  double rest_window =
+      0.2;  // s of IMU before the first keyframe used for the rest check and gravity
+  double rest_gyro_std = 0.02;   // at rest: gyro standard deviation per axis below this, rad/s
+  double rest_accel_std = 0.15;  // at rest: accel standard deviation per axis below this, m/s^2
+  int motion_keyframes =
+      4;  // keyframe intervals of stereo motion for the initialization from motion
+  double motion_velocity_sigma =
+      0.1;  // prior velocity sigma after the initialization from motion, m/s
+  bool imu_noise_from_dataset =
+      true;                 // IMU noise densities and rate from the sequence's imu0/sensor.yaml
+  int progress_every = 20;  // frames between progress callbacks
+  int max_messages = 200;   // messages kept in the result (the rest are counted)
 
   template <class S, class V>
   static void fields(S& s, V&& v) {

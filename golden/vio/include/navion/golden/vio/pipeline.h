@@ -41,42 +41,44 @@ namespace navion::golden::vio {
 // CPU time of the pipeline's thread per stage, milliseconds (sums over the
 // run; one core, independent of other load on the machine).
 struct StageTimes {
-  double image_load_ms = 0;      // PNG decoding
-  double vfe_ms = 0;             // all frames
-  double vfe_keyframe_ms = 0;    // the keyframes' share of vfe_ms
-  double ife_ms = 0;             // preintegration
+  double image_load_ms = 0;    // PNG decoding
+  double vfe_ms = 0;           // all frames
+  double vfe_keyframe_ms = 0;  // the keyframes' share of vfe_ms
+  double ife_ms = 0;           // preintegration
   double be_linearize_ms = 0;
   double be_solve_ms = 0;
   double be_marginalize_ms = 0;
   double be_retract_ms = 0;
   double be_ms() const { return be_linearize_ms + be_solve_ms + be_marginalize_ms + be_retract_ms; }
-  double total_ms = 0;           // the whole run, image loading included (set by the runner)
-  double wall_ms = 0;            // the whole run in wall-clock time (set by the runner)
+  double total_ms = 0;  // the whole run, image loading included (set by the runner)
+  double wall_ms = 0;   // the whole run in wall-clock time (set by the runner)
 };
 
 struct VioResult {
-  Trajectory keyframes;                // each keyframe's state right after its own optimization (causal)
-  Trajectory smoothed_keyframes;       // each keyframe's state when it left the window (fixed-lag smoothed)
-  Trajectory tracking;                 // every frame after initialization, IMU-propagated (tracking rate)
-  std::vector<be::MapPoint> map;       // landmarks triangulated by the back end
-  std::size_t frames = 0;              // frames processed
-  std::size_t vfe_keyframes = 0;       // keyframes chosen by the front end
-  std::size_t be_keyframes = 0;        // keyframes optimized by the back end (after initialization)
-  std::size_t resets = 0;              // back-end resets
-  std::size_t damped_solves = 0;       // keyframes that needed damping
-  std::size_t vision_factors = 0;      // summed over keyframes
+  Trajectory keyframes;  // each keyframe's state right after its own optimization (causal)
+  Trajectory
+      smoothed_keyframes;  // each keyframe's state when it left the window (fixed-lag smoothed)
+  Trajectory tracking;     // every frame after initialization, IMU-propagated (tracking rate)
+  std::vector<be::MapPoint> map;   // landmarks triangulated by the back end
+  std::size_t frames = 0;          // frames processed
+  std::size_t vfe_keyframes = 0;   // keyframes chosen by the front end
+  std::size_t be_keyframes = 0;    // keyframes optimized by the back end (after initialization)
+  std::size_t resets = 0;          // back-end resets
+  std::size_t damped_solves = 0;   // keyframes that needed damping
+  std::size_t vision_factors = 0;  // summed over keyframes
   std::array<std::size_t, be::kLandmarkStatusCount> landmark_status{};  // summed over keyframes
-  std::size_t h_nonzero_blocks = 0;    // summed over keyframes (lower triangle, 15x15 blocks)
-  std::string init_mode;               // rest | motion | gravity (mono from motion) | none
+  std::size_t h_nonzero_blocks = 0;  // summed over keyframes (lower triangle, 15x15 blocks)
+  std::string init_mode;             // rest | motion | gravity (mono from motion) | none
   std::int64_t init_t_ns = 0;
   StageTimes times;
-  double fps_tracking = 0;             // frames / total CPU time (image loading included)
-  double ms_per_keyframe = 0;          // (VFE at keyframes + BE) / back-end keyframes
-  std::vector<vfe::StageStats> stages; // implementation, calls and RTL cycles of every VFE stage
-  ife::StageStats ife_stage;           // the same for the IFE (calls: keyframe intervals) and the BE (keyframes)
+  double fps_tracking = 0;              // frames / total CPU time (image loading included)
+  double ms_per_keyframe = 0;           // (VFE at keyframes + BE) / back-end keyframes
+  std::vector<vfe::StageStats> stages;  // implementation, calls and RTL cycles of every VFE stage
+  ife::StageStats
+      ife_stage;  // the same for the IFE (calls: keyframe intervals) and the BE (keyframes)
   ife::StageStats be_stage;
-  std::size_t vfe_frame_keyframes = 0; // keyframes among `frames` (for cycles per frame)
-  std::vector<std::string> messages;   // first vio.max_messages messages
+  std::size_t vfe_frame_keyframes = 0;  // keyframes among `frames` (for cycles per frame)
+  std::vector<std::string> messages;    // first vio.max_messages messages
   std::size_t dropped_messages = 0;
 };
 
@@ -105,7 +107,8 @@ class VioPipeline {
   // Processes one frame; `imu` holds every IMU sample received so far (at
   // least those from before the previous frame to this one), in time order.
   // `right` may be empty on frames that are not keyframes and in mono mode.
-  void process(std::int64_t t_ns, const cv::Mat& left, const cv::Mat& right, std::span<const ImuSample> imu);
+  void process(std::int64_t t_ns, const cv::Mat& left, const cv::Mat& right,
+               std::span<const ImuSample> imu);
 
   // Moves the results out (active landmarks added to the map, the window's
   // states to the smoothed trajectory).
@@ -136,8 +139,8 @@ class VioPipeline {
   bool have_prev_ = false;
   std::int64_t prev_t_ns_ = 0;
   std::int64_t first_t_ns_ = 0;
-  std::vector<MotionKeyframe> pending_;   // keyframes collected for the initialization from motion
-  std::uint64_t smoothed_next_ = 0;       // next keyframe id to record as smoothed
+  std::vector<MotionKeyframe> pending_;  // keyframes collected for the initialization from motion
+  std::uint64_t smoothed_next_ = 0;      // next keyframe id to record as smoothed
   bool waiting_reported_ = false;
   VioResult result_;
 };

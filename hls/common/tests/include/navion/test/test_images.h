@@ -22,7 +22,8 @@ inline cv::Mat textured_frame(int rows, int cols, std::uint64_t seed) {
   cv::GaussianBlur(fine, fine, cv::Size(0, 0), 1.2);
   cv::Mat img = 0.6 * base + fine;
   for (int r = 0; r < rows; ++r)
-    for (int c = 0; c < cols; ++c) img.at<float>(r, c) += 40.0f * static_cast<float>(c) / cols - 20.0f;
+    for (int c = 0; c < cols; ++c)
+      img.at<float>(r, c) += 40.0f * static_cast<float>(c) / cols - 20.0f;
   cv::Mat out;
   img.convertTo(out, CV_8U);  // saturating
   const int shapes = rows * cols / 4000;
