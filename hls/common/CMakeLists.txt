@@ -2,15 +2,15 @@
 # (navion/hls_pragmas.h), the xorshift32 generator (navion/common/lfsr.h);
 # and, for the tests of several blocks, the test helpers under
 # tests/include (navion/test/*.h).
-add_library(navion_common INTERFACE)
-target_include_directories(navion_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(navion_common INTERFACE navion_types)
+add_library(navion_hls_common INTERFACE)
+target_include_directories(navion_hls_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(navion_hls_common INTERFACE navion_types)
 
 # Test-only: rendered and synthetic frames, cosim figures. Never linked by
 # a product target.
 add_library(navion_test_common INTERFACE)
 target_include_directories(navion_test_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/tests/include)
-target_link_libraries(navion_test_common INTERFACE navion_common opencv_core opencv_imgproc nlohmann_json::nlohmann_json)
+target_link_libraries(navion_test_common INTERFACE navion_hls_common opencv_core opencv_imgproc nlohmann_json::nlohmann_json)
 
 # The Verilog of a kernel linted (verilator -Wall) and put through Yosys
 # coarse synthesis (label cosim).

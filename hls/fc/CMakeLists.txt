@@ -2,7 +2,7 @@
 # (navion/fc/fc_compress.h) and back; the tops at one 752 x 480 frame.
 add_library(navion_fc INTERFACE)
 target_include_directories(navion_fc INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(navion_fc INTERFACE navion_common)
+target_link_libraries(navion_fc INTERFACE navion_hls_common)
 
 set(_t ${CMAKE_CURRENT_SOURCE_DIR}/tops)
 navion_add_hls_kernel(NAME fc_compress TOP navion_frame_compress_top SOURCES ${_t}/fc_compress_top.cpp LIBS navion_fc)

@@ -5,7 +5,7 @@
 # the standalone score top at one 752 x 480 frame.
 add_library(navion_fd INTERFACE)
 target_include_directories(navion_fd INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(navion_fd INTERFACE navion_common)
+target_link_libraries(navion_fd INTERFACE navion_hls_common)
 
 set(_t ${CMAKE_CURRENT_SOURCE_DIR}/tops)
 foreach(k fd_detect fd_select fd_refine)

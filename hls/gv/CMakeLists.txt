@@ -3,7 +3,7 @@
 # which the co-simulation runs too.
 add_library(navion_gv INTERFACE)
 target_include_directories(navion_gv INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(navion_gv INTERFACE navion_common)
+target_link_libraries(navion_gv INTERFACE navion_hls_common)
 
 set(_t ${CMAKE_CURRENT_SOURCE_DIR}/tops)
 navion_add_hls_kernel(NAME gv_stereo TOP navion_gv_stereo_top SOURCES ${_t}/gv_stereo_top.cpp LIBS navion_gv)

@@ -70,13 +70,13 @@ function(navion_rtl_cosim_group test)
 endfunction()
 
 navion_rtl_cosim_group(cosim_arith_test KERNELS
-  arith_mix div_rem bitint_widths int64_mac minmax_bits narrow_signed bool_logic fixed_point LIBS navion_common)
+  arith_mix div_rem bitint_widths int64_mac minmax_bits narrow_signed bool_logic fixed_point LIBS navion_hls_common)
 navion_rtl_cosim_group(cosim_control_test KERNELS
   if_else switch_case nested_loops early_exit inlined_calls sort_search sat_clamp)
 navion_rtl_cosim_group(cosim_memory_test KERNELS
   struct_array pointer_walk global_rom global_state local_arrays mem_copy unroll_pragma mini_cipher adpcm_codec)
 
-navion_rtl_cosim_group(cosim_regress_test KERNELS mixed_struct wide_bitint mem_move struct_copy struct_param LIBS navion_common)
+navion_rtl_cosim_group(cosim_regress_test KERNELS mixed_struct wide_bitint mem_move struct_copy struct_param LIBS navion_hls_common)
 
 # Double precision through the binary64 library (rtl_gen/lib/fp64).
 navion_rtl_cosim_group(cosim_fp64_test KERNELS fp_matvec fp_newton fp_compare fp_convert fp_imu fp_accum fp_reduce)
@@ -97,7 +97,7 @@ function(navion_rtl_stats_group test)
   set(libs ${G_LIBS})
   set(defs)
   foreach(k ${G_KERNELS})
-    navion_add_hls_kernel(NAME ${k} TOP ${k} SOURCES ${K}/${k}.cpp INCLUDES ${K} LIBS navion_common)
+    navion_add_hls_kernel(NAME ${k} TOP ${k} SOURCES ${K}/${k}.cpp INCLUDES ${K} LIBS navion_hls_common)
     if(NOT ${k}_RTL_AVAILABLE)
       return()
     endif()
@@ -134,7 +134,7 @@ function(navion_rtl_variant k sfx)
   set(out ${CMAKE_CURRENT_BINARY_DIR}/${sfx}_kernels/${n}.cpp)
   file(CONFIGURE OUTPUT ${out} CONTENT "${src}" @ONLY)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${K}/${k}.cpp)
-  navion_add_hls_kernel(NAME ${n} TOP ${n} SOURCES ${out} INCLUDES ${K} LIBS navion_common RTL_GEN_ARGS ${V_RTL_GEN_ARGS})
+  navion_add_hls_kernel(NAME ${n} TOP ${n} SOURCES ${out} INCLUDES ${K} LIBS navion_hls_common RTL_GEN_ARGS ${V_RTL_GEN_ARGS})
   set(${n}_RTL_AVAILABLE ${${n}_RTL_AVAILABLE} PARENT_SCOPE)
   if(NOT ${n}_RTL_AVAILABLE)
     return()

@@ -24,7 +24,7 @@ set(kernels ${CMAKE_CURRENT_SOURCE_DIR}/../../tests/kernels)
 navion_add_hls_kernel(NAME nested_loops_prof TOP nested_loops SOURCES ${kernels}/nested_loops.cpp
   INCLUDES ${kernels} PROFILE)
 navion_add_hls_kernel(NAME profile_mix TOP profile_mix SOURCES ${kernels}/profile_mix.cpp
-  INCLUDES ${kernels} LIBS navion_common PROFILE)
+  INCLUDES ${kernels} LIBS navion_hls_common PROFILE)
 if(nested_loops_prof_RTL_AVAILABLE AND profile_mix_RTL_AVAILABLE)
   navion_add_gtest(NAME rtl_gen_qor_profile_test SOURCES qor_profile_test.cpp
     LIBS nested_loops_prof_csim nested_loops_prof_rtl profile_mix_csim profile_mix_rtl navion_qor rtl_gen_test_support
