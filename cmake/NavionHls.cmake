@@ -10,7 +10,7 @@
 #             <n>_rtl.h declaring rtl::<function>(...) with the kernel's
 #             signature, rtl::<function>_cycles() and rtl::<function>_trace().
 # The generated files are in ${CMAKE_CURRENT_BINARY_DIR}/<n>_rtl/
-# (<n>.v, <n>.f file list, <n>.stats.json). The RTL library is only created
+# (<n>.v, <n>.f file list, the report <n>.qor.json). The RTL library is only created
 # for clang builds without NAVION_SANITIZE (Verilator models are not built
 # under the sanitizers); <n>_RTL_AVAILABLE is set in the caller's scope.
 #

@@ -28,10 +28,11 @@ Reports read (every kernel that rtl_gen compiled in the build is found by
 globbing, so the kernel list needs no edit when kernels are added or
 renamed):
 
-  <build>/**/<n>.stats.json     rtl_gen: states, register and memory bits, the
-                                scheduler's loops (II, depth, reason)
-  <n>.qor.json next to it       rtl_gen: latency (scheduled cycles), loops
-                                (trip counts, location), top
+  <build>/**/<n>.qor.json       rtl_gen's one report per kernel: states,
+                                register and memory bits, latency (scheduled
+                                cycles), the loop nests (trip counts,
+                                location), the scheduler's pipelines (II,
+                                depth, reason), the top
   <n>.measured.json             the rtl:: wrappers with NAVION_QOR_DIR set
                                 (rtl_gen/runtime/navion/qor_record.cpp); looked
                                 for in --measured DIR (repeatable), default
@@ -91,32 +92,29 @@ def field(data, path, key, kinds=(int,)):
 
 
 class Kernel:
-    """One kernel's figures, merged from its stats.json, qor.json and measured.json."""
+    """One kernel's figures, from its qor.json and measured.json."""
 
-    def __init__(self, build, stats_path, measured_dirs):
-        self.stats_path = stats_path
-        self.directory = os.path.dirname(stats_path)
+    def __init__(self, build, qor_path, measured_dirs):
+        self.qor_path = qor_path
+        self.directory = os.path.dirname(qor_path)
         self.relative_dir = os.path.relpath(self.directory, build)
-        stats = load_json(stats_path, "stats report")
-        self.module = field(stats, stats_path, "module", (str,))
-        self.qor_path = os.path.join(self.directory, self.module + ".qor.json")
-        qor = load_json(self.qor_path, f"QoR report of {self.module} (rtl_gen writes it "
-                        f"next to {os.path.basename(stats_path)})")
+        qor = load_json(qor_path, "QoR report")
         if qor.get("format") != "navion-qor-1":
-            raise InputError(f"{self.qor_path}: field 'format' is {json.dumps(qor.get('format'))}, "
+            raise InputError(f"{qor_path}: field 'format' is {json.dumps(qor.get('format'))}, "
                              "expected \"navion-qor-1\"")
-        kernel = field(qor, self.qor_path, "kernel", (dict,))
-        self.top = field(kernel, self.qor_path + ": kernel", "top", (str,))
+        self.module = field(qor, qor_path, "module", (str,))
+        kernel = field(qor, qor_path, "kernel", (dict,))
+        self.top = field(kernel, qor_path + ": kernel", "top", (str,))
         self.sources = [str(s) for s in kernel.get("sources", [])]
-        self.states = field(stats, stats_path, "states")
-        self.register_bits = field(stats, stats_path, "register_bits")
-        self.memory_bits = field(stats, stats_path, "memory_bits")
-        latency = field(qor, self.qor_path, "latency", (dict,))
-        self.scheduled = field(latency, self.qor_path + ": latency", "scheduled_cycles",
+        self.states = field(qor, qor_path, "states")
+        self.register_bits = field(qor, qor_path, "register_bits")
+        self.memory_bits = field(qor, qor_path, "memory_bits")
+        latency = field(qor, qor_path, "latency", (dict,))
+        self.scheduled = field(latency, qor_path + ": latency", "scheduled_cycles",
                                (int, type(None)))
-        self.scheduled_min = field(latency, self.qor_path + ": latency", "scheduled_min_cycles",
+        self.scheduled_min = field(latency, qor_path + ": latency", "scheduled_min_cycles",
                                    (int, type(None)))
-        self.loops = self._merge_loops(qor, stats)
+        self.loops = self._merge_loops(qor)
         self.measured = None
         for d in measured_dirs + [self.directory]:
             p = os.path.join(d, self.module + ".measured.json")
@@ -125,8 +123,8 @@ class Kernel:
                 self.measured = (field(m, p, "cycles_min"), field(m, p, "cycles_max"))
                 break
 
-    def _merge_loops(self, qor, stats):
-        # The scheduler's figures (stats.json "loops") win over the ones the
+    def _merge_loops(self, qor):
+        # The scheduler's figures ("pipelines") win over the ones the
         # QoR report derives from the FSM, as in rtl_gen_qor (qor_tool.cpp).
         loops = []
         for i, l in enumerate(field(qor, self.qor_path, "loops", (list,))):
@@ -141,11 +139,11 @@ class Kernel:
                 "cycles": l.get("cycles"),
             })
         seen = {}
-        for i, s in enumerate(field(stats, self.stats_path, "loops", (list,))):
-            where = f"{self.stats_path}: loops[{i}]"
+        for i, s in enumerate(field(qor, self.qor_path, "pipelines", (list,))):
+            where = f"{self.qor_path}: pipelines[{i}]"
             name = field(s, where, "name", (str,))
             location = os.path.basename(str(s.get("location", "")))
-            # A loop inlined twice is named twice in stats.json; the QoR report
+            # A loop inlined twice is named twice in "pipelines"; "loops"
             # numbers the copies name, name_2, name_3 ... in the same order.
             seen[name] = seen.get(name, 0) + 1
             copy = name if seen[name] == 1 else f"{name}_{seen[name]}"
@@ -182,7 +180,7 @@ def find_kernels(build, measured_dirs):
     for root, dirs, files in os.walk(build):
         dirs[:] = sorted(d for d in dirs if d not in SKIP_DIRS)
         for f in sorted(files):
-            if f.endswith(".stats.json"):
+            if f.endswith(".qor.json"):
                 found.append(Kernel(build, os.path.join(root, f), measured_dirs))
     found.sort(key=lambda k: (k.module, k.relative_dir))
     return found
@@ -253,7 +251,7 @@ def region_kernels_qor(args, kernels, where, build):
               and ("sources" not in args or k.has_source_under(args["sources"]))]
     if not chosen:
         raise InputError(f"{where}: region 'kernels-qor {' '.join(f'{a}={v}' for a, v in args.items())}'"
-                         f" matches no <n>.stats.json under {build} (build the kernels first)")
+                         f" matches no <n>.qor.json under {build} (build the kernels first)")
     def row(k):
         return [k.top, grouped(k.states), grouped(k.register_bits), grouped(k.memory_bits),
                 labelled_loops(k), cycles_cell(k)] + ([measured_cell(k)] if with_measured else [])
@@ -281,7 +279,7 @@ def region_kernel_loops(args, kernels, where, build):
     matches = [k for k in kernels if k.module == args["kernel"]]
     if not matches:
         raise InputError(f"{where}: region 'kernel-loops kernel={args['kernel']}': no "
-                         f"{args['kernel']}.stats.json under {build} (build the kernel first)")
+                         f"{args['kernel']}.qor.json under {build} (build the kernel first)")
     if len(matches) > 1 and any(m.loops != matches[0].loops for m in matches[1:]):
         raise InputError(f"{where}: region 'kernel-loops kernel={args['kernel']}': the kernel is "
                          f"built with different loops in "
@@ -295,7 +293,7 @@ def region_kernel_loops(args, kernels, where, build):
              "yes" if l["pipelined"] else "no", num(l["depth"]), num(l["cycles"])]
             for l in k.loops]
     if not rows:
-        raise InputError(f"{where}: kernel {k.module} has no loops ({k.stats_path})")
+        raise InputError(f"{where}: kernel {k.module} has no loops ({k.qor_path})")
     return table(["loop", "at", "trip count", "II", "pipelined", "pipeline depth", "cycles"],
                  ["l", "l", "r", "r", "l", "r", "r"], rows)
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """On-chip memory of the VFE at the maximum configuration, as a markdown table.
 
-Internal memories come from rtl_gen's stats.json of the full-size tops (words
+Internal memories come from rtl_gen's report (<n>.qor.json) of the full-size tops (words
 x the width rtl_gen stores them at); the buffers between kernels (frame
 buffers, remap grids, candidate list, feature lists) from the tops'
 declared array sizes and element widths (hls/<blk>/include/navion/<blk>/<blk>_tops.h). Usage:
@@ -59,7 +59,7 @@ def main():
         totals[kind] = totals.get(kind, 0) + bits
         rows.append((name, f"{words:,}", str(width), bits, kind))
     for label, module in KERNELS:
-        stats = build / "hls" / module.split("_")[0] / f"{module}_rtl" / f"{module}.stats.json"
+        stats = build / "hls" / module.split("_")[0] / f"{module}_rtl" / f"{module}.qor.json"
         if not stats.exists():
             sys.exit(f"{stats}: missing (build {module}_rtl first)")
         d = json.loads(stats.read_text())

@@ -430,7 +430,6 @@ void writeReport(const KernelResult& r, const KernelOptions& o, const std::strin
   llvm::sys::fs::create_directories(dir);
   const std::string text = reportJson(r, o, compileSeconds);
   writeFileAtomically(dir + "/" + o.name + ".qor.json", text, false);
-  writeFileAtomically(dir + "/" + o.name + ".stats.json", text, false);
 }
 
 }  // namespace rtlgen

@@ -77,9 +77,8 @@ QorData analyzeQor(const Cdfg& cdfg, const Schedule& schedule);
 std::string reportJson(const KernelResult& result, const KernelOptions& options,
                        double compileSeconds);
 
-// Writes the report to <dir>/<name>.qor.json, and the same text to
-// <dir>/<name>.stats.json for the readers of that older name; each file is
-// written to a temporary name and renamed.
+// Writes the report to <dir>/<name>.qor.json (through a temporary name
+// renamed over it).
 void writeReport(const KernelResult& result, const KernelOptions& options, const std::string& dir,
                  double compileSeconds);
 

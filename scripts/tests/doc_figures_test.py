@@ -80,7 +80,7 @@ class DocFigures(unittest.TestCase):
 
     def test_report_change_makes_the_doc_stale(self):
         self.edit('"states": 7', '"states": 8',
-                  os.path.join(self.build, "hls", "blk", "pix_rtl", "pix.stats.json"))
+                  os.path.join(self.build, "hls", "blk", "pix_rtl", "pix.qor.json"))
         rc, _, err = run("--build", self.build, "--docs", self.docs, "--check")
         self.assertEqual(rc, 1, f"a changed state count passed --check:\n{err}")
         self.assertIn("| `pix` | navion_pix_top | 8 |", err)
@@ -91,14 +91,14 @@ class DocFigures(unittest.TestCase):
         shutil.copytree(src, copy)
         rc, _, err = run("--build", self.build, "--docs", self.docs, "--check")
         self.assertEqual(rc, 0, f"an identical second build of pix changed the tables:\n{err}")
-        self.edit('"register_bits": 12345', '"register_bits": 222', os.path.join(copy, "pix.stats.json"))
+        self.edit('"register_bits": 12345', '"register_bits": 222', os.path.join(copy, "pix.qor.json"))
         rc, _, err = run("--build", self.build, "--docs", self.docs)
         self.assertEqual(rc, 0, err)
         with open(self.doc, encoding="utf-8") as f:
             text = f.read()
         self.assertIn("| `pix` (hls/blk/pix_rtl) | navion_pix_top | 7 | 12,345 |", text)
         self.assertIn("| `pix` (hls/other/pix_rtl) | navion_pix_top | 7 | 222 |", text)
-        self.edit('"ii_achieved": 2', '"ii_achieved": 3', os.path.join(copy, "pix.stats.json"))
+        self.edit('"ii_achieved": 2', '"ii_achieved": 3', os.path.join(copy, "pix.qor.json"))
         rc, _, err = run("--build", self.build, "--docs", self.docs)
         self.assertEqual(rc, 2, "kernel-loops took one of two builds of pix with different loops")
         self.assertIn("region 'kernel-loops kernel=pix': the kernel is built with different loops", err)
@@ -109,15 +109,18 @@ class DocFigures(unittest.TestCase):
         self.assertEqual(rc, 2, err)
         self.assertIn("kernel toy has no loops", err)
 
-    def test_missing_qor_report_is_named(self):
+    def test_truncated_qor_report_is_named(self):
         qor = os.path.join(self.build, "rtl_gen", "tests", "toy_rtl", "toy.qor.json")
-        os.unlink(qor)
+        with open(qor, encoding="utf-8") as f:
+            text = f.read()
+        with open(qor, "w", encoding="utf-8") as f:
+            f.write(text[: len(text) // 2])
         rc, _, err = run("--build", self.build, "--docs", self.docs, "--check")
         self.assertEqual(rc, 2, err)
-        self.assertIn(f"{qor}: QoR report of toy", err)
+        self.assertIn(f"{qor}: not valid JSON", err)
 
     def test_malformed_field_is_named(self):
-        path = os.path.join(self.build, "hls", "blk", "pix_rtl", "pix.stats.json")
+        path = os.path.join(self.build, "hls", "blk", "pix_rtl", "pix.qor.json")
         self.edit('"register_bits": 12345', '"register_bits": "many"', path)
         rc, _, err = run("--build", self.build, "--docs", self.docs, "--check")
         self.assertEqual(rc, 2, err)
@@ -127,7 +130,7 @@ class DocFigures(unittest.TestCase):
         self.edit("kernel-loops kernel=pix", "kernel-loops kernel=nope")
         rc, _, err = run("--build", self.build, "--docs", self.docs, "--check")
         self.assertEqual(rc, 2, err)
-        self.assertIn(f"{self.doc}:20: region 'kernel-loops kernel=nope': no nope.stats.json", err)
+        self.assertIn(f"{self.doc}:20: region 'kernel-loops kernel=nope': no nope.qor.json", err)
 
     def test_unclosed_region_is_named(self):
         self.edit("The end.", "<!-- figures: kernels-qor -->\nThe end.")

@@ -10,7 +10,7 @@ if(fd_score_RTL_AVAILABLE)
   navion_add_gtest(NAME fd_score_cosim_test SOURCES fd_score_cosim_test.cpp
     LIBS fd_score_csim fd_score_rtl navion_test_common LABELS cosim)
   get_target_property(v fd_score_rtl NAVION_RTL_VERILOG)
-  string(REPLACE ".v" ".stats.json" stats ${v})
+  string(REPLACE ".v" ".qor.json" stats ${v})
   target_compile_definitions(fd_score_cosim_test PRIVATE NAVION_FD_SCORE_STATS="${stats}")
   navion_verilog_check(fd_score)
 endif()

@@ -109,12 +109,11 @@ TEST(QorReport, ModuleFiguresAndPipelinesInTheOneReport) {
   o.name = "m";
   o.top = "top";
   writeReport(c->result, o, dir.path().string(), 0.25);
-  std::ifstream q(dir.path() / "m.qor.json"), st(dir.path() / "m.stats.json");
-  std::stringstream qs, ss;
+  std::ifstream q(dir.path() / "m.qor.json");
+  std::stringstream qs;
   qs << q.rdbuf();
-  ss << st.rdbuf();
   EXPECT_EQ(qs.str(), reportJson(c->result, o, 0.25));
-  EXPECT_EQ(ss.str(), qs.str()) << "the two file names hold one text";
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "m.stats.json")) << "one report file per kernel";
 }
 
 TEST(QorReport, MemoryBitsAreWordsTimesWidthOfTheVerilogDeclarations) {
