@@ -113,7 +113,8 @@ TEST(QorReport, ModuleFiguresAndPipelinesInTheOneReport) {
   std::stringstream qs;
   qs << q.rdbuf();
   EXPECT_EQ(qs.str(), reportJson(c->result, o, 0.25));
-  EXPECT_FALSE(std::filesystem::exists(dir.path() / "m.stats.json")) << "one report file per kernel";
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "m.stats.json"))
+      << "one report file per kernel";
 }
 
 TEST(QorReport, MemoryBitsAreWordsTimesWidthOfTheVerilogDeclarations) {
