@@ -89,9 +89,7 @@ target_compile_definitions(rtl_gen_delay_model_test PRIVATE
 add_subdirectory(tests)
 
 # The IEEE-754 binary64 operator library and its co-simulation against the host.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lib/fp64/CMakeLists.txt)
-  add_subdirectory(lib/fp64)
-endif()
+add_subdirectory(lib/fp64)
 
 # QoR report: gate counts (Yosys), the rtl_gen_qor tool / `navion qor`, their tests.
 add_subdirectory(qor)
