@@ -1,5 +1,5 @@
 // Array partitioning (NAVION_ARRAY_PARTITION(var, kind, factor) in
-// hls/include/navion/hls_pragmas.h).
+// hls/common/include/navion/hls_pragmas.h).
 //
 // Under rtl_gen the macro is a call of navion_array_partition_marker(&var,
 // kind, factor) that reaches the IR after inlining. partitionArrays() removes

@@ -1,5 +1,5 @@
 // Loop flattening of perfect nests (NAVION_FLATTEN in
-// hls/include/navion/hls_pragmas.h, written on the line before the outer
+// hls/common/include/navion/hls_pragmas.h, written on the line before the outer
 // loop of a two-deep nest).
 //
 // Under rtl_gen the macro is a call of navion_loop_flatten_marker() right
