@@ -78,7 +78,7 @@ foreach(stage fsm_builder register_sharing expr_printer memory_sharing)
   navion_add_gtest(NAME rtl_gen_${stage}_test SOURCES src/${stage}_test.cpp LIBS rtl_gen_core LABELS unit)
   target_compile_definitions(rtl_gen_${stage}_test PRIVATE
     RTL_GEN_PASSES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tests/passes"
-    NAVION_HLS_INCLUDE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../hls/include")
+    NAVION_HLS_INCLUDE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../hls/common/include")
 endforeach()
 
 find_package(nlohmann_json 3 REQUIRED)

@@ -16,7 +16,7 @@ add_custom_target(rtl_gen_update_golden
 # that pass alone through the registry on the input files next to it;
 # rtl_gen_pass_registry_test requires such a directory for every pass.
 set(RTL_GEN_PASS_DEFS RTL_GEN_PASS_INPUTS="${CMAKE_CURRENT_SOURCE_DIR}/passes"
-  RTL_GEN_HLS_INCLUDE="${PROJECT_SOURCE_DIR}/hls/include")
+  RTL_GEN_HLS_INCLUDE="${PROJECT_SOURCE_DIR}/hls/common/include")
 file(GLOB RTL_GEN_PASS_TESTS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/passes CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/passes/*/pass_test.cpp)
 foreach(t ${RTL_GEN_PASS_TESTS})
@@ -45,7 +45,7 @@ add_test(NAME rtl_gen_cli_recursion_message
 set_tests_properties(rtl_gen_cli_recursion_message PROPERTIES LABELS unit)
 add_test(NAME rtl_gen_cli_pass_options
   COMMAND ${CMAKE_COMMAND} -DRTL_GEN=$<TARGET_FILE:rtl_gen> -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/passes/loop-pipelining/pipe.cpp
-          -DHLS_INCLUDE=${PROJECT_SOURCE_DIR}/hls/include -DSCRATCH=${RTL_GEN_SCRATCH}
+          -DHLS_INCLUDE=${PROJECT_SOURCE_DIR}/hls/common/include -DSCRATCH=${RTL_GEN_SCRATCH}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/pass_options.cmake)
 set_tests_properties(rtl_gen_cli_pass_options PROPERTIES LABELS unit)
 

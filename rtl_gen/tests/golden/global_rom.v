@@ -52,17 +52,17 @@ module global_rom (
   reg [31:0] crc_0_lcssa;
   wire [31:0] shr_q = rq_w32_0;
   wire [31:0] xor3_q = rq_w32_0;
-  wire cmp5 = $signed(n_q) > $signed(32'h0);  // global_rom.cpp:51
+  wire cmp5 = $signed(n_q) > $signed(32'h0);  // global_rom.cpp:45
   wire [7:0] t3 = data_rdata;
-  wire [7:0] crc_0_tr = crc_06[7:0];  // global_rom.cpp:51
-  wire [7:0] xor_narrow = t3 ^ crc_0_tr_q;  // global_rom.cpp:51
-  wire [31:0] t6 = {24'd0, xor_narrow};  // global_rom.cpp:51
+  wire [7:0] crc_0_tr = crc_06[7:0];  // global_rom.cpp:45
+  wire [7:0] xor_narrow = t3 ^ crc_0_tr_q;  // global_rom.cpp:45
+  wire [31:0] t6 = {24'd0, xor_narrow};  // global_rom.cpp:45
   wire [31:0] t7 = kCrcTable_rdata;
-  wire [31:0] shr = crc_06 >> 32'h8;  // global_rom.cpp:51
-  wire [31:0] xor3 = t7 ^ shr_q;  // global_rom.cpp:51
-  wire [31:0] inc = i_07 + 32'h1;  // global_rom.cpp:51
-  wire exitcond_not = inc == n_q;  // global_rom.cpp:51
-  wire [31:0] t12 = xor3_q ^ 32'hffffffff;  // global_rom.cpp:52
+  wire [31:0] shr = crc_06 >> 32'h8;  // global_rom.cpp:45
+  wire [31:0] xor3 = t7 ^ shr_q;  // global_rom.cpp:45
+  wire [31:0] inc = i_07 + 32'h1;  // global_rom.cpp:45
+  wire exitcond_not = inc == n_q;  // global_rom.cpp:45
+  wire [31:0] t12 = xor3_q ^ 32'hffffffff;  // global_rom.cpp:46
   /* verilator lint_on UNUSEDSIGNAL */
   always @(posedge clk) begin
     if (kCrcTable_ce) begin

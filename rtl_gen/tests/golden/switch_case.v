@@ -69,16 +69,16 @@ module switch_case (
   wire [7:0] t5;
   wire [7:0] t5_quo;
   wire [31:0] rem = {24'd0, t5};  // switch_case.cpp:7
-  wire [31:0] add = acc_020 + t3_q;  // switch_case.cpp:8
-  wire [31:0] sub = acc_020 - t3_q;  // switch_case.cpp:9
-  wire [31:0] or_v = t3_q | 32'h1;  // switch_case.cpp:10
+  wire [31:0] add = acc_020 + t3_q;  // switch_case.cpp:9
+  wire [31:0] sub = acc_020 - t3_q;  // switch_case.cpp:12
+  wire [31:0] or_v = t3_q | 32'h1;  // switch_case.cpp:15
   wire [31:0] mul;
-  wire [31:0] shl = t3_q << 32'h3;  // switch_case.cpp:11
-  wire [31:0] xor_v = acc_020 ^ shl;  // switch_case.cpp:11
-  wire [31:0] acc_0 = ($signed(acc_020) > $signed(t3_q)) ? acc_020 : t3_q;  // switch_case.cpp:12
-  wire [31:0] shr = $signed(acc_020) >>> 32'h2;  // switch_case.cpp:14
-  wire [31:0] add9 = shr + t3_q;  // switch_case.cpp:14
-  wire [31:0] not_v = acc_020 ^ 32'hffffffff;  // switch_case.cpp:15
+  wire [31:0] shl = t3_q << 32'h3;  // switch_case.cpp:18
+  wire [31:0] xor_v = acc_020 ^ shl;  // switch_case.cpp:18
+  wire [31:0] acc_0 = ($signed(acc_020) > $signed(t3_q)) ? acc_020 : t3_q;  // switch_case.cpp:21
+  wire [31:0] shr = $signed(acc_020) >>> 32'h2;  // switch_case.cpp:25
+  wire [31:0] add9 = shr + t3_q;  // switch_case.cpp:25
+  wire [31:0] not_v = acc_020 ^ 32'hffffffff;  // switch_case.cpp:28
   wire [31:0] inc = i_019 + 32'h1;  // switch_case.cpp:5
   wire exitcond_not = inc == n_q;  // switch_case.cpp:5
   /* verilator lint_on UNUSEDSIGNAL */
