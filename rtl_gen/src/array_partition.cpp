@@ -412,10 +412,16 @@ int partitionArrays(llvm::Function& top) {
         st->eraseFromParent();
       }
     }
-    for (llvm::Instruction* d : dead)
-      if (!llvm::isa<llvm::GetElementPtrInst>(d)) d->eraseFromParent();
-    for (llvm::Instruction* d : dead)
-      if (llvm::isa<llvm::GetElementPtrInst>(d)) d->eraseFromParent();
+    // The address computations go last (the accesses use them); which is
+    // which is decided before anything is erased.
+    std::vector<llvm::Instruction*> deadGeps;
+    for (llvm::Instruction* d : dead) {
+      if (llvm::isa<llvm::GetElementPtrInst>(d))
+        deadGeps.push_back(d);
+      else
+        d->eraseFromParent();
+    }
+    for (llvm::Instruction* d : deadGeps) d->eraseFromParent();
     if (auto* a = llvm::dyn_cast<llvm::AllocaInst>(obj)) {
       if (a->use_empty()) a->eraseFromParent();
     } else if (auto* g = llvm::dyn_cast<llvm::GlobalVariable>(obj)) {
