@@ -36,6 +36,9 @@ set(RTL_GEN_STAGES
   pipeline_emitter
   shared_unit_emitter
   verilog_emitter
+  stream_ports
+  hierarchy
+  dataflow_region
   signature
   wrapper_emitter
   kernel_compiler

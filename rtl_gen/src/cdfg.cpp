@@ -7,6 +7,7 @@
 #include "diagnostics.h"
 #include "fp_lowering.h"
 #include "memory_lowering.h"
+#include "stream_ports.h"
 
 namespace rtlgen {
 namespace {
@@ -186,6 +187,33 @@ CdfgOp classify(llvm::Instruction& inst) {
         op.kind = OpKind::Store;
         op.bank = int(memoryBankOf(call));
         op.width = memoryStoredValue(call)->getType()->getIntegerBitWidth();
+        return op;
+      }
+      if (isStreamRead(call)) {
+        op.kind = OpKind::StreamRead;
+        return op;
+      }
+      if (isStreamWrite(call)) {
+        op.kind = OpKind::StreamWrite;
+        op.width = 0;
+        return op;
+      }
+      if (llvm::Function* callee = call->getCalledFunction();
+          callee && !callee->isDeclaration() && callee->hasFnAttribute(llvm::Attribute::NoInline)) {
+        // A NAVION_NO_INLINE function: its module is instantiated (verilog_emitter.cpp).
+        for (unsigned a = 0; a < call->arg_size(); ++a) {
+          if (!call->getArgOperand(a)->getType()->isIntegerTy())
+            fail(callerLocationOf(&inst),
+                 "the call to " + sourceName(callee) + " passes parameter " +
+                     std::to_string(a + 1) +
+                     " as a pointer or a floating-point value; a NAVION_NO_INLINE function called "
+                     "outside a dataflow region takes integer parameters only");
+        }
+        if (!call->getType()->isVoidTy() && !call->getType()->isIntegerTy())
+          fail(callerLocationOf(&inst), "the call to " + sourceName(callee) +
+                                            " returns a value that is not an integer; a "
+                                            "NAVION_NO_INLINE function returns integers");
+        op.kind = OpKind::SubCall;
         return op;
       }
       if (isFp64Unit(call)) {

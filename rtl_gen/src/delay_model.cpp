@@ -77,6 +77,12 @@ const char* opKindName(OpKind kind) {
       return "load";
     case OpKind::Store:
       return "store";
+    case OpKind::StreamRead:
+      return "stream.read";
+    case OpKind::StreamWrite:
+      return "stream.write";
+    case OpKind::SubCall:
+      return "call";
     case OpKind::Phi:
       return "phi";
     case OpKind::Br:
@@ -180,6 +186,10 @@ OpTiming DelayModel::timing(OpKind kind, unsigned width) const {
       return {0.4};  // next-state and phi-copy multiplexers
     case OpKind::BitCast:
       return {0.0};
+    case OpKind::StreamRead:
+    case OpKind::StreamWrite:
+    case OpKind::SubCall:
+      return {0.0};  // the FIFO's data and handshake come straight from registers
     case OpKind::FAdd:
     case OpKind::FSub:
     case OpKind::FMul:
@@ -196,6 +206,10 @@ OpTiming DelayModel::timing(OpKind kind, unsigned width) const {
     }
   }
   return {};
+}
+
+bool isWaitOp(OpKind kind) {
+  return kind == OpKind::StreamRead || kind == OpKind::StreamWrite || kind == OpKind::SubCall;
 }
 
 bool isFp64Kind(OpKind kind) {

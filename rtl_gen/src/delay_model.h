@@ -60,6 +60,12 @@ enum class OpKind {
   FFromF32,
   FToF32,
   BitCast,
+  // blocking stream operators (navion/stream.h): a state of their own that
+  // waits for the FIFO's valid (read) or ready (write)
+  StreamRead,
+  StreamWrite,
+  // a call of a NAVION_NO_INLINE function: start the sub-module, wait for its done
+  SubCall,
   Phi,
   Br,
   Switch,
@@ -68,6 +74,9 @@ enum class OpKind {
 };
 
 const char* opKindName(OpKind kind);
+
+// Operators that wait on a handshake: their state is held until it fires.
+bool isWaitOp(OpKind kind);
 
 struct OpTiming {
   double delayNs = 0;    // combinational delay (for multi-cycle units: input setup)

@@ -60,6 +60,13 @@ std::string locationOf(const llvm::DebugLoc& loc) {
   return file + ":" + std::to_string(loc.getLine());
 }
 
+std::string callerLocationOf(const llvm::Instruction* inst) {
+  if (!inst || !inst->getDebugLoc()) return locationOf(inst);
+  const llvm::DILocation* at = inst->getDebugLoc().get();
+  while (at->getInlinedAt()) at = at->getInlinedAt();
+  return at->getFilename().str() + ":" + std::to_string(at->getLine());
+}
+
 std::string locationOf(const llvm::Instruction* inst) {
   if (!inst) return "<unknown>";
   if (inst->getDebugLoc()) return locationOf(inst->getDebugLoc());

@@ -24,6 +24,9 @@ class CompileError : public std::runtime_error {
 std::string locationOf(const llvm::Instruction* inst);
 std::string locationOf(const llvm::Function* fn);
 std::string locationOf(const llvm::DebugLoc& loc);
+// Where the code an instruction was inlined from was called in the function
+// it sits in (a stream access in navion/stream.h: the kernel's line).
+std::string callerLocationOf(const llvm::Instruction* inst);
 
 // The source-level name of a function (demangled, without parameters).
 std::string sourceName(const llvm::Function* fn);

@@ -8,18 +8,61 @@
 #include <llvm/Support/FileSystem.h>
 #include <llvm/Support/raw_ostream.h>
 
+#include <llvm/Transforms/Utils/Cloning.h>
+
 #include "diagnostics.h"
+#include "hierarchy.h"
+#include "naming.h"
 #include "pass_registry.h"
 
 namespace rtlgen {
 
 std::string libraryDir() { return NAVION_RTL_LIB_DIR; }
 
+namespace {
+
+// The modules `options.top` instantiates, each compiled from a copy of the
+// module as it came from the front end.
+std::vector<KernelResult> compileChildren(llvm::Module& module, const KernelOptions& options) {
+  std::vector<KernelResult> children;
+  llvm::Function* top = findFunction(module, options.top);
+  std::set<std::string> used;
+  for (llvm::Function* f : keptCallees(module, *top)) {
+    KernelOptions co = options;
+    std::string base = options.name + "_" + verilogIdentifier(sourceName(f), "process");
+    co.name = base;
+    for (int i = 1; !used.insert(co.name).second; ++i) co.name = base + "_" + std::to_string(i);
+    co.top = f->getName().str();
+    co.passes.clear();
+    co.dualPorts.clear();
+    co.process = true;
+    co.processName = sourceName(f);
+    std::shared_ptr<llvm::Module> copy(llvm::CloneModule(module).release());
+    KernelResult r = compileModule(*copy, co);
+    r.module = copy;
+    children.push_back(std::move(r));
+  }
+  return children;
+}
+
+}  // namespace
+
 KernelResult compileModule(llvm::Module& module, const KernelOptions& options,
                            const PassRunOptions& run) {
+  std::vector<KernelResult> children = compileChildren(module, options);
+  const bool region = isDataflowRegion(*findFunction(module, options.top));
   CompileState state = initialState(module, options);
-  runPasses(state, options.passes.empty() ? defaultPipeline() : options.passes, run);
+  state.result.children = std::move(children);
+  state.result.region = region;
+  std::vector<std::string> passes = options.passes;
+  if (passes.empty()) passes = region ? dataflowPipeline() : defaultPipeline();
+  if (options.process) {
+    // Instantiated by its caller: no C++ wrapper of its own.
+    std::erase_if(passes, [](const std::string& p) { return p == "signature" || p == "wrapper"; });
+  }
+  runPasses(state, passes, run);
   state.result.facts = state.facts;
+  if (state.top) state.result.function = state.top->getName().str();
   return std::move(state.result);
 }
 

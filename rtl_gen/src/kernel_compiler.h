@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cdfg.h"
+#include "dataflow_region.h"
 #include "delay_model.h"
 #include "frontend.h"
 #include "loop_flatten.h"
@@ -41,7 +42,9 @@ struct KernelOptions {
       true;  // multiplies by constants -> shifts and adds (mul_by_constant.h)
   std::vector<std::string> dualPorts;  // memory ports (Verilog names) given a read and a write port
   std::vector<std::string>
-      passes;  // pass names to run (empty: the default pipeline, pass_registry.h)
+      passes;               // pass names to run (empty: the default pipeline, pass_registry.h)
+  bool process = false;     // a module instantiated by its caller (no wrapper; dbg_wait port)
+  std::string processName;  // its name in deadlock reports (the C++ function)
 };
 
 // How the pass list runs (rtl_gen --print-after).
@@ -61,6 +64,14 @@ struct KernelResult {
   QorData qor;              // schedule, loop and operator figures of the report (qor_report.h)
   std::vector<FlattenNote> flattened;  // the nests marked NAVION_FLATTEN and what came of them
   std::set<std::string> facts;         // what the passes run established (pass.h: kFact...)
+  std::string function;                // the top's LLVM name
+  std::vector<StreamPort> streams;     // the top's stream parameters (stream_ports.h)
+  // Hierarchy: the modules the top instantiates (hierarchy.h), compiled
+  // first, each from its own copy of the IR (kept alive with it).
+  std::vector<KernelResult> children;
+  std::shared_ptr<llvm::Module> module;
+  bool region = false;      // the top is a dataflow region (dataflow_region.h)
+  RegionStats regionStats;  // its FIFOs and buffers
 };
 
 // Compiles an already-parsed module (tests use IR files or snippets) with

@@ -12,6 +12,7 @@
 #include <llvm/IR/IRBuilder.h>
 
 #include "diagnostics.h"
+#include "hierarchy.h"
 
 namespace rtlgen {
 namespace {
@@ -140,7 +141,7 @@ void checkCalls(llvm::Function& fn) {
       fail(&inst, "a call through a function pointer (or a virtual call) in " + sourceName(&fn) +
                       " is not synthesizable");
     }
-    if (callee->isIntrinsic()) continue;
+    if (callee->isIntrinsic() || isRtlGenBuiltin(*callee)) continue;
     if (isHeapFunction(callee->getName())) {
       fail(&inst, "heap allocation (" + sourceName(callee) + ") in " + sourceName(&fn) +
                       " is not synthesizable");
@@ -159,20 +160,12 @@ void checkCalls(llvm::Function& fn) {
 }  // namespace
 
 llvm::Function* prepareForInlining(llvm::Module& module, const std::string& topName) {
-  std::vector<llvm::Function*> matches;
-  for (llvm::Function& fn : module) {
-    if (fn.isDeclaration()) continue;
-    if (fn.getName() == topName || sourceName(&fn) == topName) matches.push_back(&fn);
-  }
-  if (matches.empty()) {
-    throw CompileError("rtl_gen: error: the top function '" + topName +
-                       "' is not defined in the kernel sources");
-  }
-  if (matches.size() > 1) {
-    fail(locationOf(matches[1]),
-         "the top function '" + topName + "' is overloaded; give it a unique name");
-  }
-  llvm::Function* top = matches.front();
+  llvm::Function* top = findFunction(module, topName);
+  // A process compiled on its own may be a static function: keep it.
+  top->setLinkage(llvm::GlobalValue::ExternalLinkage);
+  top->setVisibility(llvm::GlobalValue::DefaultVisibility);
+  std::set<llvm::Function*> kept;
+  for (llvm::Function* f : keptCallees(module, *top)) kept.insert(f);
 
   // Reachable functions from the top, and recursion among them.
   llvm::CallGraph cg(module);
@@ -181,7 +174,7 @@ llvm::Function* prepareForInlining(llvm::Module& module, const std::string& topN
   while (!stack.empty()) {
     llvm::Function* f = stack.back();
     stack.pop_back();
-    if (!f || f->isDeclaration() || !reachable.insert(f).second) continue;
+    if (!f || f->isDeclaration() || kept.count(f) || !reachable.insert(f).second) continue;
     mapLibraryCalls(*f);
     checkCalls(*f);
     for (llvm::Instruction& inst : llvm::instructions(*f))
@@ -214,6 +207,13 @@ llvm::Function* prepareForInlining(llvm::Module& module, const std::string& topN
     fn.removeFnAttr(llvm::Attribute::OptimizeNone);
     fn.removeFnAttr(llvm::Attribute::NoInline);
     if (&fn == top) continue;
+    if (kept.count(&fn)) {
+      // Compiled as a module of its own; the caller instantiates it.
+      fn.addFnAttr(llvm::Attribute::NoInline);
+      fn.setLinkage(llvm::GlobalValue::ExternalLinkage);
+      fn.setVisibility(llvm::GlobalValue::DefaultVisibility);
+      continue;
+    }
     fn.addFnAttr(llvm::Attribute::AlwaysInline);
     fn.setLinkage(llvm::GlobalValue::InternalLinkage);
   }
@@ -248,6 +248,10 @@ void checkSynthesizable(llvm::Function& top) {
           intr && isIgnorableIntrinsic(intr->getIntrinsicID())) {
         continue;
       }
+      if (call->getCalledFunction() &&
+          (isRtlGenBuiltin(*call->getCalledFunction()) ||
+           call->getCalledFunction()->hasFnAttribute(llvm::Attribute::NoInline)))
+        continue;
       if (call->getCalledFunction() && !call->getCalledFunction()->isIntrinsic()) {
         fail(&inst,
              "the call to '" + sourceName(call->getCalledFunction()) + "' could not be inlined");

@@ -551,6 +551,15 @@ std::vector<LoopPipeline> pipelineLoops(const Cdfg& cdfg, const MemoryMap& memor
       fallback("it contains a nested loop (flatten it or pipeline the inner loop)");
       continue;
     }
+    std::string streamAt;
+    for (llvm::BasicBlock* bb : loop->blocks())
+      for (const CdfgOp& op : cdfg.blocks[size_t(cdfg.blockIndex.at(bb))].ops)
+        if (isWaitOp(op.kind) && streamAt.empty()) streamAt = callerLocationOf(op.inst);
+    if (!streamAt.empty()) {
+      fallback("its stream access at " + streamAt +
+               " blocks on a handshake, which a pipelined loop cannot wait for yet");
+      continue;
+    }
     llvm::BasicBlock* latch = loop->getLoopLatch();
     // Exits into a block that is only `unreachable` (a switch's impossible
     // default) are never taken and do not count.

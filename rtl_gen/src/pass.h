@@ -25,6 +25,7 @@ inline constexpr char kFactLlvmIr[] = "llvm-ir";     // a module of LLVM IR
 inline constexpr char kFactTop[] = "top";            // the top function found, the rest inlinable
 inline constexpr char kFactMemories[] = "memories";  // arrays lowered to memory banks
 inline constexpr char kFactVerified[] = "verified-ir";  // the lowered IR verified and kept
+inline constexpr char kFactStreams[] = "streams";       // the top's stream parameters
 inline constexpr char kFactCdfg[] = "cdfg";             // the control/data-flow graph
 inline constexpr char kFactSchedule[] = "schedule";     // every block's FSM states
 inline constexpr char kFactLoops[] = "loop-pipelines";  // the modulo schedules of the loops

@@ -1,6 +1,8 @@
 #include "pass_registry.h"
 
+#include <algorithm>
 #include <cstdlib>
+#include <set>
 
 #include <llvm/IR/Function.h>
 #include <llvm/IR/Instructions.h>
@@ -18,6 +20,7 @@
 #include "memory_sharing.h"
 #include "mul_by_constant.h"
 #include "pass_pipeline.h"
+#include "stream_ports.h"
 
 namespace rtlgen {
 
@@ -39,6 +42,36 @@ void printMemories(const CompileState& s, llvm::raw_ostream& os) {
        << " " << b.width << " x " << b.depth << (b.read ? " read" : "")
        << (b.written ? " written" : "") << (b.byteLanes ? " byte-lanes" : "")
        << (b.dualPort ? " dual-port" : "") << "\n";
+  }
+}
+
+// The modules the top's calls instantiate: their text before the top's,
+// their libraries and figures added to the top's.
+void addSubmodules(VerilogModule& v, const std::vector<KernelResult>& children) {
+  if (children.empty()) return;
+  std::string text = "/* verilator lint_off DECLFILENAME */\n";
+  std::set<std::string> libs(v.libraryModules.begin(), v.libraryModules.end());
+  for (const KernelResult& c : children) {
+    text += c.verilog.text + "\n";
+    libs.insert(c.verilog.libraryModules.begin(), c.verilog.libraryModules.end());
+    v.stats.registerBits += c.verilog.stats.registerBits;
+    v.stats.memoryBits += c.verilog.stats.memoryBits;
+    v.stats.multipliers += c.verilog.stats.multipliers;
+    v.stats.dividers += c.verilog.stats.dividers;
+    v.stats.fp64Units += c.verilog.stats.fp64Units;
+    v.stats.criticalPathNs = std::max(v.stats.criticalPathNs, c.verilog.stats.criticalPathNs);
+  }
+  v.text = text + "/* verilator lint_on DECLFILENAME */\n" + v.text;
+  v.libraryModules.assign(libs.begin(), libs.end());
+}
+
+void printStreams(const CompileState& s, llvm::raw_ostream& os) {
+  os << "streams: " << s.result.streams.size() << "\n";
+  for (const StreamPort& p : s.result.streams) {
+    os << "  " << p.sourceName << " (parameter " << p.argIndex + 1
+       << "): " << (p.dir == StreamDir::In ? "read" : "written") << ", " << p.bits << " bits, "
+       << (p.count ? std::to_string(*p.count) : std::string("?")) << " elements per call, first at "
+       << p.location << "\n";
   }
 }
 
@@ -323,6 +356,13 @@ const std::vector<Pass>& registry() {
          s.top->print(os);
        },
        nullptr},
+      {"stream-ports",
+       "the top's navion::stream parameters: direction, width, elements per call",
+       {kFactTop, kFactMemories},
+       {kFactStreams},
+       false,
+       [](CompileState& s) { s.result.streams = findStreamPorts(*s.top); },
+       printStreams},
       {"cdfg",
        "build the control/data-flow graph of the lowered top",
        {kFactMemories, kFactVerified},
@@ -384,14 +424,36 @@ const std::vector<Pass>& registry() {
          eo.shareUnits = o.shareUnits;
          eo.shareRegisters = o.shareRegisters;
          eo.moduleName = o.name;
+         eo.streams = s.result.streams;
+         eo.processName = o.processName;
+         eo.waitPort = o.process;
          std::string srcs;
          for (const std::string& src : o.sources) {
            std::string base = src.substr(src.find_last_of('/') + 1);
            srcs += (srcs.empty() ? "" : ", ") + base;
          }
          eo.sourceDescription = (srcs.empty() ? std::string("IR") : srcs) + " (top " + o.top + ")";
+         for (const KernelResult& c : s.result.children)
+           eo.submodules.push_back({c.function, &c.verilog.interface});
          s.result.verilog = emitVerilog(s.result.cdfg, s.result.schedule, s.result.memories,
                                         o.delay, s.fsm, s.registers, eo);
+         addSubmodules(s.result.verilog, s.result.children);
+       },
+       printVerilog},
+      {"dataflow-region",
+       "a NAVION_DATAFLOW top: its processes, FIFOs and handed arrays as one structural module",
+       {kFactTop},
+       {kFactVerilog, kFactQor},
+       false,
+       [](CompileState& s) {
+         const KernelOptions& o = *s.options;
+         EmitOptions eo;
+         eo.moduleName = o.name;
+         eo.processName = o.processName;
+         eo.sourceDescription = "top " + o.top;
+         s.result.verilog =
+             emitDataflowRegion(*s.top, s.result.children, eo, &s.result.regionStats);
+         s.result.qor.fsmStates = s.result.verilog.interface.states;
        },
        printVerilog},
       {"signature",
@@ -418,33 +480,27 @@ const std::vector<Pass>& registry() {
 // instcombine may move the bitcasts of double parameters and return values
 // through phis and selects (a phi of doubles again).
 const std::vector<std::string> kDefaultPipeline = {
-    "partition-markers",
-    "flatten-markers",
-    "inlining-prep",
-    "llvm-pipeline",
-    "array-partition",
-    "partition-cleanup",
-    "legality",
-    "fp-lowering",
-    "memory-lowering",
-    "dual-port",
-    "llvm-cleanup",
-    "fp-lowering",
-    "div-by-constant",
-    "mul-by-constant",
-    "loop-flatten",
-    "dead-bit-uses",
-    "memory-sharing",
-    "verify",
-    "cdfg",
-    "schedule",
-    "loop-pipelining",
-    "qor-analysis",
-    "fsm",
-    "register-sharing",
-    "verilog",
-    "signature",
-    "wrapper",
+    "partition-markers", "flatten-markers",
+    "inlining-prep",     "llvm-pipeline",
+    "array-partition",   "partition-cleanup",
+    "legality",          "fp-lowering",
+    "memory-lowering",   "dual-port",
+    "llvm-cleanup",      "fp-lowering",
+    "div-by-constant",   "mul-by-constant",
+    "loop-flatten",      "dead-bit-uses",
+    "memory-sharing",    "verify",
+    "stream-ports",      "cdfg",
+    "schedule",          "loop-pipelining",
+    "qor-analysis",      "fsm",
+    "register-sharing",  "verilog",
+    "signature",         "wrapper",
+};
+
+// A NAVION_DATAFLOW top: the processes are compiled on their own first
+// (kernel_compiler.cpp), the region itself is structure only.
+const std::vector<std::string> kDataflowPipeline = {
+    "partition-markers", "flatten-markers", "inlining-prep", "llvm-pipeline",
+    "dataflow-region",   "signature",       "wrapper",
 };
 
 // The first registered pass establishing `fact`, for the error message.
@@ -474,6 +530,7 @@ const Pass* findPass(const std::string& name) {
 }
 
 const std::vector<std::string>& defaultPipeline() { return kDefaultPipeline; }
+const std::vector<std::string>& dataflowPipeline() { return kDataflowPipeline; }
 
 std::vector<std::string> parsePassList(const std::string& list) {
   std::vector<std::string> names;

@@ -31,6 +31,8 @@ const Pass* findPass(const std::string& name);
 
 // The default pipeline: pass names, in order (a name may appear twice).
 const std::vector<std::string>& defaultPipeline();
+// The pipeline of a dataflow region (dataflow_region.h).
+const std::vector<std::string>& dataflowPipeline();
 
 // "a,b,c" -> {"a", "b", "c"}; throws PipelineError naming an unknown pass.
 std::vector<std::string> parsePassList(const std::string& list);

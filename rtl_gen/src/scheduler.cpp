@@ -39,6 +39,10 @@ Schedule scheduleCdfg(const Cdfg& cdfg, const DelayModel& model) {
     std::map<int, std::set<int>> bankBusy;  // bank -> states with an access
     std::map<int, int> lastAccess;          // bank -> state of the latest access
     int lastEnd = 0;
+    // A stream operator has a state of its own: everything before it has
+    // finished, everything after it starts in a later state (its state is
+    // held until the handshake fires, so nothing else may repeat in it).
+    int floor = 0, lastUsed = -1;
     // Binary64 unit limits (unit_limits.h): starts per state of a pipelined
     // class, busy operations per state of an iterative one.
     std::map<std::pair<int, int>, int> unitUse;  // (class, state) -> operations
@@ -51,6 +55,9 @@ Schedule scheduleCdfg(const Cdfg& cdfg, const DelayModel& model) {
       if (op.bank >= 0 && lastAccess.count(op.bank))
         earliest = std::max(earliest, lastAccess[op.bank] + 1);
       if (isTerminator) earliest = std::max(earliest, lastEnd);
+      earliest = std::max(earliest, floor);
+      const bool waits = isWaitOp(op.kind);
+      if (waits) earliest = std::max(earliest, lastUsed + 1);
       const UnitClass cls = unitClassOf(op.kind);
       const int unitMax = model.units.of(op.kind);
       const int busyFor = isIterativeClass(cls) ? std::max(1, int(t.latency)) : 1;
@@ -82,6 +89,8 @@ Schedule scheduleCdfg(const Cdfg& cdfg, const DelayModel& model) {
         lastAccess[op.bank] = s;
       }
       lastEnd = std::max(lastEnd, os.endState);
+      lastUsed = std::max(lastUsed, os.endState);
+      if (waits) floor = s + 1;
     }
     bs.numStates = block.ops.empty() ? 1 : bs.ops.back().state + 1;
     sched.blocks.push_back(std::move(bs));

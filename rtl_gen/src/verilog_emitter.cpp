@@ -14,6 +14,7 @@
 #include "naming.h"
 #include "pipeline_emitter.h"
 #include "shared_unit_emitter.h"
+#include "stream_ports.h"
 #include "unit_binding.h"
 
 namespace rtlgen {
@@ -151,6 +152,19 @@ class Emitter {
 
   void nameValues() {
     llvm::Function* fn = c_.g.function;
+    c_.names.reserve("dbg_wait");
+    for (StreamPort p : c_.o.streams) {
+      std::string base = verilogIdentifier(p.sourceName, "stream");
+      std::string cand = base;
+      for (int i = 1; c_.names.has(cand) || c_.names.has(cand + "_data") ||
+                      c_.names.has(cand + "_valid") || c_.names.has(cand + "_ready");
+           ++i)
+        cand = base + "_" + std::to_string(i);
+      for (const char* sfx : {"", "_data", "_valid", "_ready"}) c_.names.reserve(cand + sfx);
+      p.name = cand;
+      streamIndex_[p.argIndex] = streams_.size();
+      streams_.push_back(p);
+    }
     for (const MemoryBank& bank : c_.m.banks) {
       c_.names.reserve(bank.name);
       for (const char* sfx : {"_addr", "_ce", "_we", "_wdata", "_rdata", "_mem", "_waddr"})
@@ -225,6 +239,24 @@ class Emitter {
            << verilogRange(bank.width) << bank.name
            << "_rdata\n  /* verilator lint_on UNUSEDSIGNAL */";
       out.interface.memoryPorts.push_back(bank);
+    }
+    for (const StreamPort& p : streams_) {
+      const bool in = p.dir == StreamDir::In;
+      os << ",\n  " << (in ? "input  wire " : "output wire ") << verilogRange(p.bits) << p.name
+         << "_data,\n  " << (in ? "input  wire " : "output wire ") << p.name << "_valid,\n  "
+         << (in ? "output wire " : "input  wire ") << p.name << "_ready";
+    }
+    out.interface.streams = streams_;
+    if (!streams_.empty() || c_.o.waitPort) {
+      // Where each process waits, for the co-simulation's deadlock report.
+      os << "\n`ifdef VERILATOR\n  , output wire [15:0] dbg_wait\n`endif";
+      LeafProcess leaf;
+      leaf.path = c_.o.processName.empty() ? c_.o.moduleName : c_.o.processName;
+      for (const WaitOp& w : waits_) {
+        const StreamPort& p = streams_[w.stream];
+        leaf.waits.push_back({p.sourceName, p.dir == StreamDir::In, w.location, p.argIndex});
+      }
+      out.interface.leaves.push_back(leaf);
     }
     // The state register for the co-simulation profile (never synthesized).
     os << "\n`ifdef NAVION_PROFILE\n  , output wire [" << c_.fsm.stateWidth - 1
@@ -412,6 +444,27 @@ class Emitter {
             wires << "  wire " << verilogRange(op.width) << c_.valueName.at(inst) << " = " << src
                   << ";\n";
           }
+        } else if (op.kind == OpKind::SubCall) {
+          emitSubCall(op, int(b), st, wires, units);
+        } else if (isWaitOp(op.kind)) {
+          auto* call = llvm::cast<llvm::CallInst>(inst);
+          const auto* arg = llvm::cast<llvm::Argument>(streamOf(call));
+          const size_t si = streamIndex_.at(int(arg->getArgNo()));
+          const StreamPort& p = streams_[si];
+          const int ws = c_.fsm.firstState[b] + st;
+          waits_.push_back({si, ws, callerLocationOf(inst)});
+          if (op.kind == OpKind::StreamRead) {
+            waitCond_[ws] = p.name + "_valid";
+            wires << "  wire " << verilogRange(op.width) << c_.valueName.at(inst) << " = "
+                  << (op.width > p.bits
+                          ? "{" + std::to_string(op.width - p.bits) + "'d0, " + p.name + "_data}"
+                          : p.name + "_data")
+                  << ";\n";
+          } else {
+            waitCond_[ws] = p.name + "_ready";
+            streamWrites_[si].push_back(
+                {ws, c_.bitsOf(call->getArgOperand(1), int(b), st, p.bits - 1, 0)});
+          }
         } else if (units_.sharedUnit(int(b), int(i))) {
           units_.emitSharedUse(int(b), int(i), wires, units);
           if (isFp64Kind(op.kind)) ++c_.fp64Operations;
@@ -544,9 +597,15 @@ class Emitter {
         continue;
       }
       int last = c_.lastState(int(b));
-      for (int k = 0; k < last; ++k)
-        fsm << "        " << c_.stateOf(int(b), k) << ": state <= " << c_.stateOf(int(b), k + 1)
-            << ";\n";
+      for (int k = 0; k < last; ++k) {
+        auto w = waitCond_.find(c_.fsm.firstState[b] + k);
+        fsm << "        " << c_.stateOf(int(b), k) << ": "
+            << (w != waitCond_.end() ? "if (" + w->second + ") " : "")
+            << "state <= " << c_.stateOf(int(b), k + 1) << ";\n";
+      }
+      if (waitCond_.count(c_.fsm.firstState[b] + last))
+        throw CompileError(locationOf(c_.g.function) +
+                           ": internal error: a stream access scheduled in a block's last state");
       fsm << "        " << c_.stateOf(int(b), last) << ": begin\n";
       emitTerminator(fsm, int(b), "          ");
       fsm << "        end\n";
@@ -565,6 +624,8 @@ class Emitter {
       rw << "      default: ;\n    endcase\n  end\n";
     }
 
+    emitStreamLogic(logic);
+
     std::ostringstream pipeDecl, pipeLogic;
     pl_.emitPipelineControl(pipeDecl, pipeLogic);
     os << decl.str();
@@ -579,6 +640,82 @@ class Emitter {
        << regs.str() << aliases.str() << pipeDecl.str() << wires.str() << pipeLogic.str()
        << "  /* verilator lint_on UNUSEDSIGNAL */\n";
     os << units.str() << mems.str() << muxes.str() << logic.str() << rw.str() << fsm.str();
+  }
+
+  // Handshakes of the stream ports, and where the FSM waits (dbg_wait).
+  void emitStreamLogic(std::ostream& os) {
+    auto anyState = [&](size_t si) {
+      std::string e;
+      for (const WaitOp& w : waits_)
+        if (w.stream == si) e += (e.empty() ? "" : " || ") + inStateNamed(w.state);
+      return e.empty() ? std::string("1'b0") : e;
+    };
+    for (size_t si = 0; si < streams_.size(); ++si) {
+      const StreamPort& p = streams_[si];
+      if (p.dir == StreamDir::In) {
+        os << "  assign " << p.name << "_ready = " << anyState(si) << ";\n";
+        continue;
+      }
+      os << "  assign " << p.name << "_valid = " << anyState(si) << ";\n  assign " << p.name
+         << "_data = ";
+      for (const auto& [ws, value] : streamWrites_[si])
+        os << inStateNamed(ws) << " ? " << value << " : ";
+      os << verilogLiteral(llvm::APInt(p.bits, 0)) << ";\n";
+    }
+    if (streams_.empty() && !c_.o.waitPort) return;
+    os << "`ifdef VERILATOR\n  assign dbg_wait = (state == S_IDLE || state == S_DONE) ? 16'hffff";
+    for (size_t k = 0; k < waits_.size(); ++k)
+      os << "\n                  : " << inStateNamed(waits_[k].state) << " ? 16'd" << k + 1;
+    os << "\n                  : 16'd0;\n`endif\n";
+  }
+  // One instance per call: started in the call's state, which waits for its done.
+  void emitSubCall(const CdfgOp& op, int b, int st, std::ostream& wires, std::ostream& units) {
+    auto* call = llvm::cast<llvm::CallInst>(op.inst);
+    const Submodule* sub = nullptr;
+    for (const Submodule& s : c_.o.submodules)
+      if (s.function == call->getCalledFunction()->getName()) sub = &s;
+    if (!sub)
+      throw CompileError(callerLocationOf(call) + ": internal error: no module compiled for " +
+                         sourceName(call->getCalledFunction()));
+    const ModuleInterface& itf = *sub->interface;
+    if (!itf.memoryPorts.empty() || !itf.streams.empty())
+      fail(callerLocationOf(call), "the call to " + sourceName(call->getCalledFunction()) +
+                                       " passes arrays or streams; a NAVION_NO_INLINE function "
+                                       "called outside a dataflow region takes scalars only");
+    const int ws = c_.fsm.firstState[size_t(b)] + st;
+    const std::string u =
+        c_.names.unique("call_" + verilogIdentifier(sourceName(call->getCalledFunction()), "f"));
+    for (const char* sfx : {"_busy", "_start", "_done", "_ret"}) c_.names.reserve(u + sfx);
+    waitCond_[ws] = u + "_done";
+    wires << "  wire " << u << "_done;\n  reg " << u << "_busy;\n  wire " << u
+          << "_start = " << inStateNamed(ws) << " && !" << u << "_busy;\n";
+    c_.registerBits += 1;
+    if (itf.returnWidth) {
+      wires << "  wire " << verilogRange(itf.returnWidth) << u << "_ret;\n";
+      if (op.width)
+        wires << "  wire " << verilogRange(op.width) << c_.valueName.at(op.inst) << " = " << u
+              << "_ret"
+              << (op.width < itf.returnWidth ? "[" + std::to_string(op.width - 1) + ":0]" : "")
+              << ";\n";
+    }
+    units << "  always @(posedge clk) begin\n    if (rst) " << u << "_busy <= 1'b0;\n    else if "
+          << inStateNamed(ws) << " " << u << "_busy <= !" << u << "_done;\n  end\n";
+    units << "  " << itf.moduleName << " u_" << u << " (.clk(clk), .rst(rst), .start(" << u
+          << "_start), .done(" << u
+          << "_done),\n    /* verilator lint_off PINCONNECTEMPTY */ "
+             ".idle() /* verilator lint_on PINCONNECTEMPTY */";
+    for (const ScalarPort& p : itf.scalars)
+      units << ", ." << p.name << "("
+            << c_.bitsOf(call->getArgOperand(unsigned(p.argIndex)), b, st, p.width - 1, 0) << ")";
+    if (itf.returnWidth) units << ", .return_value(" << u << "_ret)";
+    if (!itf.leaves.empty())
+      units << "\n`ifdef VERILATOR\n    , /* verilator lint_off PINCONNECTEMPTY */ .dbg_wait() /* "
+               "verilator lint_on PINCONNECTEMPTY */\n`endif";
+    units << ");\n";
+  }
+
+  std::string inStateNamed(int globalState) const {
+    return "(state == " + c_.fsm.stateNames[size_t(globalState)] + ")";
   }
 
   void emitEdge(std::ostream& os, int from, int to, const std::string& indent) {
@@ -649,6 +786,17 @@ class Emitter {
   SharedUnitEmitter units_;
   std::vector<ScalarPort> scalars_;
   unsigned returnWidth_ = 0;
+  // Streams: the ports, the states that wait on them, and what they write.
+  struct WaitOp {
+    size_t stream;
+    int state;
+    std::string location;
+  };
+  std::vector<StreamPort> streams_;
+  std::map<int, size_t> streamIndex_;  // argument index -> streams_
+  std::vector<WaitOp> waits_;
+  std::map<int, std::string> waitCond_;  // state -> the handshake that lets it go on
+  std::map<size_t, std::vector<std::pair<int, std::string>>> streamWrites_;
 };
 
 }  // namespace

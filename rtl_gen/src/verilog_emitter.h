@@ -8,7 +8,11 @@
 //   return_value (valid from done on, held until the next start),
 //   per memory bank of a pointer parameter: <b>_addr, <b>_ce, and
 //   <b>_rdata (read latency 1) and/or <b>_we, <b>_wdata;
-//   with NAVION_PROFILE defined, profile_state (the FSM state register).
+//   per stream parameter: <s>_data, <s>_valid, <s>_ready (valid/ready, a
+//   word moves in a cycle where both are high);
+//   with NAVION_PROFILE defined, profile_state (the FSM state register);
+//   with VERILATOR defined (co-simulation), dbg_wait (ModuleInterface::leaves)
+//   for modules with streams and processes of a dataflow region.
 //
 // The printer composes the stages before it: the FSM structure
 // (fsm_builder.h), the register plan (register_sharing.h) and the unit
@@ -26,6 +30,7 @@
 #include "memory_lowering.h"
 #include "register_sharing.h"
 #include "scheduler.h"
+#include "stream_ports.h"
 #include "unit_binding.h"
 
 namespace rtlgen {
@@ -36,12 +41,30 @@ struct ScalarPort {
   unsigned width = 0;
 };
 
+// One state in which a process waits on a stream handshake.
+struct LeafWait {
+  std::string channel;   // the stream (a parameter, or a FIFO of the region it sits in)
+  bool read = true;      // waits to read (for data) or to write (for room)
+  std::string location;  // file:line of the access
+  int portArg = -1;      // >= 0: the module's own stream parameter of this index
+};
+
+// A process with an FSM (a leaf of the module hierarchy) and its wait
+// states: with Verilator, dbg_wait holds 16 bits per leaf (leaves[0] lowest):
+// 16'hffff idle, k > 0 waiting at waits[k - 1], 0 running.
+struct LeafProcess {
+  std::string path;  // instance path below the top ("produce", "fork.left")
+  std::vector<LeafWait> waits;
+};
+
 struct ModuleInterface {
   std::string moduleName;
   std::vector<ScalarPort> scalars;
   unsigned returnWidth = 0;             // 0: void
   std::vector<MemoryBank> memoryPorts;  // banks of kind Port, with their Verilog names
   int states = 0;                       // FSM states (S_IDLE = 0 .. S_DONE = states - 1)
+  std::vector<StreamPort> streams;      // stream parameters, with their Verilog names
+  std::vector<LeafProcess> leaves;      // empty: no dbg_wait port
 };
 
 struct ModuleStats {
@@ -63,12 +86,22 @@ struct VerilogModule {
   UnitBinding binding;  // library units and the operations bound to each
 };
 
+// A module a call instantiates (a NAVION_NO_INLINE function, hierarchy.h).
+struct Submodule {
+  std::string function;  // its LLVM name
+  const ModuleInterface* interface = nullptr;
+};
+
 struct EmitOptions {
   std::string moduleName;
   std::string sourceDescription;  // for the header comment
   bool shareUnits = true;         // false: one library unit per operation
   bool shareRegisters =
       true;  // false: every value its own register (no chains shared across loops, no FSM pools)
+  std::vector<StreamPort> streams;  // the function's stream parameters (stream_ports.h)
+  std::string processName;          // the leaf's name in deadlock reports
+  bool waitPort = false;  // give the module a dbg_wait port even without streams (a process)
+  std::vector<Submodule> submodules;  // what the top's calls instantiate
 };
 
 // Prints the module from the FSM structure and the register plan (made

@@ -35,7 +35,8 @@ WrapperFiles emitWrapper(const CppSignature& sig, const ModuleInterface& itf) {
     << "#include \"" << mod
     << "_rtl.h\"\n\n#include <chrono>\n#include <cstring>\n#include <memory>\n\n"
     << "#include \"navion/qor_record.h\"\n"
-    << "#include <verilated.h>\n#include \"" << vclass << ".h\"\n"
+    << (itf.leaves.empty() ? "" : "#include <string>\n") << "#include <verilated.h>\n#include \""
+    << vclass << ".h\"\n"
     << "#if NAVION_RTL_TRACE\n#include <verilated_fst_c.h>\n#endif\n"
     << "#if NAVION_RTL_PROFILE\n#include <algorithm>\n#include <vector>\n#endif\n\n"
     << "namespace {\n\nstruct Model {\n  VerilatedContext context;\n  std::unique_ptr<" << vclass
@@ -79,11 +80,40 @@ WrapperFiles emitWrapper(const CppSignature& sig, const ModuleInterface& itf) {
       << "_base = static_cast<unsigned char*>(navion::rtl::address_of(" << a << ")) + " << b.residue
       << ";\n";
   }
+  bool waits = false;
+  for (const LeafProcess& l : itf.leaves) waits = waits || !l.waits.empty();
+  const size_t L = itf.leaves.size();
+  if (waits) {
+    c << "  unsigned char rtl_gen_wait[" << 2 * L << "] = {}, rtl_gen_wait_before[" << 2 * L
+      << "] = {};\n  std::uint64_t rtl_gen_stuck = 0;\n";
+  }
   c << "  " << V << "start = 1;\n  std::uint64_t rtl_gen_cycles = 0;\n"
     << "#if NAVION_RTL_PROFILE\n  std::fill(rtl_gen_m.visits.begin(), rtl_gen_m.visits.end(), "
        "0);\n#endif\n"
-    << "  for (;;) {\n    " << V << "clk = 0;\n    " << V
-    << "eval();\n    rtl_gen_m.dump();\n"
+    << "  for (;;) {\n";
+  for (const StreamPort& p : itf.streams) {
+    if (p.dir != StreamDir::In) continue;
+    const std::string& a = sig.params[size_t(p.argIndex)].name;
+    c << "    " << V << p.name << "_valid = !" << a << ".empty();\n    if (!" << a
+      << ".empty()) navion::rtl::put_bits(" << V << p.name << "_data, &" << a << ".front(), sizeof("
+      << a << ".front()), " << p.bits << ");\n";
+  }
+  for (const StreamPort& p : itf.streams)
+    if (p.dir == StreamDir::Out) c << "    " << V << p.name << "_ready = 1;\n";
+  c << "    " << V << "clk = 0;\n    " << V << "eval();\n    rtl_gen_m.dump();\n";
+  for (const StreamPort& p : itf.streams) {
+    const std::string& a = sig.params[size_t(p.argIndex)].name;
+    if (p.dir == StreamDir::In) {
+      c << "    const bool rtl_gen_" << p.name << "_take = " << V << p.name << "_valid && " << V
+        << p.name << "_ready;\n";
+    } else {
+      c << "    if (" << V << p.name << "_valid) {\n      std::remove_reference_t<decltype(" << a
+        << ")>::value_type rtl_gen_word;\n      navion::rtl::get_bits(" << V << p.name
+        << "_data, &rtl_gen_word, sizeof(rtl_gen_word), " << p.bits << ");\n      " << a
+        << ".write(rtl_gen_word);\n    }\n";
+    }
+  }
+  c << ""
     // The state the FSM is in during this cycle, before the rising edge.
     << "#if NAVION_RTL_PROFILE\n    if (std::size_t(" << V
     << "profile_state) < rtl_gen_m.visits.size()) ++rtl_gen_m.visits[" << V
@@ -124,6 +154,60 @@ WrapperFiles emitWrapper(const CppSignature& sig, const ModuleInterface& itf) {
     c << "    if (" << n << "_rd) navion::rtl::put_bits(" << V << b.name << "_rdata, "
       << (dual ? n + "_old" : n + "_base + " + n + "_at") << ", " << b.storeBytes << ", " << b.width
       << ");\n";
+  }
+  for (const StreamPort& p : itf.streams) {
+    if (p.dir != StreamDir::In) continue;
+    c << "    if (rtl_gen_" << p.name << "_take) (void)" << sig.params[size_t(p.argIndex)].name
+      << ".read();\n";
+  }
+  if (waits) {
+    // Every busy process waiting, and nothing changed for deadlock_cycles(): a deadlock.
+    c << "    navion::rtl::get_bits(" << V << "dbg_wait, rtl_gen_wait, sizeof(rtl_gen_wait), "
+      << 16 * L << ");\n"
+      << "    rtl_gen_stuck = std::memcmp(rtl_gen_wait, rtl_gen_wait_before, sizeof(rtl_gen_wait)) "
+         "== 0 ? rtl_gen_stuck + 1 : 0;\n"
+      << "    std::memcpy(rtl_gen_wait_before, rtl_gen_wait, sizeof(rtl_gen_wait));\n"
+      << "    if (rtl_gen_stuck >= navion::rtl::deadlock_cycles()) {\n"
+      << "      bool rtl_gen_busy = false, rtl_gen_all_wait = true;\n"
+      << "      for (std::size_t i = 0; i < " << L << "; ++i) {\n"
+      << "        const unsigned w = rtl_gen_wait[2 * i] | (unsigned(rtl_gen_wait[2 * i + 1]) << "
+         "8);\n"
+      << "        if (w == 0) rtl_gen_all_wait = false;\n"
+      << "        if (w != 0xffffu) rtl_gen_busy = true;\n      }\n"
+      << "      if (rtl_gen_busy && rtl_gen_all_wait) {\n"
+      << "        std::string rtl_gen_msg = \"rtl::" << sig.name
+      << ": deadlock after \" + std::to_string(rtl_gen_cycles) + \" cycles:\";\n";
+    for (size_t i = 0; i < L; ++i) {
+      const LeafProcess& leaf = itf.leaves[i];
+      c << "        {\n          const unsigned w = rtl_gen_wait[" << 2 * i
+        << "] | (unsigned(rtl_gen_wait[" << 2 * i + 1 << "]) << 8);\n"
+        << "          rtl_gen_msg += \"\\n  process '" << leaf.path << "' \";\n"
+        << "          switch (w) {\n            case 0xffffu: rtl_gen_msg += \"is idle or done\"; "
+           "break;\n";
+      for (size_t k = 0; k < leaf.waits.size(); ++k) {
+        const LeafWait& w = leaf.waits[k];
+        std::string what =
+            std::string(w.read ? "waits to read stream '" : "waits to write stream '") + w.channel +
+            "' at " + w.location;
+        if (w.portArg >= 0)
+          what += w.read ? " (a stream parameter of the top: the caller gave no more data, a read "
+                           "past its end)"
+                         : " (a stream parameter of the top)";
+        else
+          what +=
+              w.read ? " (empty: its writer does not write)" : " (full: its reader does not read)";
+        std::string esc;
+        for (char ch : what) {
+          if (ch == '"' || ch == '\\') esc += '\\';
+          esc += ch;
+        }
+        c << "            case " << k + 1 << "u: rtl_gen_msg += \"" << esc << "\"; break;\n";
+      }
+      c << "            default: rtl_gen_msg += \"is running\"; break;\n          }\n        }\n";
+    }
+    c << "        rtl_gen_v.rst = 1;\n        rtl_gen_v.start = 0;\n        rtl_gen_m.tick();\n"
+      << "        rtl_gen_m.tick();\n        rtl_gen_v.rst = 0;\n"
+      << "        throw navion::rtl::deadlock_error(rtl_gen_msg);\n      }\n    }\n";
   }
   c << "    if (" << V << "done) break;\n"
     << "    if (rtl_gen_cycles > navion::rtl::max_cycles()) navion::rtl::cycle_limit_exceeded(\""

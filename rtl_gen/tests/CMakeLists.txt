@@ -78,6 +78,11 @@ navion_rtl_cosim_group(cosim_memory_test KERNELS
 
 navion_rtl_cosim_group(cosim_regress_test KERNELS mixed_struct wide_bitint mem_move struct_copy struct_param LIBS navion_hls_common)
 
+# Dataflow regions, stream parameters and the deadlock report.
+navion_rtl_cosim_group(cosim_dataflow_test KERNELS
+  df_pair df_chain df_fork_join df_buffer df_deadlock df_stream_sum df_nested df_sub_calls
+  LIBS navion_hls_common)
+
 # Double precision through the binary64 library (rtl_gen/lib/fp64).
 navion_rtl_cosim_group(cosim_fp64_test KERNELS fp_matvec fp_newton fp_compare fp_convert fp_imu fp_accum fp_reduce)
 

@@ -13,6 +13,15 @@ std::uint64_t max_cycles() {
   return limit;
 }
 
+std::uint64_t deadlock_cycles() {
+  static const std::uint64_t limit = [] {
+    const char* env = std::getenv("NAVION_RTL_DEADLOCK_CYCLES");
+    const std::uint64_t v = env ? std::strtoull(env, nullptr, 10) : 64;
+    return v < 2 ? std::uint64_t(2) : v;
+  }();
+  return limit;
+}
+
 void cycle_limit_exceeded(const char* top, std::uint64_t cycles) {
   std::fprintf(
       stderr,

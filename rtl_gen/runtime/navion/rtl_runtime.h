@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <stdexcept>
 #include <type_traits>
 
 namespace navion::rtl {
@@ -99,5 +100,15 @@ inline void sign_extend(void* dst, std::size_t bytes, unsigned width) {
 
 std::uint64_t max_cycles();  // NAVION_RTL_MAX_CYCLES, default 2^40
 [[noreturn]] void cycle_limit_exceeded(const char* top, std::uint64_t cycles);
+
+// Processes that wait on stream handshakes and none of which can go on: a
+// deadlock. The message names each process and what it waits for.
+class deadlock_error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+// Cycles in which every busy process waits, unchanged, before the wrapper
+// calls it a deadlock (NAVION_RTL_DEADLOCK_CYCLES, default 64).
+std::uint64_t deadlock_cycles();
 
 }  // namespace navion::rtl

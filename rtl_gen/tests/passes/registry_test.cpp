@@ -24,21 +24,27 @@ TEST(PassRegistry, NamesUniqueAndDescribed) {
   }
 }
 
-TEST(PassRegistry, DefaultPipelineRunsEveryPassInOrderOfFacts) {
-  std::set<std::string> facts = {kFactLlvmIr}, used;
-  for (const std::string& name : defaultPipeline()) {
-    const Pass* p = findPass(name);
-    ASSERT_NE(p, nullptr) << "default pipeline names '" << name << "', which is not registered";
-    for (const std::string& need : p->needs)
-      EXPECT_TRUE(facts.count(need))
-          << "'" << name << "' needs '" << need << "' before any pass gives it";
-    facts.insert(p->gives.begin(), p->gives.end());
-    used.insert(name);
+// The default pipeline and the dataflow region's (dataflow_region.h): each
+// pass finds the facts it needs, each list reaches the outputs, and every
+// registered pass is in one of them.
+TEST(PassRegistry, PipelinesRunEveryPassInOrderOfFacts) {
+  std::set<std::string> used;
+  for (const auto* list : {&defaultPipeline(), &dataflowPipeline()}) {
+    std::set<std::string> facts = {kFactLlvmIr};
+    for (const std::string& name : *list) {
+      const Pass* p = findPass(name);
+      ASSERT_NE(p, nullptr) << "a pipeline names '" << name << "', which is not registered";
+      for (const std::string& need : p->needs)
+        EXPECT_TRUE(facts.count(need))
+            << "'" << name << "' needs '" << need << "' before any pass gives it";
+      facts.insert(p->gives.begin(), p->gives.end());
+      used.insert(name);
+    }
+    for (const char* out : {kFactVerilog, kFactWrapper, kFactQor})
+      EXPECT_TRUE(facts.count(out)) << out;
   }
   for (const Pass& p : passRegistry())
-    EXPECT_TRUE(used.count(p.name)) << "'" << p.name << "' is not in the pipeline";
-  for (const char* out : {kFactVerilog, kFactWrapper, kFactQor})
-    EXPECT_TRUE(facts.count(out)) << out;
+    EXPECT_TRUE(used.count(p.name)) << "'" << p.name << "' is in no pipeline";
 }
 
 TEST(PassRegistry, EveryPassHasATestAndAnInput) {

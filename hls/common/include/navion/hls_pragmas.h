@@ -119,6 +119,35 @@ extern "C" void navion_loop_flatten_marker();
 #define NAVION_FLATTEN
 #endif
 
+// Hierarchy and dataflow.
+//
+// NAVION_NO_INLINE in front of a function's return type keeps the function
+// a Verilog module of its own, instantiated where it is called (start/done
+// handshake, its own report), instead of inlining it into the caller.
+//
+// NAVION_DATAFLOW as the first statement of a function makes it a dataflow
+// region: every call in it is a process (a module of its own), and the
+// processes run concurrently, connected by navion::stream FIFOs
+// (navion/stream.h) declared in the region and by arrays handed from one
+// process to the next (the reader starts when the writer is done). The
+// region holds nothing but those declarations and the calls; C simulation
+// runs the calls in program order. Under rtl_gen the macro is a call of a
+// marker function; elsewhere it is nothing.
+#if defined(NAVION_HLS_VENDOR)
+#define NAVION_NO_INLINE __attribute__((noinline))
+#define NAVION_DATAFLOW NAVION_PRAGMA(HLS function dataflow)
+#elif defined(NAVION_SYNTHESIS) && defined(__clang__)
+extern "C" void navion_dataflow_marker();
+#define NAVION_NO_INLINE __attribute__((noinline, annotate("navion.no_inline")))
+#define NAVION_DATAFLOW navion_dataflow_marker()
+#elif defined(__clang__) || defined(__GNUC__)
+#define NAVION_NO_INLINE __attribute__((noinline))
+#define NAVION_DATAFLOW static_cast<void>(0)
+#else
+#define NAVION_NO_INLINE
+#define NAVION_DATAFLOW static_cast<void>(0)
+#endif
+
 #if defined(__clang__) || defined(__GNUC__)
 #define NAVION_KERNEL_BEGIN \
   _Pragma("GCC diagnostic push") _Pragma("GCC diagnostic ignored \"-Wunused-label\"")

@@ -1,0 +1,94 @@
+#include "hierarchy.h"
+
+#include <llvm/IR/Constants.h>
+#include <llvm/IR/Function.h>
+#include <llvm/IR/GlobalVariable.h>
+#include <llvm/IR/InstIterator.h>
+#include <llvm/IR/Instructions.h>
+#include <llvm/IR/Module.h>
+
+#include "diagnostics.h"
+#include "stream_ports.h"
+
+namespace rtlgen {
+
+bool isDataflowRegion(const llvm::Function& fn) {
+  for (const llvm::Instruction& inst : llvm::instructions(fn))
+    if (isDataflowMarker(&inst)) return true;
+  return false;
+}
+
+std::set<const llvm::Function*> noInlineFunctions(const llvm::Module& module) {
+  std::set<const llvm::Function*> out;
+  const llvm::GlobalVariable* ann = module.getGlobalVariable("llvm.global.annotations");
+  if (!ann || !ann->hasInitializer()) return out;
+  const auto* arr = llvm::dyn_cast<llvm::ConstantArray>(ann->getInitializer());
+  if (!arr) return out;
+  for (const llvm::Use& u : arr->operands()) {
+    const auto* entry = llvm::dyn_cast<llvm::ConstantStruct>(u.get());
+    if (!entry || entry->getNumOperands() < 2) continue;
+    const auto* fn = llvm::dyn_cast<llvm::Function>(entry->getOperand(0)->stripPointerCasts());
+    const auto* str = llvm::dyn_cast<llvm::GlobalVariable>(entry->getOperand(1)->stripPointerCasts());
+    if (!fn || !str || !str->hasInitializer()) continue;
+    const auto* text = llvm::dyn_cast<llvm::ConstantDataArray>(str->getInitializer());
+    if (text && text->isCString() && text->getAsCString() == "navion.no_inline") out.insert(fn);
+  }
+  return out;
+}
+
+bool isRtlGenBuiltin(const llvm::Function& fn) {
+  const llvm::StringRef n = fn.getName();
+  return n == "navion_stream_read" || n == "navion_stream_write" ||
+         n == "navion_stream_declare" || n == "navion_dataflow_marker";
+}
+
+std::vector<llvm::Function*> keptCallees(llvm::Module& module, llvm::Function& top) {
+  std::vector<llvm::Function*> out;
+  std::set<llvm::Function*> seen;
+  const std::set<const llvm::Function*> noInline = noInlineFunctions(module);
+  const bool region = isDataflowRegion(top);
+  std::set<llvm::Function*> visited;
+  std::vector<llvm::Function*> stack = {&top};
+  while (!stack.empty()) {
+    llvm::Function* f = stack.back();
+    stack.pop_back();
+    if (!visited.insert(f).second) continue;
+    std::vector<llvm::Function*> next;
+    for (llvm::Instruction& inst : llvm::instructions(*f)) {
+      auto* call = llvm::dyn_cast<llvm::CallBase>(&inst);
+      llvm::Function* callee = call ? call->getCalledFunction() : nullptr;
+      if (!callee || callee->isDeclaration() || callee->isIntrinsic()) continue;
+      const bool process =
+          f == &top && region && !callee->hasFnAttribute(llvm::Attribute::AlwaysInline);
+      if (process || noInline.count(callee)) {
+        if (seen.insert(callee).second) out.push_back(callee);
+        continue;
+      }
+      // Inlined into `f`: its kept callees are the top's.
+      if (!region) next.push_back(callee);
+    }
+    // Depth-first in call order.
+    for (auto it = next.rbegin(); it != next.rend(); ++it) stack.push_back(*it);
+  }
+  return out;
+}
+
+llvm::Function* findFunction(llvm::Module& module, const std::string& name) {
+  std::vector<llvm::Function*> matches;
+  for (llvm::Function& fn : module) {
+    if (fn.isDeclaration()) continue;
+    if (fn.getName() == name) return &fn;
+    if (sourceName(&fn) == name) matches.push_back(&fn);
+  }
+  if (matches.empty()) {
+    throw CompileError("rtl_gen: error: the top function '" + name +
+                       "' is not defined in the kernel sources");
+  }
+  if (matches.size() > 1) {
+    fail(locationOf(matches[1]),
+         "the top function '" + name + "' is overloaded; give it a unique name");
+  }
+  return matches.front();
+}
+
+}  // namespace rtlgen

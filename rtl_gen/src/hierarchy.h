@@ -1,0 +1,40 @@
+// Hierarchy: which functions stay Verilog modules of their own.
+//
+// A function marked NAVION_NO_INLINE (annotation "navion.no_inline") is kept
+// wherever it is called; a dataflow region (a function whose body calls
+// navion_dataflow_marker, NAVION_DATAFLOW) keeps every function it calls
+// that is not always_inline (navion::stream's members are) as a process.
+// Kept functions are compiled on their own (kernel_compiler.cpp) and
+// instantiated by their caller.
+#pragma once
+
+#include <set>
+#include <string>
+#include <vector>
+
+namespace llvm {
+class Function;
+class Module;
+}  // namespace llvm
+
+namespace rtlgen {
+
+// Whether fn's body starts a dataflow region (before or after inlining).
+bool isDataflowRegion(const llvm::Function& fn);
+
+// Functions annotated navion.no_inline in `module`.
+std::set<const llvm::Function*> noInlineFunctions(const llvm::Module& module);
+
+// The functions `top` keeps as modules: its processes when it is a dataflow
+// region, else the NAVION_NO_INLINE functions it reaches through inlined
+// calls. In first-call order, each once.
+std::vector<llvm::Function*> keptCallees(llvm::Module& module, llvm::Function& top);
+
+// The function named `name` (LLVM or source name) among the definitions;
+// throws CompileError when there is none or it is overloaded.
+llvm::Function* findFunction(llvm::Module& module, const std::string& name);
+
+// rtl_gen's operator and marker declarations a kernel may call.
+bool isRtlGenBuiltin(const llvm::Function& fn);
+
+}  // namespace rtlgen
