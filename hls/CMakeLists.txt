@@ -12,4 +12,6 @@ if(NOT NAVION_TYPES_ONLY)
   foreach(blk fc ft fd ur sm gv ife be)
     add_subdirectory(${blk})
   endforeach()
+  # The chip level: register map and configuration port.
+  add_subdirectory(chip)
 endif()

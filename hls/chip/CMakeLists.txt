@@ -1,0 +1,12 @@
+# The chip level: the register map (navion/chip/chip_registers.def, the one
+# table; chip_regmap.h its constants) and the configuration-port kernel over
+# it (chip_config.h, top navion_chip_config_top). The host side (encoder,
+# docs/chip/register_map.md) is testbench/chip.
+add_library(navion_chip INTERFACE)
+target_include_directories(navion_chip INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(navion_chip INTERFACE navion_hls_common)
+
+navion_add_hls_kernel(NAME chip_config TOP navion_chip_config_top
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tops/chip_config_top.cpp LIBS navion_chip)
+
+add_subdirectory(tests)
