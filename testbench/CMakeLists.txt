@@ -1,5 +1,6 @@
 # Testbench: dataset I/O (EuRoC ASL), synthetic sequence generator, trajectory
-# evaluation, the `navion` command-line program, and their tests.
+# evaluation, the chip's register writes (chip/), the `navion` command-line
+# program, and their tests.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d video)
 find_package(yaml-cpp REQUIRED)
@@ -12,6 +13,7 @@ add_subdirectory(dataset)
 add_subdirectory(synth)
 add_subdirectory(eval)
 add_subdirectory(run)
+add_subdirectory(chip)
 include(cli/navion_cli.cmake)
 add_subdirectory(tests)
 add_subdirectory(bench)

@@ -62,3 +62,14 @@ if(NAVION_STAGES_RTL_IFE)
   target_include_directories(navion_ife_stage_cosim_test PRIVATE ${PROJECT_SOURCE_DIR}/testbench/stages/src)
   target_link_libraries(navion_ife_stage_cosim_test PRIVATE ife_preintegrate_csim navion_be_tops)
 endif()
+
+# The chip's register map, host side (testbench/chip): encoding and decoding,
+# the Markdown page, `navion regmap`.
+navion_add_gtest(NAME navion_chip_register_writes_test SOURCES chip_register_writes_test.cpp
+  LIBS navion_chip_config LABELS unit)
+navion_add_gtest(NAME navion_chip_regmap_doc_test SOURCES chip_regmap_doc_test.cpp
+  LIBS navion_chip_config LABELS unit)
+target_compile_definitions(navion_chip_regmap_doc_test PRIVATE NAVION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+navion_add_gtest(NAME navion_chip_regmap_cli_test SOURCES chip_regmap_cli_test.cpp LABELS unit)
+target_compile_definitions(navion_chip_regmap_cli_test PRIVATE NAVION_CLI="$<TARGET_FILE:navion>")
+add_dependencies(navion_chip_regmap_cli_test navion)

@@ -1,0 +1,16 @@
+# The host side of the chip's register map (hls/chip): a VioConfig and
+# Calibration as configuration-port writes and back, the CSV of the writes
+# and the Markdown page docs/chip/register_map.md (`navion regmap`).
+add_library(navion_chip_config
+  register_writes.cpp
+  register_map_doc.cpp)
+target_include_directories(navion_chip_config PUBLIC ${NAVION_TESTBENCH_INCLUDE})
+target_link_libraries(navion_chip_config PUBLIC navion_chip navion_golden_vio navion_common)
+
+# docs/chip/register_map.md regenerated from the table (the unit test
+# navion_chip_regmap_doc_test checks that the committed page is current).
+add_custom_target(chip_regmap_doc
+  COMMAND navion regmap --markdown ${PROJECT_SOURCE_DIR}/docs/chip/register_map.md
+  COMMENT "Regenerating docs/chip/register_map.md"
+  VERBATIM)
+add_dependencies(chip_regmap_doc navion)
