@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -121,6 +122,8 @@ std::string range_text(const reg_info& r) { return shortest(r.min) + " .. " + sh
 std::uint32_t encode_checked(const reg_info& r, double v, const std::string& shown) {
   if (!std::isfinite(v)) does_not_fit(r, shown, "is not a finite number for");
   if (r.kind == reg_kind::kF32) {
+    if (std::fabs(v) > static_cast<double>(std::numeric_limits<float>::max()))
+      does_not_fit(r, shown, "is outside the range of");  // beyond binary32 (the cast is UB)
     const float f = static_cast<float>(v);
     if (!(f >= static_cast<float>(r.min) && f <= static_cast<float>(r.max)))
       does_not_fit(r, shown, "is outside the range of");
