@@ -1,5 +1,6 @@
 # FC: frame compression of 8-bit frames into 4x4 blocks of 26-bit words
-# (navion/fc/fc_compress.h) and back; the tops at one 752 x 480 frame.
+# (navion/fc/fc_compress.h, format in navion/fc/fc_format.h) and back
+# (navion/fc/fc_decompress.h); the tops at one 752 x 480 frame.
 add_library(navion_fc INTERFACE)
 target_include_directories(navion_fc INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(navion_fc INTERFACE navion_hls_common)

@@ -10,8 +10,10 @@
 
 #include <gtest/gtest.h>
 
-#include "navion/fc/fc_tops.h"
 #include "navion/fc/fc_compress.h"
+#include "navion/fc/fc_decompress.h"
+#include "navion/fc/fc_format.h"
+#include "navion/fc/fc_tops.h"
 #include "navion/test/test_images.h"
 
 namespace {

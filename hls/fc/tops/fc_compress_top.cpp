@@ -1,3 +1,4 @@
+#include "navion/fc/fc_compress.h"
 #include "navion/fc/fc_tops.h"
 
 using namespace navion::tops;

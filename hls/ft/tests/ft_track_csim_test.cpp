@@ -20,12 +20,12 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "navion/fc/fc_format.h"
 #include "navion/fc/fc_tops.h"
 #include "navion/ft/ft_tops.h"
 #include "navion/golden/vfe/lk_tracker.h"
 #include "navion/golden/vfe/pyramid.h"
 #include "navion/golden/vfe/shi_tomasi.h"
-#include "navion/fc/fc_compress.h"
 #include "navion/test/test_images.h"
 #include "navion/test/vfe_frames.h"
 

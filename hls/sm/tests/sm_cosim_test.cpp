@@ -9,6 +9,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "navion/fc/fc_compress.h"
 #include "navion/sm/sm_tops.h"
 #include "navion/test/test_images.h"
 #include "sm_match_small_rtl.h"

@@ -11,6 +11,8 @@
 #include <cstdio>
 #include <vector>
 
+#include "navion/fc/fc_compress.h"
+#include "navion/fc/fc_decompress.h"
 #include "navion/fc/fc_tops.h"
 #include "navion/golden/vfe/rectify.h"
 #include "navion/golden/vfe/shi_tomasi.h"

@@ -13,6 +13,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "navion/fc/fc_compress.h"
 #include "navion/fc/fc_tops.h"
 #include "navion/test/test_images.h"
 #include "navion/ur/ur_tops.h"

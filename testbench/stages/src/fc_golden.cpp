@@ -1,4 +1,4 @@
-// Stage fc, golden: the frame-buffer format of navion/fc/fc_compress.h
+// Stage fc, golden: the frame-buffer format of navion/fc/fc_format.h
 // written out block by block in plain integers (no streaming, no line
 // buffers): 5-bit pixels (p >> 3), per 4x4 block min, threshold
 // floor((min + max) / 2), one bit per pixel (p5 >= thr), packed as

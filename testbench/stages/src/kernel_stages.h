@@ -7,7 +7,7 @@
 //   pixels      cv::Mat 8-bit grey, continuous, 752 x 480 (the tops' frame)
 //               -> const uint8_t* in raster order
 //   frames      compressed frame buffers, kernels::fc::word (26 bits per 4x4
-//               block, navion/fc/fc_compress.h), made by stage fc
+//               block, navion/fc/fc_format.h), made by stage fc
 //   positions   float/double pixels -> fixed<20,12> SAT, TRN (the kernels'
 //               coord: 8 fraction bits = 1/256 px, +-2048 px), truncated
 //               towards -inf; back with to_double() (exact)

@@ -2,7 +2,7 @@
 // co-simulation's size: the cosim tests run the full frame).
 #pragma once
 
-#include "navion/fc/fc_compress.h"
+#include "navion/fc/fc_format.h"
 
 namespace navion::tops {
 inline constexpr int kFrameRows = 480;

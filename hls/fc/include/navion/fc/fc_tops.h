@@ -5,11 +5,11 @@
 
 #include <cstdint>
 
-#include "navion/fc/fc_compress.h"
 #include "navion/fc/fc_config.h"
+#include "navion/fc/fc_format.h"
 
 // pixels: raster order, 8 bits; blocks: one packed word per 4x4 block, block
-// rows in raster order (format in navion/fc/fc_compress.h).
+// rows in raster order (format in navion/fc/fc_format.h).
 extern "C" void navion_frame_compress_top(
     const std::uint8_t pixels[navion::tops::kFrameRows * navion::tops::kFrameCols],
     navion::kernels::fc::word blocks[navion::tops::kFrameBlocks]);

@@ -4,7 +4,7 @@
 // iterations).
 #pragma once
 
-#include "navion/fc/fc_compress.h"
+#include "navion/fc/fc_format.h"
 
 namespace navion::tops {
 inline constexpr int kFtRows = 480;

@@ -5,7 +5,7 @@
 // (golden/vfe/src/pyramid.cpp), rounded to 8 bits.
 //
 // Storage: level 0 in the compressed frame-buffer format of
-// fc_compress.h; levels 1 and 2 as 8-bit pixels (one third of a raw
+// fc_format.h; levels 1 and 2 as 8-bit pixels (one third of a raw
 // frame). Compressing the coarse levels as well saves 84 % of their bits but
 // moves LK's start at level 0 onto other local minima for about one feature
 // in six (measured: 84 % of features within 0.1 px of golden instead of
@@ -24,6 +24,7 @@
 
 #include "navion/hls_pragmas.h"
 #include "navion/fc/fc_compress.h"
+#include "navion/fc/fc_decompress.h"
 #include "navion/types/fixed.h"
 
 NAVION_KERNEL_BEGIN

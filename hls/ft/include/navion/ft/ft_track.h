@@ -1,6 +1,6 @@
 // FT: pyramidal Lucas-Kanade feature tracking (paper sections 2.1, 3.2) in
 // fixed point, reading both frames' pyramids (ft_pyramid.h builds
-// them): level 0 from the compressed frame buffers (fc_compress.h).
+// them): level 0 from the compressed frame buffers (fc_format.h).
 //
 // Per feature, from the top level down: the estimate doubles between levels;
 // the template window (WIN x WIN, bilinear at the previous position) with its
@@ -29,7 +29,7 @@
 #include <cstdint>
 
 #include "navion/hls_pragmas.h"
-#include "navion/fc/fc_compress.h"
+#include "navion/fc/fc_format.h"
 #include "navion/ft/ft_solve.h"
 #include "navion/types/fixed.h"
 

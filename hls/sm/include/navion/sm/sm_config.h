@@ -4,7 +4,7 @@
 // and search).
 #pragma once
 
-#include "navion/fc/fc_compress.h"
+#include "navion/fc/fc_format.h"
 
 namespace navion::tops {
 inline constexpr int kSmRows = 480;

@@ -3,7 +3,7 @@
 // (13 x 17 nodes).
 #pragma once
 
-#include "navion/fc/fc_compress.h"
+#include "navion/fc/fc_format.h"
 #include "navion/ur/ur_remap.h"
 
 namespace navion::tops {

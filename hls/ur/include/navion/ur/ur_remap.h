@@ -27,7 +27,7 @@
 #include <cstdint>
 
 #include "navion/hls_pragmas.h"
-#include "navion/fc/fc_compress.h"
+#include "navion/fc/fc_decompress.h"
 #include "navion/types/fixed.h"
 
 NAVION_KERNEL_BEGIN
