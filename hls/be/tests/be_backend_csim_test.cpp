@@ -26,7 +26,6 @@
 #include "navion/golden/be/stereo_factor.h"
 
 using namespace navion::test;
-namespace bk = navion::kernels::be;
 
 namespace {
 
@@ -116,7 +115,7 @@ TEST_P(BeBackend, EveryStageMatchesGolden) {
     gb::Mat15x30 J;
     const auto& f = g.imu_factors()[static_cast<std::size_t>(k)];
     const gb::Vec15 r =
-        f.linearize(st[static_cast<std::size_t>(k)], st[static_cast<std::size_t>(k + 1)], J);
+        f.linearize(st[static_cast<std::size_t>(k)], st[static_cast<std::size_t>(k) + 1], J);
     const Eigen::MatrixXd Jg = f.sqrt_information() * J;
     const Eigen::VectorXd rg = f.sqrt_information() * r;
     e_scale.segment<30>(15 * k) += (Jg.transpose() * rg).cwiseAbs();
@@ -128,7 +127,7 @@ TEST_P(BeBackend, EveryStageMatchesGolden) {
     const Eigen::Map<const Eigen::Matrix<double, 15, 1>> rk(rw);
     e_imu = std::max({e_imu, rel(Jk, Jg), rel(rk, rg),
                       std::abs(cost - f.cost(st[static_cast<std::size_t>(k)],
-                                             st[static_cast<std::size_t>(k + 1)])) /
+                                             st[static_cast<std::size_t>(k) + 1])) /
                           std::max(cost, 1e-300)});
   }
   EXPECT_LE(e_imu, kTol);

@@ -90,7 +90,7 @@ Result dense_run(const Eigen::MatrixXd& H, const Eigen::VectorXd& e, int n, doub
       x(kBeDenseDim, 0.0);
   for (int r = 0; r < m; ++r) {
     x[static_cast<std::size_t>(r)] = e(r);
-    for (int c = 0; c < m; ++c) A[static_cast<std::size_t>(r * m + c)] = H(r, c);
+    for (int c = 0; c < m; ++c) A[static_cast<std::size_t>(r) * m + c] = H(r, c);
   }
   int rep[2];
   double piv[2];
@@ -98,7 +98,7 @@ Result dense_run(const Eigen::MatrixXd& H, const Eigen::VectorXd& e, int n, doub
   Result out{Eigen::MatrixXd(m, m), Eigen::VectorXd(m), rep[0], rep[1]};
   for (int r = 0; r < m; ++r) {
     out.x(r) = x[static_cast<std::size_t>(r)];
-    for (int c = 0; c < m; ++c) out.L(r, c) = A[static_cast<std::size_t>(r * m + c)];
+    for (int c = 0; c < m; ++c) out.L(r, c) = A[static_cast<std::size_t>(r) * m + c];
   }
   return out;
 }

@@ -74,7 +74,7 @@ SolveCycles solve_cycles(const Figures& f, int n) {
   std::vector<double> Hc(90000, 0.0), xc(300, 0.0);
   for (int r = 0; r < m; ++r) {
     xc[static_cast<std::size_t>(r)] = f.e(r);
-    for (int c = 0; c < m; ++c) Hc[static_cast<std::size_t>(r * m + c)] = f.H(r, c);
+    for (int c = 0; c < m; ++c) Hc[static_cast<std::size_t>(r) * m + c] = f.H(r, c);
   }
   std::vector<double> Hr = Hc, xr = xc;
   navion_be_dense_solve_top(Hc.data(), xc.data(), n, floor, limit, rc, pc);

@@ -109,7 +109,7 @@ SolverOps solver_ops(int n) {
   const int m = 15 * n;
   std::vector<C> A(static_cast<std::size_t>(m) * m), x(static_cast<std::size_t>(m), C(1.0));
   for (int r = 0; r < m; ++r)
-    for (int c = 0; c < m; ++c) A[static_cast<std::size_t>(r * m + c)] = Hd(r, c);
+    for (int c = 0; c < m; ++c) A[static_cast<std::size_t>(r) * m + c] = Hd(r, c);
   o.dense_factor =
       measure([&] { EXPECT_EQ(bk::dense_cholesky<C>(A.data(), m, C(1e-12), C(1e14)).status, 0); });
   o.dense_solve = measure([&] { bk::dense_solve<C>(A.data(), m, x.data()); });
@@ -139,11 +139,11 @@ TEST(BeOps, SolverCountsMatchTheirReferences) {
     const double ratio = static_cast<double>(o.dense_factor.flops() + o.dense_solve.flops()) /
                          static_cast<double>(o.band_factor.flops() + o.band_solve.flops());
     std::printf("%7d | %9lld %6lld %4lld | %9lld %6lld %4lld | %.2f\n", n,
-                static_cast<long long>(o.band_factor.mul + o.band_solve.mul),
-                static_cast<long long>(o.band_factor.div + o.band_solve.div),
+                static_cast<long long>(o.band_factor.mul) + o.band_solve.mul,
+                static_cast<long long>(o.band_factor.div) + o.band_solve.div,
                 static_cast<long long>(o.band_factor.sqrt),
-                static_cast<long long>(o.dense_factor.mul + o.dense_solve.mul),
-                static_cast<long long>(o.dense_factor.div + o.dense_solve.div),
+                static_cast<long long>(o.dense_factor.mul) + o.dense_solve.mul,
+                static_cast<long long>(o.dense_factor.div) + o.dense_solve.div,
                 static_cast<long long>(o.dense_factor.sqrt), ratio);
   }
 }

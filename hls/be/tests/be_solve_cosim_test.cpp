@@ -92,7 +92,7 @@ TEST(BeSolverCosim, DenseBitExact) {
     fill_nan(Hc.data(), 90000, 0xd0);
     fill_nan(xc.data(), 300, 0xd1);
     for (int r = 0; r < m; ++r)
-      for (int k = 0; k < m; ++k) Hc[static_cast<std::size_t>(r * m + k)] = c.H(r, k);
+      for (int k = 0; k < m; ++k) Hc[static_cast<std::size_t>(r) * m + k] = c.H(r, k);
     for (int r = 0; r < m; ++r) xc[static_cast<std::size_t>(r)] = c.e(r);
     std::vector<double> Hr = Hc, xr = xc;
     int rc[2] = {-7, -7}, rr[2] = {-7, -7};

@@ -73,7 +73,7 @@ double percentile(std::vector<double> v, double q) {
 void compare_pair(const navion::test::RenderedSequence& seq, int k, Comparison& c) {
   const gv::FtParams ft{};
   const cv::Mat& raw0 = seq.left[static_cast<std::size_t>(k)];
-  const cv::Mat& raw1 = seq.left[static_cast<std::size_t>(k + 1)];
+  const cv::Mat& raw1 = seq.left[static_cast<std::size_t>(k) + 1];
   const Pyramid kp0 = kernel_pyramid(raw0), kp1 = kernel_pyramid(raw1);
   const cv::Mat dec0 = decompressed(kp0), dec1 = decompressed(kp1);
 
@@ -86,7 +86,7 @@ void compare_pair(const navion::test::RenderedSequence& seq, int k, Comparison& 
 
   // Initial positions: the rotation between the frames through the lens.
   const Eigen::Matrix3d R_c1_c0 =
-      seq.T_w_c0[static_cast<std::size_t>(k + 1)].rotation().transpose() *
+      seq.T_w_c0[static_cast<std::size_t>(k) + 1].rotation().transpose() *
       seq.T_w_c0[static_cast<std::size_t>(k)].rotation();
   std::vector<cv::Point2f> pred(pts.size());
   gv::predict_from_rotation(seq.cam0, R_c1_c0, pts, pred);

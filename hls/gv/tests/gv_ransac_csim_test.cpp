@@ -151,7 +151,8 @@ TEST(RansacMono, AgreesWithGolden) {
                        p.seed, table.data(), in.data(), t, res);
     EXPECT_EQ(res[0], static_cast<int>(g.status)) << "seed " << seed;
     EXPECT_EQ(res[2], g.iterations) << "seed " << seed << ": iterations";
-    EXPECT_NEAR(res[1], g.inlier_count, m / 100) << "seed " << seed << ": inlier count";
+    const int count_tolerance = m / 100;  // whole inliers
+    EXPECT_NEAR(res[1], g.inlier_count, count_tolerance) << "seed " << seed << ": inlier count";
     int diff = 0;
     for (int i = 0; i < m; ++i) diff += in[i] != g.inliers[i];
     const Eigen::Vector3d tk = Eigen::Vector3d(t[0], t[1], t[2]).normalized();

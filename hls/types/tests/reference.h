@@ -66,7 +66,7 @@ Fx from_raw_mpz(const mpz_class& raw) {
 
 // Quantize y = value * 2^F (an exact rational) to an integer with mode Q.
 inline mpz_class quantize_ref(const mpq_class& y, bool negative, q_mode q) {
-  const mpz_class fl = floor_q(y);
+  mpz_class fl = floor_q(y);  // not const: returned by move
   const mpq_class frac = y - mpq_class(fl);
   const mpq_class half(1, 2);
   const bool above = frac > half, tie = frac == half, any = frac > 0;
@@ -94,7 +94,7 @@ inline mpz_class quantize_ref(const mpq_class& y, bool negative, q_mode q) {
 
 // The raw integer of value x stored into <W, I, S> with Q and O.
 inline mpz_class convert_ref(const mpq_class& x, int W, int I, bool S, q_mode q, o_mode o) {
-  const mpz_class r = quantize_ref(scale2(x, W - I), x < 0, q);
+  mpz_class r = quantize_ref(scale2(x, W - I), x < 0, q);  // not const: returned by move
   const mpz_class hi = S ? pow2(W - 1) - 1 : pow2(W) - 1;
   const mpz_class lo = S ? mpz_class(-pow2(W - 1)) : mpz_class(0);
   switch (o) {

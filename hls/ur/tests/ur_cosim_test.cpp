@@ -54,7 +54,8 @@ double check(const cv::Mat& frame, const std::vector<node>& x, const std::vector
 TEST(CosimUr, LensGridBitExact) {
   std::vector<node> x, y;
   for (int k = 0; k < kNodes; ++k) {
-    const double u = (k % kNodeCols) * 8.0, v = (k / kNodeCols) * 8.0;
+    const int col = k % kNodeCols, row = k / kNodeCols;
+    const double u = col * 8.0, v = row * 8.0;
     const double du = (u - 64) / 64, dv = (v - 48) / 64, r2 = du * du + dv * dv;
     const double s = 1 - 0.2 * r2;
     x.push_back(navion::kernels::ur::to_node(64 + du * 64 * s + 0.3));
@@ -68,7 +69,8 @@ TEST(CosimUr, ShearedGridBitExact) {
   // vertical spread across a pixel row, so the band holds up to 12 block rows.
   std::vector<node> x, y;
   for (int k = 0; k < kNodes; ++k) {
-    const double u = (k % kNodeCols) * 8.0, v = (k / kNodeCols) * 8.0;
+    const int col = k % kNodeCols, row = k / kNodeCols;
+    const double u = col * 8.0, v = row * 8.0;
     x.push_back(navion::kernels::ur::to_node(u * 0.97 + 1.6));
     y.push_back(navion::kernels::ur::to_node(v + 0.25 * (u - 64) + 3.1));
   }

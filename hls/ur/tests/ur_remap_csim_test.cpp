@@ -39,7 +39,7 @@ void compare(const cv::Mat& raw, const navion::golden::PinholeRadtan& cam,
       const int i = r / 8, j = c / 8;
       const double fy = (r % 8) / 8.0, fx = (c % 8) / 8.0;
       const auto node = [&](const std::vector<navion::kernels::ur::node>& m, int a, int b) {
-        return m[static_cast<std::size_t>(a * grid.cols + b)].to_double() / 256.0;
+        return m[static_cast<std::size_t>(a) * grid.cols + b].to_double() / 256.0;
       };
       const auto interp = [&](const std::vector<navion::kernels::ur::node>& m) {
         return (1 - fy) * ((1 - fx) * node(m, i, j) + fx * node(m, i, j + 1)) +

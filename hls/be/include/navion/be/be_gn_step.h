@@ -122,6 +122,7 @@ step_attempts:
       NAVION_PIPELINE(1)
       for (int k = 0; k < kS; ++k) {
         const T v = work.e[kS * i + k];
+        // NOLINTNEXTLINE(misc-redundant-expression): v - v is 0 for finite v only
         finite = finite && (v - v == T(0.0));
       }
     }
