@@ -53,8 +53,7 @@ struct Buffer {  // an array declared in the region, handed between processes
 
 class RegionEmitter {
  public:
-  RegionEmitter(llvm::Function& fn, const std::vector<KernelResult>& children,
-                const EmitOptions& o)
+  RegionEmitter(llvm::Function& fn, const std::vector<KernelResult>& children, const EmitOptions& o)
       : fn_(fn), children_(children), o_(o), dl_(fn.getParent()->getDataLayout()) {}
 
   VerilogModule run(RegionStats* stats) {
@@ -257,8 +256,8 @@ class RegionEmitter {
     return cand;
   }
   std::string uniqueBankName(const std::string& want) {
-    static const char* const sfx[] = {"", "_addr", "_ce", "_we", "_wdata", "_rdata", "_waddr",
-                                      "_be", "_mem"};
+    static const char* const sfx[] = {"",       "_addr",  "_ce", "_we", "_wdata",
+                                      "_rdata", "_waddr", "_be", "_mem"};
     std::string base = verilogIdentifier(want, "mem"), cand = base;
     auto taken = [&](const std::string& c) {
       for (const char* s : sfx)
@@ -277,9 +276,7 @@ class RegionEmitter {
   const MemoryBank& bankPort(const Endpoint& e) const {
     return instances_[size_t(e.instance)].child->verilog.interface.memoryPorts[size_t(e.port)];
   }
-  const std::string& nameOf(const Endpoint& e) const {
-    return instances_[size_t(e.instance)].name;
-  }
+  const std::string& nameOf(const Endpoint& e) const { return instances_[size_t(e.instance)].name; }
   llvm::CallInst* callOf(const Endpoint& e) const { return instances_[size_t(e.instance)].call; }
 
   void check() {
@@ -293,22 +290,21 @@ class RegionEmitter {
         fail(callOf(c.readers[1]), what + " has a second reader, " + nameOf(c.readers[1]) +
                                        " (the first is " + nameOf(c.readers[0]) +
                                        "); a stream has one writer and one reader");
-      if (c.writers.empty() && c.readers.empty())
-        fail(c.loc, what + " is passed to no process");
+      if (c.writers.empty() && c.readers.empty()) fail(c.loc, what + " is passed to no process");
       if (c.writers.empty())
         fail(callOf(c.readers[0]), what + " is read by " + nameOf(c.readers[0]) +
                                        " but written by no process: the read would wait forever");
       if (c.readers.empty())
-        fail(callOf(c.writers[0]), what + " is written by " + nameOf(c.writers[0]) +
-                                       " but read by no process");
+        fail(callOf(c.writers[0]),
+             what + " is written by " + nameOf(c.writers[0]) + " but read by no process");
       const StreamPort& w = streamPort(c.writers[0]);
       const StreamPort& r = streamPort(c.readers[0]);
       if (w.count && r.count) {
         if (*r.count > *w.count)
-          fail(callOf(c.readers[0]),
-               nameOf(c.readers[0]) + " reads " + std::to_string(*r.count) + " elements of " +
-                   what + " but " + nameOf(c.writers[0]) + " writes " + std::to_string(*w.count) +
-                   ": the read past the end would wait forever");
+          fail(callOf(c.readers[0]), nameOf(c.readers[0]) + " reads " + std::to_string(*r.count) +
+                                         " elements of " + what + " but " + nameOf(c.writers[0]) +
+                                         " writes " + std::to_string(*w.count) +
+                                         ": the read past the end would wait forever");
         if (*w.count - *r.count > c.depth)
           fail(callOf(c.writers[0]),
                nameOf(c.writers[0]) + " writes " + std::to_string(*w.count) + " elements of " +
@@ -320,8 +316,8 @@ class RegionEmitter {
     for (Buffer& b : buffers_) {
       const std::string what = "array '" + b.name + "' (declared at " + b.loc + ")";
       if (b.writers.size() > 1)
-        fail(callOf(b.writers[1]), what + " is written by two processes (" +
-                                       nameOf(b.writers[0]) + " and " + nameOf(b.writers[1]) +
+        fail(callOf(b.writers[1]), what + " is written by two processes (" + nameOf(b.writers[0]) +
+                                       " and " + nameOf(b.writers[1]) +
                                        "); an array handed between processes has one writer");
       if (b.readers.size() > 1)
         fail(callOf(b.readers[1]), what + " is read by two processes (" + nameOf(b.readers[0]) +
@@ -335,9 +331,8 @@ class RegionEmitter {
                                        " but read by no other process; declare it in " +
                                        nameOf(b.writers[0]) + " instead");
       if (b.readers[0].instance < b.writers[0].instance)
-        fail(callOf(b.readers[0]), nameOf(b.readers[0]) + " reads " + what +
-                                       " before " + nameOf(b.writers[0]) +
-                                       " writes it (program order)");
+        fail(callOf(b.readers[0]), nameOf(b.readers[0]) + " reads " + what + " before " +
+                                       nameOf(b.writers[0]) + " writes it (program order)");
       const MemoryBank& w = bankPort(b.writers[0]);
       const MemoryBank& r = bankPort(b.readers[0]);
       auto single = [&](const Endpoint& e) {
@@ -376,7 +371,8 @@ class RegionEmitter {
       slice[i] = {itf.leaves.size(), ci.leaves.size()};
       for (const LeafProcess& leaf : ci.leaves) {
         LeafProcess l;
-        l.path = ci.leaves.size() == 1 && leaf.path == sourceName(instances_[i].call->getCalledFunction())
+        l.path = ci.leaves.size() == 1 &&
+                         leaf.path == sourceName(instances_[i].call->getCalledFunction())
                      ? instances_[i].name
                      : instances_[i].name + "." + leaf.path;
         for (LeafWait w : leaf.waits) {
@@ -421,7 +417,8 @@ class RegionEmitter {
     body << "  always @(posedge clk) begin\n    if (rst) begin\n      df_state <= DF_IDLE;\n"
          << "      df_started <= " << P << "'d0;\n      df_finished <= " << P << "'d0;\n"
          << "    end else begin\n      case (df_state)\n        DF_IDLE: if (start) begin\n";
-    for (const RegionScalar& s : scalars_) body << "          " << s.name << "_q <= " << s.name << ";\n";
+    for (const RegionScalar& s : scalars_)
+      body << "          " << s.name << "_q <= " << s.name << ";\n";
     body << "          df_started <= " << P << "'d0;\n          df_finished <= " << P << "'d0;\n"
          << "          df_state <= DF_RUN;\n        end\n"
          << "        DF_RUN: begin\n          df_started <= df_started | df_go;\n"
@@ -434,17 +431,16 @@ class RegionEmitter {
     std::map<std::pair<size_t, size_t>, std::string> fifoSide;  // (instance, stream port) -> prefix
     for (const Channel& c : channels_) {
       const std::string n = wires("fifo_" + verilogIdentifier(c.name, "s"));
-      for (const char* sfx : {"_in_valid", "_in_data", "_in_ready", "_out_valid", "_out_data",
-                              "_out_ready"})
+      for (const char* sfx :
+           {"_in_valid", "_in_data", "_in_ready", "_out_valid", "_out_data", "_out_ready"})
         names_.reserve(n + sfx);
       body << "  // stream '" << c.name << "' (" << c.loc << "): " << c.depth << " x " << c.bits
            << " bits\n  wire " << n << "_in_valid, " << n << "_in_ready, " << n << "_out_valid, "
            << n << "_out_ready;\n  wire " << verilogRange(c.bits) << n << "_in_data, " << n
-           << "_out_data;\n  navion_fifo #(.W(" << c.bits << "), .DEPTH(" << c.depth << ")) u_"
-           << n << " (.clk(clk), .rst(rst), .in_valid(" << n << "_in_valid), .in_data(" << n
+           << "_out_data;\n  navion_fifo #(.W(" << c.bits << "), .DEPTH(" << c.depth << ")) u_" << n
+           << " (.clk(clk), .rst(rst), .in_valid(" << n << "_in_valid), .in_data(" << n
            << "_in_data), .in_ready(" << n << "_in_ready), .out_valid(" << n
-           << "_out_valid), .out_data(" << n << "_out_data), .out_ready(" << n
-           << "_out_ready));\n";
+           << "_out_valid), .out_data(" << n << "_out_data), .out_ready(" << n << "_out_ready));\n";
       fifoSide[{size_t(c.writers[0].instance), size_t(c.writers[0].port)}] = n + "_in";
       fifoSide[{size_t(c.readers[0].instance), size_t(c.readers[0].port)}] = n + "_out";
       stats_.fifos++;
@@ -482,14 +478,13 @@ class RegionEmitter {
       const std::string sel = "df_finished[" + std::to_string(b.writers[0].instance) + "]";
       auto addrOf = [&](const std::string& p, const MemoryBank& bank) {
         std::string a = p + "_addr";
-        if (bank.addrWidth < aw)
-          a = "{" + std::to_string(aw - bank.addrWidth) + "'d0, " + a + "}";
+        if (bank.addrWidth < aw) a = "{" + std::to_string(aw - bank.addrWidth) + "'d0, " + a + "}";
         return a;
       };
       body << "  /* verilator lint_off UNUSEDSIGNAL */\n  wire " << verilogRange(aw) << n
-           << "_addr = " << sel << " ? " << addrOf(r, rb)
-           << " : " << addrOf(w, wb) << ";\n";
-      body << "  /* verilator lint_on UNUSEDSIGNAL */\n  wire " << n << "_ce = " << sel << " ? " << r << "_ce : " << w << "_ce;\n";
+           << "_addr = " << sel << " ? " << addrOf(r, rb) << " : " << addrOf(w, wb) << ";\n";
+      body << "  /* verilator lint_on UNUSEDSIGNAL */\n  wire " << n << "_ce = " << sel << " ? "
+           << r << "_ce : " << w << "_ce;\n";
       body << "  wire " << n << "_we = " << sel << " ? "
            << (rb.written ? r + "_we" : std::string("1'b0")) << " : " << w << "_we;\n";
       body << "  wire " << verilogRange(wb.width) << n << "_wdata = " << sel << " ? "
@@ -556,15 +551,16 @@ class RegionEmitter {
                << ")";
       }
       if (slice[i].second)
-        body << "\n`ifdef VERILATOR\n    , .dbg_wait(dbg_wait[" << 16 * (slice[i].first + slice[i].second) - 1
-             << ":" << 16 * slice[i].first << "])\n`endif";
+        body << "\n`ifdef VERILATOR\n    , .dbg_wait(dbg_wait["
+             << 16 * (slice[i].first + slice[i].second) - 1 << ":" << 16 * slice[i].first
+             << "])\n`endif";
       body << "\n  );\n";
     }
 
     // The header, now that the ports are known.
     os << "// " << o_.moduleName << ": dataflow region generated by rtl_gen from "
-       << o_.sourceDescription << "\n// " << P << " processes, " << channels_.size()
-       << " streams, " << buffers_.size() << " arrays handed between processes.\n"
+       << o_.sourceDescription << "\n// " << P << " processes, " << channels_.size() << " streams, "
+       << buffers_.size() << " arrays handed between processes.\n"
        << "// Handshake: pulse start while idle; done is high for one cycle when every process "
           "is done.\n`default_nettype none\nmodule "
        << o_.moduleName << " (\n  input  wire clk,\n  input  wire rst,\n  input  wire start,\n"
@@ -603,7 +599,9 @@ class RegionEmitter {
         text += in.child->verilog.text + "\n";
     }
     // The processes' modules share the region's file.
-    if (!text.empty()) text = "/* verilator lint_off DECLFILENAME */\n" + text + "/* verilator lint_on DECLFILENAME */\n";
+    if (!text.empty())
+      text = "/* verilator lint_off DECLFILENAME */\n" + text +
+             "/* verilator lint_on DECLFILENAME */\n";
     out.text = text + os.str();
     out.libraryModules.assign(libs.begin(), libs.end());
     itf.states = 3;

@@ -28,7 +28,8 @@ std::set<const llvm::Function*> noInlineFunctions(const llvm::Module& module) {
     const auto* entry = llvm::dyn_cast<llvm::ConstantStruct>(u.get());
     if (!entry || entry->getNumOperands() < 2) continue;
     const auto* fn = llvm::dyn_cast<llvm::Function>(entry->getOperand(0)->stripPointerCasts());
-    const auto* str = llvm::dyn_cast<llvm::GlobalVariable>(entry->getOperand(1)->stripPointerCasts());
+    const auto* str =
+        llvm::dyn_cast<llvm::GlobalVariable>(entry->getOperand(1)->stripPointerCasts());
     if (!fn || !str || !str->hasInitializer()) continue;
     const auto* text = llvm::dyn_cast<llvm::ConstantDataArray>(str->getInitializer());
     if (text && text->isCString() && text->getAsCString() == "navion.no_inline") out.insert(fn);
@@ -38,8 +39,8 @@ std::set<const llvm::Function*> noInlineFunctions(const llvm::Module& module) {
 
 bool isRtlGenBuiltin(const llvm::Function& fn) {
   const llvm::StringRef n = fn.getName();
-  return n == "navion_stream_read" || n == "navion_stream_write" ||
-         n == "navion_stream_declare" || n == "navion_dataflow_marker";
+  return n == "navion_stream_read" || n == "navion_stream_write" || n == "navion_stream_declare" ||
+         n == "navion_dataflow_marker";
 }
 
 std::vector<llvm::Function*> keptCallees(llvm::Module& module, llvm::Function& top) {

@@ -51,14 +51,15 @@ std::vector<StreamPort> findStreamPorts(llvm::Function& fn) {
     auto* call = llvm::cast<llvm::CallInst>(&inst);
     const auto* arg = llvm::dyn_cast<llvm::Argument>(streamOf(call));
     if (!arg) {
-      fail(callerLocationOf(&inst), "this stream access in " + sourceName(&fn) +
-                      " does not go through a parameter of the function; pass each "
-                      "navion::stream by reference as a parameter of its own");
+      fail(callerLocationOf(&inst),
+           "this stream access in " + sourceName(&fn) +
+               " does not go through a parameter of the function; pass each "
+               "navion::stream by reference as a parameter of its own");
     }
     const StreamDir dir = isStreamRead(call) ? StreamDir::In : StreamDir::Out;
-    const unsigned bits = unsigned(
-        llvm::cast<llvm::ConstantInt>(call->getArgOperand(isStreamRead(call) ? 1 : 2))
-            ->getZExtValue());
+    const unsigned bits =
+        unsigned(llvm::cast<llvm::ConstantInt>(call->getArgOperand(isStreamRead(call) ? 1 : 2))
+                     ->getZExtValue());
     auto [it, fresh] = ports.try_emplace(arg);
     StreamPort& p = it->second;
     if (fresh) {
@@ -70,10 +71,10 @@ std::vector<StreamPort> findStreamPorts(llvm::Function& fn) {
       p.dir = dir;
       p.location = callerLocationOf(&inst);
     } else if (p.dir != dir) {
-      fail(callerLocationOf(&inst), sourceName(&fn) + " both reads and writes stream '" + p.sourceName +
-                      "' (first " + (p.dir == StreamDir::In ? "read" : "written") + " at " +
-                      p.location +
-                      "); a stream has one writer and one reader, in different processes");
+      fail(callerLocationOf(&inst),
+           sourceName(&fn) + " both reads and writes stream '" + p.sourceName + "' (first " +
+               (p.dir == StreamDir::In ? "read" : "written") + " at " + p.location +
+               "); a stream has one writer and one reader, in different processes");
     }
     accesses.push_back(call);
   }

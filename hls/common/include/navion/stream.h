@@ -55,7 +55,8 @@ class stream_error : public std::runtime_error {
 template <typename T, int Depth = 2>
 class stream {
   static_assert(Depth >= 1, "navion::stream: the depth must be at least 1");
-  static_assert(Depth <= 65536, "navion::stream: a depth above 65536 words is a memory, not a FIFO");
+  static_assert(Depth <= 65536,
+                "navion::stream: a depth above 65536 words is a memory, not a FIFO");
   static_assert(std::is_trivially_copyable_v<T>, "navion::stream: T must be trivially copyable");
   static_assert(sizeof(T) <= 8, "navion::stream: T must be at most 64 bits wide");
 

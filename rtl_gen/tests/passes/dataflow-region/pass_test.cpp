@@ -58,14 +58,14 @@ TEST(DataflowRegionPass, RejectsMoreLeftOverThanTheDepth) {
 }
 
 TEST(DataflowRegionPass, RejectsTwoReaders) {
-  expectError("region_two_readers",
-              "regions.cpp:51: error: stream 's' (declared at");
+  expectError("region_two_readers", "regions.cpp:51: error: stream 's' (declared at");
   expectError("region_two_readers", "has a second reader, sink_1 (the first is sink)");
 }
 
 TEST(DataflowRegionPass, RejectsAParameterGivenToTwoProcesses) {
-  expectError("region_shared_param", "parameter 'in' of the dataflow region region_shared_param is "
-                                     "passed to two processes (src at");
+  expectError("region_shared_param",
+              "parameter 'in' of the dataflow region region_shared_param is "
+              "passed to two processes (src at");
 }
 
 TEST(DataflowRegionPass, RejectsAStreamWithNoWriter) {

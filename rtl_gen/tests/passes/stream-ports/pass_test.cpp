@@ -37,11 +37,13 @@ void expectError(const std::string& top, const std::string& text) {
 }
 
 TEST(StreamPortsPass, RejectsAStreamReadAndWrittenByOneFunction) {
-  expectError("stream_both", "stream_params.cpp:18: error: stream_both both reads and writes stream 's'");
+  expectError("stream_both",
+              "stream_params.cpp:18: error: stream_both both reads and writes stream 's'");
 }
 
 TEST(StreamPortsPass, RejectsALocalStreamOutsideADataflowRegion) {
-  expectError("stream_local", "stream_params.cpp:22: error: a navion::stream declared in stream_local");
+  expectError("stream_local",
+              "stream_params.cpp:22: error: a navion::stream declared in stream_local");
 }
 
 }  // namespace
