@@ -397,6 +397,23 @@ std::string reportJson(const KernelResult& r, const KernelOptions& o, double com
                     {"bits", bits}});
   }
   j["memories"] = mems;
+  if (r.region) {
+    j["dataflow"] = {{"processes", r.regionStats.processes},
+                     {"fifos", r.regionStats.fifos},
+                     {"fifo_bits", r.regionStats.fifoBits},
+                     {"buffer_bits", r.regionStats.bufferBits}};
+  }
+  // The modules the top instantiates, each with its own report.
+  if (!r.children.empty()) {
+    J subs = J::array();
+    for (const KernelResult& c : r.children) {
+      KernelOptions co = o;
+      co.name = c.verilog.interface.moduleName;
+      co.top = c.function;
+      subs.push_back(J::parse(reportJson(c, co, 0)));
+    }
+    j["submodules"] = subs;
+  }
   j["gates"] = nullptr;
   j["measured"] = nullptr;
   return j.dump(2) + "\n";

@@ -36,6 +36,12 @@ TEST(DataflowRegionPass, ProcessesAndTheirFifo) {
   EXPECT_EQ(r.verilog.interface.leaves[0].waits[0].channel, "s");
   EXPECT_FALSE(r.verilog.interface.leaves[0].waits[0].read);
   EXPECT_TRUE(r.facts.count(kFactWrapper));
+  // One report: the region's figures and each process's own.
+  const std::string report = reportJson(r, f->options, 0);
+  EXPECT_NE(report.find("\"processes\": 2"), std::string::npos) << report;
+  EXPECT_NE(report.find("\"submodules\""), std::string::npos);
+  EXPECT_NE(report.find("\"module\": \"m_src\""), std::string::npos);
+  EXPECT_NE(report.find("\"module\": \"m_sink\""), std::string::npos);
 }
 
 void expectError(const std::string& top, const std::string& text) {
