@@ -202,12 +202,15 @@ CdfgOp classify(llvm::Instruction& inst) {
           callee && !callee->isDeclaration() && callee->hasFnAttribute(llvm::Attribute::NoInline)) {
         // A NAVION_NO_INLINE function: its module is instantiated (verilog_emitter.cpp).
         for (unsigned a = 0; a < call->arg_size(); ++a) {
+          // Arrays were bound to banks by memory lowering (their argument is null now).
+          if (llvm::isa<llvm::ConstantPointerNull>(call->getArgOperand(a))) continue;
           if (!call->getArgOperand(a)->getType()->isIntegerTy())
             fail(callerLocationOf(&inst),
                  "the call to " + sourceName(callee) + " passes parameter " +
                      std::to_string(a + 1) +
-                     " as a pointer or a floating-point value; a NAVION_NO_INLINE function called "
-                     "outside a dataflow region takes integer parameters only");
+                     " as a floating-point value or a pointer that is no whole array; a "
+                     "NAVION_NO_INLINE function called outside a dataflow region takes integers "
+                     "and whole arrays");
         }
         if (!call->getType()->isVoidTy() && !call->getType()->isIntegerTy())
           fail(callerLocationOf(&inst), "the call to " + sourceName(callee) +

@@ -37,10 +37,12 @@ int64_t floorDiv(int64_t a, int64_t b) {
 }
 
 struct Access {
-  llvm::Instruction* inst;  // load or store
+  llvm::Instruction* inst;  // load or store (or a sub-module call: `passed`)
   llvm::Value* pointer;
   llvm::Type* type;
   const llvm::Value* object;
+  const MemoryBank* passed = nullptr;  // the callee's port the array is handed to
+  unsigned argNo = 0;
 };
 
 struct ObjectInfo {
@@ -57,8 +59,11 @@ struct PtrIndex {
 
 class Lowering {
  public:
-  explicit Lowering(llvm::Function& top)
-      : top_(top), dl_(top.getParent()->getDataLayout()), ctx_(top.getContext()) {}
+  Lowering(llvm::Function& top, const CalleePorts& callees)
+      : top_(top),
+        dl_(top.getParent()->getDataLayout()),
+        ctx_(top.getContext()),
+        callees_(callees) {}
 
   MemoryMap run() {
     stripMarkers();
@@ -162,6 +167,10 @@ class Lowering {
         }
         accesses_.push_back(
             {st, st->getPointerOperand(), st->getValueOperand()->getType(), nullptr});
+      } else if (auto* call = llvm::dyn_cast<llvm::CallInst>(&inst);
+                 call && call->getCalledFunction() && !call->getCalledFunction()->isDeclaration() &&
+                 call->getCalledFunction()->hasFnAttribute(llvm::Attribute::NoInline)) {
+        collectPassedArrays(call);
       } else if (llvm::isa<llvm::PtrToIntInst>(inst)) {
         fail(&inst, "pointer-to-integer casts are not synthesizable");
       } else if (auto* ret = llvm::dyn_cast<llvm::ReturnInst>(&inst);
@@ -181,6 +190,38 @@ class Lowering {
       if (!info.accesses.empty() && info.accesses.front()->type != a.type) info.homogeneous = false;
       info.accesses.push_back(&a);
       objectOrder_.insert({a.object, objectOrder_.size()});
+    }
+  }
+
+  // The arrays a sub-module call takes: one access per array, of the type of
+  // the callee's port words, so that the array gets a bank of that shape.
+  void collectPassedArrays(llvm::CallInst* call) {
+    llvm::Function* callee = call->getCalledFunction();
+    auto ports = callees_.find(callee->getName().str());
+    for (unsigned a = 0; a < call->arg_size(); ++a) {
+      llvm::Value* p = call->getArgOperand(a);
+      if (!p->getType()->isPointerTy()) continue;
+      const MemoryBank* port = nullptr;
+      int n = 0;
+      if (ports != callees_.end())
+        for (const MemoryBank& b : ports->second)
+          if (b.argIndex == int(a)) {
+            port = &b;
+            ++n;
+          }
+      if (n == 0) {
+        // The callee never dereferences it.
+        call->setArgOperand(
+            a, llvm::ConstantPointerNull::get(llvm::cast<llvm::PointerType>(p->getType())));
+        continue;
+      }
+      if (n > 1 || port->byteLanes || port->residue != 0 || port->dualPort)
+        fail(call, "the call to " + sourceName(callee) + " hands over parameter " +
+                       std::to_string(a + 1) +
+                       ", which the callee accesses as several memories (a struct array, "
+                       "several word types or a dual port); a sub-module takes arrays of one word "
+                       "type");
+      accesses_.push_back({call, p, llvm::IntegerType::get(ctx_, port->width), nullptr, port, a});
     }
   }
 
@@ -532,6 +573,33 @@ class Lowering {
                          "-bit access into " + describeObject(a.object) + " does not fit the " +
                          std::to_string(bank.width) + "-bit words of its memory bank");
       }
+      if (a.passed) {
+        // The whole array goes to the callee's port: word 0 at the array's start.
+        auto* ci = llvm::dyn_cast<llvm::ConstantInt>(idx.word);
+        if (!ci || !ci->isZero() || (*idx.residue != 0) || lanes || fieldBases_.count(a.object))
+          fail(a.inst, "the call to " +
+                           sourceName(llvm::cast<llvm::CallInst>(a.inst)->getCalledFunction()) +
+                           " hands over a pointer into the middle of " + describeObject(a.object) +
+                           " (or a field of it); a sub-module takes whole arrays");
+        if (bank.stride != a.passed->stride)
+          fail(a.inst, "the call to " +
+                           sourceName(llvm::cast<llvm::CallInst>(a.inst)->getCalledFunction()) +
+                           " hands over " + describeObject(a.object) + " with words every " +
+                           std::to_string(bank.stride) + " bytes, but the callee steps " +
+                           std::to_string(a.passed->stride));
+        if (bank.kind == MemoryKind::Rom && a.passed->written)
+          fail(a.inst, "the call to " +
+                           sourceName(llvm::cast<llvm::CallInst>(a.inst)->getCalledFunction()) +
+                           " writes into the constant table " + describeObject(a.object));
+        bank.read = bank.read || a.passed->read;
+        bank.written = bank.written || a.passed->written;
+        bank.passed = true;
+        auto* call = llvm::cast<llvm::CallInst>(a.inst);
+        map_.calls.push_back({call, a.argNo, bankId});
+        call->setArgOperand(a.argNo, llvm::ConstantPointerNull::get(
+                                         llvm::cast<llvm::PointerType>(a.pointer->getType())));
+        continue;
+      }
       llvm::IRBuilder<> b(a.inst);
       b.SetCurrentDebugLocation(a.inst->getDebugLoc());
       llvm::Value* id = llvm::ConstantInt::get(i32(), bankId);
@@ -592,6 +660,7 @@ class Lowering {
   std::set<const llvm::Value*> laneObjects_;
   std::map<const llvm::Value*, FieldBase> fieldBases_;
   MemoryMap map_;
+  const CalleePorts& callees_;
 };
 
 const llvm::Function* calleeOf(const llvm::Value* v) {
@@ -608,7 +677,9 @@ uint64_t MemoryMap::totalBits() const {
   return bits;
 }
 
-MemoryMap lowerMemories(llvm::Function& top) { return Lowering(top).run(); }
+MemoryMap lowerMemories(llvm::Function& top, const CalleePorts& callees) {
+  return Lowering(top, callees).run();
+}
 
 bool isMemoryLoad(const llvm::Value* v) {
   const llvm::Function* f = calleeOf(v);

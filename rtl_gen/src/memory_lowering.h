@@ -15,6 +15,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -46,16 +47,33 @@ struct MemoryBank {
   bool written = false;
   bool byteLanes = false;  // accessed with several types: byte enables on writes
   bool dualPort = false;   // ports (--dual-port): a read port and a separate write port
+  bool passed = false;     // handed whole to a sub-module call (CallBinding)
 
   std::vector<llvm::APInt> init;  // initial contents (globals); empty: undefined
 };
 
-struct MemoryMap {
-  std::vector<MemoryBank> banks;
-  uint64_t totalBits() const;  // on-chip bits (RAM and ROM, not ports)
+// A memory handed whole to a call of a NAVION_NO_INLINE function: during
+// the call the callee's port of parameter `argNo` drives bank `bank`.
+struct CallBinding {
+  const llvm::CallInst* call = nullptr;
+  unsigned argNo = 0;
+  unsigned bank = 0;
 };
 
-MemoryMap lowerMemories(llvm::Function& top);
+// The memory ports of the modules the top calls, by the callee's LLVM name.
+using CalleePorts = std::map<std::string, std::vector<MemoryBank>>;
+
+struct MemoryMap {
+  std::vector<MemoryBank> banks;
+  std::vector<CallBinding> calls;  // arrays handed to sub-module calls
+  uint64_t totalBits() const;      // on-chip bits (RAM and ROM, not ports)
+};
+
+// `callees`: the ports of the sub-modules the top calls; an array passed to
+// one is a bank shaped like the callee's port (made here when the top does
+// not access it itself), the call's argument becomes null and the binding
+// is recorded in MemoryMap::calls.
+MemoryMap lowerMemories(llvm::Function& top, const CalleePorts& callees = {});
 
 // Gives the memory ports named (Verilog names) a read port and a separate
 // write port (MemoryBank::dualPort). Throws CompileError for a name that is

@@ -73,7 +73,8 @@ int shareLocalMemories(llvm::Function& top, MemoryMap& memories) {
   std::vector<Blocks> live(nm);
   for (unsigned b = 0; b < nm; ++b) {
     const MemoryBank& m = memories.banks[b];
-    if (m.kind != MemoryKind::Ram || !m.init.empty() || m.byteLanes || m.dualPort || m.depth < 2)
+    if (m.kind != MemoryKind::Ram || !m.init.empty() || m.byteLanes || m.dualPort || m.depth < 2 ||
+        m.passed)
       continue;
     const Blocks f = closure(accessed[b], true), r = closure(read[b], false);
     live[b] = accessed[b];
@@ -151,6 +152,7 @@ int shareLocalMemories(llvm::Function& top, MemoryMap& memories) {
   for (llvm::CallInst* call : accesses)
     call->setArgOperand(0, llvm::ConstantInt::get(i32, renumber[into[memoryBankOf(call)]]));
   memories.banks = std::move(kept);
+  for (CallBinding& c : memories.calls) c.bank = renumber[into[c.bank]];
   return merged;
 }
 

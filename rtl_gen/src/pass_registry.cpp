@@ -279,7 +279,12 @@ const std::vector<Pass>& registry() {
        {kFactTop},
        {kFactMemories},
        true,
-       [](CompileState& s) { s.result.memories = lowerMemories(*s.top); },
+       [](CompileState& s) {
+         CalleePorts callees;
+         for (const KernelResult& c : s.result.children)
+           callees[c.function] = c.verilog.interface.memoryPorts;
+         s.result.memories = lowerMemories(*s.top, callees);
+       },
        printMemories},
       {"dual-port",
        "give the --dual-port memory ports a read and a separate write port",

@@ -579,6 +579,22 @@ class Emitter {
           muxes << " end\n";
         }
       }
+      for (const Forward& fw : forwards_) {
+        if (fw.bank != bank.id) continue;
+        // A sub-module's port in the state of its call (no other access to the bank there).
+        muxes << "      " << c_.fsm.stateNames[size_t(fw.state)] << ": begin";
+        const std::string a =
+            bank.addrWidth < 32 ? fw.prefix + "_addr[" + std::to_string(bank.addrWidth - 1) + ":0]"
+                                : fw.prefix + "_addr";
+        if (hasAddr) muxes << " " << n << "_addr = " << a << ";";
+        muxes << " " << n << "_ce = " << fw.prefix << "_ce;";
+        if (fw.written) {
+          if (dual && hasAddr) muxes << " " << n << "_waddr = " << a << ";";
+          muxes << " " << n << "_we = " << fw.prefix << "_we; " << n << "_wdata = " << fw.prefix
+                << "_wdata;";
+        }
+        muxes << " end\n";
+      }
       muxes << "      default: ;\n    endcase\n  end\n";
     }
 
@@ -678,10 +694,10 @@ class Emitter {
       throw CompileError(callerLocationOf(call) + ": internal error: no module compiled for " +
                          sourceName(call->getCalledFunction()));
     const ModuleInterface& itf = *sub->interface;
-    if (!itf.memoryPorts.empty() || !itf.streams.empty())
+    if (!itf.streams.empty())
       fail(callerLocationOf(call), "the call to " + sourceName(call->getCalledFunction()) +
-                                       " passes arrays or streams; a NAVION_NO_INLINE function "
-                                       "called outside a dataflow region takes scalars only");
+                                       " passes streams; a NAVION_NO_INLINE function called "
+                                       "outside a dataflow region takes integers and arrays");
     const int ws = c_.fsm.firstState[size_t(b)] + st;
     const std::string u =
         c_.names.unique("call_" + verilogIdentifier(sourceName(call->getCalledFunction()), "f"));
@@ -708,6 +724,29 @@ class Emitter {
       units << ", ." << p.name << "("
             << c_.bitsOf(call->getArgOperand(unsigned(p.argIndex)), b, st, p.width - 1, 0) << ")";
     if (itf.returnWidth) units << ", .return_value(" << u << "_ret)";
+    // Arrays: the callee's port drives the caller's bank during the call.
+    for (const MemoryBank& p : itf.memoryPorts) {
+      const CallBinding* bind = nullptr;
+      for (const CallBinding& cb : c_.m.calls)
+        if (cb.call == call && cb.argNo == unsigned(p.argIndex)) bind = &cb;
+      if (!bind)
+        throw CompileError(callerLocationOf(call) + ": internal error: no memory bound to port " +
+                           p.name + " of " + sourceName(call->getCalledFunction()));
+      const MemoryBank& bank = c_.m.banks[bind->bank];
+      const std::string f = c_.names.unique(u + "_" + p.name);
+      wires << "  /* verilator lint_off UNUSEDSIGNAL */\n  wire " << verilogRange(p.addrWidth) << f
+            << "_addr;\n  wire " << f << "_ce;\n";
+      if (p.written)
+        wires << "  wire " << f << "_we;\n  wire " << verilogRange(p.width) << f << "_wdata;\n";
+      wires << "  /* verilator lint_on UNUSEDSIGNAL */\n";
+      units << ",\n    ." << p.name << "_addr(" << f << "_addr), ." << p.name << "_ce(" << f
+            << "_ce)";
+      if (p.written)
+        units << ", ." << p.name << "_we(" << f << "_we), ." << p.name << "_wdata(" << f
+              << "_wdata)";
+      if (p.read) units << ", ." << p.name << "_rdata(" << bank.name << "_rdata)";
+      forwards_.push_back({bind->bank, ws, f, p.written});
+    }
     if (!itf.leaves.empty())
       units << "\n`ifdef VERILATOR\n    , /* verilator lint_off PINCONNECTEMPTY */ .dbg_wait() /* "
                "verilator lint_on PINCONNECTEMPTY */\n`endif";
@@ -792,6 +831,13 @@ class Emitter {
     int state;
     std::string location;
   };
+  struct Forward {  // a sub-module's memory port driving a bank in its call's state
+    unsigned bank;
+    int state;
+    std::string prefix;
+    bool written;
+  };
+  std::vector<Forward> forwards_;
   std::vector<StreamPort> streams_;
   std::map<int, size_t> streamIndex_;  // argument index -> streams_
   std::vector<WaitOp> waits_;

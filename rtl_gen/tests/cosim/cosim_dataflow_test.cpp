@@ -19,6 +19,7 @@
 #include "df_nested_rtl.h"
 #include "df_pair_rtl.h"
 #include "df_stream_sum_rtl.h"
+#include "df_sub_arrays_rtl.h"
 #include "df_sub_calls_rtl.h"
 
 namespace {
@@ -198,6 +199,29 @@ TEST(CosimDataflow, SubmoduleCallsWithStartAndDone) {
     for (int i = 0; i < 16; ++i)
       ASSERT_EQ(csim[size_t(i)], hostGcd(a[size_t(i)], b[size_t(i)])) << i;
     ASSERT_EQ(rtl::df_sub_calls(a.data(), b.data(), rtl.data()), c) << "trial " << trial;
+    ASSERT_EQ(rtl, csim) << "trial " << trial;
+  }
+}
+
+uint32_t hostFnv(const std::vector<int32_t>& v) {
+  uint32_t h = 2166136261u;
+  for (int32_t x : v) h = (h ^ uint32_t(x)) * 16777619u;
+  return h;
+}
+
+TEST(CosimDataflow, SubmoduleCallsOnTheCallersArrays) {
+  std::mt19937 rng(31);
+  for (int trial = 0; trial < 3; ++trial) {
+    std::vector<int32_t> in(32), csim(32), rtl(32, 0x11111111), tmp(32), ref(32);
+    for (int32_t& x : in) x = int32_t(rng() % 2000001) - 1000000;
+    int32_t acc = 0;
+    for (int i = 0; i < 32; ++i) tmp[size_t(i)] = (acc += in[size_t(i)] * 3) - i;
+    acc = 0;
+    for (int i = 0; i < 32; ++i) ref[size_t(i)] = acc += -tmp[size_t(i)];
+    const uint32_t expect = hostFnv(ref) ^ hostFnv(tmp);
+    ASSERT_EQ(df_sub_arrays(in.data(), csim.data()), expect) << "C simulation, trial " << trial;
+    ASSERT_EQ(csim, ref);
+    ASSERT_EQ(rtl::df_sub_arrays(in.data(), rtl.data()), expect) << "trial " << trial;
     ASSERT_EQ(rtl, csim) << "trial " << trial;
   }
 }

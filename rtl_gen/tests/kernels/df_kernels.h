@@ -30,3 +30,7 @@ void df_nested(const int32_t in[kDfN], int32_t out[kDfN]);
 // A NAVION_NO_INLINE function called at two places of a loop: two instances
 // of its module, started and waited for by the caller's FSM.
 uint32_t df_sub_calls(const uint32_t a[16], const uint32_t b[16], uint32_t out[16]);
+
+// Arrays handed to NAVION_NO_INLINE functions: the caller's RAM written and
+// read by a callee, the top's ports read and written by one.
+uint32_t df_sub_arrays(const int32_t in[32], int32_t out[32]);

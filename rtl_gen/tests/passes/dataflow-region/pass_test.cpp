@@ -78,5 +78,9 @@ TEST(DataflowRegionPass, RejectsAStreamWithNoWriter) {
   expectError("region_no_writer", "is read by sink but written by no process");
 }
 
+TEST(DataflowRegionPass, SubmoduleCallRejectsAPointerIntoAnArray) {
+  expectError("call_middle", "hands over a pointer into the middle of");
+}
+
 }  // namespace
 }  // namespace rtlgen::passtest

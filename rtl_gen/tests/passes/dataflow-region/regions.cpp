@@ -67,3 +67,10 @@ void region_no_writer(int16_t out[32]) {
   S s("s");
   sink(s, out);
 }
+
+NAVION_NO_INLINE static void take16(const int16_t in[16], int16_t out[16]) {
+  for (int i = 0; i < 16; ++i) out[i] = in[i];
+}
+
+// A sub-module call handed a pointer into the middle of an array.
+void call_middle(const int16_t in[32], int16_t out[16]) { take16(in + 8, out); }
