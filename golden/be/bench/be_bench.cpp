@@ -89,7 +89,8 @@ void BM_Cholesky(benchmark::State& state) {
   }
   state.SetLabel(sparse ? "block-sparse" : "dense");
   state.counters["nonzero_blocks_H"] = H.nonzero_blocks();
-  state.counters["blocks"] = horizon * (horizon + 1) / 2;
+  const int blocks = horizon * (horizon + 1) / 2;  // exact: horizon * (horizon + 1) is even
+  state.counters["blocks"] = blocks;
   state.counters["block_products"] = static_cast<double>(r.block_products);
 }
 BENCHMARK(BM_Cholesky)->ArgsProduct({{5, 10, 15, 20}, {0, 1}})->Unit(benchmark::kMicrosecond);

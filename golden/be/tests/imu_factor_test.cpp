@@ -37,7 +37,7 @@ TEST(ImuFactor, JacobianMatchesCentralDifferences) {
   test::SimWorld w(test::SimOptions{});
   std::mt19937 rng(3);
   std::normal_distribution<double> n(0.0, 1.0);
-  const auto perturb = [&](KeyframeState x, double s) {
+  const auto perturb = [&](const KeyframeState& x, double s) {
     Vec15 d;
     for (int k = 0; k < 15; ++k) d(k) = s * n(rng);
     return x.retract(d);

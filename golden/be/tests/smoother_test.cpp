@@ -26,8 +26,8 @@ struct RunResult {
 };
 
 // Runs `keyframes` keyframes; features are withheld for keyframes in [blind_from, blind_to).
-RunResult run(test::SimOptions o, BeParams p, int keyframes, int blind_from = -1, int blind_to = -1,
-              const Mat15* prior = nullptr) {
+RunResult run(const test::SimOptions& o, BeParams p, int keyframes, int blind_from = -1,
+              int blind_to = -1, const Mat15* prior = nullptr) {
   test::SimWorld w(o);
   // The measurement model matches the simulated pixel noise.
   p.pixel_sigma = o.pixel_noise;

@@ -215,9 +215,11 @@ cv::Point2f ShiTomasiDetector::refine(const cv::Mat& grey8, cv::Point2f p0) cons
   const int side = 2 * hw + 3;  // window plus one pixel each side for the central differences
   const int w = grey8.cols, h = grey8.rows;
   std::array<float, 2 * 15 + 1> weight;
-  for (int i = -hw; i <= hw; ++i)
-    weight[static_cast<std::size_t>(i + hw)] =
+  for (int k = 0; k <= 2 * hw; ++k) {
+    const int i = k - hw;
+    weight[static_cast<std::size_t>(k)] =
         std::exp(-static_cast<float>(i * i) / static_cast<float>(hw * hw));
+  }
   std::array<float, kMaxSide * kMaxSide> patch;
 
   cv::Point2f p = p0;
@@ -231,17 +233,19 @@ cv::Point2f ShiTomasiDetector::refine(const cv::Mat& grey8, cv::Point2f p0) cons
       const std::uint8_t* r1 = grey8.ptr<std::uint8_t>(std::clamp(iy + r + 1, 0, h - 1));
       for (int c = 0; c < side; ++c) {
         const int x0 = std::clamp(ix + c, 0, w - 1), x1 = std::clamp(ix + c + 1, 0, w - 1);
-        patch[static_cast<std::size_t>(r * side + c)] = (1 - a) * (1 - b) * r0[x0] +
+        patch[static_cast<std::size_t>(r) * side + c] = (1 - a) * (1 - b) * r0[x0] +
                                                         a * (1 - b) * r0[x1] +
                                                         (1 - a) * b * r1[x0] + a * b * r1[x1];
       }
     }
     double a11 = 0, a12 = 0, a22 = 0, b1 = 0, b2 = 0;
     for (int dy = -hw; dy <= hw; ++dy) {
-      const float* row = &patch[static_cast<std::size_t>((dy + hw + 1) * side + hw + 1)];
+      const int wy = dy + hw;  // weight index, 0 .. 2 hw
+      const float* row = &patch[(static_cast<std::size_t>(wy) + 1) * side + hw + 1];
       for (int dx = -hw; dx <= hw; ++dx) {
+        const int wx = dx + hw;
         const float wgt =
-            weight[static_cast<std::size_t>(dy + hw)] * weight[static_cast<std::size_t>(dx + hw)];
+            weight[static_cast<std::size_t>(wy)] * weight[static_cast<std::size_t>(wx)];
         const float gx = 0.5f * (row[dx + 1] - row[dx - 1]);
         const float gy = 0.5f * (row[dx + side] - row[dx - side]);
         const double gxx = wgt * gx * gx, gxy = wgt * gx * gy, gyy = wgt * gy * gy;

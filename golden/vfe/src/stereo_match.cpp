@@ -37,7 +37,7 @@ bool StereoMatcher::ssd_curve(const cv::Mat& left, const cv::Mat& right, int xi,
   n = x_last - x_first + 1;
   if (n <= 0 || yi - htr - extra < 0 || yi + htr + extra >= right.rows) return false;
   const int rows = 2 * extra + 1;
-  ssd.assign(static_cast<std::size_t>(rows * n), 0);
+  ssd.assign(static_cast<std::size_t>(rows) * n, 0);
   for (int o = 0; o < rows; ++o) {
     std::int32_t* out = ssd.data() + o * n;
     for (int r = -htr; r <= htr; ++r) {
@@ -91,8 +91,8 @@ StereoPoint StereoMatcher::match(const cv::Mat& left, const cv::Mat& right,
   std::int32_t best = std::numeric_limits<std::int32_t>::max();
   for (int o = 0; o < rows; ++o)
     for (int k = 0; k < n; ++k)
-      if (scratch_[static_cast<std::size_t>(o * n + k)] < best) {
-        best = scratch_[static_cast<std::size_t>(o * n + k)];
+      if (scratch_[static_cast<std::size_t>(o) * n + k] < best) {
+        best = scratch_[static_cast<std::size_t>(o) * n + k];
         best_o = o;
         best_k = k;
       }
@@ -103,9 +103,9 @@ StereoPoint StereoMatcher::match(const cv::Mat& left, const cv::Mat& right,
   }
   double offset = 0;
   if (params_.subpixel && best_k > 0 && best_k + 1 < n) {
-    const double sm = scratch_[static_cast<std::size_t>(best_o * n + best_k - 1)];
+    const double sm = scratch_[static_cast<std::size_t>(best_o) * n + best_k - 1];
     const double s0 = best;
-    const double sp = scratch_[static_cast<std::size_t>(best_o * n + best_k + 1)];
+    const double sp = scratch_[static_cast<std::size_t>(best_o) * n + best_k + 1];
     const double den = sm - 2.0 * s0 + sp;
     if (den > 0) offset = std::clamp(0.5 * (sm - sp) / den, -0.5, 0.5);
   }

@@ -16,7 +16,7 @@ class PlaneWorld {
  public:
   PlaneWorld(const PinholeRadtan& cam, cv::Mat1f texture, double texels_per_m, double plane_z)
       : cam_(cam), tex_(std::move(texture)), scale_(texels_per_m), z_(plane_z) {
-    rays_.reserve(static_cast<std::size_t>(cam.width * cam.height));
+    rays_.reserve(static_cast<std::size_t>(cam.width) * cam.height);
     for (int v = 0; v < cam.height; ++v)
       for (int u = 0; u < cam.width; ++u)
         rays_.push_back(cam.pixel_to_normalized({u, v}).homogeneous());

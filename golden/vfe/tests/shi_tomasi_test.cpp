@@ -121,8 +121,11 @@ TEST(ShiTomasi, SelectionIsEvenAndKeepsDistance) {
   ASSERT_EQ(fd.detect(img, cands), DetectStatus::kOk);
   // Existing features crowd the top-left cell.
   std::vector<cv::Point2f> existing;
-  for (int i = 0; i < 30; ++i)
-    existing.emplace_back(20.f + 3.f * static_cast<float>(i % 6), 20.f + 12.f * (i / 6));
+  for (int i = 0; i < 30; ++i) {
+    const int col = i % 6, row = i / 6;  // six per row
+    existing.emplace_back(20.f + 3.f * static_cast<float>(col),
+                          20.f + 12.f * static_cast<float>(row));
+  }
   const auto chosen = fd.select(img, cands, existing, 170);
   ASSERT_EQ(chosen.size(), 170u);
   std::vector<cv::Point2f> all = existing;

@@ -171,7 +171,7 @@ MotionCase motion(int landmarks = 40, double point_sigma = 0, double gyro_sigma 
         static_cast<std::int64_t>(std::llround(tk * 1e9)), {}, ife::Preintegration(params)};
     for (int i = 0; i < landmarks; ++i) {
       vfe::Observation o;
-      o.id = static_cast<std::uint64_t>(100 + i);
+      o.id = 100 + static_cast<std::uint64_t>(i);
       o.stereo.status = vfe::StereoStatus::kValid;
       o.stereo.p_c0 = point_scale * (T_c_w * L[static_cast<std::size_t>(i)]) +
                       point_sigma * Vec3(unit(rng), unit(rng), unit(rng));
@@ -248,7 +248,7 @@ TEST(InitializerFromMotion, RejectsTooFewStereoMatches) {
   f[7].stereo.status = vfe::StereoStatus::kNoMatch;
   for (int i = 0; i < 4; ++i) {
     vfe::Observation o;
-    o.id = static_cast<std::uint64_t>(900 + i);
+    o.id = 900 + static_cast<std::uint64_t>(i);
     o.stereo.status = vfe::StereoStatus::kValid;
     f.push_back(o);
   }
