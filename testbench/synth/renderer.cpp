@@ -223,8 +223,8 @@ cv::Mat Renderer::render(const Eigen::Isometry3d& T_w_c, const CameraVelocity& v
 
   // Candidate boxes of every tile, kept for the silhouette pass.
   std::vector<BoxF> tile_boxes;
-  std::vector<std::pair<int, int>> tile_range(
-      static_cast<std::size_t>(rays_.tiles_x * rays_.tiles_y));
+  std::vector<std::pair<int, int>> tile_range(static_cast<std::size_t>(rays_.tiles_x) *
+                                              rays_.tiles_y);
   std::vector<int> candidates;
   for (int ty = 0; ty < rays_.tiles_y; ++ty) {
     for (int tx = 0; tx < rays_.tiles_x; ++tx) {
@@ -279,8 +279,8 @@ cv::Mat Renderer::render(const Eigen::Isometry3d& T_w_c, const CameraVelocity& v
         for (const auto& off : kOff) {
           const float uf = u + off[0], vf = v + off[1];
           // Sub-pixel rays stay inside the tile's cone (its half-angle has a pixel of margin).
-          const auto& r = tile_range[static_cast<std::size_t>(
-              (v / RayTable::kTile) * rays_.tiles_x + u / RayTable::kTile)];
+          const auto& r = tile_range[static_cast<std::size_t>(v / RayTable::kTile) * rays_.tiles_x +
+                                     u / RayTable::kTile];
           sum += shade(f, tile_boxes.data() + r.first, r.second, lerp_table(rays_.x, uf, vf),
                        lerp_table(rays_.y, uf, vf), rays_.footprint[i], z, id);
         }
@@ -317,7 +317,7 @@ cv::Mat Renderer::render(const Eigen::Isometry3d& T_w_c, const CameraVelocity& v
         const int level = std::clamp(static_cast<int>(val), 0, 255);
         val += (static_cast<float>(sum) - 131070.0f) * kIrwinHallScale * noise_std[level];
       }
-      row[u] = static_cast<std::uint8_t>(std::clamp(val, 0.0f, 255.0f) + 0.5f);
+      row[u] = static_cast<std::uint8_t>(std::lround(std::clamp(val, 0.0f, 255.0f)));
     }
   }
   return out;

@@ -71,7 +71,7 @@ void expect_same_points(std::vector<gb::MapPoint> g, std::vector<gb::MapPoint> k
 }
 
 // Both back ends over `keyframes` keyframes of one simulated world.
-Worst run_both(gb::test::SimOptions o, gb::BeParams p, int keyframes,
+Worst run_both(const gb::test::SimOptions& o, gb::BeParams p, int keyframes,
                const gb::Mat15* prior = nullptr) {
   gb::test::SimWorld world(o);
   p.pixel_sigma = o.pixel_noise;
@@ -89,7 +89,7 @@ Worst run_both(gb::test::SimOptions o, gb::BeParams p, int keyframes,
   // come back under its id (the simulated world's ids may reappear after a
   // gap, which would leave the kernels' fixed pattern of H: kLmOutOfPattern).
   std::set<std::uint64_t> seen, last;
-  const auto continuous = [&](std::vector<gb::FeatureObservation> f) {
+  const auto continuous = [&](const std::vector<gb::FeatureObservation>& f) {
     std::vector<gb::FeatureObservation> out;
     std::set<std::uint64_t> now;
     for (const auto& x : f)

@@ -236,7 +236,7 @@ TEST(EvalPlot, DrawsBothPanels) {
   int green = 0, red = 0;
   for (int y = 80; y < 720; ++y)
     for (int x = 90; x < 730; ++x) {
-      const cv::Vec3b p = img.at<cv::Vec3b>(y, x);
+      const cv::Vec3b& p = img.at<cv::Vec3b>(y, x);
       green += p[1] > 120 && p[0] < 80 && p[2] < 80;
       red += p[2] > 180 && p[0] < 90 && p[1] < 90;
     }

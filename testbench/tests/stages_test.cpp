@@ -40,8 +40,8 @@ std::string error_of(F&& f) {
 }
 
 std::filesystem::path write_yaml(const std::string& name, const std::string& text) {
-  const auto p = std::filesystem::temp_directory_path() /
-                 ("navion_stages_" + std::to_string(::getpid()) + "_" + name + ".yaml");
+  auto p = std::filesystem::temp_directory_path() /
+           ("navion_stages_" + std::to_string(::getpid()) + "_" + name + ".yaml");
   std::ofstream(p) << text;
   return p;
 }

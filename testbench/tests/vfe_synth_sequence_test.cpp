@@ -29,12 +29,12 @@ double depth_at(const std::vector<float>& depth, int width, int height, cv::Poin
   float lo = 1e30f, hi = 0;
   for (int dy = -2; dy <= 2; ++dy)
     for (int dx = -2; dx <= 2; ++dx) {
-      const float z = depth[static_cast<std::size_t>((y + dy) * width + x + dx)];
+      const float z = depth[static_cast<std::size_t>(y + dy) * width + (x + dx)];
       lo = std::min(lo, z);
       hi = std::max(hi, z);
     }
   if (!(lo > 0) || hi > lo * 1.02f) return 0;
-  return depth[static_cast<std::size_t>(y * width + x)];
+  return depth[static_cast<std::size_t>(y) * width + x];
 }
 
 struct SequenceRun {

@@ -15,7 +15,7 @@ class GoldenFc final : public FrameCompressor {
   void compress(const cv::Mat& img8, std::vector<word>& out) override {
     ++stats_.calls;
     const int brows = img8.rows / 4, bcols = img8.cols / 4;
-    out.assign(static_cast<std::size_t>(brows * bcols), word(0));
+    out.assign(static_cast<std::size_t>(brows) * bcols, word(0));
     for (int br = 0; br < brows; ++br)
       for (int bc = 0; bc < bcols; ++bc) {
         int p5[16], lo = 31, hi = 0;
@@ -28,7 +28,7 @@ class GoldenFc final : public FrameCompressor {
         std::uint32_t bits = 0;
         for (int k = 0; k < 16; ++k)
           if (p5[k] >= thr) bits |= 1u << k;
-        out[static_cast<std::size_t>(br * bcols + bc)] =
+        out[static_cast<std::size_t>(br) * bcols + bc] =
             word(static_cast<std::int64_t>(bits | (static_cast<std::uint32_t>(lo) << 16) |
                                            (static_cast<std::uint32_t>(thr) << 21)));
       }
