@@ -37,7 +37,7 @@ struct FsmPlan {
   std::vector<std::vector<size_t>> nodePreds;  // node -> predecessor nodes, sorted
 
   const std::string& stateOf(int block, int k) const {
-    return stateNames[size_t(firstState[size_t(block)] + k)];
+    return stateNames[size_t(firstState[size_t(block)]) + size_t(k)];
   }
   int lastState(int block) const { return blockStates[size_t(block)] - 1; }
   size_t nodeCount() const { return blockLoop.size() + pipes.size(); }

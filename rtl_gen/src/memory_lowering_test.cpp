@@ -217,7 +217,7 @@ TEST(MemoryLowering, DualPortRejectsUnknownReadOnlyAndWriteOnlyPorts) {
   EXPECT_NE(unknown.find("--dual-port 'z': k has no memory port of that name (its ports: "),
             std::string::npos)
       << unknown;
-  EXPECT_NE(unknown.find("b"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find('b'), std::string::npos) << unknown;
   const std::string readOnly = compileDualPort(kDualSnippet, {"a"});
   EXPECT_NE(readOnly.find("--dual-port 'a': the port is only read"), std::string::npos) << readOnly;
   const std::string writeOnly = compileDualPort(kDualSnippet, {"c"});

@@ -16,7 +16,7 @@ namespace rtlgen::testing {
 // Writes `code` to a file named `file` (so messages name it) in a fresh
 // directory, removed when the test process exits.
 inline std::string writeSnippet(const std::string& code, const std::string& file = "snippet.cpp") {
-  const std::string path = (processScratchDir("rtl_gen_test") / file).string();
+  std::string path = (processScratchDir("rtl_gen_test") / file).string();
   std::ofstream(path) << code;
   return path;
 }

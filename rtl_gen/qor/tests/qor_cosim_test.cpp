@@ -32,7 +32,7 @@ Json readJson(const fs::path& p) {
 // A fresh NAVION_QOR_DIR for this process (set before the first rtl:: call),
 // removed when the process exits.
 fs::path measureInto(const std::string& name) {
-  const fs::path d = rtlgen::testing::processScratchDir("qor_cosim_" + name);
+  fs::path d = rtlgen::testing::processScratchDir("qor_cosim_" + name);
   ::setenv("NAVION_QOR_DIR", d.c_str(), 1);
   return d;
 }

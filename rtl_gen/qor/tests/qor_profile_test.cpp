@@ -37,7 +37,7 @@ Json readJson(const fs::path& p) {
 // directory removed when the process exits.
 const fs::path& qorDir() {
   static const fs::path d = [] {
-    const fs::path p = rtlgen::testing::processScratchDir("qor_profile");
+    fs::path p = rtlgen::testing::processScratchDir("qor_profile");
     ::setenv("NAVION_QOR_DIR", p.c_str(), 1);
     return p;
   }();
@@ -166,12 +166,12 @@ TEST(QorProfile, PipelinedAndDataDependentLoops) {
   ASSERT_GT(depth, 0u) << q["pipelines"].dump();
   const uint64_t trip = pipe["trip_count"].get<uint64_t>(),
                  ii = pipe["ii_achieved"].get<uint64_t>();
+  const uint64_t perCall = (trip - 1) * ii + depth;
   std::printf(
       "profile_mix: sum loop %llu cycles per call; (trip - 1) x II + depth = %llu, qor.json %llu\n",
-      (unsigned long long)(s.loops[2].inclusive / calls),
-      (unsigned long long)((trip - 1) * ii + depth),
+      (unsigned long long)(s.loops[2].inclusive / calls), (unsigned long long)perCall,
       (unsigned long long)pipe["cycles"].get<uint64_t>());
-  EXPECT_EQ(s.loops[2].inclusive, calls * ((trip - 1) * ii + depth));
+  EXPECT_EQ(s.loops[2].inclusive, calls * perCall);
   EXPECT_EQ(s.outside + s.loops[0].inclusive + s.loops[2].inclusive + s.loops[3].inclusive, cycles);
 }
 
