@@ -152,9 +152,10 @@ TEST(CosimDataflow, ReadPastTheEndOfAStreamParameterIsReported) {
 TEST(CosimDataflow, DeadlockIsReportedWithTheWaitingProcessesAndStreams) {
   const std::vector<int16_t> in = randomVector<int16_t>(12, -500, 500);
   std::vector<int32_t> ref(kDfN), csim(kDfN), rtl(kDfN);
-  for (int i = 0; i < kDfN / 2; ++i) {
-    ref[size_t(i)] = in[size_t(2 * i)];
-    ref[size_t(kDfN / 2 + i)] = in[size_t(2 * i + 1)];
+  const size_t half = size_t(kDfN) / 2;
+  for (size_t i = 0; i < half; ++i) {
+    ref[i] = in[2 * i];
+    ref[half + i] = in[2 * i + 1];
   }
   df_deadlock(in.data(), csim.data());  // sequential: fine
   ASSERT_EQ(csim, ref);

@@ -183,7 +183,7 @@ TEST(CosimPipeline, PartitionedArraysGiveEachLoopItsPorts) {
   for (const char* b : {"table_p0", "table_p1", "table_p2", "table_p3", "halves_p0", "halves_p1"})
     EXPECT_NE(std::find(banks.begin(), banks.end(), b), banks.end()) << b;
   for (const std::string& b : banks) {
-    EXPECT_EQ(b.rfind("w", 0), std::string::npos)
+    EXPECT_EQ(b.rfind('w', 0), std::string::npos)
         << "the completely partitioned window is still a memory: " << b;
     EXPECT_EQ(b.rfind("kCoef", 0), std::string::npos) << b;
   }

@@ -137,6 +137,8 @@ TEST(CosimRegress, StructParamPortPerField) {
     std::memcpy(&bw, &rw, 8);
     std::memcpy(&br, &rr, 8);
     ASSERT_EQ(br, bw) << "trial " << trial;
+    // Padding included on purpose: both copies were zeroed, the RTL must leave it so.
+    // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
     ASSERT_EQ(std::memcmp(&got, &want, sizeof want), 0) << "trial " << trial;
   }
 }
