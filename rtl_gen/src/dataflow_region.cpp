@@ -132,9 +132,6 @@ class RegionEmitter {
   }
 
   // ---- what each argument of each call connects to --------------------
-  struct ScalarBinding {
-    std::string expr;  // region port register or literal
-  };
   struct RegionScalar {
     std::string name;
     int argIndex;
@@ -247,26 +244,11 @@ class RegionEmitter {
     }
   }
   std::string uniqueStreamName(const std::string& src) {
-    std::string base = verilogIdentifier(src, "stream"), cand = base;
-    for (int i = 1; names_.has(cand) || names_.has(cand + "_data") || names_.has(cand + "_valid") ||
-                    names_.has(cand + "_ready");
-         ++i)
-      cand = base + "_" + std::to_string(i);
-    for (const char* sfx : {"", "_data", "_valid", "_ready"}) names_.reserve(cand + sfx);
-    return cand;
+    return names_.uniqueFamily(verilogIdentifier(src, "stream"), kStreamSuffixes);
   }
   std::string uniqueBankName(const std::string& want) {
-    static const char* const sfx[] = {"",       "_addr",  "_ce", "_we", "_wdata",
-                                      "_rdata", "_waddr", "_be", "_mem"};
-    std::string base = verilogIdentifier(want, "mem"), cand = base;
-    auto taken = [&](const std::string& c) {
-      for (const char* s : sfx)
-        if (names_.has(c + s)) return true;
-      return false;
-    };
-    for (int i = 1; taken(cand); ++i) cand = base + "_" + std::to_string(i);
-    for (const char* s : sfx) names_.reserve(cand + s);
-    return cand;
+    return names_.uniqueFamily(verilogIdentifier(want, "mem"), {"", "_addr", "_ce", "_we", "_wdata",
+                                                                "_rdata", "_waddr", "_be", "_mem"});
   }
 
   // ---- the checks that need both ends ---------------------------------
@@ -359,10 +341,7 @@ class RegionEmitter {
     std::ostringstream os, body;
     const size_t P = instances_.size();
     ModuleInterface& itf = out.interface;
-    std::set<std::string> libs;
-    if (!channels_.empty()) libs.insert("navion_fifo");
     uint64_t regBits = 2 + 2 * P, memBits = 0;
-    int childStates = 0;
 
     // Leaves (deadlock report) and the dbg_wait slices.
     std::vector<std::pair<size_t, size_t>> slice(P);  // (low leaf, leaves)
@@ -509,10 +488,6 @@ class RegionEmitter {
     for (size_t i = 0; i < P; ++i) {
       const Instance& in = instances_[i];
       const ModuleInterface& ci = in.child->verilog.interface;
-      libs.insert(in.child->verilog.libraryModules.begin(), in.child->verilog.libraryModules.end());
-      regBits += in.child->verilog.stats.registerBits;
-      memBits += in.child->verilog.stats.memoryBits;
-      childStates += in.child->verilog.stats.states;
       body << "  // " << in.name << " (" << in.loc << ")\n  " << ci.moduleName << " u_" << in.name
            << " (\n    .clk(clk), .rst(rst), .start(df_go[" << i << "]), .done(df_done[" << i
            << "]),\n    /* verilator lint_off PINCONNECTEMPTY */ .idle() /* verilator lint_on "
@@ -593,29 +568,13 @@ class RegionEmitter {
     os << "\n`ifdef NAVION_PROFILE\n  , output wire [1:0] profile_state\n`endif\n);\n";
     os << body.str() << "endmodule\n`default_nettype wire\n";
 
-    std::string text;
-    for (const Instance& in : instances_) {
-      if (emitted_.insert(in.child->verilog.interface.moduleName).second)
-        text += in.child->verilog.text + "\n";
-    }
-    // The processes' modules share the region's file.
-    if (!text.empty())
-      text = "/* verilator lint_off DECLFILENAME */\n" + text +
-             "/* verilator lint_on DECLFILENAME */\n";
-    out.text = text + os.str();
-    out.libraryModules.assign(libs.begin(), libs.end());
+    // The processes' modules, libraries and figures are added by addSubmodules (hierarchy.h).
+    out.text = os.str();
+    if (!channels_.empty()) out.libraryModules = {"navion_fifo"};
     itf.states = 3;
-    out.stats.states = 3 + childStates;
+    out.stats.states = 3;
     out.stats.registerBits = regBits;
     out.stats.memoryBits = memBits;
-    for (const Instance& in : instances_) {
-      const ModuleStats& cs = in.child->verilog.stats;
-      out.stats.multipliers += cs.multipliers;
-      out.stats.dividers += cs.dividers;
-      out.stats.fp64Units += cs.fp64Units;
-      out.stats.fp64Operations += cs.fp64Operations;
-      out.stats.criticalPathNs = std::max(out.stats.criticalPathNs, cs.criticalPathNs);
-    }
     stats_.processes = int(P);
   }
 
@@ -637,7 +596,6 @@ class RegionEmitter {
   std::map<std::pair<size_t, std::string>, std::string> scalarBind_;
   std::map<std::pair<size_t, size_t>, std::string> streamBind_, memBind_;
   std::map<std::string, std::string> bufRdata_;
-  std::set<std::string> emitted_;
   RegionStats stats_;
 };
 

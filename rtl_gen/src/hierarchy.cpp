@@ -1,5 +1,7 @@
 #include "hierarchy.h"
 
+#include <algorithm>
+
 #include <llvm/IR/Constants.h>
 #include <llvm/IR/Function.h>
 #include <llvm/IR/GlobalVariable.h>
@@ -8,6 +10,7 @@
 #include <llvm/IR/Module.h>
 
 #include "diagnostics.h"
+#include "kernel_compiler.h"
 #include "stream_ports.h"
 
 namespace rtlgen {
@@ -72,6 +75,27 @@ std::vector<llvm::Function*> keptCallees(llvm::Module& module, llvm::Function& t
     for (auto it = next.rbegin(); it != next.rend(); ++it) stack.push_back(*it);
   }
   return out;
+}
+
+void addSubmodules(VerilogModule& v, const std::vector<KernelResult>& children) {
+  if (children.empty()) return;
+  std::string text = "/* verilator lint_off DECLFILENAME */\n";
+  std::set<std::string> libs(v.libraryModules.begin(), v.libraryModules.end());
+  for (const KernelResult& c : children) {
+    text += c.verilog.text + "\n";
+    libs.insert(c.verilog.libraryModules.begin(), c.verilog.libraryModules.end());
+    const ModuleStats& cs = c.verilog.stats;
+    v.stats.states += cs.states;
+    v.stats.registerBits += cs.registerBits;
+    v.stats.memoryBits += cs.memoryBits;
+    v.stats.multipliers += cs.multipliers;
+    v.stats.dividers += cs.dividers;
+    v.stats.fp64Units += cs.fp64Units;
+    v.stats.fp64Operations += cs.fp64Operations;
+    v.stats.criticalPathNs = std::max(v.stats.criticalPathNs, cs.criticalPathNs);
+  }
+  v.text = text + "/* verilator lint_on DECLFILENAME */\n" + v.text;
+  v.libraryModules.assign(libs.begin(), libs.end());
 }
 
 llvm::Function* findFunction(llvm::Module& module, const std::string& name) {

@@ -19,6 +19,9 @@ class Module;
 
 namespace rtlgen {
 
+struct KernelResult;
+struct VerilogModule;
+
 // Whether fn's body starts a dataflow region (before or after inlining).
 bool isDataflowRegion(const llvm::Function& fn);
 
@@ -33,6 +36,12 @@ std::vector<llvm::Function*> keptCallees(llvm::Module& module, llvm::Function& t
 // The function named `name` (LLVM or source name) among the definitions;
 // throws CompileError when there is none or it is overloaded.
 llvm::Function* findFunction(llvm::Module& module, const std::string& name);
+
+// Puts the modules `v` instantiates into its file, ahead of it (Verilator's
+// one-module-per-file lint off around them), adds their libraries, and
+// adds their figures (states, registers, memories, units) to v's: a
+// module's figures are those of its whole hierarchy.
+void addSubmodules(VerilogModule& v, const std::vector<KernelResult>& children);
 
 // rtl_gen's operator and marker declarations a kernel may call.
 bool isRtlGenBuiltin(const llvm::Function& fn);

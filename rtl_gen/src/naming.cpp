@@ -43,6 +43,19 @@ std::string verilogIdentifier(const std::string& name, const std::string& fallba
   return out;
 }
 
+std::string NameTable::uniqueFamily(const std::string& base,
+                                    std::initializer_list<const char*> suffixes) {
+  auto taken = [&](const std::string& c) {
+    for (const char* s : suffixes)
+      if (has(c + s)) return true;
+    return false;
+  };
+  std::string cand = base;
+  for (int i = 1; taken(cand); ++i) cand = base + "_" + std::to_string(i);
+  for (const char* s : suffixes) reserve(cand + s);
+  return cand;
+}
+
 std::string NameTable::unique(const std::string& wanted) {
   std::string name = wanted;
   for (int i = 1; used_.count(name); ++i) name = wanted + "_" + std::to_string(i);

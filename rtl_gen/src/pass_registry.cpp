@@ -15,6 +15,7 @@
 #include "dead_bit_uses.h"
 #include "div_by_constant.h"
 #include "fp_lowering.h"
+#include "hierarchy.h"
 #include "legality.h"
 #include "loop_flatten.h"
 #include "memory_sharing.h"
@@ -43,26 +44,6 @@ void printMemories(const CompileState& s, llvm::raw_ostream& os) {
        << (b.written ? " written" : "") << (b.byteLanes ? " byte-lanes" : "")
        << (b.dualPort ? " dual-port" : "") << "\n";
   }
-}
-
-// The modules the top's calls instantiate: their text before the top's,
-// their libraries and figures added to the top's.
-void addSubmodules(VerilogModule& v, const std::vector<KernelResult>& children) {
-  if (children.empty()) return;
-  std::string text = "/* verilator lint_off DECLFILENAME */\n";
-  std::set<std::string> libs(v.libraryModules.begin(), v.libraryModules.end());
-  for (const KernelResult& c : children) {
-    text += c.verilog.text + "\n";
-    libs.insert(c.verilog.libraryModules.begin(), c.verilog.libraryModules.end());
-    v.stats.registerBits += c.verilog.stats.registerBits;
-    v.stats.memoryBits += c.verilog.stats.memoryBits;
-    v.stats.multipliers += c.verilog.stats.multipliers;
-    v.stats.dividers += c.verilog.stats.dividers;
-    v.stats.fp64Units += c.verilog.stats.fp64Units;
-    v.stats.criticalPathNs = std::max(v.stats.criticalPathNs, c.verilog.stats.criticalPathNs);
-  }
-  v.text = text + "/* verilator lint_on DECLFILENAME */\n" + v.text;
-  v.libraryModules.assign(libs.begin(), libs.end());
 }
 
 void printStreams(const CompileState& s, llvm::raw_ostream& os) {
@@ -458,6 +439,7 @@ const std::vector<Pass>& registry() {
          eo.sourceDescription = "top " + o.top;
          s.result.verilog =
              emitDataflowRegion(*s.top, s.result.children, eo, &s.result.regionStats);
+         addSubmodules(s.result.verilog, s.result.children);
          s.result.qor.fsmStates = s.result.verilog.interface.states;
        },
        printVerilog},

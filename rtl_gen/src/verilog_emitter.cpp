@@ -154,14 +154,7 @@ class Emitter {
     llvm::Function* fn = c_.g.function;
     c_.names.reserve("dbg_wait");
     for (StreamPort p : c_.o.streams) {
-      std::string base = verilogIdentifier(p.sourceName, "stream");
-      std::string cand = base;
-      for (int i = 1; c_.names.has(cand) || c_.names.has(cand + "_data") ||
-                      c_.names.has(cand + "_valid") || c_.names.has(cand + "_ready");
-           ++i)
-        cand = base + "_" + std::to_string(i);
-      for (const char* sfx : {"", "_data", "_valid", "_ready"}) c_.names.reserve(cand + sfx);
-      p.name = cand;
+      p.name = c_.names.uniqueFamily(verilogIdentifier(p.sourceName, "stream"), kStreamSuffixes);
       streamIndex_[p.argIndex] = streams_.size();
       streams_.push_back(p);
     }

@@ -4,43 +4,25 @@
 // field's name and a non-zero exit status.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
+
+#include "test_util.h"
 
 namespace {
 
-struct Result {
-  int status = 0;
-  std::string output;
-};
+using Result = navion::test::CommandResult;
 
 Result navion(const std::string& args) {
-  const std::string cmd = std::string(NAVION_CLI) + " " + args + " 2>&1";
-  Result r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return {-1, "popen failed"};
-  std::array<char, 512> buf{};
-  while (std::fgets(buf.data(), static_cast<int>(buf.size()), p)) r.output += buf.data();
-  const int s = ::pclose(p);
-  r.status = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
-  return r;
+  return navion::test::run_command(std::string(NAVION_CLI) + " " + args);
 }
 
 class RegmapCli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("navion_regmap_cli_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::filesystem::path dir_;
+  navion::test::ScratchDir scratch_{"regmap_cli"};
+  const std::filesystem::path& dir_ = scratch_.path();
 };
 
 TEST_F(RegmapCli, WritesToStdoutAndToAFile) {

@@ -4,33 +4,21 @@
 // generated or read.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <string>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include "navion/stages/registry.h"
 
+#include "test_util.h"
+
 namespace {
 
-struct Result {
-  int status = 0;
-  std::string output;
-};
+using Result = navion::test::CommandResult;
 
 Result navion(const std::string& args) {
-  const std::string cmd = std::string(NAVION_CLI) + " " + args + " 2>&1";
-  Result r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return {-1, "popen failed"};
-  std::array<char, 512> buf{};
-  while (std::fgets(buf.data(), static_cast<int>(buf.size()), p)) r.output += buf.data();
-  const int s = ::pclose(p);
-  r.status = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
-  return r;
+  return navion::test::run_command(std::string(NAVION_CLI) + " " + args);
 }
 
 class RunStagesCli : public ::testing::Test {

@@ -1,13 +1,17 @@
-// Helpers shared by the testbench tests: scratch folders and file edits.
+// Helpers shared by the testbench tests: scratch folders, file edits, and
+// running a command line.
 #pragma once
 
+#include <array>
 #include <atomic>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
 #include <string>
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace navion::test {
@@ -66,6 +70,23 @@ inline std::string data_line(const std::filesystem::path& p, int n) {
   while (std::getline(in, l))
     if (!l.empty() && l[0] != '#' && k++ == n) return l;
   return {};
+}
+
+// Runs `command` through the shell: its exit status (-1 when it did not
+// exit) and its standard output and error together.
+struct CommandResult {
+  int status = 0;
+  std::string output;
+};
+inline CommandResult run_command(const std::string& command) {
+  CommandResult r;
+  FILE* p = ::popen((command + " 2>&1").c_str(), "r");
+  if (!p) return {-1, "popen failed"};
+  std::array<char, 512> buf{};
+  while (std::fgets(buf.data(), static_cast<int>(buf.size()), p)) r.output += buf.data();
+  const int s = ::pclose(p);
+  r.status = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
+  return r;
 }
 
 }  // namespace navion::test
