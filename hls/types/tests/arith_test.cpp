@@ -182,6 +182,54 @@ TEST(Arith, CompoundAssignmentEveryMode) {
   EXPECT_EQ(f.count, 0) << f.count << " wrong results; first: " << f.first;
 }
 
+// ++ and -- step one LSB (ac_fixed's quantum), not 1.0, under every mode:
+// the exact value +- 2^-F converted with the type's own Q and O. Prefix
+// forms give the new value, postfix forms the old one.
+template <int W, int I, bool S>
+void check_increments(Failures& fail) {
+  for_all_modes([&](auto qc, auto oc) {
+    using T = fixed<W, I, S, decltype(qc)::value, decltype(oc)::value>;
+    const mpq_class lsb = scale2(mpq_class(1), I - W);
+    const mpz_class lo = S ? mpz_class(-pow2(W - 1)) : mpz_class(0);
+    for (mpz_class r = lo; r < lo + pow2(W); ++r) {
+      const T a = from_raw_mpz<T>(r);
+      const mpq_class va = value_of(a);
+      const mpz_class up = convert_ref(va + lsb, W, I, S, qc.value, oc.value);
+      const mpz_class down = convert_ref(va - lsb, W, I, S, qc.value, oc.value);
+      T pre_inc = a, post_inc = a, pre_dec = a, post_dec = a;
+      const T r1 = ++pre_inc, r2 = post_inc++, r3 = --pre_dec, r4 = post_dec--;
+      if (raw_of(pre_inc) != up || raw_of(r1) != up || raw_of(post_inc) != up || raw_of(r2) != r ||
+          raw_of(pre_dec) != down || raw_of(r3) != down || raw_of(post_dec) != down ||
+          raw_of(r4) != r) {
+        fail.add(testref::describe<T>() + " " + va.get_str() + ": ++ gave " +
+                 value_of(pre_inc).get_str() + ", -- gave " + value_of(pre_dec).get_str() +
+                 " (want raw " + up.get_str() + " / " + down.get_str() + ")");
+      }
+    }
+  });
+}
+
+TEST(Arith, IncrementAndDecrementStepOneLsb) {
+  Failures f;
+  check_increments<5, 2, true>(f);
+  check_increments<4, 1, false>(f);
+  check_increments<4, 4, true>(f);
+  check_increments<4, 6, false>(f);  // LSB 4
+  check_increments<4, -1, true>(f);  // LSB 1/32
+  check_increments<1, 1, true>(f);
+  check_increments<1, -3, false>(f);
+  EXPECT_EQ(f.count, 0) << f.count << " wrong results; first: " << f.first;
+  fixed<8, 4> x = 1.0;
+  ++x;
+  EXPECT_EQ(x.to_double(), 1.0625);
+  fixed<8, 4, false, TRN, SAT> m = fixed<8, 4, false>::max();
+  m++;
+  EXPECT_EQ(m.to_double(), 15.9375);  // saturates
+  integer<4, false> i = 15;
+  ++i;
+  EXPECT_EQ(i.to_int(), 0);  // wraps
+}
+
 TEST(Arith, MixedWithCppIntegers) {
   const fixed<8, 4> a = 1.25;
   static_assert(decltype(a + 3)::width == 37);  // int is fixed<32, 32, true>

@@ -179,8 +179,9 @@ class fixed {
   constexpr fixed& operator^=(const T& b) {
     return *this = *this ^ b;
   }
-  constexpr fixed& operator++() { return *this += 1; }
-  constexpr fixed& operator--() { return *this -= 1; }
+  // One LSB (ac_fixed's quantum), with this type's overflow mode.
+  constexpr fixed& operator++() { return *this += quantum(); }
+  constexpr fixed& operator--() { return *this -= quantum(); }
   constexpr fixed operator++(int) {
     fixed t = *this;
     ++*this;
@@ -201,6 +202,11 @@ class fixed {
   }
 
  private:
+  // +1 LSB, unsigned, so that it is +1 LSB for a signed 1-bit type too.
+  static constexpr fixed<1, I - W + 1, false> quantum() {
+    return fixed<1, I - W + 1, false>::from_raw(detail::one<1, false>());
+  }
+
   raw_type v_;
 };
 
