@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <type_traits>
+#include <utility>
 
 #include "navion/types/modes.h"
 #include "navion/types/quantize.h"
@@ -31,6 +32,35 @@ struct int_format {
 
 template <class T>
 constexpr bool is_cpp_int = std::is_integral_v<T>;
+
+template <class T>
+struct is_integer_type : std::false_type {};
+template <int W, bool S>
+struct is_integer_type<integer<W, S>> : std::true_type {};
+
+// A shift count or a bit index: a C++ integer (or enumeration) or an
+// integer<W, S>.
+template <class T>
+constexpr bool is_index = is_cpp_int<T> || std::is_enum_v<T> || is_integer_type<T>::value;
+
+// The exact value of a count or index n, clamped to [lo, hi] (lo <= 0 <=
+// hi): an unsigned count stays unsigned however large.
+template <class T>
+constexpr int clamp_index(const T& n, int lo, int hi) {
+  if constexpr (is_integer_type<T>::value) {
+    return clamp_int<T::width, T::sign>(n.raw(), lo, hi);
+  } else if constexpr (std::is_enum_v<T>) {
+    return clamp_index(static_cast<std::underlying_type_t<T>>(n), lo, hi);
+  } else if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, char> ||
+                       std::is_same_v<T, wchar_t> || std::is_same_v<T, char8_t> ||
+                       std::is_same_v<T, char16_t> || std::is_same_v<T, char32_t>) {
+    return clamp_index(static_cast<std::int64_t>(n), lo, hi);  // std::cmp_* refuse these
+  } else {
+    if (std::cmp_greater(n, hi)) return hi;
+    if (std::cmp_less(n, lo)) return lo;
+    return static_cast<int>(n);
+  }
+}
 
 template <class T>
 struct is_fixed : std::false_type {};
@@ -127,16 +157,26 @@ class fixed {
     v_ = detail::cast<W, S>(b ? (u | m) : (u & ~m));
   }
 
-  // Shifts keep this type: bits move, nothing is quantized or saturated. A
-  // negative count shifts the other way.
-  constexpr fixed operator<<(int n) const {
-    return n >= 0 ? from_raw(detail::shl<W, S>(v_, n)) : from_raw(detail::shr<W, S>(v_, -n));
+  // Shifts keep this type: bits move, nothing is quantized or saturated.
+  // The count is a C++ integer or an integer<W2, S2> at its exact value
+  // (unsigned counts stay unsigned): a negative count shifts the other way,
+  // a count of W or more moves every bit out (>> then gives the sign fill).
+  template <class T, std::enable_if_t<detail::is_index<T>, int> = 0>
+  constexpr fixed operator<<(const T& n) const {
+    return from_raw(detail::shift<W, S>(v_, detail::clamp_index(n, -W, W)));
   }
-  constexpr fixed operator>>(int n) const {
-    return n >= 0 ? from_raw(detail::shr<W, S>(v_, n)) : from_raw(detail::shl<W, S>(v_, -n));
+  template <class T, std::enable_if_t<detail::is_index<T>, int> = 0>
+  constexpr fixed operator>>(const T& n) const {
+    return from_raw(detail::shift<W, S>(v_, -detail::clamp_index(n, -W, W)));
   }
-  constexpr fixed& operator<<=(int n) { return *this = *this << n; }
-  constexpr fixed& operator>>=(int n) { return *this = *this >> n; }
+  template <class T, std::enable_if_t<detail::is_index<T>, int> = 0>
+  constexpr fixed& operator<<=(const T& n) {
+    return *this = *this << n;
+  }
+  template <class T, std::enable_if_t<detail::is_index<T>, int> = 0>
+  constexpr fixed& operator>>=(const T& n) {
+    return *this = *this >> n;
+  }
 
   constexpr fixed<W + 1, I + 1, true> operator-() const {
     using N = fixed<W + 1, I + 1, true>;

@@ -32,18 +32,23 @@ class integer : public fixed<W, W, S, TRN, WRAP> {
   constexpr std::int64_t to_int64() const { return base::to_int64(); }
   constexpr std::uint64_t to_uint64() const { return detail::low64<W, S>(this->raw()); }
 
-  constexpr integer operator<<(int n) const { return from_raw((base(*this) << n).raw()); }
-  constexpr integer operator>>(int n) const { return from_raw((base(*this) >> n).raw()); }
-  template <int W2, bool S2>
-  constexpr integer operator<<(const integer<W2, S2>& n) const {
-    return *this << static_cast<int>(n.to_int64());
+  // Shifts as fixed's, keeping this type.
+  template <class T, std::enable_if_t<detail::is_index<T>, int> = 0>
+  constexpr integer operator<<(const T& n) const {
+    return from_raw(base::operator<<(n).raw());
   }
-  template <int W2, bool S2>
-  constexpr integer operator>>(const integer<W2, S2>& n) const {
-    return *this >> static_cast<int>(n.to_int64());
+  template <class T, std::enable_if_t<detail::is_index<T>, int> = 0>
+  constexpr integer operator>>(const T& n) const {
+    return from_raw(base::operator>>(n).raw());
   }
-  constexpr integer& operator<<=(int n) { return *this = *this << n; }
-  constexpr integer& operator>>=(int n) { return *this = *this >> n; }
+  template <class T, std::enable_if_t<detail::is_index<T>, int> = 0>
+  constexpr integer& operator<<=(const T& n) {
+    return *this = *this << n;
+  }
+  template <class T, std::enable_if_t<detail::is_index<T>, int> = 0>
+  constexpr integer& operator>>=(const T& n) {
+    return *this = *this >> n;
+  }
 
   constexpr integer<W + 1, true> operator-() const { return base::operator-(); }
   constexpr integer operator+() const { return *this; }

@@ -98,6 +98,12 @@ constexpr raw_t<N, S> shr(const raw_t<N, S>& x, int n) {
   return x >> n;
 }
 
+// x shifted left by c (c in [-N, N]; a negative c shifts right).
+template <int N, bool S>
+constexpr raw_t<N, S> shift(const raw_t<N, S>& x, int c) {
+  return c >= 0 ? shl<N, S>(x, c) : shr<N, S>(x, -c);
+}
+
 // Bit k of x (k >= N reads the sign fill).
 template <int N, bool S>
 constexpr bool bit(const raw_t<N, S>& x, int k) {
@@ -130,6 +136,16 @@ constexpr raw_t<K, true> min_value() {
 template <int N, bool S>
 constexpr std::uint64_t low64(const raw_t<N, S>& x) {
   return static_cast<std::uint64_t>(cast<(N > 64 ? 64 : N), false>(x));
+}
+
+// The value of x clamped to [lo, hi] (lo <= 0 <= hi), as an int.
+template <int N, bool S>
+constexpr int clamp_int(const raw_t<N, S>& x, int lo, int hi) {
+  constexpr int K = imax(N, 32) + 2;
+  const raw_t<K, true> v = cast<K, true>(x);
+  if (v > cast<K, true>(hi)) return hi;
+  if (v < cast<K, true>(lo)) return lo;
+  return static_cast<int>(static_cast<std::int64_t>(low64<K, true>(v)));
 }
 
 template <int N, bool S>
