@@ -113,6 +113,92 @@ TEST(Integer, BitSlices) {
   EXPECT_EQ(s.slc<4>(6).to_int(), -1);  // sign fill above the width
 }
 
+// `integer op= fixed` floors the fixed operand first, as ac_int does
+// (op.operator op=(b.to_ac_int())), then wraps into the integer: for -=,
+// *= and /= that differs from flooring the exact result.
+mpz_class wrap_to(const mpz_class& v, int W, bool S) {
+  mpz_class m;
+  mpz_fdiv_r_2exp(m.get_mpz_t(), v.get_mpz_t(), static_cast<unsigned>(W));
+  if (S && m >= pow2(W - 1)) m -= pow2(W);
+  return m;
+}
+
+template <class A, class B>
+long check_compound_with_fixed(std::string& first) {
+  constexpr int W = A::width;
+  constexpr bool S = A::sign;
+  long bad = 0;
+  for (mpz_class ra = lowest<A>(); ra < lowest<A>() + pow2(W); ++ra) {
+    for (mpz_class rb = lowest<B>(); rb < lowest<B>() + pow2(B::width); ++rb) {
+      const B b = from_raw_mpz<B>(rb);
+      const mpz_class fb = testref::floor_q(testref::value_of(b));
+      auto expect = [&](const char* op, const A& got, const mpz_class& want) {
+        if (raw_of(got) != wrap_to(want, W, S) && bad++ == 0)
+          first = ra.get_str() + " " + op + " " + testref::value_of(b).get_str() + ": got " +
+                  raw_of(got).get_str() + ", want " + wrap_to(want, W, S).get_str();
+      };
+      A x = from_raw_mpz<A>(ra);
+      x += b;
+      expect("+=", x, ra + fb);
+      x = from_raw_mpz<A>(ra);
+      x -= b;
+      expect("-=", x, ra - fb);
+      x = from_raw_mpz<A>(ra);
+      x *= b;
+      expect("*=", x, ra * fb);
+      x = from_raw_mpz<A>(ra);
+      x /= b;
+      if (fb != 0) {
+        mpz_class q;
+        mpz_tdiv_q(q.get_mpz_t(), ra.get_mpz_t(), fb.get_mpz_t());
+        expect("/=", x, q);
+      } else {
+        // Division by zero: the limit of the quotient's format
+        // integer<W + S2, S || S2>, wrapped into A.
+        constexpr int Wq = W + B::sign;
+        constexpr bool Sq = S || B::sign;
+        const mpz_class hi = Sq ? pow2(Wq - 1) - 1 : pow2(Wq) - 1;
+        const mpz_class lo = Sq ? mpz_class(-pow2(Wq - 1)) : mpz_class(0);
+        expect("/= 0", x, ra < 0 ? lo : hi);
+      }
+      x = from_raw_mpz<A>(ra);
+      x &= b;
+      expect("&=", x, ra & fb);
+      x = from_raw_mpz<A>(ra);
+      x |= b;
+      expect("|=", x, ra | fb);
+      x = from_raw_mpz<A>(ra);
+      x ^= b;
+      expect("^=", x, ra ^ fb);
+    }
+  }
+  return bad;
+}
+
+template <class A, class B>
+void expect_compound_with_fixed() {
+  std::string first;
+  const long bad = check_compound_with_fixed<A, B>(first);
+  EXPECT_EQ(bad, 0) << testref::describe<A>() << " op= " << testref::describe<B>() << ": " << bad
+                    << " wrong results; first: " << first;
+}
+
+TEST(Integer, CompoundAssignmentFloorsAFixedOperandFirst) {
+  expect_compound_with_fixed<integer<5, true>, fixed<5, 2, true>>();
+  expect_compound_with_fixed<integer<5, true>, fixed<5, 3, false>>();
+  expect_compound_with_fixed<integer<5, false>, fixed<5, 2, true>>();
+  expect_compound_with_fixed<integer<4, false>, fixed<4, 1, false>>();
+  expect_compound_with_fixed<integer<5, true>, fixed<4, -1, true>>();  // floor is 0 or -1
+  expect_compound_with_fixed<integer<6, true>, fixed<3, 5, true>>();   // LSB 4: exact
+  integer<8> a = 10;
+  a -= fixed<8, 4>(2.5);  // 10 - 2, not floor(7.5)
+  EXPECT_EQ(a.to_int(), 8);
+  a *= fixed<8, 4>(1.5);  // 8 * 1, not 12
+  EXPECT_EQ(a.to_int(), 8);
+  a /= fixed<8, 4>(-2.5);  // 8 / -3, not trunc(-3.2)
+  EXPECT_EQ(a.to_int(), -2);
+}
+
 TEST(Integer, MixedWithCppIntegers) {
   const integer<8, false> a = 200;
   static_assert(std::is_same_v<decltype(a + 1), integer<33, true>>);  // max(8 + 1, 32) + 1

@@ -8,6 +8,26 @@
 
 namespace navion {
 
+namespace detail {
+
+template <class T>
+struct is_plain_fixed : std::false_type {};
+template <int W, int I, bool S, q_mode Q, o_mode O>
+struct is_plain_fixed<fixed<W, I, S, Q, O>> : std::true_type {};
+
+// The right operand of `integer op= b`: a fixed value is floored to an
+// integer first, as ac_int does (b.to_ac_int()); that conversion is exact.
+template <class T>
+constexpr auto int_operand(const T& b) {
+  if constexpr (is_plain_fixed<T>::value) {
+    return integer<imax(T::i_width, 1), T::sign>(b);
+  } else {
+    return b;
+  }
+}
+
+}  // namespace detail
+
 template <int W, bool S = true>
 class integer : public fixed<W, W, S, TRN, WRAP> {
   using base = fixed<W, W, S, TRN, WRAP>;
@@ -54,21 +74,22 @@ class integer : public fixed<W, W, S, TRN, WRAP> {
   constexpr integer operator+() const { return *this; }
   constexpr integer<W + !S, true> operator~() const { return base::operator~(); }
 
+  // Compound assignment: a fixed right operand is floored first (ac_int).
   template <class T>
   constexpr integer& operator+=(const T& b) {
-    return *this = *this + b;
+    return *this = *this + detail::int_operand(b);
   }
   template <class T>
   constexpr integer& operator-=(const T& b) {
-    return *this = *this - b;
+    return *this = *this - detail::int_operand(b);
   }
   template <class T>
   constexpr integer& operator*=(const T& b) {
-    return *this = *this * b;
+    return *this = *this * detail::int_operand(b);
   }
   template <class T>
   constexpr integer& operator/=(const T& b) {
-    return *this = *this / b;
+    return *this = *this / detail::int_operand(b);
   }
   template <class T>
   constexpr integer& operator%=(const T& b) {
@@ -76,15 +97,15 @@ class integer : public fixed<W, W, S, TRN, WRAP> {
   }
   template <class T>
   constexpr integer& operator&=(const T& b) {
-    return *this = *this & b;
+    return *this = *this & detail::int_operand(b);
   }
   template <class T>
   constexpr integer& operator|=(const T& b) {
-    return *this = *this | b;
+    return *this = *this | detail::int_operand(b);
   }
   template <class T>
   constexpr integer& operator^=(const T& b) {
-    return *this = *this ^ b;
+    return *this = *this ^ detail::int_operand(b);
   }
   constexpr integer& operator++() { return *this += 1; }
   constexpr integer& operator--() { return *this -= 1; }
