@@ -8,6 +8,7 @@
 
 #include "navion/types/fixed.h"
 #include "navion/types/io.h"
+#include "reference.h"
 
 namespace navion {
 namespace {
@@ -64,6 +65,39 @@ TEST(Api, MinMaxAndConversions) {
   EXPECT_EQ((fixed<70, 68>(-3.75).to_int64()), -4);
   EXPECT_EQ((fixed<8, 10>(-512).to_int()), -512);
   EXPECT_NEAR((fixed<24, 2>(0.1).to_float()), 0.1f, std::ldexp(1.0, -22));  // TRN: below by < 1 LSB
+}
+
+// to_int, to_uint, to_long, to_ulong, to_int64, to_uint64: the floor of the
+// value, wrapped to the result's width.
+template <int W, int I, bool S>
+void expect_cpp_conversions() {
+  using T = fixed<W, I, S>;
+  for (int k = 0; k < (1 << W); ++k) {
+    const T x = T::from_raw(detail::cast<W, S>(k));
+    const mpz_class fl = testref::floor_q(testref::value_of(x));
+    auto wrap = [&](int n, bool s) {
+      mpz_class m;
+      mpz_fdiv_r_2exp(m.get_mpz_t(), fl.get_mpz_t(), static_cast<unsigned>(n));
+      if (s && m >= testref::pow2(n - 1)) m -= testref::pow2(n);
+      return m;
+    };
+    EXPECT_EQ(mpz_class(x.to_int()), wrap(32, true)) << testref::describe<T>() << " " << x;
+    EXPECT_EQ(mpz_class(x.to_uint()), wrap(32, false)) << x;
+    EXPECT_EQ(mpz_class(x.to_long()), wrap(64, true)) << x;
+    EXPECT_EQ(mpz_class(x.to_ulong()), wrap(64, false)) << x;
+    EXPECT_EQ(mpz_class(static_cast<long>(x.to_int64())), wrap(64, true)) << x;
+    EXPECT_EQ(mpz_class(static_cast<unsigned long>(x.to_uint64())), wrap(64, false)) << x;
+  }
+}
+
+TEST(Api, ConversionsToCppIntegers) {
+  expect_cpp_conversions<6, 3, true>();
+  expect_cpp_conversions<6, 3, false>();
+  expect_cpp_conversions<5, -2, true>();
+  expect_cpp_conversions<5, 40, true>();   // LSB 2^35: to_int wraps to 0
+  expect_cpp_conversions<4, 66, false>();  // LSB 2^62
+  EXPECT_EQ((fixed<8, 4>(-2.5).to_uint64()), static_cast<std::uint64_t>(-3));
+  EXPECT_EQ((fixed<8, 4>(-0.5).to_uint()), 0xffffffffu);
 }
 
 }  // namespace

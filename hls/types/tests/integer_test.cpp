@@ -2,6 +2,8 @@
 // ac_int result widths, remainder, shifts and bit slices.
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include "navion/types/fixed.h"
 #include "reference.h"
 
@@ -197,6 +199,50 @@ TEST(Integer, CompoundAssignmentFloorsAFixedOperandFirst) {
   EXPECT_EQ(a.to_int(), 8);
   a /= fixed<8, 4>(-2.5);  // 8 / -3, not trunc(-3.2)
   EXPECT_EQ(a.to_int(), -2);
+}
+
+// to_uint64, to_uint, to_long, to_ulong: the low bits of the value, so a
+// negative value is sign-extended (ac_int), for every width.
+template <int W, bool S>
+void expect_unsigned_conversions(const std::vector<mpz_class>& raws) {
+  for (const mpz_class& r : raws) {
+    const integer<W, S> x = from_raw_mpz<integer<W, S>>(r);
+    const mpz_class m64 = wrap_to(r, 64, false), m32 = wrap_to(r, 32, false);
+    EXPECT_EQ(mpz_class(static_cast<unsigned long>(x.to_uint64())), m64)
+        << testref::describe<integer<W, S>>() << " " << r.get_str();
+    EXPECT_EQ(mpz_class(static_cast<unsigned long>(x.to_ulong())), m64) << r.get_str();
+    EXPECT_EQ(mpz_class(x.to_uint()), m32) << r.get_str();
+    EXPECT_EQ(mpz_class(x.to_long()), wrap_to(r, 64, true)) << r.get_str();
+  }
+}
+
+template <int W, bool S>
+void expect_unsigned_conversions() {
+  std::vector<mpz_class> raws;
+  const mpz_class lo = S ? mpz_class(-pow2(W - 1)) : mpz_class(0);
+  if (W <= 8) {
+    for (mpz_class r = lo; r < lo + pow2(W); ++r) raws.push_back(r);
+  } else {
+    raws = {lo, lo + 1, lo + pow2(W) - 1, mpz_class(0), mpz_class(1), mpz_class(-1) + (S ? 0 : 1)};
+  }
+  expect_unsigned_conversions<W, S>(raws);
+}
+
+TEST(Integer, UnsignedConversionsSignExtendLikeAcInt) {
+  expect_unsigned_conversions<1, true>();
+  expect_unsigned_conversions<5, true>();
+  expect_unsigned_conversions<8, true>();
+  expect_unsigned_conversions<6, false>();
+  expect_unsigned_conversions<31, true>();
+  expect_unsigned_conversions<32, true>();
+  expect_unsigned_conversions<33, true>();
+  expect_unsigned_conversions<63, true>();
+  expect_unsigned_conversions<64, true>();
+  expect_unsigned_conversions<64, false>();
+  expect_unsigned_conversions<65, true>();
+  expect_unsigned_conversions<100, false>();
+  EXPECT_EQ(integer<8>(-1).to_uint64(), ~0ull);
+  EXPECT_EQ(integer<8>(-2).to_uint(), 0xfffffffeu);
 }
 
 TEST(Integer, MixedWithCppIntegers) {

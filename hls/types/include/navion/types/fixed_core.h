@@ -112,7 +112,8 @@ class fixed {
 
   double to_double() const { return detail::to_double<W, W - I, S>(v_); }
   float to_float() const { return static_cast<float>(to_double()); }
-  // floor(value), low 64 bits.
+  // floor(value), low 64 bits; the other conversions keep the low bits of
+  // that (a negative value is sign-extended into an unsigned result).
   constexpr std::int64_t to_int64() const {
     constexpr int F = W - I;
     constexpr int K = detail::imax(W + detail::imax(-F, 0), 64) + 1;
@@ -121,6 +122,10 @@ class fixed {
     return static_cast<std::int64_t>(detail::low64<K, true>(t));
   }
   constexpr int to_int() const { return static_cast<int>(to_int64()); }
+  constexpr unsigned to_uint() const { return static_cast<unsigned>(to_int64()); }
+  constexpr long to_long() const { return static_cast<long>(to_int64()); }
+  constexpr unsigned long to_ulong() const { return static_cast<unsigned long>(to_int64()); }
+  constexpr std::uint64_t to_uint64() const { return static_cast<std::uint64_t>(to_int64()); }
 
   // Bits [lsb, lsb + WS) as an integer of this signedness (bits above the
   // width read the sign fill). Defined in integer.h.

@@ -48,9 +48,9 @@ class integer : public fixed<W, W, S, TRN, WRAP> {
     i.set_raw(r);
     return i;
   }
-  // The value wrapped into 64 bits (exact when it fits).
+  // The value wrapped into 64 bits (exact when it fits); to_uint64() is the
+  // same bits, so a negative value is sign-extended, as in ac_int.
   constexpr std::int64_t to_int64() const { return base::to_int64(); }
-  constexpr std::uint64_t to_uint64() const { return detail::low64<W, S>(this->raw()); }
 
   // Shifts as fixed's, keeping this type.
   template <class T, std::enable_if_t<detail::is_index<T>, int> = 0>
