@@ -6,6 +6,7 @@
 
 #include <cfloat>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 #include <vector>
@@ -145,6 +146,102 @@ TEST(ToDouble, RoundTripOfRepresentableValues) {
   EXPECT_EQ((fixed<64, 32>(-12345.678955078125).to_double()), -12345.678955078125);
   EXPECT_EQ((fixed<130, 64>(1.0e18).to_double()), 1.0e18);
   EXPECT_EQ((fixed<16, 1, false>(0.75).to_double()), 0.75);
+}
+
+// Comparisons with doubles are exact: a value against doubles at, just
+// beside and between its neighbours, far outside the range, subnormal,
+// infinite and NaN (unordered: only != holds), in both operand orders.
+template <class T>
+void check_compare(const T& x, double d, long& bad, std::string& first) {
+  const mpq_class v = value_of(x);
+  const bool nan = std::isnan(d);
+  bool lt = false, eq = false, gt = false;
+  if (!nan && std::isinf(d)) {
+    lt = d > 0;
+    gt = d < 0;
+  } else if (!nan) {
+    const mpq_class q(d);
+    lt = v < q;
+    eq = v == q;
+    gt = v > q;
+  }
+  const bool ok = (x == d) == eq && (x != d) == !eq && (x < d) == lt && (x <= d) == (lt || eq) &&
+                  (x > d) == gt && (x >= d) == (gt || eq) && (d == x) == eq && (d != x) == !eq &&
+                  (d < x) == gt && (d <= x) == (gt || eq) && (d > x) == lt &&
+                  (d >= x) == (lt || eq);
+  if (!ok && bad++ == 0) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%a", d);
+    first = testref::describe<T>() + " " + v.get_str() + " vs " + buf;
+  }
+}
+
+template <class T>
+std::vector<double> doubles_around(const T& x) {
+  const double lsb = std::ldexp(1.0, -T::f_width);
+  const double d = x.to_double();
+  std::vector<double> v = {d,
+                           std::nextafter(d, INFINITY),
+                           std::nextafter(d, -INFINITY),
+                           d + lsb / 2,
+                           d - lsb / 2,
+                           d + lsb,
+                           d + std::ldexp(lsb, -70),
+                           d - std::ldexp(lsb, -70),
+                           -d,
+                           0.0,
+                           -0.0,
+                           DBL_TRUE_MIN,
+                           -DBL_TRUE_MIN,
+                           DBL_MAX,
+                           -DBL_MAX,
+                           std::ldexp(1.0, T::i_width),
+                           -std::ldexp(1.0, T::i_width - 1),
+                           std::ldexp(1.0, 300),
+                           -std::ldexp(1.0, -300),
+                           std::numeric_limits<double>::infinity(),
+                           -std::numeric_limits<double>::infinity(),
+                           std::numeric_limits<double>::quiet_NaN()};
+  return v;
+}
+
+template <int W, int I, bool S>
+void expect_comparisons() {
+  using T = fixed<W, I, S>;
+  long bad = 0;
+  std::string first;
+  std::mt19937_64 rng(3 * W + I);
+  const int n = W <= 8 ? (1 << W) : 400;
+  for (int k = 0; k < n; ++k) {
+    const T x = W <= 8 ? T::from_raw(detail::cast<W, S>(k)) : testref::random_fixed<T>(rng);
+    for (double d : doubles_around(x)) check_compare(x, d, bad, first);
+    check_compare(x, static_cast<double>(static_cast<float>(x.to_double())), bad, first);
+    const float f = static_cast<float>(x.to_double()) * 1.5f;
+    if ((x < f) != (value_of(x) < mpq_class(f)) || (f == x) != (value_of(x) == mpq_class(f))) ++bad;
+  }
+  EXPECT_EQ(bad, 0) << bad << " wrong comparisons; first: " << first;
+}
+
+TEST(CompareDouble, Exact) {
+  expect_comparisons<6, 3, true>();
+  expect_comparisons<6, 3, false>();
+  expect_comparisons<5, -2, true>();
+  expect_comparisons<5, 9, false>();
+  expect_comparisons<1, 1, true>();
+  expect_comparisons<64, 64, false>();
+  expect_comparisons<70, 10, true>();
+  expect_comparisons<130, 64, true>();
+}
+
+TEST(CompareDouble, Examples) {
+  static_assert(fixed<8, 4>(1.25) == 1.25);
+  static_assert(fixed<8, 4>(1.25) < 1.2500000000000002);
+  static_assert(0.1 > fixed<8, 4>(0.0625) && 0.1 < fixed<8, 4>(0.125));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE((fixed<8, 4>(0) != nan));
+  EXPECT_FALSE((fixed<8, 4>(0) == nan || fixed<8, 4>(0) < nan || fixed<8, 4>(0) >= nan));
+  EXPECT_TRUE((integer<8>(-3) < -2.5));
+  EXPECT_TRUE((integer<8>(100) > 99.5f));
 }
 
 }  // namespace

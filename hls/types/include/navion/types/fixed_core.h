@@ -34,6 +34,9 @@ template <class T>
 constexpr bool is_cpp_int = std::is_integral_v<T>;
 
 template <class T>
+constexpr bool is_cpp_float = std::is_same_v<T, double> || std::is_same_v<T, float>;
+
+template <class T>
 struct is_integer_type : std::false_type {};
 template <int W, bool S>
 struct is_integer_type<integer<W, S>> : std::true_type {};
@@ -344,6 +347,27 @@ NAVION_FIXED_CMP(<=)
 NAVION_FIXED_CMP(>)
 NAVION_FIXED_CMP(>=)
 #undef NAVION_FIXED_CMP
+
+// Comparisons with double (and float): exact, against the double's own
+// value; NaN is unordered (only != is true).
+#define NAVION_FIXED_DOUBLE_CMP(op, test, rtest)                                               \
+  template <NAVION_FIXED_PARAMS1, class T, std::enable_if_t<detail::is_cpp_float<T>, int> = 0> \
+  constexpr bool operator op(NAVION_FIXED_A, T d) {                                            \
+    const int c = detail::compare_double<W1, W1 - I1, S1>(a.raw(), static_cast<double>(d));    \
+    return test;                                                                               \
+  }                                                                                            \
+  template <NAVION_FIXED_PARAMS1, class T, std::enable_if_t<detail::is_cpp_float<T>, int> = 0> \
+  constexpr bool operator op(T d, NAVION_FIXED_A) {                                            \
+    const int c = detail::compare_double<W1, W1 - I1, S1>(a.raw(), static_cast<double>(d));    \
+    return rtest;                                                                              \
+  }
+NAVION_FIXED_DOUBLE_CMP(==, c == 0, c == 0)
+NAVION_FIXED_DOUBLE_CMP(!=, c != 0, c != 0)
+NAVION_FIXED_DOUBLE_CMP(<, c == -1, c == 1)
+NAVION_FIXED_DOUBLE_CMP(<=, c == -1 || c == 0, c == 1 || c == 0)
+NAVION_FIXED_DOUBLE_CMP(>, c == 1, c == -1)
+NAVION_FIXED_DOUBLE_CMP(>=, c == 1 || c == 0, c == -1 || c == 0)
+#undef NAVION_FIXED_DOUBLE_CMP
 
 // Mixed operation with C++ integers: the integer takes its own format
 // (int is fixed<32, 32, true>, unsigned char fixed<8, 8, false>, ...).

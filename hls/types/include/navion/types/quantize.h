@@ -144,6 +144,45 @@ constexpr raw_t<W, S> from_double(double x) {
   return fit<W, S, O, K>(shl<K, true>(cast<K, true>(mant), s));
 }
 
+// The sign of x * 2^-F - d (-1, 0 or 1), exactly, for a raw x of W bits with
+// F fraction bits; 2 when d is NaN (unordered). d is split as from_double
+// splits it: mag * 2^s LSBs of x, floored to t LSBs with `inexact` when
+// bits below the LSB were dropped; x < t, x > t or x == t then decides.
+template <int W, int F, bool S>
+constexpr int compare_double(const raw_t<W, S>& x, double d) {
+  constexpr int K = imax(W, 64) + 2;
+  using R = raw_t<K, true>;
+  const std::uint64_t b = std::bit_cast<std::uint64_t>(d);
+  const bool neg = (b >> 63) != 0;
+  const int biased = static_cast<int>((b >> 52) & 0x7ff);
+  const std::uint64_t frac = b & ((std::uint64_t{1} << 52) - 1);
+  if (biased == 0x7ff) return frac != 0 ? 2 : (neg ? 1 : -1);
+  const R xv = cast<K, true>(x);
+  R t = zero<K, true>();
+  bool inexact = false;
+  if (biased != 0 || frac != 0) {
+    const std::uint64_t mag = biased == 0 ? frac : (frac | (std::uint64_t{1} << 52));
+    const int s = (biased == 0 ? 1 : biased) - 1075 + F;  // |d| = mag * 2^s LSBs
+    if (s >= 0) {
+      // |d| >= 2^(bit_width(mag) - 1 + s) LSBs; from 2^W up it is beyond
+      // every value of x.
+      if (static_cast<int>(std::bit_width(mag)) - 1 + s >= W) return neg ? 1 : -1;
+      t = shl<K, true>(cast<K, true>(mag), s);
+      if (neg) t = -t;
+    } else if (-s >= 64) {  // 0 < |d| < 2^-11 LSB
+      t = neg ? cast<K, true>(-1) : zero<K, true>();
+      inexact = true;
+    } else {
+      const R q = cast<K, true>(mag >> -s);
+      inexact = (mag & ((std::uint64_t{1} << -s) - 1)) != 0;
+      t = neg ? -(q + cast<K, true>(inexact)) : q;
+    }
+  }
+  if (xv < t) return -1;
+  if (xv > t) return 1;
+  return inexact ? -1 : 0;
+}
+
 // Raw of W bits with F fraction bits to the nearest double (ties to even).
 // Exact when the value has at most 53 significant bits; correctly rounded
 // otherwise, except for results below 2^-1022 (subnormal), which may round
