@@ -6,14 +6,14 @@ find_library(GMP_LIBRARY gmp REQUIRED)
 
 # The sweeps instantiate every format x mode pair; -O1 -g0 keeps their
 # compile time down and they still run in seconds.
-set(NAVION_TYPE_TESTS conversion arith integer double wide_random api shift)
+set(NAVION_TYPE_TESTS conversion arith integer double wide_random api shift bits)
 foreach(t ${NAVION_TYPE_TESTS})
   navion_add_gtest(NAME types_${t}_test SOURCES ${t}_test.cpp
     LIBS navion_types ${GMPXX_LIBRARY} ${GMP_LIBRARY} LABELS unit)
   target_compile_options(types_${t}_test PRIVATE -O1 -g0)
   # The emulated storage under clang too (g++ builds test it in full); the
   # exhaustive sweeps are left to the g++ build to keep compile time down.
-  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND t MATCHES "^(integer|wide_random|api|shift)$")
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND t MATCHES "^(integer|wide_random|api|shift|bits)$")
     navion_add_gtest(NAME types_${t}_emulated_test SOURCES ${t}_test.cpp
       LIBS navion_types ${GMPXX_LIBRARY} ${GMP_LIBRARY} LABELS unit)
     target_compile_definitions(types_${t}_emulated_test PRIVATE NAVION_TYPES_EMULATE)

@@ -130,16 +130,24 @@ class fixed {
   constexpr unsigned long to_ulong() const { return static_cast<unsigned long>(to_int64()); }
   constexpr std::uint64_t to_uint64() const { return static_cast<std::uint64_t>(to_int64()); }
 
-  // Bits [lsb, lsb + WS) as an integer of this signedness (bits above the
-  // width read the sign fill). Defined in integer.h.
-  template <int WS>
-  constexpr integer<WS, S> slc(int lsb) const;
-  // Overwrite bits [lsb, lsb + W2) with the bits of v (those past the
-  // width are dropped).
-  template <int W2, bool S2>
-  constexpr void set_slc(int lsb, const integer<W2, S2>& v);
+  static constexpr int length() { return W; }
 
-  constexpr bool operator[](int k) const { return detail::bit<W, S>(v_, k); }
+  // Bit indices and slice positions are C++ integers or integer<W2, S2>,
+  // taken at their exact value. Bits above the width read the sign fill,
+  // bits below bit 0 read 0; writes outside the width are dropped.
+  //
+  // Bits [lsb, lsb + WS) as an integer of this signedness. Defined in
+  // integer.h.
+  template <int WS, class T, std::enable_if_t<detail::is_index<T>, int> = 0>
+  constexpr integer<WS, S> slc(const T& lsb) const;
+  // Overwrite bits [lsb, lsb + W2) with the bits of v.
+  template <class T, int W2, bool S2, std::enable_if_t<detail::is_index<T>, int> = 0>
+  constexpr void set_slc(const T& lsb, const integer<W2, S2>& v);
+
+  template <class T, std::enable_if_t<detail::is_index<T>, int> = 0>
+  constexpr bool operator[](const T& k) const {
+    return detail::bit<W, S>(v_, detail::clamp_index(k, -1, W));
+  }
   class bit_ref {
    public:
     constexpr bit_ref(fixed& f, int k) : f_(f), k_(k) {}
@@ -157,8 +165,12 @@ class fixed {
     fixed& f_;
     int k_;
   };
-  constexpr bit_ref operator[](int k) { return bit_ref(*this, k); }
+  template <class T, std::enable_if_t<detail::is_index<T>, int> = 0>
+  constexpr bit_ref operator[](const T& k) {
+    return bit_ref(*this, detail::clamp_index(k, -1, W));
+  }
   constexpr void set_bit(int k, bool b) {
+    if (k < 0 || k >= W) return;
     using U = detail::raw_t<W, false>;
     const U m = detail::shl<W, false>(detail::one<W, false>(), k);
     const U u = detail::cast<W, false>(v_);
@@ -196,6 +208,34 @@ class fixed {
     return N::from_raw(~detail::cast<W + !S, true>(v_));
   }
   constexpr bool operator!() const { return v_ == detail::zero<W, S>(); }
+
+  // The W bits inverted, read as unsigned (ac_fixed's bit_complement).
+  constexpr fixed<W, I, false> bit_complement() const {
+    return fixed<W, I, false>::from_raw(~detail::cast<W, false>(v_));
+  }
+  // Leading bits equal to the sign bit, not counting the sign bit itself
+  // (signed); leading zeros (unsigned). all_sign: every bit is the sign.
+  using leading_sign_type = integer<detail::imax(detail::log2_ceil(W + !S), 1), false>;
+  constexpr leading_sign_type leading_sign(bool& all_sign) const {
+    auto u = detail::cast<W, false>(v_);
+    if (detail::is_negative<W, S>(v_)) u = ~u;
+    const int n = W - 1 - detail::top_bit<W, false>(u) - (S ? 1 : 0);
+    all_sign = n == W - S;
+    return leading_sign_type(n);
+  }
+  constexpr leading_sign_type leading_sign() const {
+    bool all_sign = false;
+    return leading_sign(all_sign);
+  }
+  constexpr bool and_reduce() const {
+    return detail::cast<W, false>(v_) == detail::ones<W, false>(W);
+  }
+  constexpr bool or_reduce() const { return v_ != detail::zero<W, S>(); }
+  constexpr bool xor_reduce() const {
+    bool p = false;
+    for (int k = 0; k < W; ++k) p = p != detail::bit<W, S>(v_, k);
+    return p;
+  }
 
   // Compound assignment: the full-precision result is quantized back into
   // this type with its own Q and O.

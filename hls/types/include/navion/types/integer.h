@@ -73,6 +73,18 @@ class integer : public fixed<W, W, S, TRN, WRAP> {
   constexpr integer<W + 1, true> operator-() const { return base::operator-(); }
   constexpr integer operator+() const { return *this; }
   constexpr integer<W + !S, true> operator~() const { return base::operator~(); }
+  constexpr integer<W, false> bit_complement() const { return base::bit_complement(); }
+  // Bit k of the result is bit W - 1 - k of this value.
+  constexpr integer reverse() const {
+    using U = detail::raw_t<W, false>;
+    const U u = detail::cast<W, false>(this->raw());
+    U r = detail::zero<W, false>();
+    for (int k = 0; k < W; ++k) {
+      if (detail::bit<W, false>(u, k))
+        r = r | detail::shl<W, false>(detail::one<W, false>(), W - 1 - k);
+    }
+    return from_raw(detail::cast<W, S>(r));
+  }
 
   // Compound assignment: a fixed right operand is floored first (ac_int).
   template <class T>
@@ -179,18 +191,26 @@ constexpr auto operator%(T b, const integer<W1, S1>& a) {
 // --- bit slices of fixed (declared in fixed_core.h) -------------------------
 
 template <int W, int I, bool S, q_mode Q, o_mode O>
-template <int WS>
-constexpr integer<WS, S> fixed<W, I, S, Q, O>::slc(int lsb) const {
-  return integer<WS, S>::from_raw(detail::cast<WS, S>(detail::shr<W, S>(v_, lsb)));
+template <int WS, class T, std::enable_if_t<detail::is_index<T>, int>>
+constexpr integer<WS, S> fixed<W, I, S, Q, O>::slc(const T& at) const {
+  const int lsb = detail::clamp_index(at, -WS, W);
+  if (lsb >= 0) return integer<WS, S>::from_raw(detail::cast<WS, S>(detail::shr<W, S>(v_, lsb)));
+  constexpr int K = W + WS;  // zeros below bit 0
+  return integer<WS, S>::from_raw(
+      detail::cast<WS, S>(detail::shl<K, S>(detail::cast<K, S>(v_), -lsb)));
 }
 
 template <int W, int I, bool S, q_mode Q, o_mode O>
-template <int W2, bool S2>
-constexpr void fixed<W, I, S, Q, O>::set_slc(int lsb, const integer<W2, S2>& v) {
+template <class T, int W2, bool S2, std::enable_if_t<detail::is_index<T>, int>>
+constexpr void fixed<W, I, S, Q, O>::set_slc(const T& at, const integer<W2, S2>& v) {
   using U = detail::raw_t<W, false>;
-  const U field = detail::shl<W, false>(detail::ones<W, false>(W2), lsb);
-  const U bits =
-      detail::shl<W, false>(detail::cast<W, false>(detail::cast<W2, false>(v.raw())), lsb);
+  const int lsb = detail::clamp_index(at, -W2, W);
+  const auto p = detail::cast<W2, false>(v.raw());
+  // The bits of v that land in [0, W), at their place.
+  const U field = lsb >= 0 ? detail::shl<W, false>(detail::ones<W, false>(W2), lsb)
+                           : detail::ones<W, false>(W2 + lsb);
+  const U bits = lsb >= 0 ? detail::shl<W, false>(detail::cast<W, false>(p), lsb)
+                          : detail::cast<W, false>(detail::shr<W2, false>(p, -lsb));
   const U u = detail::cast<W, false>(v_);
   v_ = detail::cast<W, S>((u & ~field) | (bits & field));
 }

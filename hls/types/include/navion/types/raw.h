@@ -26,6 +26,12 @@ namespace navion::detail {
 
 constexpr int imax(int a, int b) { return a > b ? a : b; }
 constexpr int imin(int a, int b) { return a < b ? a : b; }
+// The smallest k with 2^k >= n (n >= 1).
+constexpr int log2_ceil(int n) {
+  int k = 0;
+  while ((1LL << k) < n) ++k;
+  return k;
+}
 
 #if NAVION_TYPES_BITINT
 // A signed _BitInt needs two bits; a signed 1-bit value (-1 or 0) is kept
@@ -104,9 +110,10 @@ constexpr raw_t<N, S> shift(const raw_t<N, S>& x, int c) {
   return c >= 0 ? shl<N, S>(x, c) : shr<N, S>(x, -c);
 }
 
-// Bit k of x (k >= N reads the sign fill).
+// Bit k of x (k >= N reads the sign fill, k < 0 reads 0).
 template <int N, bool S>
 constexpr bool bit(const raw_t<N, S>& x, int k) {
+  if (k < 0) return false;
   if (k >= N) return S && x < zero<N, S>();
   return (shr<N, S>(x, k) & one<N, S>()) != zero<N, S>();
 }
