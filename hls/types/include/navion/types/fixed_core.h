@@ -288,6 +288,26 @@ class fixed {
   static constexpr fixed min() {
     return from_raw(detail::cast<W, S>(detail::min_value<W + 1, W, S>()));
   }
+  // ac_types' special values (modes.h): value<VAL_MIN>() is min() except
+  // under SAT_SYM, where it is -max.
+  template <special_val V>
+  static constexpr fixed value() {
+    if constexpr (V == VAL_0) {
+      return from_raw(detail::zero<W, S>());
+    } else if constexpr (V == VAL_QUANTUM) {
+      return from_raw(detail::one<W, S>());
+    } else if constexpr (V == VAL_MAX) {
+      return max();
+    } else if constexpr (O == SAT_SYM && S) {
+      return from_raw(-max().raw());
+    } else {
+      return min();
+    }
+  }
+  template <special_val V>
+  constexpr fixed& set_val() {
+    return *this = value<V>();
+  }
 
  private:
   // +1 LSB, unsigned, so that it is +1 LSB for a signed 1-bit type too.

@@ -134,6 +134,14 @@ class integer : public fixed<W, W, S, TRN, WRAP> {
 
   static constexpr integer max() { return base::max(); }
   static constexpr integer min() { return base::min(); }
+  template <special_val V>
+  static constexpr integer value() {
+    return base::template value<V>();
+  }
+  template <special_val V>
+  constexpr integer& set_val() {
+    return *this = value<V>();
+  }
 };
 
 // The integer view of a C++ integer type.

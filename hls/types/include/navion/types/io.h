@@ -1,14 +1,18 @@
 // Printing of fixed-point values: the exact decimal value (every binary
-// fraction has a finite decimal expansion), e.g. "-2.375". Simulation only:
-// kernels do not include this header.
+// fraction has a finite decimal expansion), e.g. "-2.375", or the bit
+// pattern in base 2, 8 or 16. Simulation only: kernels do not include this
+// header.
 #pragma once
 
+#include <ios>
 #include <ostream>
 #include <string>
 
 #include "navion/types/fixed.h"
 
 namespace navion {
+
+enum base_mode { BIN = 2, OCT = 8, DEC = 10, HEX = 16 };
 
 template <int W, int I, bool S, q_mode Q, o_mode O>
 std::string to_string(const fixed<W, I, S, Q, O>& x) {
@@ -45,14 +49,44 @@ std::string to_string(const fixed<W, I, S, Q, O>& x) {
   return s;
 }
 
+// DEC: the exact decimal value, as to_string(x). BIN, OCT, HEX: "0b", "0o"
+// or "0x", then the W-bit pattern read as unsigned, in digits of 1, 3 or 4
+// bits aligned on the binary point: max(I, 1) integer bits, then "." and the
+// W - I fraction bits if there are any (bits outside the W read 0), as
+// ac_fixed's to_string(base, false, true): -2.375 as fixed<8, 4> is
+// "0xD.A", -2 as integer<8> "0xFE".
+template <int W, int I, bool S, q_mode Q, o_mode O>
+std::string to_string(const fixed<W, I, S, Q, O>& x, base_mode base) {
+  if (base == DEC) return to_string(x);
+  const int b = base == BIN ? 1 : (base == OCT ? 3 : 4);
+  constexpr int F = W - I, Ii = detail::imax(I, 1);
+  auto digit = [&](int top) {  // bits [top - b + 1, top] of the pattern
+    int v = 0;
+    for (int k = top; k > top - b; --k) v = 2 * v + ((k >= 0 && k < W && x[k]) ? 1 : 0);
+    return "0123456789ABCDEF"[v];
+  };
+  std::string s = base == BIN ? "0b" : (base == OCT ? "0o" : "0x");
+  const int nd = (Ii + b - 1) / b;
+  for (int j = nd - 1; j >= 0; --j) s += digit(F + b * j + b - 1);
+  if (F > 0) {
+    s += '.';
+    for (int j = 0; j < (F + b - 1) / b; ++j) s += digit(F - 1 - b * j);
+  }
+  return s;
+}
+
+// std::hex and std::oct on the stream select HEX and OCT.
 template <int W, int I, bool S, q_mode Q, o_mode O>
 std::ostream& operator<<(std::ostream& os, const fixed<W, I, S, Q, O>& x) {
-  return os << to_string(x);
+  const auto basefield = os.flags() & std::ios::basefield;
+  return os << to_string(x, basefield == std::ios::hex   ? HEX
+                            : basefield == std::ios::oct ? OCT
+                                                         : DEC);
 }
 
 template <int W, bool S>
 std::ostream& operator<<(std::ostream& os, const integer<W, S>& x) {
-  return os << to_string(x);
+  return os << static_cast<const fixed<W, W, S, TRN, WRAP>&>(x);
 }
 
 }  // namespace navion

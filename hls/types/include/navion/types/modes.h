@@ -25,6 +25,12 @@ namespace navion {
 enum q_mode { TRN, RND, TRN_ZERO, RND_ZERO, RND_INF, RND_MIN_INF, RND_CONV, RND_CONV_ODD };
 enum o_mode { WRAP, SAT, SAT_ZERO, SAT_SYM };
 
+// Special values of a type, as ac_types' set_val<AC_VAL_...>: zero, the
+// smallest value the type's overflow mode lets a conversion produce (-max
+// for a signed SAT_SYM type, 0 for a signed 1-bit one), the largest value,
+// and one LSB.
+enum special_val { VAL_0, VAL_MIN, VAL_MAX, VAL_QUANTUM };
+
 constexpr const char* name(q_mode q) {
   constexpr const char* names[] = {"TRN",     "RND",         "TRN_ZERO", "RND_ZERO",
                                    "RND_INF", "RND_MIN_INF", "RND_CONV", "RND_CONV_ODD"};
