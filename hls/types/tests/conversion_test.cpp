@@ -102,5 +102,25 @@ TEST(Conversion, MatchesAcTypesReferenceFigures) {
   EXPECT_EQ(to_int(fixed<4, 4, true, TRN, SAT_SYM>(-10)), -7);
 }
 
+// Two places where ac_fixed breaks SAT_SYM's own rule (a symmetric range)
+// and this library keeps it (docs/types.md): a signed 1-bit SAT_SYM type
+// holds only 0 (ac_fixed gives -1 for a negative source), and a SAT_SYM
+// value holding its own minimum (written through its bits) converts to
+// -max (ac_fixed copies the minimum into a SAT_SYM target of as many
+// integer bits when no fraction bit is deleted).
+TEST(Conversion, SatSymKeepsItsRuleWhereAcFixedDoesNot) {
+  using One = fixed<1, 1, true, TRN, SAT_SYM>;
+  EXPECT_EQ(One(-1).to_int(), 0);
+  EXPECT_EQ(One(-5.5).to_int(), 0);
+  EXPECT_EQ(One(fixed<4, 4>(-8)).to_int(), 0);
+  using Sym = fixed<4, 4, true, TRN, SAT_SYM>;
+  Sym m{};
+  m[3] = true;
+  EXPECT_EQ(m.to_int(), -8);
+  EXPECT_EQ((fixed<4, 4, true, RND, SAT_SYM>(m).to_int()), -7);
+  EXPECT_EQ((fixed<8, 4, true, TRN, SAT_SYM>(m).to_double()), -7.9375);
+  EXPECT_EQ((fixed<5, 5, true, TRN, SAT_SYM>(m).to_int()), -8);  // inside the range
+}
+
 }  // namespace
 }  // namespace navion
