@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <type_traits>
+#include <utility>
 
 #include "navion/types/modes.h"
 #include "navion/types/quantize.h"
@@ -31,6 +32,38 @@ struct int_format {
 
 template <class T>
 constexpr bool is_cpp_int = std::is_integral_v<T>;
+
+template <class T>
+constexpr bool is_cpp_float = std::is_same_v<T, double> || std::is_same_v<T, float>;
+
+template <class T>
+struct is_integer_type : std::false_type {};
+template <int W, bool S>
+struct is_integer_type<integer<W, S>> : std::true_type {};
+
+// A shift count or a bit index: a C++ integer (or enumeration) or an
+// integer<W, S>.
+template <class T>
+constexpr bool is_index = is_cpp_int<T> || std::is_enum_v<T> || is_integer_type<T>::value;
+
+// The exact value of a count or index n, clamped to [lo, hi] (lo <= 0 <=
+// hi): an unsigned count stays unsigned however large.
+template <class T>
+constexpr int clamp_index(const T& n, int lo, int hi) {
+  if constexpr (is_integer_type<T>::value) {
+    return clamp_int<T::width, T::sign>(n.raw(), lo, hi);
+  } else if constexpr (std::is_enum_v<T>) {
+    return clamp_index(static_cast<std::underlying_type_t<T>>(n), lo, hi);
+  } else if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, char> ||
+                       std::is_same_v<T, wchar_t> || std::is_same_v<T, char8_t> ||
+                       std::is_same_v<T, char16_t> || std::is_same_v<T, char32_t>) {
+    return clamp_index(static_cast<std::int64_t>(n), lo, hi);  // std::cmp_* refuse these
+  } else {
+    if (std::cmp_greater(n, hi)) return hi;
+    if (std::cmp_less(n, lo)) return lo;
+    return static_cast<int>(n);
+  }
+}
 
 template <class T>
 struct is_fixed : std::false_type {};
@@ -82,7 +115,8 @@ class fixed {
 
   double to_double() const { return detail::to_double<W, W - I, S>(v_); }
   float to_float() const { return static_cast<float>(to_double()); }
-  // floor(value), low 64 bits.
+  // floor(value), low 64 bits; the other conversions keep the low bits of
+  // that (a negative value is sign-extended into an unsigned result).
   constexpr std::int64_t to_int64() const {
     constexpr int F = W - I;
     constexpr int K = detail::imax(W + detail::imax(-F, 0), 64) + 1;
@@ -91,17 +125,29 @@ class fixed {
     return static_cast<std::int64_t>(detail::low64<K, true>(t));
   }
   constexpr int to_int() const { return static_cast<int>(to_int64()); }
+  constexpr unsigned to_uint() const { return static_cast<unsigned>(to_int64()); }
+  constexpr long to_long() const { return static_cast<long>(to_int64()); }
+  constexpr unsigned long to_ulong() const { return static_cast<unsigned long>(to_int64()); }
+  constexpr std::uint64_t to_uint64() const { return static_cast<std::uint64_t>(to_int64()); }
 
-  // Bits [lsb, lsb + WS) as an integer of this signedness (bits above the
-  // width read the sign fill). Defined in integer.h.
-  template <int WS>
-  constexpr integer<WS, S> slc(int lsb) const;
-  // Overwrite bits [lsb, lsb + W2) with the bits of v (those past the
-  // width are dropped).
-  template <int W2, bool S2>
-  constexpr void set_slc(int lsb, const integer<W2, S2>& v);
+  static constexpr int length() { return W; }
 
-  constexpr bool operator[](int k) const { return detail::bit<W, S>(v_, k); }
+  // Bit indices and slice positions are C++ integers or integer<W2, S2>,
+  // taken at their exact value. Bits above the width read the sign fill,
+  // bits below bit 0 read 0; writes outside the width are dropped.
+  //
+  // Bits [lsb, lsb + WS) as an integer of this signedness. Defined in
+  // integer.h.
+  template <int WS, class T, std::enable_if_t<detail::is_index<T>, int> = 0>
+  constexpr integer<WS, S> slc(const T& lsb) const;
+  // Overwrite bits [lsb, lsb + W2) with the bits of v.
+  template <class T, int W2, bool S2, std::enable_if_t<detail::is_index<T>, int> = 0>
+  constexpr void set_slc(const T& lsb, const integer<W2, S2>& v);
+
+  template <class T, std::enable_if_t<detail::is_index<T>, int> = 0>
+  constexpr bool operator[](const T& k) const {
+    return detail::bit<W, S>(v_, detail::clamp_index(k, -1, W));
+  }
   class bit_ref {
    public:
     constexpr bit_ref(fixed& f, int k) : f_(f), k_(k) {}
@@ -119,24 +165,38 @@ class fixed {
     fixed& f_;
     int k_;
   };
-  constexpr bit_ref operator[](int k) { return bit_ref(*this, k); }
+  template <class T, std::enable_if_t<detail::is_index<T>, int> = 0>
+  constexpr bit_ref operator[](const T& k) {
+    return bit_ref(*this, detail::clamp_index(k, -1, W));
+  }
   constexpr void set_bit(int k, bool b) {
+    if (k < 0 || k >= W) return;
     using U = detail::raw_t<W, false>;
     const U m = detail::shl<W, false>(detail::one<W, false>(), k);
     const U u = detail::cast<W, false>(v_);
     v_ = detail::cast<W, S>(b ? (u | m) : (u & ~m));
   }
 
-  // Shifts keep this type: bits move, nothing is quantized or saturated. A
-  // negative count shifts the other way.
-  constexpr fixed operator<<(int n) const {
-    return n >= 0 ? from_raw(detail::shl<W, S>(v_, n)) : from_raw(detail::shr<W, S>(v_, -n));
+  // Shifts keep this type: bits move, nothing is quantized or saturated.
+  // The count is a C++ integer or an integer<W2, S2> at its exact value
+  // (unsigned counts stay unsigned): a negative count shifts the other way,
+  // a count of W or more moves every bit out (>> then gives the sign fill).
+  template <class T, std::enable_if_t<detail::is_index<T>, int> = 0>
+  constexpr fixed operator<<(const T& n) const {
+    return from_raw(detail::shift<W, S>(v_, detail::clamp_index(n, -W, W)));
   }
-  constexpr fixed operator>>(int n) const {
-    return n >= 0 ? from_raw(detail::shr<W, S>(v_, n)) : from_raw(detail::shl<W, S>(v_, -n));
+  template <class T, std::enable_if_t<detail::is_index<T>, int> = 0>
+  constexpr fixed operator>>(const T& n) const {
+    return from_raw(detail::shift<W, S>(v_, -detail::clamp_index(n, -W, W)));
   }
-  constexpr fixed& operator<<=(int n) { return *this = *this << n; }
-  constexpr fixed& operator>>=(int n) { return *this = *this >> n; }
+  template <class T, std::enable_if_t<detail::is_index<T>, int> = 0>
+  constexpr fixed& operator<<=(const T& n) {
+    return *this = *this << n;
+  }
+  template <class T, std::enable_if_t<detail::is_index<T>, int> = 0>
+  constexpr fixed& operator>>=(const T& n) {
+    return *this = *this >> n;
+  }
 
   constexpr fixed<W + 1, I + 1, true> operator-() const {
     using N = fixed<W + 1, I + 1, true>;
@@ -148,6 +208,34 @@ class fixed {
     return N::from_raw(~detail::cast<W + !S, true>(v_));
   }
   constexpr bool operator!() const { return v_ == detail::zero<W, S>(); }
+
+  // The W bits inverted, read as unsigned (ac_fixed's bit_complement).
+  constexpr fixed<W, I, false> bit_complement() const {
+    return fixed<W, I, false>::from_raw(~detail::cast<W, false>(v_));
+  }
+  // Leading bits equal to the sign bit, not counting the sign bit itself
+  // (signed); leading zeros (unsigned). all_sign: every bit is the sign.
+  using leading_sign_type = integer<detail::imax(detail::log2_ceil(W + !S), 1), false>;
+  constexpr leading_sign_type leading_sign(bool& all_sign) const {
+    auto u = detail::cast<W, false>(v_);
+    if (detail::is_negative<W, S>(v_)) u = ~u;
+    const int n = W - 1 - detail::top_bit<W, false>(u) - (S ? 1 : 0);
+    all_sign = n == W - S;
+    return leading_sign_type(n);
+  }
+  constexpr leading_sign_type leading_sign() const {
+    bool all_sign = false;
+    return leading_sign(all_sign);
+  }
+  constexpr bool and_reduce() const {
+    return detail::cast<W, false>(v_) == detail::ones<W, false>(W);
+  }
+  constexpr bool or_reduce() const { return v_ != detail::zero<W, S>(); }
+  constexpr bool xor_reduce() const {
+    bool p = false;
+    for (int k = 0; k < W; ++k) p = p != detail::bit<W, S>(v_, k);
+    return p;
+  }
 
   // Compound assignment: the full-precision result is quantized back into
   // this type with its own Q and O.
@@ -179,8 +267,9 @@ class fixed {
   constexpr fixed& operator^=(const T& b) {
     return *this = *this ^ b;
   }
-  constexpr fixed& operator++() { return *this += 1; }
-  constexpr fixed& operator--() { return *this -= 1; }
+  // One LSB (ac_fixed's quantum), with this type's overflow mode.
+  constexpr fixed& operator++() { return *this += quantum(); }
+  constexpr fixed& operator--() { return *this -= quantum(); }
   constexpr fixed operator++(int) {
     fixed t = *this;
     ++*this;
@@ -199,8 +288,33 @@ class fixed {
   static constexpr fixed min() {
     return from_raw(detail::cast<W, S>(detail::min_value<W + 1, W, S>()));
   }
+  // ac_types' special values (modes.h): value<VAL_MIN>() is min() except
+  // under SAT_SYM, where it is -max.
+  template <special_val V>
+  static constexpr fixed value() {
+    if constexpr (V == VAL_0) {
+      return from_raw(detail::zero<W, S>());
+    } else if constexpr (V == VAL_QUANTUM) {
+      return from_raw(detail::one<W, S>());
+    } else if constexpr (V == VAL_MAX) {
+      return max();
+    } else if constexpr (O == SAT_SYM && S) {
+      return from_raw(-max().raw());
+    } else {
+      return min();
+    }
+  }
+  template <special_val V>
+  constexpr fixed& set_val() {
+    return *this = value<V>();
+  }
 
  private:
+  // +1 LSB, unsigned, so that it is +1 LSB for a signed 1-bit type too.
+  static constexpr fixed<1, I - W + 1, false> quantum() {
+    return fixed<1, I - W + 1, false>::from_raw(detail::one<1, false>());
+  }
+
   raw_type v_;
 };
 
@@ -293,6 +407,27 @@ NAVION_FIXED_CMP(<=)
 NAVION_FIXED_CMP(>)
 NAVION_FIXED_CMP(>=)
 #undef NAVION_FIXED_CMP
+
+// Comparisons with double (and float): exact, against the double's own
+// value; NaN is unordered (only != is true).
+#define NAVION_FIXED_DOUBLE_CMP(op, test, rtest)                                               \
+  template <NAVION_FIXED_PARAMS1, class T, std::enable_if_t<detail::is_cpp_float<T>, int> = 0> \
+  constexpr bool operator op(NAVION_FIXED_A, T d) {                                            \
+    const int c = detail::compare_double<W1, W1 - I1, S1>(a.raw(), static_cast<double>(d));    \
+    return test;                                                                               \
+  }                                                                                            \
+  template <NAVION_FIXED_PARAMS1, class T, std::enable_if_t<detail::is_cpp_float<T>, int> = 0> \
+  constexpr bool operator op(T d, NAVION_FIXED_A) {                                            \
+    const int c = detail::compare_double<W1, W1 - I1, S1>(a.raw(), static_cast<double>(d));    \
+    return rtest;                                                                              \
+  }
+NAVION_FIXED_DOUBLE_CMP(==, c == 0, c == 0)
+NAVION_FIXED_DOUBLE_CMP(!=, c != 0, c != 0)
+NAVION_FIXED_DOUBLE_CMP(<, c == -1, c == 1)
+NAVION_FIXED_DOUBLE_CMP(<=, c == -1 || c == 0, c == 1 || c == 0)
+NAVION_FIXED_DOUBLE_CMP(>, c == 1, c == -1)
+NAVION_FIXED_DOUBLE_CMP(>=, c == 1 || c == 0, c == -1 || c == 0)
+#undef NAVION_FIXED_DOUBLE_CMP
 
 // Mixed operation with C++ integers: the integer takes its own format
 // (int is fixed<32, 32, true>, unsigned char fixed<8, 8, false>, ...).

@@ -8,6 +8,26 @@
 
 namespace navion {
 
+namespace detail {
+
+template <class T>
+struct is_plain_fixed : std::false_type {};
+template <int W, int I, bool S, q_mode Q, o_mode O>
+struct is_plain_fixed<fixed<W, I, S, Q, O>> : std::true_type {};
+
+// The right operand of `integer op= b`: a fixed value is floored to an
+// integer first, as ac_int does (b.to_ac_int()); that conversion is exact.
+template <class T>
+constexpr auto int_operand(const T& b) {
+  if constexpr (is_plain_fixed<T>::value) {
+    return integer<imax(T::i_width, 1), T::sign>(b);
+  } else {
+    return b;
+  }
+}
+
+}  // namespace detail
+
 template <int W, bool S = true>
 class integer : public fixed<W, W, S, TRN, WRAP> {
   using base = fixed<W, W, S, TRN, WRAP>;
@@ -28,42 +48,60 @@ class integer : public fixed<W, W, S, TRN, WRAP> {
     i.set_raw(r);
     return i;
   }
-  // The value wrapped into 64 bits (exact when it fits).
+  // The value wrapped into 64 bits (exact when it fits); to_uint64() is the
+  // same bits, so a negative value is sign-extended, as in ac_int.
   constexpr std::int64_t to_int64() const { return base::to_int64(); }
-  constexpr std::uint64_t to_uint64() const { return detail::low64<W, S>(this->raw()); }
 
-  constexpr integer operator<<(int n) const { return from_raw((base(*this) << n).raw()); }
-  constexpr integer operator>>(int n) const { return from_raw((base(*this) >> n).raw()); }
-  template <int W2, bool S2>
-  constexpr integer operator<<(const integer<W2, S2>& n) const {
-    return *this << static_cast<int>(n.to_int64());
+  // Shifts as fixed's, keeping this type.
+  template <class T, std::enable_if_t<detail::is_index<T>, int> = 0>
+  constexpr integer operator<<(const T& n) const {
+    return from_raw(base::operator<<(n).raw());
   }
-  template <int W2, bool S2>
-  constexpr integer operator>>(const integer<W2, S2>& n) const {
-    return *this >> static_cast<int>(n.to_int64());
+  template <class T, std::enable_if_t<detail::is_index<T>, int> = 0>
+  constexpr integer operator>>(const T& n) const {
+    return from_raw(base::operator>>(n).raw());
   }
-  constexpr integer& operator<<=(int n) { return *this = *this << n; }
-  constexpr integer& operator>>=(int n) { return *this = *this >> n; }
+  template <class T, std::enable_if_t<detail::is_index<T>, int> = 0>
+  constexpr integer& operator<<=(const T& n) {
+    return *this = *this << n;
+  }
+  template <class T, std::enable_if_t<detail::is_index<T>, int> = 0>
+  constexpr integer& operator>>=(const T& n) {
+    return *this = *this >> n;
+  }
 
   constexpr integer<W + 1, true> operator-() const { return base::operator-(); }
   constexpr integer operator+() const { return *this; }
   constexpr integer<W + !S, true> operator~() const { return base::operator~(); }
+  constexpr integer<W, false> bit_complement() const { return base::bit_complement(); }
+  // Bit k of the result is bit W - 1 - k of this value.
+  constexpr integer reverse() const {
+    using U = detail::raw_t<W, false>;
+    const U u = detail::cast<W, false>(this->raw());
+    U r = detail::zero<W, false>();
+    for (int k = 0; k < W; ++k) {
+      if (detail::bit<W, false>(u, k))
+        r = r | detail::shl<W, false>(detail::one<W, false>(), W - 1 - k);
+    }
+    return from_raw(detail::cast<W, S>(r));
+  }
 
+  // Compound assignment: a fixed right operand is floored first (ac_int).
   template <class T>
   constexpr integer& operator+=(const T& b) {
-    return *this = *this + b;
+    return *this = *this + detail::int_operand(b);
   }
   template <class T>
   constexpr integer& operator-=(const T& b) {
-    return *this = *this - b;
+    return *this = *this - detail::int_operand(b);
   }
   template <class T>
   constexpr integer& operator*=(const T& b) {
-    return *this = *this * b;
+    return *this = *this * detail::int_operand(b);
   }
   template <class T>
   constexpr integer& operator/=(const T& b) {
-    return *this = *this / b;
+    return *this = *this / detail::int_operand(b);
   }
   template <class T>
   constexpr integer& operator%=(const T& b) {
@@ -71,15 +109,15 @@ class integer : public fixed<W, W, S, TRN, WRAP> {
   }
   template <class T>
   constexpr integer& operator&=(const T& b) {
-    return *this = *this & b;
+    return *this = *this & detail::int_operand(b);
   }
   template <class T>
   constexpr integer& operator|=(const T& b) {
-    return *this = *this | b;
+    return *this = *this | detail::int_operand(b);
   }
   template <class T>
   constexpr integer& operator^=(const T& b) {
-    return *this = *this ^ b;
+    return *this = *this ^ detail::int_operand(b);
   }
   constexpr integer& operator++() { return *this += 1; }
   constexpr integer& operator--() { return *this -= 1; }
@@ -96,6 +134,14 @@ class integer : public fixed<W, W, S, TRN, WRAP> {
 
   static constexpr integer max() { return base::max(); }
   static constexpr integer min() { return base::min(); }
+  template <special_val V>
+  static constexpr integer value() {
+    return base::template value<V>();
+  }
+  template <special_val V>
+  constexpr integer& set_val() {
+    return *this = value<V>();
+  }
 };
 
 // The integer view of a C++ integer type.
@@ -153,18 +199,26 @@ constexpr auto operator%(T b, const integer<W1, S1>& a) {
 // --- bit slices of fixed (declared in fixed_core.h) -------------------------
 
 template <int W, int I, bool S, q_mode Q, o_mode O>
-template <int WS>
-constexpr integer<WS, S> fixed<W, I, S, Q, O>::slc(int lsb) const {
-  return integer<WS, S>::from_raw(detail::cast<WS, S>(detail::shr<W, S>(v_, lsb)));
+template <int WS, class T, std::enable_if_t<detail::is_index<T>, int>>
+constexpr integer<WS, S> fixed<W, I, S, Q, O>::slc(const T& at) const {
+  const int lsb = detail::clamp_index(at, -WS, W);
+  if (lsb >= 0) return integer<WS, S>::from_raw(detail::cast<WS, S>(detail::shr<W, S>(v_, lsb)));
+  constexpr int K = W + WS;  // zeros below bit 0
+  return integer<WS, S>::from_raw(
+      detail::cast<WS, S>(detail::shl<K, S>(detail::cast<K, S>(v_), -lsb)));
 }
 
 template <int W, int I, bool S, q_mode Q, o_mode O>
-template <int W2, bool S2>
-constexpr void fixed<W, I, S, Q, O>::set_slc(int lsb, const integer<W2, S2>& v) {
+template <class T, int W2, bool S2, std::enable_if_t<detail::is_index<T>, int>>
+constexpr void fixed<W, I, S, Q, O>::set_slc(const T& at, const integer<W2, S2>& v) {
   using U = detail::raw_t<W, false>;
-  const U field = detail::shl<W, false>(detail::ones<W, false>(W2), lsb);
-  const U bits =
-      detail::shl<W, false>(detail::cast<W, false>(detail::cast<W2, false>(v.raw())), lsb);
+  const int lsb = detail::clamp_index(at, -W2, W);
+  const auto p = detail::cast<W2, false>(v.raw());
+  // The bits of v that land in [0, W), at their place.
+  const U field = lsb >= 0 ? detail::shl<W, false>(detail::ones<W, false>(W2), lsb)
+                           : detail::ones<W, false>(W2 + lsb);
+  const U bits = lsb >= 0 ? detail::shl<W, false>(detail::cast<W, false>(p), lsb)
+                          : detail::cast<W, false>(detail::shr<W2, false>(p, -lsb));
   const U u = detail::cast<W, false>(v_);
   v_ = detail::cast<W, S>((u & ~field) | (bits & field));
 }

@@ -26,6 +26,12 @@ namespace navion::detail {
 
 constexpr int imax(int a, int b) { return a > b ? a : b; }
 constexpr int imin(int a, int b) { return a < b ? a : b; }
+// The smallest k with 2^k >= n (n >= 1).
+constexpr int log2_ceil(int n) {
+  int k = 0;
+  while ((1LL << k) < n) ++k;
+  return k;
+}
 
 #if NAVION_TYPES_BITINT
 // A signed _BitInt needs two bits; a signed 1-bit value (-1 or 0) is kept
@@ -98,9 +104,16 @@ constexpr raw_t<N, S> shr(const raw_t<N, S>& x, int n) {
   return x >> n;
 }
 
-// Bit k of x (k >= N reads the sign fill).
+// x shifted left by c (c in [-N, N]; a negative c shifts right).
+template <int N, bool S>
+constexpr raw_t<N, S> shift(const raw_t<N, S>& x, int c) {
+  return c >= 0 ? shl<N, S>(x, c) : shr<N, S>(x, -c);
+}
+
+// Bit k of x (k >= N reads the sign fill, k < 0 reads 0).
 template <int N, bool S>
 constexpr bool bit(const raw_t<N, S>& x, int k) {
+  if (k < 0) return false;
   if (k >= N) return S && x < zero<N, S>();
   return (shr<N, S>(x, k) & one<N, S>()) != zero<N, S>();
 }
@@ -130,6 +143,16 @@ constexpr raw_t<K, true> min_value() {
 template <int N, bool S>
 constexpr std::uint64_t low64(const raw_t<N, S>& x) {
   return static_cast<std::uint64_t>(cast<(N > 64 ? 64 : N), false>(x));
+}
+
+// The value of x clamped to [lo, hi] (lo <= 0 <= hi), as an int.
+template <int N, bool S>
+constexpr int clamp_int(const raw_t<N, S>& x, int lo, int hi) {
+  constexpr int K = imax(N, 32) + 2;
+  const raw_t<K, true> v = cast<K, true>(x);
+  if (v > cast<K, true>(hi)) return hi;
+  if (v < cast<K, true>(lo)) return lo;
+  return static_cast<int>(static_cast<std::int64_t>(low64<K, true>(v)));
 }
 
 template <int N, bool S>
