@@ -9,4 +9,11 @@ target_link_libraries(navion_chip INTERFACE navion_hls_common)
 navion_add_hls_kernel(NAME chip_config TOP navion_chip_config_top
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tops/chip_config_top.cpp LIBS navion_chip)
 
+# The chip's vision front end (navion/chip/chip_vfe.h): the control of the
+# VFE around the blocks' kernels, on the memories of the chip. C simulation
+# for now; its RTL needs rtl_gen's sub-modules for every block at full size.
+navion_add_hls_kernel(NAME chip_vfe TOP navion_chip_vfe_top NO_RTL
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tops/chip_vfe_top.cpp
+  LIBS navion_chip navion_fc navion_ft navion_fd navion_ur navion_sm navion_gv)
+
 add_subdirectory(tests)

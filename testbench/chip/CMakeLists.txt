@@ -7,6 +7,13 @@ add_library(navion_chip_config
 target_include_directories(navion_chip_config PUBLIC ${NAVION_TESTBENCH_INCLUDE})
 target_link_libraries(navion_chip_config PUBLIC navion_chip navion_golden_vio navion_common)
 
+# The chip's front end as the pipeline's (chip_frontend.h), on the C
+# simulation of navion_chip_vfe_top.
+add_library(navion_chip_frontend chip_frontend.cpp)
+target_include_directories(navion_chip_frontend PUBLIC ${NAVION_TESTBENCH_INCLUDE})
+target_link_libraries(navion_chip_frontend PUBLIC navion_chip_config chip_vfe_csim navion_ur_grid
+  navion_golden_vfe)
+
 # docs/chip/register_map.md regenerated from the table (the unit test
 # navion_chip_regmap_doc_test checks that the committed page is current).
 add_custom_target(chip_regmap_doc

@@ -73,3 +73,8 @@ target_compile_definitions(navion_chip_regmap_doc_test PRIVATE NAVION_SOURCE_DIR
 navion_add_gtest(NAME navion_chip_regmap_cli_test SOURCES chip_regmap_cli_test.cpp LABELS unit)
 target_compile_definitions(navion_chip_regmap_cli_test PRIVATE NAVION_CLI="$<TARGET_FILE:navion>")
 add_dependencies(navion_chip_regmap_cli_test navion)
+
+# The chip's front end (navion_chip_vfe_top, C simulation) against the stage
+# pipeline with the VFE in C simulation.
+navion_add_gtest(NAME navion_chip_frontend_test SOURCES chip_frontend_test.cpp
+  LIBS navion_chip_frontend navion_stages navion_run navion_synth LABELS e2e TIMEOUT 600)

@@ -23,11 +23,22 @@ const char* to_string(RansacStatus s) {
 }
 
 int ransac_iterations(double inlier_fraction, int sample, double probability, int cap) {
-  const double good = std::pow(std::clamp(inlier_fraction, 0.0, 1.0), sample);
+  const double w = std::clamp(inlier_fraction, 0.0, 1.0);
+  double good = 1.0;
+  for (int s = 0; s < sample; ++s) good *= w;
   if (good >= 1.0) return 1;
   if (good <= 0.0) return cap;
-  const double n = std::log(1.0 - probability) / std::log(1.0 - good);
-  return static_cast<int>(std::min<double>(cap, std::ceil(n)));
+  // The least k with (1 - good)^k <= 1 - probability, i.e. ceil(log(1 - p) /
+  // log(1 - good)), by repeated products: the chip's controller has
+  // multipliers, not logarithms, and computes the same bits.
+  const double miss = 1.0 - good;
+  const double target = 1.0 - probability;
+  double all = 1.0;
+  for (int k = 1; k < cap; ++k) {
+    all *= miss;
+    if (all <= target) return k;
+  }
+  return cap;
 }
 
 namespace {

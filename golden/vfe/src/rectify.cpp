@@ -123,6 +123,22 @@ StereoRectification stereo_rectify(const PinholeRadtan& left, const PinholeRadta
     set_K();
   }
   out.baseline = -t_rect[idx];  // the right camera sits at +baseline along rectified x
+  if (params.binary32) {
+    // As the chip's RECT registers hold it: the rotations, f, the principal
+    // points and the baseline rounded to binary32.
+    const auto r32 = [](double& x) { x = static_cast<double>(static_cast<float>(x)); };
+    for (int k = 0; k < 9; ++k) {
+      r32(out.R_rl_c0(k / 3, k % 3));
+      r32(out.R_rr_c1(k / 3, k % 3));
+    }
+    for (Eigen::Matrix3d* K : {&out.K_left, &out.K_right}) {
+      r32((*K)(0, 0));
+      r32((*K)(1, 1));
+      r32((*K)(0, 2));
+      r32((*K)(1, 2));
+    }
+    r32(out.baseline);
+  }
   return out;
 }
 

@@ -82,6 +82,35 @@ TEST(Ransac, IterationCountFormula) {
   EXPECT_EQ(ransac_iterations(1.0, 2, 0.995, 100), 1);
 }
 
+// The repeated-product rule against ceil(log(1 - p) / log(1 - w^s)) in long
+// double for every inlier count of 1..200 correspondences: equal wherever the
+// ratio is not within 1e-9 of an integer (there the two roundings may part).
+TEST(Ransac, IterationCountMatchesTheLogarithmRule) {
+  int compared = 0, ties = 0;
+  for (const double p : {0.9, 0.99, 0.995, 0.999}) {
+    for (int sample = 1; sample <= 2; ++sample) {
+      for (int n = 1; n <= 200; ++n) {
+        for (int c = 1; c < n; ++c) {
+          const long double w = static_cast<long double>(c) / n;
+          const long double ratio =
+              std::log(1.0L - static_cast<long double>(p)) / std::log(1.0L - std::pow(w, sample));
+          if (std::abs(ratio - std::round(ratio)) < 1e-9L) {
+            ++ties;
+            continue;
+          }
+          const int expected = static_cast<int>(std::min(100.0L, std::ceil(ratio)));
+          ASSERT_EQ(ransac_iterations(static_cast<double>(c) / n, sample, p, 100), expected)
+              << "p " << p << ", sample " << sample << ", " << c << " of " << n
+              << " inliers, log ratio " << static_cast<double>(ratio);
+          ++compared;
+        }
+      }
+    }
+  }
+  EXPECT_GT(compared, 150000);
+  EXPECT_LT(ties, compared / 1000);  // exact ratios such as log(0.01) / log(0.1)
+}
+
 TEST(Ransac, MonoRecoversTranslationDirectionWithOutliers) {
   const GvParams p;
   for (const Eigen::Vector3d& t :

@@ -58,7 +58,11 @@ VioPipeline::VioPipeline(const VioConfig& config, const Calibration& calibration
     imu_params_.rate_hz = calibration.imu.rate_hz;
   }
   ife_ = stages.ife ? stages.ife(imu_params_) : ife::golden_preintegration(imu_params_);
-  vfe_ = std::make_unique<vfe::VisionFrontEnd>(config.vfe, left_, right_, stages.vfe);
+  if (stages.frontend) {
+    vfe_ = stages.frontend(config.vfe, left_, right_);
+  } else {
+    vfe_ = std::make_unique<vfe::VisionFrontEnd>(config.vfe, left_, right_, stages.vfe);
+  }
   const Eigen::Isometry3d T_c0_b = left_.T_b_c.inverse();
   if (config.stereo()) {
     const vfe::StereoRectification& r = vfe_->rectifier()->rectification();

@@ -21,6 +21,7 @@
 #include <opencv2/core.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -74,7 +75,26 @@ struct FrameOutput {
       Eigen::Matrix3d::Identity();  // left camera rotation since the last keyframe
 };
 
-class VisionFrontEnd {
+// A vision front end as the VIO pipeline drives it: golden's
+// VisionFrontEnd, or another implementation of the same control (the chip's,
+// testbench/chip) that reports the same FrameOutput.
+class FrontEnd {
+ public:
+  virtual ~FrontEnd() = default;
+  virtual const FrameOutput& process(std::int64_t timestamp_ns, const cv::Mat& left,
+                                     const cv::Mat& right,
+                                     const Eigen::Matrix3d& R_bprev_bcurr) = 0;
+  // The stereo rectification (stereo mode), null in mono mode.
+  virtual const StereoRectifier* rectifier() const = 0;
+  virtual std::size_t keyframes() const = 0;
+  virtual std::vector<StageStats> stage_stats() const = 0;
+};
+
+// Makes the front end of a pipeline from its parameters and cameras.
+using FrontEndFactory = std::function<std::unique_ptr<FrontEnd>(
+    const VfeParams& params, const PinholeRadtan& left, const PinholeRadtan& right)>;
+
+class VisionFrontEnd final : public FrontEnd {
  public:
   // `right` is used in stereo mode only. `stages` chooses the implementation
   // of each kernel (null or members left null: golden).
@@ -86,13 +106,13 @@ class VisionFrontEnd {
   // A frame of the wrong size or type, or a time stamp that does not
   // increase, is a std::invalid_argument saying which and why.
   const FrameOutput& process(std::int64_t timestamp_ns, const cv::Mat& left, const cv::Mat& right,
-                             const Eigen::Matrix3d& R_bprev_bcurr);
+                             const Eigen::Matrix3d& R_bprev_bcurr) override;
 
   const VfeParams& params() const { return params_; }
-  const StereoRectifier* rectifier() const { return rectifier_.get(); }
-  std::size_t keyframes() const { return keyframes_; }
+  const StereoRectifier* rectifier() const override { return rectifier_.get(); }
+  std::size_t keyframes() const override { return keyframes_; }
   // Implementation, calls and RTL cycles of every stage (ft, fd, gv; ur, sm in stereo mode).
-  std::vector<StageStats> stage_stats() const;
+  std::vector<StageStats> stage_stats() const override;
 
  private:
   struct Track {

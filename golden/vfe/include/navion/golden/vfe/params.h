@@ -78,6 +78,7 @@ struct UrParams {
   double alpha =
       -1.0;  // < 0: no scaling; 0..1 scales f as stereoRectify (0 valid pixels only, 1 all pixels)
   int undistort_iterations = 20;  // Gauss-Newton steps when undistorting a point
+  bool binary32 = false;  // round the rectification to binary32, as the chip's RECT registers
 
   template <class S, class V>
   static void fields(S& s, V&& v) {
@@ -85,6 +86,7 @@ struct UrParams {
     v("focal", s.focal);
     v("alpha", s.alpha);
     v("undistort_iterations", s.undistort_iterations);
+    v("binary32", s.binary32);
   }
   void check(const YamlReader& r) const;
   bool operator==(const UrParams&) const = default;

@@ -91,6 +91,7 @@ PinholeRadtan camera_from_calibration(const CameraCalibration& cam, const ImuCal
 // and RTL ones).
 struct PipelineStages {
   vfe::StageFactory vfe;
+  vfe::FrontEndFactory frontend;  // set: the whole front end (then `vfe` is not used)
   ife::PreintegrationFactory ife;
   be::BackEndFactory be;
   PipelineStages() = default;
@@ -117,7 +118,7 @@ class VioPipeline {
   VioResult& result() { return result_; }
   bool initialized() const { return backend_ && backend_->initialized(); }
   const be::BackEnd* backend() const { return backend_.get(); }
-  const vfe::VisionFrontEnd& frontend() const { return *vfe_; }
+  const vfe::FrontEnd& frontend() const { return *vfe_; }
 
  private:
   std::vector<be::FeatureObservation> features_for_backend(const vfe::FrameOutput& out) const;
@@ -131,7 +132,7 @@ class VioPipeline {
   ife::ImuParams imu_params_;
   PinholeRadtan left_, right_;
   Eigen::Isometry3d T_B_imu_;  // IMU in the calibration's body frame
-  std::unique_ptr<vfe::VisionFrontEnd> vfe_;
+  std::unique_ptr<vfe::FrontEnd> vfe_;
   std::unique_ptr<be::BackEnd> backend_;
   be::VisionCamera be_camera_;
   std::unique_ptr<ife::PreintegrationStage> ife_;  // the IMU since the last keyframe
