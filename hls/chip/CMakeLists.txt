@@ -1,12 +1,25 @@
 # The chip level: the register map (navion/chip/chip_registers.def, the one
-# table; chip_regmap.h its constants) and the configuration-port kernel over
-# it (chip_config.h, top navion_chip_config_top). The host side (encoder,
-# docs/chip/register_map.md) is testbench/chip.
+# table; chip_regmap.h its constants), the configuration-port kernel over
+# it (chip_config.h, top navion_chip_config_top) and the front end's point
+# geometry in binary64 (chip_geometry.h, top navion_chip_geometry_top). The
+# host side (encoder, docs/chip/register_map.md) is testbench/chip.
 add_library(navion_chip INTERFACE)
 target_include_directories(navion_chip INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(navion_chip INTERFACE navion_hls_common)
 
 navion_add_hls_kernel(NAME chip_config TOP navion_chip_config_top
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tops/chip_config_top.cpp LIBS navion_chip)
+
+# The geometry is scalar binary64 (one point's chain of dependent
+# operations at a time): a few units serve it (rtl_gen --fp64-units).
+set(NAVION_CHIP_GEOMETRY_FP64_UNITS "add=2,mul=2,div=1,sqrt=1" CACHE STRING
+  "rtl_gen --fp64-units of navion_chip_geometry_top (empty: no limit)")
+set(_geom_units)
+if(NAVION_CHIP_GEOMETRY_FP64_UNITS)
+  set(_geom_units --fp64-units ${NAVION_CHIP_GEOMETRY_FP64_UNITS})
+endif()
+navion_add_hls_kernel(NAME chip_geometry TOP navion_chip_geometry_top
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tops/chip_geometry_top.cpp LIBS navion_chip
+  RTL_GEN_ARGS ${_geom_units})
 
 add_subdirectory(tests)
