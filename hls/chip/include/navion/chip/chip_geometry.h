@@ -76,7 +76,7 @@ struct geom_stereo_point {
 
 // Row 2 of a 3x3 product (see the header comment): a0 b0 + (a1 b1 + a2 b2).
 NAVION_INLINE double dot3_row2(double a0, double a1, double a2, double b0, double b1, double b2) {
-  return a0 * b0 + a1 * b1 + a2 * b2;
+  return a0 * b0 + (a1 * b1 + a2 * b2);
 }
 
 // PinholeRadtan::distort: normalized undistorted -> normalized distorted.
