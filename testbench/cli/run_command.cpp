@@ -17,6 +17,7 @@
 #include "navion/golden/vio/config.h"
 #include "navion/run/outputs.h"
 #include "navion/run/run_vio.h"
+#include "navion/chip/chip_frontend.h"
 #include "navion/golden/vio/pipeline.h"
 #include "navion/stages/registry.h"
 #include "navion/synth/generator.h"
@@ -36,6 +37,7 @@ struct RunArgs {
   bool mono = false;
   std::string vfe;                  // --vfe: every VFE stage at once
   std::vector<std::string> stages;  // --stage STAGE=IMPL, after --vfe
+  std::string chip;                 // --chip csim: the chip's front end, IFE and BE in C-sim
 };
 
 // The default synthetic sequence, written once under the cache folder; a
@@ -150,12 +152,33 @@ int run(const RunArgs& a) {
   } catch (const std::invalid_argument& e) {
     throw navion::stages::StageError(std::string("--stage/--vfe: ") + e.what());
   }
-  const golden::vio::PipelineStages factory = stages::make_pipeline_stages(cfg.stages);
+  if (!a.chip.empty()) {
+    if (!a.vfe.empty() || !a.stages.empty())
+      throw navion::stages::StageError(
+          "--chip runs the chip (front end, IFE and BE); --vfe and --stage choose the stages of "
+          "the stage pipeline and cannot be given with it");
+    // The chip's blocks: the IFE and BE in C simulation beside its front end.
+    cfg.stages.set_vfe("csim");
+    cfg.stages.ife = "csim";
+    cfg.stages.be = "csim";
+  }
+  golden::vio::PipelineStages factory = stages::make_pipeline_stages(cfg.stages);
 
   const fs::path data = a.dataset.empty() ? cached_synthetic(a) : fs::path(a.dataset);
-  const dataset::Sequence seq = dataset::read_sequence(data);
+  dataset::Sequence seq = dataset::read_sequence(data);
+  if (!a.chip.empty()) {
+    // The run's settings as the chip's registers hold them (calibration in
+    // binary32); the host's IFE and BE use the same.
+    const chip::ChipRun cr = chip::chip_run(cfg, seq.calibration);
+    cfg = cr.settings.config;
+    seq.calibration = cr.settings.calibration;
+    factory.frontend = chip::chip_frontend_factory(cr.words);
+  }
   std::cerr << "navion run: " << data.string() << ", " << seq.frames.size() << " frames, "
-            << (a.mono ? "mono" : "stereo") << ", stages " << selection_string(cfg.stages) << "\n";
+            << (a.mono ? "mono" : "stereo") << ", "
+            << (a.chip.empty() ? "stages " + selection_string(cfg.stages)
+                               : "chip " + a.chip + " (front end, ife, be)")
+            << "\n";
 
   const golden::vio::VioResult r = run::run_vio(seq, cfg, progress_bar, factory);
   std::fprintf(stderr, "\n");
@@ -186,6 +209,7 @@ int run(const RunArgs& a) {
                    {"be_retract", t.be_retract_ms},
                    {"total", t.total_ms}};
   j["stages"] = stages_json(cfg.stages, r);
+  if (!a.chip.empty()) j["chip"] = a.chip;
 
   if (!seq.ground_truth.empty() && r.keyframes.size() >= 3) {
     const Trajectory gt = eval::from_ground_truth(seq.ground_truth);
@@ -234,6 +258,11 @@ navion::cli::Action setup_run(CLI::App& app) {
       "--stage", a->stages,
       "Implementation of one stage, STAGE=IMPL (stages ft fd ur sm gv fc ife be; golden | csim | "
       "rtl), repeatable, applied after --vfe and the config's stages section");
+  app.add_option(
+         "--chip", a->chip,
+         "Run the chip: its front end (navion_chip_vfe_top) with the IFE and BE, configured "
+         "through its registers; csim: C simulation")
+      ->check(CLI::IsMember({"csim"}));
   app.add_option("--preset", a->preset, "Preset of the default synthetic sequence")
       ->check(CLI::IsMember({"easy", "medium", "difficult"}))
       ->capture_default_str();

@@ -78,3 +78,7 @@ add_dependencies(navion_chip_regmap_cli_test navion)
 # pipeline with the VFE in C simulation.
 navion_add_gtest(NAME navion_chip_frontend_test SOURCES chip_frontend_test.cpp
   LIBS navion_chip_frontend navion_stages navion_run navion_synth LABELS e2e TIMEOUT 600)
+navion_add_gtest(NAME navion_run_chip_cli_test SOURCES run_chip_cli_test.cpp
+  LIBS nlohmann_json::nlohmann_json LABELS e2e TIMEOUT 300)
+target_compile_definitions(navion_run_chip_cli_test PRIVATE NAVION_CLI="$<TARGET_FILE:navion>")
+add_dependencies(navion_run_chip_cli_test navion)

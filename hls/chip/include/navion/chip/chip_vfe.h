@@ -133,6 +133,15 @@ NAVION_INLINE void vfe_reset(vfe_state& s) {
 
 namespace detail {
 
+// A fixed value with 8 fraction bits (FT's coordinate, SM's disparity) as
+// the double it is, exactly (to_double() is the host's; this is the
+// datapath's: an integer conversion and a scale by 2^-8).
+template <class T>
+NAVION_INLINE double frac8(const T& v) {
+  static_assert(T::f_width == 8);
+  return static_cast<double>(static_cast<std::int64_t>(v.raw())) * 0x1p-8;
+}
+
 // 3x3 products in Eigen's evaluation order (see chip_geometry.h): A B has
 // rows 0 and 1 summed in index order and row 2 as a0 b0 + (a1 b1 + a2 b2);
 // A^T B every row in index order.
@@ -250,7 +259,8 @@ vfe_predict:
     s.py[i] = t.y[i];
     if (p.ft_gyro_prediction) {
       double u = 0, v = 0;
-      predict_from_rotation(p.left, R_curr_prev.a, t.x[i].to_double(), t.y[i].to_double(), u, v);
+      predict_from_rotation(p.left, R_curr_prev.a, detail::frac8(t.x[i]), detail::frac8(t.y[i]), u,
+                            v);
       // Golden keeps positions as float; FT takes the float's coordinate.
       s.qx[i] = ft_coord(static_cast<float>(u));
       s.qy[i] = ft_coord(static_cast<float>(v));
@@ -284,7 +294,7 @@ NAVION_INLINE void vfe_triangulate(vfe_state& s, const vfe_params& p, int first)
   if (n <= 0) return;
 vfe_rectify_points:
   for (int i = 0; i < n; ++i) {
-    rectify_point(p.left, p.rect_M, t.x[first + i].to_double(), t.y[first + i].to_double(),
+    rectify_point(p.left, p.rect_M, detail::frac8(t.x[first + i]), detail::frac8(t.y[first + i]),
                   p.ur_iterations, s.rect_px[2 * i], s.rect_px[2 * i + 1]);
     s.sx[i] = sm_coord(s.rect_px[2 * i]);
     s.sy[i] = sm_coord(s.rect_px[2 * i + 1]);
@@ -295,7 +305,7 @@ vfe_points:
   for (int i = 0; i < n; ++i) {
     const int r = first + i;
     geom_stereo_point sp;
-    point_from_disparity(p.rect, s.rect_px[2 * i], s.rect_px[2 * i + 1], s.sd[i].to_double(),
+    point_from_disparity(p.rect, s.rect_px[2 * i], s.rect_px[2 * i + 1], detail::frac8(s.sd[i]),
                          static_cast<int>(s.sro[i]) - p.sm_extra_rows, s.sst[i], sp);
     t.st_status[r] = static_cast<std::uint8_t>(sp.status);
     t.st_left[2 * r] = sp.left_rect[0];
@@ -325,7 +335,7 @@ NAVION_INLINE void vfe_keyframe(vfe_state& s, const vfe_params& p, const std::ui
   vfe_mono_in:
     for (int i = 0; i < n; ++i) {
       double b[3];
-      bearing(p.left, t.x[i].to_double(), t.y[i].to_double(), b);
+      bearing(p.left, detail::frac8(t.x[i]), detail::frac8(t.y[i]), b);
       for (int k = 0; k < 3; ++k) {
         s.fa[3 * i + k] = gv_bearing(t.f_kf[3 * i + k]);
         s.fb[3 * i + k] = gv_bearing(b[k]);
@@ -423,7 +433,7 @@ vfe_age:
   // This keyframe becomes the reference of the next.
 vfe_reference:
   for (int i = 0; i < t.count; ++i) {
-    bearing(p.left, t.x[i].to_double(), t.y[i].to_double(), &t.f_kf[3 * i]);
+    bearing(p.left, detail::frac8(t.x[i]), detail::frac8(t.y[i]), &t.f_kf[3 * i]);
     const bool valid = p.stereo && t.st_status[i] == kStereoValid;
     t.has_p_kf[i] = valid ? 1 : 0;
     for (int k = 0; k < 3; ++k) t.p_kf[3 * i + k] = t.st_p[3 * i + k];
@@ -500,8 +510,8 @@ NAVION_INLINE void vfe_frame(vfe_state& s, const vfe_params& p, std::int64_t t_n
 
 vfe_out:
   for (int i = 0; i < t.count; ++i) {
-    pixel_to_normalized(p.left, t.x[i].to_double(), t.y[i].to_double(), kGeomDefaultIterations,
-                        out.xn[2 * i], out.xn[2 * i + 1]);
+    pixel_to_normalized(p.left, detail::frac8(t.x[i]), detail::frac8(t.y[i]),
+                        kGeomDefaultIterations, out.xn[2 * i], out.xn[2 * i + 1]);
   }
   if (t.count == 0) {
     out.status = kFrameNoFeatures;
