@@ -11,8 +11,8 @@ navion_add_hls_kernel(NAME chip_config TOP navion_chip_config_top
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tops/chip_config_top.cpp LIBS navion_chip)
 
 # The chip's vision front end (navion/chip/chip_vfe.h): the control of the
-# VFE around the blocks' kernels, on the memories of the chip. C simulation
-# for now; its RTL needs rtl_gen's sub-modules for every block at full size.
+# VFE around the blocks' kernels, each a sub-module, on the memories of the
+# chip. C simulation for now (README: what its RTL still needs).
 navion_add_hls_kernel(NAME chip_vfe TOP navion_chip_vfe_top NO_RTL
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tops/chip_vfe_top.cpp
   LIBS navion_chip navion_fc navion_ft navion_fd navion_ur navion_sm navion_gv)

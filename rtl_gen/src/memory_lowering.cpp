@@ -215,12 +215,11 @@ class Lowering {
             a, llvm::ConstantPointerNull::get(llvm::cast<llvm::PointerType>(p->getType())));
         continue;
       }
-      if (n > 1 || port->byteLanes || port->residue != 0 || port->dualPort)
+      if (n > 1 || port->residue != 0 || port->dualPort)
         fail(call, "the call to " + sourceName(callee) + " hands over parameter " +
                        std::to_string(a + 1) +
-                       ", which the callee accesses as several memories (a struct array, "
-                       "several word types or a dual port); a sub-module takes arrays of one word "
-                       "type");
+                       ", which the callee accesses as several memories (a struct array or a "
+                       "dual port); a sub-module takes arrays of one word (byte lanes allowed)");
       accesses_.push_back({call, p, llvm::IntegerType::get(ctx_, port->width), nullptr, port, a});
     }
   }
@@ -335,6 +334,8 @@ class Lowering {
         int64_t r = residueOfFinal(a);
         auto [it, inserted] = fields.insert({uint64_t(r), a->type});
         if (!inserted && it->second != a->type) lanes = true;
+        // A sub-module that writes the array through byte lanes needs them here.
+        if (a->passed && a->passed->byteLanes) lanes = true;
         uint64_t& e = extent[uint64_t(r)];
         e = std::max<uint64_t>(e, dl_.getTypeStoreSize(a->type));
       }
@@ -576,7 +577,7 @@ class Lowering {
       if (a.passed) {
         // The whole array goes to the callee's port: word 0 at the array's start.
         auto* ci = llvm::dyn_cast<llvm::ConstantInt>(idx.word);
-        if (!ci || !ci->isZero() || (*idx.residue != 0) || lanes || fieldBases_.count(a.object))
+        if (!ci || !ci->isZero() || (*idx.residue != 0) || fieldBases_.count(a.object))
           fail(a.inst, "the call to " +
                            sourceName(llvm::cast<llvm::CallInst>(a.inst)->getCalledFunction()) +
                            " hands over a pointer into the middle of " + describeObject(a.object) +
@@ -587,6 +588,12 @@ class Lowering {
                            " hands over " + describeObject(a.object) + " with words every " +
                            std::to_string(bank.stride) + " bytes, but the callee steps " +
                            std::to_string(a.passed->stride));
+        if (bank.width != a.passed->width || (lanes && bank.storeBytes != a.passed->storeBytes))
+          fail(a.inst, "the call to " +
+                           sourceName(llvm::cast<llvm::CallInst>(a.inst)->getCalledFunction()) +
+                           " hands over " + describeObject(a.object) + " with " +
+                           std::to_string(bank.width) + "-bit words, but the callee's are " +
+                           std::to_string(a.passed->width) + "-bit");
         if (bank.kind == MemoryKind::Rom && a.passed->written)
           fail(a.inst, "the call to " +
                            sourceName(llvm::cast<llvm::CallInst>(a.inst)->getCalledFunction()) +

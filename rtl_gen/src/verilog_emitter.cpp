@@ -585,6 +585,11 @@ class Emitter {
           if (dual && hasAddr) muxes << " " << n << "_waddr = " << a << ";";
           muxes << " " << n << "_we = " << fw.prefix << "_we; " << n << "_wdata = " << fw.prefix
                 << "_wdata;";
+          if (bank.byteLanes)
+            muxes << " " << n << "_be = "
+                  << (fw.lanes ? fw.prefix + "_be"
+                               : verilogLiteral(llvm::APInt::getAllOnes(unsigned(bank.storeBytes))))
+                  << ";";
         }
         muxes << " end\n";
       }
@@ -729,16 +734,19 @@ class Emitter {
       const std::string f = c_.names.unique(u + "_" + p.name);
       wires << "  /* verilator lint_off UNUSEDSIGNAL */\n  wire " << verilogRange(p.addrWidth) << f
             << "_addr;\n  wire " << f << "_ce;\n";
+      const bool lanes = p.written && p.byteLanes;  // the callee drives byte enables
       if (p.written)
         wires << "  wire " << f << "_we;\n  wire " << verilogRange(p.width) << f << "_wdata;\n";
+      if (lanes) wires << "  wire " << verilogRange(unsigned(p.storeBytes)) << f << "_be;\n";
       wires << "  /* verilator lint_on UNUSEDSIGNAL */\n";
       units << ",\n    ." << p.name << "_addr(" << f << "_addr), ." << p.name << "_ce(" << f
             << "_ce)";
       if (p.written)
         units << ", ." << p.name << "_we(" << f << "_we), ." << p.name << "_wdata(" << f
               << "_wdata)";
+      if (lanes) units << ", ." << p.name << "_be(" << f << "_be)";
       if (p.read) units << ", ." << p.name << "_rdata(" << bank.name << "_rdata)";
-      forwards_.push_back({bind->bank, ws, f, p.written});
+      forwards_.push_back({bind->bank, ws, f, p.written, lanes});
     }
     if (!itf.leaves.empty())
       units << "\n`ifdef VERILATOR\n    , /* verilator lint_off PINCONNECTEMPTY */ .dbg_wait() /* "
@@ -829,6 +837,7 @@ class Emitter {
     int state;
     std::string prefix;
     bool written;
+    bool lanes;  // the sub-module drives byte enables (else it writes whole words)
   };
   std::vector<Forward> forwards_;
   std::vector<StreamPort> streams_;

@@ -80,7 +80,7 @@ navion_rtl_cosim_group(cosim_regress_test KERNELS mixed_struct wide_bitint mem_m
 
 # Dataflow regions, stream parameters and the deadlock report.
 navion_rtl_cosim_group(cosim_dataflow_test KERNELS
-  df_pair df_chain df_fork_join df_buffer df_deadlock df_stream_sum df_nested df_sub_calls df_sub_arrays
+  df_pair df_chain df_fork_join df_buffer df_deadlock df_stream_sum df_nested df_sub_calls df_sub_arrays df_sub_lanes
   LIBS navion_hls_common)
 
 # Double precision through the binary64 library (rtl_gen/lib/fp64).

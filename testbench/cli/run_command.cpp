@@ -172,7 +172,7 @@ int run(const RunArgs& a) {
     const chip::ChipRun cr = chip::chip_run(cfg, seq.calibration);
     cfg = cr.settings.config;
     seq.calibration = cr.settings.calibration;
-    factory.frontend = chip::chip_frontend_factory(cr.words);
+    factory.frontend = chip::chip_frontend_factory(cr.words, a.chip);
   }
   std::cerr << "navion run: " << data.string() << ", " << seq.frames.size() << " frames, "
             << (a.mono ? "mono" : "stereo") << ", "

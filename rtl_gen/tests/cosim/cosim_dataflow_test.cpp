@@ -21,6 +21,7 @@
 #include "df_stream_sum_rtl.h"
 #include "df_sub_arrays_rtl.h"
 #include "df_sub_calls_rtl.h"
+#include "df_sub_lanes_rtl.h"
 
 namespace {
 
@@ -223,6 +224,26 @@ TEST(CosimDataflow, SubmoduleCallsOnTheCallersArrays) {
     ASSERT_EQ(df_sub_arrays(in.data(), csim.data()), expect) << "C simulation, trial " << trial;
     ASSERT_EQ(csim, ref);
     ASSERT_EQ(rtl::df_sub_arrays(in.data(), rtl.data()), expect) << "trial " << trial;
+    ASSERT_EQ(rtl, csim) << "trial " << trial;
+  }
+}
+
+TEST(CosimDataflow, SubmoduleWritesTheCallersArrayThroughByteLanes) {
+  std::mt19937 rng(47);
+  const auto blend = [](int32_t d, int32_t x) { return (d + x) >> 1; };  // 20-bit values: no wrap
+  for (int trial = 0; trial < 3; ++trial) {
+    std::vector<int16_t> in(16);
+    for (int16_t& x : in) x = int16_t(rng());
+    std::vector<int32_t> ref(16), csim(16), rtl(16, 0x5a5a5a5a);
+    int32_t sum = 0;
+    for (int i = 0; i < 16; ++i) {
+      const int32_t x = in[size_t(i)];
+      ref[size_t(i)] = blend(blend(i * 1000 - 7000, x) + 3, x);
+      sum += ref[size_t(i)];
+    }
+    ASSERT_EQ(df_sub_lanes(in.data(), csim.data()), sum) << "C simulation, trial " << trial;
+    ASSERT_EQ(csim, ref);
+    ASSERT_EQ(rtl::df_sub_lanes(in.data(), rtl.data()), sum) << "trial " << trial;
     ASSERT_EQ(rtl, csim) << "trial " << trial;
   }
 }

@@ -34,3 +34,5 @@ uint32_t df_sub_calls(const uint32_t a[16], const uint32_t b[16], uint32_t out[1
 // Arrays handed to NAVION_NO_INLINE functions: the caller's RAM written and
 // read by a callee, the top's ports read and written by one.
 uint32_t df_sub_arrays(const int32_t in[32], int32_t out[32]);
+// A sub-module writing the caller's array of 20-bit fixed values (byte lanes).
+int32_t df_sub_lanes(const int16_t in[16], int32_t out[16]);

@@ -79,7 +79,6 @@ struct vfe_state {
   ur::node map_lx[kUrNodes], map_ly[kUrNodes], map_rx[kUrNodes], map_ry[kUrNodes];
   // FD's candidate list.
   std::uint16_t cand_x[kCandidates], cand_y[kCandidates];
-  fd::score cand_score[kCandidates];
   std::uint8_t cand_count[kCells];
   track_memory tracks;
   // Control.
@@ -473,7 +472,7 @@ NAVION_INLINE void vfe_frame(vfe_state& s, const vfe_params& p, std::int64_t t_n
   const int before = t.count;
   const bool interval_kf = s.first || t_ns - s.last_kf_ns >= p.kf_interval_ns - 1000000;
   if (interval_kf) {
-    const int nc = blk_fd_detect(left, s.cand_x, s.cand_y, s.cand_score, s.cand_count, p.fd_border,
+    const int nc = blk_fd_detect(left, s.cand_x, s.cand_y, s.cand_count, p.fd_border,
                                  p.fd_quality_raw, p.fd_min_score);
     out.detect_ok = nc > 0 ? 1 : 0;
     out.predetected = true;
@@ -496,8 +495,8 @@ NAVION_INLINE void vfe_frame(vfe_state& s, const vfe_params& p, std::int64_t t_n
   }
   if (kf) {
     if (!out.predetected) {
-      const int nc = blk_fd_detect(left, s.cand_x, s.cand_y, s.cand_score, s.cand_count,
-                                   p.fd_border, p.fd_quality_raw, p.fd_min_score);
+      const int nc = blk_fd_detect(left, s.cand_x, s.cand_y, s.cand_count, p.fd_border,
+                                   p.fd_quality_raw, p.fd_min_score);
       out.detect_ok = nc > 0 ? 1 : 0;
     }
     if (p.stereo) {

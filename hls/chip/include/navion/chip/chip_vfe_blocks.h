@@ -60,12 +60,13 @@ NAVION_NO_INLINE static inline void blk_ft_track(
                                 count, prm);
 }
 
+// The candidates' scores stay inside FD (selection reads positions only).
 NAVION_NO_INLINE static inline int blk_fd_detect(const std::uint8_t pixels[kPixels],
                                                  std::uint16_t cand_x[kCandidates],
                                                  std::uint16_t cand_y[kCandidates],
-                                                 fd::score cand_score[kCandidates],
                                                  std::uint8_t cand_count[kCells], int border,
                                                  int quality_raw, int min_score) {
+  fd::score cand_score[kCandidates];
   const fd::params prm{border, quality_raw, min_score, 0};
   return fd_detect<tops::kFdRows, tops::kFdCols, tops::kFdGridCols, tops::kFdGridRows,
                    tops::kFdPerCell>(pixels, cand_x, cand_y, cand_score, cand_count, prm);
