@@ -28,23 +28,37 @@ std::string label(double v, double step) {
   return buf;
 }
 
+// Pixel offset of `v` in [lo, hi] mapped to [0, size], clamped to a few
+// panel sizes either side (a non-finite or far-away value would overflow int).
+int pixel(double v, double lo, double hi, int size) {
+  const double f = (v - lo) / (hi - lo) * size;
+  if (!std::isfinite(f)) return f > 0 ? 4 * size : -4 * size;
+  return static_cast<int>(std::lround(std::clamp(f, -4.0 * size, 4.0 * size)));
+}
+
+// Grid lines at most this many per axis: a step below one ulp of the axis
+// values (coordinates near 1e16) cannot loop forever.
+constexpr int kMaxTicks = 50;
+
 struct Panel {
   cv::Rect box;
   double x0, x1, y0, y1;
   cv::Point to_px(double x, double y) const {
-    return {box.x + static_cast<int>(std::lround((x - x0) / (x1 - x0) * box.width)),
-            box.y + box.height - static_cast<int>(std::lround((y - y0) / (y1 - y0) * box.height))};
+    return {box.x + pixel(x, x0, x1, box.width), box.y + box.height - pixel(y, y0, y1, box.height)};
   }
   void axes(cv::Mat& img, const std::string& xl, const std::string& yl,
             const std::string& title) const {
     const double sx = nice_step(x1 - x0), sy = nice_step(y1 - y0);
-    for (double x = std::ceil(x0 / sx) * sx; x <= x1 + 1e-12; x += sx) {
+    const double fx = std::ceil(x0 / sx) * sx, fy = std::ceil(y0 / sy) * sy;
+    for (int i = 0; i < kMaxTicks && fx + i * sx <= x1 + 1e-12; ++i) {
+      const double x = fx + i * sx;
       cv::line(img, to_px(x, y0), to_px(x, y1), kGrid, 1);
       const cv::Point p = to_px(x, y0);
       cv::putText(img, label(x, sx), {p.x - 14, p.y + 20}, cv::FONT_HERSHEY_SIMPLEX, 0.45, kAxis, 1,
                   cv::LINE_AA);
     }
-    for (double y = std::ceil(y0 / sy) * sy; y <= y1 + 1e-12; y += sy) {
+    for (int i = 0; i < kMaxTicks && fy + i * sy <= y1 + 1e-12; ++i) {
+      const double y = fy + i * sy;
       cv::line(img, to_px(x0, y), to_px(x1, y), kGrid, 1);
       const cv::Point p = to_px(x0, y);
       cv::putText(img, label(y, sy), {p.x - 52, p.y + 5}, cv::FONT_HERSHEY_SIMPLEX, 0.45, kAxis, 1,

@@ -3,6 +3,11 @@
 
 #include <Eigen/Geometry>
 
+#include <chrono>
+#include <cstdlib>
+#include <future>
+#include <limits>
+
 #include "navion/eval/metrics.h"
 #include "navion/eval/plot.h"
 #include "navion/synth/random.h"
@@ -242,6 +247,27 @@ TEST(EvalPlot, DrawsBothPanels) {
     }
   EXPECT_GT(green, 500);
   EXPECT_GT(red, 500);
+}
+
+// Coordinates near 1e16 (one ulp is 2 m, more than the grid step) and
+// non-finite or far-away estimates draw in bounded time: the grid has at
+// most a fixed number of lines and pixel positions are clamped.
+TEST(EvalPlot, FarAwayAndNonFiniteCoordinatesDrawInBoundedTime) {
+  for (const double offset : {1e15, 1e16, 1e300}) {
+    Trajectory gt = curvy(40);
+    for (Pose& p : gt) p.p.x() += offset;
+    Metrics m = evaluate(gt, gt);
+    m.aligned_est[3].p.y() = std::numeric_limits<double>::infinity();
+    m.aligned_est[4].p.x() = std::numeric_limits<double>::quiet_NaN();
+    auto done = std::async(std::launch::async, [&] { return plot_metrics(m, gt); });
+    if (done.wait_for(std::chrono::seconds(20)) != std::future_status::ready) {
+      ADD_FAILURE() << "plot_metrics with coordinates offset by " << offset
+                    << " m did not finish within 20 s";
+      std::quick_exit(1);  // the drawing thread cannot be joined
+    }
+    const cv::Mat img = done.get();
+    EXPECT_EQ(img.cols, 1500) << "offset " << offset;
+  }
 }
 
 }  // namespace

@@ -89,7 +89,8 @@ const FrameOutput& VisionFrontEnd::process(std::int64_t timestamp_ns, const cv::
   // the time stamp alone, so FD's candidate list of such a frame starts
   // before FT (pre-detection: the two run side by side in the chip); a
   // keyframe forced by the track count detects after FT.
-  const auto interval_ns = static_cast<std::int64_t>(params_.keyframe.interval * 1e9);
+  const auto interval_ns =
+      static_cast<std::int64_t>(std::min(1e9, params_.keyframe.interval) * 1e9);
   const bool interval_kf = first_ || timestamp_ns - last_kf_ns_ >= interval_ns - 1'000'000;
   if (interval_kf) {
     out_.detect_status = stages_.fd->detect(left);

@@ -25,14 +25,23 @@ namespace {
 constexpr int kMaxWindow = 31;  // FtParams::check bounds the window to this
 constexpr int kMaxArea = kMaxWindow * kMaxWindow;
 
+// Integer part of a position, clamped to +-2^30 (a point predicted from a
+// huge or tiny focal length lies far outside any image; the cast of a float
+// beyond int is undefined). NaN maps outside the image too.
+inline int to_index(float f) {
+  constexpr float kFar = 1073741824.f;
+  if (!(f > -kFar)) return -static_cast<int>(kFar);
+  return f < kFar ? static_cast<int>(f) : static_cast<int>(kFar);
+}
+
 // Bilinear weights of a position whose integer part is (ix, iy).
 struct Bilinear {
   int ix, iy;
   float w00, w01, w10, w11;
   Bilinear(float x, float y) {
     const float fx = std::floor(x), fy = std::floor(y);
-    ix = static_cast<int>(fx);
-    iy = static_cast<int>(fy);
+    ix = to_index(fx);
+    iy = to_index(fy);
     const float a = x - fx, b = y - fy;
     w00 = (1.f - a) * (1.f - b);
     w01 = a * (1.f - b);

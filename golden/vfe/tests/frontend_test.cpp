@@ -170,6 +170,22 @@ TEST(FrontEnd, MonoModeAndTrackAges) {
   }
 }
 
+// keyframe.interval 1e300 s: no interval keyframe after the first, and no
+// float-to-int overflow converting it to nanoseconds (UBSan: float-cast-overflow).
+TEST(FrontEnd, HugeKeyframeIntervalNeverElapses) {
+  const Rig& r = rig();
+  VfeParams p;
+  p.keyframe.stereo = false;
+  p.keyframe.interval = 1e300;
+  p.keyframe.min_tracked = 0;
+  VisionFrontEnd fe(p, r.cam0, r.cam1);
+  for (int k = 0; k < 3; ++k) {
+    const FrameOutput& out =
+        fe.process(k * kFrameNs, r.left.render(r.T_w_c0(k)), cv::Mat(), r.R_bprev_bcurr(k));
+    EXPECT_EQ(out.keyframe, k == 0) << "frame " << k;
+  }
+}
+
 TEST(FrontEnd, TexturelessFrameAndLostTracks) {
   const Rig& r = rig();
   VisionFrontEnd fe(VfeParams{}, r.cam0, r.cam1);

@@ -253,3 +253,27 @@ TEST(LkTracker, PointsLeavingTheFrameAreOutOfBounds) {
     EXPECT_EQ(info[i].status, TrackStatus::kOutOfBounds)
         << "point " << i << ": " << to_string(info[i].status);
 }
+
+// Points far beyond int (a prediction from a focal length of 1e300 or 1e-300)
+// and NaN are out of bounds, without the float-to-int overflow of a plain cast
+// (UBSan flags it: float-cast-overflow).
+TEST(LkTracker, PointsBeyondIntAndNanAreOutOfBounds) {
+  const Scene s = make_scene(st::similarity(0, 1, 5, 0, 0, 0), 11);
+  const FtParams p;
+  ImagePyramid pa, pb;
+  pa.build(s.a, p.levels);
+  pb.build(s.b, p.levels);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  const std::vector<cv::Point2f> pts = {{3e30f, 100.f}, {100.f, -3e30f}, {nan, 100.f},
+                                        {300.f, 200.f}, {300.f, 200.f},  {300.f, 200.f}};
+  std::vector<cv::Point2f> out = pts;
+  out[3] = {3e30f, 200.f};
+  out[4] = {-inf, 200.f};
+  out[5] = {300.f, nan};
+  std::vector<TrackInfo> info(pts.size());
+  LkTracker(p).track(pa, pb, pts, out, info);
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    EXPECT_EQ(info[i].status, TrackStatus::kOutOfBounds)
+        << "point " << i << ": " << to_string(info[i].status);
+}

@@ -37,7 +37,8 @@ Initializer::Initializer(const VioParams& params, double gravity, const Eigen::I
     : params_(params),
       gravity_(gravity),
       T_b_c_(T_b_c),
-      rest_window_ns_(static_cast<std::int64_t>(params.rest_window * 1e9)) {}
+      // At most 1e9 s: the cast of a larger window would overflow int64.
+      rest_window_ns_(static_cast<std::int64_t>(std::min(1e9, params.rest_window) * 1e9)) {}
 
 std::optional<be::KeyframeState> Initializer::from_rest(std::span<const ImuSample> imu,
                                                         std::int64_t t_ns) const {

@@ -118,6 +118,19 @@ TEST(InitializerFromRest, NoisyImuIsWithinTheStatisticalBound) {
   EXPECT_LT(tilt, 4 * std::sqrt(2.0) * sa / (kG * std::sqrt(n))) << "tilt error " << tilt << " rad";
 }
 
+// A window beyond int64 nanoseconds is clamped to 1e9 s (the cast of
+// 1e300 * 1e9 is undefined; x86 gives INT64_MIN, a window in the future).
+TEST(InitializerFromRest, HugeRestWindowIsClampedNotOverflowed) {
+  for (const double w : {1e300, 1e10, std::numeric_limits<double>::infinity()}) {
+    VioParams p;
+    p.rest_window = w;
+    EXPECT_EQ(initializer(p).rest_window_ns(), 1'000'000'000'000'000'000) << "rest_window " << w;
+  }
+  VioParams p;
+  p.rest_window = 0.2;
+  EXPECT_EQ(initializer(p).rest_window_ns(), 200'000'000);
+}
+
 TEST(InitializerFromRest, RejectsMotionWrongGravityAndTooFewSamples) {
   const Initializer init = initializer();
   EXPECT_FALSE(init.from_rest(still(kR, kBg, 60, 0.05, 0), kT)) << "gyro deviation 0.05 rad/s";
