@@ -1,6 +1,7 @@
 # Golden VIO pipeline: VFE + IFE + BE frame by frame, and its initializer.
 add_library(navion_golden_vio
   src/config.cpp
+  src/config_reference.cpp
   src/initializer.cpp
   src/pipeline.cpp)
 target_include_directories(navion_golden_vio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

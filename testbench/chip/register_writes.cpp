@@ -43,7 +43,9 @@ const EnumField* enum_field(const std::string& name) {
 
 template <class P>
 void bind_section(std::map<std::string, FieldRef>& out, const std::string& prefix, P& p) {
-  P::fields(p, [&](const char* name, auto& member) { out.emplace(prefix + name, &member); });
+  P::fields(p, [&](const char* name, auto& member, const auto&...) {
+    out.emplace(prefix + name, &member);
+  });
 }
 
 std::string idx2(const char* m, int r, int c) {

@@ -2,7 +2,7 @@
 # $BUILD/testbench/navion. To add a subcommand: write cli/<name>_command.cpp with
 # NAVION_REGISTER_COMMAND(...), add <name> to NAVION_CLI_COMMANDS and its libraries
 # to NAVION_CLI_LIBS.
-set(NAVION_CLI_COMMANDS synth eval info run qor regmap)
+set(NAVION_CLI_COMMANDS synth eval info run qor regmap config)
 set(NAVION_CLI_LIBS navion_dataset navion_synth navion_eval navion_golden_vio navion_run navion_stages navion_qor
   navion_chip_config)
 
@@ -16,6 +16,14 @@ endforeach()
 add_executable(navion ${_navion_cli_sources})
 target_include_directories(navion PRIVATE ${CMAKE_CURRENT_LIST_DIR})
 target_link_libraries(navion PRIVATE ${NAVION_CLI_LIBS} CLI11::CLI11)
+
+# docs/config.md regenerated from the range table of the parameter structs
+# (golden_vio_config_reference_test checks that the committed page is current).
+add_custom_target(config_doc
+  COMMAND navion config --markdown ${PROJECT_SOURCE_DIR}/docs/config.md
+  COMMENT "Regenerating docs/config.md"
+  VERBATIM)
+add_dependencies(config_doc navion)
 
 # Runs the golden VIO over one EuRoC-format sequence and prints its error
 # against the sequence's ground truth.

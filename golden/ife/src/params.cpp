@@ -4,15 +4,9 @@
 
 namespace navion::golden::ife {
 
+// Single-field ranges are the Range of each field (params.h).
 void ImuParams::check(const YamlReader& r) const {
-  const auto positive = [](double x) { return std::isfinite(x) && x > 0; };
-  r.require(positive(gyro_noise_density), "gyro_noise_density", "must be positive");
-  r.require(positive(gyro_random_walk), "gyro_random_walk", "must be positive");
-  r.require(positive(accel_noise_density), "accel_noise_density", "must be positive");
-  r.require(positive(accel_random_walk), "accel_random_walk", "must be positive");
-  r.require(positive(rate_hz), "rate_hz", "must be positive");
-  r.require(positive(gravity), "gravity", "must be positive");
-  r.require(positive(max_gap) && max_gap * rate_hz >= 1.0, "max_gap",
+  r.require(max_gap * rate_hz >= 1.0, "max_gap",
             "must be positive and at least one nominal sample period (1 / rate_hz)");
 }
 

@@ -83,6 +83,15 @@ TEST(VfeParams, BadFieldsNameFileAndField) {
       {"keyframe:\n  min_tracked: 500\n", "field 'keyframe.min_tracked'"},
       {"ft:\n  windw: 15\n", "unknown field 'ft.windw'"},
       {"tracker:\n  levels: 3\n", "unknown field 'tracker'"},
+      // 65536 x 65536 cells wrap int to 0; the product is taken in 64 bits.
+      {"fd:\n  grid_cols: 65536\n  grid_rows: 65536\n", "field 'fd.grid_cols'"},
+      {"fd:\n  grid_cols: 46341\n  grid_rows: 46341\n", "field 'fd.grid_cols'"},
+      {"ft:\n  max_iterations: 2000000000\n", "field 'ft.max_iterations'"},
+      {"fd:\n  subpixel_iterations: 2000000000\n", "field 'fd.subpixel_iterations'"},
+      {"ur:\n  undistort_iterations: 2000000000\n", "field 'ur.undistort_iterations'"},
+      {"gv:\n  max_iterations: 2000000000\n", "field 'gv.max_iterations'"},
+      {"keyframe:\n  max_features: 2147483647\n", "field 'keyframe.max_features'"},
+      {"keyframe:\n  interval: 1e300\n", "field 'keyframe.interval'"},
   };
   for (const auto& c : cases) {
     const std::string path = write_temp(c.text);

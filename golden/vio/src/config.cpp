@@ -4,21 +4,16 @@
 
 namespace navion::golden::vio {
 
+// Single-field ranges are the Range of each field (config.h).
 void VioParams::check(const YamlReader& r) const {
   r.require(init == "auto" || init == "rest" || init == "motion", "init",
             "must be auto, rest or motion");
-  r.require(rest_window > 0, "rest_window", "must be positive");
-  r.require(rest_gyro_std > 0, "rest_gyro_std", "must be positive");
-  r.require(rest_accel_std > 0, "rest_accel_std", "must be positive");
-  r.require(motion_keyframes >= 2, "motion_keyframes", "must be at least 2");
-  r.require(motion_velocity_sigma > 0, "motion_velocity_sigma", "must be positive");
-  r.require(progress_every >= 1, "progress_every", "must be at least 1");
-  r.require(max_messages >= 0, "max_messages", "must not be negative");
 }
 
 void StageSelection::check(const YamlReader& r) const {
   fields(*this, [&](const char* name, const std::string& v) {
-    r.require(valid_implementation(v), name, "must be golden, csim or rtl (got '" + v + "')");
+    r.require(valid_implementation(v), name,
+              "must be golden, csim or rtl (got '" + shorten(v) + "')");
   });
 }
 

@@ -50,32 +50,32 @@ struct BeParams {
 
   template <class S, class V>
   static void fields(S& s, V&& v) {
-    v("horizon", s.horizon);
-    v("iterations", s.iterations);
-    v("step_tolerance", s.step_tolerance);
-    v("max_track_age", s.max_track_age);
-    v("pixel_sigma", s.pixel_sigma);
-    v("huber_pixels", s.huber_pixels);
-    v("outlier_pixels", s.outlier_pixels);
-    v("min_depth", s.min_depth);
-    v("max_depth", s.max_depth);
-    v("min_parallax_deg", s.min_parallax_deg);
-    v("triangulation_iterations", s.triangulation_iterations);
-    v("landmark_condition", s.landmark_condition);
+    v("horizon", s.horizon, Range{2, 200, "keyframes"});
+    v("iterations", s.iterations, Range{1, 100, ""});
+    v("step_tolerance", s.step_tolerance, Range{0, 1e3, ""});
+    v("max_track_age", s.max_track_age, Range{2, 1000, "observations"});
+    v("pixel_sigma", s.pixel_sigma, Range{1e-6, 1e3, "px"});
+    v("huber_pixels", s.huber_pixels, Range{0, 1e3, "px"});
+    v("outlier_pixels", s.outlier_pixels, Range{1e-6, 1e6, "px"});
+    v("min_depth", s.min_depth, Range{1e-6, 1e4, "m"});
+    v("max_depth", s.max_depth, Range{1e-6, 1e6, "m"});
+    v("min_parallax_deg", s.min_parallax_deg, Range{0, 90, "deg"});
+    v("triangulation_iterations", s.triangulation_iterations, Range{0, 100, ""});
+    v("landmark_condition", s.landmark_condition, Range{0, 1, ""});
     v("stereo_right_rows", s.stereo_right_rows);
-    v("prior_roll_pitch_sigma", s.prior_roll_pitch_sigma);
-    v("prior_yaw_sigma", s.prior_yaw_sigma);
-    v("prior_position_sigma", s.prior_position_sigma);
-    v("prior_velocity_sigma", s.prior_velocity_sigma);
-    v("prior_gyro_bias_sigma", s.prior_gyro_bias_sigma);
-    v("prior_accel_bias_sigma", s.prior_accel_bias_sigma);
-    v("pivot_floor", s.pivot_floor);
-    v("condition_limit", s.condition_limit);
-    v("damping_initial", s.damping_initial);
-    v("damping_factor", s.damping_factor);
-    v("damping_retries", s.damping_retries);
-    v("max_step_rotation", s.max_step_rotation);
-    v("max_step_position", s.max_step_position);
+    v("prior_roll_pitch_sigma", s.prior_roll_pitch_sigma, Range{1e-12, 10, "rad"});
+    v("prior_yaw_sigma", s.prior_yaw_sigma, Range{1e-12, 10, "rad"});
+    v("prior_position_sigma", s.prior_position_sigma, Range{1e-12, 1e6, "m"});
+    v("prior_velocity_sigma", s.prior_velocity_sigma, Range{1e-12, 1e3, "m/s"});
+    v("prior_gyro_bias_sigma", s.prior_gyro_bias_sigma, Range{1e-12, 10, "rad/s"});
+    v("prior_accel_bias_sigma", s.prior_accel_bias_sigma, Range{1e-12, 100, "m/s^2"});
+    v("pivot_floor", s.pivot_floor, Range{0, 1, ""});
+    v("condition_limit", s.condition_limit, Range{1, 1e300, ""});
+    v("damping_initial", s.damping_initial, Range{1e-15, 1e15, ""});
+    v("damping_factor", s.damping_factor, Range{1, 1e6, ""});
+    v("damping_retries", s.damping_retries, Range{0, 100, ""});
+    v("max_step_rotation", s.max_step_rotation, Range{1e-9, 10, "rad"});
+    v("max_step_position", s.max_step_position, Range{1e-9, 1e6, "m"});
   }
   void check(const YamlReader& r) const;
   bool operator==(const BeParams&) const = default;

@@ -22,13 +22,13 @@ struct ImuParams {
 
   template <class S, class V>
   static void fields(S& s, V&& v) {
-    v("gyro_noise_density", s.gyro_noise_density);
-    v("gyro_random_walk", s.gyro_random_walk);
-    v("accel_noise_density", s.accel_noise_density);
-    v("accel_random_walk", s.accel_random_walk);
-    v("rate_hz", s.rate_hz);
-    v("gravity", s.gravity);
-    v("max_gap", s.max_gap);
+    v("gyro_noise_density", s.gyro_noise_density, Range{1e-12, 1e3, "rad/s/sqrt(Hz)"});
+    v("gyro_random_walk", s.gyro_random_walk, Range{1e-12, 1e3, "rad/s^2/sqrt(Hz)"});
+    v("accel_noise_density", s.accel_noise_density, Range{1e-12, 1e3, "m/s^2/sqrt(Hz)"});
+    v("accel_random_walk", s.accel_random_walk, Range{1e-12, 1e3, "m/s^3/sqrt(Hz)"});
+    v("rate_hz", s.rate_hz, Range{1, 1e5, "Hz"});
+    v("gravity", s.gravity, Range{0.1, 100, "m/s^2"});
+    v("max_gap", s.max_gap, Range{1e-6, 3600, "s"});
     v("bias_random_walk", s.bias_random_walk);
   }
   void check(const YamlReader& r) const;

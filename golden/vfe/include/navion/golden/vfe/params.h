@@ -24,13 +24,13 @@ struct FtParams {
 
   template <class S, class V>
   static void fields(S& s, V&& v) {
-    v("levels", s.levels);
-    v("window", s.window);
-    v("max_iterations", s.max_iterations);
-    v("epsilon", s.epsilon);
-    v("min_eigen", s.min_eigen);
+    v("levels", s.levels, Range{1, 6, ""});
+    v("window", s.window, Range{3, 31, "px"});
+    v("max_iterations", s.max_iterations, Range{1, 1000, ""});
+    v("epsilon", s.epsilon, Range{0, 100, "px"});
+    v("min_eigen", s.min_eigen, Range{0, 1e6, "(grey/px)^2"});
     v("gyro_prediction", s.gyro_prediction);
-    v("max_residual", s.max_residual);
+    v("max_residual", s.max_residual, Range{0, 255, "grey"});
   }
   void check(const YamlReader& r) const;
   bool operator==(const FtParams&) const = default;
@@ -53,18 +53,18 @@ struct FdParams {
 
   template <class S, class V>
   static void fields(S& s, V&& v) {
-    v("grid_cols", s.grid_cols);
-    v("grid_rows", s.grid_rows);
-    v("max_candidates", s.max_candidates);
-    v("block_size", s.block_size);
-    v("quality_level", s.quality_level);
-    v("min_score", s.min_score);
-    v("min_distance", s.min_distance);
-    v("border", s.border);
+    v("grid_cols", s.grid_cols, Range{1, 64, ""});
+    v("grid_rows", s.grid_rows, Range{1, 64, ""});
+    v("max_candidates", s.max_candidates, Range{1, 100000, ""});
+    v("block_size", s.block_size, Range{2, 15, "px"});
+    v("quality_level", s.quality_level, Range{0, 1, ""});
+    v("min_score", s.min_score, Range{0, 1e12, "grey^4"});
+    v("min_distance", s.min_distance, Range{0, 10000, "px"});
+    v("border", s.border, Range{2, 10000, "px"});
     v("subpixel", s.subpixel);
-    v("subpixel_half_window", s.subpixel_half_window);
-    v("subpixel_iterations", s.subpixel_iterations);
-    v("subpixel_epsilon", s.subpixel_epsilon);
+    v("subpixel_half_window", s.subpixel_half_window, Range{1, 15, "px"});
+    v("subpixel_iterations", s.subpixel_iterations, Range{1, 1000, ""});
+    v("subpixel_epsilon", s.subpixel_epsilon, Range{0, 10, "px"});
   }
   void check(const YamlReader& r) const;
   bool operator==(const FdParams&) const = default;
@@ -82,9 +82,9 @@ struct UrParams {
   template <class S, class V>
   static void fields(S& s, V&& v) {
     v("zero_disparity", s.zero_disparity);
-    v("focal", s.focal);
-    v("alpha", s.alpha);
-    v("undistort_iterations", s.undistort_iterations);
+    v("focal", s.focal, Range{0, 1e6, "px"});
+    v("alpha", s.alpha, Range{-1, 1, ""});
+    v("undistort_iterations", s.undistort_iterations, Range{1, 1000, ""});
   }
   void check(const YamlReader& r) const;
   bool operator==(const UrParams&) const = default;
@@ -104,15 +104,15 @@ struct SmParams {
 
   template <class S, class V>
   static void fields(S& s, V&& v) {
-    v("template_cols", s.template_cols);
-    v("template_rows", s.template_rows);
-    v("search_cols", s.search_cols);
-    v("search_rows", s.search_rows);
-    v("min_depth", s.min_depth);
-    v("max_depth", s.max_depth);
+    v("template_cols", s.template_cols, Range{3, 255, "px"});
+    v("template_rows", s.template_rows, Range{1, 255, "px"});
+    v("search_cols", s.search_cols, Range{4, 4096, "px"});
+    v("search_rows", s.search_rows, Range{1, 255, "px"});
+    v("min_depth", s.min_depth, Range{1e-3, 1e4, "m"});
+    v("max_depth", s.max_depth, Range{1e-3, 1e6, "m"});
     v("subpixel", s.subpixel);
-    v("max_mean_ssd", s.max_mean_ssd);
-    v("min_template_std", s.min_template_std);
+    v("max_mean_ssd", s.max_mean_ssd, Range{1e-9, 65025, "grey^2"});
+    v("min_template_std", s.min_template_std, Range{0, 255, "grey"});
   }
   void check(const YamlReader& r) const;
   bool operator==(const SmParams&) const = default;
@@ -134,13 +134,13 @@ struct GvParams {
   static void fields(S& s, V&& v) {
     v("mono", s.mono);
     v("stereo", s.stereo);
-    v("max_iterations", s.max_iterations);
-    v("probability", s.probability);
-    v("mono_threshold", s.mono_threshold);
-    v("stereo_threshold", s.stereo_threshold);
-    v("min_inliers_mono", s.min_inliers_mono);
-    v("min_inliers_stereo", s.min_inliers_stereo);
-    v("seed", s.seed);
+    v("max_iterations", s.max_iterations, Range{1, 100000, ""});
+    v("probability", s.probability, Range{0, 1, ""});
+    v("mono_threshold", s.mono_threshold, Range{1e-9, 3.2, "rad"});
+    v("stereo_threshold", s.stereo_threshold, Range{1e-9, 1e3, "m"});
+    v("min_inliers_mono", s.min_inliers_mono, Range{2, 100000, ""});
+    v("min_inliers_stereo", s.min_inliers_stereo, Range{1, 100000, ""});
+    v("seed", s.seed, Range{0, 4294967295, ""});
   }
   void check(const YamlReader& r) const;
   bool operator==(const GvParams&) const = default;
@@ -157,10 +157,10 @@ struct KeyframeParams {
   template <class S, class V>
   static void fields(S& s, V&& v) {
     v("stereo", s.stereo);
-    v("interval", s.interval);
-    v("min_tracked", s.min_tracked);
-    v("max_features", s.max_features);
-    v("max_track_age", s.max_track_age);
+    v("interval", s.interval, Range{1e-3, 3600, "s"});
+    v("min_tracked", s.min_tracked, Range{0, 100000, ""});
+    v("max_features", s.max_features, Range{1, 100000, ""});
+    v("max_track_age", s.max_track_age, Range{1, 1000, "keyframes"});
   }
   void check(const YamlReader& r) const;
   bool operator==(const KeyframeParams&) const = default;

@@ -34,14 +34,14 @@ struct VioParams {
   template <class S, class V>
   static void fields(S& s, V&& v) {
     v("init", s.init);
-    v("rest_window", s.rest_window);
-    v("rest_gyro_std", s.rest_gyro_std);
-    v("rest_accel_std", s.rest_accel_std);
-    v("motion_keyframes", s.motion_keyframes);
-    v("motion_velocity_sigma", s.motion_velocity_sigma);
+    v("rest_window", s.rest_window, Range{1e-3, 60, "s"});
+    v("rest_gyro_std", s.rest_gyro_std, Range{1e-9, 10, "rad/s"});
+    v("rest_accel_std", s.rest_accel_std, Range{1e-9, 100, "m/s^2"});
+    v("motion_keyframes", s.motion_keyframes, Range{2, 200, "keyframes"});
+    v("motion_velocity_sigma", s.motion_velocity_sigma, Range{1e-9, 100, "m/s"});
     v("imu_noise_from_dataset", s.imu_noise_from_dataset);
-    v("progress_every", s.progress_every);
-    v("max_messages", s.max_messages);
+    v("progress_every", s.progress_every, Range{1, 1000000000, "frames"});
+    v("max_messages", s.max_messages, Range{0, 1000000, ""});
   }
   void check(const YamlReader& r) const;
   bool operator==(const VioParams&) const = default;
