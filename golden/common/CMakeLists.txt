@@ -5,8 +5,9 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
 
 # navion_common (include/navion/common, namespace navion): the data types
 # golden and testbench both speak: rig calibration, IMU sample, timestamped
-# pose and trajectory, timestamp printing. Eigen only.
+# pose and trajectory, timestamp printing, atomic file writing. Eigen only.
 add_library(navion_common
+  src/atomic_file.cpp
   src/calibration.cpp
   src/time.cpp)
 target_include_directories(navion_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -27,3 +28,5 @@ navion_add_gtest(NAME golden_common_camera_test SOURCES tests/camera_test.cpp
   LIBS navion_golden_common ${OpenCV_LIBS} LABELS unit)
 navion_add_gtest(NAME golden_common_yaml_test SOURCES tests/yaml_params_test.cpp
   LIBS navion_golden_common LABELS unit)
+navion_add_gtest(NAME golden_common_atomic_file_test SOURCES tests/atomic_file_test.cpp
+  LIBS navion_common LABELS unit)

@@ -21,4 +21,14 @@ bool register_command(Command command) {
 
 const std::vector<Command>& commands() { return registry(); }
 
+namespace {
+std::vector<std::string>& argv_store() {
+  static std::vector<std::string> v;
+  return v;
+}
+}  // namespace
+
+void set_command_line(int argc, char** argv) { argv_store().assign(argv, argv + argc); }
+const std::vector<std::string>& command_line() { return argv_store(); }
+
 }  // namespace navion::cli

@@ -26,6 +26,10 @@ struct Command {
 bool register_command(Command command);
 const std::vector<Command>& commands();
 
+// The program's argv, as main received it (run.json records it).
+void set_command_line(int argc, char** argv);
+const std::vector<std::string>& command_line();
+
 }  // namespace navion::cli
 
 #define NAVION_REGISTER_COMMAND(ident, name, description, setup) \

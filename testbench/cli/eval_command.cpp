@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "command.h"
+#include "navion/common/atomic_file.h"
 #include "navion/eval/metrics.h"
 #include "navion/eval/plot.h"
 
@@ -53,7 +54,7 @@ navion::cli::Action setup(CLI::App& app) {
     if (!a->out.empty()) {
       const std::filesystem::path dir(a->out);
       std::filesystem::create_directories(dir);
-      std::ofstream(dir / "metrics.json") << j.dump(2) << "\n";
+      navion::write_file_atomic(dir / "metrics.json", j.dump(2) + "\n");
       navion::eval::write_tum(dir / "aligned_est.tum", m.aligned_est);
       navion::eval::write_plot(dir / "plot.png", m, gt);
       std::cout << "wrote " << (dir / "metrics.json").string() << ", aligned_est.tum, plot.png\n";

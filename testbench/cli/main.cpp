@@ -5,6 +5,7 @@
 #include "command.h"
 
 int main(int argc, char** argv) {
+  navion::cli::set_command_line(argc, argv);
   CLI::App app{"Navion HLS: datasets, generator, evaluation and pipeline runs"};
   app.require_subcommand(1);
   std::map<const CLI::App*, std::pair<std::string, navion::cli::Action>> actions;

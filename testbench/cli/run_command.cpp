@@ -15,7 +15,9 @@
 #include "navion/eval/metrics.h"
 #include "navion/eval/plot.h"
 #include "navion/golden/vio/config.h"
+#include "navion/common/atomic_file.h"
 #include "navion/run/outputs.h"
+#include "navion/run/run_folder.h"
 #include "navion/run/run_vio.h"
 #include "navion/golden/vio/pipeline.h"
 #include "navion/stages/registry.h"
@@ -34,7 +36,8 @@ struct RunArgs {
   double duration_s = 30.0;
   std::uint64_t seed = 1;
   bool mono = false;
-  std::string vfe;                  // --vfe: every VFE stage at once
+  bool force = false;  // --force: write into a non-empty folder that is not a run folder
+  std::string vfe;     // --vfe: every VFE stage at once
   std::vector<std::string> stages;  // --stage STAGE=IMPL, after --vfe
 };
 
@@ -54,7 +57,7 @@ fs::path cached_synthetic(const RunArgs& a) {
   std::cerr << "navion run: generating " << dir.string() << " (once)\n";
   navion::synth::Generator gen(go);
   const navion::synth::GeneratorStats s = gen.write(dir);
-  std::ofstream(dir / ".complete") << s.frames << " frames\n";
+  navion::write_file_atomic(dir / ".complete", std::to_string(s.frames) + " frames\n");
   return dir;
 }
 
@@ -138,7 +141,19 @@ void progress_bar(const navion::run::Progress& p) {
                p.frames_total, p.keyframes, p.fps);
 }
 
+int run_into(const RunArgs& a, navion::run::RunFolder& folder);
+
 int run(const RunArgs& a) {
+  navion::run::RunFolder folder(a.out, navion::cli::command_line(), a.force);
+  try {
+    return run_into(a, folder);
+  } catch (const std::exception& e) {
+    folder.failed(e.what());
+    throw;
+  }
+}
+
+int run_into(const RunArgs& a, navion::run::RunFolder& folder) {
   using namespace navion;
   golden::vio::VioConfig cfg =
       a.config.empty() ? golden::vio::VioConfig{} : golden::vio::load_vio_config(a.config);
@@ -161,8 +176,10 @@ int run(const RunArgs& a) {
   std::fprintf(stderr, "\n");
   for (const std::string& m : r.messages) std::cerr << "  " << m << "\n";
 
-  const fs::path out(a.out);
+  const fs::path out = folder.dir();
   run::write_outputs(out, r);
+  std::vector<std::string> written = {"keyframes.tum", "smoothed_keyframes.tum", "tracking.tum",
+                                      "map.ply"};
 
   nlohmann::json j;
   j["dataset"] = data.string();
@@ -195,25 +212,29 @@ int run(const RunArgs& a) {
     const nlohmann::json mj = eval::to_json(m);
     for (const auto& [k, v] : mj.items()) j[k] = v;
     eval::write_plot(out / "plot.png", m, gt);
+    written.push_back("plot.png");
     if (r.tracking.size() >= 3) {
       const eval::Metrics mt = eval::evaluate(r.tracking, gt, eo);
       j["tracking"] = {{"ate_rmse_m", mt.ate_rmse_m},
                        {"normalized_error_pct", mt.normalized_error_pct}};
       eval::write_plot(out / "plot_tracking.png", mt, gt);
+      written.push_back("plot_tracking.png");
     }
     std::printf("ATE %.4f m over %.2f m: normalized error %.3f %% (%s aligned)\n", m.ate_rmse_m,
                 m.path_length_m, m.normalized_error_pct, a.mono ? "Sim(3)" : "SE(3)");
   } else {
     std::printf("no ground truth: trajectory written without evaluation\n");
   }
-  std::ofstream(out / "metrics.json") << j.dump(2) << "\n";
+  write_file_atomic(out / "metrics.json", j.dump(2) + "\n");
+  written.push_back("metrics.json");
+  folder.complete(written);
   std::printf("%zu frames, %zu keyframes, %.1f frames/s tracking, %.1f ms per keyframe\n", r.frames,
               r.be_keyframes, r.fps_tracking, r.ms_per_keyframe);
   print_rtl_cycles(r.ife_stage);
   print_rtl_cycles(r.be_stage);
-  std::printf(
-      "wrote %s/{keyframes,smoothed_keyframes,tracking}.tum, map.ply, metrics.json, plot.png\n",
-      out.string().c_str());
+  std::string list;
+  for (const std::string& f : written) list += (list.empty() ? "" : ", ") + f;
+  std::printf("wrote %s/: %s, run.json\n", out.string().c_str(), list.c_str());
   return 0;
 }
 
@@ -225,7 +246,13 @@ navion::cli::Action setup_run(CLI::App& app) {
   app.add_option("--config", a->config,
                  "VIO configuration YAML (default: the chip's maximum configuration)")
       ->check(CLI::ExistingFile);
-  app.add_option("--out", a->out, "Output folder")->capture_default_str();
+  app.add_option("--out", a->out,
+                 "Output folder; an earlier run's files there are replaced (run.json marks the "
+                 "run in progress, complete or failed)")
+      ->capture_default_str();
+  app.add_flag("--force", a->force,
+               "Write into a non-empty --out that holds no run.json (the files a run writes are "
+               "removed first)");
   app.add_flag("--mono", a->mono, "Monocular mode (left camera only)");
   app.add_option("--vfe", a->vfe,
                  "Implementation of every VFE stage (ft fd ur sm gv fc): golden | csim | rtl")

@@ -6,7 +6,11 @@
 #include <stdexcept>
 
 #include <opencv2/imgcodecs.hpp>
+#include <string_view>
+#include <vector>
 #include <opencv2/imgproc.hpp>
+
+#include "navion/common/atomic_file.h"
 
 namespace navion::eval {
 namespace {
@@ -138,8 +142,11 @@ cv::Mat plot_metrics(const Metrics& m, const Trajectory& full_gt) {
 }
 
 void write_plot(const std::filesystem::path& png, const Metrics& m, const Trajectory& full_gt) {
-  if (!cv::imwrite(png.string(), plot_metrics(m, full_gt)))
-    throw std::runtime_error("cannot write " + png.string());
+  std::vector<unsigned char> bytes;
+  if (!cv::imencode(".png", plot_metrics(m, full_gt), bytes))
+    throw std::runtime_error("cannot encode " + png.string());
+  write_file_atomic(png,
+                    std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace navion::eval

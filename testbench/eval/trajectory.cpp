@@ -1,5 +1,7 @@
 #include "navion/eval/trajectory.h"
 
+#include "navion/common/atomic_file.h"
+
 #include <fstream>
 #include <sstream>
 
@@ -127,8 +129,7 @@ Trajectory read_trajectory(const std::filesystem::path& file) {
 }
 
 void write_tum(const std::filesystem::path& file, const Trajectory& traj) {
-  std::ofstream out(file);
-  if (!out) throw std::runtime_error("cannot write " + file.string());
+  std::ostringstream out;
   out << "# t x y z qx qy qz qw\n";
   for (const Pose& p : traj) {
     out << format_seconds(p.t_ns);
@@ -137,7 +138,7 @@ void write_tum(const std::filesystem::path& file, const Trajectory& traj) {
     }
     out << '\n';
   }
-  if (!out) throw std::runtime_error("write error in " + file.string());
+  write_file_atomic(file, out.str());
 }
 
 Trajectory from_ground_truth(const std::vector<dataset::GroundTruthState>& gt) {

@@ -1,15 +1,15 @@
 #include "navion/run/outputs.h"
 
-#include <fstream>
-#include <stdexcept>
+#include <sstream>
+
+#include "navion/common/atomic_file.h"
 
 #include "navion/eval/trajectory.h"
 
 namespace navion::run {
 
 void write_ply(const std::filesystem::path& file, const std::vector<golden::be::MapPoint>& points) {
-  std::ofstream os(file);
-  if (!os) throw std::runtime_error(file.string() + ": cannot open for writing");
+  std::ostringstream os;
   os << "ply\nformat ascii 1.0\ncomment navion golden VIO sparse map (world frame, metres)\n"
      << "element vertex " << points.size()
      << "\nproperty float x\nproperty float y\nproperty float z\n"
@@ -17,7 +17,7 @@ void write_ply(const std::filesystem::path& file, const std::vector<golden::be::
   for (const auto& p : points)
     os << static_cast<float>(p.p_w.x()) << ' ' << static_cast<float>(p.p_w.y()) << ' '
        << static_cast<float>(p.p_w.z()) << ' ' << p.observations << '\n';
-  if (!os) throw std::runtime_error(file.string() + ": write failed");
+  write_file_atomic(file, os.str());
 }
 
 void write_outputs(const std::filesystem::path& dir, const golden::vio::VioResult& result) {

@@ -73,3 +73,9 @@ target_compile_definitions(navion_chip_regmap_doc_test PRIVATE NAVION_SOURCE_DIR
 navion_add_gtest(NAME navion_chip_regmap_cli_test SOURCES chip_regmap_cli_test.cpp LABELS unit)
 target_compile_definitions(navion_chip_regmap_cli_test PRIVATE NAVION_CLI="$<TARGET_FILE:navion>")
 add_dependencies(navion_chip_regmap_cli_test navion)
+
+# run.json: killed runs never look complete, no mixing, write failures exit non-zero.
+navion_add_gtest(NAME navion_run_folder_test SOURCES run_folder_test.cpp LABELS e2e TIMEOUT 120)
+target_link_libraries(navion_run_folder_test PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(navion_run_folder_test PRIVATE NAVION_CLI="$<TARGET_FILE:navion>")
+add_dependencies(navion_run_folder_test navion)
