@@ -1,4 +1,5 @@
 // navion eval: trajectory error of an estimate against ground truth.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -32,8 +33,10 @@ navion::cli::Action setup(CLI::App& app) {
   app.add_flag("--nearest", a->nearest,
                "Associate with the nearest ground-truth stamp instead of interpolating");
   app.add_option("--max-dt", a->max_dt, "Nearest association: largest stamp difference [s]")
+      ->check(CLI::Range(0.0, navion::eval::kMaxAssociationS))
       ->capture_default_str();
   app.add_option("--max-gap", a->max_gap, "Interpolation: largest ground-truth gap [s]")
+      ->check(CLI::Range(0.0, navion::eval::kMaxAssociationS))
       ->capture_default_str();
   return [a] {
     const navion::Trajectory est = navion::eval::read_trajectory(a->est);
@@ -45,12 +48,18 @@ navion::cli::Action setup(CLI::App& app) {
     opt.association.max_gap_s = a->max_gap;
     const navion::eval::Metrics m = navion::eval::evaluate(est, gt, opt);
     const nlohmann::json j = navion::eval::to_json(m);
+    const auto pct = [](double v) {
+      return std::isfinite(v) ? std::to_string(v) + " %" : std::string("undefined");
+    };
     std::cout << "matched " << m.matched << " of " << m.est_poses << " poses, alignment "
               << a->align << "\n"
               << "ATE RMSE " << m.ate_rmse_m << " m, path length " << m.path_length_m
-              << " m, normalized error " << m.normalized_error_pct << " %\n"
-              << "relative error " << m.rpe_trans_mean_pct << " % / " << m.rpe_rot_mean_deg
-              << " deg\n";
+              << " m, normalized error " << pct(m.normalized_error_pct) << "\n"
+              << "relative error " << pct(m.rpe_trans_mean_pct) << " / "
+              << (std::isfinite(m.rpe_rot_mean_deg) ? std::to_string(m.rpe_rot_mean_deg) + " deg"
+                                                    : std::string("undefined"))
+              << "\n";
+    for (const std::string& w : m.warnings) std::cerr << "navion eval: warning: " << w << "\n";
     if (!a->out.empty()) {
       const std::filesystem::path dir(a->out);
       std::filesystem::create_directories(dir);

@@ -1,6 +1,7 @@
 // navion run: the VIO over an EuRoC-format sequence (or the default synthetic
 // one, generated once and cached), with trajectories, map, metrics and plots.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -169,6 +170,11 @@ int run_into(const RunArgs& a, navion::run::RunFolder& folder) {
 
   const fs::path data = a.dataset.empty() ? cached_synthetic(a) : fs::path(a.dataset);
   const dataset::Sequence seq = dataset::read_sequence(data);
+  if (!seq.ground_truth.empty() && seq.ground_truth.size() < 3)
+    throw std::invalid_argument("too_few_ground_truth_poses: " + data.string() + " has " +
+                                std::to_string(seq.ground_truth.size()) +
+                                " ground-truth poses, at least 3 are needed to evaluate (remove "
+                                "state_groundtruth_estimate0 to run without evaluation)");
   std::cerr << "navion run: " << data.string() << ", " << seq.frames.size() << " frames, "
             << (a.mono ? "mono" : "stereo") << ", stages " << selection_string(cfg.stages) << "\n";
 
@@ -204,29 +210,47 @@ int run_into(const RunArgs& a, navion::run::RunFolder& folder) {
                    {"total", t.total_ms}};
   j["stages"] = stages_json(cfg.stages, r);
 
-  if (!seq.ground_truth.empty() && r.keyframes.size() >= 3) {
+  std::string eval_error;
+  if (!seq.ground_truth.empty()) {
     const Trajectory gt = eval::from_ground_truth(seq.ground_truth);
     eval::EvalOptions eo;
     eo.alignment = a.mono ? eval::Alignment::kSim3 : eval::Alignment::kSE3;
-    const eval::Metrics m = eval::evaluate(r.keyframes, gt, eo);
-    const nlohmann::json mj = eval::to_json(m);
-    for (const auto& [k, v] : mj.items()) j[k] = v;
-    eval::write_plot(out / "plot.png", m, gt);
-    written.push_back("plot.png");
-    if (r.tracking.size() >= 3) {
-      const eval::Metrics mt = eval::evaluate(r.tracking, gt, eo);
-      j["tracking"] = {{"ate_rmse_m", mt.ate_rmse_m},
-                       {"normalized_error_pct", mt.normalized_error_pct}};
-      eval::write_plot(out / "plot_tracking.png", mt, gt);
-      written.push_back("plot_tracking.png");
+    try {
+      const eval::Metrics m = eval::evaluate(r.keyframes, gt, eo);
+      const nlohmann::json mj = eval::to_json(m);
+      for (const auto& [k, v] : mj.items()) j[k] = v;
+      eval::write_plot(out / "plot.png", m, gt);
+      written.push_back("plot.png");
+      if (r.tracking.size() >= 3) {
+        const eval::Metrics mt = eval::evaluate(r.tracking, gt, eo);
+        j["tracking"] = {{"ate_rmse_m", mt.ate_rmse_m},
+                         {"normalized_error_pct", mt.normalized_error_pct},
+                         {"warnings", mt.warnings}};
+        eval::write_plot(out / "plot_tracking.png", mt, gt);
+        written.push_back("plot_tracking.png");
+      }
+      for (const std::string& w : m.warnings) std::cerr << "navion run: warning: " << w << "\n";
+      if (std::isfinite(m.normalized_error_pct))
+        std::printf("ATE %.4f m over %.2f m: normalized error %.3f %% (%s aligned)\n", m.ate_rmse_m,
+                    m.path_length_m, m.normalized_error_pct, a.mono ? "Sim(3)" : "SE(3)");
+      else
+        std::printf("ATE %.4f m over %.4f m: normalized error undefined (%s aligned)\n",
+                    m.ate_rmse_m, m.path_length_m, a.mono ? "Sim(3)" : "SE(3)");
+    } catch (const std::invalid_argument& e) {
+      eval_error = std::string("evaluation refused: ") + e.what();
+      j["evaluation_error"] = eval_error;
     }
-    std::printf("ATE %.4f m over %.2f m: normalized error %.3f %% (%s aligned)\n", m.ate_rmse_m,
-                m.path_length_m, m.normalized_error_pct, a.mono ? "Sim(3)" : "SE(3)");
   } else {
     std::printf("no ground truth: trajectory written without evaluation\n");
   }
   write_file_atomic(out / "metrics.json", j.dump(2) + "\n");
   written.push_back("metrics.json");
+  if (!eval_error.empty()) {
+    folder.failed(eval_error);
+    std::cerr << "navion run: error: " << eval_error
+              << " (trajectories and metrics.json written)\n";
+    return 1;
+  }
   folder.complete(written);
   std::printf("%zu frames, %zu keyframes, %.1f frames/s tracking, %.1f ms per keyframe\n", r.frames,
               r.be_keyframes, r.fps_tracking, r.ms_per_keyframe);

@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace navion::eval {
 namespace {
@@ -28,6 +32,32 @@ double median(std::vector<double> v) {
   return med;
 }
 
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+double seconds(std::int64_t t_ns) { return 1e-9 * static_cast<double>(t_ns); }
+
+// "12.50..42.10 s" for a trajectory's time span.
+std::string span_text(const Trajectory& t) {
+  if (t.empty()) return "empty";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.2f..%.2f s", seconds(t.front().t_ns), seconds(t.back().t_ns));
+  return buf;
+}
+
+void require_finite(const Trajectory& t, const char* which) {
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const Pose& p = t[i];
+    if (!p.p.allFinite() || !p.q.coeffs().allFinite())
+      throw std::invalid_argument(std::string("not_finite: ") + which + " pose " +
+                                  std::to_string(i) + " (t " + number(seconds(p.t_ns)) +
+                                  " s) has a non-finite position or orientation");
+  }
+}
+
 Eigen::Matrix3Xd positions(const Trajectory& t) {
   Eigen::Matrix3Xd m(3, static_cast<Eigen::Index>(t.size()));
   for (std::size_t i = 0; i < t.size(); ++i) m.col(static_cast<Eigen::Index>(i)) = t[i].p;
@@ -37,6 +67,10 @@ Eigen::Matrix3Xd positions(const Trajectory& t) {
 }  // namespace
 
 Association associate(const Trajectory& est, const Trajectory& gt, const AssociationOptions& opt) {
+  for (const auto& [name, v] : {std::pair{"max_gap_s", opt.max_gap_s}, {"max_dt_s", opt.max_dt_s}})
+    if (!(v >= 0 && v <= kMaxAssociationS))
+      throw std::invalid_argument(std::string("association ") + name + " " + number(v) +
+                                  " is outside [0, " + number(kMaxAssociationS) + "] s");
   Association a;
   const auto max_gap = static_cast<std::int64_t>(std::llround(opt.max_gap_s * 1e9));
   const auto max_dt = static_cast<std::int64_t>(std::llround(opt.max_dt_s * 1e9));
@@ -85,6 +119,8 @@ std::vector<RelativeError> relative_errors(const Trajectory& est, const Trajecto
       j = std::max(j, i + 1);
       while (j < gt.size() && cum[j] - cum[i] < d) ++j;
       if (j >= gt.size()) break;
+      const double travelled = cum[j] - cum[i];
+      if (!(travelled > 0)) continue;  // d = 0 on a path that does not move
       const Eigen::Quaterniond qg = gt[i].q.conjugate() * gt[j].q;
       const Eigen::Quaterniond qe = est[i].q.conjugate() * est[j].q;
       const Eigen::Vector3d tg = gt[i].q.conjugate() * (gt[j].p - gt[i].p);
@@ -93,7 +129,7 @@ std::vector<RelativeError> relative_errors(const Trajectory& est, const Trajecto
       const double er = rotation_angle(qg, qe) * kRadToDeg;
       trans.push_back(et);
       sq_t += et * et;
-      sum_pct += 100.0 * et / (cum[j] - cum[i]);
+      sum_pct += 100.0 * et / travelled;
       sq_r += er * er;
       sum_r += er;
     }
@@ -119,11 +155,19 @@ Metrics evaluate(const Trajectory& est, const Trajectory& gt, const EvalOptions&
   m.est_poses = est.size();
   m.gt_poses = gt.size();
   m.alignment = opt.alignment;
+  if (gt.size() < 2)
+    throw std::invalid_argument("too_few_ground_truth_poses: the ground truth has " +
+                                std::to_string(gt.size()) + " pose(s), need at least 2");
+  require_finite(est, "estimate");
+  require_finite(gt, "ground-truth");
   const Association a = associate(est, gt, opt.association);
   m.matched = a.est.size();
   if (m.matched < 3) {
-    throw std::invalid_argument("only " + std::to_string(m.matched) +
-                                " estimate poses match ground-truth stamps (need at least 3)");
+    throw std::invalid_argument("no_overlap: only " + std::to_string(m.matched) + " of " +
+                                std::to_string(est.size()) +
+                                " estimate poses match ground-truth stamps (need at least 3; "
+                                "estimate " +
+                                span_text(est) + ", ground truth " + span_text(gt) + ")");
   }
   const Eigen::Matrix3Xd pe = positions(a.est), pg = positions(a.gt);
   m.transform = align(pe, pg, opt.alignment);
@@ -155,6 +199,9 @@ Metrics evaluate(const Trajectory& est, const Trajectory& gt, const EvalOptions&
   m.ate_median_m = median(m.position_errors_m);
   m.ate_std_m = std::sqrt(std::max(0.0, sq / n - m.ate_mean_m * m.ate_mean_m));
   m.ate_rot_rmse_deg = std::sqrt(sq_rot / n);
+  if (!std::isfinite(m.ate_rmse_m))
+    throw std::invalid_argument("estimate_diverged: the ATE is not finite (largest position " +
+                                number(pe.cwiseAbs().maxCoeff()) + " m)");
 
   // Ground-truth path length over the matched span, from the full-rate ground truth.
   Trajectory span{a.gt.front()};
@@ -162,11 +209,24 @@ Metrics evaluate(const Trajectory& est, const Trajectory& gt, const EvalOptions&
     if (g.t_ns > a.gt.front().t_ns && g.t_ns < a.gt.back().t_ns) span.push_back(g);
   span.push_back(a.gt.back());
   m.path_length_m = path_length(span);
-  m.normalized_error_pct = m.path_length_m > 0 ? 100.0 * m.ate_rmse_m / m.path_length_m : 0.0;
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  const bool stationary = !(m.path_length_m >= kMinPathM);
+  m.normalized_error_pct = stationary ? kNaN : 100.0 * m.ate_rmse_m / m.path_length_m;
+  if (stationary)
+    m.warnings.push_back("stationary_ground_truth: the ground truth moves " +
+                         number(m.path_length_m) + " m over the matched span (under " +
+                         number(kMinPathM) + " m): normalized and relative errors undefined");
+  const double span_s = seconds(a.est.back().t_ns - a.est.front().t_ns);
+  if (span_s < kMinSpanS || 2 * m.matched < m.est_poses)
+    m.warnings.push_back("short_overlap: " + std::to_string(m.matched) + " of " +
+                         std::to_string(m.est_poses) + " estimate poses matched over " +
+                         number(span_s) + " s (estimate " + span_text(est) + ", ground truth " +
+                         span_text(gt) + ")");
 
   const double matched_len = path_length(a.gt);
   std::vector<double> distances;
-  for (double f : opt.rpe_fractions) distances.push_back(f * matched_len);
+  if (!stationary)
+    for (double f : opt.rpe_fractions) distances.push_back(f * matched_len);
   m.rpe = relative_errors(m.aligned_est, m.matched_gt, distances, matched_len);
   std::size_t used = 0;
   for (const RelativeError& r : m.rpe) {
@@ -176,10 +236,16 @@ Metrics evaluate(const Trajectory& est, const Trajectory& gt, const EvalOptions&
     m.rpe_rot_mean_deg += r.rot_mean_deg;
     ++used;
   }
-  if (used > 0) {
+  if (used > 0 && !stationary) {
     m.rpe_trans_mean_m /= static_cast<double>(used);
     m.rpe_trans_mean_pct /= static_cast<double>(used);
     m.rpe_rot_mean_deg /= static_cast<double>(used);
+  } else {
+    m.rpe_trans_mean_m = m.rpe_trans_mean_pct = m.rpe_rot_mean_deg = kNaN;
+    if (!stationary)
+      m.warnings.push_back("no_relative_error: no pair of matched poses spans " +
+                           number(opt.rpe_fractions.empty() ? 0 : opt.rpe_fractions.front()) +
+                           " of the path: relative errors undefined");
   }
   return m;
 }
@@ -214,6 +280,7 @@ nlohmann::json to_json(const Metrics& m) {
                    {"rot_mean_deg", r.rot_mean_deg}});
   }
   j["rpe"] = rpe;
+  j["warnings"] = m.warnings;
   nlohmann::json R = nlohmann::json::array();
   for (int r = 0; r < 3; ++r)
     R.push_back({m.transform.R(r, 0), m.transform.R(r, 1), m.transform.R(r, 2)});

@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <future>
 #include <limits>
@@ -249,14 +250,98 @@ TEST(EvalPlot, DrawsBothPanels) {
   EXPECT_GT(red, 500);
 }
 
+std::string eval_error(const Trajectory& est, const Trajectory& gt, const EvalOptions& opt = {}) {
+  try {
+    evaluate(est, gt, opt);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+bool has_warning(const Metrics& m, const std::string& name) {
+  for (const std::string& w : m.warnings)
+    if (w.rfind(name + ":", 0) == 0) return true;
+  return false;
+}
+
+// A stationary ground truth has no path: the normalized and relative errors
+// are undefined (NaN, null in JSON) with a named warning, never 0 %.
+TEST(EvalDegenerate, StationaryGroundTruthIsWarnedNeverZeroPercent) {
+  Trajectory gt = curvy(200);
+  for (Pose& p : gt) p.p = Eigen::Vector3d(1, 2, 3);
+  Trajectory est = gt;
+  synth::Rng rng(3);
+  for (Pose& p : est) p.p += 0.5 * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
+  const Metrics m = evaluate(est, gt);
+  EXPECT_GT(m.ate_rmse_m, 0.3);
+  EXPECT_TRUE(std::isnan(m.normalized_error_pct)) << m.normalized_error_pct;
+  EXPECT_TRUE(std::isnan(m.rpe_trans_mean_pct)) << m.rpe_trans_mean_pct;
+  EXPECT_TRUE(has_warning(m, "stationary_ground_truth"));
+  const nlohmann::json j = nlohmann::json::parse(to_json(m).dump());  // as written
+  EXPECT_TRUE(j.at("normalized_error_pct").is_null()) << j.at("normalized_error_pct");
+  EXPECT_TRUE(j.at("rpe_trans_mean_pct").is_null());
+  ASSERT_FALSE(j.at("warnings").empty());
+  EXPECT_NE(j.at("warnings")[0].get<std::string>().find("stationary_ground_truth"),
+            std::string::npos);
+}
+
+TEST(EvalDegenerate, TooFewPosesNoOverlapAndDivergenceAreRefusedByName) {
+  const Trajectory gt = curvy(100);
+  EXPECT_NE(
+      eval_error(gt, Trajectory(gt.begin(), gt.begin() + 1)).find("too_few_ground_truth_poses"),
+      std::string::npos);
+  EXPECT_NE(eval_error(gt, Trajectory{}).find("too_few_ground_truth_poses"), std::string::npos);
+  // Two ground-truth rows 5 s apart: nothing to interpolate between.
+  Trajectory two = {gt.front(), gt.back()};
+  EXPECT_NE(eval_error(gt, two).find("no_overlap"), std::string::npos) << eval_error(gt, two);
+  // The estimate after the ground truth ends.
+  Trajectory later = gt;
+  for (Pose& p : later) p.t_ns += 100'000'000'000;
+  const std::string no = eval_error(later, gt);
+  EXPECT_NE(no.find("no_overlap: only 0 of 100"), std::string::npos) << no;
+  // A diverged estimate (x 1e300: squared errors overflow) and a NaN pose.
+  Trajectory far = gt;
+  for (Pose& p : far) p.p *= 1e300;
+  const std::string div = eval_error(far, gt, {Alignment::kNone, {}, {0.1}});
+  EXPECT_NE(div.find("estimate_diverged"), std::string::npos) << div;
+  Trajectory bad = gt;
+  bad[7].p.y() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(eval_error(bad, gt).find("not_finite: estimate pose 7"), std::string::npos);
+}
+
+TEST(EvalDegenerate, ShortOverlapIsWarned) {
+  const Trajectory est = curvy(400);                          // 20 s
+  const Trajectory gt(est.begin() + 100, est.begin() + 116);  // 0.75 s of it
+  const Metrics m = evaluate(est, gt);
+  EXPECT_EQ(m.matched, 16u);
+  EXPECT_TRUE(has_warning(m, "short_overlap")) << (m.warnings.empty() ? "" : m.warnings[0]);
+  EXPECT_FALSE(has_warning(evaluate(est, est), "short_overlap"));
+}
+
+TEST(EvalDegenerate, AssociationLimitsOutsideTheirRangeAreRefused) {
+  const Trajectory gt = curvy(50);
+  for (const double v : {1e10, std::numeric_limits<double>::infinity(), -1.0,
+                         std::numeric_limits<double>::quiet_NaN()}) {
+    EvalOptions o;
+    o.association.interpolate = false;
+    o.association.max_dt_s = v;
+    EXPECT_NE(eval_error(gt, gt, o).find("max_dt_s"), std::string::npos) << v;
+    o.association.max_dt_s = 0.02;
+    o.association.max_gap_s = v;
+    EXPECT_NE(eval_error(gt, gt, o).find("max_gap_s"), std::string::npos) << v;
+  }
+}
+
 // Coordinates near 1e16 (one ulp is 2 m, more than the grid step) and
 // non-finite or far-away estimates draw in bounded time: the grid has at
 // most a fixed number of lines and pixel positions are clamped.
 TEST(EvalPlot, FarAwayAndNonFiniteCoordinatesDrawInBoundedTime) {
   for (const double offset : {1e15, 1e16, 1e300}) {
     Trajectory gt = curvy(40);
-    for (Pose& p : gt) p.p.x() += offset;
     Metrics m = evaluate(gt, gt);
+    for (Pose& p : gt) p.p.x() += offset;
+    for (Pose& p : m.aligned_est) p.p.x() += offset;
     m.aligned_est[3].p.y() = std::numeric_limits<double>::infinity();
     m.aligned_est[4].p.x() = std::numeric_limits<double>::quiet_NaN();
     auto done = std::async(std::launch::async, [&] { return plot_metrics(m, gt); });

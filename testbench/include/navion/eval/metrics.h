@@ -2,6 +2,7 @@
 // alignment, ATE, relative error over sub-trajectories, normalized error, JSON.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -16,6 +17,10 @@ struct AssociationOptions {
   double max_gap_s = 0.1;   // interpolation: largest gap between bracketing GT samples
   double max_dt_s = 0.02;   // nearest: largest stamp difference
 };
+
+// Both limits must lie in [0, kMaxAssociationS] seconds (finite, so their
+// nanoseconds fit int64); associate() throws std::invalid_argument otherwise.
+constexpr double kMaxAssociationS = 3600.0;
 
 // Pairs of poses at the estimate's stamps.
 struct Association {
@@ -54,8 +59,22 @@ struct Metrics {
   Trajectory aligned_est;       // aligned estimate at matched stamps
   Trajectory matched_gt;
   std::vector<double> position_errors_m;
+  // Degenerate input that still gives an ATE, each "name: explanation":
+  // stationary_ground_truth (path below kMinPathM: normalized error and
+  // relative error are NaN, "null" in JSON, never 0 %), short_overlap
+  // (matched span below kMinSpanS, or under half the estimate's poses
+  // matched), no_relative_error (no sub-trajectory pair: relative errors NaN).
+  std::vector<std::string> warnings;
 };
 
+constexpr double kMinPathM = 1e-3;  // a shorter ground-truth path is stationary
+constexpr double kMinSpanS = 1.0;   // a shorter matched span is a short overlap
+
+// Throws std::invalid_argument naming the defect for input that gives no
+// meaningful error: too_few_ground_truth_poses (under 2), not_finite (a pose
+// of either trajectory), no_overlap (under 3 estimate poses matched, with
+// both time spans), estimate_diverged (ATE not finite). Warns (Metrics::
+// warnings) on the degenerate cases listed there.
 Metrics evaluate(const Trajectory& est, const Trajectory& gt, const EvalOptions& opt = {});
 
 // Relative error over sub-trajectories of the given lengths (pairs of aligned poses).
