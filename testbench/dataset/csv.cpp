@@ -152,6 +152,18 @@ std::vector<ImuSample> parse_imu_csv(std::string_view content, const std::string
     check_increasing(out.empty() ? 0 : out.back().t_ns, s.t_ns, !out.empty(), file, row.line);
     s.gyro = vec3(row, 1, file, kGyro);
     s.accel = vec3(row, 4, file, kAcc);
+    for (int i = 0; i < 3; ++i) {
+      if (!(std::abs(s.gyro[i]) <= kGyroFullScale))
+        throw DatasetError(file, row.line,
+                           std::string("'") + kGyro[i] + "' " + format_double(s.gyro[i]) +
+                               " rad/s is beyond the IMU full scale of +-" +
+                               format_double(kGyroFullScale) + " rad/s (2000 deg/s)");
+      if (!(std::abs(s.accel[i]) <= kAccelFullScale))
+        throw DatasetError(file, row.line,
+                           std::string("'") + kAcc[i] + "' " + format_double(s.accel[i]) +
+                               " m/s^2 is beyond the IMU full scale of +-" +
+                               format_double(kAccelFullScale) + " m/s^2 (16 g)");
+    }
     out.push_back(s);
   }
   return out;

@@ -58,6 +58,18 @@ Sequence read_sequence(const fs::path& folder, const ReadOptions& options) {
     seq.calibration.cameras[c] = parse_camera_yaml(require_file(y), y.string());
   }
   {
+    // A stereo rig needs a baseline; without one every stereo match fails
+    // and the run silently degrades to IMU only.
+    constexpr double kMinBaselineM = 1e-3;
+    const auto& cams = seq.calibration.cameras;
+    const double baseline =
+        (cams[1].T_B_S.topRightCorner<3, 1>() - cams[0].T_B_S.topRightCorner<3, 1>()).norm();
+    if (!(baseline >= kMinBaselineM))
+      throw DatasetError((cam_dir[1] / "sensor.yaml").string(), 0,
+                         "stereo baseline " + format_double(baseline) +
+                             " m between cam0 and cam1 is under 1 mm (T_BS translations)");
+  }
+  {
     const fs::path y = imu_dir / "sensor.yaml";
     seq.calibration.imu = parse_imu_yaml(require_file(y), y.string());
   }

@@ -13,6 +13,13 @@ namespace {
 constexpr std::size_t kMaxYamlBytes = 1 << 20;
 constexpr int kMaxFlowDepth = 64;
 
+// Plausible calibration ranges (sensor.yaml values outside them are errors).
+constexpr double kMinRateHz = 0.1, kMaxRateHz = 100000;  // camera and IMU rates
+constexpr double kMinFocalPx = 1, kMaxFocalPx = 1e6;
+constexpr double kMaxDistortion = 10;     // |k1|, |k2|, |p1|, |p2|
+constexpr double kMaxTranslationM = 100;  // sensor frame origin from the body frame
+constexpr double kMaxNoiseDensity = 10;   // IMU noise densities and random walks, SI units
+
 std::size_t line_of(const YAML::Node& n) {
   const YAML::Mark m = n.Mark();
   return m.line >= 0 ? static_cast<std::size_t>(m.line) + 1 : 0;
@@ -93,6 +100,11 @@ Eigen::Matrix4d transform(const YAML::Node& root, const std::string& file) {
       std::abs(m(3, 3) - 1.0) > 1e-9) {
     throw DatasetError(file, line_of(data), "'T_BS.data' last row must be 0 0 0 1");
   }
+  const double dist = m.topRightCorner<3, 1>().norm();
+  if (!(dist <= kMaxTranslationM))
+    throw DatasetError(file, line_of(data),
+                       "'T_BS.data' translation " + format_double(dist) + " m is beyond " +
+                           format_double(kMaxTranslationM) + " m");
   return m;
 }
 
@@ -107,6 +119,20 @@ double positive(const YAML::Node& root, const char* key, const std::string& file
   const YAML::Node n = require(root, key, file);
   const double v = scalar(n, key, file);
   if (!(v > 0)) throw DatasetError(file, line_of(n), std::string("'") + key + "' must be positive");
+  return v;
+}
+
+// A value of `key` in [lo, hi] (physically plausible), else an error naming
+// the key, the value and the range.
+double plausible(const YAML::Node& root, const char* key, double lo, double hi, const char* unit,
+                 const std::string& file) {
+  const YAML::Node n = require(root, key, file);
+  const double v = scalar(n, key, file);
+  if (!(v >= lo && v <= hi))
+    throw DatasetError(file, line_of(n),
+                       std::string("'") + key + "' " + format_double(v) + " " + unit +
+                           " is outside the plausible range [" + format_double(lo) + ", " +
+                           format_double(hi) + "]");
   return v;
 }
 
@@ -146,7 +172,7 @@ CameraCalibration parse_camera_yaml(std::string_view content, const std::string&
         "'sensor_type' is '" + root["sensor_type"].Scalar() + "', expected 'camera'");
   }
   cam.T_B_S = transform(root, file);
-  cam.rate_hz = positive(root, "rate_hz", file);
+  cam.rate_hz = plausible(root, "rate_hz", kMinRateHz, kMaxRateHz, "Hz", file);
   const YAML::Node res = require(root, "resolution", file);
   const std::vector<double> wh = numbers(res, 2, "resolution", file);
   if (wh[0] < 1 || wh[1] < 1 || wh[0] > 65535 || wh[1] > 65535 || wh[0] != std::floor(wh[0]) ||
@@ -164,6 +190,21 @@ CameraCalibration parse_camera_yaml(std::string_view content, const std::string&
   const std::vector<double> k = numbers(intr, 4, "intrinsics", file);
   if (!(k[0] > 0 && k[1] > 0))
     throw DatasetError(file, line_of(intr), "'intrinsics' focal lengths must be positive");
+  for (int i = 0; i < 2; ++i)
+    if (!(k[i] >= kMinFocalPx && k[i] <= kMaxFocalPx))
+      throw DatasetError(file, line_of(intr),
+                         std::string("'intrinsics' focal length ") + (i ? "fv " : "fu ") +
+                             format_double(k[i]) + " px is outside the plausible range [" +
+                             format_double(kMinFocalPx) + ", " + format_double(kMaxFocalPx) + "]");
+  // The principal point lies within the image, give or take half its size.
+  for (int i = 0; i < 2; ++i) {
+    const double size = i ? wh[1] : wh[0];
+    if (!(k[2 + i] >= -0.5 * size && k[2 + i] <= 1.5 * size))
+      throw DatasetError(file, line_of(intr),
+                         std::string("'intrinsics' principal point ") + (i ? "cv " : "cu ") +
+                             format_double(k[2 + i]) + " px is far outside the " +
+                             std::to_string(static_cast<int>(size)) + "-pixel image");
+  }
   std::copy(k.begin(), k.end(), cam.intrinsics.begin());
   cam.distortion_model = text(root, "distortion_model", file);
   if (cam.distortion_model != "radial-tangential" && cam.distortion_model != "radtan") {
@@ -173,6 +214,11 @@ CameraCalibration parse_camera_yaml(std::string_view content, const std::string&
   }
   const std::vector<double> d =
       numbers(require(root, "distortion_coefficients", file), 4, "distortion_coefficients", file);
+  for (std::size_t i = 0; i < 4; ++i)
+    if (!(std::abs(d[i]) <= kMaxDistortion))
+      throw DatasetError(file, line_of(root["distortion_coefficients"]),
+                         "'distortion_coefficients[" + std::to_string(i) + "]' " +
+                             format_double(d[i]) + " is beyond +-" + format_double(kMaxDistortion));
   std::copy(d.begin(), d.end(), cam.distortion.begin());
   return cam;
 }
@@ -187,11 +233,15 @@ ImuCalibration parse_imu_yaml(std::string_view content, const std::string& file)
                        "'sensor_type' is '" + root["sensor_type"].Scalar() + "', expected 'imu'");
   }
   imu.T_B_S = transform(root, file);
-  imu.rate_hz = positive(root, "rate_hz", file);
-  imu.gyroscope_noise_density = positive(root, "gyroscope_noise_density", file);
-  imu.gyroscope_random_walk = positive(root, "gyroscope_random_walk", file);
-  imu.accelerometer_noise_density = positive(root, "accelerometer_noise_density", file);
-  imu.accelerometer_random_walk = positive(root, "accelerometer_random_walk", file);
+  imu.rate_hz = plausible(root, "rate_hz", kMinRateHz, kMaxRateHz, "Hz", file);
+  const auto noise = [&](const char* key, const char* unit) {
+    positive(root, key, file);
+    return plausible(root, key, 0, kMaxNoiseDensity, unit, file);
+  };
+  imu.gyroscope_noise_density = noise("gyroscope_noise_density", "rad/s/sqrt(Hz)");
+  imu.gyroscope_random_walk = noise("gyroscope_random_walk", "rad/s^2/sqrt(Hz)");
+  imu.accelerometer_noise_density = noise("accelerometer_noise_density", "m/s^2/sqrt(Hz)");
+  imu.accelerometer_random_walk = noise("accelerometer_random_walk", "m/s^3/sqrt(Hz)");
   return imu;
 }
 

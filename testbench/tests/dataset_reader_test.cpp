@@ -1,6 +1,8 @@
 // EuRoC ASL reader and writer: round trip, quirks of real folders, rejected input.
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include <opencv2/imgcodecs.hpp>
 
 #include "navion/dataset/reader.h"
@@ -28,6 +30,10 @@ struct Fixture {
   Fixture(int frames = 6, int imu_per_frame = 10, int gt_offset = 0, int extra_imu = 0) {
     calib = euroc_calibration();
     for (auto& c : calib.cameras) {
+      // The intrinsics scaled with the image, so the principal point stays inside.
+      const double sx = 32.0 / c.width, sy = 24.0 / c.height;
+      c.intrinsics = {c.intrinsics[0] * sx, c.intrinsics[1] * sy, c.intrinsics[2] * sx,
+                      c.intrinsics[3] * sy};
       c.width = 32;
       c.height = 24;
     }
@@ -280,6 +286,57 @@ TEST(DatasetReader, RejectsWrongImageSize) {
   }
   cv::imwrite(img.string(), cv::Mat(24, 32, CV_8UC3, cv::Scalar(1, 2, 3)));
   EXPECT_THROW(s.left(1), DatasetError);
+}
+
+// Physically implausible calibration and IMU samples beyond the full scale
+// are errors naming the file and the key (they used to be accepted and the
+// stereo pipeline silently degraded to IMU only).
+TEST(DatasetReader, RejectsImplausibleCalibrationAndImuBeyondFullScale) {
+  ScratchDir dir("plausible");
+  struct Case {
+    const char* name;
+    std::function<void(Fixture&)> edit;
+    const char* file;
+    const char* what;
+  } cases[] = {
+      {"zero baseline", [](Fixture& f) { f.calib.cameras[1].T_B_S = f.calib.cameras[0].T_B_S; },
+       "cam1/sensor.yaml", "stereo baseline 0 m"},
+      {"focal 1e-300", [](Fixture& f) { f.calib.cameras[0].intrinsics[0] = 1e-300; },
+       "cam0/sensor.yaml", "focal length fu"},
+      {"focal 1e300", [](Fixture& f) { f.calib.cameras[1].intrinsics[1] = 1e300; },
+       "cam1/sensor.yaml", "focal length fv"},
+      {"principal point 1e7", [](Fixture& f) { f.calib.cameras[0].intrinsics[2] = 1e7; },
+       "cam0/sensor.yaml", "principal point cu"},
+      {"camera rate 1e-300", [](Fixture& f) { f.calib.cameras[0].rate_hz = 1e-300; },
+       "cam0/sensor.yaml", "'rate_hz'"},
+      {"distortion 1e6", [](Fixture& f) { f.calib.cameras[1].distortion[0] = 1e6; },
+       "cam1/sensor.yaml", "'distortion_coefficients[0]'"},
+      {"translation 1e9 m", [](Fixture& f) { f.calib.cameras[0].T_B_S(0, 3) = 1e9; },
+       "cam0/sensor.yaml", "translation"},
+      {"imu rate 1e-300", [](Fixture& f) { f.calib.imu.rate_hz = 1e-300; }, "imu0/sensor.yaml",
+       "'rate_hz'"},
+      {"imu noise 1e300", [](Fixture& f) { f.calib.imu.gyroscope_noise_density = 1e300; },
+       "imu0/sensor.yaml", "'gyroscope_noise_density'"},
+      {"a_z 1e300", [](Fixture& f) { f.imu[4].accel.z() = 1e300; }, "imu0/data.csv",
+       "'a_RS_S_z' 1e+300 m/s^2 is beyond the IMU full scale"},
+      {"gyro 100 rad/s", [](Fixture& f) { f.imu[2].gyro.x() = -100; }, "imu0/data.csv",
+       "'w_RS_S_x' -100 rad/s is beyond the IMU full scale"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    Fixture f;
+    c.edit(f);
+    fs::remove_all(dir.path());
+    f.write(dir.path());
+    try {
+      read_sequence(dir.path());
+      ADD_FAILURE() << c.name << ": accepted";
+    } catch (const DatasetError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(c.file), std::string::npos) << what;
+      EXPECT_NE(what.find(c.what), std::string::npos) << what << "\nexpected: " << c.what;
+    }
+  }
 }
 
 }  // namespace

@@ -34,7 +34,12 @@ struct CameraRow {
 // cam*/data.csv, imu0/data.csv, state_groundtruth_estimate0/data.csv. Timestamps must be
 // strictly increasing.
 std::vector<CameraRow> parse_camera_csv(std::string_view content, const std::string& file);
+// IMU samples beyond the stated full scale (kGyroFullScale, kAccelFullScale:
+// 2000 deg/s and 16 g, the largest ranges of common MEMS IMUs) are an error
+// naming the line and the axis.
 std::vector<ImuSample> parse_imu_csv(std::string_view content, const std::string& file);
+constexpr double kGyroFullScale = 34.906585;   // rad/s (2000 deg/s)
+constexpr double kAccelFullScale = 156.90640;  // m/s^2 (16 g)
 std::vector<GroundTruthState> parse_groundtruth_csv(std::string_view content,
                                                     const std::string& file);
 
