@@ -7,6 +7,7 @@
 // (an int-returning function, the exit status) run when the subcommand is chosen.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -25,6 +26,12 @@ struct Command {
 
 bool register_command(Command command);
 const std::vector<Command>& commands();
+
+// Option checks with short messages ("--duration: -1 is outside [0.05, 86400] s"):
+// a finite number in [lo, hi], and a plain decimal integer in [0, max] (no
+// sign, no exponent: "-1" would wrap to 2^64 - 1, "1e23" truncate).
+CLI::Validator number_in(double lo, double hi, const std::string& unit);
+CLI::Validator unsigned_integer(std::uint64_t max);
 
 // The program's argv, as main received it (run.json records it).
 void set_command_line(int argc, char** argv);

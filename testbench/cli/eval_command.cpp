@@ -33,10 +33,10 @@ navion::cli::Action setup(CLI::App& app) {
   app.add_flag("--nearest", a->nearest,
                "Associate with the nearest ground-truth stamp instead of interpolating");
   app.add_option("--max-dt", a->max_dt, "Nearest association: largest stamp difference [s]")
-      ->check(CLI::Range(0.0, navion::eval::kMaxAssociationS))
+      ->check(navion::cli::number_in(0.0, navion::eval::kMaxAssociationS, "s"))
       ->capture_default_str();
   app.add_option("--max-gap", a->max_gap, "Interpolation: largest ground-truth gap [s]")
-      ->check(CLI::Range(0.0, navion::eval::kMaxAssociationS))
+      ->check(navion::cli::number_in(0.0, navion::eval::kMaxAssociationS, "s"))
       ->capture_default_str();
   return [a] {
     const navion::Trajectory est = navion::eval::read_trajectory(a->est);

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -289,9 +290,10 @@ navion::cli::Action setup_run(CLI::App& app) {
       ->check(CLI::IsMember({"easy", "medium", "difficult"}))
       ->capture_default_str();
   app.add_option("--duration", a->duration_s, "Length of the default synthetic sequence [s]")
-      ->check(CLI::PositiveNumber)
+      ->check(navion::cli::number_in(0.05, 86400.0, "s"))
       ->capture_default_str();
   app.add_option("--seed", a->seed, "Seed of the default synthetic sequence")
+      ->check(navion::cli::unsigned_integer(std::numeric_limits<std::uint64_t>::max()))
       ->capture_default_str();
   app.add_option("--cache", a->cache, "Folder of generated sequences")->capture_default_str();
   return [a] { return run(*a); };

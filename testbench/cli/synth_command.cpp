@@ -1,5 +1,6 @@
 // navion synth: writes a synthetic stereo-inertial sequence in EuRoC ASL format.
 #include <iostream>
+#include <limits>
 #include <memory>
 
 #include "command.h"
@@ -14,9 +15,11 @@ navion::cli::Action setup(CLI::App& app) {
       ->check(CLI::IsMember(navion::synth::preset_names()))
       ->capture_default_str();
   app.add_option("--duration", opt->duration_s, "Sequence length [s]")
-      ->check(CLI::Range(0.05, 86400.0))
+      ->check(navion::cli::number_in(0.05, 86400.0, "s"))
       ->capture_default_str();
-  app.add_option("--seed", opt->seed, "Seed of scene, trajectory and noise")->capture_default_str();
+  app.add_option("--seed", opt->seed, "Seed of scene, trajectory and noise")
+      ->check(navion::cli::unsigned_integer(std::numeric_limits<decltype(opt->seed)>::max()))
+      ->capture_default_str();
   app.add_option("--png-compression", opt->png_compression, "zlib level of the PNGs (0-9)")
       ->check(CLI::Range(0, 9))
       ->capture_default_str();

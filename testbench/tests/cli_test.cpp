@@ -55,4 +55,37 @@ TEST(NavionCli, RejectsBadArguments) {
             0);
 }
 
+// An unknown subcommand is named with the list; out-of-range or malformed
+// numbers are refused before anything runs, with the range (no 309-digit
+// bound, no silent wrap of -1 to 2^64 - 1). Nothing is written.
+TEST(NavionCli, UnknownSubcommandAndBadNumbersAreNamed) {
+  navion::test::ScratchDir dir("cli-bad");
+  const std::string out = (dir.path() / "o").string();
+  const std::string file = NAVION_CLI;  // any existing file: the option check comes first
+  struct Case {
+    std::string args, expect;
+  } cases[] = {
+      {"frobnicate", "unknown subcommand 'frobnicate' (subcommands: config, eval, info"},
+      {"run --seed -1 --out " + out, "--seed: '-1' is not an integer in [0, 18446744073709551615]"},
+      {"run --seed 1e23 --out " + out, "--seed: '1e23' is not an integer"},
+      {"run --seed 18446744073709551616 --out " + out, "--seed: '18446744073709551616' is not"},
+      {"run --duration -1 --out " + out, "--duration: '-1' is outside [0.05, 86400] s"},
+      {"run --duration nan --out " + out, "--duration: 'nan' is not a number in [0.05, 86400] s"},
+      {"synth --duration 1e300 --out " + out, "--duration: '1e300' is outside [0.05, 86400] s"},
+      {"synth --seed -5 --out " + out, "--seed: '-5' is not an integer"},
+      {"eval --est " + file + " --gt " + file + " --max-dt -1",
+       "--max-dt: '-1' is outside [0, 3600] s"},
+      {"eval --est " + file + " --gt " + file + " --max-gap inf",
+       "--max-gap: 'inf' is not a number in [0, 3600] s"},
+  };
+  for (const Case& c : cases) {
+    const auto r = navion::test::run_command(std::string(NAVION_CLI) + " " + c.args);
+    EXPECT_NE(r.status, 0) << c.args;
+    EXPECT_NE(r.output.find(c.expect), std::string::npos)
+        << c.args << " -> '" << r.output << "', expected '" << c.expect << "'";
+    EXPECT_LT(r.output.size(), 400u) << c.args << " -> '" << r.output << "'";
+  }
+  EXPECT_FALSE(std::filesystem::exists(out)) << "a refused command wrote " << out;
+}
+
 }  // namespace
