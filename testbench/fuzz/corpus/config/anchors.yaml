@@ -1,0 +1,3 @@
+ft: &a
+  levels: 2
+fd: *a

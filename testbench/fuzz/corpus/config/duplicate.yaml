@@ -1,0 +1,3 @@
+be:
+  horizon: 3
+  horizon: 4

@@ -1,0 +1,5 @@
+be:
+  horizon: 3
+ft: {}
+be:
+  iterations: 2

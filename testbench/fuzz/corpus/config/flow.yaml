@@ -1,0 +1,1 @@
+{ft: {levels: 2, window: 15}, be: {horizon: 20}}

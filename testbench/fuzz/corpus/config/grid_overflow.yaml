@@ -1,0 +1,3 @@
+fd:
+  grid_cols: 65536
+  grid_rows: 65536

@@ -1,0 +1,2 @@
+keyframe:
+  max_features: 2147483647

@@ -1,0 +1,4 @@
+ft:
+  epsilon: .nan
+sm:
+  max_depth: .inf

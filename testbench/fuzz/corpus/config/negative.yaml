@@ -1,0 +1,4 @@
+gv:
+  seed: -1
+vio:
+  max_messages: -5

@@ -1,0 +1,5 @@
+ft:
+  window: 14
+sm:
+  template_cols: 50
+  search_rows: 6

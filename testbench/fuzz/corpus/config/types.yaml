@@ -1,0 +1,5 @@
+ft:
+  levels: three
+  gyro_prediction: maybe
+vio:
+  init: [a, b]
