@@ -20,7 +20,8 @@ struct ConfigArgs {
 navion::cli::Action setup(CLI::App& app) {
   auto a = std::make_shared<ConfigArgs>();
   app.add_option("--config", a->config,
-                 "Configuration file to check and print (default: the defaults)");
+                 "Configuration file to check and print (default: the defaults)")
+      ->check(CLI::ExistingFile);
   app.add_option("--markdown", a->markdown,
                  "Write the configuration reference page (docs/config.md) to this file");
   return [a] {

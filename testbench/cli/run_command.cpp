@@ -143,19 +143,9 @@ void progress_bar(const navion::run::Progress& p) {
                p.frames_total, p.keyframes, p.fps);
 }
 
-int run_into(const RunArgs& a, navion::run::RunFolder& folder);
-
-int run(const RunArgs& a) {
-  navion::run::RunFolder folder(a.out, navion::cli::command_line(), a.force);
-  try {
-    return run_into(a, folder);
-  } catch (const std::exception& e) {
-    folder.failed(e.what());
-    throw;
-  }
-}
-
-int run_into(const RunArgs& a, navion::run::RunFolder& folder) {
+// The configuration with --mono, --vfe and --stage applied: checked before
+// the output folder is touched.
+navion::golden::vio::VioConfig prepare_config(const RunArgs& a) {
   using namespace navion;
   golden::vio::VioConfig cfg =
       a.config.empty() ? golden::vio::VioConfig{} : golden::vio::load_vio_config(a.config);
@@ -167,6 +157,26 @@ int run_into(const RunArgs& a, navion::run::RunFolder& folder) {
   } catch (const std::invalid_argument& e) {
     throw navion::stages::StageError(std::string("--stage/--vfe: ") + e.what());
   }
+  return cfg;
+}
+
+int run_into(const RunArgs& a, const navion::golden::vio::VioConfig& cfg,
+             navion::run::RunFolder& folder);
+
+int run(const RunArgs& a) {
+  const navion::golden::vio::VioConfig cfg = prepare_config(a);
+  navion::run::RunFolder folder(a.out, navion::cli::command_line(), a.force);
+  try {
+    return run_into(a, cfg, folder);
+  } catch (const std::exception& e) {
+    folder.failed(e.what());
+    throw;
+  }
+}
+
+int run_into(const RunArgs& a, const navion::golden::vio::VioConfig& cfg,
+             navion::run::RunFolder& folder) {
+  using namespace navion;
   const golden::vio::PipelineStages factory = stages::make_pipeline_stages(cfg.stages);
 
   const fs::path data = a.dataset.empty() ? cached_synthetic(a) : fs::path(a.dataset);

@@ -79,3 +79,4 @@ navion_add_gtest(NAME navion_run_folder_test SOURCES run_folder_test.cpp LABELS 
 target_link_libraries(navion_run_folder_test PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(navion_run_folder_test PRIVATE NAVION_CLI="$<TARGET_FILE:navion>")
 add_dependencies(navion_run_folder_test navion)
+add_subdirectory(hostile)

@@ -7,12 +7,49 @@
 
 namespace navion::golden {
 
+namespace {
+
+// yaml-cpp recurses on nesting (a stack overflow on 100,000 '['); bound the
+// text, the flow nesting and the block indentation before handing it over.
+void check_structure(const std::string& s, const std::string& path) {
+  constexpr std::size_t kMaxBytes = 4 << 20;
+  constexpr int kMaxFlowDepth = 64;
+  constexpr std::size_t kMaxIndent = 256;
+  if (s.size() > kMaxBytes) throw ParamError(path + ": file larger than 4 MiB");
+  int depth = 0;
+  std::size_t line = 1, indent = 0;
+  bool at_start = true;
+  for (char c : s) {
+    if (c == '\n') {
+      ++line;
+      indent = 0;
+      at_start = true;
+      continue;
+    }
+    if (at_start && c == ' ') {
+      if (++indent > kMaxIndent)
+        throw ParamError(path + ":" + std::to_string(line) + ": indented deeper than 256 columns");
+      continue;
+    }
+    at_start = false;
+    if (c == '[' || c == '{') {
+      if (++depth > kMaxFlowDepth)
+        throw ParamError(path + ":" + std::to_string(line) + ": nesting deeper than 64 levels");
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+}
+
+}  // namespace
+
 YAML::Node load_yaml_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw ParamError(path + ": cannot open parameter file");
   std::stringstream text;
   text << in.rdbuf();
   std::string s = text.str();
+  check_structure(s, path);
   // OpenCV FileStorage writes "%YAML:1.0", which is not a YAML 1.2 directive.
   if (s.rfind("%YAML:", 0) == 0) s[5] = ' ';
   try {
