@@ -59,7 +59,8 @@ struct Result {
 Result run(const std::string& program, const Case& c, double timeout_s);
 
 // The cases, with their input files under `dir` (which must exist).
-std::vector<Case> config_cases(const std::filesystem::path& dir);
+std::vector<Case> config_key_cases(const std::filesystem::path& dir);   // one per key
+std::vector<Case> config_file_cases(const std::filesystem::path& dir);  // structure, numbers
 std::vector<Case> eval_cases(const std::filesystem::path& dir);
 std::vector<Case> dataset_cases(const std::filesystem::path& dir);
 std::vector<Case> cli_cases(const std::filesystem::path& dir);

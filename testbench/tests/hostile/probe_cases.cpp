@@ -60,7 +60,7 @@ std::function<std::string()> eval_outputs(
 
 }  // namespace
 
-std::vector<Case> config_cases(const fs::path& dir) {
+std::vector<Case> config_key_cases(const fs::path& dir) {
   std::vector<Case> cases;
   int index = 0;
   for (const golden::FieldInfo& f : golden::vio::config_fields()) {
@@ -84,6 +84,11 @@ std::vector<Case> config_cases(const fs::path& dir) {
                                 yaml_of(f.key, num(above ? bound + step : bound - step, integer)),
                                 1, at));
   }
+  return cases;
+}
+
+std::vector<Case> config_file_cases(const fs::path& dir) {
+  std::vector<Case> cases;
   const std::string big(1 << 20, '9');
   const struct {
     const char* name;
