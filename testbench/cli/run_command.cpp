@@ -1,10 +1,12 @@
 // navion run: the VIO over an EuRoC-format sequence (or the default synthetic
 // one, generated once and cached), with trajectories, map, metrics and plots.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -15,7 +17,9 @@
 #include "navion/eval/metrics.h"
 #include "navion/eval/plot.h"
 #include "navion/golden/vio/config.h"
+#include "navion/common/atomic_file.h"
 #include "navion/run/outputs.h"
+#include "navion/run/run_folder.h"
 #include "navion/run/run_vio.h"
 #include "navion/chip/chip_frontend.h"
 #include "navion/golden/vio/pipeline.h"
@@ -35,7 +39,8 @@ struct RunArgs {
   double duration_s = 30.0;
   std::uint64_t seed = 1;
   bool mono = false;
-  std::string vfe;                  // --vfe: every VFE stage at once
+  bool force = false;  // --force: write into a non-empty folder that is not a run folder
+  std::string vfe;     // --vfe: every VFE stage at once
   std::vector<std::string> stages;  // --stage STAGE=IMPL, after --vfe
   std::string chip;                 // --chip csim: the chip's front end, IFE and BE in C-sim
 };
@@ -56,7 +61,7 @@ fs::path cached_synthetic(const RunArgs& a) {
   std::cerr << "navion run: generating " << dir.string() << " (once)\n";
   navion::synth::Generator gen(go);
   const navion::synth::GeneratorStats s = gen.write(dir);
-  std::ofstream(dir / ".complete") << s.frames << " frames\n";
+  navion::write_file_atomic(dir / ".complete", std::to_string(s.frames) + " frames\n");
   return dir;
 }
 
@@ -140,7 +145,9 @@ void progress_bar(const navion::run::Progress& p) {
                p.frames_total, p.keyframes, p.fps);
 }
 
-int run(const RunArgs& a) {
+// The configuration with --mono, --vfe and --stage applied: checked before
+// the output folder is touched.
+navion::golden::vio::VioConfig prepare_config(const RunArgs& a) {
   using namespace navion;
   golden::vio::VioConfig cfg =
       a.config.empty() ? golden::vio::VioConfig{} : golden::vio::load_vio_config(a.config);
@@ -162,10 +169,36 @@ int run(const RunArgs& a) {
     cfg.stages.ife = "csim";
     cfg.stages.be = "csim";
   }
+  return cfg;
+}
+
+int run_into(const RunArgs& a, const navion::golden::vio::VioConfig& cfg,
+             navion::run::RunFolder& folder);
+
+int run(const RunArgs& a) {
+  const navion::golden::vio::VioConfig cfg = prepare_config(a);
+  navion::run::RunFolder folder(a.out, navion::cli::command_line(), a.force);
+  try {
+    return run_into(a, cfg, folder);
+  } catch (const std::exception& e) {
+    folder.failed(e.what());
+    throw;
+  }
+}
+
+int run_into(const RunArgs& a, const navion::golden::vio::VioConfig& config,
+             navion::run::RunFolder& folder) {
+  using namespace navion;
+  golden::vio::VioConfig cfg = config;
   golden::vio::PipelineStages factory = stages::make_pipeline_stages(cfg.stages);
 
   const fs::path data = a.dataset.empty() ? cached_synthetic(a) : fs::path(a.dataset);
   dataset::Sequence seq = dataset::read_sequence(data);
+  if (!seq.ground_truth.empty() && seq.ground_truth.size() < 3)
+    throw std::invalid_argument("too_few_ground_truth_poses: " + data.string() + " has " +
+                                std::to_string(seq.ground_truth.size()) +
+                                " ground-truth poses, at least 3 are needed to evaluate (remove "
+                                "state_groundtruth_estimate0 to run without evaluation)");
   if (!a.chip.empty()) {
     // The run's settings as the chip's registers hold them (calibration in
     // binary32); the host's IFE and BE use the same.
@@ -184,8 +217,10 @@ int run(const RunArgs& a) {
   std::fprintf(stderr, "\n");
   for (const std::string& m : r.messages) std::cerr << "  " << m << "\n";
 
-  const fs::path out(a.out);
+  const fs::path out = folder.dir();
   run::write_outputs(out, r);
+  std::vector<std::string> written = {"keyframes.tum", "smoothed_keyframes.tum", "tracking.tum",
+                                      "map.ply"};
 
   nlohmann::json j;
   j["dataset"] = data.string();
@@ -211,33 +246,55 @@ int run(const RunArgs& a) {
   j["stages"] = stages_json(cfg.stages, r);
   if (!a.chip.empty()) j["chip"] = a.chip;
 
-  if (!seq.ground_truth.empty() && r.keyframes.size() >= 3) {
+  std::string eval_error;
+  if (!seq.ground_truth.empty()) {
     const Trajectory gt = eval::from_ground_truth(seq.ground_truth);
     eval::EvalOptions eo;
     eo.alignment = a.mono ? eval::Alignment::kSim3 : eval::Alignment::kSE3;
-    const eval::Metrics m = eval::evaluate(r.keyframes, gt, eo);
-    const nlohmann::json mj = eval::to_json(m);
-    for (const auto& [k, v] : mj.items()) j[k] = v;
-    eval::write_plot(out / "plot.png", m, gt);
-    if (r.tracking.size() >= 3) {
-      const eval::Metrics mt = eval::evaluate(r.tracking, gt, eo);
-      j["tracking"] = {{"ate_rmse_m", mt.ate_rmse_m},
-                       {"normalized_error_pct", mt.normalized_error_pct}};
-      eval::write_plot(out / "plot_tracking.png", mt, gt);
+    try {
+      const eval::Metrics m = eval::evaluate(r.keyframes, gt, eo);
+      const nlohmann::json mj = eval::to_json(m);
+      for (const auto& [k, v] : mj.items()) j[k] = v;
+      eval::write_plot(out / "plot.png", m, gt);
+      written.push_back("plot.png");
+      if (r.tracking.size() >= 3) {
+        const eval::Metrics mt = eval::evaluate(r.tracking, gt, eo);
+        j["tracking"] = {{"ate_rmse_m", mt.ate_rmse_m},
+                         {"normalized_error_pct", mt.normalized_error_pct},
+                         {"warnings", mt.warnings}};
+        eval::write_plot(out / "plot_tracking.png", mt, gt);
+        written.push_back("plot_tracking.png");
+      }
+      for (const std::string& w : m.warnings) std::cerr << "navion run: warning: " << w << "\n";
+      if (std::isfinite(m.normalized_error_pct))
+        std::printf("ATE %.4f m over %.2f m: normalized error %.3f %% (%s aligned)\n", m.ate_rmse_m,
+                    m.path_length_m, m.normalized_error_pct, a.mono ? "Sim(3)" : "SE(3)");
+      else
+        std::printf("ATE %.4f m over %.4f m: normalized error undefined (%s aligned)\n",
+                    m.ate_rmse_m, m.path_length_m, a.mono ? "Sim(3)" : "SE(3)");
+    } catch (const std::invalid_argument& e) {
+      eval_error = std::string("evaluation refused: ") + e.what();
+      j["evaluation_error"] = eval_error;
     }
-    std::printf("ATE %.4f m over %.2f m: normalized error %.3f %% (%s aligned)\n", m.ate_rmse_m,
-                m.path_length_m, m.normalized_error_pct, a.mono ? "Sim(3)" : "SE(3)");
   } else {
     std::printf("no ground truth: trajectory written without evaluation\n");
   }
-  std::ofstream(out / "metrics.json") << j.dump(2) << "\n";
+  write_file_atomic(out / "metrics.json", j.dump(2) + "\n");
+  written.push_back("metrics.json");
+  if (!eval_error.empty()) {
+    folder.failed(eval_error);
+    std::cerr << "navion run: error: " << eval_error
+              << " (trajectories and metrics.json written)\n";
+    return 1;
+  }
+  folder.complete(written);
   std::printf("%zu frames, %zu keyframes, %.1f frames/s tracking, %.1f ms per keyframe\n", r.frames,
               r.be_keyframes, r.fps_tracking, r.ms_per_keyframe);
   print_rtl_cycles(r.ife_stage);
   print_rtl_cycles(r.be_stage);
-  std::printf(
-      "wrote %s/{keyframes,smoothed_keyframes,tracking}.tum, map.ply, metrics.json, plot.png\n",
-      out.string().c_str());
+  std::string list;
+  for (const std::string& f : written) list += (list.empty() ? "" : ", ") + f;
+  std::printf("wrote %s/: %s, run.json\n", out.string().c_str(), list.c_str());
   return 0;
 }
 
@@ -249,7 +306,13 @@ navion::cli::Action setup_run(CLI::App& app) {
   app.add_option("--config", a->config,
                  "VIO configuration YAML (default: the chip's maximum configuration)")
       ->check(CLI::ExistingFile);
-  app.add_option("--out", a->out, "Output folder")->capture_default_str();
+  app.add_option("--out", a->out,
+                 "Output folder; an earlier run's files there are replaced (run.json marks the "
+                 "run in progress, complete or failed)")
+      ->capture_default_str();
+  app.add_flag("--force", a->force,
+               "Write into a non-empty --out that holds no run.json (the files a run writes are "
+               "removed first)");
   app.add_flag("--mono", a->mono, "Monocular mode (left camera only)");
   app.add_option("--vfe", a->vfe,
                  "Implementation of every VFE stage (ft fd ur sm gv fc): golden | csim | rtl")
@@ -267,9 +330,10 @@ navion::cli::Action setup_run(CLI::App& app) {
       ->check(CLI::IsMember({"easy", "medium", "difficult"}))
       ->capture_default_str();
   app.add_option("--duration", a->duration_s, "Length of the default synthetic sequence [s]")
-      ->check(CLI::PositiveNumber)
+      ->check(navion::cli::number_in(0.05, 86400.0, "s"))
       ->capture_default_str();
   app.add_option("--seed", a->seed, "Seed of the default synthetic sequence")
+      ->check(navion::cli::unsigned_integer(std::numeric_limits<std::uint64_t>::max()))
       ->capture_default_str();
   app.add_option("--cache", a->cache, "Folder of generated sequences")->capture_default_str();
   return [a] { return run(*a); };
