@@ -140,7 +140,11 @@ std::vector<Case> config_file_cases(const fs::path& dir) {
        }(),
        1, "indented deeper than"},
       {"alias of a section", "ft: &a\n  levels: 2\nfd: *a\n", 1, "unknown field 'fd.levels'"},
-      {"binary garbage", std::string("\x00\xff\xfe\x01ft:\x00", 9), 1, ""},
+      {"binary garbage",
+       std::string("\x00\xff\xfe\x01"
+                   "ft:\x00",
+                   9),
+       1, ""},
       {"stage verilog", "stages:\n  ft: verilog\n", 1, "must be golden, csim or rtl"},
       {"init sideways", "vio:\n  init: sideways\n", 1, "must be auto, rest or motion"},
       {"even window", "ft:\n  window: 14\n", 1, "must be odd"},
