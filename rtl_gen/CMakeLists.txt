@@ -41,6 +41,7 @@ set(RTL_GEN_STAGES
   dataflow_region
   signature
   wrapper_emitter
+  top_function
   kernel_compiler
   qor_report
   pass_registry

@@ -21,8 +21,17 @@ struct FrontendOptions {
   std::string clang;                     // clang++ binary; empty selects the configured clang 16
   std::string depFile;                   // when set, a Make-style depfile of every header read
   std::string depTarget;                 // the target named in the depfile
-  std::string standard = "c++20";
+  std::string standard = "c++20";        // for C++ sources
+  std::string cStandard = "c17";         // for C sources (.c)
+  std::vector<std::string> extraArgs;    // --clang-arg: after rtl_gen's own arguments
 };
+
+// Whether `path` names a C source (.c), else C++.
+bool isCSource(const std::string& path);
+
+// Throws CompileError unless `path` is a regular file with a C or C++
+// source's extension (.c, .cc, .cp, .cpp, .cxx, .c++, .C).
+void checkSourceFile(const std::string& path);
 
 // The clang command line used for one source (documented in docs/rtl_gen.md).
 std::vector<std::string> clangCommand(const FrontendOptions& options, const std::string& source,

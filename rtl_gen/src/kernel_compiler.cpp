@@ -14,6 +14,7 @@
 #include "hierarchy.h"
 #include "naming.h"
 #include "pass_registry.h"
+#include "top_function.h"
 
 namespace rtlgen {
 
@@ -47,8 +48,10 @@ std::vector<KernelResult> compileChildren(llvm::Module& module, const KernelOpti
 
 }  // namespace
 
-KernelResult compileModule(llvm::Module& module, const KernelOptions& options,
+KernelResult compileModule(llvm::Module& module, const KernelOptions& given,
                            const PassRunOptions& run) {
+  KernelOptions options = given;
+  options.top = resolveTopFunction(module, given.top);
   std::vector<KernelResult> children = compileChildren(module, options);
   const bool region = isDataflowRegion(*findFunction(module, options.top));
   CompileState state = initialState(module, options);

@@ -42,7 +42,8 @@ struct KernelOptions {
       true;  // multiplies by constants -> shifts and adds (mul_by_constant.h)
   std::vector<std::string> dualPorts;  // memory ports (Verilog names) given a read and a write port
   std::vector<std::string>
-      passes;               // pass names to run (empty: the default pipeline, pass_registry.h)
+      passes;  // pass names to run (empty: the default pipeline, pass_registry.h)
+  uint64_t maxMemoryBits = kDefaultMaxMemoryBits;  // the largest array accepted (memory_lowering.h)
   bool process = false;     // a module instantiated by its caller (no wrapper; dbg_wait port)
   std::string processName;  // its name in deadlock reports (the C++ function)
 };

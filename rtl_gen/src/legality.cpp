@@ -146,6 +146,17 @@ void checkCalls(llvm::Function& fn) {
       fail(&inst, "heap allocation (" + sourceName(callee) + ") in " + sourceName(&fn) +
                       " is not synthesizable");
     }
+    if (callee->getName().startswith("__cxa_guard_")) {
+      fail(&inst, "a static local variable of " + sourceName(&fn) +
+                      " with a run-time initializer is not synthesizable (hardware has no "
+                      "first-call phase); initialize it with a constant");
+    }
+    if (callee->getName().startswith("__atomic_") || callee->getName().startswith("__sync_")) {
+      fail(callerLocationOf(&inst), "atomic operations (std::atomic, __atomic builtins) in " +
+                                        sourceName(&fn) +
+                                        " are not synthesizable; the kernel is one thread: use "
+                                        "a plain variable");
+    }
     if (callee->getName().startswith("__cxa_throw") ||
         callee->getName().startswith("__cxa_allocate_exception")) {
       fail(&inst, "throwing an exception in " + sourceName(&fn) + " is not synthesizable");
@@ -243,6 +254,12 @@ void checkSynthesizable(llvm::Function& top) {
       }
     }
     if (llvm::isa<llvm::VAArgInst>(inst)) fail(&inst, "variadic arguments are not synthesizable");
+    if (inst.isAtomic()) {
+      fail(callerLocationOf(&inst), "atomic operations (std::atomic, __atomic builtins) in " +
+                                        sourceName(&top) +
+                                        " are not synthesizable; the kernel is one thread: use "
+                                        "a plain variable");
+    }
     if (auto* call = llvm::dyn_cast<llvm::CallBase>(&inst)) {
       if (auto* intr = llvm::dyn_cast<llvm::IntrinsicInst>(call);
           intr && isIgnorableIntrinsic(intr->getIntrinsicID())) {

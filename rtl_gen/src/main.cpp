@@ -1,9 +1,14 @@
 // rtl_gen: compiles one C++ kernel into a Verilog module and a C++ wrapper.
 //   rtl_gen --name NAME --top FUNCTION --out DIR [--clock-ns NS] [-I DIR]...
 //           [--include-path=DIR:DIR...] [-D MACRO]... [--depfile FILE] [--emit-ir FILE]
-//           [--passes=P,P...] [--print-after=P|all]... SOURCE...
+//           [--passes=P,P...] [--print-after=P|all]... [--clang-arg ARG]...
+//           [--max-memory-bits N] SOURCE...
 //   rtl_gen --list-passes
+// Exit status: 0 done, 1 the kernel cannot be compiled, 2 a bad command line
+// or pass list, 3 an internal failure (out of memory, an LLVM fatal error).
 #include <chrono>
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -12,10 +17,12 @@
 #include <vector>
 
 #include <llvm/IR/LLVMContext.h>
+#include <llvm/Support/ErrorHandling.h>
 #include <llvm/Support/raw_ostream.h>
 
 #include "diagnostics.h"
 #include "kernel_compiler.h"
+#include "naming.h"
 #include "pass_registry.h"
 
 namespace {
@@ -58,7 +65,23 @@ void usage() {
          "               blocks, the schedule's states, the loops' II table); 'all': after every "
          "pass\n"
          "  --list-passes  the registered passes, what each needs and gives, and the default "
-         "pipeline\n";
+         "pipeline\n"
+         "  --clang-arg  one more argument for clang (-std=c99, -DX=1, -Idir, -W...), after "
+         "rtl_gen's own\n"
+         "  --max-memory-bits  the largest array (RAM or ROM) accepted, in bits (default "
+         "268435456)\n"
+         "  SOURCE  .c files compile as C17, .cc/.cpp/.cxx/.C/.c++ files as C++20\n";
+}
+
+// Limits of --clock-ns: below 50 ps or above 1 ms no operator library figure means anything.
+constexpr double kMinClockNs = 0.05;
+constexpr double kMaxClockNs = 1e6;
+// Longer module names are of no use and near file name limits once suffixed.
+constexpr size_t kMaxNameLength = 128;
+
+[[noreturn]] void fatalLlvmError(void*, const char* reason, bool) {
+  std::fprintf(stderr, "rtl_gen: error: internal failure in LLVM: %s\n", reason);
+  std::_Exit(3);
 }
 
 }  // namespace
@@ -88,8 +111,10 @@ int main(int argc, char** argv) {
       std::string v = value("a period in ns");
       char* end = nullptr;
       ko.delay.clockNs = std::strtod(v.c_str(), &end);
-      if (!end || *end || ko.delay.clockNs <= 0) {
-        std::cerr << "rtl_gen: error: --clock-ns wants a positive number, got '" << v << "'\n";
+      if (v.empty() || !end || *end || !std::isfinite(ko.delay.clockNs) ||
+          ko.delay.clockNs < kMinClockNs || ko.delay.clockNs > kMaxClockNs) {
+        std::cerr << "rtl_gen: error: --clock-ns wants a period from " << kMinClockNs << " to "
+                  << kMaxClockNs << " ns, got '" << v << "'\n";
         return 2;
       }
     } else if (a == "-I")
@@ -105,7 +130,22 @@ int main(int argc, char** argv) {
       fe.defines.push_back(value("a macro"));
     else if (a.rfind("-D", 0) == 0)
       fe.defines.push_back(a.substr(2));
-    else if (a == "--depfile")
+    else if (a == "--clang-arg")
+      fe.extraArgs.push_back(value("an argument for clang"));
+    else if (a.rfind("--clang-arg=", 0) == 0)
+      fe.extraArgs.push_back(a.substr(std::string("--clang-arg=").size()));
+    else if (a == "--max-memory-bits") {
+      const std::string v = value("a number of bits");
+      char* end = nullptr;
+      errno = 0;
+      const unsigned long long n = std::strtoull(v.c_str(), &end, 10);
+      if (v.empty() || v[0] == '-' || !end || *end || errno == ERANGE || n == 0) {
+        std::cerr << "rtl_gen: error: --max-memory-bits wants a positive whole number, got '" << v
+                  << "'\n";
+        return 2;
+      }
+      ko.maxMemoryBits = n;
+    } else if (a == "--depfile")
       fe.depFile = value("a file");
     else if (a == "--emit-ir")
       irFile = value("a file");
@@ -166,11 +206,27 @@ int main(int argc, char** argv) {
       fe.sources.push_back(a);
     }
   }
-  if (ko.name.empty() || ko.top.empty() || outDir.empty() || fe.sources.empty()) {
-    usage();
+  for (const auto& [given, what] : {std::pair{ko.name.empty(), "--name NAME (the module name)"},
+                                    std::pair{ko.top.empty(), "--top FUNCTION (the top function)"},
+                                    std::pair{outDir.empty(), "--out DIR (the output folder)"},
+                                    std::pair{fe.sources.empty(), "a kernel SOURCE"}}) {
+    if (given) {
+      std::cerr << "rtl_gen: error: " << what << " is required (rtl_gen --help)\n";
+      return 2;
+    }
+  }
+  // The name becomes the Verilog module, the C++ wrapper's names and the
+  // output files' stem: a plain identifier, so nothing lands outside --out.
+  if (ko.name.size() > kMaxNameLength || rtlgen::verilogIdentifier(ko.name, "") != ko.name ||
+      ko.name.find("__") != std::string::npos) {
+    std::cerr << "rtl_gen: error: --name '" << ko.name
+              << "' is not a usable module name: it must be a Verilog identifier (letters, digits "
+                 "and single '_', not starting with a digit, no Verilog keyword, at most "
+              << kMaxNameLength << " characters)\n";
     return 2;
   }
   ko.sources = fe.sources;
+  llvm::install_fatal_error_handler(fatalLlvmError);
   fe.depTarget = outDir + "/" + ko.name + ".v";
   try {
     llvm::LLVMContext context;
@@ -199,6 +255,15 @@ int main(int argc, char** argv) {
   } catch (const rtlgen::CompileError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 1;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr,
+                 "rtl_gen: error: out of memory compiling %s (a very large array? see "
+                 "--max-memory-bits)\n",
+                 ko.top.c_str());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rtl_gen: error: internal failure: %s\n", e.what());
+    return 3;
   }
   return 0;
 }

@@ -6,6 +6,7 @@
 #include <set>
 
 #include <llvm/IR/Constants.h>
+#include <llvm/IR/DebugInfo.h>
 #include <llvm/IR/DataLayout.h>
 #include <llvm/IR/IRBuilder.h>
 #include <llvm/IR/InstIterator.h>
@@ -59,13 +60,15 @@ struct PtrIndex {
 
 class Lowering {
  public:
-  Lowering(llvm::Function& top, const CalleePorts& callees)
+  Lowering(llvm::Function& top, const CalleePorts& callees, uint64_t maxBits)
       : top_(top),
         dl_(top.getParent()->getDataLayout()),
         ctx_(top.getContext()),
-        callees_(callees) {}
+        callees_(callees),
+        maxBits_(maxBits) {}
 
   MemoryMap run() {
+    recordDeclarations();
     stripMarkers();
     fieldBases_ = splitStructParams(top_);
     for (auto& [base, fb] : partitionParams(top_))
@@ -321,10 +324,49 @@ class Lowering {
           uint8_t(v.extractBitsAsZExtValue(std::min(8u, v.getBitWidth() - i * 8), i * 8));
   }
 
+  // The local arrays' debug variables (before stripMarkers removes them).
+  void recordDeclarations() {
+    for (llvm::Instruction& inst : llvm::instructions(top_))
+      if (auto* d = llvm::dyn_cast<llvm::DbgDeclareInst>(&inst))
+        if (auto* a = llvm::dyn_cast_or_null<llvm::AllocaInst>(d->getAddress()))
+          declared_[a] = d->getVariable();
+  }
+
+  // Where `obj` is declared ("file:line"): its debug variable, else its first access.
+  std::string declarationOf(const llvm::Value* obj, const ObjectInfo& info) {
+    const llvm::DIVariable* var = nullptr;
+    if (auto* g = llvm::dyn_cast<llvm::GlobalVariable>(obj)) {
+      llvm::SmallVector<llvm::DIGlobalVariableExpression*, 1> exprs;
+      g->getDebugInfo(exprs);
+      if (!exprs.empty()) var = exprs.front()->getVariable();
+    } else if (auto it = declared_.find(obj); it != declared_.end()) {
+      var = it->second;
+    }
+    if (var && var->getLine() != 0)
+      return var->getFilename().str() + ":" + std::to_string(var->getLine());
+    return locationOf(info.accesses.front()->inst);
+  }
+
+  // The array `obj` fits --max-memory-bits (checked before its contents are built).
+  void checkSize(const llvm::Value* obj, const ObjectInfo& info) {
+    const uint64_t bytes = objectBytes(obj);
+    if (bytes <= maxBits_ / 8) return;
+    const bool global = llvm::isa<llvm::GlobalVariable>(obj);
+    const std::string bits = bytes <= UINT64_MAX / 8 ? std::to_string(bytes * 8) + " bits"
+                                                     : std::to_string(bytes) + " bytes";
+    fail(declarationOf(obj, info),
+         describeObject(obj) + " holds " + bits + ", more than the limit of " +
+             std::to_string(maxBits_) + " bits for one on-chip " + (global ? "memory" : "RAM") +
+             "; make it smaller, pass it as a parameter (a memory port), or raise "
+             "--max-memory-bits");
+  }
+
   void createBanks() {
     std::vector<std::pair<size_t, const llvm::Value*>> order;
     for (auto& [obj, idx] : objectOrder_) order.push_back({idx, obj});
     std::sort(order.begin(), order.end());
+    for (auto& [unused, obj] : order)
+      if (!llvm::isa<llvm::Argument>(obj)) checkSize(obj, objects_[obj]);
     NameTable names;
     for (auto& [unused, obj] : order) {
       ObjectInfo& info = objects_[obj];
@@ -661,6 +703,8 @@ class Lowering {
   std::map<const llvm::Value*, FieldBase> fieldBases_;
   MemoryMap map_;
   const CalleePorts& callees_;
+  uint64_t maxBits_;
+  std::map<const llvm::Value*, const llvm::DIVariable*> declared_;
 };
 
 const llvm::Function* calleeOf(const llvm::Value* v) {
@@ -677,8 +721,8 @@ uint64_t MemoryMap::totalBits() const {
   return bits;
 }
 
-MemoryMap lowerMemories(llvm::Function& top, const CalleePorts& callees) {
-  return Lowering(top, callees).run();
+MemoryMap lowerMemories(llvm::Function& top, const CalleePorts& callees, uint64_t maxBits) {
+  return Lowering(top, callees, maxBits).run();
 }
 
 bool isMemoryLoad(const llvm::Value* v) {

@@ -29,6 +29,10 @@ class Value;
 
 namespace rtlgen {
 
+// The largest array accepted by default (rtl_gen --max-memory-bits): 256 Mbit,
+// more than the block and ultra RAM of the largest FPGAs.
+inline constexpr uint64_t kDefaultMaxMemoryBits = uint64_t(1) << 28;
+
 enum class MemoryKind { Port, Ram, Rom };
 
 struct MemoryBank {
@@ -73,7 +77,10 @@ struct MemoryMap {
 // one is a bank shaped like the callee's port (made here when the top does
 // not access it itself), the call's argument becomes null and the binding
 // is recorded in MemoryMap::calls.
-MemoryMap lowerMemories(llvm::Function& top, const CalleePorts& callees = {});
+// An array (RAM or ROM) of more than `maxBits` bits is a CompileError at its
+// declaration, raised before its contents are built.
+MemoryMap lowerMemories(llvm::Function& top, const CalleePorts& callees = {},
+                        uint64_t maxBits = kDefaultMaxMemoryBits);
 
 // Gives the memory ports named (Verilog names) a read port and a separate
 // write port (MemoryBank::dualPort). Throws CompileError for a name that is

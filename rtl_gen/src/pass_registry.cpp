@@ -264,7 +264,7 @@ const std::vector<Pass>& registry() {
          CalleePorts callees;
          for (const KernelResult& c : s.result.children)
            callees[c.function] = c.verilog.interface.memoryPorts;
-         s.result.memories = lowerMemories(*s.top, callees);
+         s.result.memories = lowerMemories(*s.top, callees, s.options->maxMemoryBits);
        },
        printMemories},
       {"dual-port",

@@ -48,6 +48,12 @@ add_test(NAME rtl_gen_cli_pass_options
           -DHLS_INCLUDE=${PROJECT_SOURCE_DIR}/hls/common/include -DSCRATCH=${RTL_GEN_SCRATCH}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/pass_options.cmake)
 set_tests_properties(rtl_gen_cli_pass_options PROPERTIES LABELS unit)
+find_program(RTL_GEN_VERILATOR verilator)
+add_test(NAME rtl_gen_cli_hostile_inputs
+  COMMAND ${CMAKE_COMMAND} -DRTL_GEN=$<TARGET_FILE:rtl_gen> -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile
+          -DSCRATCH=${RTL_GEN_SCRATCH} -DVERILATOR=${RTL_GEN_VERILATOR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_inputs.cmake)
+set_tests_properties(rtl_gen_cli_hostile_inputs PROPERTIES LABELS unit TIMEOUT 600)
 
 # navion_rtl_cosim_group(<test> KERNELS <k>... [INCLUDES ..] [LIBS ..])
 # Every kernel k is rtl_gen/tests/kernels/k.cpp with top function k; one
