@@ -42,6 +42,9 @@ set(RTL_GEN_STAGES
   signature
   wrapper_emitter
   top_function
+  pointer_select
+  pointer_globals
+  write_only_globals
   kernel_compiler
   qor_report
   pass_registry

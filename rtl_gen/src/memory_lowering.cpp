@@ -5,6 +5,8 @@
 #include <optional>
 #include <set>
 
+#include <llvm/Analysis/ValueTracking.h>
+#include <llvm/Support/KnownBits.h>
 #include <llvm/IR/Constants.h>
 #include <llvm/IR/DebugInfo.h>
 #include <llvm/IR/DataLayout.h>
@@ -19,6 +21,8 @@
 #include "naming.h"
 #include "struct_param_split.h"
 #include "param_partition.h"
+#include "pointer_select.h"
+#include "write_only_globals.h"
 
 namespace rtlgen {
 namespace {
@@ -70,6 +74,8 @@ class Lowering {
   MemoryMap run() {
     recordDeclarations();
     stripMarkers();
+    removeWriteOnlyGlobals(top_);
+    splitMultiArrayAccesses(top_);
     fieldBases_ = splitStructParams(top_);
     for (auto& [base, fb] : partitionParams(top_))
       fieldBases_[base] = fb;  // banks of partitioned parameters
@@ -537,12 +543,22 @@ class Lowering {
         }
         for (auto& [v, scale] : vars) {
           int64_t s = scale.getSExtValue();
+          // A byte offset whose low bits are known zero (indvars' exit value
+          // of a pointer walk: zext(((x << 2) & 252) + 4) bytes) is still a
+          // whole number of elements: index by v >> t.
+          unsigned t = 0;
           if (s % stride != 0) {
-            fail(user, "the address of this access into " + describeObject(obj) +
-                           " is not a whole number of elements; reinterpreting memory is not "
-                           "synthesizable");
+            const unsigned zeros = llvm::computeKnownBits(v, dl_).countMinTrailingZeros();
+            while (t < zeros && t < 32 && (s * (int64_t(1) << t)) % stride != 0) ++t;
+            if ((s * (int64_t(1) << t)) % stride != 0) {
+              fail(user, "the address of this access into " + describeObject(obj) +
+                             " is not a whole number of elements; reinterpreting memory is not "
+                             "synthesizable");
+            }
           }
+          s *= int64_t(1) << t;
           llvm::Value* term = toI32(v, b);
+          if (t) term = b.CreateAShr(term, llvm::ConstantInt::get(i32(), t), "", true);
           if (s / stride != 1)
             term = b.CreateMul(term, llvm::ConstantInt::get(i32(), s / stride, true));
           word = b.CreateAdd(word, term);

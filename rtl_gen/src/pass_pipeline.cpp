@@ -20,6 +20,7 @@
 #include "aggregate_split.h"
 #include "alloca_loads.h"
 #include "diagnostics.h"
+#include "pointer_globals.h"
 #include "struct_copy.h"
 
 namespace rtlgen {
@@ -28,6 +29,7 @@ const char* const kPassPipeline =
     "always-inline,"  // every call inlined (legality.h marks all non-top functions always_inline)
     "globaldce,"      // drop the inlined bodies
     "function("
+    "navion-pointer-globals,"  // global/static pointer variables -> byte offsets into their array
     "sroa,early-cse,instcombine,simplifycfg<no-switch-to-lookup>,"
     "navion-lower-mem-intrinsics,"    // llvm.memcpy/memmove/memset -> typed loops
     "navion-speculate-alloca-loads,"  // load (phi/select of local addresses) -> phi/select of loads
@@ -323,6 +325,13 @@ struct SpeculateAllocaLoadsPass : llvm::PassInfoMixin<SpeculateAllocaLoadsPass> 
   }
 };
 
+struct PointerGlobalsPass : llvm::PassInfoMixin<PointerGlobalsPass> {
+  llvm::PreservedAnalyses run(llvm::Function& f, llvm::FunctionAnalysisManager&) {
+    return lowerPointerGlobals(f) ? llvm::PreservedAnalyses::none()
+                                  : llvm::PreservedAnalyses::all();
+  }
+};
+
 struct SplitAggregatesPass : llvm::PassInfoMixin<SplitAggregatesPass> {
   llvm::PreservedAnalyses run(llvm::Function& f, llvm::FunctionAnalysisManager&) {
     return splitAggregateAllocas(f) ? llvm::PreservedAnalyses::none()
@@ -362,6 +371,10 @@ void runPipeline(llvm::Module& module, const std::string& pipeline) {
     }
     if (name == "navion-speculate-alloca-loads") {
       fpm.addPass(SpeculateAllocaLoadsPass());
+      return true;
+    }
+    if (name == "navion-pointer-globals") {
+      fpm.addPass(PointerGlobalsPass());
       return true;
     }
     if (name == "navion-split-aggregates") {

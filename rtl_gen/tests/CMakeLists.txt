@@ -82,6 +82,11 @@ navion_rtl_cosim_group(cosim_control_test KERNELS
 navion_rtl_cosim_group(cosim_memory_test KERNELS
   struct_array pointer_walk global_rom global_state local_arrays mem_copy unroll_pragma mini_cipher adpcm_codec)
 
+# Accesses through a choice of arrays: one of two arrays, a pointer walk's
+# exit value, a static pointer variable (memory_lowering.h, pointer_select.h,
+# pointer_globals.h).
+navion_rtl_cosim_group(cosim_pointer_choice_test KERNELS two_array_read pointer_walk_exit read_cursor)
+
 navion_rtl_cosim_group(cosim_regress_test KERNELS mixed_struct wide_bitint mem_move struct_copy struct_param LIBS navion_hls_common)
 
 # Dataflow regions, stream parameters and the deadlock report.

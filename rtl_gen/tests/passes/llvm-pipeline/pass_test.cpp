@@ -1,6 +1,9 @@
 // llvm-pipeline: the helpers are inlined and dropped (only the top is left
 // defined), locals promoted to registers, and a NAVION_UNROLL_FULL loop of
-// four iterations becomes straight-line code with four multiplies.
+// four iterations becomes straight-line code with four multiplies; a static
+// pointer variable into one array becomes an integer offset (no pointer
+// global, no pointer-to-integer cast left), one into two arrays an error at
+// the store that makes it so.
 #include "pass_test_support.h"
 
 namespace rtlgen::passtest {
@@ -28,6 +31,31 @@ TEST(LlvmPipelinePass, ForcedUnrollLeavesNoLoop) {
   runAlone(*f, "llvm-pipeline");
   EXPECT_EQ(f->state.top->size(), 1u) << "blocks after full unrolling";
   EXPECT_EQ(countOpcode(*f->state.top, llvm::Instruction::Load), 4) << "loads of x[0..3]";
+}
+
+TEST(LlvmPipelinePass, PointerVariableBecomesAnOffset) {
+  auto f = load("llvm-pipeline", "cursor.cpp", "cursor_sum");
+  runPasses(f->state, {"inlining-prep"});
+  runAlone(*f, "llvm-pipeline");
+  for (const llvm::GlobalVariable& g : f->module->globals())
+    EXPECT_FALSE(g.getValueType()->isPointerTy() && !g.use_empty())
+        << "pointer global left: " << g.getName().str();
+  EXPECT_EQ(countOpcode(*f->state.top, llvm::Instruction::PtrToInt), 0) << "ptrtoint left";
+}
+
+TEST(LlvmPipelinePass, PointerVariableIntoTwoArraysIsAnError) {
+  auto f = load("llvm-pipeline", "cursor.cpp", "two_arrays");
+  runPasses(f->state, {"inlining-prep"});
+  try {
+    runAlone(*f, "llvm-pipeline");
+    FAIL() << "no error";
+  } catch (const CompileError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("cursor.cpp:18: error: the pointer variable 'either' may point into 'buf' ("),
+              std::string::npos)
+        << m;
+    EXPECT_NE(m.find("cursor.cpp:6) or 'other'"), std::string::npos) << m;
+  }
 }
 
 }  // namespace

@@ -1,5 +1,9 @@
 // memory-lowering: the two pointer parameters become ports, buf[16] a RAM of
 // 16 x 32 bits, kTable[4] a ROM of 4 x 16 bits; no load or store is left.
+// Accesses through a choice of arrays are split per array; a pointer walk's
+// exit offset with known-zero low bits indexes whole elements; write-only
+// globals get no RAM; an array above --max-memory-bits is an error at its
+// declaration.
 #include "pass_test_support.h"
 
 namespace rtlgen::passtest {
@@ -30,6 +34,57 @@ TEST(MemoryLoweringPass, PortsRamAndRom) {
   EXPECT_EQ(rom->init.size(), 4u);
   EXPECT_EQ(countOpcode(*f->state.top, llvm::Instruction::Load), 0) << "loads left";
   EXPECT_EQ(countOpcode(*f->state.top, llvm::Instruction::Store), 0) << "stores left";
+}
+
+// Banks by source name.
+std::map<std::string, const MemoryBank*> banksOf(const Fixture& f) {
+  std::map<std::string, const MemoryBank*> by;
+  for (const MemoryBank& b : f.state.result.memories.banks) by[b.sourceName] = &b;
+  return by;
+}
+
+TEST(MemoryLoweringPass, AccessesThroughAChoiceOfArraysAreSplit) {
+  auto f = stateBefore("memory-lowering", "choice.cpp", "choice");
+  runAlone(*f, "memory-lowering");
+  std::map<std::string, const MemoryBank*> by = banksOf(*f);
+  for (const char* name : {"ga", "gb", "pa", "pb", "loc_a", "loc_b"})
+    EXPECT_TRUE(by.count(name)) << "no bank for " << name;
+  EXPECT_FALSE(by.count("trace")) << "the write-only global has a RAM";
+  EXPECT_EQ(countOpcode(*f->state.top, llvm::Instruction::Load), 0) << "loads left";
+  EXPECT_EQ(countOpcode(*f->state.top, llvm::Instruction::Store), 0) << "stores left";
+  // ga and gb read in one select (on chip: both read); pa and pb each read once.
+  EXPECT_GE(countCalls(*f->state.top, "navion.load."), 6);
+}
+
+TEST(MemoryLoweringPass, KnownZeroLowBitsMakeWholeElements) {
+  auto f = stateBefore("memory-lowering", "walk.cpp", "walk");
+  runAlone(*f, "memory-lowering");
+  std::map<std::string, const MemoryBank*> by = banksOf(*f);
+  ASSERT_TRUE(by.count("g"));
+  EXPECT_EQ(by["g"]->width, 32u);
+  EXPECT_EQ(by["g"]->depth, 64u);
+  EXPECT_FALSE(by["g"]->byteLanes) << "whole words, not bytes";
+  EXPECT_EQ(countOpcode(*f->state.top, llvm::Instruction::AShr), 1) << "offset >> 2";
+}
+
+TEST(MemoryLoweringPass, ArrayAboveTheBoundIsAnErrorAtItsDeclaration) {
+  KernelOptions o;
+  o.maxMemoryBits = 256;
+  auto f = stateBefore("memory-lowering", "big.cpp", "big", o);
+  try {
+    runAlone(*f, "memory-lowering");
+    FAIL() << "a 512-bit array passed a 256-bit bound";
+  } catch (const CompileError& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "big.cpp:3: error: 'buf' holds 512 bits, more than the limit of 256 bits"),
+              std::string::npos)
+        << e.what();
+  }
+  KernelOptions wide;
+  wide.maxMemoryBits = 512;
+  auto ok = stateBefore("memory-lowering", "big.cpp", "big", wide);
+  runAlone(*ok, "memory-lowering");
+  EXPECT_EQ(ok->state.result.memories.totalBits(), 512u);
 }
 
 }  // namespace
