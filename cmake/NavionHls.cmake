@@ -2,7 +2,7 @@
 #                       [INCLUDES <dirs...>] [LIBS <targets...>] [DEFINES <macros...>]
 #                       [CLOCK_NS <ns>] [TRACE] [PROFILE] [MODEL_OPT <flag>]
 #                       [VERILATOR_ARGS <args...>] [RTL_GEN_ARGS <args...>]
-#                       [RTL_SOURCES <files...>] [NO_RTL])
+#                       [CLANG_ARGS <args...>] [RTL_SOURCES <files...>] [NO_RTL])
 #
 # One kernel source, two libraries a test links side by side:
 #   <n>_csim  the kernel compiled natively (static library);
@@ -24,6 +24,10 @@
 # 20000 --x-assign fast): for models of megabytes of Verilog, whose C++
 # otherwise takes many minutes to compile. RTL_GEN_ARGS are added to rtl_gen's
 # command line (e.g. --fp64-units add=4,mul=4: binary64 unit limits).
+# CLANG_ARGS (e.g. -DN=8, -Wno-implicit-int) are given to both compilations
+# of the kernel: the native <n>_csim and rtl_gen's front end (--clang-arg).
+# .c sources are C17 in both (rtl_gen compiles .c files as C17), C++
+# sources C++20.
 # PROFILE (or -DNAVION_RTL_PROFILE=ON for every kernel) Verilates the model
 # with -DNAVION_PROFILE (the FSM state on the port profile_state) and builds
 # the wrapper with NAVION_RTL_PROFILE=1: every call counts its cycles per FSM
@@ -65,7 +69,7 @@ function(_navion_verilated_runtime)
 endfunction()
 
 function(navion_add_hls_kernel)
-  cmake_parse_arguments(K "TRACE;PROFILE;NO_RTL" "NAME;TOP;CLOCK_NS;MODEL_OPT" "SOURCES;RTL_SOURCES;INCLUDES;LIBS;DEFINES;VERILATOR_ARGS;RTL_GEN_ARGS" ${ARGN})
+  cmake_parse_arguments(K "TRACE;PROFILE;NO_RTL" "NAME;TOP;CLOCK_NS;MODEL_OPT" "SOURCES;RTL_SOURCES;INCLUDES;LIBS;DEFINES;VERILATOR_ARGS;RTL_GEN_ARGS;CLANG_ARGS" ${ARGN})
   foreach(req NAME TOP SOURCES)
     if(NOT K_${req})
       message(FATAL_ERROR "navion_add_hls_kernel: ${req} is required")
@@ -99,7 +103,8 @@ function(navion_add_hls_kernel)
   # The RTL rounds a * b + c twice (binary64 multiply, then add), as the
   # x86-64 baseline does; no contraction into a fused multiply-add (rtl_gen
   # passes the same flag to its front end).
-  target_compile_options(${K_NAME}_csim PRIVATE -ffp-contract=off)
+  target_compile_options(${K_NAME}_csim PRIVATE -ffp-contract=off ${K_CLANG_ARGS})
+  set_target_properties(${K_NAME}_csim PROPERTIES C_STANDARD 17 C_STANDARD_REQUIRED ON)
   if(K_LIBS)
     target_link_libraries(${K_NAME}_csim PUBLIC ${K_LIBS})
   endif()
@@ -123,6 +128,9 @@ function(navion_add_hls_kernel)
   set(def_args)
   foreach(d ${K_DEFINES})
     list(APPEND def_args -D${d})
+  endforeach()
+  foreach(a ${K_CLANG_ARGS})
+    list(APPEND def_args --clang-arg=${a})
   endforeach()
   add_custom_command(
     OUTPUT ${out}/${K_NAME}.v ${out}/${K_NAME}.f ${out}/${K_NAME}_rtl.h ${out}/${K_NAME}_rtl.cpp

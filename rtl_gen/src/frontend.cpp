@@ -2,11 +2,13 @@
 
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include <llvm/ADT/SmallString.h>
 #include <llvm/Demangle/Demangle.h>
 #include <llvm/IR/LLVMContext.h>
+#include <llvm/IR/Metadata.h>
 #include <llvm/IR/Module.h>
 #include <llvm/IRReader/IRReader.h>
 #include <llvm/Linker/Linker.h>
@@ -50,6 +52,40 @@ std::vector<std::string> strongDefinitions(const llvm::Module& m) {
     names.push_back(g.getName().str());
   }
   return names;
+}
+
+// The prerequisites of a Make-style depfile ("t: a b \\\n c"), absolute.
+std::vector<std::string> filesOfDepfile(const std::string& text) {
+  std::vector<std::string> files;
+  std::string cur;
+  bool target = true;
+  auto flush = [&] {
+    if (cur.empty()) return;
+    if (target && cur.back() == ':') {
+      target = false;
+    } else if (!target) {
+      llvm::SmallString<256> abs(cur);
+      llvm::sys::fs::make_absolute(abs);
+      llvm::sys::path::remove_dots(abs, true);
+      files.push_back(std::string(abs.str()));
+    }
+    cur.clear();
+  };
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\\' && i + 1 < text.size() && text[i + 1] == ' ') {
+      cur += ' ';
+      ++i;
+    } else if (c == '\\' && i + 1 < text.size() && text[i + 1] == '\n') {
+      ++i;
+    } else if (c == ' ' || c == '\n' || c == '\t' || c == '\r') {
+      flush();
+    } else {
+      cur += c;
+    }
+  }
+  flush();
+  return files;
 }
 
 }  // namespace
@@ -106,13 +142,13 @@ std::unique_ptr<llvm::Module> compileToIr(const FrontendOptions& options,
   std::unique_ptr<llvm::Module> linked;
   std::string deps;
   std::map<std::string, std::string> definedIn;  // LLVM name -> the source defining it
+  std::set<std::string> readFiles;
   for (const std::string& source : options.sources) checkSourceFile(source);
   for (const std::string& source : options.sources) {
     TempFile bc(".bc");
     TempFile err(".log");
     TempFile dep(".d");
-    std::vector<std::string> cmd =
-        clangCommand(options, source, bc.path, options.depFile.empty() ? "" : dep.path);
+    std::vector<std::string> cmd = clangCommand(options, source, bc.path, dep.path);
     std::vector<llvm::StringRef> args(cmd.begin(), cmd.end());
     std::optional<llvm::StringRef> redirects[] = {std::nullopt, std::nullopt,
                                                   llvm::StringRef(err.path)};
@@ -124,7 +160,9 @@ std::unique_ptr<llvm::Module> compileToIr(const FrontendOptions& options,
                          ": error: the C++ front end (clang) rejected the kernel" +
                          (execError.empty() ? "" : " (" + execError + ")"));
     }
-    if (!options.depFile.empty()) deps += readFile(dep.path);
+    const std::string depText = readFile(dep.path);
+    if (!options.depFile.empty()) deps += depText;
+    for (std::string& f : filesOfDepfile(depText)) readFiles.insert(std::move(f));
     llvm::SMDiagnostic diag;
     std::unique_ptr<llvm::Module> m = llvm::parseIRFile(bc.path, diag, context);
     if (!m)
@@ -149,6 +187,9 @@ std::unique_ptr<llvm::Module> compileToIr(const FrontendOptions& options,
     std::ofstream out(options.depFile);
     out << deps;
   }
+  llvm::NamedMDNode* md = linked->getOrInsertNamedMetadata(kReadFilesMetadata);
+  for (const std::string& f : readFiles)
+    md->addOperand(llvm::MDNode::get(context, {llvm::MDString::get(context, f)}));
   return linked;
 }
 

@@ -37,6 +37,10 @@ void checkSourceFile(const std::string& path);
 std::vector<std::string> clangCommand(const FrontendOptions& options, const std::string& source,
                                       const std::string& output, const std::string& depFile);
 
+// Named metadata of the linked module: one MDString operand per file clang
+// read for it (the sources and every header reached), absolute paths.
+inline constexpr const char* kReadFilesMetadata = "navion.read_files";
+
 // Runs clang on every source and links the results. Throws CompileError with
 // clang's own diagnostics when a source does not compile.
 std::unique_ptr<llvm::Module> compileToIr(const FrontendOptions& options,

@@ -39,9 +39,17 @@ struct Length {
   std::optional<uint64_t> least = 0;
 };
 
+// Cycle figures saturate to "unknown" (null in qor.json) rather than wrap:
+// nested loops of 32-bit maximum trip counts exceed 64 bits.
 std::optional<uint64_t> add(std::optional<uint64_t> a, std::optional<uint64_t> b) {
-  if (!a || !b) return std::nullopt;
-  return *a + *b;
+  uint64_t sum = 0;
+  if (!a || !b || __builtin_add_overflow(*a, *b, &sum)) return std::nullopt;
+  return sum;
+}
+std::optional<uint64_t> mul(std::optional<uint64_t> a, std::optional<uint64_t> b) {
+  uint64_t product = 0;
+  if (!a || !b || __builtin_mul_overflow(*a, *b, &product)) return std::nullopt;
+  return product;
 }
 std::optional<uint64_t> larger(std::optional<uint64_t> a, std::optional<uint64_t> b) {
   if (!a || !b) return std::nullopt;
@@ -81,9 +89,9 @@ class Analyzer {
     q.straightPathStates = int(whole.once);
     // One cycle from idle into the first state, one per state along the path;
     // done is seen in the cycle that enters S_DONE.
-    if (whole.exact) q.scheduledCycles = *whole.exact + 1;
-    if (whole.max) q.scheduledMaxCycles = *whole.max + 1;
-    if (whole.least) q.scheduledMinCycles = *whole.least + 1;
+    q.scheduledCycles = add(whole.exact, 1);
+    q.scheduledMaxCycles = add(whole.max, 1);
+    q.scheduledMinCycles = add(whole.least, 1);
     std::map<std::string, int> used;
     for (llvm::Loop* l : li_.getLoopsInPreorder()) {
       QorLoop& ql = loops_.at(l);
@@ -209,13 +217,13 @@ class Analyzer {
     Length total;
     total.once = it.once;
     auto times = [](uint64_t trips, std::optional<uint64_t> per) -> std::optional<uint64_t> {
-      if (!trips || !per) return std::nullopt;
-      return trips * *per;
+      if (!trips) return std::nullopt;
+      return mul(trips, per);
     };
     if (ql.pipelined) {
       auto pipe = [&](uint64_t trips, std::optional<uint64_t> per) -> std::optional<uint64_t> {
-        if (!trips || !per) return std::nullopt;
-        return (trips - 1) * uint64_t(ql.initiationInterval) + *per;
+        if (!trips) return std::nullopt;
+        return add(mul(trips - 1, uint64_t(ql.initiationInterval)), per);
       };
       total.exact = pipe(ql.tripCount, it.exact);
       total.max = pipe(ql.maxTripCount, it.max);

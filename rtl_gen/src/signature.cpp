@@ -1,16 +1,21 @@
 #include "signature.h"
 
+#include <algorithm>
 #include <fstream>
 #include <regex>
+#include <set>
 
 #include <llvm/BinaryFormat/Dwarf.h>
 #include <llvm/Demangle/Demangle.h>
 #include <llvm/IR/DebugInfoMetadata.h>
 #include <llvm/IR/Function.h>
+#include <llvm/IR/Metadata.h>
+#include <llvm/IR/Module.h>
 #include <llvm/Support/FileSystem.h>
 #include <llvm/Support/Path.h>
 
 #include "diagnostics.h"
+#include "frontend.h"
 #include "naming.h"
 
 namespace rtlgen {
@@ -98,6 +103,130 @@ std::vector<std::string> splitParameterList(const std::string& list) {
   return out;
 }
 
+namespace {
+
+// The files clang read for the kernel (frontend.h), empty for IR inputs.
+std::set<std::string> readFiles(const llvm::Module& m) {
+  std::set<std::string> files;
+  if (const llvm::NamedMDNode* md = m.getNamedMetadata(kReadFilesMetadata))
+    for (const llvm::MDNode* n : md->operands())
+      if (auto* s = llvm::dyn_cast<llvm::MDString>(n->getOperand(0)))
+        files.insert(s->getString().str());
+  return files;
+}
+
+bool isSourceFile(llvm::StringRef path) {
+  const llvm::StringRef ext = llvm::sys::path::extension(path);
+  for (const char* e : {".c", ".cc", ".cp", ".cpp", ".cxx", ".c++", ".C", ".CPP"})
+    if (ext == e) return true;
+  return false;
+}
+
+// The named classes, structs, unions and enums a signature type mentions
+// (through pointers, references, arrays, typedefs and template arguments).
+void namedTypes(const llvm::DIType* t, std::set<const llvm::DIType*>& out) {
+  while (t) {
+    if (auto* d = llvm::dyn_cast<llvm::DIDerivedType>(t)) {
+      if (d->getTag() == llvm::dwarf::DW_TAG_typedef && !d->getName().empty() && d->getFile() &&
+          !d->getFile()->getFilename().empty())
+        out.insert(d);
+      t = d->getBaseType();
+    } else if (auto* c = llvm::dyn_cast<llvm::DICompositeType>(t)) {
+      if (c->getTag() == llvm::dwarf::DW_TAG_array_type) {
+        t = c->getBaseType();
+        continue;
+      }
+      if (!out.insert(c).second) return;
+      for (const llvm::DITemplateParameter* p : c->getTemplateParams())
+        if (auto* tp = llvm::dyn_cast_or_null<llvm::DIType>(p->getType())) namedTypes(tp, out);
+      return;
+    } else {
+      return;
+    }
+  }
+}
+
+std::string absolutePath(const llvm::DIFile* f) {
+  llvm::SmallString<256> p(f->getFilename());
+  if (!llvm::sys::path::is_absolute(p)) {
+    p = f->getDirectory();
+    llvm::sys::path::append(p, f->getFilename());
+  }
+  llvm::sys::path::remove_dots(p, true);
+  return std::string(p.str());
+}
+
+// The #include lines of <top>_rtl.h: the headers the kernel sources include
+// directly and clang actually read (an #include under a false #if is not
+// taken), never a .c or .cpp file (a program's own sources, with its main),
+// plus the headers declaring the named types of the top's signature.
+std::vector<std::string> wrapperIncludes(const llvm::Function& top,
+                                         const std::vector<std::string>& sources) {
+  const std::set<std::string> read = readFiles(*top.getParent());
+  auto wasRead = [&](const std::string& path) { return read.empty() || read.count(path) != 0; };
+  auto readEndingIn = [&](const std::string& tail) {
+    if (read.empty()) return true;
+    for (const std::string& f : read)
+      if (f.size() > tail.size() && llvm::StringRef(f).endswith("/" + tail)) return true;
+    return false;
+  };
+  std::vector<std::string> lines;
+  std::set<std::string> included;  // absolute paths of quoted includes
+  auto add = [&](const std::string& line) {
+    if (std::find(lines.begin(), lines.end(), line) == lines.end()) lines.push_back(line);
+  };
+  std::regex inc(R"(^\s*#\s*include\s*([<"])([^>"]+)[>"])");
+  for (const std::string& src : sources) {
+    std::ifstream in(src);
+    std::string line;
+    llvm::SmallString<256> dir(src);
+    llvm::sys::path::remove_filename(dir);
+    llvm::sys::fs::make_absolute(dir);
+    while (std::getline(in, line)) {
+      std::smatch m;
+      if (!std::regex_search(line, m, inc)) continue;
+      const std::string path = m[2];
+      if (isSourceFile(path)) continue;
+      if (m[1] == "\"") {
+        llvm::SmallString<256> cand(dir);
+        llvm::sys::path::append(cand, path);
+        llvm::sys::path::remove_dots(cand, true);
+        if (llvm::sys::fs::exists(cand)) {
+          if (!wasRead(std::string(cand.str()))) continue;
+          included.insert(std::string(cand.str()));
+          add("#include \"" + std::string(cand.str()) + "\"");
+          continue;
+        }
+        if (readEndingIn(path)) add("#include \"" + path + "\"");
+      } else if (readEndingIn(path)) {
+        add("#include <" + path + ">");
+      }
+    }
+  }
+  // Headers declaring the signature's types that no direct include names.
+  std::set<const llvm::DIType*> types;
+  if (const llvm::DISubprogram* sp = top.getSubprogram())
+    for (const llvm::DIType* t : sp->getType()->getTypeArray()) namedTypes(t, types);
+  for (const llvm::DIType* t : types) {
+    const llvm::DIFile* f = t->getFile();
+    if (!f || f->getFilename().empty()) continue;
+    const std::string path = absolutePath(f);
+    if (isSourceFile(path)) {
+      throw CompileError(path + ":" + std::to_string(t->getLine()) + ": error: the type '" +
+                         t->getName().str() + "' of " + sourceName(&top) +
+                         "'s signature is declared in a source file; declare it in a header "
+                         "that the kernel includes, so that the C++ wrapper can name it");
+    }
+    // System headers (the standard library's internals) are reached through
+    // the sources' own #include <...> lines above.
+    if (llvm::StringRef(path).startswith("/usr/") || included.count(path)) continue;
+    add("#include \"" + path + "\"");
+  }
+  return lines;
+}
+
+}  // namespace
+
 CppSignature cppSignature(const llvm::Function& top, const std::vector<std::string>& sources) {
   CppSignature sig;
   sig.name = sourceName(&top);
@@ -143,30 +272,12 @@ CppSignature cppSignature(const llvm::Function& top, const std::vector<std::stri
     sig.params.push_back(p);
   }
 
-  std::regex inc(R"(^\s*#\s*include\s*([<"])([^>"]+)[>"])");
-  for (const std::string& src : sources) {
-    std::ifstream in(src);
-    std::string line;
-    llvm::SmallString<256> dir(src);
-    llvm::sys::path::remove_filename(dir);
-    llvm::sys::fs::make_absolute(dir);
-    while (std::getline(in, line)) {
-      std::smatch m;
-      if (!std::regex_search(line, m, inc)) continue;
-      std::string path = m[2];
-      if (m[1] == "\"") {
-        llvm::SmallString<256> cand(dir);
-        llvm::sys::path::append(cand, path);
-        if (llvm::sys::fs::exists(cand)) {
-          sig.includes.push_back("#include \"" + std::string(cand.str()) + "\"");
-          continue;
-        }
-        sig.includes.push_back("#include \"" + path + "\"");
-      } else {
-        sig.includes.push_back("#include <" + path + ">");
-      }
-    }
-  }
+  sig.includes = wrapperIncludes(top, sources);
+  if (const llvm::DISubprogram* s = top.getSubprogram())
+    sig.cLinkage = s->getUnit() && (s->getUnit()->getSourceLanguage() == llvm::dwarf::DW_LANG_C11 ||
+                                    s->getUnit()->getSourceLanguage() == llvm::dwarf::DW_LANG_C99 ||
+                                    s->getUnit()->getSourceLanguage() == llvm::dwarf::DW_LANG_C89 ||
+                                    s->getUnit()->getSourceLanguage() == llvm::dwarf::DW_LANG_C);
   return sig;
 }
 

@@ -22,7 +22,11 @@ struct CppSignature {
   std::string name;        // unqualified function name
   std::string returnType;  // "void" when none
   std::vector<CppParam> params;
-  std::vector<std::string> includes;  // #include lines of the top's sources, paths made absolute
+  // #include lines for <top>_rtl.h: the headers the sources include and
+  // clang read (never a .c/.cpp file), and those declaring the signature's
+  // types; paths made absolute.
+  std::vector<std::string> includes;
+  bool cLinkage = false;  // a C function (a .c source): declared extern "C" for C++ callers
 };
 
 CppSignature cppSignature(const llvm::Function& top, const std::vector<std::string>& sources);

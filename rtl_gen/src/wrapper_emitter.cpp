@@ -20,7 +20,11 @@ WrapperFiles emitWrapper(const CppSignature& sig, const ModuleInterface& itf) {
     << "// by simulating the generated Verilog with Verilator.\n"
     << "#pragma once\n\n#include <cstdint>\n\n";
   for (const std::string& inc : sig.includes) h << inc << "\n";
-  h << "#include \"navion/rtl_runtime.h\"\n\nnamespace rtl {\n\n"
+  h << "#include \"navion/rtl_runtime.h\"\n\n";
+  // A C kernel's header rarely declares it for C++: the native function, here.
+  if (sig.cLinkage)
+    h << "extern \"C\" " << sig.returnType << " " << sig.name << "(" << params.str() << ");\n\n";
+  h << "namespace rtl {\n\n"
     << sig.returnType << " " << sig.name << "(" << params.str() << ");\n\n"
     << "// Clock cycles from start to done of the latest call.\n"
     << "std::uint64_t " << sig.name << "_cycles();\n\n"

@@ -1,0 +1,5 @@
+/* A type of the top's signature, reached only through program_types.h. */
+#pragma once
+struct point {
+  int x, y;
+};

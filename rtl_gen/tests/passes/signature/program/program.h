@@ -1,0 +1,3 @@
+/* The program's own header. */
+#pragma once
+int scale(int a);
