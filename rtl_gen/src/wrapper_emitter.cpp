@@ -19,9 +19,12 @@ WrapperFiles emitWrapper(const CppSignature& sig, const ModuleInterface& itf) {
     << " takes the same arguments as the kernel and computes the same bits\n"
     << "// by simulating the generated Verilog with Verilator.\n"
     << "#pragma once\n\n#include <cstdint>\n\n";
+  // A C kernel's headers are C: included with C linkage, and the native
+  // function declared for C++ callers (its header rarely does).
+  if (sig.cLinkage) h << "extern \"C\" {\n";
   for (const std::string& inc : sig.includes) h << inc << "\n";
+  if (sig.cLinkage) h << "}\n";
   h << "#include \"navion/rtl_runtime.h\"\n\n";
-  // A C kernel's header rarely declares it for C++: the native function, here.
   if (sig.cLinkage)
     h << "extern \"C\" " << sig.returnType << " " << sig.name << "(" << params.str() << ");\n\n";
   h << "namespace rtl {\n\n"

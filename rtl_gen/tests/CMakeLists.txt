@@ -274,3 +274,43 @@ navion_rtl_stats_group(cosim_dual_port_test KERNELS ${DUAL_PORT_KERNELS} LIBS ${
 if(TARGET rtl_gen_cosim_dual_port_test)
   target_compile_definitions(rtl_gen_cosim_dual_port_test PRIVATE ${dual_port_defs})
 endif()
+
+# The generality suite (generality/): self-checking programs of the kinds HLS
+# tools are judged by, in C and C++, each built by rtl_gen as gen_<program>
+# and co-simulated bit-exactly against its native build and an independent
+# reference; the test also writes the suite's table (cycles, states,
+# register and memory bits, rtl_gen time) when NAVION_GENERALITY_TABLE names
+# a file (rtl_gen_update_generality_table puts it into docs/rtl_gen.md).
+set(GEN ${CMAKE_CURRENT_SOURCE_DIR}/generality)
+set(GENERALITY_PROGRAMS sha256.c aes128.c crc.c g711.c sieve.c
+  softfloat.cpp risc.cpp huffman.cpp ntt.cpp rsa.cpp)
+set(gen_libs)
+set(gen_defs)
+set(gen_available ON)
+foreach(f ${GENERALITY_PROGRAMS})
+  get_filename_component(p ${f} NAME_WE)
+  navion_add_hls_kernel(NAME gen_${p} TOP ${p} SOURCES ${GEN}/${f} INCLUDES ${GEN})
+  if(NOT gen_${p}_RTL_AVAILABLE)
+    set(gen_available OFF)
+    break()
+  endif()
+  list(APPEND gen_libs gen_${p}_csim gen_${p}_rtl)
+  get_target_property(v gen_${p}_rtl NAVION_RTL_VERILOG)
+  string(REPLACE ".v" ".qor.json" stats ${v})
+  string(TOUPPER ${p} PU)
+  list(APPEND gen_defs GEN_${PU}_STATS="${stats}")
+endforeach()
+if(gen_available)
+  find_package(nlohmann_json REQUIRED)
+  navion_add_gtest(NAME rtl_gen_cosim_generality_test SOURCES cosim/cosim_generality_test.cpp
+    LIBS ${gen_libs} nlohmann_json::nlohmann_json LABELS cosim)
+  target_compile_definitions(rtl_gen_cosim_generality_test PRIVATE ${gen_defs})
+  add_custom_target(rtl_gen_update_generality_table
+    COMMAND ${CMAKE_COMMAND} -E env NAVION_GENERALITY_TABLE=${CMAKE_CURRENT_BINARY_DIR}/generality_table.md
+            $<TARGET_FILE:rtl_gen_cosim_generality_test>
+    COMMAND ${CMAKE_COMMAND} -DTABLE=${CMAKE_CURRENT_BINARY_DIR}/generality_table.md
+            -DDOC=${PROJECT_SOURCE_DIR}/docs/rtl_gen.md -P ${GEN}/splice_table.cmake
+    DEPENDS rtl_gen_cosim_generality_test
+    COMMENT "Measuring the generality suite into docs/rtl_gen.md"
+    VERBATIM)
+endif()

@@ -1,0 +1,18 @@
+# Replaces the lines between the markers "<!-- generality table -->" and
+# "<!-- end generality table -->" of DOC by the contents of TABLE.
+file(READ "${TABLE}" table)
+file(READ "${DOC}" doc)
+set(begin "<!-- generality table -->\n")
+set(end "<!-- end generality table -->")
+string(FIND "${doc}" "${begin}" at)
+string(FIND "${doc}" "${end}" stop)
+if(at EQUAL -1 OR stop EQUAL -1 OR stop LESS at)
+  message(FATAL_ERROR "${DOC} has no '${begin}' ... '${end}' markers")
+endif()
+string(LENGTH "${begin}" n)
+math(EXPR from "${at} + ${n}")
+string(SUBSTRING "${doc}" 0 ${from} head)
+string(SUBSTRING "${doc}" ${stop} -1 tail)
+file(WRITE "${DOC}.tmp" "${head}${table}${tail}")
+file(RENAME "${DOC}.tmp" "${DOC}")
+message(STATUS "wrote the generality table into ${DOC}")
