@@ -284,11 +284,15 @@ const std::vector<Pass>& registry() {
        [](CompileState& s) { runPipeline(*s.module, kCleanupPipeline); },
        nullptr},
       {"div-by-constant",
-       "divisions and remainders by powers of two -> shifts and masks",
+       "divisions and remainders by constants -> shifts and masks (powers of two), "
+       "multiply-high (others)",
        {kFactTop},
        {},
        true,
-       [](CompileState& s) { lowerDivisionsByPowersOfTwo(*s.top); },
+       [](CompileState& s) {
+         lowerDivisionsByPowersOfTwo(*s.top);
+         lowerDivisionsByConstants(*s.top);
+       },
        nullptr},
       {"mul-by-constant",
        "multiplies by constants -> shifts and adds (not with --keep-const-mul)",

@@ -87,6 +87,9 @@ navion_rtl_cosim_group(cosim_memory_test KERNELS
 # pointer_globals.h).
 navion_rtl_cosim_group(cosim_pointer_choice_test KERNELS two_array_read pointer_walk_exit read_cursor)
 
+# Division and remainder by constants as multiply-high (div_by_constant.h).
+navion_rtl_cosim_group(cosim_div_const_test KERNELS div_const)
+
 navion_rtl_cosim_group(cosim_regress_test KERNELS mixed_struct wide_bitint mem_move struct_copy struct_param LIBS navion_hls_common)
 
 # Dataflow regions, stream parameters and the deadlock report.

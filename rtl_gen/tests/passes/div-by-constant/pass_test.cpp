@@ -1,5 +1,5 @@
 // div-by-constant: a / 8, a % 8 (and b / 16u, which instcombine already made
-// a shift) leave no divider; c / 3 keeps its sdiv.
+// a shift) become shifts; c / 3 a multiply-high: no divider is left.
 #include "pass_test_support.h"
 
 namespace rtlgen::passtest {
@@ -12,11 +12,17 @@ TEST(DivByConstantPass, PowersOfTwoBecomeShifts) {
   ASSERT_EQ(countOpcode(top, llvm::Instruction::SRem), 1);
   const int ashr = countOpcode(top, llvm::Instruction::AShr);
   runAlone(*f, "div-by-constant");
-  EXPECT_EQ(countOpcode(top, llvm::Instruction::SDiv), 1) << "only c / 3 stays a division";
+  EXPECT_EQ(countOpcode(top, llvm::Instruction::SDiv), 0) << "c / 3 is a multiply now";
   EXPECT_EQ(countOpcode(top, llvm::Instruction::SRem), 0);
   EXPECT_EQ(countOpcode(top, llvm::Instruction::UDiv), 0);
   // bias = (x >>s 31) >>u 29 for each, and (x + bias) >>s 3 for the quotient.
   EXPECT_EQ(countOpcode(top, llvm::Instruction::AShr) - ashr, 3);
+  // |c| * ceil(2^33 / 3) in 65 bits (c may be negative: 32 significant bits).
+  int wide = 0;
+  for (const llvm::BasicBlock& bb : top)
+    for (const llvm::Instruction& i : bb)
+      wide += i.getOpcode() == llvm::Instruction::Mul && i.getType()->getIntegerBitWidth() == 65;
+  EXPECT_EQ(wide, 1) << "the 65-bit multiply-high of c / 3";
 }
 
 }  // namespace
