@@ -146,6 +146,12 @@ void checkCalls(llvm::Function& fn) {
       fail(&inst, "heap allocation (" + sourceName(callee) + ") in " + sourceName(&fn) +
                       " is not synthesizable");
     }
+    if (const llvm::StringRef n = callee->getName();
+        n == "exit" || n == "_Exit" || n == "quick_exit" || n == "abort") {
+      fail(&inst, "the call to " + n.str() + "() in " + sourceName(&fn) +
+                      " would end the whole program natively, which a kernel cannot mirror; "
+                      "return a status from the top function instead");
+    }
     if (callee->getName().startswith("__cxa_guard_")) {
       fail(&inst, "a static local variable of " + sourceName(&fn) +
                       " with a run-time initializer is not synthesizable (hardware has no "
