@@ -78,11 +78,22 @@ TEST(Legality, ExceptionsAreRejectedByTheFrontEnd) {
   EXPECT_NE(e.find("error"), std::string::npos) << e;
 }
 
-TEST(Legality, PointerIntoTwoArrays) {
+TEST(Legality, PointerIntoTwoArraysIsSplitPerArray) {
+  EXPECT_EQ(
+      compileError(
+          "int top(int s, int* a, int* b, int i) {\n  int* p = s ? a : b;\n  return p[i];\n}\n",
+          "top"),
+      "");
+}
+
+TEST(Legality, PointerChangingArrayAcrossIterations) {
   std::string e = compileError(
-      "int top(int s, int* a, int* b, int i) {\n  int* p = s ? a : b;\n  return p[i];\n}\n", "top");
-  EXPECT_NE(e.find("snippet.cpp:"), std::string::npos) << e;
-  EXPECT_NE(e.find("may point into 'b' or 'a'"), std::string::npos) << e;
+      "int top(int n, int* a, int* b) {\n  int* p = a;\n  int s = 0;\n  for (int i = 0; i < n; "
+      "++i) {\n    s += p[(i * 3) & 7];\n    p = (s & 1) ? b : a;\n  }\n  return s;\n}\n",
+      "top");
+  EXPECT_NE(e.find("snippet.cpp:6: error: this pointer may point into 'a' or 'b'"),
+            std::string::npos)
+      << e;
 }
 
 TEST(Legality, MissingTop) {

@@ -211,12 +211,9 @@ std::vector<std::string> wrapperIncludes(const llvm::Function& top,
     const llvm::DIFile* f = t->getFile();
     if (!f || f->getFilename().empty()) continue;
     const std::string path = absolutePath(f);
-    if (isSourceFile(path)) {
-      throw CompileError(path + ":" + std::to_string(t->getLine()) + ": error: the type '" +
-                         t->getName().str() + "' of " + sourceName(&top) +
-                         "'s signature is declared in a source file; declare it in a header "
-                         "that the kernel includes, so that the C++ wrapper can name it");
-    }
+    // A type declared in a source file cannot be included (the caller of
+    // the wrapper must declare it itself, as for the native kernel).
+    if (isSourceFile(path)) continue;
     // System headers (the standard library's internals) are reached through
     // the sources' own #include <...> lines above.
     if (llvm::StringRef(path).startswith("/usr/") || included.count(path)) continue;

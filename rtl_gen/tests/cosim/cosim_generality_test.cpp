@@ -32,7 +32,7 @@ namespace {
 
 std::vector<uint8_t> bytes(const std::string& s) { return {s.begin(), s.end()}; }
 
-TEST(Generality, Sha256MatchesFips180Vectors) {
+TEST(CosimGenerality, Sha256MatchesFips180Vectors) {
   struct Vector {
     std::string msg;
     uint32_t digest[8];
@@ -59,7 +59,7 @@ TEST(Generality, Sha256MatchesFips180Vectors) {
   }
 }
 
-TEST(Generality, Aes128MatchesFips197AndNative) {
+TEST(CosimGenerality, Aes128MatchesFips197AndNative) {
   uint8_t key[16], in[16], want[16], got[16];
   for (int i = 0; i < 16; ++i) {
     key[i] = uint8_t(i);
@@ -81,7 +81,7 @@ TEST(Generality, Aes128MatchesFips197AndNative) {
   }
 }
 
-TEST(Generality, CrcMatchesCheckValues) {
+TEST(CosimGenerality, CrcMatchesCheckValues) {
   const std::vector<uint8_t> fox = bytes("The quick brown fox jumps over the lazy dog");
   uint32_t c32 = 0, c16 = 0, w32 = 0, w16 = 0;
   ASSERT_EQ(rtl::crc(fox.data(), int32_t(fox.size()), &c32, &c16), 0);
@@ -97,7 +97,7 @@ TEST(Generality, CrcMatchesCheckValues) {
   EXPECT_EQ(c16, w16);
 }
 
-TEST(Generality, G711CodesAreConsistentAndBitExact) {
+TEST(CosimGenerality, G711CodesAreConsistentAndBitExact) {
   std::mt19937 rng(2303);
   std::vector<int16_t> pcm(48);
   for (int16_t& s : pcm) s = int16_t(rng());
@@ -113,7 +113,7 @@ TEST(Generality, G711CodesAreConsistentAndBitExact) {
   EXPECT_EQ(a[0], 0xd5) << "A-law of 0 (G.711)";
 }
 
-TEST(Generality, SieveCountsPrimes) {
+TEST(CosimGenerality, SieveCountsPrimes) {
   for (int32_t limit : {0, 2, 3, 100, 512}) {
     int32_t count = -1, digits = -1, want = 0, wantDigits = 0;
     for (int32_t v = 2; v < limit; ++v) {
@@ -136,7 +136,7 @@ uint64_t randomNormal(std::mt19937_64& rng) {
   return std::bit_cast<uint64_t>(std::ldexp((rng() & 1) ? -m : m, e));
 }
 
-TEST(Generality, SoftFloatMatchesTheHost) {
+TEST(CosimGenerality, SoftFloatMatchesTheHost) {
   std::mt19937_64 rng(2304);
   for (int t = 0; t < 40; ++t) {
     const uint64_t a = randomNormal(rng), b = randomNormal(rng);
@@ -152,7 +152,7 @@ TEST(Generality, SoftFloatMatchesTheHost) {
   }
 }
 
-TEST(Generality, RiscInterpreterRunsItsProgram) {
+TEST(CosimGenerality, RiscInterpreterRunsItsProgram) {
   for (int32_t n : {0, 1, 7, 64, 300, 500}) {
     const int32_t seed = 0x5a5 + n;
     int32_t want = 0;
@@ -170,7 +170,7 @@ TEST(Generality, RiscInterpreterRunsItsProgram) {
   }
 }
 
-TEST(Generality, HuffmanRoundTripsJpegDcTable) {
+TEST(CosimGenerality, HuffmanRoundTripsJpegDcTable) {
   const int kSize[12] = {2, 3, 3, 3, 3, 3, 4, 5, 6, 7, 8, 9};  // T.81 table K.3
   std::mt19937 rng(2305);
   std::vector<uint8_t> sym(150);
@@ -186,7 +186,7 @@ TEST(Generality, HuffmanRoundTripsJpegDcTable) {
   }
 }
 
-TEST(Generality, NttMatchesADirectTransform) {
+TEST(CosimGenerality, NttMatchesADirectTransform) {
   std::mt19937 rng(2306);
   const uint64_t p = 65537;
   uint64_t root = 1;
@@ -209,7 +209,7 @@ TEST(Generality, NttMatchesADirectTransform) {
   }
 }
 
-TEST(Generality, RsaDecryptsWhatItEncrypts) {
+TEST(CosimGenerality, RsaDecryptsWhatItEncrypts) {
   uint32_t digest = 0, want = 0;
   ASSERT_EQ(rtl::rsa(1000, 64, &digest), 0);
   ASSERT_EQ(rsa(1000, 64, &want), 0);
@@ -222,7 +222,7 @@ TEST(Generality, RsaDecryptsWhatItEncrypts) {
 
 // The suite's figures: one representative call of each program, its
 // cycles, and the report's states, register and memory bits, rtl_gen time.
-TEST(Generality, Table) {
+TEST(CosimGenerality, Table) {
   struct Row {
     const char* program;
     const char* language;

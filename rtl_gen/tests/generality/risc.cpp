@@ -1,5 +1,11 @@
 #include "risc.h"
 
+// The step bound comes from the build (navion_add_hls_kernel CLANG_ARGS), so
+// that the native and the RTL builds both need it.
+#ifndef RISC_MAX_STEPS
+#error "build with -DRISC_MAX_STEPS=<n> (CLANG_ARGS)"
+#endif
+
 namespace {
 
 // Instruction: op[15:12] rd[11:9] rs[8:6] rt/imm[5:0] (imm signed). The
@@ -36,7 +42,7 @@ int32_t risc(int32_t n, int32_t seed, int32_t* steps) {
   int32_t r[8] = {0, 0, n, seed, 0, 0, 0, 63};
   int32_t mem[64] = {0};
   int32_t pc = 0, count = 0;
-  for (; count < 4096 && pc >= 0 && pc < kProgramSize; ++count) {
+  for (; count < RISC_MAX_STEPS && pc >= 0 && pc < kProgramSize; ++count) {
     const uint16_t in = kProgram[pc];
     const int op = in >> 12, rd = (in >> 9) & 7, rs = (in >> 6) & 7, rt = in & 63;
     int32_t next = pc + 1;
