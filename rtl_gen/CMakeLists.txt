@@ -41,6 +41,10 @@ set(RTL_GEN_STAGES
   dataflow_region
   signature
   wrapper_emitter
+  top_function
+  pointer_select
+  pointer_globals
+  write_only_globals
   kernel_compiler
   qor_report
   pass_registry

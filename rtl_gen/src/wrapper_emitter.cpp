@@ -19,8 +19,15 @@ WrapperFiles emitWrapper(const CppSignature& sig, const ModuleInterface& itf) {
     << " takes the same arguments as the kernel and computes the same bits\n"
     << "// by simulating the generated Verilog with Verilator.\n"
     << "#pragma once\n\n#include <cstdint>\n\n";
+  // A C kernel's headers are C: included with C linkage, and the native
+  // function declared for C++ callers (its header rarely does).
+  if (sig.cLinkage) h << "extern \"C\" {\n";
   for (const std::string& inc : sig.includes) h << inc << "\n";
-  h << "#include \"navion/rtl_runtime.h\"\n\nnamespace rtl {\n\n"
+  if (sig.cLinkage) h << "}\n";
+  h << "#include \"navion/rtl_runtime.h\"\n\n";
+  if (sig.cLinkage)
+    h << "extern \"C\" " << sig.returnType << " " << sig.name << "(" << params.str() << ");\n\n";
+  h << "namespace rtl {\n\n"
     << sig.returnType << " " << sig.name << "(" << params.str() << ");\n\n"
     << "// Clock cycles from start to done of the latest call.\n"
     << "std::uint64_t " << sig.name << "_cycles();\n\n"

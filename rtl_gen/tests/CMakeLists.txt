@@ -48,6 +48,12 @@ add_test(NAME rtl_gen_cli_pass_options
           -DHLS_INCLUDE=${PROJECT_SOURCE_DIR}/hls/common/include -DSCRATCH=${RTL_GEN_SCRATCH}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/pass_options.cmake)
 set_tests_properties(rtl_gen_cli_pass_options PROPERTIES LABELS unit)
+find_program(RTL_GEN_VERILATOR verilator)
+add_test(NAME rtl_gen_cli_hostile_inputs
+  COMMAND ${CMAKE_COMMAND} -DRTL_GEN=$<TARGET_FILE:rtl_gen> -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile
+          -DSCRATCH=${RTL_GEN_SCRATCH} -DVERILATOR=${RTL_GEN_VERILATOR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_inputs.cmake)
+set_tests_properties(rtl_gen_cli_hostile_inputs PROPERTIES LABELS unit TIMEOUT 600)
 
 # navion_rtl_cosim_group(<test> KERNELS <k>... [INCLUDES ..] [LIBS ..])
 # Every kernel k is rtl_gen/tests/kernels/k.cpp with top function k; one
@@ -75,6 +81,14 @@ navion_rtl_cosim_group(cosim_control_test KERNELS
   if_else switch_case nested_loops early_exit inlined_calls sort_search sat_clamp)
 navion_rtl_cosim_group(cosim_memory_test KERNELS
   struct_array pointer_walk global_rom global_state local_arrays mem_copy unroll_pragma mini_cipher adpcm_codec)
+
+# Accesses through a choice of arrays: one of two arrays, a pointer walk's
+# exit value, a static pointer variable (memory_lowering.h, pointer_select.h,
+# pointer_globals.h).
+navion_rtl_cosim_group(cosim_pointer_choice_test KERNELS two_array_read pointer_walk_exit read_cursor)
+
+# Division and remainder by constants as multiply-high (div_by_constant.h).
+navion_rtl_cosim_group(cosim_div_const_test KERNELS div_const)
 
 navion_rtl_cosim_group(cosim_regress_test KERNELS mixed_struct wide_bitint mem_move struct_copy struct_param LIBS navion_hls_common)
 
@@ -262,4 +276,48 @@ endforeach()
 navion_rtl_stats_group(cosim_dual_port_test KERNELS ${DUAL_PORT_KERNELS} LIBS ${dual_port_libs})
 if(TARGET rtl_gen_cosim_dual_port_test)
   target_compile_definitions(rtl_gen_cosim_dual_port_test PRIVATE ${dual_port_defs})
+endif()
+
+# The generality suite (generality/): self-checking programs of the kinds HLS
+# tools are judged by, in C and C++, each built by rtl_gen as gen_<program>
+# and co-simulated bit-exactly against its native build and an independent
+# reference; the test also writes the suite's table (cycles, states,
+# register and memory bits, rtl_gen time) when NAVION_GENERALITY_TABLE names
+# a file (rtl_gen_update_generality_table puts it into docs/rtl_gen.md).
+set(GEN ${CMAKE_CURRENT_SOURCE_DIR}/generality)
+set(GENERALITY_PROGRAMS sha256.c aes128.c crc.c g711.c sieve.c
+  softfloat.cpp risc.cpp huffman.cpp ntt.cpp rsa.cpp)
+set(gen_libs)
+set(gen_defs)
+set(gen_available ON)
+foreach(f ${GENERALITY_PROGRAMS})
+  get_filename_component(p ${f} NAME_WE)
+  set(clang_args)
+  if(p STREQUAL "risc")
+    set(clang_args CLANG_ARGS -DRISC_MAX_STEPS=4096)  # both builds need it
+  endif()
+  navion_add_hls_kernel(NAME gen_${p} TOP ${p} SOURCES ${GEN}/${f} INCLUDES ${GEN} ${clang_args})
+  if(NOT gen_${p}_RTL_AVAILABLE)
+    set(gen_available OFF)
+    break()
+  endif()
+  list(APPEND gen_libs gen_${p}_csim gen_${p}_rtl)
+  get_target_property(v gen_${p}_rtl NAVION_RTL_VERILOG)
+  string(REPLACE ".v" ".qor.json" stats ${v})
+  string(TOUPPER ${p} PU)
+  list(APPEND gen_defs GEN_${PU}_STATS="${stats}")
+endforeach()
+if(gen_available)
+  find_package(nlohmann_json REQUIRED)
+  navion_add_gtest(NAME rtl_gen_cosim_generality_test SOURCES cosim/cosim_generality_test.cpp
+    LIBS ${gen_libs} nlohmann_json::nlohmann_json LABELS cosim)
+  target_compile_definitions(rtl_gen_cosim_generality_test PRIVATE ${gen_defs})
+  add_custom_target(rtl_gen_update_generality_table
+    COMMAND ${CMAKE_COMMAND} -E env NAVION_GENERALITY_TABLE=${CMAKE_CURRENT_BINARY_DIR}/generality_table.md
+            $<TARGET_FILE:rtl_gen_cosim_generality_test>
+    COMMAND ${CMAKE_COMMAND} -DTABLE=${CMAKE_CURRENT_BINARY_DIR}/generality_table.md
+            -DDOC=${PROJECT_SOURCE_DIR}/docs/rtl_gen.md -P ${GEN}/splice_table.cmake
+    DEPENDS rtl_gen_cosim_generality_test
+    COMMENT "Measuring the generality suite into docs/rtl_gen.md"
+    VERBATIM)
 endif()
