@@ -63,7 +63,7 @@ TEST(IfeParams, BadFieldsNameFileAndField) {
 
   e = error_of("imu:\n  accel_random_walk: -1\n");
   EXPECT_NE(e.find("imu.accel_random_walk"), std::string::npos) << e;
-  EXPECT_NE(e.find("positive"), std::string::npos) << e;
+  EXPECT_NE(e.find("out of range [1e-12, 1000]"), std::string::npos) << e;
 
   e = error_of("imu:\n  gyro_noise: 1e-4\n");
   EXPECT_NE(e.find("unknown field 'imu.gyro_noise'"), std::string::npos) << e;
