@@ -1,11 +1,11 @@
 #include "navion/chip/chip_frontend.h"
 
-#include <algorithm>
+#include <atomic>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "chip_vfe_impl.h"
+#include "navion/chip/chip_vfe_top.h"
 #include "navion/ur/ur_grid.h"
 
 namespace navion::chip {
@@ -15,12 +15,13 @@ namespace {
 namespace kc = kernels::chip;
 using golden::vfe::FrameOutput;
 
+// The top holds the chip's memories: one front end at a time.
+std::atomic<bool> g_in_use{false};
+
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("chip front end: " + what + " (the chip's fixed size)");
 }
 
-// Top: the implementation (chip_vfe_impl.h).
-template <class Top>
 class ChipFrontEnd final : public golden::vfe::FrontEnd {
  public:
   ChipFrontEnd(const golden::vfe::VfeParams& params, const golden::PinholeRadtan& left,
@@ -50,13 +51,9 @@ class ChipFrontEnd final : public golden::vfe::FrontEnd {
             "vfe.sm template 51 x 5 and search 421 x 5");
     require(params.gv.max_iterations <= tops::kGvMaxIterations,
             "vfe.gv.max_iterations must be <= 100");
-    if (Top::in_use.exchange(true))
-      throw std::logic_error(std::string("chip front end (") + Top::kName +
-                             "): one instance at a time (the top holds the chip)");
-    std::vector<kernels::ur::node>& maps = maps_;
-    maps.assign(4 * tops::kUrNodes, kernels::ur::node{});
-    words_ = words;
-    zeros_.assign(kc::kPixels, 0);
+    if (g_in_use.exchange(true))
+      throw std::logic_error("chip front end: one instance at a time (the top holds the chip)");
+    std::vector<kernels::ur::node> maps(4 * tops::kUrNodes);
     if (params.keyframe.stereo) {
       rectifier_ = std::make_unique<golden::vfe::StereoRectifier>(left, right, params.ur);
       const auto& r = rectifier_->rectification();
@@ -71,12 +68,12 @@ class ChipFrontEnd final : public golden::vfe::FrontEnd {
     }
     out_ = std::make_unique<kc::vfe_frame_out>();
     tracks_ = std::make_unique<kc::track_memory>();
-    Top::call(kc::kVfeOpConfigure, words.data(), maps.data(), 0, zeros_.data(), zeros_.data(),
-              identity_, out_.get(), tracks_.get());
+    navion_chip_vfe_top(kc::kVfeOpConfigure, words.data(), maps.data(), 0, nullptr, nullptr,
+                        nullptr, nullptr, nullptr);
     stats_.stage = "chip";
-    stats_.implementation = Top::kName;
+    stats_.implementation = "csim";
   }
-  ~ChipFrontEnd() override { Top::in_use = false; }
+  ~ChipFrontEnd() override { g_in_use = false; }
   ChipFrontEnd(const ChipFrontEnd&) = delete;
   ChipFrontEnd& operator=(const ChipFrontEnd&) = delete;
 
@@ -99,14 +96,11 @@ class ChipFrontEnd final : public golden::vfe::FrontEnd {
     for (int k = 0; k < 9; ++k) R[k] = R_bprev_bcurr(k / 3, k % 3);
     const cv::Mat l = left.isContinuous() ? left : left.clone();
     const cv::Mat r = stereo ? (right.isContinuous() ? right : right.clone()) : cv::Mat();
-    Top::call(kc::kVfeOpFrame, words_.data(), maps_.data(), t_ns, l.ptr<std::uint8_t>(),
-              stereo ? r.ptr<std::uint8_t>() : zeros_.data(), R, out_.get(), tracks_.get());
+    // Mono: the top does not read the right frame.
+    navion_chip_vfe_top(kc::kVfeOpFrame, nullptr, nullptr, t_ns, l.ptr<std::uint8_t>(),
+                        stereo ? r.ptr<std::uint8_t>() : nullptr, R, out_.get(), tracks_.get());
     ++frames_;
     ++stats_.calls;
-    const std::uint64_t c = Top::cycles();
-    stats_.cycles += c;
-    stats_.max_cycles = std::max(stats_.max_cycles, c);
-    (out_->keyframe ? keyframe_cycles_ : frame_cycles_).push_back(c);
     if (out_->keyframe) ++keyframes_;
     convert(t_ns);
     return frame_;
@@ -177,11 +171,6 @@ class ChipFrontEnd final : public golden::vfe::FrontEnd {
   std::unique_ptr<golden::vfe::StereoRectifier> rectifier_;
   std::unique_ptr<kc::vfe_frame_out> out_;
   std::unique_ptr<kc::track_memory> tracks_;
-  std::vector<std::uint8_t> zeros_;
-  RegisterWords words_{};
-  std::vector<kernels::ur::node> maps_;
-  double identity_[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-  std::vector<std::uint64_t> frame_cycles_, keyframe_cycles_;
   FrameOutput frame_;
   golden::vfe::StageStats stats_;
   std::size_t frames_ = 0, keyframes_ = 0;
@@ -207,18 +196,14 @@ ChipRun chip_run(const golden::vio::VioConfig& config, const Calibration& calibr
 std::unique_ptr<golden::vfe::FrontEnd> make_chip_frontend(const golden::vfe::VfeParams& params,
                                                           const golden::PinholeRadtan& left,
                                                           const golden::PinholeRadtan& right,
-                                                          const RegisterWords& words,
-                                                          const std::string& impl) {
-  if (impl == "csim") return std::make_unique<ChipFrontEnd<CsimTop>>(params, left, right, words);
-  throw std::invalid_argument("chip front end: unknown implementation '" + impl +
-                              "' (csim; the chip's RTL is not built yet)");
+                                                          const RegisterWords& words) {
+  return std::make_unique<ChipFrontEnd>(params, left, right, words);
 }
 
-golden::vfe::FrontEndFactory chip_frontend_factory(const RegisterWords& words,
-                                                   const std::string& impl) {
-  return [words, impl](const golden::vfe::VfeParams& params, const golden::PinholeRadtan& left,
-                       const golden::PinholeRadtan& right) {
-    return make_chip_frontend(params, left, right, words, impl);
+golden::vfe::FrontEndFactory chip_frontend_factory(const RegisterWords& words) {
+  return [words](const golden::vfe::VfeParams& params, const golden::PinholeRadtan& left,
+                 const golden::PinholeRadtan& right) {
+    return make_chip_frontend(params, left, right, words);
   };
 }
 

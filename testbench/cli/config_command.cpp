@@ -6,6 +6,7 @@
 #include <string>
 
 #include "command.h"
+#include "navion/common/atomic_file.h"
 #include "navion/chip/register_writes.h"
 #include "navion/golden/vio/config.h"
 #include "navion/golden/vio/config_reference.h"
@@ -26,8 +27,7 @@ navion::cli::Action setup(CLI::App& app) {
                  "Write the configuration reference page (docs/config.md) to this file");
   return [a] {
     if (!a->markdown.empty()) {
-      navion::chip::write_file_atomic(a->markdown,
-                                      navion::golden::vio::config_reference_markdown());
+      navion::write_file_atomic(a->markdown, navion::golden::vio::config_reference_markdown());
       std::cerr << "navion config: wrote " << a->markdown << "\n";
       if (a->config.empty()) return 0;
     }

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "command.h"
+#include "navion/common/atomic_file.h"
 #include "navion/chip/register_writes.h"
 #include "navion/dataset/reader.h"
 #include "navion/golden/vio/config.h"
@@ -30,7 +31,7 @@ navion::cli::Action setup(CLI::App& app) {
                  "Write the register map's Markdown page (docs/chip/register_map.md) to this file");
   return [a] {
     if (!a->markdown.empty()) {
-      navion::chip::write_file_atomic(a->markdown, navion::chip::register_map_markdown());
+      navion::write_file_atomic(a->markdown, navion::chip::register_map_markdown());
       std::cerr << "navion regmap: wrote " << a->markdown << "\n";
       if (a->config.empty() && a->out.empty()) return 0;
     }
@@ -45,7 +46,7 @@ navion::cli::Action setup(CLI::App& app) {
     if (a->out.empty()) {
       std::cout << csv;
     } else {
-      navion::chip::write_file_atomic(a->out, csv);
+      navion::write_file_atomic(a->out, csv);
       std::cerr << "navion regmap: " << writes.size() << " register writes to " << a->out << "\n";
     }
     return 0;

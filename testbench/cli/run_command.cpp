@@ -205,7 +205,7 @@ int run_into(const RunArgs& a, const navion::golden::vio::VioConfig& config,
     const chip::ChipRun cr = chip::chip_run(cfg, seq.calibration);
     cfg = cr.settings.config;
     seq.calibration = cr.settings.calibration;
-    factory.frontend = chip::chip_frontend_factory(cr.words, a.chip);
+    factory.frontend = chip::chip_frontend_factory(cr.words);
   }
   std::cerr << "navion run: " << data.string() << ", " << seq.frames.size() << " frames, "
             << (a.mono ? "mono" : "stereo") << ", "

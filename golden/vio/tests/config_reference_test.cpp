@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 
+#include "navion/test/config_text.h"
 #include "navion/test/temp_file.h"
 
 namespace {
@@ -27,21 +28,9 @@ std::string load_error(const std::string& text) {
   return "";
 }
 
-// "ft.levels", "7" -> "ft:\n  levels: 7\n".
-std::string yaml_of(const std::string& key, const std::string& value) {
-  const auto dot = key.find('.');
-  return key.substr(0, dot) + ":\n  " + key.substr(dot + 1) + ": " + value + "\n";
-}
-
-std::string text(double v, bool integer) {
-  std::ostringstream os;
-  os.precision(17);
-  if (integer)
-    os << static_cast<long long>(v);
-  else
-    os << v;
-  return os.str();
-}
+using navion::test::beyond;
+using navion::test::number_text;
+using navion::test::yaml_of;
 
 TEST(ConfigReference, EveryNumericKeyHasARangeHoldingItsDefault) {
   const auto rows = vio::config_fields();
@@ -64,13 +53,8 @@ TEST(ConfigReference, ValuesJustOutsideEitherBoundAreNamedRangeErrors) {
   for (const FieldInfo& f : vio::config_fields()) {
     if (!f.has_range) continue;
     const bool integer = f.type == "integer";
-    // One integer step, or one part in a million, beyond each bound.
-    const auto beyond = [&](double bound, double dir) {
-      if (integer) return bound + dir;
-      return bound + dir * std::max(std::abs(bound) * 1e-6, 1e-300);
-    };
-    for (const double v : {beyond(f.range.min, -1), beyond(f.range.max, +1)}) {
-      const std::string value = text(v, integer);
+    for (const double v : {beyond(f.range.min, -1, integer), beyond(f.range.max, +1, integer)}) {
+      const std::string value = number_text(v, integer);
       const std::string what = load_error(yaml_of(f.key, value));
       ++tried;
       EXPECT_NE(what.find(":2: field '" + f.key + "'"), std::string::npos)

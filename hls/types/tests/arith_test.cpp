@@ -38,13 +38,7 @@ mpq_class logic_ref(const mpq_class& a, const mpq_class& b, int f, Op op) {
   return scale2(mpq_class(op(ia, ib)), -f);
 }
 
-struct Failures {
-  long count = 0;
-  std::string first;
-  void add(const std::string& what) {
-    if (count++ == 0) first = what;
-  }
-};
+using testref::Failures;
 
 template <class A, class B>
 void check_pairs(Failures& fail) {

@@ -18,13 +18,7 @@ using testref::from_raw_mpz;
 using testref::pow2;
 using testref::raw_of;
 
-struct Failures {
-  long count = 0;
-  std::string first;
-  void add(const std::string& what) {
-    if (count++ == 0) first = what;
-  }
-};
+using testref::Failures;
 
 // Bit k of the infinite two's-complement pattern of raw (GMP's own
 // convention), with zeros below bit 0.

@@ -149,4 +149,13 @@ Fx random_fixed(std::mt19937_64& rng) {
   return x;
 }
 
+// Failed cases of a sweep: how many and the first, for one message.
+struct Failures {
+  long count = 0;
+  std::string first;
+  void add(const std::string& what) {
+    if (count++ == 0) first = what;
+  }
+};
+
 }  // namespace navion::testref

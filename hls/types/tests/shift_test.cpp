@@ -18,13 +18,7 @@ using testref::from_raw_mpz;
 using testref::pow2;
 using testref::raw_of;
 
-struct Failures {
-  long count = 0;
-  std::string first;
-  void add(const std::string& what) {
-    if (count++ == 0) first = what;
-  }
-};
+using testref::Failures;
 
 // raw shifted left by c (right when c < 0) in W bits of signedness S: the
 // exact product or floor quotient, then wrapped into W bits.

@@ -2,11 +2,10 @@
 // "navion <command>: error: <file>:<line>: ..." naming the key; usage errors
 // exit 105 (CLI11 validation) or 2 (unknown subcommand); accepted input
 // exits 0 and what it says it wrote is there and valid.
-#include <cmath>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "navion/test/config_text.h"
 #include "navion/golden/vio/config_reference.h"
 #include "probe.h"
 #include "probe_files.h"
@@ -16,21 +15,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string num(double v, bool integer) {
-  std::ostringstream os;
-  os.precision(17);
-  if (integer)
-    os << static_cast<long long>(v);
-  else
-    os << v;
-  return os.str();
-}
-
-// "ft.levels" + value -> "ft:\n  levels: value\n".
-std::string yaml_of(const std::string& key, const std::string& value) {
-  const auto dot = key.find('.');
-  return key.substr(0, dot) + ":\n  " + key.substr(dot + 1) + ": " + value + "\n";
-}
+using test::beyond;
+using test::number_text;
+using test::yaml_of;
 
 // A `navion config --config <file>` case on `text`.
 Case config_case(const fs::path& dir, const std::string& name, const std::string& text,
@@ -79,10 +66,9 @@ std::vector<Case> config_key_cases(const fs::path& dir) {
     const bool integer = f.type == "integer";
     const bool above = (index++ % 2) == 0;
     const double bound = above ? f.range.max : f.range.min;
-    const double step = integer ? 1 : std::max(std::abs(bound) * 1e-6, 1e-300);
-    cases.push_back(config_case(dir, f.key + (above ? " above max" : " below min"),
-                                yaml_of(f.key, num(above ? bound + step : bound - step, integer)),
-                                1, at));
+    cases.push_back(config_case(
+        dir, f.key + (above ? " above max" : " below min"),
+        yaml_of(f.key, number_text(beyond(bound, above ? +1 : -1, integer), integer)), 1, at));
   }
   return cases;
 }

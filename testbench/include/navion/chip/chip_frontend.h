@@ -6,7 +6,6 @@
 #pragma once
 
 #include <memory>
-#include <string>
 
 #include "navion/chip/register_writes.h"
 #include "navion/golden/vfe/frontend.h"
@@ -24,20 +23,17 @@ struct ChipRun {
 };
 ChipRun chip_run(const golden::vio::VioConfig& config, const Calibration& calibration);
 
-// The front end of the chip: impl "csim" (the top's C simulation; another
-// value is a std::invalid_argument). The top holds the chip's memories, so
-// one instance lives at a time in a process (a second is a
-// std::logic_error). stage_stats() reports the calls. A configuration the chip's fixed sizes do not
+// The front end of the chip in C simulation. The top holds the chip's
+// memories, so one instance lives at a time in a process (a second is a
+// std::logic_error). A configuration the chip's fixed sizes do not
 // cover (FT 3 levels and a 15 x 15 window, FD's 7 x 5 grid of 52 candidates, SM's 51 x 5 template
 // in 421 x 5, at most 200 features, 752 x 480 frames) is a std::invalid_argument naming the field.
 std::unique_ptr<golden::vfe::FrontEnd> make_chip_frontend(const golden::vfe::VfeParams& params,
                                                           const golden::PinholeRadtan& left,
                                                           const golden::PinholeRadtan& right,
-                                                          const RegisterWords& words,
-                                                          const std::string& impl = "csim");
+                                                          const RegisterWords& words);
 
 // make_chip_frontend with `words` for a pipeline (PipelineStages::frontend).
-golden::vfe::FrontEndFactory chip_frontend_factory(const RegisterWords& words,
-                                                   const std::string& impl = "csim");
+golden::vfe::FrontEndFactory chip_frontend_factory(const RegisterWords& words);
 
 }  // namespace navion::chip

@@ -77,11 +77,6 @@ std::string register_writes_csv(const std::vector<RegisterWrite>& writes);
 // docs/chip/register_map.md.
 std::string register_map_markdown();
 
-// Writes `content` to `path` through a temporary file in the same folder
-// and a rename, so a reader never sees a partial file. std::runtime_error
-// naming the file on failure.
-void write_file_atomic(const std::string& path, const std::string& content);
-
 // Register name, format and number texts of the page and the CSV.
 std::string format_name(const reg_info& r);  // uint2, sint8, ufix<16,4>, f32
 std::string shortest(double v);              // shortest text that reads back as v

@@ -32,21 +32,10 @@ namespace navion::kernels::chip {
 
 using m3d = so3k::m3<double>;
 
-// RANSAC status codes (gvk, golden RansacStatus).
-inline constexpr int kRansacOk = 0;
-inline constexpr int kRansacTooFewPoints = 1;
 // Frame status (golden FrameStatus).
 inline constexpr int kFrameOk = 0;
 inline constexpr int kFrameAllTracksLost = 1;
 inline constexpr int kFrameNoFeatures = 2;
-
-// A stereo match and its point (golden StereoPoint).
-struct stereo_row {
-  std::uint8_t status;
-  double left_rect[2], right_rect[2];
-  double disparity, depth;
-  double p_c0[3];
-};
 
 // The tracking data memory.
 struct track_memory {
@@ -346,7 +335,7 @@ NAVION_INLINE void vfe_keyframe(vfe_state& s, const vfe_params& p, const std::ui
     blk_gv_mono(s.fa, s.fb, s.R, n, p.gv_max_iterations, p.gv_min_inliers_mono, p.gv_thr2,
                 p.gv_seed, s.budget, s.inliers, tv, res);
     detail::ransac_result(out.mono, res, tv);
-    if (out.mono.status == kRansacOk) {
+    if (out.mono.status == gvk::kOk) {
       for (int i = 0; i < n; ++i) s.drop[i] = s.inliers[i] ? 0 : 1;
       out.mono_removed = detail::compact(t, s.drop);
     }
@@ -377,7 +366,7 @@ NAVION_INLINE void vfe_keyframe(vfe_state& s, const vfe_params& p, const std::ui
       blk_gv_stereo(s.pa, s.pb, s.R, m, p.gv_max_iterations, p.gv_min_inliers_stereo,
                     p.gv_stereo_thr, p.gv_seed, s.budget, s.inliers, tv, res);
       detail::ransac_result(out.stereo, res, tv);
-      if (out.stereo.status == kRansacOk) {
+      if (out.stereo.status == gvk::kOk) {
         for (int i = 0; i < t.count; ++i) s.drop[i] = 0;
         for (int k = 0; k < m; ++k)
           if (!s.inliers[k]) s.drop[s.index[k]] = 1;
@@ -457,8 +446,8 @@ NAVION_INLINE void vfe_frame(vfe_state& s, const vfe_params& p, std::int64_t t_n
   out.tracked = out.lost = 0;
   out.mono_removed = out.stereo_removed = out.aged_out = out.detected = 0;
   out.detect_ok = 1;
-  out.mono = ransac_out{kRansacTooFewPoints, 0, 0, {0, 0, 0}};
-  out.stereo = ransac_out{kRansacTooFewPoints, 0, 0, {0, 0, 0}};
+  out.mono = ransac_out{gvk::kTooFewPoints, 0, 0, {0, 0, 0}};
+  out.stereo = ransac_out{gvk::kTooFewPoints, 0, 0, {0, 0, 0}};
   for (int k = 0; k < 9; ++k) out.R_ckf_c[k] = k % 4 == 0 ? 1.0 : 0.0;
   s.last_ns = t_ns;
 
