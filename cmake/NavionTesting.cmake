@@ -20,11 +20,25 @@ function(navion_add_gtest)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()
-  add_executable(${T_NAME} ${T_SOURCES})
+  # The sanitizer build runs the unit label only (scripts/test.sh): a binary
+  # with no unit test is left out of its default build and its tests are not
+  # registered there.
+  set(_navion_skip OFF)
+  if(NAVION_SANITIZE AND NOT "unit" IN_LIST T_LABELS)
+    set(_navion_skip ON)
+  endif()
+  if(_navion_skip)
+    add_executable(${T_NAME} EXCLUDE_FROM_ALL ${T_SOURCES})
+  else()
+    add_executable(${T_NAME} ${T_SOURCES})
+  endif()
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   # navion/test/temp_file.h: scratch file names that tests running in
   # parallel processes never share.
   target_include_directories(${T_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/golden/common/tests/include)
+  if(_navion_skip)
+    return()
+  endif()
   gtest_discover_tests(${T_NAME}
     PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
     DISCOVERY_TIMEOUT 60)

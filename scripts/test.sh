@@ -2,8 +2,9 @@
 # The project's test command (README.md, .ci/run):
 #   1. clang-16 Release build of everything; tests labelled unit, cosim, e2e;
 #   2. g++ build of the fixed-point type library alone; its unit tests;
-#   3. clang-16 build under AddressSanitizer + UndefinedBehaviorSanitizer;
-#      the unit tests.
+#   3. clang-16 build under AddressSanitizer + UndefinedBehaviorSanitizer
+#      (-O1, line tables); the unit tests (binaries with none are not built).
+# Each fuzz test runs 8 s here (scripts/fuzz.sh runs them longer).
 # Every build compiles with -Werror (NAVION_WERROR, cmake/NavionWarnings.cmake),
 # and the tree must follow .clang-format (scripts/format.sh --check).
 # Benchmarks (label bench) are built but not run here: ctest -L bench.
@@ -50,12 +51,12 @@ run_suite() {  # name build-dir label-regex cmake-args...
 
 mkdir -p build
 run_suite "clang-16" build/clang 'unit|cosim|e2e' \
-  -DCMAKE_C_COMPILER=clang-16 -DCMAKE_CXX_COMPILER=clang++-16
+  -DCMAKE_C_COMPILER=clang-16 -DCMAKE_CXX_COMPILER=clang++-16 -DNAVION_FUZZ_SECONDS=8
 run_suite "g++ types" build/gcc 'unit' \
   -DCMAKE_C_COMPILER=gcc -DCMAKE_CXX_COMPILER=g++ -DNAVION_TYPES_ONLY=ON -DNAVION_BUILD_BENCH=OFF
 run_suite "asan+ubsan" build/asan 'unit' \
   -DCMAKE_C_COMPILER=clang-16 -DCMAKE_CXX_COMPILER=clang++-16 -DNAVION_SANITIZE=ON \
-  -DNAVION_BUILD_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
+  -DNAVION_BUILD_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo -DNAVION_FUZZ_SECONDS=8
 
 echo
 echo "=== house style: scripts/format.sh --check"
