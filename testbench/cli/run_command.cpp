@@ -18,6 +18,7 @@
 #include "navion/eval/plot.h"
 #include "navion/golden/vio/config.h"
 #include "navion/common/atomic_file.h"
+#include "navion/run/interrupt.h"
 #include "navion/run/outputs.h"
 #include "navion/run/run_folder.h"
 #include "navion/run/run_vio.h"
@@ -59,8 +60,14 @@ fs::path cached_synthetic(const RunArgs& a) {
   go.duration_s = a.duration_s;
   go.seed = a.seed;
   std::cerr << "navion run: generating " << dir.string() << " (once)\n";
+  go.stop = [] { return navion::run::interrupt_signal() != 0; };
   navion::synth::Generator gen(go);
   const navion::synth::GeneratorStats s = gen.write(dir);
+  if (s.stopped)
+    throw navion::run::Interrupted(navion::run::interrupt_signal(), "while generating " +
+                                                                        dir.string() +
+                                                                        " (it is generated again "
+                                                                        "next time)");
   navion::write_file_atomic(dir / ".complete", std::to_string(s.frames) + " frames\n");
   return dir;
 }
@@ -177,9 +184,16 @@ int run_into(const RunArgs& a, const navion::golden::vio::VioConfig& cfg,
 
 int run(const RunArgs& a) {
   const navion::golden::vio::VioConfig cfg = prepare_config(a);
+  navion::run::install_interrupt_handlers();
   navion::run::RunFolder folder(a.out, navion::cli::command_line(), a.force);
   try {
     return run_into(a, cfg, folder);
+  } catch (const navion::run::Interrupted& e) {
+    folder.interrupted(e.what());
+    std::fprintf(stderr, "\n");
+    std::cerr << "navion run: " << e.what() << "; " << (folder.dir() / "run.json").string()
+              << " says interrupted, no results written\n";
+    return 128 + e.signal();
   } catch (const std::exception& e) {
     folder.failed(e.what());
     throw;

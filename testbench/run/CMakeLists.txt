@@ -3,7 +3,8 @@
 add_library(navion_run
   run_vio.cpp
   outputs.cpp
-  run_folder.cpp)
+  run_folder.cpp
+  interrupt.cpp)
 target_include_directories(navion_run PUBLIC ${NAVION_TESTBENCH_INCLUDE})
 target_link_libraries(navion_run PUBLIC navion_golden_vio navion_dataset
   PRIVATE navion_eval nlohmann_json::nlohmann_json)

@@ -79,4 +79,11 @@ void RunFolder::failed(const std::string& error) noexcept {
   }
 }
 
+void RunFolder::interrupted(const std::string& why) noexcept {
+  try {
+    write("interrupted", {}, why);
+  } catch (...) {  // NOLINT(bugprone-empty-catch): the interruption is reported instead
+  }
+}
+
 }  // namespace navion::run

@@ -7,6 +7,7 @@
 
 #include "navion/dataset/error.h"
 #include "navion/golden/be/cpu_timer.h"
+#include "navion/run/interrupt.h"
 
 namespace navion::run {
 
@@ -34,6 +35,9 @@ golden::vio::VioResult run_vio(const dataset::Sequence& seq, const golden::vio::
     }
     load_ms += tl.ms();
     vio.process(seq.frames[i].timestamp_ns, left, right, seq.imu);
+    if (interrupt_signal() != 0)
+      throw Interrupted(interrupt_signal(),
+                        "after " + std::to_string(i + 1) + " of " + std::to_string(n) + " frames");
     if (progress &&
         ((i + 1) % static_cast<std::size_t>(config.vio.progress_every) == 0 || i + 1 == n)) {
       const double s = std::chrono::duration<double>(Clock::now() - t0).count();

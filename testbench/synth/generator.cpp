@@ -91,6 +91,10 @@ GeneratorStats Generator::write(const std::filesystem::path& out) {
   const std::int64_t frame_ns = std::llround(1e9 / calibration_.cameras[0].rate_hz);
   const std::size_t n = frame_count();
   for (std::size_t k = 0; k < n; ++k) {
+    if (options_.stop && options_.stop()) {
+      st.stopped = true;
+      return st;
+    }
     const std::int64_t rel_ns = static_cast<std::int64_t>(k) * frame_ns;
     auto t0 = std::chrono::steady_clock::now();
     double c0 = cpu_seconds();

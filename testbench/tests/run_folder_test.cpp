@@ -1,7 +1,7 @@
 // The output folder of `navion run` (run.json): killed at random points it
 // never looks complete; an earlier run's files never mix with a new run's; a
 // write failure (file size limit, as a full disk) exits non-zero, marks the
-// run failed and prints no "wrote".
+// run failed and prints no "wrote"; SIGINT or SIGTERM marks it interrupted.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -18,6 +18,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "navion/run/run_folder.h"
 #include "test_util.h"
 
 namespace {
@@ -205,6 +206,49 @@ TEST(RunFolder, WriteFailureExitsNonZeroAndSaysNoWrote) {
   EXPECT_EQ(e.output.find("wrote"), std::string::npos) << e.output;
   for (const auto& f : fs::directory_iterator(eout))
     EXPECT_NE(f.path().filename().string().front(), '.') << "temporary file left: " << f.path();
+}
+
+// SIGINT and SIGTERM during a run: the run stops after the frame it is in
+// (or the synthetic frame it is generating), run.json says "interrupted"
+// with the signal and where, no result file is left, and the exit status is
+// 128 + signal.
+TEST(RunFolder, SignalledRunStopsCleanlyAndSaysInterrupted) {
+  ScratchDir dir("run-signal");
+  const std::string cache = (dir.path() / "cache").string();
+  // Signals `navion run` once it holds its folder (marked before the sequence
+  // is generated and run); returns run.json's error.
+  const auto interrupt = [&](int sig, const std::string& name, int after_ms) {
+    const fs::path out = dir.path() / name;
+    const pid_t pid = spawn({"run", "--duration", "3", "--cache", cache, "--out", out.string()});
+    EXPECT_GT(pid, 0);
+    const auto t0 = std::chrono::steady_clock::now();
+    while (run_pid(out) != pid && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    EXPECT_EQ(run_pid(out), pid) << "the run never marked its folder";
+    std::this_thread::sleep_for(std::chrono::milliseconds(after_ms));
+    ::kill(pid, sig);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status)) << name << ": ended by signal " << WTERMSIG(status);
+    EXPECT_EQ(WEXITSTATUS(status), 128 + sig) << name;
+    const nlohmann::json r = read_json(out / "run.json");
+    EXPECT_FALSE(r.is_discarded()) << name;
+    EXPECT_EQ(r.value("status", ""), "interrupted") << name;
+    for (const std::string& f : navion::run::RunFolder::output_files())
+      EXPECT_FALSE(fs::exists(out / f)) << name << ": " << f << " left by an interrupted run";
+    return r.value("error", "");
+  };
+  // While the sequence is generated (60 frames take seconds): not cached.
+  const std::string during_gen = interrupt(SIGINT, "gen", 20);
+  EXPECT_NE(during_gen.find("SIGINT while generating"), std::string::npos) << during_gen;
+  ASSERT_EQ(run_command(navion() + " run --duration 3 --cache " + cache + " --out " +
+                        (dir.path() / "full").string())
+                .status,
+            0);
+  // In the frame loop of the cached sequence.
+  const std::string during_run = interrupt(SIGTERM, "run", 300);
+  EXPECT_NE(during_run.find("SIGTERM after "), std::string::npos) << during_run;
+  EXPECT_NE(during_run.find(" of 60 frames"), std::string::npos) << during_run;
 }
 
 }  // namespace

@@ -396,3 +396,24 @@ TEST(StereoMatch, SameBitsAsReferenceWithRowOffsets) {
   }
   EXPECT_EQ(differ, 0);
 }
+
+// params_from at the edges of the configuration's ranges: a focal length of
+// 1e6 px with depths of 1 mm and 1 km, a template std of 255, NaN. Every
+// threshold stays an int in [0, 2^31 - 1] and keeps its exact value wherever
+// that value fits.
+TEST(StereoMatch, ParamsFromClampsHugeThresholds) {
+  namespace sm = navion::kernels::sm;
+  const sm::params big = sm::params_from(65025, 255, 1e-3, 1e3, true, 1e6, 10.0, 255);
+  // f b 256 / min_depth = 2.56e12: clamped; / max_depth = 2.56e6 exactly.
+  EXPECT_EQ(big.max_disp, 2147483647);
+  EXPECT_EQ(big.min_disp, 2560000);
+  // 255^2 * 255^2 = 4.2e9 does not fit: clamped; 65025 * 255 fits.
+  EXPECT_EQ(big.min_contrast, 2147483647);
+  EXPECT_EQ(big.max_ssd, 65025 * 255);
+  const sm::params nan = sm::params_from(900, std::nan(""), 0.1, 15, true, 435.2, 0.11, 255);
+  EXPECT_EQ(nan.min_contrast, 0);
+  const sm::params usual = sm::params_from(900, 2, 0.1, 15, true, 435.2, 0.11, 255);
+  EXPECT_EQ(usual.max_disp, static_cast<int>(std::floor(435.2 * 0.11 * 256.0 / 0.1)));
+  EXPECT_EQ(usual.min_disp, static_cast<int>(std::ceil(435.2 * 0.11 * 256.0 / 15)));
+  EXPECT_EQ(usual.min_contrast, static_cast<int>(std::ceil(4.0 * 255 * 255)));
+}

@@ -1,10 +1,13 @@
 // The output folder of one `navion run`, marked by <dir>/run.json:
-//   {"status": "in_progress" | "complete" | "failed", "command": [argv...],
+//   {"status": "in_progress" | "complete" | "failed" | "interrupted",
+//    "command": [argv...],
 //    "version": "0.1", "started": "2026-12-24T05:14:16Z", "ended": ..., "pid": 1234,
 //    "files": [...] (complete), "error": "..." (failed)}
 // run.json says "in_progress" before any other file is touched and
 // "complete" only after every output was written (each atomically), so a run
-// killed at any point leaves a folder that does not look complete.
+// killed at any point leaves a folder that does not look complete; one
+// stopped by SIGINT or SIGTERM says "interrupted" (with the error naming the
+// signal and the frames done) and holds no partial outputs.
 //
 // An earlier run's folder (it holds a run.json) is cleaned: the files a run
 // writes (output_files()) are removed after run.json says "in_progress", so
@@ -29,6 +32,8 @@ class RunFolder {
   // Marks the run failed with the error (best effort: a failure to write
   // run.json here is not reported over the original error).
   void failed(const std::string& error) noexcept;
+  // Marks the run interrupted (best effort, as failed).
+  void interrupted(const std::string& why) noexcept;
 
   // The files a run writes (trajectories, map, metrics, plots), run.json aside.
   static const std::vector<std::string>& output_files();

@@ -22,7 +22,9 @@ using ProgressCallback = std::function<void(const Progress&)>;
 // Runs the pipeline over the whole sequence. A frame whose image cannot be
 // read is skipped with a message ("frame skipped: <file>: <why>"). The
 // result's image_load_ms, total_ms and wall_ms are measured here; `progress`
-// is called every vio.progress_every frames and after the last.
+// is called every vio.progress_every frames and after the last. After each
+// frame a signal caught by install_interrupt_handlers() (interrupt.h) stops
+// the run with Interrupted.
 golden::vio::VioResult run_vio(const dataset::Sequence& sequence,
                                const golden::vio::VioConfig& config,
                                const ProgressCallback& progress = {},

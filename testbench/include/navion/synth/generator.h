@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -24,12 +25,17 @@ struct GeneratorOptions {
   std::uint64_t seed = 1;
   std::int64_t start_ns = 1403636579763555584;  // first stamp (EuRoC MH_01's first image)
   int png_compression = 1;                      // zlib level of the written PNGs
+  // Asked before every frame: true stops write() there (stats.stopped): the
+  // folder then holds the frames written so far, a partial sequence that the
+  // caller must not mark complete.
+  std::function<bool()> stop;
 };
 
 struct GeneratorStats {
   std::size_t frames = 0, imu_samples = 0, ground_truth = 0;
   double render_s = 0, write_s = 0;          // wall time spent rendering and encoding/writing
   double render_cpu_s = 0, write_cpu_s = 0;  // processor time of the same
+  bool stopped = false;                      // options.stop ended write() early
 };
 
 class Generator {

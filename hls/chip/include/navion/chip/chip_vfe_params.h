@@ -102,9 +102,11 @@ NAVION_INLINE void decode_vfe(const regfile& regs, vfe_params& p) {
   // max_mean_ssd: 8 fraction bits; floor(ssd area).
   p.sm_max_ssd = static_cast<int>((u(reg::SM_MAX_MEAN_SSD) * sm_area) >> 8);
   // min_template_std: 8 fraction bits; ceil(std^2 area^2).
-  p.sm_min_contrast = static_cast<int>(
-      (u(reg::SM_MIN_TEMPLATE_STD) * u(reg::SM_MIN_TEMPLATE_STD) * sm_area * sm_area + 65535) >>
-      16);
+  // Clamped to 2^31 - 1 as the host's sm::params_from: std above 181 would
+  // not fit an int; no template's contrast comes near it.
+  const std::uint64_t contrast =
+      (u(reg::SM_MIN_TEMPLATE_STD) * u(reg::SM_MIN_TEMPLATE_STD) * sm_area * sm_area + 65535) >> 16;
+  p.sm_min_contrast = contrast > 2147483647u ? 2147483647 : static_cast<int>(contrast);
   p.sm_subpixel = regs[reg::SM_SUBPIXEL] != 0 ? 1 : 0;
   p.sm_extra_rows = static_cast<int>((u(reg::SM_SEARCH_ROWS) - u(reg::SM_TEMPLATE_ROWS)) / 2);
 

@@ -66,15 +66,25 @@ struct params {
 inline params params_from(double max_mean_ssd, double min_template_std, double min_depth,
                           double max_depth, bool subpixel, double focal, double baseline,
                           int area) {
+  // Every threshold is clamped to [0, 2^31 - 1] before the conversion (a
+  // huge focal length, or sm.min_template_std above 181, would overflow int;
+  // the chip's decode clamps alike). No value the kernel compares with them
+  // comes near: SSD < 2^24, raw disparity < 421 * 256, contrast = area^2 *
+  // variance <= area^2 * 127.5^2 (about 1.06e9 for 51 x 5), so the clamped
+  // threshold decides as the exact one would.
+  const auto to_int = [](double v) {
+    constexpr double kMax = 2147483647.0;
+    return static_cast<int>(v != v ? 0.0 : std::min(std::max(v, 0.0), kMax));
+  };
   params p;
-  p.max_ssd = static_cast<int>(std::floor(max_mean_ssd * area));
-  p.min_contrast = static_cast<int>(std::ceil(min_template_std * min_template_std * area * area));
+  p.max_ssd = to_int(std::floor(max_mean_ssd * area));
+  p.min_contrast = to_int(std::ceil(min_template_std * min_template_std * area * area));
   const double fb = focal * baseline * 256.0;
   // depth > max  <=>  d < f b / max: the smallest accepted raw disparity is
   // the ceiling; also d > 0 (zero disparity is infinitely far).
-  p.min_disp = static_cast<int>(std::max(1.0, std::ceil(fb / max_depth)));
+  p.min_disp = to_int(std::max(1.0, std::ceil(fb / max_depth)));
   // depth < min  <=>  d > f b / min.
-  p.max_disp = static_cast<int>(std::floor(fb / min_depth));
+  p.max_disp = to_int(std::floor(fb / min_depth));
   p.subpixel = subpixel ? 1 : 0;
   return p;
 }
