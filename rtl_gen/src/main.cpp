@@ -91,7 +91,28 @@ int main(int argc, char** argv) {
   rtlgen::KernelOptions ko;
   std::string outDir, irFile;
   rtlgen::PassRunOptions run;
-  std::vector<std::string> args(argv + 1, argv + argc);
+  // Every option with a value takes it as the next word or after '='
+  // (--clock-ns=10 is --clock-ns 10; --include-path=A:B and --include-path A:B).
+  std::vector<std::string> args;
+  for (int k = 1; k < argc; ++k) {
+    const std::string a = argv[k];
+    static const char* const kValued[] = {
+        "--name",     "--top",     "--out",        "--clock-ns",    "--max-memory-bits",
+        "--depfile",  "--emit-ir", "--fp64-units", "--fp64-copies", "--dual-port",
+        "--clang-arg"};
+    const size_t eq = a.find('=');
+    bool split = false;
+    if (a.rfind("--", 0) == 0 && eq != std::string::npos)
+      for (const char* o : kValued) split |= a.compare(0, eq, o) == 0;
+    if (split) {
+      args.push_back(a.substr(0, eq));
+      args.push_back(a.substr(eq + 1));
+    } else if (a == "--include-path" && k + 1 < argc) {
+      args.push_back(a + "=" + argv[++k]);
+    } else {
+      args.push_back(a);
+    }
+  }
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&](const char* what) -> std::string {
@@ -132,8 +153,6 @@ int main(int argc, char** argv) {
       fe.defines.push_back(a.substr(2));
     else if (a == "--clang-arg")
       fe.extraArgs.push_back(value("an argument for clang"));
-    else if (a.rfind("--clang-arg=", 0) == 0)
-      fe.extraArgs.push_back(a.substr(std::string("--clang-arg=").size()));
     else if (a == "--max-memory-bits") {
       const std::string v = value("a number of bits");
       char* end = nullptr;

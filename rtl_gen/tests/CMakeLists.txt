@@ -36,6 +36,8 @@ target_compile_definitions(rtl_gen_cdfg_test PRIVATE ${RTL_GEN_PASS_DEFS})
 # the build's scratch directory and removes it.
 set(RTL_GEN_SCRATCH ${CMAKE_CURRENT_BINARY_DIR}/scratch)
 file(MAKE_DIRECTORY ${RTL_GEN_SCRATCH})
+# rtl_gen's command line fuzzed from outside the process (label unit).
+add_subdirectory(fuzz)
 add_test(NAME rtl_gen_cli_rejects_recursion
   COMMAND rtl_gen --name bad --top bad_recursion --out ${RTL_GEN_SCRATCH}/never_written ${CMAKE_CURRENT_SOURCE_DIR}/errors/bad_recursion.cpp)
 set_tests_properties(rtl_gen_cli_rejects_recursion PROPERTIES LABELS unit WILL_FAIL ON)

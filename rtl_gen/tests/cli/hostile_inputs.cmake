@@ -81,6 +81,11 @@ foreach(clock nan inf -inf 1e-300 1e300 0 -1 10x)
   check(clock_${clock} 2 "--clock-ns wants a period from 0.05 to 1e\\+06 ns, got '${clock}'"
     --clock-ns ${clock} ${K} ${DIR}/plain.cpp)
 endforeach()
+# --option=value is the same as --option value.
+check(clock_eq 2 "--clock-ns wants a period from 0.05 to 1e\\+06 ns, got 'nan'"
+  --clock-ns=nan ${K} ${DIR}/plain.cpp)
+check(name_eq 0 "" --name=m --top=k --max-memory-bits=4096 ${DIR}/plain.cpp)
+check(name_eq_empty 2 "--name NAME \\(the module name\\) is required" --name= --top k ${DIR}/plain.cpp)
 set(i 0)
 foreach(name "module" "a-b c" "../../escaped" "/tmp/abs" "9lives" "x__y" "trailing_")
   math(EXPR i "${i} + 1")
