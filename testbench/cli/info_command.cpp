@@ -33,6 +33,11 @@ navion::cli::Action setup(CLI::App& app) {
       }
       std::cout << "  all " << 2 * seq.frames.size() << " images decoded\n";
     }
+    const auto& k = seq.skipped;
+    std::cout << "  skipped " << k.total() << " rows: " << k.unpaired[0] << " cam0 and "
+              << k.unpaired[1] << " cam1 without a stereo partner, " << k.missing_images
+              << " frames with a missing image, " << k.truncated_rows << " cut last rows, "
+              << k.header_rows << " headers without '#'\n";
     for (const auto& w : seq.warnings)
       std::cout << "  warning: " << navion::dataset::to_string(w) << "\n";
     return 0;

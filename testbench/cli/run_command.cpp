@@ -221,6 +221,14 @@ int run_into(const RunArgs& a, const navion::golden::vio::VioConfig& config,
     seq.calibration = cr.settings.calibration;
     factory.frontend = chip::chip_frontend_factory(cr.words);
   }
+  // What the reader skipped (docs/datasets.md, "Reader policy"): the first
+  // warnings, then the count.
+  constexpr std::size_t kShownWarnings = 5;
+  for (std::size_t w = 0; w < seq.warnings.size() && w < kShownWarnings; ++w)
+    std::cerr << "navion run: warning: " << dataset::to_string(seq.warnings[w]) << "\n";
+  if (seq.warnings.size() > kShownWarnings)
+    std::cerr << "navion run: warning: ... " << seq.warnings.size() - kShownWarnings
+              << " more reader warnings (navion info " << data.string() << " lists them)\n";
   std::cerr << "navion run: " << data.string() << ", " << seq.frames.size() << " frames, "
             << (a.mono ? "mono" : "stereo") << ", "
             << (a.chip.empty() ? "stages " + selection_string(cfg.stages)
@@ -240,6 +248,12 @@ int run_into(const RunArgs& a, const navion::golden::vio::VioConfig& config,
   j["dataset"] = data.string();
   j["mode"] = a.mono ? "mono" : "stereo";
   j["frames"] = r.frames;
+  j["dataset_skipped"] = {{"unpaired_cam0", seq.skipped.unpaired[0]},
+                          {"unpaired_cam1", seq.skipped.unpaired[1]},
+                          {"missing_images", seq.skipped.missing_images},
+                          {"truncated_rows", seq.skipped.truncated_rows},
+                          {"header_rows", seq.skipped.header_rows}};
+  j["dataset_warnings"] = seq.warnings.size();
   j["keyframes"] = r.be_keyframes;
   j["frontend_keyframes"] = r.vfe_keyframes;
   j["fps_tracking"] = r.fps_tracking;

@@ -43,6 +43,47 @@ Eigen::Vector3d vec3(const CsvRow& row, std::size_t first, const std::string& fi
   return v;
 }
 
+// A first row whose first field starts with a letter: a header written
+// without '#' ("timestamp,filename").
+bool looks_like_header(const CsvRow& row) {
+  if (row.fields.empty() || row.fields[0].empty()) return false;
+  const unsigned char c = static_cast<unsigned char>(row.fields[0][0]);
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
+}
+
+// Runs parse on every row of content; with a Lenient, skips a header row
+// without '#' (first row only) and a last row cut short (unterminated and
+// failing to parse), each with a warning.
+template <class Parse>
+void for_each_row(std::string_view content, const std::string& file, Lenient* lenient,
+                  Parse parse) {
+  const std::vector<CsvRow> rows = parse_csv(content, file);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const CsvRow& row = rows[i];
+    if (lenient && i == 0 && looks_like_header(row)) {
+      ++lenient->header_rows;
+      if (lenient->warnings)
+        lenient->warnings->push_back(
+            {file, row.line, "first row read as a header (it does not start with '#')"});
+      continue;
+    }
+    if (lenient && row.unterminated) {
+      try {
+        parse(row);
+      } catch (const DatasetError& e) {
+        ++lenient->truncated_rows;
+        if (lenient->warnings)
+          lenient->warnings->push_back(
+              {file, row.line,
+               "last row skipped: the file ends without a newline, the row is cut short (" +
+                   e.message() + ")"});
+      }
+      continue;
+    }
+    parse(row);
+  }
+}
+
 }  // namespace
 
 std::vector<CsvRow> parse_csv(std::string_view content, const std::string& file) {
@@ -56,7 +97,8 @@ std::vector<CsvRow> parse_csv(std::string_view content, const std::string& file)
   std::size_t pos = 0;
   while (pos < content.size()) {
     std::size_t end = content.find('\n', pos);
-    if (end == std::string_view::npos) end = content.size();
+    const bool unterminated = end == std::string_view::npos;
+    if (unterminated) end = content.size();
     std::string_view line = content.substr(pos, end - pos);
     pos = end + 1;
     ++line_no;
@@ -70,6 +112,7 @@ std::vector<CsvRow> parse_csv(std::string_view content, const std::string& file)
     }
     CsvRow row;
     row.line = line_no;
+    row.unterminated = unterminated;
     std::size_t f = 0;
     while (true) {
       std::size_t comma = body.find(',', f);
@@ -120,9 +163,10 @@ double parse_double_field(const std::string& text, const std::string& file, std:
   return v;
 }
 
-std::vector<CameraRow> parse_camera_csv(std::string_view content, const std::string& file) {
+std::vector<CameraRow> parse_camera_csv(std::string_view content, const std::string& file,
+                                        Lenient* lenient) {
   std::vector<CameraRow> out;
-  for (const CsvRow& row : parse_csv(content, file)) {
+  for_each_row(content, file, lenient, [&](const CsvRow& row) {
     expect_fields(row, 2, file, "timestamp [ns],filename");
     CameraRow r;
     r.line = row.line;
@@ -137,15 +181,16 @@ std::vector<CameraRow> parse_camera_csv(std::string_view content, const std::str
                          "field 'filename' must be a plain file name: '" + r.filename + "'");
     }
     out.push_back(std::move(r));
-  }
+  });
   return out;
 }
 
-std::vector<ImuSample> parse_imu_csv(std::string_view content, const std::string& file) {
+std::vector<ImuSample> parse_imu_csv(std::string_view content, const std::string& file,
+                                     Lenient* lenient) {
   static const char* const kGyro[] = {"w_RS_S_x", "w_RS_S_y", "w_RS_S_z"};
   static const char* const kAcc[] = {"a_RS_S_x", "a_RS_S_y", "a_RS_S_z"};
   std::vector<ImuSample> out;
-  for (const CsvRow& row : parse_csv(content, file)) {
+  for_each_row(content, file, lenient, [&](const CsvRow& row) {
     expect_fields(row, 7, file, "timestamp, w_RS_S xyz, a_RS_S xyz");
     ImuSample s;
     s.t_ns = parse_int64_field(row.fields[0], file, row.line, "timestamp");
@@ -165,19 +210,19 @@ std::vector<ImuSample> parse_imu_csv(std::string_view content, const std::string
                                format_double(kAccelFullScale) + " m/s^2 (16 g)");
     }
     out.push_back(s);
-  }
+  });
   return out;
 }
 
 std::vector<GroundTruthState> parse_groundtruth_csv(std::string_view content,
-                                                    const std::string& file) {
+                                                    const std::string& file, Lenient* lenient) {
   static const char* const kP[] = {"p_RS_R_x", "p_RS_R_y", "p_RS_R_z"};
   static const char* const kV[] = {"v_RS_R_x", "v_RS_R_y", "v_RS_R_z"};
   static const char* const kBw[] = {"b_w_RS_S_x", "b_w_RS_S_y", "b_w_RS_S_z"};
   static const char* const kBa[] = {"b_a_RS_S_x", "b_a_RS_S_y", "b_a_RS_S_z"};
   static const char* const kQ[] = {"q_RS_w", "q_RS_x", "q_RS_y", "q_RS_z"};
   std::vector<GroundTruthState> out;
-  for (const CsvRow& row : parse_csv(content, file)) {
+  for_each_row(content, file, lenient, [&](const CsvRow& row) {
     expect_fields(row, 17, file, "timestamp, p xyz, q wxyz, v xyz, b_w xyz, b_a xyz");
     GroundTruthState s;
     s.timestamp_ns = parse_int64_field(row.fields[0], file, row.line, "timestamp");
@@ -196,7 +241,7 @@ std::vector<GroundTruthState> parse_groundtruth_csv(std::string_view content,
     s.gyro_bias = vec3(row, 11, file, kBw);
     s.accel_bias = vec3(row, 14, file, kBa);
     out.push_back(s);
-  }
+  });
   return out;
 }
 

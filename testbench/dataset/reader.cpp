@@ -1,6 +1,8 @@
 #include "navion/dataset/reader.h"
 
 #include <fstream>
+#include <utility>
+#include <vector>
 
 #include "navion/dataset/csv.h"
 #include "navion/dataset/sensor_yaml.h"
@@ -74,45 +76,68 @@ Sequence read_sequence(const fs::path& folder, const ReadOptions& options) {
     seq.calibration.imu = parse_imu_yaml(require_file(y), y.string());
   }
 
+  Lenient lenient{&seq.warnings};
   std::vector<CameraRow> rows[2];
   std::string csv_name[2];
   for (int c = 0; c < 2; ++c) {
     const fs::path f = cam_dir[c] / "data.csv";
     csv_name[c] = f.string();
-    rows[c] = parse_camera_csv(require_file(f), csv_name[c]);
+    rows[c] = parse_camera_csv(require_file(f), csv_name[c], &lenient);
     require_dir(cam_dir[c] / "data");
   }
-  // Stereo pairs: both lists must carry the same timestamps, row by row.
-  const std::size_t n = std::min(rows[0].size(), rows[1].size());
-  for (std::size_t i = 0; i < n; ++i) {
-    if (rows[0][i].timestamp_ns != rows[1][i].timestamp_ns) {
-      throw DatasetError(csv_name[1], rows[1][i].line,
-                         "stereo timestamp " + std::to_string(rows[1][i].timestamp_ns) +
-                             " does not match " + csv_name[0] + ":" +
-                             std::to_string(rows[0][i].line) + " (" +
-                             std::to_string(rows[0][i].timestamp_ns) + ")");
-    }
-  }
-  if (rows[0].size() != rows[1].size()) {
-    const int longer = rows[0].size() > rows[1].size() ? 0 : 1;
-    const CameraRow& extra = rows[longer][n];
-    throw DatasetError(csv_name[longer], extra.line,
-                       "stereo timestamp " + std::to_string(extra.timestamp_ns) +
-                           " has no partner in " + csv_name[1 - longer]);
-  }
   if (rows[0].empty()) throw DatasetError(csv_name[0], 0, "no images listed");
+  if (rows[1].empty()) throw DatasetError(csv_name[1], 0, "no images listed");
+  // Stereo pairs: rows of cam0 and cam1 with the same timestamp (both lists
+  // are strictly increasing: a merge). A row whose timestamp the other
+  // camera lacks is skipped with a warning (real downloads list a few more
+  // rows in one camera); the first ten of each camera are named.
+  constexpr std::size_t kNamedUnpaired = 10;
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  {
+    std::size_t i = 0, j = 0;
+    const auto unpaired = [&](int c, const CameraRow& r) {
+      if (++seq.skipped.unpaired[c] <= kNamedUnpaired)
+        seq.warnings.push_back({csv_name[c], r.line,
+                                "stereo timestamp " + std::to_string(r.timestamp_ns) +
+                                    " has no partner in " + csv_name[1 - c] + "; row skipped"});
+    };
+    while (i < rows[0].size() || j < rows[1].size()) {
+      if (j == rows[1].size() ||
+          (i < rows[0].size() && rows[0][i].timestamp_ns < rows[1][j].timestamp_ns)) {
+        unpaired(0, rows[0][i++]);
+      } else if (i == rows[0].size() || rows[1][j].timestamp_ns < rows[0][i].timestamp_ns) {
+        unpaired(1, rows[1][j++]);
+      } else {
+        pairs.emplace_back(i++, j++);
+      }
+    }
+    for (int c = 0; c < 2; ++c)
+      if (seq.skipped.unpaired[c] > kNamedUnpaired)
+        seq.warnings.push_back({csv_name[c], 0,
+                                std::to_string(seq.skipped.unpaired[c]) +
+                                    " rows without a partner in " + csv_name[1 - c] +
+                                    " skipped in all (the first " + std::to_string(kNamedUnpaired) +
+                                    " are named above)"});
+  }
+  if (pairs.empty())
+    throw DatasetError(csv_name[1], rows[1].front().line,
+                       "no stereo pair: no timestamp of " + csv_name[1] + " is in " + csv_name[0] +
+                           " (first " + std::to_string(rows[1].front().timestamp_ns) + " against " +
+                           std::to_string(rows[0].front().timestamp_ns) + ")");
 
-  for (std::size_t i = 0; i < n; ++i) {
+  for (const auto& [i0, i1] : pairs) {
+    const CameraRow* row[2] = {&rows[0][i0], &rows[1][i1]};
     StereoFrame f;
-    f.timestamp_ns = rows[0][i].timestamp_ns;
+    f.timestamp_ns = row[0]->timestamp_ns;
     bool missing = false;
     for (int c = 0; c < 2; ++c) {
-      const fs::path img = cam_dir[c] / "data" / rows[c][i].filename;
+      const fs::path img = cam_dir[c] / "data" / row[c]->filename;
       f.image_paths[c] = img;
       if (!fs::is_regular_file(img)) {
-        seq.warnings.push_back({csv_name[c], rows[c][i].line,
+        seq.warnings.push_back({csv_name[c], row[c]->line,
                                 "listed image " + img.string() + " is missing; stereo frame " +
                                     std::to_string(f.timestamp_ns) + " skipped"});
+        ++seq.skipped.missing_images;
         missing = true;
         break;
       }
@@ -123,8 +148,8 @@ Sequence read_sequence(const fs::path& folder, const ReadOptions& options) {
                              "image is " + std::to_string(wh->first) + "x" +
                                  std::to_string(wh->second) + ", sensor.yaml says " +
                                  std::to_string(cal.width) + "x" + std::to_string(cal.height) +
-                                 " (listed at " + csv_name[c] + ":" +
-                                 std::to_string(rows[c][i].line) + ")");
+                                 " (listed at " + csv_name[c] + ":" + std::to_string(row[c]->line) +
+                                 ")");
         }
       }
     }
@@ -134,14 +159,15 @@ Sequence read_sequence(const fs::path& folder, const ReadOptions& options) {
 
   {
     const fs::path f = imu_dir / "data.csv";
-    seq.imu = parse_imu_csv(require_file(f), f.string());
+    seq.imu = parse_imu_csv(require_file(f), f.string(), &lenient);
     if (seq.imu.empty()) throw DatasetError(f.string(), 0, "no IMU samples");
   }
 
   const fs::path gt_dir = seq.root / "state_groundtruth_estimate0";
   const fs::path gt_file = gt_dir / "data.csv";
   if (fs::is_regular_file(gt_file)) {
-    seq.ground_truth = parse_groundtruth_csv(read_text_file(gt_file.string()), gt_file.string());
+    seq.ground_truth =
+        parse_groundtruth_csv(read_text_file(gt_file.string()), gt_file.string(), &lenient);
     if (!seq.ground_truth.empty() &&
         seq.ground_truth.front().timestamp_ns > seq.frames.front().timestamp_ns) {
       seq.warnings.push_back(
@@ -156,6 +182,8 @@ Sequence read_sequence(const fs::path& folder, const ReadOptions& options) {
   } else {
     seq.warnings.push_back({gt_file.string(), 0, "no ground truth"});
   }
+  seq.skipped.truncated_rows = lenient.truncated_rows;
+  seq.skipped.header_rows = lenient.header_rows;
   return seq;
 }
 

@@ -249,19 +249,105 @@ TEST(DatasetReader, RejectsNanAndInf) {
                     "'p_RS_R_x' is not finite");
 }
 
-TEST(DatasetReader, RejectsMismatchedStereoStamps) {
+// Reader policy (docs/datasets.md): a row of one camera whose timestamp the
+// other lacks is skipped with a warning naming it, and counted; no common
+// timestamp at all is an error.
+TEST(DatasetReader, SkipsUnpairedStereoRowsWithWarning) {
   ScratchDir dir("stereo");
   const Fixture f;
   const fs::path mav0 = f.write(dir.path());
   const std::int64_t odd = f.stamps[3] + 1000;
   test::replace_data_line(mav0 / "cam1/data.csv", 3,
                           std::to_string(odd) + "," + std::to_string(f.stamps[3]) + ".png");
-  expect_read_error(dir.path(), "cam1/data.csv", 5, "does not match");
+  {
+    const Sequence s = read_sequence(dir.path());
+    ASSERT_EQ(s.frames.size(), f.stamps.size() - 1);
+    for (const StereoFrame& fr : s.frames) EXPECT_NE(fr.timestamp_ns, f.stamps[3]);
+    EXPECT_EQ(s.skipped.unpaired[0], 1u);
+    EXPECT_EQ(s.skipped.unpaired[1], 1u);
+    ASSERT_EQ(s.warnings.size(), 2u);
+    EXPECT_NE(s.warnings[0].file.find("cam0/data.csv"), std::string::npos);
+    EXPECT_EQ(s.warnings[0].line, 5u) << to_string(s.warnings[0]);
+    EXPECT_NE(s.warnings[0].message.find("has no partner"), std::string::npos);
+    EXPECT_NE(s.warnings[1].file.find("cam1/data.csv"), std::string::npos);
+    EXPECT_EQ(s.warnings[1].line, 5u) << to_string(s.warnings[1]);
+  }
+  // cam1 lists four more rows than cam0 (as a real download did).
   f.write(dir.path());
   std::string cam1 = test::read_file(mav0 / "cam1/data.csv");
-  cam1.erase(cam1.rfind('\n', cam1.size() - 2) + 1);  // drop the last row
+  for (int k = 1; k <= 4; ++k)
+    cam1 += std::to_string(f.stamps.back() + k * kFrameNs) + "," +
+            std::to_string(f.stamps.back() + k * kFrameNs) + ".png\n";
   test::write_file(mav0 / "cam1/data.csv", cam1);
-  expect_read_error(dir.path(), "cam0/data.csv", 7, "has no partner");
+  {
+    const Sequence s = read_sequence(dir.path());
+    EXPECT_EQ(s.frames.size(), f.stamps.size());
+    EXPECT_EQ(s.skipped.unpaired[1], 4u);
+    EXPECT_EQ(s.skipped.total(), 4u);
+    EXPECT_EQ(s.warnings.size(), 4u);
+  }
+  // No timestamp in common.
+  f.write(dir.path());
+  std::string shifted = "#timestamp [ns],filename\n";
+  for (std::int64_t t : f.stamps)
+    shifted += std::to_string(t + 7) + "," + std::to_string(t) + ".png\n";
+  test::write_file(mav0 / "cam1/data.csv", shifted);
+  expect_read_error(dir.path(), "cam1/data.csv", 2, "no stereo pair");
+}
+
+// A last row cut short (no final newline: an interrupted copy) is skipped
+// with a warning in every CSV; the same row in the middle is an error; a
+// complete last row without a newline is read.
+TEST(DatasetReader, SkipsTruncatedLastRowWithWarning) {
+  ScratchDir dir("truncated");
+  const Fixture f;
+  const fs::path mav0 = f.write(dir.path());
+  for (const char* file :
+       {"cam0/data.csv", "imu0/data.csv", "state_groundtruth_estimate0/data.csv"}) {
+    f.write(dir.path());
+    std::string text = test::read_file(mav0 / file);
+    text.pop_back();                            // the final newline
+    const std::size_t last = text.rfind('\n');  // start of the last row
+    const std::string complete = text;
+    text.erase(last + 1 + 10);  // the last row cut inside its timestamp
+    test::write_file(mav0 / file, text);
+    const Sequence s = read_sequence(dir.path());
+    EXPECT_EQ(s.skipped.truncated_rows, 1u) << file;
+    bool named = false;
+    for (const DatasetWarning& w : s.warnings)
+      named |= w.file.find(file) != std::string::npos &&
+               w.message.find("last row skipped") != std::string::npos;
+    EXPECT_TRUE(named) << file << ": no warning names the cut row";
+    if (std::string(file) == "imu0/data.csv") EXPECT_EQ(s.imu.size(), f.imu.size() - 1);
+    if (std::string(file) == "state_groundtruth_estimate0/data.csv")
+      EXPECT_EQ(s.ground_truth.size(), f.gt.size() - 1);
+    // The complete row without a final newline is read as any other.
+    test::write_file(mav0 / file, complete);
+    const Sequence full = read_sequence(dir.path());
+    EXPECT_EQ(full.skipped.total(), 0u) << file;
+    EXPECT_EQ(full.imu.size(), f.imu.size()) << file;
+  }
+  // Cut in the middle of the file: still an error naming the line.
+  f.write(dir.path());
+  test::replace_data_line(mav0 / "imu0/data.csv", 7, std::to_string(kT0 + 7 * kImuNs) + ",0.1,0.");
+  expect_read_error(dir.path(), "imu0/data.csv", 9, "expected 7 comma-separated fields");
+}
+
+// A header row without '#' ("timestamp,filename") is read as a header, first
+// row only; the same text further down is an error.
+TEST(DatasetReader, ReadsHeaderWithoutHash) {
+  ScratchDir dir("header");
+  const Fixture f;
+  const fs::path mav0 = f.write(dir.path());
+  std::string text = test::read_file(mav0 / "cam0/data.csv");
+  text = "timestamp,filename\n" + text.substr(text.find('\n') + 1);
+  test::write_file(mav0 / "cam0/data.csv", text);
+  const Sequence s = read_sequence(dir.path());
+  EXPECT_EQ(s.frames.size(), f.stamps.size());
+  EXPECT_EQ(s.skipped.header_rows, 1u);
+  f.write(dir.path());
+  test::replace_data_line(mav0 / "imu0/data.csv", 4, "timestamp,wx,wy,wz,ax,ay,az");
+  expect_read_error(dir.path(), "imu0/data.csv", 6, "field 'timestamp' is not an integer");
 }
 
 TEST(DatasetReader, RejectsWrongImageSize) {

@@ -52,6 +52,16 @@ class Sequence {
   std::vector<ImuSample> imu;
   std::vector<GroundTruthState> ground_truth;  // may be empty or start late
   std::vector<DatasetWarning> warnings;        // quirks survived while reading
+  // What the reader skipped, by reason (docs/datasets.md, "Reader policy").
+  struct Skipped {
+    std::size_t unpaired[2] = {0, 0};  // cam0 / cam1 rows whose timestamp the other lacks
+    std::size_t missing_images = 0;    // stereo frames with a listed image missing
+    std::size_t truncated_rows = 0;    // cut last rows of CSV files (no final newline)
+    std::size_t header_rows = 0;       // header rows without '#'
+    std::size_t total() const {
+      return unpaired[0] + unpaired[1] + missing_images + truncated_rows + header_rows;
+    }
+  } skipped;
 
   // Lazy image access (cam 0 = left, 1 = right); each call reads the PNG.
   cv::Mat image(std::size_t frame, int cam) const;
