@@ -58,7 +58,12 @@ navion::cli::Action setup(CLI::App& app) {
               << "relative error " << pct(m.rpe_trans_mean_pct) << " / "
               << (std::isfinite(m.rpe_rot_mean_deg) ? std::to_string(m.rpe_rot_mean_deg) + " deg"
                                                     : std::string("undefined"))
-              << "\n";
+              << "\n"
+              << "unaligned (first pose): drift " << m.drift_final_m << " m = " << pct(m.drift_pct)
+              << " of the path, RMSE " << m.first_pose_rmse_m << " m, " << m.first_pose_rot_rmse_deg
+              << " deg\n";
+    if (m.alignment == navion::eval::Alignment::kSim3)
+      std::cout << "Sim(3) scale " << m.transform.s << "\n";
     for (const std::string& w : m.warnings) std::cerr << "navion eval: warning: " << w << "\n";
     if (!a->out.empty()) {
       const std::filesystem::path dir(a->out);

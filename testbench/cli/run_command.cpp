@@ -294,18 +294,27 @@ int run_into(const RunArgs& a, const navion::golden::vio::VioConfig& config,
         written.push_back("plot_tracking.png");
       }
       for (const std::string& w : m.warnings) std::cerr << "navion run: warning: " << w << "\n";
+      char scale[48] = "";
+      if (a.mono) std::snprintf(scale, sizeof scale, ", scale %.4f", m.transform.s);
       if (std::isfinite(m.normalized_error_pct))
-        std::printf("ATE %.4f m over %.2f m: normalized error %.3f %% (%s aligned)\n", m.ate_rmse_m,
-                    m.path_length_m, m.normalized_error_pct, a.mono ? "Sim(3)" : "SE(3)");
+        std::printf(
+            "ATE %.4f m over %.2f m: normalized error %.3f %% (%s aligned%s); unaligned drift "
+            "%.4f m (%.3f %%)\n",
+            m.ate_rmse_m, m.path_length_m, m.normalized_error_pct, a.mono ? "Sim(3)" : "SE(3)",
+            scale, m.drift_final_m, m.drift_pct);
       else
-        std::printf("ATE %.4f m over %.4f m: normalized error undefined (%s aligned)\n",
-                    m.ate_rmse_m, m.path_length_m, a.mono ? "Sim(3)" : "SE(3)");
+        std::printf(
+            "ATE %.4f m over %.4f m: normalized error undefined (%s aligned%s); unaligned drift "
+            "%.4f m\n",
+            m.ate_rmse_m, m.path_length_m, a.mono ? "Sim(3)" : "SE(3)", scale, m.drift_final_m);
     } catch (const std::invalid_argument& e) {
       eval_error = std::string("evaluation refused: ") + e.what();
       j["evaluation_error"] = eval_error;
     }
   } else {
     std::printf("no ground truth: trajectory written without evaluation\n");
+    eval::write_estimate_plot(out / "plot.png", r.keyframes);
+    written.push_back("plot.png");
   }
   write_file_atomic(out / "metrics.json", j.dump(2) + "\n");
   written.push_back("metrics.json");

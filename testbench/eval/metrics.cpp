@@ -1,5 +1,7 @@
 #include "navion/eval/metrics.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -223,6 +225,55 @@ Metrics evaluate(const Trajectory& est, const Trajectory& gt, const EvalOptions&
                          number(span_s) + " s (estimate " + span_text(est) + ", ground truth " +
                          span_text(gt) + ")");
 
+  // Without alignment: the first matched pose put on the ground truth's.
+  {
+    const Eigen::Quaterniond dq = a.gt.front().q * a.est.front().q.conjugate();
+    const Eigen::Vector3d e0 = a.est.front().p, g0 = a.gt.front().p;
+    double sq_p = 0, sq_r = 0;
+    for (std::size_t i = 0; i < a.est.size(); ++i) {
+      const Eigen::Vector3d p = g0 + dq * (a.est[i].p - e0);
+      const double e = (p - a.gt[i].p).norm();
+      const double r = rotation_angle(a.gt[i].q, (dq * a.est[i].q).normalized()) * kRadToDeg;
+      sq_p += e * e;
+      sq_r += r * r;
+      if (i + 1 == a.est.size()) m.drift_final_m = e;
+    }
+    m.first_pose_rmse_m = std::sqrt(sq_p / n);
+    m.first_pose_rot_rmse_deg = std::sqrt(sq_r / n);
+    m.drift_pct = stationary ? kNaN : 100.0 * m.drift_final_m / m.path_length_m;
+  }
+  // Whether the alignment's rotation is determined by the path.
+  {
+    const Eigen::Vector3d mean = pg.rowwise().mean();
+    const Eigen::Matrix3Xd c = pg.colwise() - mean;
+    const Eigen::Matrix3d cov = c * c.transpose() / n;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+    for (int k = 0; k < 3; ++k) m.spread_m[k] = std::sqrt(std::max(0.0, es.eigenvalues()[2 - k]));
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eh(cov.topLeftCorner<2, 2>());
+    m.horizontal_spread_m = std::sqrt(std::max(0.0, eh.eigenvalues()[1]));
+    std::string why;
+    if ((opt.alignment == Alignment::kSE3 || opt.alignment == Alignment::kSim3) &&
+        !(m.spread_m[1] >= kMinSpreadM))
+      why = "its second principal axis spreads " + number(m.spread_m[1]) + " m";
+    if (opt.alignment == Alignment::kPosYaw && !(m.horizontal_spread_m >= kMinSpreadM))
+      why = "it spreads " + number(m.horizontal_spread_m) + " m horizontally";
+    if (!why.empty())
+      m.warnings.push_back(
+          "rotation_unobservable: the matched ground truth is too short or too "
+          "straight for the " +
+          to_string(opt.alignment) + " alignment's rotation (" + why + ", under " +
+          number(kMinSpreadM) +
+          " m): ate_rot_rmse_deg and the aligned errors are not meaningful; "
+          "first_pose_rot_rmse_deg " +
+          number(m.first_pose_rot_rmse_deg) + " deg is");
+  }
+  if (opt.alignment == Alignment::kSim3 && !(std::abs(m.transform.s - 1.0) <= kMaxScaleError))
+    m.warnings.push_back("scale_far_from_one: the Sim(3) alignment scales the estimate by " +
+                         number(m.transform.s) + " (more than " + number(100 * kMaxScaleError) +
+                         " % off 1): the free scale hides a scale error of the estimate; "
+                         "drift_pct " +
+                         number(m.drift_pct) + " % is without it");
+
   const double matched_len = path_length(a.gt);
   std::vector<double> distances;
   if (!stationary)
@@ -267,6 +318,13 @@ nlohmann::json to_json(const Metrics& m) {
   j["rpe_trans_mean_m"] = m.rpe_trans_mean_m;
   j["rpe_trans_mean_pct"] = m.rpe_trans_mean_pct;
   j["rpe_rot_mean_deg"] = m.rpe_rot_mean_deg;
+  j["scale"] = m.transform.s;
+  j["drift_final_m"] = m.drift_final_m;
+  j["drift_pct"] = m.drift_pct;
+  j["first_pose_rmse_m"] = m.first_pose_rmse_m;
+  j["first_pose_rot_rmse_deg"] = m.first_pose_rot_rmse_deg;
+  j["spread_m"] = {m.spread_m[0], m.spread_m[1], m.spread_m[2]};
+  j["horizontal_spread_m"] = m.horizontal_spread_m;
   nlohmann::json rpe = nlohmann::json::array();
   for (const RelativeError& r : m.rpe) {
     rpe.push_back({{"fraction", r.fraction},

@@ -357,3 +357,120 @@ TEST(EvalPlot, FarAwayAndNonFiniteCoordinatesDrawInBoundedTime) {
 
 }  // namespace
 }  // namespace navion::eval
+
+namespace navion::eval {
+namespace {
+
+// The unaligned figures: an estimate equal to the ground truth in another
+// frame (a rigid transform) has no drift once put on its first pose; one
+// that drifts 1 cm per pose along x ends sum-of-drift away, exactly.
+TEST(EvalUnaligned, DriftFromTheFirstPoseIsExact) {
+  const Trajectory gt = curvy();
+  synth::Rng rng(5);
+  const Eigen::Quaterniond q = random_rotation(rng);
+  const Trajectory moved = transformed(gt, q, Eigen::Vector3d(3, -2, 1), 1.0);
+  const Metrics a = evaluate(moved, gt);
+  EXPECT_LT(a.drift_final_m, 1e-9);
+  EXPECT_LT(a.first_pose_rmse_m, 1e-9);
+  EXPECT_LT(a.first_pose_rot_rmse_deg, 1e-6);
+  Trajectory drifting = gt;
+  for (std::size_t i = 0; i < drifting.size(); ++i)
+    drifting[i].p.x() += 0.01 * static_cast<double>(i);
+  const Metrics d = evaluate(drifting, gt);
+  const double last = 0.01 * static_cast<double>(gt.size() - 1);
+  EXPECT_NEAR(d.drift_final_m, last, 1e-9);
+  EXPECT_NEAR(d.drift_pct, 100.0 * last / d.path_length_m, 1e-9);
+  // RMSE of 0.01 i over i = 0 .. n-1: 0.01 sqrt((n-1)(2n-1)/6).
+  const double n = static_cast<double>(gt.size());
+  EXPECT_NEAR(d.first_pose_rmse_m, 0.01 * std::sqrt((n - 1) * (2 * n - 1) / 6), 1e-9);
+  const nlohmann::json j = to_json(d);
+  EXPECT_DOUBLE_EQ(j.at("drift_final_m").get<double>(), d.drift_final_m);
+  EXPECT_TRUE(j.contains("first_pose_rot_rmse_deg"));
+}
+
+// Sim(3): the scale is reported and a scale off 1 by more than 10 % warned.
+TEST(EvalUnaligned, Sim3ScaleIsReportedAndWarnedFarFromOne) {
+  const Trajectory gt = curvy();
+  EvalOptions o;
+  o.alignment = Alignment::kSim3;
+  const Metrics near = evaluate(
+      transformed(gt, Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero(), 1.0 / 1.05), gt, o);
+  EXPECT_NEAR(near.transform.s, 1.05, 1e-9);
+  EXPECT_FALSE(has_warning(near, "scale_far_from_one"));
+  const Metrics collapsed = evaluate(
+      transformed(gt, Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero(), 200.0), gt, o);
+  EXPECT_NEAR(collapsed.transform.s, 0.005, 1e-12);
+  EXPECT_LT(collapsed.ate_rmse_m, 1e-9);  // what the free scale hides
+  EXPECT_TRUE(has_warning(collapsed, "scale_far_from_one"));
+  EXPECT_GT(collapsed.drift_pct, 1000.0);  // ... and the unaligned drift shows
+  EXPECT_DOUBLE_EQ(to_json(collapsed).at("scale").get<double>(), collapsed.transform.s);
+}
+
+// The alignment's rotation needs a path spread over two axes (one
+// horizontal for position + yaw): a straight or tiny path is warned; the
+// curvy one is not.
+TEST(EvalUnaligned, StraightOrTinyPathWarnsThatRotationIsUnobservable) {
+  const Trajectory gt = curvy();
+  EXPECT_FALSE(has_warning(evaluate(gt, gt), "rotation_unobservable"));
+  Trajectory line = gt, tiny = gt, vertical = gt;
+  for (std::size_t i = 0; i < gt.size(); ++i) {
+    line[i].p = Eigen::Vector3d(0.02 * static_cast<double>(i), 0, 1);
+    tiny[i].p = 0.01 * gt[i].p;  // a 17 mm-like hover
+    vertical[i].p = Eigen::Vector3d(0.3 * std::sin(0.05 * static_cast<double>(i)), 0,
+                                    0.02 * static_cast<double>(i));
+  }
+  const Metrics ml = evaluate(line, line);
+  EXPECT_TRUE(has_warning(ml, "rotation_unobservable"));
+  EXPECT_LT(ml.spread_m[1], 1e-9);
+  EXPECT_GT(ml.spread_m[0], 1.0);
+  EXPECT_TRUE(has_warning(evaluate(tiny, tiny), "rotation_unobservable"));
+  // A planar path in x-z: enough for SE(3), but position + yaw sees only x.
+  EXPECT_FALSE(has_warning(evaluate(vertical, vertical), "rotation_unobservable"));
+  EvalOptions yaw;
+  yaw.alignment = Alignment::kPosYaw;
+  const Metrics mv = evaluate(vertical, vertical, yaw);
+  EXPECT_FALSE(has_warning(mv, "rotation_unobservable")) << mv.horizontal_spread_m;
+  Trajectory up = gt;
+  for (std::size_t i = 0; i < gt.size(); ++i)
+    up[i].p = Eigen::Vector3d(0, 0, 0.02 * static_cast<double>(i));
+  EXPECT_TRUE(has_warning(evaluate(up, up, yaw), "rotation_unobservable"));
+}
+
+// The top view is fitted to the estimate's span: an estimate over the first
+// 5 % of a long flight still covers much of the panel; no ground truth gives
+// a plot of the estimate alone.
+TEST(EvalPlot, TopViewFitsAShortEstimateAndPlotsAnEstimateAlone) {
+  const Trajectory gt = curvy(2000);
+  const Trajectory est(gt.begin(), gt.begin() + 100);
+  const cv::Mat img = plot_metrics(evaluate(est, gt), gt);
+  int xmin = 10000, xmax = -1, ymin = 10000, ymax = -1;
+  for (int y = 80; y < 720; ++y)
+    for (int x = 90; x < 730; ++x) {
+      const cv::Vec3b& p = img.at<cv::Vec3b>(y, x);
+      if (p[2] > 180 && p[0] < 90 && p[1] < 90)
+        xmin = std::min(xmin, x), xmax = std::max(xmax, x), ymin = std::min(ymin, y),
+        ymax = std::max(ymax, y);
+    }
+  ASSERT_GE(xmax, 0) << "no estimate pixel in the top view";
+  EXPECT_GT(std::max(xmax - xmin, ymax - ymin), 320) << "the estimate spans under half the panel";
+  // Nothing drawn outside the panel's box beside the text and axes' labels:
+  // the clipped ground truth stays inside.
+  int outside = 0;
+  for (int y = 730; y < 820; ++y)
+    for (int x = 0; x < 850; ++x) {
+      const cv::Vec3b& p = img.at<cv::Vec3b>(y, x);
+      outside += p[1] > 120 && p[0] < 80 && p[2] < 80;
+    }
+  EXPECT_EQ(outside, 0);
+  const cv::Mat alone = plot_estimate(est);
+  int red = 0;
+  for (int y = 80; y < 720; ++y)
+    for (int x = 90; x < 730; ++x) {
+      const cv::Vec3b& p = alone.at<cv::Vec3b>(y, x);
+      red += p[2] > 180 && p[0] < 90 && p[1] < 90;
+    }
+  EXPECT_GT(red, 500);
+}
+
+}  // namespace
+}  // namespace navion::eval

@@ -56,19 +56,38 @@ struct Metrics {
   std::vector<RelativeError> rpe;
   double rpe_trans_mean_m = 0, rpe_trans_mean_pct = 0,
          rpe_rot_mean_deg = 0;  // averaged over lengths
-  Trajectory aligned_est;       // aligned estimate at matched stamps
+  // Without alignment: the estimate put on the ground truth at the first
+  // matched pose only (rotation and position, scale 1), as a user flying it
+  // would see it: the position error at the last matched pose, as a
+  // percentage of the path, and the RMSE of position and orientation.
+  double drift_final_m = 0, drift_pct = 0;
+  double first_pose_rmse_m = 0, first_pose_rot_rmse_deg = 0;
+  // Spread of the matched ground-truth positions: standard deviation along
+  // their principal axes (largest first), and along the largest horizontal
+  // direction; the alignment's rotation needs two axes (one horizontal for
+  // position + yaw) of at least kMinSpreadM.
+  double spread_m[3] = {0, 0, 0};
+  double horizontal_spread_m = 0;
+  Trajectory aligned_est;  // aligned estimate at matched stamps
   Trajectory matched_gt;
   std::vector<double> position_errors_m;
   // Degenerate input that still gives an ATE, each "name: explanation":
   // stationary_ground_truth (path below kMinPathM: normalized error and
   // relative error are NaN, "null" in JSON, never 0 %), short_overlap
   // (matched span below kMinSpanS, or under half the estimate's poses
-  // matched), no_relative_error (no sub-trajectory pair: relative errors NaN).
+  // matched), no_relative_error (no sub-trajectory pair: relative errors NaN),
+  // rotation_unobservable (the path too short or too straight for the
+  // alignment's rotation: ate_rot_rmse_deg and the aligned errors are not
+  // meaningful, first_pose_* are), scale_far_from_one (Sim(3) scale off 1 by
+  // more than kMaxScaleError: the free scale hides a scale error; drift_* do
+  // not).
   std::vector<std::string> warnings;
 };
 
-constexpr double kMinPathM = 1e-3;  // a shorter ground-truth path is stationary
-constexpr double kMinSpanS = 1.0;   // a shorter matched span is a short overlap
+constexpr double kMinPathM = 1e-3;      // a shorter ground-truth path is stationary
+constexpr double kMinSpanS = 1.0;       // a shorter matched span is a short overlap
+constexpr double kMinSpreadM = 0.05;    // see Metrics::spread_m
+constexpr double kMaxScaleError = 0.1;  // see scale_far_from_one
 
 // Throws std::invalid_argument naming the defect for input that gives no
 // meaningful error: too_few_ground_truth_poses (under 2), not_finite (a pose
