@@ -146,16 +146,20 @@ TEST(RunFolder, EarlierRunFilesDoNotSurviveAndForeignFoldersNeedForce) {
                 .status,
             0);
   ASSERT_TRUE(fs::exists(out / "plot.png"));
-  // The same sequence without ground truth: no evaluation, so no plot; the
-  // earlier run's plot.png and its "wrote" must not survive.
+  const std::string evaluated_plot = navion::test::read_file(out / "plot.png");
+  // The same sequence without ground truth: no evaluation, the plot shows the
+  // estimate alone; the earlier run's evaluated plot.png must not survive.
   const fs::path nogt = dir.path() / "nogt";
   fs::copy(fs::path(cache) / "synth-easy-1s-seed1", nogt, fs::copy_options::recursive);
   fs::remove_all(nogt / "mav0" / "state_groundtruth_estimate0");
   const auto r =
       run_command(navion() + " run --dataset " + nogt.string() + " --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_FALSE(fs::exists(out / "plot.png")) << "the earlier run's plot.png survived";
-  EXPECT_EQ(r.output.find("plot.png"), std::string::npos) << r.output;
+  ASSERT_TRUE(fs::exists(out / "plot.png")) << r.output;
+  EXPECT_NE(navion::test::read_file(out / "plot.png"), evaluated_plot)
+      << "the earlier run's plot.png survived";
+  EXPECT_NE(r.output.find("plot.png"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out / "plot_tracking.png")) << "the earlier run's plot_tracking.png";
   EXPECT_EQ(check_folder(out), "complete");
   EXPECT_FALSE(read_json(out / "metrics.json").contains("ate_rmse_m"));
 
