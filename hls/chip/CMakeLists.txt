@@ -17,6 +17,14 @@ navion_add_hls_kernel(NAME chip_vfe TOP navion_chip_vfe_top NO_RTL
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tops/chip_vfe_top.cpp
   LIBS navion_chip navion_fc navion_ft navion_fd navion_ur navion_sm navion_gv)
 
+# The whole chip (navion/chip/chip_top.h): the front end, the IMU front end
+# (chip_ife.h) and the back end's control (chip_be.h) around the blocks'
+# kernels, on the chip's memories. C simulation for now (README).
+navion_add_hls_kernel(NAME chip_top TOP navion_chip_top NO_RTL
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tops/chip_top.cpp
+  LIBS navion_chip navion_fc navion_ft navion_fd navion_ur navion_sm navion_gv navion_ife
+  navion_be)
+
 # The geometry is scalar binary64 (one point's chain of dependent
 # operations at a time): a few units serve it (rtl_gen --fp64-units).
 set(NAVION_CHIP_GEOMETRY_FP64_UNITS "add=2,mul=2,div=1,sqrt=1" CACHE STRING

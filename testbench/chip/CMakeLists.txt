@@ -21,3 +21,10 @@ add_custom_target(chip_regmap_doc
   COMMENT "Regenerating docs/chip/register_map.md"
   VERBATIM)
 add_dependencies(chip_regmap_doc navion)
+
+# The whole chip as the VIO (chip_pipeline.h), on the C simulation of
+# navion_chip_top.
+add_library(navion_chip_pipeline chip_pipeline.cpp)
+target_include_directories(navion_chip_pipeline PUBLIC ${NAVION_TESTBENCH_INCLUDE})
+target_link_libraries(navion_chip_pipeline PUBLIC navion_chip_frontend chip_top_csim navion_run
+  navion_golden_vio)

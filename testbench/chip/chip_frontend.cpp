@@ -27,45 +27,10 @@ class ChipFrontEnd final : public golden::vfe::FrontEnd {
   ChipFrontEnd(const golden::vfe::VfeParams& params, const golden::PinholeRadtan& left,
                const golden::PinholeRadtan& right, const RegisterWords& words)
       : params_(params) {
-    require(
-        left.width == kc::kCols && left.height == kc::kRows &&
-            (!params.keyframe.stereo || (right.width == kc::kCols && right.height == kc::kRows)),
-        "frames must be 752 x 480");
-    require(params.ft.levels == tops::kFtLevels, "vfe.ft.levels must be 3");
-    require(params.ft.window == tops::kFtWindow, "vfe.ft.window must be 15");
-    require(params.ft.max_iterations <= tops::kFtIterations, "vfe.ft.max_iterations must be <= 30");
-    require(params.keyframe.max_features <= kc::kTracks,
-            "vfe.keyframe.max_features must be <= 200");
-    require(params.fd.grid_cols == tops::kFdGridCols && params.fd.grid_rows == tops::kFdGridRows,
-            "vfe.fd.grid_cols / grid_rows must be 7 / 5");
-    require(
-        params.fd.max_candidates / (params.fd.grid_cols * params.fd.grid_rows) == tops::kFdPerCell,
-        "vfe.fd.max_candidates must give 52 per cell");
-    require(params.fd.block_size == 3, "vfe.fd.block_size must be 3");
-    require(!params.fd.subpixel || params.fd.subpixel_half_window == tops::kFdRefineHalfWindow,
-            "vfe.fd.subpixel_half_window must be 5");
-    require(params.sm.template_cols == tops::kSmTemplateCols &&
-                params.sm.template_rows == tops::kSmTemplateRows &&
-                params.sm.search_cols == tops::kSmSearchCols &&
-                params.sm.search_rows == tops::kSmSearchRows,
-            "vfe.sm template 51 x 5 and search 421 x 5");
-    require(params.gv.max_iterations <= tops::kGvMaxIterations,
-            "vfe.gv.max_iterations must be <= 100");
+    check_chip_vfe(params, left, right);
     if (g_in_use.exchange(true))
       throw std::logic_error("chip front end: one instance at a time (the top holds the chip)");
-    std::vector<kernels::ur::node> maps(4 * tops::kUrNodes);
-    if (params.keyframe.stereo) {
-      rectifier_ = std::make_unique<golden::vfe::StereoRectifier>(left, right, params.ur);
-      const auto& r = rectifier_->rectification();
-      const test::UrGrid gl = test::ur_grid(left, r.R_rl_c0, r.K_left, tops::kUrGrid);
-      const test::UrGrid gr = test::ur_grid(right, r.R_rr_c1, r.K_right, tops::kUrGrid);
-      for (int k = 0; k < tops::kUrNodes; ++k) {
-        maps[k] = gl.x[k];
-        maps[tops::kUrNodes + k] = gl.y[k];
-        maps[2 * tops::kUrNodes + k] = gr.x[k];
-        maps[3 * tops::kUrNodes + k] = gr.y[k];
-      }
-    }
+    const std::vector<kernels::ur::node> maps = chip_ur_maps(params, left, right, rectifier_);
     out_ = std::make_unique<kc::vfe_frame_out>();
     tracks_ = std::make_unique<kc::track_memory>();
     navion_chip_vfe_top(kc::kVfeOpConfigure, words.data(), maps.data(), 0, nullptr, nullptr,
@@ -117,55 +82,7 @@ class ChipFrontEnd final : public golden::vfe::FrontEnd {
                                   " of type " + std::to_string(img.type()) +
                                   "; expected 8-bit grey 752x480");
   }
-  static golden::vfe::RansacResult ransac(const kc::ransac_out& r, bool unit) {
-    golden::vfe::RansacResult g;
-    g.status = static_cast<golden::vfe::RansacStatus>(r.status);
-    g.inlier_count = r.inliers;
-    g.iterations = r.iterations;
-    g.translation = Eigen::Vector3d(r.t[0], r.t[1], r.t[2]) / 65536.0;
-    if (unit && g.translation.norm() > 0) g.translation.normalize();
-    return g;
-  }
-  void convert(std::int64_t t_ns) {
-    const kc::vfe_frame_out& o = *out_;
-    const kc::track_memory& t = *tracks_;
-    FrameOutput& f = frame_;
-    f.timestamp_ns = t_ns;
-    f.keyframe = o.keyframe;
-    f.status = static_cast<golden::vfe::FrameStatus>(o.status);
-    f.tracked = o.tracked;
-    f.lost = o.lost;
-    f.mono = ransac(o.mono, true);
-    f.stereo = ransac(o.stereo, false);
-    f.mono_removed = o.mono_removed;
-    f.stereo_removed = o.stereo_removed;
-    f.aged_out = o.aged_out;
-    f.detected = o.detected;
-    f.detect_status =
-        o.detect_ok ? golden::vfe::DetectStatus::kOk : golden::vfe::DetectStatus::kNoCandidates;
-    f.predetected = o.predetected;
-    if (o.keyframe)
-      for (int k = 0; k < 9; ++k) f.R_ckf_c(k / 3, k % 3) = o.R_ckf_c[k];
-    f.features.clear();
-    for (int i = 0; i < t.count; ++i) {
-      golden::vfe::Observation b;
-      b.id = t.id[i];
-      b.px = cv::Point2f(static_cast<float>(t.x[i].to_double()),
-                         static_cast<float>(t.y[i].to_double()));
-      b.xn = Eigen::Vector2d(o.xn[2 * i], o.xn[2 * i + 1]);
-      b.age = t.age[i];
-      if (o.keyframe) {
-        golden::vfe::StereoPoint& s = b.stereo;
-        s.status = static_cast<golden::vfe::StereoStatus>(t.st_status[i]);
-        s.left_rect = Eigen::Vector2d(t.st_left[2 * i], t.st_left[2 * i + 1]);
-        s.right_rect = Eigen::Vector2d(t.st_right[2 * i], t.st_right[2 * i + 1]);
-        s.disparity = t.st_disparity[i];
-        s.depth = t.st_depth[i];
-        s.p_c0 = Eigen::Vector3d(t.st_p[3 * i], t.st_p[3 * i + 1], t.st_p[3 * i + 2]);
-      }
-      f.features.push_back(b);
-    }
-  }
+  void convert(std::int64_t t_ns) { to_frame_output(t_ns, *out_, *tracks_, frame_); }
 
   golden::vfe::VfeParams params_;
   std::unique_ptr<golden::vfe::StereoRectifier> rectifier_;
@@ -178,6 +95,102 @@ class ChipFrontEnd final : public golden::vfe::FrontEnd {
 };
 
 }  // namespace
+
+void check_chip_vfe(const golden::vfe::VfeParams& params, const golden::PinholeRadtan& left,
+                    const golden::PinholeRadtan& right) {
+  require(left.width == kc::kCols && left.height == kc::kRows &&
+              (!params.keyframe.stereo || (right.width == kc::kCols && right.height == kc::kRows)),
+          "frames must be 752 x 480");
+  require(params.ft.levels == tops::kFtLevels, "vfe.ft.levels must be 3");
+  require(params.ft.window == tops::kFtWindow, "vfe.ft.window must be 15");
+  require(params.ft.max_iterations <= tops::kFtIterations, "vfe.ft.max_iterations must be <= 30");
+  require(params.keyframe.max_features <= kc::kTracks, "vfe.keyframe.max_features must be <= 200");
+  require(params.fd.grid_cols == tops::kFdGridCols && params.fd.grid_rows == tops::kFdGridRows,
+          "vfe.fd.grid_cols / grid_rows must be 7 / 5");
+  require(
+      params.fd.max_candidates / (params.fd.grid_cols * params.fd.grid_rows) == tops::kFdPerCell,
+      "vfe.fd.max_candidates must give 52 per cell");
+  require(params.fd.block_size == 3, "vfe.fd.block_size must be 3");
+  require(!params.fd.subpixel || params.fd.subpixel_half_window == tops::kFdRefineHalfWindow,
+          "vfe.fd.subpixel_half_window must be 5");
+  require(params.sm.template_cols == tops::kSmTemplateCols &&
+              params.sm.template_rows == tops::kSmTemplateRows &&
+              params.sm.search_cols == tops::kSmSearchCols &&
+              params.sm.search_rows == tops::kSmSearchRows,
+          "vfe.sm template 51 x 5 and search 421 x 5");
+  require(params.gv.max_iterations <= tops::kGvMaxIterations,
+          "vfe.gv.max_iterations must be <= 100");
+}
+
+std::vector<kernels::ur::node> chip_ur_maps(
+    const golden::vfe::VfeParams& params, const golden::PinholeRadtan& left,
+    const golden::PinholeRadtan& right, std::unique_ptr<golden::vfe::StereoRectifier>& rectifier) {
+  std::vector<kernels::ur::node> maps(4 * tops::kUrNodes);
+  if (params.keyframe.stereo) {
+    rectifier = std::make_unique<golden::vfe::StereoRectifier>(left, right, params.ur);
+    const auto& r = rectifier->rectification();
+    const test::UrGrid gl = test::ur_grid(left, r.R_rl_c0, r.K_left, tops::kUrGrid);
+    const test::UrGrid gr = test::ur_grid(right, r.R_rr_c1, r.K_right, tops::kUrGrid);
+    for (int k = 0; k < tops::kUrNodes; ++k) {
+      maps[k] = gl.x[k];
+      maps[tops::kUrNodes + k] = gl.y[k];
+      maps[2 * tops::kUrNodes + k] = gr.x[k];
+      maps[3 * tops::kUrNodes + k] = gr.y[k];
+    }
+  }
+  return maps;
+}
+
+namespace {
+golden::vfe::RansacResult ransac(const kc::ransac_out& r, bool unit) {
+  golden::vfe::RansacResult g;
+  g.status = static_cast<golden::vfe::RansacStatus>(r.status);
+  g.inlier_count = r.inliers;
+  g.iterations = r.iterations;
+  g.translation = Eigen::Vector3d(r.t[0], r.t[1], r.t[2]) / 65536.0;
+  if (unit && g.translation.norm() > 0) g.translation.normalize();
+  return g;
+}
+}  // namespace
+
+void to_frame_output(std::int64_t t_ns, const kc::vfe_frame_out& o, const kc::track_memory& t,
+                     FrameOutput& f) {
+  f.timestamp_ns = t_ns;
+  f.keyframe = o.keyframe;
+  f.status = static_cast<golden::vfe::FrameStatus>(o.status);
+  f.tracked = o.tracked;
+  f.lost = o.lost;
+  f.mono = ransac(o.mono, true);
+  f.stereo = ransac(o.stereo, false);
+  f.mono_removed = o.mono_removed;
+  f.stereo_removed = o.stereo_removed;
+  f.aged_out = o.aged_out;
+  f.detected = o.detected;
+  f.detect_status =
+      o.detect_ok ? golden::vfe::DetectStatus::kOk : golden::vfe::DetectStatus::kNoCandidates;
+  f.predetected = o.predetected;
+  if (o.keyframe)
+    for (int k = 0; k < 9; ++k) f.R_ckf_c(k / 3, k % 3) = o.R_ckf_c[k];
+  f.features.clear();
+  for (int i = 0; i < t.count; ++i) {
+    golden::vfe::Observation b;
+    b.id = t.id[i];
+    b.px =
+        cv::Point2f(static_cast<float>(t.x[i].to_double()), static_cast<float>(t.y[i].to_double()));
+    b.xn = Eigen::Vector2d(o.xn[2 * i], o.xn[2 * i + 1]);
+    b.age = t.age[i];
+    if (o.keyframe) {
+      golden::vfe::StereoPoint& s = b.stereo;
+      s.status = static_cast<golden::vfe::StereoStatus>(t.st_status[i]);
+      s.left_rect = Eigen::Vector2d(t.st_left[2 * i], t.st_left[2 * i + 1]);
+      s.right_rect = Eigen::Vector2d(t.st_right[2 * i], t.st_right[2 * i + 1]);
+      s.disparity = t.st_disparity[i];
+      s.depth = t.st_depth[i];
+      s.p_c0 = Eigen::Vector3d(t.st_p[3 * i], t.st_p[3 * i + 1], t.st_p[3 * i + 2]);
+    }
+    f.features.push_back(b);
+  }
+}
 
 ChipRun chip_run(const golden::vio::VioConfig& config, const Calibration& calibration) {
   golden::vio::VioConfig c = config;

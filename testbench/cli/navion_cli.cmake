@@ -4,7 +4,7 @@
 # to NAVION_CLI_LIBS.
 set(NAVION_CLI_COMMANDS synth eval info run qor regmap config)
 set(NAVION_CLI_LIBS navion_dataset navion_synth navion_eval navion_golden_vio navion_run navion_stages navion_qor
-  navion_chip_config navion_chip_frontend)
+  navion_chip_config navion_chip_frontend navion_chip_pipeline)
 
 # The VFE stage adapters (golden | csim | rtl per stage, testbench/stages).
 add_subdirectory(stages)

@@ -22,6 +22,7 @@
 #include "navion/run/run_folder.h"
 #include "navion/run/run_vio.h"
 #include "navion/chip/chip_frontend.h"
+#include "navion/chip/chip_pipeline.h"
 #include "navion/golden/vio/pipeline.h"
 #include "navion/stages/registry.h"
 #include "navion/synth/generator.h"
@@ -164,7 +165,7 @@ navion::golden::vio::VioConfig prepare_config(const RunArgs& a) {
       throw navion::stages::StageError(
           "--chip runs the chip (front end, IFE and BE); --vfe and --stage choose the stages of "
           "the stage pipeline and cannot be given with it");
-    // The chip's blocks: the IFE and BE in C simulation beside its front end.
+    // The chip's blocks are the stages' kernels in C simulation.
     cfg.stages.set_vfe("csim");
     cfg.stages.ife = "csim";
     cfg.stages.be = "csim";
@@ -199,13 +200,14 @@ int run_into(const RunArgs& a, const navion::golden::vio::VioConfig& config,
                                 std::to_string(seq.ground_truth.size()) +
                                 " ground-truth poses, at least 3 are needed to evaluate (remove "
                                 "state_groundtruth_estimate0 to run without evaluation)");
+  chip::RegisterWords words{};
   if (!a.chip.empty()) {
     // The run's settings as the chip's registers hold them (calibration in
-    // binary32); the host's IFE and BE use the same.
+    // binary32); the host's initializer uses the same.
     const chip::ChipRun cr = chip::chip_run(cfg, seq.calibration);
     cfg = cr.settings.config;
     seq.calibration = cr.settings.calibration;
-    factory.frontend = chip::chip_frontend_factory(cr.words);
+    words = cr.words;
   }
   std::cerr << "navion run: " << data.string() << ", " << seq.frames.size() << " frames, "
             << (a.mono ? "mono" : "stereo") << ", "
@@ -213,7 +215,10 @@ int run_into(const RunArgs& a, const navion::golden::vio::VioConfig& config,
                                : "chip " + a.chip + " (front end, ife, be)")
             << "\n";
 
-  const golden::vio::VioResult r = run::run_vio(seq, cfg, progress_bar, factory);
+  // --chip: navion_chip_top runs the front end, the IFE and the BE; the host
+  // streams the sensors and runs golden's initializer.
+  const golden::vio::VioResult r = a.chip.empty() ? run::run_vio(seq, cfg, progress_bar, factory)
+                                                  : chip::run_chip(seq, cfg, words, progress_bar);
   std::fprintf(stderr, "\n");
   for (const std::string& m : r.messages) std::cerr << "  " << m << "\n";
 
@@ -321,10 +326,9 @@ navion::cli::Action setup_run(CLI::App& app) {
       "--stage", a->stages,
       "Implementation of one stage, STAGE=IMPL (stages ft fd ur sm gv fc ife be; golden | csim | "
       "rtl), repeatable, applied after --vfe and the config's stages section");
-  app.add_option(
-         "--chip", a->chip,
-         "Run the chip: its front end (navion_chip_vfe_top) with the IFE and BE, configured "
-         "through its registers; csim: C simulation")
+  app.add_option("--chip", a->chip,
+                 "Run the chip (navion_chip_top: front end, IFE and BE) configured through its "
+                 "registers, golden's initializer on the host; csim: C simulation")
       ->check(CLI::IsMember({"csim"}));
   app.add_option("--preset", a->preset, "Preset of the default synthetic sequence")
       ->check(CLI::IsMember({"easy", "medium", "difficult"}))

@@ -88,3 +88,5 @@ target_link_libraries(navion_run_folder_test PRIVATE nlohmann_json::nlohmann_jso
 target_compile_definitions(navion_run_folder_test PRIVATE NAVION_CLI="$<TARGET_FILE:navion>")
 add_dependencies(navion_run_folder_test navion)
 add_subdirectory(hostile)
+navion_add_gtest(NAME navion_chip_top_test SOURCES chip_top_test.cpp
+  LIBS navion_chip_pipeline navion_stages navion_run navion_synth LABELS e2e TIMEOUT 600)

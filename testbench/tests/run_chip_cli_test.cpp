@@ -1,8 +1,8 @@
-// `navion run --chip csim`: a short synthetic sequence through the chip's
-// front end (with the IFE and BE in C simulation) writes the run's outputs
-// and says so in metrics.json; its trajectory equals that of the stage
+// `navion run --chip csim`: a short synthetic sequence through the chip
+// (navion_chip_top: front end, IFE and BE) writes the run's outputs and
+// says so in metrics.json; its trajectory equals that of the stage
 // pipeline run from the same (register-rounded) settings, which
-// navion_chip_frontend_test checks bit for bit, so here the error is
+// navion_chip_top_test checks (within 1e-9 m), so here the error is
 // compared with a stage-pipeline run of the unrounded settings (the cost of
 // the chip's binary32 calibration: within 0.01 points). --chip with --vfe or
 // --stage, and an unknown chip mode, are refused before any work.

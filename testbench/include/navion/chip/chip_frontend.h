@@ -5,10 +5,14 @@
 // and the rectification, as it does for the UR stage.
 #pragma once
 
+#include <cstdint>
 #include <memory>
+#include <vector>
 
+#include "navion/chip/chip_vfe_top.h"
 #include "navion/chip/register_writes.h"
 #include "navion/golden/vfe/frontend.h"
+#include "navion/golden/vfe/rectify.h"
 
 namespace navion::chip {
 
@@ -32,6 +36,23 @@ std::unique_ptr<golden::vfe::FrontEnd> make_chip_frontend(const golden::vfe::Vfe
                                                           const golden::PinholeRadtan& left,
                                                           const golden::PinholeRadtan& right,
                                                           const RegisterWords& words);
+
+// The checks of make_chip_frontend: a std::invalid_argument naming the
+// field the chip's fixed sizes do not cover.
+void check_chip_vfe(const golden::vfe::VfeParams& params, const golden::PinholeRadtan& left,
+                    const golden::PinholeRadtan& right);
+
+// UR's remap grids for the chip (left x, left y, right x, right y; zero in
+// mono mode) from the cameras and the host's rectification, which is made
+// into `rectifier` (stereo mode; left empty in mono).
+std::vector<kernels::ur::node> chip_ur_maps(
+    const golden::vfe::VfeParams& params, const golden::PinholeRadtan& left,
+    const golden::PinholeRadtan& right, std::unique_ptr<golden::vfe::StereoRectifier>& rectifier);
+
+// The chip's frame report and tracking data memory as golden's FrameOutput
+// (stereo fields at keyframes).
+void to_frame_output(std::int64_t t_ns, const kernels::chip::vfe_frame_out& out,
+                     const kernels::chip::track_memory& tracks, golden::vfe::FrameOutput& frame);
 
 // make_chip_frontend with `words` for a pipeline (PipelineStages::frontend).
 golden::vfe::FrontEndFactory chip_frontend_factory(const RegisterWords& words);

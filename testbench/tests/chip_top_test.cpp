@@ -1,0 +1,133 @@
+// The whole chip (navion_chip_top in C simulation: front end, IFE and BE
+// on the chip, golden's initializer on the host; chip::run_chip) against
+// the stage pipeline it replaces: golden VioPipeline with every VFE stage,
+// the IFE and the BE in C simulation (--vfe csim --stage ife=csim --stage
+// be=csim), both on the settings of the same register words
+// (chip::chip_run), on a synthetic easy sequence (4 s, 80 frames).
+//
+// The sequence's IMU is rounded to binary32 first: the chip takes binary32
+// words (the paper's IMU interface), while the stage pipeline's host
+// computes the gyro rotation between frames (the front end's
+// R_bprev_bcurr) from the samples as they are; rounded, both see the same
+// samples. The rotation is then the IFE kernel's on the chip (its
+// polynomial sin / cos) and golden's on the host, equal to about 1e-16
+// rad; FT's starting points are those rotations' predictions rounded to
+// float, so a rounding that flips would move one track.
+//  - the same keyframes (time stamps), frame for frame the same tracking
+//    poses, the same map size;
+//  - keyframe, smoothed and tracking positions within 1e-9 m, orientations
+//    within 1e-9 (quaternion components);
+//  - the same messages (the chip's status words decoded on the host).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <unistd.h>
+
+#include "navion/chip/chip_pipeline.h"
+#include "navion/dataset/reader.h"
+#include "navion/run/run_vio.h"
+#include "navion/stages/registry.h"
+#include "navion/synth/generator.h"
+
+namespace {
+
+using namespace navion;
+
+struct ChipSetup {
+  dataset::Sequence seq;
+  chip::RegisterWords words{};
+  golden::vio::VioConfig config;
+};
+
+ChipSetup make_setup(const std::filesystem::path& dir, double duration) {
+  synth::GeneratorOptions o;
+  o.preset = "easy";
+  o.duration_s = duration;
+  o.seed = 5;
+  synth::Generator(o).write(dir);
+  ChipSetup s{dataset::read_sequence(dir), {}, {}};
+  for (ImuSample& m : s.seq.imu)
+    for (int c = 0; c < 3; ++c) {
+      m.gyro[c] = static_cast<float>(m.gyro[c]);
+      m.accel[c] = static_cast<float>(m.accel[c]);
+    }
+  const chip::ChipRun run = chip::chip_run(golden::vio::VioConfig{}, s.seq.calibration);
+  s.words = run.words;
+  s.config = run.settings.config;
+  s.seq.calibration = run.settings.calibration;
+  return s;
+}
+
+struct Diff {
+  double position = 0, rotation = 0;
+  std::size_t worst = 0;
+};
+
+Diff compare(const Trajectory& a, const Trajectory& b, const char* what) {
+  Diff d;
+  EXPECT_EQ(a.size(), b.size()) << what;
+  for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) {
+    EXPECT_EQ(a[k].t_ns, b[k].t_ns) << what << " " << k;
+    const double dp = (a[k].p - b[k].p).norm();
+    const double dq = std::min((a[k].q.coeffs() - b[k].q.coeffs()).cwiseAbs().maxCoeff(),
+                               (a[k].q.coeffs() + b[k].q.coeffs()).cwiseAbs().maxCoeff());
+    if (dp > d.position) {
+      d.position = dp;
+      d.worst = k;
+    }
+    d.rotation = std::max(d.rotation, dq);
+  }
+  std::printf("%s: %zu poses, largest difference %.3g m (pose %zu), %.3g in a quaternion\n", what,
+              a.size(), d.position, d.worst, d.rotation);
+  return d;
+}
+
+TEST(ChipTop, WholeVioMatchesTheCsimStagePipeline) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("navion_chip_top_test_" + std::to_string(::getpid()));
+  const ChipSetup s = make_setup(dir, 4.0);
+  golden::vio::VioConfig cfg = s.config;
+  cfg.stages.set_vfe("csim");
+  cfg.stages.ife = "csim";
+  cfg.stages.be = "csim";
+  const golden::vio::VioResult a =
+      run::run_vio(s.seq, cfg, {}, stages::make_pipeline_stages(cfg.stages));
+  const golden::vio::VioResult b = chip::run_chip(s.seq, cfg, s.words);
+  std::filesystem::remove_all(dir);
+
+  EXPECT_EQ(a.init_mode, b.init_mode);
+  EXPECT_EQ(a.init_t_ns, b.init_t_ns);
+  EXPECT_EQ(a.frames, b.frames);
+  EXPECT_EQ(a.vfe_keyframes, b.vfe_keyframes);
+  EXPECT_EQ(a.be_keyframes, b.be_keyframes);
+  ASSERT_GT(a.be_keyframes, 10u);
+  EXPECT_EQ(a.vision_factors, b.vision_factors);
+  EXPECT_EQ(a.h_nonzero_blocks, b.h_nonzero_blocks);
+  EXPECT_EQ(a.landmark_status, b.landmark_status);
+  EXPECT_EQ(a.resets, b.resets);
+  EXPECT_EQ(a.damped_solves, b.damped_solves);
+  EXPECT_EQ(a.messages, b.messages);
+  const Diff kf = compare(a.keyframes, b.keyframes, "keyframes");
+  const Diff sm = compare(a.smoothed_keyframes, b.smoothed_keyframes, "smoothed keyframes");
+  const Diff tr = compare(a.tracking, b.tracking, "tracking");
+  EXPECT_LE(kf.position, 1e-9);
+  EXPECT_LE(kf.rotation, 1e-9);
+  EXPECT_LE(sm.position, 1e-9);
+  EXPECT_LE(sm.rotation, 1e-9);
+  EXPECT_LE(tr.position, 1e-9);
+  EXPECT_LE(tr.rotation, 1e-9);
+  ASSERT_EQ(a.map.size(), b.map.size());
+  double map_worst = 0;
+  for (std::size_t k = 0; k < a.map.size(); ++k) {
+    EXPECT_EQ(a.map[k].id, b.map[k].id) << "map point " << k;
+    EXPECT_EQ(a.map[k].observations, b.map[k].observations) << "map point " << k;
+    map_worst = std::max(map_worst, (a.map[k].p_w - b.map[k].p_w).norm());
+  }
+  std::printf("map: %zu points, largest difference %.3g m\n", a.map.size(), map_worst);
+  EXPECT_LE(map_worst, 1e-6);
+}
+
+}  // namespace
