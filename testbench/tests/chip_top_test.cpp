@@ -42,7 +42,8 @@ struct ChipSetup {
   golden::vio::VioConfig config;
 };
 
-ChipSetup make_setup(const std::filesystem::path& dir, double duration) {
+ChipSetup make_setup(const std::filesystem::path& dir, double duration,
+                     const golden::vio::VioConfig& config = {}) {
   synth::GeneratorOptions o;
   o.preset = "easy";
   o.duration_s = duration;
@@ -54,7 +55,7 @@ ChipSetup make_setup(const std::filesystem::path& dir, double duration) {
       m.gyro[c] = static_cast<float>(m.gyro[c]);
       m.accel[c] = static_cast<float>(m.accel[c]);
     }
-  const chip::ChipRun run = chip::chip_run(golden::vio::VioConfig{}, s.seq.calibration);
+  const chip::ChipRun run = chip::chip_run(config, s.seq.calibration);
   s.words = run.words;
   s.config = run.settings.config;
   s.seq.calibration = run.settings.calibration;
@@ -85,10 +86,8 @@ Diff compare(const Trajectory& a, const Trajectory& b, const char* what) {
   return d;
 }
 
-TEST(ChipTop, WholeVioMatchesTheCsimStagePipeline) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("navion_chip_top_test_" + std::to_string(::getpid()));
-  const ChipSetup s = make_setup(dir, 4.0);
+// Both runs on the same settings; the checks of the file's header.
+void expect_same_vio(const ChipSetup& s, std::size_t min_keyframes) {
   golden::vio::VioConfig cfg = s.config;
   cfg.stages.set_vfe("csim");
   cfg.stages.ife = "csim";
@@ -96,20 +95,21 @@ TEST(ChipTop, WholeVioMatchesTheCsimStagePipeline) {
   const golden::vio::VioResult a =
       run::run_vio(s.seq, cfg, {}, stages::make_pipeline_stages(cfg.stages));
   const golden::vio::VioResult b = chip::run_chip(s.seq, cfg, s.words);
-  std::filesystem::remove_all(dir);
 
   EXPECT_EQ(a.init_mode, b.init_mode);
   EXPECT_EQ(a.init_t_ns, b.init_t_ns);
   EXPECT_EQ(a.frames, b.frames);
   EXPECT_EQ(a.vfe_keyframes, b.vfe_keyframes);
   EXPECT_EQ(a.be_keyframes, b.be_keyframes);
-  ASSERT_GT(a.be_keyframes, 10u);
+  ASSERT_GE(a.be_keyframes, min_keyframes);
   EXPECT_EQ(a.vision_factors, b.vision_factors);
   EXPECT_EQ(a.h_nonzero_blocks, b.h_nonzero_blocks);
   EXPECT_EQ(a.landmark_status, b.landmark_status);
   EXPECT_EQ(a.resets, b.resets);
   EXPECT_EQ(a.damped_solves, b.damped_solves);
   EXPECT_EQ(a.messages, b.messages);
+  std::printf("%zu keyframes, %zu resets, %zu damped solves, %zu messages\n", a.be_keyframes,
+              a.resets, a.damped_solves, a.messages.size());
   const Diff kf = compare(a.keyframes, b.keyframes, "keyframes");
   const Diff sm = compare(a.smoothed_keyframes, b.smoothed_keyframes, "smoothed keyframes");
   const Diff tr = compare(a.tracking, b.tracking, "tracking");
@@ -128,6 +128,31 @@ TEST(ChipTop, WholeVioMatchesTheCsimStagePipeline) {
   }
   std::printf("map: %zu points, largest difference %.3g m\n", a.map.size(), map_worst);
   EXPECT_LE(map_worst, 1e-6);
+}
+
+std::filesystem::path temp_dir(const char* name) {
+  return std::filesystem::temp_directory_path() /
+         (std::string(name) + "_" + std::to_string(::getpid()));
+}
+
+TEST(ChipTop, WholeVioMatchesTheCsimStagePipeline) {
+  const auto dir = temp_dir("navion_chip_top_test");
+  const ChipSetup s = make_setup(dir, 4.0);
+  expect_same_vio(s, 10);
+  std::filesystem::remove_all(dir);
+}
+
+// Every step rejected as implausible (be.max_step_position at its least,
+// 1e-6 m): the damping retries, their messages and a window reset with the
+// looser prior at every keyframe, on the chip as in the stage pipeline.
+TEST(ChipTop, ResetsMatchTheCsimStagePipeline) {
+  const auto dir = temp_dir("navion_chip_top_reset_test");
+  golden::vio::VioConfig c;
+  c.be.max_step_position = 1e-6;
+  c.be.damping_retries = 2;
+  const ChipSetup s = make_setup(dir, 1.5, c);
+  expect_same_vio(s, 3);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -18,3 +18,10 @@ if(chip_geometry_RTL_AVAILABLE)
     LIBS chip_geometry_csim chip_geometry_rtl LABELS cosim)
   navion_verilog_check(chip_geometry)
 endif()
+# The back end's control: its landmark table against a reference model of
+# golden's bookkeeping, its reset prior against golden's (unit).
+navion_add_gtest(NAME chip_be_landmarks_test SOURCES chip_be_landmarks_test.cpp
+  LIBS navion_chip navion_be LABELS unit)
+navion_add_gtest(NAME chip_be_prior_test SOURCES chip_be_prior_test.cpp
+  LIBS navion_chip navion_be navion_fc navion_ft navion_fd navion_ur navion_sm navion_gv
+  navion_golden_be LABELS unit)

@@ -218,8 +218,9 @@ be_nonzero:
 }
 
 // golden Smoother::prior_information(p, R) with p's roll-pitch and
-// velocity sigmas given: R^T diag(w) R (each R^T diag(w) entry is one
-// product; the 3x3 product in Eigen's order, detail::mul).
+// velocity sigmas given: R^T diag(w) R, each R^T diag(w) entry one product
+// and every entry of the product summed in index order (Eigen's order for
+// this expression, measured: chip_be_prior_test).
 NAVION_INLINE void prior_information(const be_control& c, double roll_pitch_sigma,
                                      double velocity_sigma, const double R[9],
                                      double info[be::kS * be::kS]) {
@@ -227,15 +228,13 @@ NAVION_INLINE void prior_information(const be_control& c, double roll_pitch_sigm
   const double w[3] = {1.0 / (roll_pitch_sigma * roll_pitch_sigma),
                        1.0 / (roll_pitch_sigma * roll_pitch_sigma),
                        1.0 / (c.prior_yaw_sigma * c.prior_yaw_sigma)};
-  m3d A, B;
+  double A[9];
   for (int i = 0; i < 3; ++i)
-    for (int k = 0; k < 3; ++k) {
-      A(i, k) = R[3 * k + i] * w[k];
-      B(i, k) = R[3 * i + k];
-    }
-  const m3d C = mul(A, B);
+    for (int k = 0; k < 3; ++k) A[3 * i + k] = R[3 * k + i] * w[k];
   for (int i = 0; i < 3; ++i)
-    for (int k = 0; k < 3; ++k) info[(be::kRot + i) * be::kS + be::kRot + k] = C(i, k);
+    for (int j = 0; j < 3; ++j)
+      info[(be::kRot + i) * be::kS + be::kRot + j] =
+          A[3 * i] * R[j] + A[3 * i + 1] * R[3 + j] + A[3 * i + 2] * R[6 + j];
   const double sp = 1.0 / (c.prior_position_sigma * c.prior_position_sigma);
   const double sv = 1.0 / (velocity_sigma * velocity_sigma);
   const double sg = 1.0 / (c.prior_gyro_bias_sigma * c.prior_gyro_bias_sigma);
