@@ -82,13 +82,34 @@ NAVION_INLINE float word_to_float(std::uint32_t w) {
   return f;
 }
 
+namespace detail {
+
+// Drops the older half of the FIFO.
+NAVION_INLINE void ife_drop_older_half(ife_state& s) {
+  const int h = s.count / 2;
+ife_drop:
+  for (int k = h; k < s.count; ++k) {
+    s.t[k - h] = s.t[k];
+    for (int c = 0; c < 3; ++c) {
+      s.gyro[3 * (k - h) + c] = s.gyro[3 * k + c];
+      s.accel[3 * (k - h) + c] = s.accel[3 * k + c];
+    }
+  }
+  s.count -= h;
+}
+
+}  // namespace detail
+
 // Appends n samples (t_ns[k], words[6 k ..]); returns how many the FIFO
-// took (the others are dropped: a full FIFO).
+// took. Before the first frame a full FIFO drops its older half (only the
+// last sample at or before the first frame is ever integrated); after it,
+// the samples past a full FIFO are refused.
 NAVION_INLINE int ife_push(ife_state& s, int n, const std::int64_t t_ns[],
                            const std::uint32_t words[]) {
   int taken = 0;
 ife_push_samples:
   for (int k = 0; k < n; ++k) {
+    if (s.count >= kImuFifo && !s.have_prev) detail::ife_drop_older_half(s);
     if (s.count >= kImuFifo) break;
     const int i = s.count;
     s.t[i] = t_ns[k];

@@ -29,8 +29,7 @@ inline constexpr int kImuBlock = 64;  // IMU samples per kChipOpImu call
 inline constexpr unsigned kChipNotConfigured = 1u << 0;  // an op before kChipOpConfigure
 inline constexpr unsigned kChipImuFull = 1u << 1;        // the IMU FIFO dropped samples
 inline constexpr unsigned kChipTimeOrder = 1u << 2;      // frame time not after the previous
-inline constexpr unsigned kChipNotReady = 1u << 3;       // initialize before a keyframe / finish
-                                                         // before initialization
+inline constexpr unsigned kChipNotReady = 1u << 3;       // initialize before any keyframe
 inline constexpr unsigned kChipWindowFull = 1u << 4;     // the BE window was full (no keyframe)
 
 struct chip_init_in {
@@ -50,7 +49,8 @@ struct chip_frame_out {
   double R[9], p[3];         // the frame's pose (initialized): R_w_b row-major, p_w_b
   chip_preint keyframe_imu;  // a keyframe before the initialization: its IMU interval
   be_report be;              // be_keyframe or an initialization
-  int window;                // the window after the frame: states, time stamps, first id
+  int window;                // keyframes, initialization: the window after it (states, time stamps,
+                             // first id); 0 on the other frames
   std::uint32_t first_id;
   std::int64_t t[kHorizon];
   be_state x[kHorizon];
