@@ -12,12 +12,15 @@
 // samples. The rotation is then the IFE kernel's on the chip (its
 // polynomial sin / cos) and golden's on the host, equal to about 1e-16
 // rad; FT's starting points are those rotations' predictions rounded to
-// float, so a rounding that flips would move one track.
+// float, so a rounding that flips would move one track (measured without
+// the rounding on this sequence: none flips, poses within 5.5e-11 m).
 //  - the same keyframes (time stamps), frame for frame the same tracking
 //    poses, the same map size;
 //  - keyframe, smoothed and tracking positions within 1e-9 m, orientations
 //    within 1e-9 (quaternion components);
 //  - the same messages (the chip's status words decoded on the host).
+// Three runs: stereo (4 s), every step rejected (window resets, 1.5 s) and
+// mono (2 s); about 28 s of one core in all.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -152,6 +155,17 @@ TEST(ChipTop, ResetsMatchTheCsimStagePipeline) {
   c.be.damping_retries = 2;
   const ChipSetup s = make_setup(dir, 1.5, c);
   expect_same_vio(s, 3);
+  std::filesystem::remove_all(dir);
+}
+
+// Monocular: the initialization from gravity, the back end's features f
+// (xn, yn, 0), the mono landmarks.
+TEST(ChipTop, MonoMatchesTheCsimStagePipeline) {
+  const auto dir = temp_dir("navion_chip_top_mono_test");
+  golden::vio::VioConfig c;
+  c.vfe.keyframe.stereo = false;
+  const ChipSetup s = make_setup(dir, 2.0, c);
+  expect_same_vio(s, 5);
   std::filesystem::remove_all(dir);
 }
 
