@@ -75,22 +75,27 @@ NAVION_INLINE void lm_clear(landmark_table& t) { t.count = 0; }
 NAVION_INLINE unsigned lm_add_features(landmark_table& t, const be_features& f, std::uint32_t kf,
                                        int max_age, bool right_ok,
                                        std::int16_t pos[tops::kBeFeatures]) {
+  // Each pass is a merge: every step moves one feature or one row on.
+  constexpr int kSteps = kLandmarks + tops::kBeFeatures;
   unsigned err = 0;
-  // Pass 1: each feature's row, or -1 (new); ids must increase.
-  int j = 0, fresh = 0;
+  // Pass 1: each feature's row, or -1 (new); ids must increase (-2: skipped).
+  int i = 0, j = 0, fresh = 0;
   bool have_last = false;
   std::uint32_t last = 0;
 lm_find:
-  for (int i = 0; i < f.count; ++i) {
+  for (int step = 0; step < kSteps && i < f.count; ++step) {
     const std::uint32_t id = f.id[i];
-    pos[i] = -2;  // skipped
     if (have_last && id <= last) {
       err |= kLmErrUnsorted;
+      pos[i++] = -2;
+      continue;
+    }
+    if (j < t.count && t.id[j] < id) {
+      ++j;
       continue;
     }
     have_last = true;
     last = id;
-    while (j < t.count && t.id[j] < id) ++j;
     if (j < t.count && t.id[j] == id) {
       pos[i] = static_cast<std::int16_t>(j);
     } else if (t.count + fresh < kLandmarks) {
@@ -98,34 +103,50 @@ lm_find:
       ++fresh;
     } else {
       err |= kLmErrFull;
+      pos[i] = -2;
     }
+    ++i;
   }
-  // Pass 2: open the new rows, from the end.
+  // Pass 2: open the new rows, from the end (rows move up by the number of
+  // new ids below them).
   int w = t.count + fresh - 1, r = t.count - 1;
+  i = f.count - 1;
 lm_open:
-  for (int i = f.count - 1; i >= 0; --i) {
-    if (pos[i] != -1) continue;
+  for (int step = 0; step < kSteps && i >= 0; ++step) {
+    if (pos[i] != -1) {
+      --i;
+      continue;
+    }
     const std::uint32_t id = f.id[i];
-    while (r >= 0 && t.id[r] > id) {
+    if (r >= 0 && t.id[r] > id) {
       detail::lm_copy_row(t, w, r);
       --w;
       --r;
+      continue;
     }
     t.id[w] = id;
     t.total[w] = 0;
     t.nobs[w] = 0;
     --w;
+    --i;
   }
   t.count += fresh;
-  // Pass 3: the observations (rows found again in one forward walk).
+  // Pass 3: the observations, the rows found again by the same merge.
+  i = 0;
   j = 0;
 lm_append:
-  for (int i = 0; i < f.count; ++i) {
-    if (pos[i] == -2) continue;
-    const std::uint32_t id = f.id[i];
-    while (j < t.count && t.id[j] < id) ++j;
+  for (int step = 0; step < kSteps && i < f.count; ++step) {
+    if (pos[i] == -2) {
+      ++i;
+      continue;
+    }
+    if (t.id[j] < f.id[i]) {
+      ++j;
+      continue;
+    }
     int n = t.nobs[j];
     if (n >= max_age) {  // drop the oldest
+    lm_shift_obs:
       for (int a = 0; a + 1 < n; ++a) {
         t.obs_kf[j * kLmAge + a] = t.obs_kf[j * kLmAge + a + 1];
         t.right[j * kLmAge + a] = t.right[j * kLmAge + a + 1];
@@ -139,6 +160,7 @@ lm_append:
     for (int c = 0; c < 3; ++c) t.z[3 * (j * kLmAge + n) + c] = f.z[3 * i + c];
     t.nobs[j] = static_cast<std::uint8_t>(n + 1);
     ++t.total[j];
+    ++i;
   }
   return err;
 }
