@@ -17,6 +17,7 @@
 #include "navion/common/time.h"
 #include "navion/dataset/error.h"
 #include "navion/golden/be/cpu_timer.h"
+#include "navion/run/interrupt.h"
 
 namespace navion::chip {
 
@@ -540,6 +541,9 @@ gv::VioResult run_chip(const dataset::Sequence& seq, const gv::VioConfig& config
     }
     load_ms += tl.ms();
     chip.process(seq.frames[i].timestamp_ns, left, right, seq.imu);
+    if (run::interrupt_signal() != 0)
+      throw run::Interrupted(run::interrupt_signal(), "after " + std::to_string(i + 1) + " of " +
+                                                          std::to_string(n) + " frames");
     if (progress &&
         ((i + 1) % static_cast<std::size_t>(config.vio.progress_every) == 0 || i + 1 == n)) {
       const double s = std::chrono::duration<double>(Clock::now() - t0).count();
