@@ -11,6 +11,7 @@ set(RTL_GEN_STAGES
   frontend
   pass_pipeline
   aggregate_split
+  global_struct_split
   struct_copy
   struct_param_split
   alloca_loads

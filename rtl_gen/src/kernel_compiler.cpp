@@ -1,11 +1,13 @@
 #include "kernel_compiler.h"
 
+#include <chrono>
 #include <cstdlib>
 
 #include <llvm/ADT/SmallString.h>
 #include <llvm/IR/LLVMContext.h>
 #include <llvm/IR/Module.h>
 #include <llvm/Support/FileSystem.h>
+#include <llvm/Support/Format.h>
 #include <llvm/Support/raw_ostream.h>
 
 #include <llvm/Transforms/Utils/Cloning.h>
@@ -24,7 +26,8 @@ namespace {
 
 // The modules `options.top` instantiates, each compiled from a copy of the
 // module as it came from the front end.
-std::vector<KernelResult> compileChildren(llvm::Module& module, const KernelOptions& options) {
+std::vector<KernelResult> compileChildren(llvm::Module& module, const KernelOptions& options,
+                                          const PassRunOptions& run) {
   std::vector<KernelResult> children;
   llvm::Function* top = findFunction(module, options.top);
   std::set<std::string> used;
@@ -38,8 +41,16 @@ std::vector<KernelResult> compileChildren(llvm::Module& module, const KernelOpti
     co.dualPorts.clear();
     co.process = true;
     co.processName = sourceName(f);
+    PassRunOptions childRun;
+    childRun.timePasses = run.timePasses;
+    const auto cloneStart = std::chrono::steady_clock::now();
     std::shared_ptr<llvm::Module> copy(llvm::CloneModule(module).release());
-    KernelResult r = compileModule(*copy, co);
+    if (run.timePasses) {
+      const std::chrono::duration<double> t = std::chrono::steady_clock::now() - cloneStart;
+      llvm::errs() << llvm::format("rtl_gen: time %-40s %-20s %8.3f s\n", co.name.c_str(),
+                                   static_cast<const char*>("(clone module)"), t.count());
+    }
+    KernelResult r = compileModule(*copy, co, childRun);
     r.module = copy;
     children.push_back(std::move(r));
   }
@@ -52,7 +63,7 @@ KernelResult compileModule(llvm::Module& module, const KernelOptions& given,
                            const PassRunOptions& run) {
   KernelOptions options = given;
   options.top = resolveTopFunction(module, given.top);
-  std::vector<KernelResult> children = compileChildren(module, options);
+  std::vector<KernelResult> children = compileChildren(module, options, run);
   const bool region = isDataflowRegion(*findFunction(module, options.top));
   CompileState state = initialState(module, options);
   state.result.children = std::move(children);
@@ -71,7 +82,13 @@ KernelResult compileModule(llvm::Module& module, const KernelOptions& given,
 
 KernelResult compileKernel(const FrontendOptions& frontend, const KernelOptions& options,
                            llvm::LLVMContext& context, const PassRunOptions& run) {
+  const auto started = std::chrono::steady_clock::now();
   std::unique_ptr<llvm::Module> m = compileToIr(frontend, context);
+  if (run.timePasses) {
+    const std::chrono::duration<double> t = std::chrono::steady_clock::now() - started;
+    llvm::errs() << llvm::format("rtl_gen: time %-40s %-20s %8.3f s\n", options.name.c_str(),
+                                 static_cast<const char*>("(front end)"), t.count());
+  }
   return compileModule(*m, options, run);
 }
 

@@ -52,6 +52,7 @@ struct KernelOptions {
 struct PassRunOptions {
   std::vector<std::string> printAfter;  // pass names, or "all": print what each produced
   llvm::raw_ostream* out = nullptr;     // where it is printed (nullptr: stdout)
+  bool timePasses = false;  // --time-passes: each pass's wall time per module, on stderr
 };
 
 struct KernelResult {

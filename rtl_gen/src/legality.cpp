@@ -219,6 +219,25 @@ llvm::Function* prepareForInlining(llvm::Module& module, const std::string& topN
     }
   }
 
+  // Functions the top never reaches, through kept callees or not (in a
+  // sub-module's copy of the module: its caller and its siblings), lose their
+  // bodies, so that always-inline does not inline a whole design into a
+  // function that globaldce then drops.
+  std::set<llvm::Function*> used;
+  stack = {top};
+  while (!stack.empty()) {
+    llvm::Function* f = stack.back();
+    stack.pop_back();
+    if (!f || f->isDeclaration() || !used.insert(f).second) continue;
+    for (llvm::Instruction& inst : llvm::instructions(*f))
+      if (auto* call = llvm::dyn_cast<llvm::CallBase>(&inst))
+        stack.push_back(call->getCalledFunction());
+  }
+  for (llvm::Function& fn : module) {
+    if (fn.isDeclaration() || used.count(&fn)) continue;
+    fn.deleteBody();
+  }
+
   for (llvm::Function& fn : module) {
     if (fn.isDeclaration()) continue;
     fn.removeFnAttr(llvm::Attribute::OptimizeNone);

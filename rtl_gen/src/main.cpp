@@ -64,6 +64,7 @@ void usage() {
          "CDFG's\n"
          "               blocks, the schedule's states, the loops' II table); 'all': after every "
          "pass\n"
+         "  --time-passes  print each pass's wall time per module (children first) on stderr\n"
          "  --list-passes  the registered passes, what each needs and gives, and the default "
          "pipeline\n"
          "  --clang-arg  one more argument for clang (-std=c99, -DX=1, -Idir, -W...), after "
@@ -192,6 +193,8 @@ int main(int argc, char** argv) {
         return 2;
       }
       run.printAfter.push_back(p);
+    } else if (a == "--time-passes") {
+      run.timePasses = true;
     } else if (a == "--list-passes") {
       rtlgen::listPasses(llvm::outs());
       return 0;

@@ -18,6 +18,7 @@
 #include <llvm/IR/Operator.h>
 
 #include "diagnostics.h"
+#include "global_struct_split.h"
 #include "naming.h"
 #include "struct_param_split.h"
 #include "param_partition.h"
@@ -264,7 +265,11 @@ class Lowering {
     };
     std::set<llvm::Value*> seen;
     std::vector<llvm::Value*> work;
-    for (Access* a : info.accesses) work.push_back(a->pointer);
+    for (Access* a : info.accesses) {
+      work.push_back(a->pointer);
+      // A sub-module steps through the array it is handed by its port's stride.
+      if (a->passed && a->passed->stride) g = std::gcd(g, a->passed->stride);
+    }
     while (!work.empty()) {
       llvm::Value* p = work.back();
       work.pop_back();
@@ -378,10 +383,24 @@ class Lowering {
       std::map<uint64_t, llvm::Type*> fields;  // residue -> type
       std::map<uint64_t, uint64_t> extent;     // residue -> widest access at it, bytes
       bool lanes = false;
+      // Sub-modules handed the array may see its words with fewer bits than
+      // the caller's widest access in the same slot (a 20-bit port on words
+      // copied as 32 bits): the bank keeps the widest, the port its low bits.
+      std::map<uint64_t, llvm::Type*> widest;
+      for (Access* a : info.accesses) {
+        llvm::Type*& w = widest[uint64_t(residueOfFinal(a))];
+        if (!w || a->type->getIntegerBitWidth() > w->getIntegerBitWidth()) w = a->type;
+      }
+      auto narrowPort = [&](Access* a) {
+        llvm::Type* w = widest.at(uint64_t(residueOfFinal(a)));
+        return a->passed && !a->passed->byteLanes && a->type != w &&
+               dl_.getTypeAllocSize(a->type) == dl_.getTypeAllocSize(w);
+      };
       for (Access* a : info.accesses) {
         int64_t r = residueOfFinal(a);
-        auto [it, inserted] = fields.insert({uint64_t(r), a->type});
-        if (!inserted && it->second != a->type) lanes = true;
+        llvm::Type* t = narrowPort(a) ? widest.at(uint64_t(r)) : a->type;
+        auto [it, inserted] = fields.insert({uint64_t(r), t});
+        if (!inserted && it->second != t) lanes = true;
         // A sub-module that writes the array through byte lanes needs them here.
         if (a->passed && a->passed->byteLanes) lanes = true;
         uint64_t& e = extent[uint64_t(r)];
@@ -399,10 +418,15 @@ class Lowering {
         uint64_t stride = info.stride ? info.stride : objectBytes(obj);
         for (auto& [r, ty] : fields) {
           if (stride == 0 || r + extent[r] > stride) {
+            std::string why;
+            if (auto* g = llvm::dyn_cast<llvm::GlobalVariable>(obj))
+              if (std::string r = splitBlockedReason(*g); !r.empty())
+                why = "; it stays one object rather than one memory per field (" + r + ")";
             fail(info.accesses.front()->inst,
                  describeObject(obj) +
                      " is accessed with overlapping element types across elements; "
-                     "reinterpreting memory this way is not synthesizable");
+                     "reinterpreting memory this way is not synthesizable" +
+                     why);
           }
         }
         info.stride = stride;
@@ -646,7 +670,11 @@ class Lowering {
                            " hands over " + describeObject(a.object) + " with words every " +
                            std::to_string(bank.stride) + " bytes, but the callee steps " +
                            std::to_string(a.passed->stride));
-        if (bank.width != a.passed->width || (lanes && bank.storeBytes != a.passed->storeBytes))
+        // A port with fewer bits than the bank's words takes their low bits
+        // (and their low byte lanes).
+        const bool narrow = a.passed->width < bank.width && a.passed->storeBytes <= bank.storeBytes;
+        if ((bank.width != a.passed->width && !narrow) ||
+            (lanes && !narrow && bank.storeBytes != a.passed->storeBytes))
           fail(a.inst, "the call to " +
                            sourceName(llvm::cast<llvm::CallInst>(a.inst)->getCalledFunction()) +
                            " hands over " + describeObject(a.object) + " with " +

@@ -20,6 +20,7 @@
 #include "aggregate_split.h"
 #include "alloca_loads.h"
 #include "diagnostics.h"
+#include "global_struct_split.h"
 #include "pointer_globals.h"
 #include "struct_copy.h"
 
@@ -30,7 +31,10 @@ const char* const kPassPipeline =
     "globaldce,"      // drop the inlined bodies
     "function("
     "navion-pointer-globals,"  // global/static pointer variables -> byte offsets into their array
-    "sroa,early-cse,instcombine,simplifycfg<no-switch-to-lookup>,"
+    "sroa,early-cse,instcombine,simplifycfg<no-switch-to-lookup>"
+    "),"
+    "navion-split-global-structs,"  // global structs of mixed fields -> one global per field
+    "function("
     "navion-lower-mem-intrinsics,"    // llvm.memcpy/memmove/memset -> typed loops
     "navion-speculate-alloca-loads,"  // load (phi/select of local addresses) -> phi/select of loads
     "navion-widen-punned-allocas,"  // small objects read with several integer types -> one integer
@@ -332,6 +336,12 @@ struct PointerGlobalsPass : llvm::PassInfoMixin<PointerGlobalsPass> {
   }
 };
 
+struct SplitGlobalStructsPass : llvm::PassInfoMixin<SplitGlobalStructsPass> {
+  llvm::PreservedAnalyses run(llvm::Module& m, llvm::ModuleAnalysisManager&) {
+    return splitGlobalStructs(m) ? llvm::PreservedAnalyses::none() : llvm::PreservedAnalyses::all();
+  }
+};
+
 struct SplitAggregatesPass : llvm::PassInfoMixin<SplitAggregatesPass> {
   llvm::PreservedAnalyses run(llvm::Function& f, llvm::FunctionAnalysisManager&) {
     return splitAggregateAllocas(f) ? llvm::PreservedAnalyses::none()
@@ -383,6 +393,14 @@ void runPipeline(llvm::Module& module, const std::string& pipeline) {
     }
     if (name == "navion-unroll-forced") {
       fpm.addPass(llvm::LoopUnrollPass(llvm::LoopUnrollOptions(2, /*OnlyWhenForced=*/true, false)));
+      return true;
+    }
+    return false;
+  });
+  pb.registerPipelineParsingCallback([](llvm::StringRef name, llvm::ModulePassManager& mpm,
+                                        llvm::ArrayRef<llvm::PassBuilder::PipelineElement>) {
+    if (name == "navion-split-global-structs") {
+      mpm.addPass(SplitGlobalStructsPass());
       return true;
     }
     return false;

@@ -1,6 +1,7 @@
 #include "pass_registry.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <set>
 
@@ -567,7 +568,13 @@ void runPasses(CompileState& state, const std::vector<std::string>& names,
   for (const std::string& name : names) {
     const Pass* pass = findPass(name);
     if (!pass) throw PipelineError("rtl_gen: error: unknown pass '" + name + "'");
+    const auto started = std::chrono::steady_clock::now();
     runPass(*pass, state);
+    if (options.timePasses) {
+      const std::chrono::duration<double> t = std::chrono::steady_clock::now() - started;
+      llvm::errs() << llvm::format("rtl_gen: time %-40s %-20s %8.3f s\n",
+                                   state.options->name.c_str(), name.c_str(), t.count());
+    }
     for (const std::string& p : options.printAfter) {
       if (p == "all" || p == name) {
         printAfterPass(*pass, state, out);

@@ -54,6 +54,34 @@ std::string memberName(llvm::Argument* arg, uint64_t offset) {
   return {};
 }
 
+// The struct type the parameter points to, from debug info, when no GEP
+// names it (the copy of a whole global struct into it, split per field by
+// navion-split-global-structs and folded into offsets by instcombine).
+llvm::StructType* pointeeStruct(llvm::Argument* arg) {
+  const llvm::DISubprogram* sp = arg->getParent()->getSubprogram();
+  if (!sp) return nullptr;
+  for (const llvm::DINode* node : sp->getRetainedNodes()) {
+    auto* var = llvm::dyn_cast<llvm::DILocalVariable>(node);
+    if (!var || var->getArg() != arg->getArgNo() + 1) continue;
+    const llvm::DIType* t = var->getType();
+    while (auto* d = llvm::dyn_cast_or_null<llvm::DIDerivedType>(t)) t = d->getBaseType();
+    auto* ct = llvm::dyn_cast_or_null<llvm::DICompositeType>(t);
+    if (!ct || ct->getName().empty()) return nullptr;
+    std::string qualified = ct->getName().str();
+    for (const llvm::DIScope* sc = ct->getScope(); sc; sc = sc->getScope()) {
+      if (llvm::isa<llvm::DIFile>(sc) || llvm::isa<llvm::DICompileUnit>(sc)) break;
+      if (!sc->getName().empty()) qualified = sc->getName().str() + "::" + qualified;
+    }
+    const llvm::DataLayout& dl = arg->getParent()->getParent()->getDataLayout();
+    for (const char* kind : {"struct.", "class."}) {
+      auto* st = llvm::StructType::getTypeByName(arg->getContext(), kind + qualified);
+      if (st && !st->isOpaque() && dl.getTypeAllocSize(st) * 8 >= ct->getSizeInBits()) return st;
+    }
+    return nullptr;
+  }
+  return nullptr;
+}
+
 struct ArgUse {
   llvm::Instruction* user;
   unsigned field;
@@ -78,6 +106,7 @@ bool splitPointer(llvm::Function& top, llvm::Value* ptr, llvm::Argument* arg, ui
     }
     st = s;
   }
+  if (!st && ptr == arg) st = pointeeStruct(arg);
   if (!st || st->isOpaque() || uniformSize(st, dl) != 0) return false;
   const llvm::StructLayout* sl = dl.getStructLayout(st);
   std::vector<ArgUse> uses;

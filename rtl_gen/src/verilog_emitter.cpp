@@ -352,10 +352,28 @@ class Emitter {
         mems << "    end\n  end\n";
       }
       if (!bank.init.empty()) {
-        mems << "  initial begin\n";
-        for (size_t j = 0; j < bank.init.size(); ++j)
-          mems << "    " << n << "_mem[" << j << "] = " << verilogLiteral(bank.init[j]) << ";\n";
-        mems << "  end\n";
+        // Runs of one value (a zero-initialized frame buffer) as loops, so the
+        // text stays proportional to the distinct contents.
+        constexpr size_t kRun = 8;
+        std::ostringstream body;
+        bool loops = false;
+        for (size_t j = 0; j < bank.init.size();) {
+          size_t e = j + 1;
+          while (e < bank.init.size() && bank.init[e] == bank.init[j]) ++e;
+          if (e - j >= kRun) {
+            body << "    for (i = " << j << "; i < " << e << "; i = i + 1) " << n
+                 << "_mem[i] = " << verilogLiteral(bank.init[j]) << ";\n";
+            loops = true;
+          } else {
+            for (size_t k = j; k < e; ++k)
+              body << "    " << n << "_mem[" << k << "] = " << verilogLiteral(bank.init[k])
+                   << ";\n";
+          }
+          j = e;
+        }
+        mems << (loops ? "  initial begin : " + n + "_init\n    integer i;\n"
+                       : std::string("  initial begin\n"))
+             << body.str() << "  end\n";
       }
     }
 
@@ -583,12 +601,19 @@ class Emitter {
         muxes << " " << n << "_ce = " << fw.prefix << "_ce;";
         if (fw.written) {
           if (dual && hasAddr) muxes << " " << n << "_waddr = " << a << ";";
-          muxes << " " << n << "_we = " << fw.prefix << "_we; " << n << "_wdata = " << fw.prefix
-                << "_wdata;";
+          // A port narrower than the bank's words writes them zero-extended.
+          const std::string wdata =
+              fw.width < bank.width
+                  ? "{" + std::to_string(bank.width - fw.width) + "'b0, " + fw.prefix + "_wdata}"
+                  : fw.prefix + "_wdata";
+          muxes << " " << n << "_we = " << fw.prefix << "_we; " << n << "_wdata = " << wdata << ";";
           if (bank.byteLanes)
             muxes << " " << n << "_be = "
-                  << (fw.lanes ? fw.prefix + "_be"
-                               : verilogLiteral(llvm::APInt::getAllOnes(unsigned(bank.storeBytes))))
+                  << (!fw.lanes ? verilogLiteral(llvm::APInt::getAllOnes(unsigned(bank.storeBytes)))
+                      : fw.storeBytes < bank.storeBytes
+                          ? "{" + std::to_string(bank.storeBytes - fw.storeBytes) + "'b0, " +
+                                fw.prefix + "_be}"
+                          : fw.prefix + "_be")
                   << ";";
         }
         muxes << " end\n";
@@ -745,8 +770,10 @@ class Emitter {
         units << ", ." << p.name << "_we(" << f << "_we), ." << p.name << "_wdata(" << f
               << "_wdata)";
       if (lanes) units << ", ." << p.name << "_be(" << f << "_be)";
-      if (p.read) units << ", ." << p.name << "_rdata(" << bank.name << "_rdata)";
-      forwards_.push_back({bind->bank, ws, f, p.written, lanes});
+      if (p.read)
+        units << ", ." << p.name << "_rdata(" << bank.name << "_rdata"
+              << (p.width < bank.width ? "[" + std::to_string(p.width - 1) + ":0]" : "") << ")";
+      forwards_.push_back({bind->bank, ws, f, p.written, lanes, p.width, p.storeBytes});
     }
     if (!itf.leaves.empty())
       units << "\n`ifdef VERILATOR\n    , /* verilator lint_off PINCONNECTEMPTY */ .dbg_wait() /* "
@@ -837,7 +864,9 @@ class Emitter {
     int state;
     std::string prefix;
     bool written;
-    bool lanes;  // the sub-module drives byte enables (else it writes whole words)
+    bool lanes;           // the sub-module drives byte enables (else it writes whole words)
+    unsigned width;       // the port's word bits (at most the bank's)
+    uint64_t storeBytes;  // the port's byte lanes (at most the bank's)
   };
   std::vector<Forward> forwards_;
   std::vector<StreamPort> streams_;

@@ -3,7 +3,18 @@
 // four iterations becomes straight-line code with four multiplies; a static
 // pointer variable into one array becomes an integer offset (no pointer
 // global, no pointer-to-integer cast left), one into two arrays an error at
-// the store that makes it so.
+// the store that makes it so. A static struct of arrays of three widths
+// with a nested struct becomes one global per field, its whole-struct copy
+// into a port one copy per field in the field's own words; the same struct
+// read through a char pointer at a run-time offset stays one object, and
+// memory lowering's error says why at the line of that access.
+#include <map>
+#include <set>
+
+#include <llvm/Analysis/ValueTracking.h>
+#include <llvm/IR/Metadata.h>
+
+#include "global_struct_split.h"
 #include "pass_test_support.h"
 
 namespace rtlgen::passtest {
@@ -55,6 +66,59 @@ TEST(LlvmPipelinePass, PointerVariableIntoTwoArraysIsAnError) {
               std::string::npos)
         << m;
     EXPECT_NE(m.find("cursor.cpp:6) or 'other'"), std::string::npos) << m;
+  }
+}
+
+TEST(LlvmPipelinePass, GlobalStructBecomesOneGlobalPerField) {
+  auto f = load("llvm-pipeline", "global_struct.cpp", "global_struct");
+  runPasses(f->state, {"inlining-prep"});
+  runAlone(*f, "llvm-pipeline");
+  std::set<std::string> fields;
+  for (const llvm::GlobalVariable& g : f->module->globals()) {
+    if (g.use_empty()) continue;
+    EXPECT_FALSE(g.getValueType()->isStructTy()) << "struct global left: " << g.getName().str();
+    const std::string n = g.getName().str();
+    if (n.rfind("_ZL1g.", 0) == 0) fields.insert(n.substr(6));
+  }
+  EXPECT_EQ(fields, (std::set<std::string>{"bytes", "words", "in.hist", "in.total", "primed"}));
+  // `*out = g.in`: 8 16-bit copies of the histogram and one 64-bit copy of the total.
+  std::map<unsigned, int> storesToOut;
+  for (const llvm::BasicBlock& bb : *f->state.top)
+    for (const llvm::Instruction& i : bb)
+      if (auto* st = llvm::dyn_cast<llvm::StoreInst>(&i))
+        if (llvm::isa<llvm::Argument>(llvm::getUnderlyingObject(st->getPointerOperand(), 0)))
+          ++storesToOut[st->getValueOperand()->getType()->getIntegerBitWidth()];
+  EXPECT_EQ(storesToOut, (std::map<unsigned, int>{{16, 8}, {64, 1}}))
+      << "stores into out, by width";
+}
+
+TEST(LlvmPipelinePass, GlobalStructReadAsBytesStaysOneObject) {
+  auto f = load("llvm-pipeline", "global_struct.cpp", "global_struct_bytes");
+  std::vector<std::string> before;
+  for (const std::string& name : defaultPipeline()) {
+    if (name == "memory-lowering") break;
+    before.push_back(name);
+  }
+  runPasses(f->state, before);
+  const llvm::GlobalVariable* h = nullptr;
+  for (const llvm::GlobalVariable& g : f->module->globals())
+    if (g.getName() == "_ZL1h") h = &g;
+  ASSERT_NE(h, nullptr) << "the struct was split";
+  EXPECT_NE(splitBlockedReason(*h).find("global_struct.cpp:35: a run-time index of 'h' may reach "
+                                        "several fields"),
+            std::string::npos)
+      << splitBlockedReason(*h);
+  try {
+    runAlone(*f, "memory-lowering");
+    FAIL() << "no error";
+  } catch (const CompileError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("'h' is accessed with overlapping element types"), std::string::npos) << m;
+    EXPECT_NE(m.find("; it stays one object rather than one memory per field ("), std::string::npos)
+        << m;
+    EXPECT_NE(m.find("global_struct.cpp:35: a run-time index of 'h' may reach several fields)"),
+              std::string::npos)
+        << m;
   }
 }
 
