@@ -10,21 +10,29 @@ target_link_libraries(navion_chip INTERFACE navion_hls_common)
 navion_add_hls_kernel(NAME chip_config TOP navion_chip_config_top
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tops/chip_config_top.cpp LIBS navion_chip)
 
-# The chip's vision front end (navion/chip/chip_vfe.h): the control of the
-# VFE around the blocks' kernels, each a sub-module, on the memories of the
-# chip. C simulation for now (README: what its RTL still needs).
-navion_add_hls_kernel(NAME chip_vfe TOP navion_chip_vfe_top NO_RTL
-  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tops/chip_vfe_top.cpp
-  LIBS navion_chip navion_fc navion_ft navion_fd navion_ur navion_sm navion_gv)
-
 # The geometry is scalar binary64 (one point's chain of dependent
 # operations at a time): a few units serve it (rtl_gen --fp64-units).
 set(NAVION_CHIP_GEOMETRY_FP64_UNITS "add=2,mul=2,div=1,sqrt=1" CACHE STRING
-  "rtl_gen --fp64-units of navion_chip_geometry_top (empty: no limit)")
+  "rtl_gen --fp64-units of navion_chip_geometry_top and of the front end (empty: no limit)")
 set(_geom_units)
 if(NAVION_CHIP_GEOMETRY_FP64_UNITS)
   set(_geom_units --fp64-units ${NAVION_CHIP_GEOMETRY_FP64_UNITS})
 endif()
+
+# The chip's vision front end (navion/chip/chip_vfe.h): the control of the
+# VFE around the blocks' kernels, each a sub-module, on the memories of the
+# chip. Its RTL (rtl_gen about a minute, Verilator and the model's compile
+# several more) only with -DNAVION_CHIP_RTL=ON, with its cosim test (bench).
+option(NAVION_CHIP_RTL "Build the chip's vision front end through rtl_gen and Verilator (chip_vfe_rtl, chip_vfe_cosim_test)" OFF)
+set(_vfe_rtl NO_RTL)
+if(NAVION_CHIP_RTL)
+  set(_vfe_rtl)
+endif()
+navion_add_hls_kernel(NAME chip_vfe TOP navion_chip_vfe_top ${_vfe_rtl}
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tops/chip_vfe_top.cpp
+  LIBS navion_chip navion_fc navion_ft navion_fd navion_ur navion_sm navion_gv
+  RTL_GEN_ARGS ${_geom_units})
+
 navion_add_hls_kernel(NAME chip_geometry TOP navion_chip_geometry_top
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tops/chip_geometry_top.cpp LIBS navion_chip
   RTL_GEN_ARGS ${_geom_units})

@@ -18,3 +18,9 @@ if(chip_geometry_RTL_AVAILABLE)
     LIBS chip_geometry_csim chip_geometry_rtl LABELS cosim)
   navion_verilog_check(chip_geometry)
 endif()
+# The front end's RTL against its C simulation on five frames of a synthetic
+# stereo sequence, word for word (bench: -DNAVION_CHIP_RTL=ON, minutes).
+if(chip_vfe_RTL_AVAILABLE)
+  navion_add_gtest(NAME chip_vfe_cosim_test SOURCES chip_vfe_cosim_test.cpp
+    LIBS chip_vfe_csim chip_vfe_rtl LABELS bench TIMEOUT 3600)
+endif()

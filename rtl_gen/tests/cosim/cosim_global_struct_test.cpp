@@ -1,0 +1,76 @@
+// A global struct of arrays (gs_state.cpp: two ping-pong buffers of 32-bit
+// words, bytes, 16-bit differences, a nested struct of statistics with a
+// 64-bit total) read and written by the top and by two NAVION_NO_INLINE
+// sub-modules handed its fields, copied whole into a struct port: the RTL
+// against the native kernel, and both against a host model written here,
+// over a reset and twelve blocks of random data (state kept across calls).
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <random>
+
+#include "gs_state.h"
+#include "gs_state_rtl.h"
+
+namespace {
+
+// The same computation on plain host arrays.
+struct Model {
+  int32_t ping[kGsN] = {}, pong[kGsN] = {};
+  gs_stats s{};
+  bool in_pong = false;
+  uint32_t step(const int16_t in[kGsN]) {
+    in_pong = !in_pong;
+    int32_t* cur = in_pong ? pong : ping;
+    const int32_t* prev = in_pong ? ping : pong;
+    const int32_t k = in_pong ? 3 : -5;
+    for (int i = 0; i < kGsN; ++i) cur[i] = in[i] * k + i;
+    uint32_t h = 2166136261u;
+    uint8_t last = 0;
+    for (int i = 0; i < kGsN; ++i) {
+      const int32_t d = cur[i] - prev[i];
+      h = (h ^ uint32_t(d)) * 16777619u;
+      s.hist[uint8_t(d) & 7] = uint16_t(s.hist[uint8_t(d) & 7] + 1);
+      s.total += int16_t(d);
+      last = uint8_t(d);
+    }
+    s.last = last;
+    ++s.calls;
+    return h;
+  }
+};
+
+void expectSame(const gs_stats& a, const gs_stats& b, const char* what, int block) {
+  EXPECT_EQ(a.calls, b.calls) << what << ", block " << block;
+  for (int i = 0; i < 8; ++i)
+    EXPECT_EQ(a.hist[i], b.hist[i]) << what << " hist " << i << ", block " << block;
+  EXPECT_EQ(a.last, b.last) << what << ", block " << block;
+  EXPECT_EQ(a.total, b.total) << what << ", block " << block;
+}
+
+TEST(CosimGlobalStruct, FieldsHandedToSubmodulesMatchNativeAndTheModel) {
+  std::mt19937 rng(29);
+  std::uniform_int_distribution<int> d(-30000, 30000);
+  gs_stats c{}, r{};
+  ASSERT_EQ(gs_state(0, nullptr, &c), 0u);
+  ASSERT_EQ(rtl::gs_state(0, nullptr, &r), 0u);
+  Model model;
+  for (int block = 0; block < 12; ++block) {
+    int16_t in[kGsN];
+    for (int16_t& x : in) x = int16_t(d(rng));
+    std::memset(&c, 0, sizeof c);
+    std::memset(&r, 0xa5, sizeof r);
+    const uint32_t hm = model.step(in);
+    const uint32_t hc = gs_state(1, in, &c);
+    const uint32_t hr = rtl::gs_state(1, in, &r);
+    EXPECT_EQ(hc, hm) << "C simulation against the model, block " << block;
+    expectSame(c, model.s, "C simulation against the model", block);
+    EXPECT_EQ(hr, hc) << "RTL against C simulation, block " << block;
+    expectSame(r, c, "RTL against C simulation", block);
+  }
+  std::printf("gs_state: %llu cycles for a reset and 12 blocks\n",
+              static_cast<unsigned long long>(rtl::gs_state_cycles()));
+}
+
+}  // namespace
