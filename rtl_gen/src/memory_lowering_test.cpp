@@ -54,17 +54,36 @@ TEST(MemoryLowering, LocalStructOfMixedFieldsKeepsEveryWidth) {
   }
 }
 
-// Where the fields cannot be separated (a global), a mixed object is an
-// error at the access, never a bank narrower than an access.
-TEST(MemoryLowering, UnsplittableMixedObjectIsAnError) {
-  std::string e = testing::compileError(
+// A global struct of mixed fields: one bank per field, each of its width.
+TEST(MemoryLowering, GlobalStructOfMixedFieldsIsOneBankPerField) {
+  auto c = compileSnippet(
       "struct W { short t[8]; int sum; };\nW g;\n"
       "int top(int k, int v) { g.t[k & 7] = short(v);\n  g.sum += v;\n  return g.sum + g.t[(k + 1) "
       "& 7]; }\n",
       "top");
+  const MemoryBank* t = bank(c->result.memories, "g_t");
+  const MemoryBank* sum = bank(c->result.memories, "g_sum");
+  ASSERT_TRUE(t && sum);
+  EXPECT_EQ(t->width, 16u);
+  EXPECT_EQ(t->depth, 8u);
+  EXPECT_EQ(sum->width, 32u);
+  EXPECT_EQ(sum->depth, 1u);
+}
+
+// Where the fields cannot be separated (a global read as bytes), a mixed
+// object is an error at the access, never a bank narrower than an access.
+TEST(MemoryLowering, UnsplittableMixedObjectIsAnError) {
+  std::string e = testing::compileError(
+      "struct W { int sum; short t[8]; };\nW g;\n"
+      "int top(int k, int v) { g.t[k & 7] = short(v);\n  g.sum += v;\n"
+      "  return reinterpret_cast<const unsigned char*>(&g)[k & 15]; }\n",
+      "top");
   EXPECT_NE(e.find("snippet.cpp:"), std::string::npos) << e;
   EXPECT_NE(e.find("error:"), std::string::npos) << e;
   EXPECT_NE(e.find("'g'"), std::string::npos) << e;
+  EXPECT_NE(e.find("snippet.cpp:5: a run-time index of 'g' may reach several fields)"),
+            std::string::npos)
+      << e;
 }
 
 TEST(MemoryLowering, ConstantTableBecomesRomWithContents) {

@@ -160,9 +160,9 @@ TEST(ChipVfeCosim, FramesMatchTheCsimWordForWord) {
   rtl::navion_chip_vfe_top(kc::kVfeOpConfigure, regs.data(), grid.data(), 0, nullptr, nullptr,
                            nullptr, nullptr, nullptr);
   std::chrono::duration<double> wall = std::chrono::steady_clock::now() - t0;
-  std::uint64_t before = rtl::navion_chip_vfe_top_cycles();
-  std::printf("chip_vfe configure: %llu cycles, %.1f s\n", static_cast<unsigned long long>(before),
-              wall.count());
+  // navion_chip_vfe_top_cycles(): the cycles of the latest call.
+  std::printf("chip_vfe configure: %llu cycles, %.1f s\n",
+              static_cast<unsigned long long>(rtl::navion_chip_vfe_top_cycles()), wall.count());
 
   const Scene scene(11);
   auto out_c = std::make_unique<kc::vfe_frame_out>(), out_r = std::make_unique<kc::vfe_frame_out>();
@@ -182,14 +182,14 @@ TEST(ChipVfeCosim, FramesMatchTheCsimWordForWord) {
     rtl::navion_chip_vfe_top(kc::kVfeOpFrame, nullptr, nullptr, t_ns, left.data(), right.data(), I,
                              out_r.get(), tr_r.get());
     wall = std::chrono::steady_clock::now() - t0;
-    const std::uint64_t cycles = rtl::navion_chip_vfe_top_cycles() - before;
-    before = rtl::navion_chip_vfe_top_cycles();
+    const std::uint64_t cycles = rtl::navion_chip_vfe_top_cycles();
     std::printf(
         "chip_vfe frame %d (%s): %llu cycles, %.1f s (%.0f cycles/s); %d tracks, tracked %d, "
         "detected %d, mono %d/%d, stereo %d/%d\n",
         f, out_c->keyframe ? "keyframe" : "tracking", static_cast<unsigned long long>(cycles),
         wall.count(), double(cycles) / wall.count(), tr_c->count, out_c->tracked, out_c->detected,
         out_c->mono.status, out_c->mono.inliers, out_c->stereo.status, out_c->stereo.inliers);
+    std::fflush(stdout);  // minutes per frame: each figure as it comes
     keyframes += out_c->keyframe;
     tracked += out_c->tracked;
     for (const std::string& d : compare(*out_r, *out_c))
