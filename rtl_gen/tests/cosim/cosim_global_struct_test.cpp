@@ -69,7 +69,7 @@ TEST(CosimGlobalStruct, FieldsHandedToSubmodulesMatchNativeAndTheModel) {
     EXPECT_EQ(hr, hc) << "RTL against C simulation, block " << block;
     expectSame(r, c, "RTL against C simulation", block);
   }
-  std::printf("gs_state: %llu cycles for a reset and 12 blocks\n",
+  std::printf("gs_state: %llu cycles for the last block\n",
               static_cast<unsigned long long>(rtl::gs_state_cycles()));
 }
 
