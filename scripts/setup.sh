@@ -9,7 +9,7 @@ PACKAGES=(
   cmake ninja-build ccache pkg-config g++ clang-16 libclang-16-dev llvm-16-dev
   libclang-rt-16-dev clang-format-16 clang-tidy-16
   # hardware flow
-  verilator yosys iverilog qflow-tech-osu018
+  verilator yosys iverilog qflow-tech-osu018 opensta
   # libraries
   libeigen3-dev libopencv-dev libgtest-dev libgmock-dev libbenchmark-dev libgmp-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libsuitesparse-dev
