@@ -134,7 +134,8 @@ def main():
             n = names.get(mod, mod)
             ffs = sum(v for k, v in c.items() if k.startswith("DFF") or k.startswith("LATCH"))
             mods[n] = {"area": areas.get(mod, 0.0), "nand2_eq": round(areas.get(mod, 0.0) / nand2, 1),
-                       "flip_flops": ffs, "cells": sum(v for k, v in c.items() if k not in macro_names)}
+                       "flip_flops": ffs, "cells": sum(v for k, v in c.items() if k not in cells),
+                       "instances": {names.get(k, k): v for k, v in c.items() if k in cells and k != mod}}
         total = areas.get("<total>", areas.get(top))
         if total is None:
             fail(f"{area_path}: no chip area of {top}")
@@ -191,7 +192,12 @@ def main():
     if os.path.exists(fpga_path):
         cells, _ = yosys_modules(read(fpga_path), fpga_path)
         total = fpga_counts(cells.get("<total>", cells.get(top, {})))
-        mods = {names.get(k, k): fpga_counts(v) for k, v in cells.items() if k != "<total>"}
+        mods = {}
+        for k, v in cells.items():
+            if k == "<total>":
+                continue
+            mods[names.get(k, k)] = {**fpga_counts(v), "instances": {names.get(c, c): n for c, n in v.items()
+                                                                      if c in cells and c != k}}
         fits = [dev for dev, lut, ff, dsp, bram in DEVICES
                 if total["lut"] + total["lutram"] <= lut and total["ff"] <= ff and total["dsp"] <= dsp
                 and total["bram36_eq"] <= bram]
@@ -254,10 +260,14 @@ def readme(s, d, args):
                  "load or placement: the netlist is unbuffered, its high-fanout nets are as Yosys left them. "
                  "fmax = 1 / (T - worst slack). NAND2 eq. = area / NAND2X1 area "
                  f"({s['asic']['nand2_area']} um^2).\n")
-        o.append("\nPer module (each synthesized once, timed on its own with the same clock):\n\n")
-        o.append(table([[m, v["nand2_eq"], v["flip_flops"], v.get("worst_slack_ns"), v.get("fmax_mhz")]
+        o.append("\nPer module (each synthesized once; timed on its own with the same clock, its ports "
+                 "unconstrained; the top's row is the top's own logic, the figures above include its "
+                 "instances):\n\n")
+        o.append(table([[m, v["nand2_eq"], v["flip_flops"], v.get("worst_slack_ns"), v.get("fmax_mhz"),
+                         ", ".join(f"{n} x {k}" for k, n in sorted(v["instances"].items()))]
                         for m, v in sorted(s["asic"]["modules"].items())],
-                       ["module", "NAND2 eq.", "flip-flops", "worst slack (ns)", "fmax (MHz)"]))
+                       ["module", "NAND2 eq. (own cells)", "flip-flops (own)", "worst slack (ns)", "fmax (MHz)",
+                        "instances"]))
     if "power" in s:
         p = s["power"]
         o.append("\n## Power (OpenSTA `report_power`, osu018 at 1.8 V)\n")

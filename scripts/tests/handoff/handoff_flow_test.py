@@ -13,7 +13,7 @@ kernel and checks the folder against independent figures:
     arrays) reaches done in rtl_gen's scheduled cycles plus the start and
     done handshake (at most 8 cycles apart);
   - energy per call = power x cycles x period (1e-6 relative);
-  - the FPGA totals are the sums over the modules;
+  - the FPGA totals are the modules' counts times their instances;
   - every file of files.f exists, and a missing input names what is missing.
 """
 
@@ -36,7 +36,7 @@ class Flow(unittest.TestCase):
     def setUpClass(cls):
         cls.tmp = tempfile.mkdtemp(prefix="handoff_flow_test.")
         cls.out = os.path.join(cls.tmp, "handoff")
-        cls.run = subprocess.run(["bash", SCRIPT, "--clock-ns", str(CLOCK_NS), "--cycles", "2000000", VDIR, cls.out],
+        cls.result = subprocess.run(["bash", SCRIPT, "--clock-ns", str(CLOCK_NS), "--cycles", "2000000", VDIR, cls.out],
                                  capture_output=True, text=True)
 
     @classmethod
@@ -44,7 +44,7 @@ class Flow(unittest.TestCase):
         subprocess.run(["rm", "-rf", cls.tmp])
 
     def summary(self):
-        self.assertEqual(self.run.returncode, 0, f"handoff.sh failed:\n{self.run.stderr}")
+        self.assertEqual(self.result.returncode, 0, f"handoff.sh failed:\n{self.result.stderr}")
         return json.load(open(os.path.join(self.out, "summary.json")))
 
     def test_timing_meets_the_clock(self):
@@ -91,8 +91,15 @@ class Flow(unittest.TestCase):
 
     def test_fpga_totals_are_module_sums(self):
         f = self.summary()["fpga"]
+        mods = f["modules"]
+
+        def flat(name, k):  # own cells plus instances x their module's, down the hierarchy
+            m = mods[name]
+            return m[k] + sum(n * flat(sub, k) for sub, n in m["instances"].items())
+
+        top = self.summary()["top"]
         for k in ("lut", "ff", "dsp", "bram18", "bram36"):
-            self.assertEqual(f[k], sum(m[k] for m in f["modules"].values()), f"{k}: total vs per-module sum")
+            self.assertEqual(f[k], flat(top, k), f"{k}: total vs the modules' counts x instances")
         self.assertGreater(f["lut"], 0)
         self.assertIsNotNone(f["smallest_device"])
 
