@@ -137,13 +137,16 @@ EOF
 # ---- ASIC: Yosys onto osu018, hierarchical; OpenSTA
 if ! skipped asic; then
   log "Yosys synthesis onto osu018"
+  # ABC maps for the clock period and buffers and sizes the netlist (buffer,
+  # upsize, dnsize) for a driving cell and load at the register outputs.
+  printf 'set_driving_cell INVX1\nset_load 0.02\n' > "$work/reports/abc.constr"
   {
     echo "read_verilog -lib macros/blackbox.v"
     printf 'read_verilog -sv'; printf ' %q' "${rel_rtl[@]}"; printf '\n'
     echo "hierarchy -check -top $top"
     echo "synth -top $top"
     echo "dfflibmap -liberty $lib"
-    echo "abc -liberty $lib"
+    echo "abc -D $(python3 -c "print(round($clock_ns * 1000))") -constr reports/abc.constr -liberty $lib"
     echo "opt_clean"
     echo "setundef -zero"
     echo "splitnets -ports -format __"

@@ -9,7 +9,8 @@ returns, one cycle after the enable, the word last written at that address,
 else the word of the port's data file (--mem NAME=FILE: little-endian words
 of the port's width rounded up to bytes), else a pseudo-random word (a hash
 of port and address). At the end it writes Verilator's toggle coverage
-(one count per signal bit) and prints the cycles run.
+(one count per signal bit) and prints the cycles run and a hash of every
+write on the memory ports (port, address, data, in order).
 
     harness [--cycles N] [--scalar NAME=VALUE]... [--mem NAME=FILE]... COVERAGE.dat
 """
@@ -131,6 +132,14 @@ int main(int argc, char** argv) {
   bool done = false;
   // Memory requests of the previous cycle, answered this cycle.
   std::vector<std::int64_t> pending(ports.size(), -1);
+  // FNV-1a over (port, address, data) of every write, in order.
+  std::uint64_t writes = 0xcbf29ce484222325ull;
+  auto record = [&](std::uint64_t port, std::uint64_t addr, std::uint64_t data) {
+    for (std::uint64_t v : {port, addr, data}) {
+      writes ^= v;
+      writes *= 0x100000001b3ull;
+    }
+  };
   while (cycles < max_cycles && !done) {
     tick();
     top.start = 0;
@@ -142,7 +151,8 @@ int main(int argc, char** argv) {
 @SAMPLE@
   }
   context.coveragep()->write(out);
-  std::printf("cycles %llu done %d\n", static_cast<unsigned long long>(cycles), done ? 1 : 0);
+  std::printf("cycles %llu done %d writes %016llx\n", static_cast<unsigned long long>(cycles), done ? 1 : 0,
+              static_cast<unsigned long long>(writes));
   return 0;
 }
 """
@@ -185,7 +195,7 @@ def main():
                          f"ports[{i}].written[top.{base}_addr] = (old & ~m) | (std::uint64_t(top.{base}_wdata) & m); }}")
             else:
                 merge = f"ports[{i}].written[top.{base}_addr] = top.{base}_wdata;"
-            sample.append(f"    if ({cond} && {wr}) {merge}")
+            sample.append(f"    if ({cond} && {wr}) {{ {merge} record({i}, top.{base}_addr, top.{base}_wdata); }}")
             sample.append(f"    pending[{i}] = ({cond} && !{wr}) ? std::int64_t(top.{base}_addr) : -1;")
         else:
             sample.append(f"    pending[{i}] = {cond} ? std::int64_t(top.{base}_addr) : -1;")

@@ -257,7 +257,7 @@ def readme(s, d, args):
                        + ([["rtl_gen critical path estimate (ns)", s["rtl_gen"]["critical_path_ns"]]]
                           if "rtl_gen" in s else []), ["figure", "value"]))
         o.append(f"\nInputs and outputs constrained at {args.io_delay} of the period; ideal clock, no wire "
-                 "load or placement: the netlist is unbuffered, its high-fanout nets are as Yosys left them. "
+                 "load or placement; ABC mapped, buffered and sized each module for the period. "
                  "fmax = 1 / (T - worst slack). NAND2 eq. = area / NAND2X1 area "
                  f"({s['asic']['nand2_area']} um^2).\n")
         o.append("\nPer module (each synthesized once; timed on its own with the same clock, its ports "
