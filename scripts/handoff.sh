@@ -99,7 +99,7 @@ python3 -c 'import sys; v = float(sys.argv[1]); sys.exit(0 if v > 0 else 1)' "$c
   die "--clock-ns $clock_ns: not a positive number"
 
 mkdir -p "$(dirname "$out")"
-work=$(mktemp -d "$(dirname "$out")/.$(basename "$out").tmp.XXXXXX")
+work=$(readlink -f "$(mktemp -d "$(dirname "$out")/.$(basename "$out").tmp.XXXXXX")")
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/reports" "$work/netlist"
 t0=$SECONDS

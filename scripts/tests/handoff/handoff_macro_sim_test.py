@@ -26,9 +26,9 @@ CYCLES = "100000"
 
 def verilate(top, files, harness, mdir, cwd):
     cxx = os.environ.get("CXX", "clang++-16")
-    cmd = ["verilator", "--cc", "--exe", "--build", "-j", "2", "-O1", "--coverage-toggle", "-Wno-fatal", "-Wno-lint",
+    cmd = ["verilator", "--cc", "--exe", "--build", "-j", "2", "-O0", "--coverage-toggle", "-Wno-fatal", "-Wno-lint",
            "-Wno-style", "--Mdir", mdir, "--top-module", top, *files, harness,
-           "-MAKEFLAGS", f"CXX={cxx} LINK={cxx} OPT_FAST=-O1 OPT_SLOW=-O0 OPT_GLOBAL=-O1", "-o", "harness"]
+           "-MAKEFLAGS", f"CXX={cxx} LINK={cxx} OPT_FAST=-O0 OPT_SLOW=-O0 OPT_GLOBAL=-O0", "-o", "harness"]
     p = subprocess.run(cmd, capture_output=True, text=True, cwd=cwd)
     if p.returncode:
         raise AssertionError(f"Verilator failed on {files}:\n{p.stdout[-2000:]}{p.stderr[-2000:]}")
