@@ -244,7 +244,6 @@ fi
 # ---- Figures and README
 python3 "$helpers/report.py" --dir "$work" --top "$top" --clock-ns "$clock_ns" --liberty "$lib" \
   --access-ns "$access_ns" --io-delay "$io_frac" > /dev/null
-rm -f "$work/ports.json.tmp"
 if [[ -e $out ]]; then
   old=$(mktemp -d "$(dirname "$out")/.$(basename "$out").old.XXXXXX")
   mv "$out" "$old/"
