@@ -89,17 +89,39 @@ def access_blocks(n, at, wat, lanes):
 
 
 def parse_init(text, n, depth, width, fname):
-    """The initial block of bank n: (block text, list of words) or (None, [])."""
-    m = re.search(r"^  initial begin\n((?:    " + re.escape(n) + r"_mem\[\d+\] = [^;]+;\n)+)  end\n", text, re.M)
+    """The initial block of bank n: (block text, list of words) or (None, []).
+
+    rtl_gen writes one assignment per word, and a run of equal words as a loop:
+      initial begin : <n>_init
+        integer i;
+        for (i = 0; i < 22; i = i + 1) <n>_mem[i] = 64'h0;
+        <n>_mem[22] = 64'h454a0000;
+      end
+    """
+    e = re.escape(n)
+    line = (r"    (?:integer i;|for \(i = \d+; i < \d+; i = i \+ 1\) " + e + r"_mem\[i\] = [^;]+;|"
+            + e + r"_mem\[\d+\] = [^;]+;)\n")
+    m = re.search(r"^  initial begin(?: : \w+)?\n((?:" + line + r")+)  end\n", text, re.M)
     if not m:
         return None, []
     words = [0] * depth
-    for idx, lit in re.findall(r"_mem\[(\d+)\] = ([^;]+);", m.group(1)):
+
+    def value(lit):
         v = re.fullmatch(r"(\d+)'([hdb])([0-9a-fA-F_xz]+)", lit.strip())
         if not v:
             fail(f"{fname}:{line_of(text, m.start())}: initial value '{lit}' of {n}_mem is not a sized literal")
         base = {"h": 16, "d": 10, "b": 2}[v.group(2)]
-        words[int(idx)] = int(v.group(3).replace("_", ""), base) & ((1 << width) - 1)
+        return int(v.group(3).replace("_", ""), base) & ((1 << width) - 1)
+
+    for lo, hi, lit in re.findall(r"for \(i = (\d+); i < (\d+); i = i \+ 1\) " + e + r"_mem\[i\] = ([^;]+);", m.group(1)):
+        if int(hi) > depth:
+            fail(f"{fname}:{line_of(text, m.start())}: the initial loop of {n}_mem runs past its {depth} words")
+        for k in range(int(lo), int(hi)):
+            words[k] = value(lit)
+    for idx, lit in re.findall(e + r"_mem\[(\d+)\] = ([^;]+);", m.group(1)):
+        if int(idx) >= depth:
+            fail(f"{fname}:{line_of(text, m.start())}: initial word {idx} of {n}_mem is past its {depth} words")
+        words[int(idx)] = value(lit)
     return m.group(0), words
 
 

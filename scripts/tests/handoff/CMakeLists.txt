@@ -13,11 +13,12 @@ if(TARGET fc_compress_rtl)
 endif()
 # The macro models against rtl_gen's arrays under Verilator (same cycles,
 # same writes): 1r1w RAMs (fc_compress), ROMs and a RAM with initial
-# contents (chip_config), one-port RAMs with byte lanes (gv_mono).
+# contents (chip_config), one-port RAMs with byte lanes (gv_mono). Label
+# bench: about 5 min of this 2-core machine, mostly Verilating the models.
 if(TARGET fc_compress_rtl AND TARGET chip_config_rtl AND TARGET gv_mono_rtl)
   add_test(NAME handoff_macro_sim_test
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/handoff_macro_sim_test.py
                    ${CMAKE_BINARY_DIR}/hls/fc/fc_compress_rtl ${CMAKE_BINARY_DIR}/hls/chip/chip_config_rtl
                    ${CMAKE_BINARY_DIR}/hls/gv/gv_mono_rtl -v)
-  set_tests_properties(handoff_macro_sim_test PROPERTIES LABELS cosim TIMEOUT 1800)
+  set_tests_properties(handoff_macro_sim_test PROPERTIES LABELS bench TIMEOUT 1800)
 endif()
