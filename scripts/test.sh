@@ -3,7 +3,9 @@
 #   1. clang-16 Release build of everything; tests labelled unit, cosim, e2e;
 #   2. g++ build of the fixed-point type library alone; its unit tests;
 #   3. clang-16 build under AddressSanitizer + UndefinedBehaviorSanitizer
-#      (-O1, line tables); the unit tests (binaries with none are not built).
+#      (-O1, line tables); the unit tests (binaries with none are not built,
+#      nor the fuzzers, sanitized in build 1, nor the emulated type tests,
+#      run in builds 1 and 2).
 # Each fuzz test runs 8 s here (scripts/fuzz.sh runs them longer).
 # Every build compiles with -Werror (NAVION_WERROR, cmake/NavionWarnings.cmake),
 # and the tree must follow .clang-format (scripts/format.sh --check).

@@ -17,6 +17,8 @@ add_subdirectory(chip)
 include(cli/navion_cli.cmake)
 add_subdirectory(tests)
 add_subdirectory(bench)
-if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+# The fuzzers are built with ASan + UBSan of their own (-fsanitize=fuzzer,
+# address,undefined): the sanitizer build does not build and run them again.
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND NOT NAVION_SANITIZE)
   add_subdirectory(fuzz)
 endif()

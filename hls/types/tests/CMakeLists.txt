@@ -12,8 +12,10 @@ foreach(t ${NAVION_TYPE_TESTS})
     LIBS navion_types ${GMPXX_LIBRARY} ${GMP_LIBRARY} LABELS unit)
   target_compile_options(types_${t}_test PRIVATE -O1 -g0)
   # The emulated storage under clang too (g++ builds test it in full); the
-  # exhaustive sweeps are left to the g++ build to keep compile time down.
-  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND t MATCHES "^(integer|wide_random|api|shift|bits)$")
+  # exhaustive sweeps are left to the g++ build to keep compile time down,
+  # and the sanitizer build leaves the variants to the other two.
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND NOT NAVION_SANITIZE AND
+     t MATCHES "^(integer|wide_random|api|shift|bits)$")
     navion_add_gtest(NAME types_${t}_emulated_test SOURCES ${t}_test.cpp
       LIBS navion_types ${GMPXX_LIBRARY} ${GMP_LIBRARY} LABELS unit)
     target_compile_definitions(types_${t}_emulated_test PRIVATE NAVION_TYPES_EMULATE)
