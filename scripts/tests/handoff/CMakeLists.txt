@@ -2,10 +2,11 @@
 # kernel built (unit), and the whole flow on fc_compress (e2e: Yosys,
 # OpenSTA, Verilator, synth_xilinx; about a minute on one core).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-add_test(NAME handoff_macros_test
-         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/handoff_macros_test.py ${CMAKE_BINARY_DIR} -v)
-set_tests_properties(handoff_macros_test PROPERTIES LABELS unit TIMEOUT 120)
+# Only where the RTL is built (not the sanitizer or g++ builds).
 if(TARGET fc_compress_rtl)
+  add_test(NAME handoff_macros_test
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/handoff_macros_test.py ${CMAKE_BINARY_DIR} -v)
+  set_tests_properties(handoff_macros_test PROPERTIES LABELS unit TIMEOUT 120)
   add_test(NAME handoff_flow_test
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/handoff_flow_test.py
                    ${CMAKE_BINARY_DIR}/hls/fc/fc_compress_rtl -v)
