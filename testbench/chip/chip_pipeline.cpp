@@ -523,39 +523,8 @@ class ChipPipeline {
 
 gv::VioResult run_chip(const dataset::Sequence& seq, const gv::VioConfig& config,
                        const RegisterWords& words, const run::ProgressCallback& progress) {
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
-  const CpuTimer cpu;
   ChipPipeline chip(config, seq.calibration, words);
-  double load_ms = 0;
-  const std::size_t n = seq.frames.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const CpuTimer tl;
-    cv::Mat left, right;
-    try {
-      left = seq.left(i);
-      if (config.stereo()) right = seq.right(i);
-    } catch (const dataset::DatasetError& e) {
-      chip.result().messages.push_back(std::string("frame skipped: ") + e.what());
-      continue;
-    }
-    load_ms += tl.ms();
-    chip.process(seq.frames[i].timestamp_ns, left, right, seq.imu);
-    if (run::interrupt_signal() != 0)
-      throw run::Interrupted(run::interrupt_signal(), "after " + std::to_string(i + 1) + " of " +
-                                                          std::to_string(n) + " frames");
-    if (progress &&
-        ((i + 1) % static_cast<std::size_t>(config.vio.progress_every) == 0 || i + 1 == n)) {
-      const double s = std::chrono::duration<double>(Clock::now() - t0).count();
-      progress(
-          {i + 1, n, chip.result().be_keyframes, s > 0 ? static_cast<double>(i + 1) / s : 0.0});
-    }
-  }
-  chip.result().times.image_load_ms = load_ms;
-  chip.result().times.total_ms = cpu.ms();
-  chip.result().times.wall_ms =
-      std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-  return chip.finish();
+  return run::drive(chip, seq, config, progress);
 }
 
 }  // namespace navion::chip
