@@ -73,6 +73,7 @@ class Splitter {
   bool analyse() {
     for (int round = 0; round < 4; ++round) {
       rewrites_.clear();
+      spans_.clear();
       merges_.clear();
       splitCopies_.clear();
       why_.clear();
@@ -90,6 +91,9 @@ class Splitter {
   std::vector<llvm::GlobalVariable*> rewrite() {
     std::set<unsigned> used;
     for (const Rewrite& r : rewrites_) used.insert(r.field);
+    for (const Span& sp : spans_)
+      for (unsigned f = 0; f < st_->getNumElements(); ++f)
+        if (sl_->getElementOffset(f) >= sp.abs && fieldEnd(f) <= sp.abs + sp.bytes) used.insert(f);
     std::map<unsigned, llvm::GlobalVariable*> fields;
     for (unsigned f : used) fields[f] = makeField(f);
     llvm::Type* i8 = llvm::Type::getInt8Ty(g_.getContext());
@@ -159,6 +163,7 @@ class Splitter {
       gi->replaceAllUsesWith(np);
       gi->eraseFromParent();
     }
+    rewriteSpans(fields);
     g_.removeDeadConstantUsers();
     std::vector<llvm::GlobalVariable*> out;
     for (auto& [f, fg] : fields) out.push_back(fg);
@@ -172,6 +177,14 @@ class Splitter {
     int64_t abs = 0;
   };
   static constexpr int kMulti = -1;
+
+  struct Span {
+    llvm::CallBase* call;
+    int entry;     // the navion.fields entry it came from, -1: argument `arg`
+    unsigned arg;  // (entry -1) the argument
+    uint64_t abs;  // first byte in the global
+    uint64_t bytes;
+  };
 
   struct Rewrite {
     enum Kind { Direct, FieldIndex, ConstOffset, Rebase } kind;
@@ -426,6 +439,20 @@ class Splitter {
     }
     if (auto* call = llvm::dyn_cast<llvm::CallBase>(user)) {
       llvm::Function* callee = call->getCalledFunction();
+      if (call->isBundleOperand(&use)) {
+        // An entry of a navion.fields bundle (an earlier level's split).
+        const llvm::OperandBundleUse bu = call->getOperandBundleForOperand(use.getOperandNo());
+        const unsigned k =
+            use.getOperandNo() - call->getBundleOpInfoForOperand(use.getOperandNo()).Begin;
+        if (bu.getTagName() != kFieldsBundle || k % kFieldsEntry != kFieldsEntry - 1 || !r.exact ||
+            r.field == kMulti)
+          return block(user, "an address of '" + displayName() + "' reaches an operand bundle");
+        const unsigned e = k / kFieldsEntry;
+        const uint64_t bytes =
+            llvm::cast<llvm::ConstantInt>(bu.Inputs[e * kFieldsEntry + 2])->getZExtValue();
+        if (inside(unsigned(r.field), r.abs, bytes)) return true;
+        return addSpan(call, int(e), 0, r.abs, bytes);
+      }
       if (!callee || !call->isArgOperand(&use))
         return block(user, "an address of '" + displayName() + "' reaches an indirect call");
       if (!r.exact || r.field == kMulti) return true;
@@ -443,6 +470,8 @@ class Splitter {
               bytes = std::max<uint64_t>(bytes, pointee->getSizeInBits() / 8);
         }
       }
+      if (bytes && !inside(unsigned(r.field), r.abs, bytes) && isSubmodule(*callee))
+        return addSpan(call, -1, a, r.abs, bytes);
       if (bytes && !inside(unsigned(r.field), r.abs, bytes))
         return block(user, "the call to " + sourceName(callee) + " takes a pointer to " +
                                std::to_string(bytes) + " bytes of '" + displayName() +
@@ -457,6 +486,90 @@ class Splitter {
       return block(user, "an address of '" + displayName() + "' is converted to an integer");
     return block(user,
                  "an address of '" + displayName() + "' is used in a way rtl_gen does not follow");
+  }
+
+  static bool isSubmodule(const llvm::Function& f) {
+    return !f.isDeclaration() && f.hasFnAttribute(llvm::Attribute::NoInline);
+  }
+
+  // A sub-module call's pointer to bytes [abs, abs + bytes) of the global,
+  // over several fields: the argument `arg` (entry -1) or bundle entry
+  // `entry`. The span must start at a field and end at one (or at the
+  // struct's end, past its padding).
+  bool addSpan(llvm::CallBase* call, int entry, unsigned arg, int64_t abs, uint64_t bytes) {
+    const int first = fieldAt(abs);
+    if (first < 0 || uint64_t(abs) != sl_->getElementOffset(unsigned(first)))
+      return block(call, "the call to " + sourceName(call->getCalledFunction()) +
+                             " takes a pointer into the middle of a field of '" + displayName() +
+                             "'");
+    const uint64_t end = uint64_t(abs) + bytes;
+    for (unsigned f = unsigned(first); f < st_->getNumElements(); ++f) {
+      if (sl_->getElementOffset(f) >= end) break;
+      if (fieldEnd(f) > end)
+        return block(call, "the call to " + sourceName(call->getCalledFunction()) +
+                               " takes a pointer to part of field '" + fieldName(f) + "' of '" +
+                               displayName() + "'");
+    }
+    if (end > sl_->getSizeInBytes())
+      return block(call, "the call to " + sourceName(call->getCalledFunction()) +
+                             " takes a pointer past the end of '" + displayName() + "'");
+    spans_.push_back({call, entry, arg, uint64_t(abs), bytes});
+    return true;
+  }
+
+  // The calls' spans: one navion.fields entry per field they cover, the
+  // arguments they came from null.
+  void rewriteSpans(const std::map<unsigned, llvm::GlobalVariable*>& fields) {
+    std::map<llvm::CallBase*, std::vector<const Span*>> byCall;
+    for (const Span& sp : spans_) byCall[sp.call].push_back(&sp);
+    llvm::LLVMContext& ctx = g_.getContext();
+    llvm::Type* i32 = llvm::Type::getInt32Ty(ctx);
+    llvm::Type* i64 = llvm::Type::getInt64Ty(ctx);
+    for (auto& [call, spans] : byCall) {
+      std::vector<llvm::Value*> old;
+      llvm::SmallVector<llvm::OperandBundleDef, 2> bundles;
+      for (unsigned i = 0; i < call->getNumOperandBundles(); ++i) {
+        llvm::OperandBundleUse bu = call->getOperandBundleAt(i);
+        if (bu.getTagName() == kFieldsBundle)
+          old.assign(bu.Inputs.begin(), bu.Inputs.end());
+        else
+          bundles.emplace_back(bu);
+      }
+      std::set<int> replaced;
+      std::vector<llvm::Value*> inputs;
+      auto add = [&](uint64_t arg, uint64_t off, uint64_t bytes, llvm::Value* p) {
+        inputs.insert(inputs.end(),
+                      {llvm::ConstantInt::get(i32, arg), llvm::ConstantInt::get(i64, off),
+                       llvm::ConstantInt::get(i64, bytes), p});
+      };
+      for (const Span* sp : spans) {
+        uint64_t arg = sp->arg, base = 0;
+        if (sp->entry >= 0) {
+          replaced.insert(sp->entry);
+          arg =
+              llvm::cast<llvm::ConstantInt>(old[size_t(sp->entry) * kFieldsEntry])->getZExtValue();
+          base = llvm::cast<llvm::ConstantInt>(old[size_t(sp->entry) * kFieldsEntry + 1])
+                     ->getZExtValue();
+        } else {
+          call->setArgOperand(sp->arg, llvm::ConstantPointerNull::get(llvm::cast<llvm::PointerType>(
+                                           call->getArgOperand(sp->arg)->getType())));
+        }
+        for (auto& [f, fg] : fields) {
+          const uint64_t start = sl_->getElementOffset(f);
+          if (start < sp->abs || fieldEnd(f) > sp->abs + sp->bytes) continue;
+          add(arg, base + start - sp->abs, dl_.getTypeAllocSize(st_->getElementType(f)), fg);
+        }
+      }
+      for (size_t e = 0; e * kFieldsEntry < old.size(); ++e)
+        if (!replaced.count(int(e)))
+          inputs.insert(inputs.end(), old.begin() + long(e * kFieldsEntry),
+                        old.begin() + long((e + 1) * kFieldsEntry));
+      bundles.emplace_back(kFieldsBundle, inputs);
+      llvm::CallBase* nc = llvm::CallBase::Create(call, bundles, call);
+      nc->takeName(call);
+      call->replaceAllUsesWith(nc);
+      call->eraseFromParent();
+    }
   }
 
   // One copy of `mi` per field it covers; `abs` is the byte of the global
@@ -539,6 +652,7 @@ class Splitter {
   const llvm::DataLayout& dl_;
   const llvm::StructLayout* sl_;
   std::vector<Rewrite> rewrites_;
+  std::vector<Span> spans_;
   std::map<llvm::User*, Ref> merges_;
   std::map<llvm::MemIntrinsic*, int64_t> splitCopies_;
   std::string why_;

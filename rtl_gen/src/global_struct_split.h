@@ -19,7 +19,13 @@
 // Nested structs are split again (`s.tracks.x` becomes its own global), so
 // every array field ends up a memory of its own element width, and a pointer
 // to one of them passed to a sub-module is a whole array (a bank the callee's
-// port drives). A global that cannot be split stays one object and carries
+// port drives). A NAVION_NO_INLINE call taking a pointer to several fields
+// (a struct parameter, `blk(g.step)`) gets the argument's fields as a
+// `navion.fields` operand bundle: per field the argument number, the byte
+// offset in the callee's pointee, the size and the field's global; the
+// argument itself becomes null. The callee's struct parameter is one port
+// per field (struct_param_split.h), and memory lowering binds each port to
+// the global at its offset. A global that cannot be split stays one object and carries
 // the reason (`navion.split_blocked`, "file:line: why"), which memory
 // lowering adds to its error when the object's accesses overlap.
 #pragma once
@@ -34,6 +40,8 @@ class Module;
 namespace rtlgen {
 
 inline constexpr char kSplitBlockedMd[] = "navion.split_blocked";
+inline constexpr char kFieldsBundle[] = "navion.fields";
+inline constexpr unsigned kFieldsEntry = 4;  // i32 argument, i64 offset, i64 bytes, ptr global
 
 // Splits the eligible global struct variables of `module`; returns how many
 // globals were split (nested ones counted).

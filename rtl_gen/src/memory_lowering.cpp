@@ -219,6 +219,38 @@ class Lowering {
             port = &b;
             ++n;
           }
+      if (const std::vector<FieldEntry> entries = fieldEntries(call, a); !entries.empty()) {
+        // A struct argument split into one global per field (navion.fields).
+        for (const MemoryBank& b : ports->second) {
+          if (b.argIndex != int(a)) continue;
+          // A port per field (the callee split its struct parameter), or the
+          // callee's bank at one byte of a single struct (its parameter held
+          // as one struct with lanes): the caller's field at that byte.
+          uint64_t spanEnd = 0;
+          for (const FieldEntry& x : entries) spanEnd = std::max(spanEnd, x.offset + x.bytes);
+          const FieldEntry* e = nullptr;
+          for (const FieldEntry& x : entries)
+            if (x.offset == b.residue) e = &x;
+          const bool perField = b.residue == b.fieldOffset;
+          const bool oneStruct =
+              (b.stride == 0 || b.stride >= spanEnd) && e && e->bytes >= b.storeBytes;
+          if (!e || b.dualPort || !(perField || oneStruct)) {
+            std::string held;
+            for (const FieldEntry& x : entries)
+              held += (held.empty() ? "" : ", ") + std::to_string(x.offset);
+            fail(call, "the call to " + sourceName(callee) + " hands over parameter " +
+                           std::to_string(a + 1) + ", which the callee reads as a memory of " +
+                           std::to_string(b.width) + "-bit words at byte " +
+                           std::to_string(b.residue) +
+                           (b.stride ? " every " + std::to_string(b.stride) + " bytes" : "") +
+                           ", while the caller holds it as one array per field (at bytes " + held +
+                           "); a sub-module takes whole arrays of one word");
+          }
+          accesses_.push_back(
+              {call, e->global, llvm::IntegerType::get(ctx_, b.width), nullptr, &b, a});
+        }
+        continue;
+      }
       if (n == 0) {
         // The callee never dereferences it.
         call->setArgOperand(
@@ -232,6 +264,26 @@ class Lowering {
                        "dual port); a sub-module takes arrays of one word (byte lanes allowed)");
       accesses_.push_back({call, p, llvm::IntegerType::get(ctx_, port->width), nullptr, port, a});
     }
+  }
+
+  struct FieldEntry {
+    uint64_t offset;  // in the callee's pointee
+    uint64_t bytes;
+    llvm::Value* global;
+  };
+
+  // The navion.fields entries of argument `a` (global_struct_split.h).
+  static std::vector<FieldEntry> fieldEntries(llvm::CallInst* call, unsigned a) {
+    std::vector<FieldEntry> out;
+    auto bu = call->getOperandBundle(kFieldsBundle);
+    if (!bu) return out;
+    for (size_t e = 0; (e + 1) * kFieldsEntry <= bu->Inputs.size(); ++e) {
+      const llvm::Use* in = &bu->Inputs[e * kFieldsEntry];
+      if (llvm::cast<llvm::ConstantInt>(in[0])->getZExtValue() != a) continue;
+      out.push_back({llvm::cast<llvm::ConstantInt>(in[1])->getZExtValue(),
+                     llvm::cast<llvm::ConstantInt>(in[2])->getZExtValue(), in[3].get()});
+    }
+    return out;
   }
 
   // A GEP's offset is "final" when it is only dereferenced; pointer
@@ -464,6 +516,7 @@ class Lowering {
         if (auto* arg = llvm::dyn_cast<llvm::Argument>(source))
           bank.argIndex = int(arg->getArgNo());
         bank.residue = r + (fb != fieldBases_.end() ? fb->second.offset : 0);
+        bank.fieldOffset = fb != fieldBases_.end() ? fb->second.offset : 0;
         bank.stride =
             fb != fieldBases_.end() && fb->second.hostStride ? fb->second.hostStride : info.stride;
         bank.width = ty->getIntegerBitWidth();
@@ -664,7 +717,9 @@ class Lowering {
                            sourceName(llvm::cast<llvm::CallInst>(a.inst)->getCalledFunction()) +
                            " hands over a pointer into the middle of " + describeObject(a.object) +
                            " (or a field of it); a sub-module takes whole arrays");
-        if (bank.stride != a.passed->stride)
+        // A single word (a scalar field of a split struct) has one address
+        // whatever the callee's step.
+        if (bank.stride != a.passed->stride && bank.depth != 1)
           fail(a.inst, "the call to " +
                            sourceName(llvm::cast<llvm::CallInst>(a.inst)->getCalledFunction()) +
                            " hands over " + describeObject(a.object) + " with words every " +
@@ -688,9 +743,15 @@ class Lowering {
         bank.written = bank.written || a.passed->written;
         bank.passed = true;
         auto* call = llvm::cast<llvm::CallInst>(a.inst);
-        map_.calls.push_back({call, a.argNo, bankId});
+        map_.calls.push_back({call, a.argNo, bankId, a.passed->residue});
         call->setArgOperand(a.argNo, llvm::ConstantPointerNull::get(
                                          llvm::cast<llvm::PointerType>(a.pointer->getType())));
+        if (call->hasOperandBundles())  // navion.fields: bound now
+          for (unsigned i = call->getBundleOperandsStartIndex();
+               i < call->getBundleOperandsEndIndex(); ++i)
+            if (call->getOperand(i) == a.pointer)
+              call->setOperand(i, llvm::ConstantPointerNull::get(
+                                      llvm::cast<llvm::PointerType>(a.pointer->getType())));
         continue;
       }
       llvm::IRBuilder<> b(a.inst);

@@ -40,13 +40,14 @@ struct MemoryBank {
   std::string name;        // Verilog base name: <name>_addr, <name>_rdata, ...
   std::string sourceName;  // the C++ object it came from
   MemoryKind kind = MemoryKind::Ram;
-  int argIndex = -1;        // the top function's parameter (ports)
-  uint64_t residue = 0;     // byte offset of this bank inside one stride
-  uint64_t stride = 0;      // bytes from one word to the next (0: a single word)
-  unsigned width = 0;       // bits per word
-  uint64_t storeBytes = 0;  // bytes one word occupies in host memory
-  uint64_t depth = 0;       // words; 0 when unknown (ports)
-  unsigned addrWidth = 32;  // address bits
+  int argIndex = -1;         // the top function's parameter (ports)
+  uint64_t residue = 0;      // byte offset of this bank inside one stride
+  uint64_t fieldOffset = 0;  // a struct parameter's field: its byte offset in the pointee
+  uint64_t stride = 0;       // bytes from one word to the next (0: a single word)
+  unsigned width = 0;        // bits per word
+  uint64_t storeBytes = 0;   // bytes one word occupies in host memory
+  uint64_t depth = 0;        // words; 0 when unknown (ports)
+  unsigned addrWidth = 32;   // address bits
   bool read = false;
   bool written = false;
   bool byteLanes = false;  // accessed with several types: byte enables on writes
@@ -62,6 +63,7 @@ struct CallBinding {
   const llvm::CallInst* call = nullptr;
   unsigned argNo = 0;
   unsigned bank = 0;
+  uint64_t portResidue = 0;  // which of the parameter's ports (MemoryBank::residue)
 };
 
 // The memory ports of the modules the top calls, by the callee's LLVM name.

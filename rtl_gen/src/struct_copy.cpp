@@ -11,6 +11,8 @@
 #include <llvm/IR/Module.h>
 #include <llvm/IR/Operator.h>
 
+#include "struct_param_split.h"
+
 namespace rtlgen {
 namespace {
 
@@ -130,6 +132,26 @@ class StructCopier {
   llvm::Align dstAlign_, srcAlign_;
 };
 
+// Whether the scalars of `t` differ in size.
+bool mixedScalars(llvm::Type* t, const llvm::DataLayout& dl) {
+  uint64_t size = 0;
+  std::vector<llvm::Type*> work = {t};
+  while (!work.empty()) {
+    llvm::Type* x = work.back();
+    work.pop_back();
+    if (auto* at = llvm::dyn_cast<llvm::ArrayType>(x)) {
+      work.push_back(at->getElementType());
+    } else if (auto* st = llvm::dyn_cast<llvm::StructType>(x)) {
+      for (llvm::Type* e : st->elements()) work.push_back(e);
+    } else {
+      const uint64_t s = dl.getTypeAllocSize(x);
+      if (size && s != size) return true;
+      size = s;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 bool lowerStructCopy(llvm::MemIntrinsic* mi) {
@@ -141,8 +163,16 @@ bool lowerStructCopy(llvm::MemIntrinsic* mi) {
   for (llvm::Value* p : {mi->getDest(), xfer ? xfer->getSource() : nullptr}) {
     // Only where one side is a local struct (which the aggregate split may
     // divide): a copy between parameters and globals keeps one counted loop.
-    if (!p || !llvm::isa<llvm::AllocaInst>(p->stripPointerCasts())) continue;
-    llvm::StructType* st = structAt(p);
+    // And where one side is a parameter pointing to a struct of mixed
+    // fields, which becomes one port per field (struct_param_split.h).
+    if (!p) continue;
+    llvm::StructType* st = nullptr;
+    if (llvm::isa<llvm::AllocaInst>(p->stripPointerCasts())) {
+      st = structAt(p);
+    } else if (auto* arg = llvm::dyn_cast<llvm::Argument>(p->stripPointerCasts())) {
+      st = parameterStruct(arg);
+      if (st && !mixedScalars(st, dl)) st = nullptr;
+    }
     if (!st || st->isOpaque() || dl.getTypeAllocSize(st) != len->getZExtValue()) continue;
     if (st->getNumElements() < 2) return false;
     StructCopier(mi, st).run();

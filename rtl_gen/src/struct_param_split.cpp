@@ -54,10 +54,12 @@ std::string memberName(llvm::Argument* arg, uint64_t offset) {
   return {};
 }
 
+}  // namespace
+
 // The struct type the parameter points to, from debug info, when no GEP
 // names it (the copy of a whole global struct into it, split per field by
 // navion-split-global-structs and folded into offsets by instcombine).
-llvm::StructType* pointeeStruct(llvm::Argument* arg) {
+llvm::StructType* parameterStruct(llvm::Argument* arg) {
   const llvm::DISubprogram* sp = arg->getParent()->getSubprogram();
   if (!sp) return nullptr;
   for (const llvm::DINode* node : sp->getRetainedNodes()) {
@@ -81,6 +83,8 @@ llvm::StructType* pointeeStruct(llvm::Argument* arg) {
   }
   return nullptr;
 }
+
+namespace {
 
 struct ArgUse {
   llvm::Instruction* user;
@@ -106,10 +110,11 @@ bool splitPointer(llvm::Function& top, llvm::Value* ptr, llvm::Argument* arg, ui
     }
     st = s;
   }
-  if (!st && ptr == arg) st = pointeeStruct(arg);
+  if (!st && ptr == arg) st = parameterStruct(arg);
   if (!st || st->isOpaque() || uniformSize(st, dl) != 0) return false;
   const llvm::StructLayout* sl = dl.getStructLayout(st);
   std::vector<ArgUse> uses;
+  std::vector<llvm::GetElementPtrInst*> padding;  // addresses in padding, only stored to
   std::map<unsigned, bool> touched;
   bool ok = true;
   for (llvm::User* u : ptr->users()) {
@@ -154,6 +159,21 @@ bool splitPointer(llvm::Function& top, llvm::Value* ptr, llvm::Argument* arg, ui
       }
       unsigned f = sl->getElementContainingOffset(off.getZExtValue());
       uint64_t fieldEnd = sl->getElementOffset(f) + dl.getTypeAllocSize(st->getElementType(f));
+      if (off.getZExtValue() >= fieldEnd) {
+        // Padding (a whole-struct copy split by SROA writes it too): stores
+        // that stay in it are dropped; anything else there is not a field.
+        const uint64_t padEnd =
+            f + 1 < st->getNumElements() ? sl->getElementOffset(f + 1) : sl->getSizeInBytes();
+        for (llvm::User* uu : gep->users()) {
+          auto* s = llvm::dyn_cast<llvm::StoreInst>(uu);
+          if (!s || s->getPointerOperand() != gep ||
+              off.getZExtValue() + dl.getTypeStoreSize(s->getValueOperand()->getType()) > padEnd)
+            ok = false;
+        }
+        if (!ok) break;
+        padding.push_back(gep);
+        continue;
+      }
       for (llvm::User* uu : gep->users()) {  // loads and stores through it stay inside the field
         llvm::Type* t = nullptr;
         if (auto* l = llvm::dyn_cast<llvm::LoadInst>(uu)) t = l->getType();
@@ -183,6 +203,11 @@ bool splitPointer(llvm::Function& top, llvm::Value* ptr, llvm::Argument* arg, ui
     break;
   }
   if (!ok || touched.size() < 2) return false;
+  for (llvm::GetElementPtrInst* gep : padding) {
+    for (llvm::User* uu : llvm::make_early_inc_range(gep->users()))
+      llvm::cast<llvm::Instruction>(uu)->eraseFromParent();
+    gep->eraseFromParent();
+  }
   std::map<unsigned, llvm::Value*> fieldBase;
   llvm::IRBuilder<> eb(&*top.getEntryBlock().getFirstInsertionPt());
   if (auto* pi = llvm::dyn_cast<llvm::Instruction>(ptr)) eb.SetInsertPoint(pi->getNextNode());

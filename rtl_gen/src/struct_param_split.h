@@ -14,6 +14,7 @@
 namespace llvm {
 class Argument;
 class Function;
+class StructType;
 class Value;
 }  // namespace llvm
 
@@ -32,5 +33,9 @@ struct FieldBase {
 // GEP, or a load/store at offset 0, at least two fields are used, and the
 // struct's scalars differ in size.
 std::map<const llvm::Value*, FieldBase> splitStructParams(llvm::Function& top);
+
+// The struct a pointer parameter points to, from its debug info type; null
+// when it is not a named struct of the module.
+llvm::StructType* parameterStruct(llvm::Argument* arg);
 
 }  // namespace rtlgen

@@ -751,7 +751,8 @@ class Emitter {
     for (const MemoryBank& p : itf.memoryPorts) {
       const CallBinding* bind = nullptr;
       for (const CallBinding& cb : c_.m.calls)
-        if (cb.call == call && cb.argNo == unsigned(p.argIndex)) bind = &cb;
+        if (cb.call == call && cb.argNo == unsigned(p.argIndex) && cb.portResidue == p.residue)
+          bind = &cb;
       if (!bind)
         throw CompileError(callerLocationOf(call) + ": internal error: no memory bound to port " +
                            p.name + " of " + sourceName(call->getCalledFunction()));

@@ -95,8 +95,9 @@ navion_rtl_cosim_group(cosim_div_const_test KERNELS div_const)
 navion_rtl_cosim_group(cosim_regress_test KERNELS mixed_struct wide_bitint mem_move struct_copy struct_param LIBS navion_hls_common)
 
 # A global struct of arrays split into one memory per field, its fields
-# handed to sub-modules (global_struct_split.h).
-navion_rtl_cosim_group(cosim_global_struct_test KERNELS gs_state LIBS navion_hls_common)
+# (and whole nested structs, field by field) handed to sub-modules
+# (global_struct_split.h).
+navion_rtl_cosim_group(cosim_global_struct_test KERNELS gs_state gs_handoff LIBS navion_hls_common)
 
 # Dataflow regions, stream parameters and the deadlock report.
 navion_rtl_cosim_group(cosim_dataflow_test KERNELS

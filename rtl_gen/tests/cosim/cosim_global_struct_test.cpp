@@ -10,6 +10,8 @@
 #include <cstring>
 #include <random>
 
+#include "gs_handoff.h"
+#include "gs_handoff_rtl.h"
 #include "gs_state.h"
 #include "gs_state_rtl.h"
 
@@ -71,6 +73,78 @@ TEST(CosimGlobalStruct, FieldsHandedToSubmodulesMatchNativeAndTheModel) {
   }
   std::printf("gs_state: %llu cycles for the last block\n",
               static_cast<unsigned long long>(rtl::gs_state_cycles()));
+}
+
+// Whole structs of a global handed to sub-modules (gs_handoff.cpp): the
+// RTL against the native kernel, both against a host model, over a reset
+// and sixteen steps of random data with large and negative values.
+struct HandoffModel {
+  gh_acc a{}, b{};
+  uint8_t parity = 0;
+  static void accumulate(gh_acc& acc, const int32_t in[kGhN]) {
+    for (int i = 0; i < kGhN; ++i) {
+      acc.sum += in[i];
+      acc.last[i] = in[i] ^ int32_t(acc.count);
+    }
+    ++acc.count;
+    acc.flags = uint8_t((acc.flags << 1) | (acc.sum < 0 ? 1 : 0));
+  }
+  uint32_t step(const int32_t in[kGhN], int64_t out[4], gh_report& r) {
+    parity ^= 1;
+    accumulate(a, in);
+    if (parity) accumulate(b, in);
+    r = gh_report{};
+    for (int i = 0; i < kGhN; ++i) {
+      const int64_t x = in[i];
+      r.negative += x < 0;
+      r.large += x > 1000;
+      r.small += x <= 1000 && x > -1000;
+      r.largest = x * x > r.largest ? x * x : r.largest;
+      ++r.used;
+    }
+    r.issues = r.large > kGhN / 2 ? 1u : 0u;
+    out[0] = a.sum, out[1] = a.count, out[2] = b.sum, out[3] = b.count;
+    uint32_t h = 2166136261u;
+    for (int i = 0; i < kGhN; ++i)
+      h = (h ^ uint32_t(a.last[i]) ^ (uint32_t(b.last[i]) << 1)) * 16777619u;
+    return h ^ a.flags ^ (uint32_t(b.flags) << 8);
+  }
+};
+
+void expectSameReport(const gh_report& x, const gh_report& y, const char* what, int step) {
+  EXPECT_EQ(x.issues, y.issues) << what << ", step " << step;
+  EXPECT_EQ(x.used, y.used) << what << ", step " << step;
+  EXPECT_EQ(x.small, y.small) << what << ", step " << step;
+  EXPECT_EQ(x.large, y.large) << what << ", step " << step;
+  EXPECT_EQ(x.negative, y.negative) << what << ", step " << step;
+  EXPECT_EQ(x.largest, y.largest) << what << ", step " << step;
+}
+
+TEST(CosimGlobalStruct, WholeStructsHandedToSubmodulesMatchNativeAndTheModel) {
+  std::mt19937 rng(31);
+  std::uniform_int_distribution<int32_t> d(-3000000, 3000000);
+  int64_t oc[4], orr[4], om[4];
+  gh_report rc{}, rr{}, rm{};
+  ASSERT_EQ(gs_handoff(0, nullptr, oc, &rc), 0u);
+  ASSERT_EQ(rtl::gs_handoff(0, nullptr, orr, &rr), 0u);
+  HandoffModel model;
+  for (int step = 0; step < 16; ++step) {
+    int32_t in[kGhN];
+    for (int32_t& x : in) x = step % 3 == 0 ? d(rng) % 2000 : d(rng);
+    std::memset(&rr, 0xa5, sizeof rr);
+    const uint32_t hm = model.step(in, om, rm);
+    const uint32_t hc = gs_handoff(1, in, oc, &rc);
+    const uint32_t hr = rtl::gs_handoff(1, in, orr, &rr);
+    EXPECT_EQ(hc, hm) << "C simulation against the model, step " << step;
+    expectSameReport(rc, rm, "C simulation against the model", step);
+    EXPECT_EQ(hr, hc) << "RTL against C simulation, step " << step;
+    expectSameReport(rr, rc, "RTL against C simulation", step);
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_EQ(oc[k], om[k]) << "C simulation against the model, acc_out[" << k << "], step "
+                              << step;
+      EXPECT_EQ(orr[k], oc[k]) << "RTL against C simulation, acc_out[" << k << "], step " << step;
+    }
+  }
 }
 
 }  // namespace

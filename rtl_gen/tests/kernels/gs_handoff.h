@@ -1,0 +1,31 @@
+// Whole structs of a global handed to NAVION_NO_INLINE sub-modules
+// (cosim/cosim_global_struct_test.cpp): a nested struct of mixed fields
+// updated in place by reference, and a report with padding filled by a
+// sub-module from a function returning it by value. The split global's
+// fields become one memory each, bound to the callee's ports field by field
+// (global_struct_split.h, the navion.fields bundle).
+#pragma once
+
+#include <cstdint>
+
+constexpr int kGhN = 8;
+
+// A running accumulator: mixed widths, an array among scalars.
+struct gh_acc {
+  int64_t sum;
+  uint16_t count;
+  int32_t last[kGhN];
+  uint8_t flags;
+};
+
+// What one step reports (4 bytes of padding before `largest`).
+struct gh_report {
+  uint32_t issues;
+  int32_t used, small, large, negative;
+  int64_t largest;
+};
+
+// op 0 resets; op 1 accumulates in[] into the first accumulator, and on
+// every other step into the second too, and reports the step; *acc_out gets both accumulators'
+// sums and counts, *rep_out the report; returns a checksum of the state.
+uint32_t gs_handoff(int op, const int32_t in[kGhN], int64_t acc_out[4], gh_report* rep_out);
