@@ -22,10 +22,11 @@ endif()
 # The chip's vision front end (navion/chip/chip_vfe.h): the control of the
 # VFE around the blocks' kernels, each a sub-module, on the memories of the
 # chip. Its RTL (rtl_gen about a minute, Verilator and the model's compile
-# several more) only with -DNAVION_CHIP_RTL=ON, with its cosim test (bench).
-option(NAVION_CHIP_RTL "Build the chip's vision front end through rtl_gen and Verilator (chip_vfe_rtl, chip_vfe_cosim_test)" OFF)
+# several more) only with -DNAVION_CHIP_VFE_RTL=ON, with its cosim test
+# (bench).
+option(NAVION_CHIP_VFE_RTL "Build the chip's vision front end alone through rtl_gen and Verilator (chip_vfe_rtl, chip_vfe_cosim_test)" OFF)
 set(_vfe_rtl NO_RTL)
-if(NAVION_CHIP_RTL)
+if(NAVION_CHIP_VFE_RTL)
   set(_vfe_rtl)
 endif()
 navion_add_hls_kernel(NAME chip_vfe TOP navion_chip_vfe_top ${_vfe_rtl}
@@ -35,11 +36,19 @@ navion_add_hls_kernel(NAME chip_vfe TOP navion_chip_vfe_top ${_vfe_rtl}
 
 # The whole chip (navion/chip/chip_top.h): the front end, the IMU front end
 # (chip_ife.h) and the back end's control (chip_be.h) around the blocks'
-# kernels, on the chip's memories. C simulation for now (README).
-navion_add_hls_kernel(NAME chip_top TOP navion_chip_top NO_RTL
+# kernels, on the chip's memories. Its RTL (rtl_gen about two minutes, the
+# Verilated model's compile tens of minutes; with waveforms, `navion run
+# --chip rtl --trace`) only with -DNAVION_CHIP_RTL=ON.
+option(NAVION_CHIP_RTL "Build the whole chip (navion_chip_top) through rtl_gen and Verilator (chip_top_rtl, navion run --chip rtl)" OFF)
+set(_top_rtl NO_RTL)
+if(NAVION_CHIP_RTL)
+  set(_top_rtl TRACE)
+endif()
+navion_add_hls_kernel(NAME chip_top TOP navion_chip_top ${_top_rtl}
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tops/chip_top.cpp
   LIBS navion_chip navion_fc navion_ft navion_fd navion_ur navion_sm navion_gv navion_ife
-  navion_be)
+  navion_be
+  RTL_GEN_ARGS ${_geom_units})
 
 navion_add_hls_kernel(NAME chip_geometry TOP navion_chip_geometry_top
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tops/chip_geometry_top.cpp LIBS navion_chip

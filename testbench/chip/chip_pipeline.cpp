@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -13,6 +14,7 @@
 
 #include <Eigen/Geometry>
 
+#include "navion/chip/chip_binding.h"
 #include "navion/chip/chip_top.h"
 #include "navion/common/time.h"
 #include "navion/dataset/error.h"
@@ -179,8 +181,11 @@ gb::KeyframeReport decode_report(const kc::be_report& r, std::int64_t t_ns, int 
 class ChipPipeline {
  public:
   ChipPipeline(const gv::VioConfig& config, const Calibration& calibration,
-               const RegisterWords& words)
+               const RegisterWords& words, const ChipRunOptions& options, ChipCycles* cycles)
       : config_(config),
+        b_(options.binding ? *options.binding : chip_csim_binding()),
+        options_(options),
+        cycles_(cycles),
         imu_params_(config.imu),
         left_(gv::camera_from_calibration(calibration.cameras[0], calibration.imu)),
         right_(gv::camera_from_calibration(calibration.cameras[1], calibration.imu)),
@@ -193,6 +198,8 @@ class ChipPipeline {
       imu_params_.accel_random_walk = calibration.imu.accelerometer_random_walk;
       imu_params_.rate_hz = calibration.imu.rate_hz;
     }
+    if (!options_.trace_path.empty() && !b_.trace_open)
+      throw std::invalid_argument("chip: --trace needs the RTL (--chip rtl)");
     check_chip_vfe(config.vfe, left_, right_);
     if (config.be.damping_retries >= kernels::be::kStepMaxAttempts)
       throw std::invalid_argument("chip back end: be.damping_retries must be <= " +
@@ -226,17 +233,25 @@ class ChipPipeline {
     out_ = std::make_unique<kc::chip_frame_out>();
     points_ = std::make_unique<kc::chip_points_out>();
     init_ = std::make_unique<kc::chip_init_in>();
-    navion_chip_top(kc::kChipOpConfigure, words.data(), maps.data(), &cam, 0, nullptr, nullptr, 0,
-                    nullptr, nullptr, nullptr, nullptr, nullptr);
+    b_.top(kc::kChipOpConfigure, words.data(), maps.data(), &cam, 0, nullptr, nullptr, 0, nullptr,
+           nullptr, nullptr, nullptr, nullptr);
+    if (cycles_ && b_.cycles) cycles_->configure = b_.cycles();
     result_.init_mode = "none";
     stats_.stage = "chip";
-    stats_.implementation = "csim";
+    stats_.implementation = b_.implementation;
     ife_stats_.stage = "ife";
-    ife_stats_.implementation = "csim";
+    ife_stats_.implementation = b_.implementation;
     be_stats_.stage = "be";
-    be_stats_.implementation = "csim";
+    be_stats_.implementation = b_.implementation;
   }
-  ~ChipPipeline() { g_chip_in_use = false; }
+  ~ChipPipeline() {
+    if (tracing_) {  // an interrupted run: no half waveform under the name asked for
+      b_.trace_close();
+      std::error_code ec;
+      std::filesystem::remove(partial_trace(), ec);
+    }
+    g_chip_in_use = false;
+  }
   ChipPipeline(const ChipPipeline&) = delete;
   ChipPipeline& operator=(const ChipPipeline&) = delete;
 
@@ -261,12 +276,31 @@ class ChipPipeline {
     result_.times.ife_ms += t_ife.ms();
     const cv::Mat l = left.isContinuous() ? left : left.clone();
     const cv::Mat r = stereo ? (right.isContinuous() ? right : right.clone()) : cv::Mat();
+    const std::uint64_t index = result_.frames;
+    if (!options_.trace_path.empty() && !tracing_ && index >= options_.trace_first &&
+        index <= options_.trace_last) {
+      if (!b_.trace_open(partial_trace().c_str()))
+        throw std::runtime_error("chip: cannot write the waveform " + options_.trace_path +
+                                 " (a model built without waveforms)");
+      tracing_ = true;
+    }
     const CpuTimer t_chip;
-    navion_chip_top(kc::kChipOpFrame, nullptr, nullptr, nullptr, 0, nullptr, nullptr, t_ns,
-                    l.ptr<std::uint8_t>(), stereo ? r.ptr<std::uint8_t>() : nullptr, nullptr,
-                    out_.get(), nullptr);
+    b_.top(kc::kChipOpFrame, nullptr, nullptr, nullptr, 0, nullptr, nullptr, t_ns,
+           l.ptr<std::uint8_t>(), stereo ? r.ptr<std::uint8_t>() : nullptr, nullptr, out_.get(),
+           nullptr);
     const double chip_ms = t_chip.ms();
+    if (tracing_ && index >= options_.trace_last) {
+      b_.trace_close();
+      tracing_ = false;
+      std::filesystem::rename(partial_trace(), options_.trace_path);  // whole, or not at all
+    }
     const kc::chip_frame_out& o = *out_;
+    if (b_.cycles) {
+      const std::uint64_t c = b_.cycles();
+      stats_.cycles += c;
+      stats_.max_cycles = std::max(stats_.max_cycles, c);
+      if (cycles_) cycles_->frames.push_back({t_ns, o.vfe.keyframe != 0, o.be_keyframe != 0, c});
+    }
     if (o.status & kc::kChipTimeOrder)
       throw std::logic_error("chip: refused the frame at " + std::to_string(t_ns) + " ns");
     result_.times.vfe_ms += chip_ms;
@@ -335,8 +369,9 @@ class ChipPipeline {
         if (first_id_ + k >= smoothed_next_)
           result_.smoothed_keyframes.push_back(
               to_pose(window_[k].t_ns, window_[k].R_w_b, window_[k].p_w_b));
-      navion_chip_top(kc::kChipOpFinish, nullptr, nullptr, nullptr, 0, nullptr, nullptr, 0, nullptr,
-                      nullptr, nullptr, nullptr, points_.get());
+      b_.top(kc::kChipOpFinish, nullptr, nullptr, nullptr, 0, nullptr, nullptr, 0, nullptr, nullptr,
+             nullptr, nullptr, points_.get());
+      if (cycles_ && b_.cycles) cycles_->finish = b_.cycles();
       for (int k = 0; k < points_->count; ++k) result_.map.push_back(point(points_->p[k]));
     }
     result_.stages = {stats_};
@@ -363,6 +398,8 @@ class ChipPipeline {
                                   "; expected 8-bit grey 752x480");
   }
 
+  std::string partial_trace() const { return options_.trace_path + ".partial"; }
+
   // The samples up to t_ns not sent yet, in blocks.
   void send_imu(std::span<const ImuSample> imu, std::int64_t t_ns) {
     std::int64_t t[kc::kImuBlock];
@@ -378,8 +415,9 @@ class ChipPipeline {
         }
         ++n;
       }
-      const int taken = navion_chip_top(kc::kChipOpImu, nullptr, nullptr, nullptr, n, t, w, 0,
-                                        nullptr, nullptr, nullptr, nullptr, nullptr);
+      const int taken = b_.top(kc::kChipOpImu, nullptr, nullptr, nullptr, n, t, w, 0, nullptr,
+                               nullptr, nullptr, nullptr, nullptr);
+      if (cycles_ && b_.cycles) cycles_->imu += b_.cycles();
       if (taken != n)
         throw std::runtime_error(
             "chip: the IMU FIFO (" + std::to_string(kc::kImuFifo) +
@@ -424,8 +462,9 @@ class ChipPipeline {
     init_->t_ns = t_ns;
     init_->x0 = chip_state(x);
     Eigen::Map<Eigen::Matrix<double, 15, 15, Eigen::RowMajor>>(init_->info) = prior;
-    const int st = navion_chip_top(kc::kChipOpInitialize, nullptr, nullptr, nullptr, 0, nullptr,
-                                   nullptr, 0, nullptr, nullptr, init_.get(), out_.get(), nullptr);
+    const int st = b_.top(kc::kChipOpInitialize, nullptr, nullptr, nullptr, 0, nullptr, nullptr, 0,
+                          nullptr, nullptr, init_.get(), out_.get(), nullptr);
+    if (cycles_ && b_.cycles) cycles_->initialize = b_.cycles();
     if (st != 0) throw std::logic_error("chip: refused the initialization");
     decode_report(out_->be, t_ns, config_.be.damping_retries);  // its errors
     initialized_ = true;
@@ -499,6 +538,10 @@ class ChipPipeline {
   }
 
   gv::VioConfig config_;
+  const ChipBinding& b_;
+  ChipRunOptions options_;
+  ChipCycles* cycles_;
+  bool tracing_ = false;
   golden::ife::ImuParams imu_params_;
   golden::PinholeRadtan left_, right_;
   Eigen::Isometry3d T_B_imu_;
@@ -522,8 +565,10 @@ class ChipPipeline {
 }  // namespace
 
 gv::VioResult run_chip(const dataset::Sequence& seq, const gv::VioConfig& config,
-                       const RegisterWords& words, const run::ProgressCallback& progress) {
-  ChipPipeline chip(config, seq.calibration, words);
+                       const RegisterWords& words, const run::ProgressCallback& progress,
+                       const ChipRunOptions& options, ChipCycles* cycles) {
+  if (cycles) *cycles = ChipCycles{};
+  ChipPipeline chip(config, seq.calibration, words, options, cycles);
   return run::drive(chip, seq, config, progress);
 }
 

@@ -43,9 +43,44 @@ struct RunArgs {
   bool mono = false;
   bool force = false;  // --force: write into a non-empty folder that is not a run folder
   std::string vfe;     // --vfe: every VFE stage at once
-  std::vector<std::string> stages;  // --stage STAGE=IMPL, after --vfe
-  std::string chip;                 // --chip csim: the chip's front end, IFE and BE in C-sim
+  std::vector<std::string> stages;   // --stage STAGE=IMPL, after --vfe
+  std::string chip;                  // --chip csim|rtl: the chip's front end, IFE and BE
+  std::string trace;                 // --trace FILE.fst: the RTL's waveform
+  std::string trace_frames = "0:0";  // --trace-frames A:B
 };
+
+// --trace-frames A:B (frame indices from 0, A <= B) as the chip's options.
+navion::chip::ChipRunOptions chip_options(const RunArgs& a) {
+  navion::chip::ChipRunOptions o;
+  if (a.chip == "rtl") {
+    o.binding = navion::chip::chip_rtl_binding();
+    if (!o.binding)
+      throw navion::stages::StageError(
+          "--chip rtl: this navion was built without the chip's RTL; configure with "
+          "-DNAVION_CHIP_RTL=ON (the Verilated chip takes tens of minutes to compile)");
+  }
+  if (a.trace.empty()) return o;
+  if (a.chip != "rtl")
+    throw navion::stages::StageError("--trace writes the RTL's waveform: it needs --chip rtl");
+  const std::size_t colon = a.trace_frames.find(':');
+  auto number = [&](const std::string& t) {
+    if (t.empty() || t.find_first_not_of("0123456789") != std::string::npos || t.size() > 9)
+      throw navion::stages::StageError("--trace-frames: '" + a.trace_frames +
+                                       "' is not A:B with frame indices A <= B");
+    return std::stoull(t);
+  };
+  if (colon == std::string::npos) {
+    o.trace_first = o.trace_last = number(a.trace_frames);
+  } else {
+    o.trace_first = number(a.trace_frames.substr(0, colon));
+    o.trace_last = number(a.trace_frames.substr(colon + 1));
+  }
+  if (o.trace_first > o.trace_last)
+    throw navion::stages::StageError("--trace-frames: '" + a.trace_frames +
+                                     "' is not A:B with frame indices A <= B");
+  o.trace_path = a.trace;
+  return o;
+}
 
 // The default synthetic sequence, written once under the cache folder; a
 // marker file says the writing finished, so an interrupted run is redone.
@@ -239,8 +274,10 @@ int run_into(const RunArgs& a, const navion::golden::vio::VioConfig& config,
 
   // --chip: navion_chip_top runs the front end, the IFE and the BE; the host
   // streams the sensors and runs golden's initializer.
-  const golden::vio::VioResult r = a.chip.empty() ? run::run_vio(seq, cfg, progress_bar, factory)
-                                                  : chip::run_chip(seq, cfg, words, progress_bar);
+  navion::chip::ChipCycles cycles;
+  const golden::vio::VioResult r =
+      a.chip.empty() ? run::run_vio(seq, cfg, progress_bar, factory)
+                     : chip::run_chip(seq, cfg, words, progress_bar, chip_options(a), &cycles);
   std::fprintf(stderr, "\n");
   for (const std::string& m : r.messages) std::cerr << "  " << m << "\n";
 
@@ -278,6 +315,18 @@ int run_into(const RunArgs& a, const navion::golden::vio::VioConfig& config,
                    {"total", t.total_ms}};
   j["stages"] = stages_json(cfg.stages, r);
   if (!a.chip.empty()) j["chip"] = a.chip;
+  if (!cycles.frames.empty()) {
+    j["chip_cycles"] = navion::chip::cycles_json(cycles);
+    const nlohmann::json& c = j["chip_cycles"];
+    std::printf(
+        "chip RTL: %.0f cycles per non-keyframe (max %llu), %.0f per keyframe (max %llu), "
+        "%.0f per back-end keyframe\n",
+        c["non_keyframe"]["mean"].get<double>(),
+        static_cast<unsigned long long>(c["non_keyframe"]["max"].get<std::uint64_t>()),
+        c["keyframe"]["mean"].get<double>(),
+        static_cast<unsigned long long>(c["keyframe"]["max"].get<std::uint64_t>()),
+        c["be_keyframe"]["mean"].get<double>());
+  }
 
   std::string eval_error;
   if (!seq.ground_truth.empty()) {
@@ -337,6 +386,8 @@ int run_into(const RunArgs& a, const navion::golden::vio::VioConfig& config,
   std::string list;
   for (const std::string& f : written) list += (list.empty() ? "" : ", ") + f;
   std::printf("wrote %s/: %s, run.json\n", out.string().c_str(), list.c_str());
+  if (!a.trace.empty() && std::filesystem::exists(a.trace))
+    std::printf("wrote the waveform %s (frames %s)\n", a.trace.c_str(), a.trace_frames.c_str());
   return 0;
 }
 
@@ -365,8 +416,15 @@ navion::cli::Action setup_run(CLI::App& app) {
       "rtl), repeatable, applied after --vfe and the config's stages section");
   app.add_option("--chip", a->chip,
                  "Run the chip (navion_chip_top: front end, IFE and BE) configured through its "
-                 "registers, golden's initializer on the host; csim: C simulation")
-      ->check(CLI::IsMember({"csim"}));
+                 "registers, golden's initializer on the host; csim: C simulation, rtl: the "
+                 "Verilated RTL (built with -DNAVION_CHIP_RTL=ON)")
+      ->check(CLI::IsMember({"csim", "rtl"}));
+  app.add_option("--trace", a->trace,
+                 "With --chip rtl: write the RTL's waveform (FST) of the frames --trace-frames "
+                 "to this file");
+  app.add_option("--trace-frames", a->trace_frames,
+                 "Frames of the waveform, A:B (indices from 0, inclusive) or A")
+      ->capture_default_str();
   app.add_option("--preset", a->preset, "Preset of the default synthetic sequence")
       ->check(CLI::IsMember({"easy", "medium", "difficult"}))
       ->capture_default_str();

@@ -90,3 +90,10 @@ add_dependencies(navion_run_folder_test navion)
 add_subdirectory(hostile)
 navion_add_gtest(NAME navion_chip_top_test SOURCES chip_top_test.cpp
   LIBS navion_chip_pipeline navion_stages navion_run navion_synth LABELS e2e TIMEOUT 600)
+navion_add_gtest(NAME navion_chip_report_test SOURCES chip_report_test.cpp
+  LIBS navion_chip_pipeline LABELS unit)
+# The whole chip's RTL against its C simulation (-DNAVION_CHIP_RTL=ON only).
+if(TARGET chip_top_rtl)
+  navion_add_gtest(NAME navion_chip_rtl_test SOURCES chip_rtl_test.cpp
+    LIBS navion_chip_pipeline navion_synth LABELS e2e TIMEOUT 7200)
+endif()

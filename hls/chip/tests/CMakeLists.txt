@@ -26,7 +26,7 @@ navion_add_gtest(NAME chip_be_prior_test SOURCES chip_be_prior_test.cpp
   LIBS navion_chip navion_be navion_fc navion_ft navion_fd navion_ur navion_sm navion_gv
   navion_golden_be LABELS unit)
 # The front end's RTL against its C simulation on five frames of a synthetic
-# stereo sequence, word for word (bench: -DNAVION_CHIP_RTL=ON, minutes).
+# stereo sequence, word for word (bench: -DNAVION_CHIP_VFE_RTL=ON, minutes).
 if(chip_vfe_RTL_AVAILABLE)
   navion_add_gtest(NAME chip_vfe_cosim_test SOURCES chip_vfe_cosim_test.cpp
     LIBS chip_vfe_csim chip_vfe_rtl LABELS bench TIMEOUT 3600)

@@ -69,9 +69,20 @@ unsigned frame(std::int64_t t_ns, const std::uint8_t* left, const std::uint8_t* 
     return o.status;
   }
   if (!o.vfe.keyframe) {
+    // The newest state through local arrays: a sub-module takes whole
+    // arrays, not a run-time element of the window or a field of a port.
     const kc::be_state& x = g_be.w.x[g_be.w.n - 1];
-    double v[3];
-    kc::blk_ife_predict(g_ife.keyframe, g_iprm.gravity, x.R, x.v, x.p, x.bg, x.ba, o.R, v, o.p);
+    double Ri[9], vi[3], pi[3], bg_i[3], ba_i[3], Rj[9], vj[3], pj[3];
+    for (int k = 0; k < 9; ++k) Ri[k] = x.R[k];
+    for (int k = 0; k < 3; ++k) {
+      vi[k] = x.v[k];
+      pi[k] = x.p[k];
+      bg_i[k] = x.bg[k];
+      ba_i[k] = x.ba[k];
+    }
+    kc::blk_ife_predict(g_ife.keyframe, g_iprm.gravity, Ri, vi, pi, bg_i, ba_i, Rj, vj, pj);
+    for (int k = 0; k < 9; ++k) o.R[k] = Rj[k];
+    for (int k = 0; k < 3; ++k) o.p[k] = pj[k];
     o.initialized = 1;
     o.window = 0;  // unchanged since the last keyframe
     return o.status;

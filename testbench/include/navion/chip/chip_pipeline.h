@@ -1,4 +1,4 @@
-// The whole chip (hls/chip, navion_chip_top in C simulation) as the VIO:
+// The whole chip (hls/chip, navion_chip_top in C simulation or RTL) as the VIO:
 // the front end, the IMU front end and the back end run on the chip; the
 // host streams the IMU samples (binary32 words) and the frames, runs
 // golden's initializer (rest, motion, gravity) on the keyframes the chip
@@ -7,6 +7,11 @@
 // words (golden's words). Same outputs as golden::vio::VioPipeline.
 #pragma once
 
+#include <cstdint>
+#include <string>
+
+#include "navion/chip/chip_binding.h"
+#include "navion/chip/chip_cycles.h"
 #include "navion/chip/chip_frontend.h"
 #include "navion/dataset/types.h"
 #include "navion/golden/vio/pipeline.h"
@@ -21,8 +26,17 @@ namespace navion::chip {
 // (a second run at once is a std::logic_error). Times: vfe_ms is the
 // chip's frame calls (front end, IFE and, at keyframes, BE), vfe_keyframe_ms
 // the keyframes' share; the BE's own fields stay 0.
+// Which chip, and its waveform: frames trace_first .. trace_last (indices
+// from 0) of the RTL into trace_path (FST) when it is not empty.
+struct ChipRunOptions {
+  const ChipBinding* binding = nullptr;  // null: the C simulation
+  std::string trace_path;
+  std::uint64_t trace_first = 0, trace_last = 0;
+};
+
 golden::vio::VioResult run_chip(const dataset::Sequence& sequence,
                                 const golden::vio::VioConfig& config, const RegisterWords& words,
-                                const run::ProgressCallback& progress = {});
+                                const run::ProgressCallback& progress = {},
+                                const ChipRunOptions& options = {}, ChipCycles* cycles = nullptr);
 
 }  // namespace navion::chip

@@ -85,6 +85,8 @@ struct be_chip_state {
   double dx[kDenseDim];
   int srep[be::kStepRepWords];
   double sval[be::kStepValWords];
+  int lrep[9];  // the linearization's report and cost, copied into the report
+  double lcost;
 };
 
 // The back end's parameters (chip_be_params.h) and camera.
@@ -357,10 +359,17 @@ be_iterations:
     s.lin_first = s.first_id;
     s.lin_n = n;
     s.lin_valid = true;
-    blk_be_linearize(s.w, s.tracks, c.cam, c.prm, 0, s.sys, s.lm, ir.lin, &ir.cost);
+    blk_be_linearize(s.w, s.tracks, c.cam, c.prm, 0, s.sys, s.lm, s.lrep, &s.lcost);
+    // Unrolled: every word at a constant place in the report's iteration
+    // (one memory per field of be_iteration).
+    NAVION_UNROLL_FULL
+    for (int k = 0; k < 9; ++k) ir.lin[k] = s.lrep[k];
+    ir.cost = s.lcost;
     ir.h_nonzero_blocks = detail::nonzero_blocks(s.sys, n);
     blk_be_step(s.sys, s.work, n, c.step, s.dx, s.srep, s.sval);
+    NAVION_UNROLL_FULL
     for (int k = 0; k < be::kStepRepWords; ++k) ir.step_rep[k] = s.srep[k];
+    NAVION_UNROLL_FULL
     for (int k = 0; k < be::kStepValWords; ++k) ir.step_val[k] = s.sval[k];
     ++r.iterations;
     ir.ok = detail::step_ok(s.srep) ? 1 : 0;

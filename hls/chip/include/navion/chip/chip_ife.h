@@ -41,8 +41,9 @@ struct ife_state {
   int count;
   bool have_prev;
   std::int64_t prev_ns;
-  chip_preint keyframe;  // since the last keyframe
-  chip_preint step;      // the last frame interval
+  chip_preint keyframe;                         // since the last keyframe
+  chip_preint step;                             // the last frame interval
+  ife::interval_report step_rep, keyframe_rep;  // the sub-module's reports, on the chip
 };
 
 // The sub-modules: one interval of the IFE kernel, and its prediction.
@@ -130,14 +131,19 @@ NAVION_INLINE void ife_frame(ife_state& s, const ife::imu_params& prm, std::int6
                              const double bg[3], const double ba[3], double R[9],
                              ife::interval_report& rep) {
   for (int k = 0; k < 9; ++k) R[k] = k % 4 == 0 ? 1.0 : 0.0;
-  rep = ife::interval_report{ife::kImuOk, 0, 0, 0, 0, 0};
+  // Field by field: a whole-struct copy from a temporary would reach the
+  // report's port as a byte loop over its padding.
+  rep.issues = ife::kImuOk;
+  rep.used = rep.out_of_order = rep.duplicates = rep.non_finite = 0;
+  rep.largest_hold_ns = 0;
   if (s.have_prev) {
     ife::preint_reset(s.step, bg, ba);
-    blk_ife_interval(s.step, prm, s.t, s.gyro, s.accel, s.count, s.prev_ns, t_ns, rep);
+    blk_ife_interval(s.step, prm, s.t, s.gyro, s.accel, s.count, s.prev_ns, t_ns, s.step_rep);
+    rep = s.step_rep;
     if (rep.used > 0)
       for (int k = 0; k < 9; ++k) R[k] = s.step.dR[k];
-    ife::interval_report krep;
-    blk_ife_interval(s.keyframe, prm, s.t, s.gyro, s.accel, s.count, s.prev_ns, t_ns, krep);
+    blk_ife_interval(s.keyframe, prm, s.t, s.gyro, s.accel, s.count, s.prev_ns, t_ns,
+                     s.keyframe_rep);
   }
   // Keep the last sample at or before the frame and the later ones.
   int keep = 0;
