@@ -5,6 +5,9 @@ add_library(navion_synth
   scene.cpp
   renderer.cpp
   trajectory.cpp
+  spline_trajectory.cpp
+  exposure.cpp
+  fixed_pattern.cpp
   imu_model.cpp
   preset.cpp
   generator.cpp)

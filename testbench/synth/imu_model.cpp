@@ -7,7 +7,7 @@
 
 namespace navion::synth {
 
-InertialStreams synthesize_inertial(const Trajectory& traj, const ImuCalibration& imu,
+InertialStreams synthesize_inertial(const Motion& traj, const ImuCalibration& imu,
                                     std::int64_t start_ns, double duration_s, std::uint64_t seed,
                                     const ImuSynthOptions& options) {
   if (!imu.T_B_S.isIdentity(1e-12)) {

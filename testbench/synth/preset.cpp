@@ -23,7 +23,8 @@ Preset preset_by_name(const std::string& name) {
     p.vignetting = 0.15;
     p.stereo_gain_ratio = 1.0;
   } else if (name == "medium") {
-    // 0.75 m/s mean, 1.3 rad/s peak, some plain patches, slow light change, visible blur.
+    // 0.75 m/s mean, 1.3 rad/s peak, some plain patches, slow light change, visible blur,
+    // and the sensor effects of a real camera and IMU at moderate strength.
     p.frequency_scale = 2.0;
     p.xy_amplitude_m = 1.5;
     p.z_amplitude_m = 0.4;
@@ -37,9 +38,18 @@ Preset preset_by_name(const std::string& name) {
     p.shot_noise = 0.03;
     p.vignetting = 0.25;
     p.stereo_gain_ratio = 0.97;
+    p.fixed_pattern_gain = 0.01;
+    p.fixed_pattern_offset = 1.0;
+    p.exposure_step = 0.12;
+    p.exposure_interval_s = 4.0;
+    p.exposure_drift = 0.05;
+    p.low_texture_surfaces = 2;
+    p.repeated_texture_surfaces = 1;
+    p.gyro_bias_sigma = 0.003;
+    p.accel_bias_sigma = 0.03;
   } else if (name == "difficult") {
     // Aggressive flight (1.1 m/s mean, 2.4 m/s and 2.4 rad/s peak), sparse texture,
-    // strong light change and flicker, long exposure, noisy images.
+    // strong light change and flicker, long exposure, noisy images, strong sensor effects.
     p.frequency_scale = 2.8;
     p.xy_amplitude_m = 1.6;
     p.z_amplitude_m = 0.5;
@@ -53,6 +63,15 @@ Preset preset_by_name(const std::string& name) {
     p.shot_noise = 0.06;
     p.vignetting = 0.35;
     p.stereo_gain_ratio = 0.93;
+    p.fixed_pattern_gain = 0.02;
+    p.fixed_pattern_offset = 2.0;
+    p.exposure_step = 0.2;
+    p.exposure_interval_s = 2.5;
+    p.exposure_drift = 0.1;
+    p.low_texture_surfaces = 3;
+    p.repeated_texture_surfaces = 2;
+    p.gyro_bias_sigma = 0.005;
+    p.accel_bias_sigma = 0.05;
   } else {
     throw std::invalid_argument("unknown preset '" + name + "' (choose easy, medium or difficult)");
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <stdexcept>
 
 #include "navion/synth/random.h"
 
@@ -302,6 +303,11 @@ cv::Mat Renderer::render(const Eigen::Isometry3d& T_w_c, const CameraVelocity& v
     noise_std[l] = static_cast<float>(std::sqrt(s.noise_sigma * s.noise_sigma + s.shot_noise * l));
   }
   const bool noisy = s.noise_sigma > 0 || s.shot_noise > 0;
+  const bool pattern = s.fixed_pattern != nullptr && !s.fixed_pattern->empty();
+  if (pattern && (s.fixed_pattern->width != w || s.fixed_pattern->height != h))
+    throw std::invalid_argument("fixed pattern size differs from the camera's");
+  const float* fp_gain = pattern ? s.fixed_pattern->gain.data() : nullptr;
+  const float* fp_offset = pattern ? s.fixed_pattern->offset.data() : nullptr;
   Rng rng(s.noise_seed);
   cv::Mat out(h, w, CV_8UC1);
   constexpr float kIrwinHallScale =
@@ -309,7 +315,9 @@ cv::Mat Renderer::render(const Eigen::Isometry3d& T_w_c, const CameraVelocity& v
   for (int v = 0; v < h; ++v) {
     std::uint8_t* row = out.ptr<std::uint8_t>(v);
     for (int u = 0; u < w; ++u) {
-      float val = (*src)[static_cast<std::size_t>(v) * w + u];
+      const std::size_t i = static_cast<std::size_t>(v) * w + u;
+      float val = (*src)[i];
+      if (pattern) val *= fp_gain[i];
       if (noisy) {
         const std::uint64_t r = rng.next();
         const int sum = static_cast<int>(r & 0xFFFF) + static_cast<int>((r >> 16) & 0xFFFF) +
@@ -317,6 +325,7 @@ cv::Mat Renderer::render(const Eigen::Isometry3d& T_w_c, const CameraVelocity& v
         const int level = std::clamp(static_cast<int>(val), 0, 255);
         val += (static_cast<float>(sum) - 131070.0f) * kIrwinHallScale * noise_std[level];
       }
+      if (pattern) val += fp_offset[i];
       row[u] = static_cast<std::uint8_t>(std::lround(std::clamp(val, 0.0f, 255.0f)));
     }
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "navion/synth/random.h"
 
@@ -37,7 +38,33 @@ bool overlaps(const Box& a, const Box& b, float gap) {
 
 }  // namespace
 
-Scene Scene::generate(std::uint64_t seed, const Preset& preset) {
+SceneBounds SceneBounds::around(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  SceneBounds b;
+  const SceneBounds standard;
+  for (int k = 0; k < 2; ++k) {
+    b.free_lo[k] = static_cast<float>(lo[k]) - kFreeMargin;
+    b.free_hi[k] = static_cast<float>(hi[k]) + kFreeMargin;
+    const float centre = 0.5f * (b.free_lo[k] + b.free_hi[k]);
+    const float half = std::max(0.5f * (standard.room_hi[k] - standard.room_lo[k]),
+                                0.5f * (b.free_hi[k] - b.free_lo[k]) + kWallMargin);
+    b.room_lo[k] = centre - half;
+    b.room_hi[k] = centre + half;
+  }
+  b.room_lo.z() = std::min(0.0f, static_cast<float>(lo.z()) - kFloorMargin);
+  b.room_hi.z() = std::max(b.room_lo.z() + standard.room_hi.z() - standard.room_lo.z(),
+                           static_cast<float>(hi.z()) + kCeilingMargin);
+  return b;
+}
+
+int Scene::faces_with(int texture) const {
+  int n = 0;
+  for (const FaceLook& f : room.faces) n += f.texture == texture;
+  for (const Box& b : objects)
+    for (const FaceLook& f : b.faces) n += f.texture == texture;
+  return n;
+}
+
+Scene Scene::generate(std::uint64_t seed, const Preset& preset, const SceneBounds& bounds) {
   Scene s;
   Rng rng(hash_combine(seed, 0x5CE7E));
   s.textures.push_back(
@@ -47,27 +74,31 @@ Scene Scene::generate(std::uint64_t seed, const Preset& preset) {
   s.textures.push_back(
       Texture::generate(rng.next(), TextureKind::kObject, preset.texture_detail, 512));
 
-  s.room.lo = Eigen::Vector3f(-kHalfX, -kHalfY, 0.f);
-  s.room.hi = Eigen::Vector3f(kHalfX, kHalfY, kHeight);
+  s.room.lo = bounds.room_lo;
+  s.room.hi = bounds.room_hi;
+  const Eigen::Vector3f& rlo = bounds.room_lo;
+  const Eigen::Vector3f& rhi = bounds.room_hi;
+  const float height = rhi.z() - rlo.z();
   for (int f = 0; f < 6; ++f) {
     const bool floor = f == 4;
     s.room.faces[static_cast<std::size_t>(f)] =
         make_look(rng, floor ? kFloorTex : kWallTex, floor ? 0.008f : 0.007f, f, true);
   }
 
-  const Box free_zone{
-      Eigen::Vector3f(-kFreeX, -kFreeY, -1.f), Eigen::Vector3f(kFreeX, kFreeY, kHeight + 1.f), {}};
+  const Box free_zone{Eigen::Vector3f(bounds.free_lo.x(), bounds.free_lo.y(), rlo.z() - 1.f),
+                      Eigen::Vector3f(bounds.free_hi.x(), bounds.free_hi.y(), rhi.z() + 1.f),
+                      {}};
   for (int attempt = 0; attempt < 2000 && static_cast<int>(s.objects.size()) < preset.objects;
        ++attempt) {
     Box b;
     const bool pillar = rng.uniform() < 0.25;
     const float sx = static_cast<float>(rng.uniform(0.35, pillar ? 0.6 : 1.4));
     const float sy = static_cast<float>(rng.uniform(0.35, pillar ? 0.6 : 1.2));
-    const float sz = pillar ? kHeight : static_cast<float>(rng.uniform(0.3, 2.0));
-    const float cx = static_cast<float>(rng.uniform(-kHalfX + sx / 2, kHalfX - sx / 2));
-    const float cy = static_cast<float>(rng.uniform(-kHalfY + sy / 2, kHalfY - sy / 2));
-    b.lo = Eigen::Vector3f(cx - sx / 2, cy - sy / 2, 0.f);
-    b.hi = Eigen::Vector3f(cx + sx / 2, cy + sy / 2, sz);
+    const float sz = pillar ? height : static_cast<float>(rng.uniform(0.3, 2.0));
+    const float cx = static_cast<float>(rng.uniform(rlo.x() + sx / 2, rhi.x() - sx / 2));
+    const float cy = static_cast<float>(rng.uniform(rlo.y() + sy / 2, rhi.y() - sy / 2));
+    b.lo = Eigen::Vector3f(cx - sx / 2, cy - sy / 2, rlo.z());
+    b.hi = Eigen::Vector3f(cx + sx / 2, cy + sy / 2, rlo.z() + sz);
     if (overlaps(b, free_zone, 0.f)) continue;
     bool clash = false;
     for (const Box& o : s.objects) clash = clash || overlaps(b, o, 0.15f);
@@ -78,10 +109,50 @@ Scene Scene::generate(std::uint64_t seed, const Preset& preset) {
           make_look(rng, tex, tex == kObjectTex ? 0.005f : 0.007f, f, false);
     s.objects.push_back(b);
   }
-  s.lamp = Eigen::Vector3f(static_cast<float>(rng.uniform(-2, 2)),
-                           static_cast<float>(rng.uniform(-1.5, 1.5)), 3.2f);
+  const Eigen::Vector3f centre = 0.5f * (rlo + rhi);
+  s.lamp = Eigen::Vector3f(centre.x() + static_cast<float>(rng.uniform(-2, 2)),
+                           centre.y() + static_cast<float>(rng.uniform(-1.5, 1.5)), rhi.z() - 0.3f);
   s.lamp_power = 0.5f;
   s.lamp_inv_r2 = 1.0f / 9.0f;
+
+  // Low-texture and repeated-texture surfaces, from their own random stream so that
+  // the rest of the scene does not depend on them: the ceiling first for plain paint
+  // (as real ceilings are), then walls and whole objects drawn at random.
+  if (preset.low_texture_surfaces > 0 || preset.repeated_texture_surfaces > 0) {
+    Rng srng(hash_combine(seed, 0x5EA7ED));
+    s.textures.push_back(Texture::generate(srng.next(), TextureKind::kPlain, 0.0, 1024));
+    s.textures.push_back(Texture::generate(srng.next(), TextureKind::kBrick, 0.0, 1024));
+    // Surfaces: -1..-6 the room's faces 0..5 (the floor, 4, is kept), 0.. the objects.
+    std::vector<int> pool{-6};
+    for (int f : {-1, -2, -3, -4}) pool.push_back(f);
+    for (int b = 0; b < static_cast<int>(s.objects.size()); ++b) pool.push_back(b);
+    std::size_t next = 0;
+    auto take = [&](bool fixed_first) {
+      if (next >= pool.size()) return std::optional<int>{};
+      if (!fixed_first || next > 0) {
+        const std::size_t j = next + static_cast<std::size_t>(srng.uniform_int(
+                                         0, static_cast<int>(pool.size() - next) - 1));
+        std::swap(pool[next], pool[j]);
+      }
+      return std::optional<int>{pool[next++]};
+    };
+    auto paint = [&](int surface, int texture, float texel_m) {
+      if (surface < 0) {
+        FaceLook& f = s.room.faces[static_cast<std::size_t>(-surface - 1)];
+        f.texture = texture;
+        f.inv_texel = 1.0f / texel_m;
+      } else {
+        for (FaceLook& f : s.objects[static_cast<std::size_t>(surface)].faces) {
+          f.texture = texture;
+          f.inv_texel = 1.0f / texel_m;
+        }
+      }
+    };
+    for (int k = 0; k < preset.low_texture_surfaces; ++k)
+      if (const auto sfc = take(true)) paint(*sfc, kPlainTexture, 0.007f);
+    for (int k = 0; k < preset.repeated_texture_surfaces; ++k)
+      if (const auto sfc = take(false)) paint(*sfc, kBrickTexture, 0.007f);
+  }
   return s;
 }
 

@@ -100,6 +100,34 @@ Texture Texture::generate(std::uint64_t seed, TextureKind kind, double detail, i
   while ((1 << log2_size) < size) ++log2_size;
   Rng rng(seed);
   const int mask = size - 1;
+  if (kind == TextureKind::kPlain || kind == TextureKind::kBrick) {
+    SmoothNoise shading(rng.next(), 4);
+    const std::uint64_t salt = rng.next();
+    const double inv = 1.0 / size;
+    std::vector<float> img(static_cast<std::size_t>(size) * size);
+    for (int y = 0; y < size; ++y) {
+      for (int x = 0; x < size; ++x) {
+        const double shade = shading.at(x * inv, y * inv) - 0.5;
+        double v;
+        if (kind == TextureKind::kPlain) {
+          v = 150.0 + 16.0 * shade;  // +-8 grey levels over a quarter of the period
+        } else {
+          const int row = y >> 3, xs = x + ((row & 1) ? 8 : 0);
+          const bool mortar = (y & 7) < 2 || (xs & 15) < 2;
+          const std::uint64_t brick = mix64(salt ^ (std::uint64_t(row) << 32) ^
+                                            static_cast<std::uint64_t>((xs & mask) >> 4));
+          const double jitter = static_cast<double>(brick >> 11) * 0x1.0p-53 - 0.5;  // +-0.5
+          v = mortar ? 70.0 + 6.0 * shade : 165.0 + 8.0 * jitter + 10.0 * shade;
+        }
+        img[static_cast<std::size_t>(y) * size + x] = static_cast<float>(v);
+      }
+    }
+    if (kind == TextureKind::kBrick) blur121_wrap(img, size);
+    std::vector<std::uint8_t> l0(img.size());
+    for (std::size_t i = 0; i < img.size(); ++i)
+      l0[i] = static_cast<std::uint8_t>(std::clamp(std::lround(img[i]), 0L, 255L));
+    return from_level0(std::move(l0), size, log2_size);
+  }
 
   // Octaves of random-valued rectangles ("Mondrian" cells) from 1/4 of the period down
   // to 4 texels: corners at every scale.
@@ -166,14 +194,18 @@ Texture Texture::generate(std::uint64_t seed, TextureKind kind, double detail, i
   const float hi = sorted[hi_i];
   const float scale = hi > lo ? 224.0f / (hi - lo) : 1.0f;
 
-  Texture t;
-  t.size_ = size;
-  t.log2_size_ = log2_size;
   std::vector<std::uint8_t> l0(img.size());
   for (std::size_t i = 0; i < img.size(); ++i) {
     l0[i] =
         static_cast<std::uint8_t>(std::clamp(std::lround(16.0f + (img[i] - lo) * scale), 0L, 255L));
   }
+  return from_level0(std::move(l0), size, log2_size);
+}
+
+Texture Texture::from_level0(std::vector<std::uint8_t> l0, int size, int log2_size) {
+  Texture t;
+  t.size_ = size;
+  t.log2_size_ = log2_size;
   // Mip levels: 2x2 box filter (periodic because the size is a power of two).
   std::vector<std::vector<std::uint8_t>> dense{std::move(l0)};
   for (int s = size / 2; s >= 4; s /= 2) {

@@ -5,19 +5,27 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 
 #include <opencv2/core.hpp>
 
+#include "navion/common/pose.h"
 #include "navion/dataset/types.h"
+#include "navion/synth/exposure.h"
+#include "navion/synth/fixed_pattern.h"
 #include "navion/synth/imu_model.h"
 #include "navion/synth/preset.h"
 #include "navion/synth/renderer.h"
 #include "navion/synth/scene.h"
+#include "navion/synth/spline_trajectory.h"
 #include "navion/synth/trajectory.h"
 
 namespace navion::synth {
+
+// Bumped whenever the same options give other data (cached sequences are keyed by it).
+inline constexpr int kGeneratorVersion = 2;
 
 struct GeneratorOptions {
   std::string preset = "easy";
@@ -25,6 +33,15 @@ struct GeneratorOptions {
   std::uint64_t seed = 1;
   std::int64_t start_ns = 1403636579763555584;  // first stamp (EuRoC MH_01's first image)
   int png_compression = 1;                      // zlib level of the written PNGs
+  // Poses to fly instead of the preset's flight (SplineTrajectory): the sequence then
+  // starts at the first pose's stamp and lasts min(duration_s, the poses' span); the
+  // room is fitted around the path (SceneBounds::around).
+  navion::Trajectory path;
+  std::string path_source;  // the poses' file, for messages
+  SplineOptions spline;
+  // IMU noise densities and random walks (a sensor.yaml's) instead of the EuRoC ones;
+  // the rate and T_BS stay those of the EuRoC calibration.
+  std::optional<ImuCalibration> imu_noise;
   // Asked before every frame: true stops write() there (stats.stopped): the
   // folder then holds the frames written so far, a partial sequence that the
   // caller must not mark complete.
@@ -54,7 +71,16 @@ class Generator {
   const Preset& preset() const { return preset_; }
   const Calibration& calibration() const { return calibration_; }
   const Scene& scene() const { return *scene_; }
-  const Trajectory& trajectory() const { return trajectory_; }
+  // The motion flown: the preset's Trajectory or a SplineTrajectory through `path`.
+  const Motion& trajectory() const { return *motion_; }
+  const ExposureModel& exposure() const { return exposure_; }
+  const FixedPattern& fixed_pattern(int cam) const {
+    return patterns_[static_cast<std::size_t>(cam)];
+  }
+  double duration() const { return duration_; }
+  std::int64_t start_ns() const { return start_ns_; }
+  // Turn-on biases of the IMU (the preset's gyro_bias_sigma, accel_bias_sigma).
+  const ImuSynthOptions& imu_options() const { return imu_options_; }
   Renderer& renderer(int cam) { return *renderers_[static_cast<std::size_t>(cam)]; }
   RenderSettings settings(int cam, double t, std::uint64_t frame_index) const;
   std::size_t frame_count() const;
@@ -63,8 +89,13 @@ class Generator {
   GeneratorOptions options_;
   Preset preset_;
   Calibration calibration_;
+  std::unique_ptr<Motion> motion_;
+  double duration_ = 0;
+  std::int64_t start_ns_ = 0;
   std::unique_ptr<Scene> scene_;
-  Trajectory trajectory_;
+  ExposureModel exposure_;
+  std::array<FixedPattern, 2> patterns_;
+  ImuSynthOptions imu_options_;
   std::array<std::unique_ptr<Renderer>, 2> renderers_;
 };
 

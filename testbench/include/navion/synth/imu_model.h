@@ -1,4 +1,4 @@
-// IMU and ground truth from a Trajectory: analytic angular rate and specific force plus
+// IMU and ground truth from a Motion: analytic angular rate and specific force plus
 // the EuRoC noise model discretised at the sample rate (white noise sigma_c / sqrt(dt),
 // bias random walk sigma_c * sqrt(dt) per step).
 #pragma once
@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "navion/dataset/types.h"
-#include "navion/synth/trajectory.h"
+#include "navion/synth/motion.h"
 
 namespace navion::synth {
 
@@ -24,7 +24,7 @@ struct InertialStreams {
 };
 
 // Samples at start_ns + k / rate_hz for t in [0, duration_s].
-InertialStreams synthesize_inertial(const Trajectory& traj, const ImuCalibration& imu,
+InertialStreams synthesize_inertial(const Motion& traj, const ImuCalibration& imu,
                                     std::int64_t start_ns, double duration_s, std::uint64_t seed,
                                     const ImuSynthOptions& options = {});
 

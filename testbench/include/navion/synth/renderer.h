@@ -1,6 +1,6 @@
 // Ray-casting renderer of a Scene through one distorted camera: trilinear mipmapped
 // texture lookups, 4x supersampling at silhouettes, motion blur along each pixel's
-// image-space velocity, vignetting, read and shot noise.
+// image-space velocity, vignetting, fixed-pattern, shot and read noise.
 #pragma once
 
 #include <cstdint>
@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 
 #include "navion/synth/camera.h"
+#include "navion/synth/fixed_pattern.h"
 #include "navion/synth/scene.h"
 
 namespace navion::synth {
@@ -21,6 +22,9 @@ struct RenderSettings {
   double shot_noise = 0.0;   // variance per grey level
   bool antialias = true;     // supersample silhouette pixels
   std::uint64_t noise_seed = 0;
+  // Per-pixel gain and offset of the sensor (nullptr or empty = none): the signal is
+  // multiplied by the gain before shot noise, the offset added with the read noise.
+  const FixedPattern* fixed_pattern = nullptr;
 };
 
 // Velocity of the camera during exposure, in the camera frame.

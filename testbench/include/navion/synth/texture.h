@@ -6,7 +6,10 @@
 
 namespace navion::synth {
 
-enum class TextureKind { kWall, kFloor, kObject };
+// kPlain: paint with a faint smooth shading and no corners (a low-texture surface);
+// kBrick: a periodic pattern of 16 x 8 texel bricks in half-offset rows with 2-texel
+// mortar (a repeated texture: the same patch every brick).
+enum class TextureKind { kWall, kFloor, kObject, kPlain, kBrick };
 
 class Texture {
  public:
@@ -58,6 +61,8 @@ class Texture {
   }
 
  private:
+  // Mip levels and padding of a level-0 image of size x size texels.
+  static Texture from_level0(std::vector<std::uint8_t> l0, int size, int log2_size);
   static float floor_f(float x) {
     const float t = static_cast<float>(static_cast<int>(x));
     return t > x ? t - 1.0f : t;

@@ -9,27 +9,12 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "navion/synth/motion.h"
 #include "navion/synth/preset.h"
 
 namespace navion::synth {
 
-inline constexpr double kGravity = 9.81;  // world z is up
-
-// State of the body (= IMU) frame. EuRoC's IMU frame has x up and z forward when level.
-struct BodyState {
-  double t = 0;
-  Eigen::Vector3d p_w_b = Eigen::Vector3d::Zero();
-  Eigen::Vector3d v_w_b = Eigen::Vector3d::Zero();
-  Eigen::Vector3d a_w_b = Eigen::Vector3d::Zero();  // acceleration in world
-  Eigen::Matrix3d R_w_b = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d omega_b = Eigen::Vector3d::Zero();  // angular velocity in body
-  // Specific force measured by an ideal accelerometer: R_w_b^T (a - g).
-  Eigen::Vector3d specific_force_b() const {
-    return R_w_b.transpose() * (a_w_b + Eigen::Vector3d(0, 0, kGravity));
-  }
-};
-
-class Trajectory {
+class Trajectory : public Motion {
  public:
   static constexpr double kRestEnd = 0.5;        // on the ground until here [s]
   static constexpr double kTakeoffEnd = 3.0;     // climbing until here
@@ -39,7 +24,7 @@ class Trajectory {
 
   Trajectory(std::uint64_t seed, const Preset& preset);
 
-  BodyState at(double t) const;
+  BodyState at(double t) const override;
 
   // Drone frame (x forward, y left, z up) to EuRoC IMU frame (x up, y right, z forward).
   static Eigen::Matrix3d R_drone_imu();
