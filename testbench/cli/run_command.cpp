@@ -43,16 +43,17 @@ struct RunArgs {
   bool mono = false;
   bool force = false;  // --force: write into a non-empty folder that is not a run folder
   std::string vfe;     // --vfe: every VFE stage at once
-  std::vector<std::string> stages;  // --stage STAGE=IMPL, after --vfe
-  std::string chip;                 // --chip csim: the chip's front end, IFE and BE in C-sim
+  std::vector<std::string> stages;    // --stage STAGE=IMPL, after --vfe
+  std::string chip;                   // --chip csim: the chip's front end, IFE and BE in C-sim
+  navion::run::MapFilter map_filter;  // --map-max-reprojection, --map-max-depth-ratio
 };
 
 // The default synthetic sequence, written once under the cache folder; a
 // marker file says the writing finished, so an interrupted run is redone.
 fs::path cached_synthetic(const RunArgs& a) {
   char name[128];
-  std::snprintf(name, sizeof name, "synth-%s-%gs-seed%llu", a.preset.c_str(), a.duration_s,
-                static_cast<unsigned long long>(a.seed));
+  std::snprintf(name, sizeof name, "synth%d-%s-%gs-seed%llu", navion::synth::kGeneratorVersion,
+                a.preset.c_str(), a.duration_s, static_cast<unsigned long long>(a.seed));
   fs::path dir = fs::path(a.cache) / name;
   if (fs::exists(dir / ".complete")) return dir;
   fs::remove_all(dir);
@@ -245,7 +246,15 @@ int run_into(const RunArgs& a, const navion::golden::vio::VioConfig& config,
   for (const std::string& m : r.messages) std::cerr << "  " << m << "\n";
 
   const fs::path out = folder.dir();
-  run::write_outputs(out, r);
+  const run::MapFilter& map_filter = a.map_filter;
+  const run::MapFilterStats ms = run::write_outputs(out, r, map_filter);
+  std::cerr << "navion run: map: " << ms.kept << " of " << ms.total << " points kept ("
+            << ms.rejected_reprojection << " with reprojection RMS over "
+            << map_filter.max_reprojection_px << " px, " << ms.rejected_depth
+            << " with depth sigma over " << 100 * map_filter.max_depth_sigma_ratio
+            << " % of the depth";
+  if (ms.unchecked > 0) std::cerr << "; " << ms.unchecked << " without quality figures kept";
+  std::cerr << ")\n";
   std::vector<std::string> written = {"keyframes.tum", "smoothed_keyframes.tum", "tracking.tum",
                                       "map.ply"};
 
@@ -265,7 +274,14 @@ int run_into(const RunArgs& a, const navion::golden::vio::VioConfig& config,
   j["ms_per_keyframe"] = r.ms_per_keyframe;
   j["init_mode"] = r.init_mode;
   j["resets"] = r.resets;
-  j["map_points"] = r.map.size();
+  j["map_points"] = ms.kept;
+  j["map_filter"] = {{"total", ms.total},
+                     {"kept", ms.kept},
+                     {"rejected_reprojection", ms.rejected_reprojection},
+                     {"rejected_depth", ms.rejected_depth},
+                     {"unchecked", ms.unchecked},
+                     {"max_reprojection_px", map_filter.max_reprojection_px},
+                     {"max_depth_sigma_ratio", map_filter.max_depth_sigma_ratio}};
   const auto& t = r.times;
   j["times_ms"] = {{"image_load", t.image_load_ms},
                    {"vfe", t.vfe_ms},
@@ -377,6 +393,14 @@ navion::cli::Action setup_run(CLI::App& app) {
       ->check(navion::cli::unsigned_integer(std::numeric_limits<std::uint64_t>::max()))
       ->capture_default_str();
   app.add_option("--cache", a->cache, "Folder of generated sequences")->capture_default_str();
+  app.add_option("--map-max-reprojection", a->map_filter.max_reprojection_px,
+                 "map.ply keeps points whose reprojection RMS is at most this [px]")
+      ->check(navion::cli::number_in(0.0, 1e9, "px"))
+      ->capture_default_str();
+  app.add_option("--map-max-depth-ratio", a->map_filter.max_depth_sigma_ratio,
+                 "map.ply keeps points whose depth sigma is at most this share of their depth")
+      ->check(navion::cli::number_in(0.0, 1e9, ""))
+      ->capture_default_str();
   return [a] { return run(*a); };
 }
 

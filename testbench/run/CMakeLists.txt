@@ -3,6 +3,7 @@
 add_library(navion_run
   run_vio.cpp
   outputs.cpp
+  map_filter.cpp
   run_folder.cpp
   interrupt.cpp)
 target_include_directories(navion_run PUBLIC ${NAVION_TESTBENCH_INCLUDE})

@@ -28,7 +28,7 @@ TEST(NavionRun, DefaultSyntheticSequenceIsCachedAndAccurate) {
   const std::string cache = (dir.path() / "cache").string();
   const std::string out = (dir.path() / "out").string();
   ASSERT_EQ(run("run --duration 6 --cache " + cache + " --out " + out), 0);
-  const std::filesystem::path seq = std::filesystem::path(cache) / "synth-easy-6s-seed1";
+  const std::filesystem::path seq = std::filesystem::path(cache) / "synth2-easy-6s-seed1";
   ASSERT_TRUE(std::filesystem::exists(seq / ".complete"));
   const auto stamp = std::filesystem::last_write_time(seq / ".complete");
 

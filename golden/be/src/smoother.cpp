@@ -1,7 +1,11 @@
 #include "navion/golden/be/smoother.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
+
+#include <Eigen/Cholesky>
 
 #include "navion/golden/be/cpu_timer.h"
 #include "navion/golden/be/marginalization.h"
@@ -71,6 +75,43 @@ LandmarkLinearization Smoother::linearize_landmark(Landmark& l) const {
   l.valid = lin.status == LandmarkStatus::kValid;
   if (l.valid) l.p_w = lin.p_w;
   return lin;
+}
+
+MapPoint Smoother::export_point(std::uint64_t id, const Landmark& l) const {
+  MapPoint p{id, l.p_w, l.total};
+  const SmartVisionFactor& f = stereo_ ? stereo_factor_.core() : mono_factor_.core();
+  Mat3 info = Mat3::Zero();
+  double sq = 0;
+  int rows = 0;
+  const KeyframeState* last = nullptr;
+  for (const Obs& o : l.obs) {
+    const int s = slot(o.kf);
+    if (s < 0 || s >= static_cast<int>(states_.size())) continue;
+    const KeyframeState& x = states_[static_cast<std::size_t>(s)];
+    Mat36 F;
+    Mat3 E;
+    const Vec3 r = f.linearize_observation(x, l.p_w, {s, o.z, o.has_right}, F, E);
+    const int k = o.has_right ? 3 : 2;
+    sq += r.head(k).squaredNorm();
+    rows += k;
+    info += E.topRows(k).transpose() * E.topRows(k);
+    last = &x;
+  }
+  if (rows == 0) return p;
+  p.reprojection_rms_px = std::sqrt(sq / rows);
+  const Vec3 p_c = f.to_camera(*last, l.p_w);
+  p.depth_m = p_c.norm();
+  // The ray of the last observing camera, in the world: its centre is where p_c = 0.
+  const Mat3 R_w_c = last->R_w_b * f.camera().R_c_b.transpose();
+  const Vec3 ray = (R_w_c * p_c).normalized();
+  info /= params_.pixel_sigma * params_.pixel_sigma;
+  const Eigen::LDLT<Mat3> ldlt(info);
+  const double var =
+      ldlt.info() == Eigen::Success && ldlt.isPositive() && ldlt.vectorD().minCoeff() > 0
+          ? ray.dot(ldlt.solve(ray))
+          : std::numeric_limits<double>::infinity();
+  p.depth_sigma_m = std::sqrt(std::max(0.0, var));
+  return p;
 }
 
 double Smoother::linearize(BlockSystem& H, bool only_oldest) {
@@ -294,7 +335,7 @@ void Smoother::marginalize_oldest() {
   for (auto it = landmarks_.begin(); it != landmarks_.end();) {
     Landmark& l = it->second;
     if (l.obs.empty() || l.obs.front().kf == first_id_) {
-      if (l.valid) finished_.push_back({it->first, l.p_w, l.total});
+      if (l.valid) finished_.push_back(export_point(it->first, l));
       it = landmarks_.erase(it);
     } else {
       ++it;
@@ -314,7 +355,7 @@ std::vector<MapPoint> Smoother::take_finished_points() {
 std::vector<MapPoint> Smoother::active_points() const {
   std::vector<MapPoint> out;
   for (const auto& [id, l] : landmarks_)
-    if (l.valid) out.push_back({id, l.p_w, l.total});
+    if (l.valid) out.push_back(export_point(id, l));
   return out;
 }
 

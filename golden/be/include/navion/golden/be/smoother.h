@@ -17,6 +17,7 @@
 #include <array>
 #include <cstdint>
 #include <deque>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -46,6 +47,15 @@ struct MapPoint {
   std::uint64_t id = 0;
   Vec3 p_w = Vec3::Zero();
   int observations = 0;
+  // Quality at export, from the observations in the window at the window's states
+  // (NaN where the back end does not compute it). Output only: the smoother's
+  // estimate does not use them.
+  double reprojection_rms_px = std::numeric_limits<double>::quiet_NaN();  // per residual row
+  // Distance from the last observing camera, and its standard deviation along that
+  // camera's ray from the landmark's 3x3
+  // information sum E^T E / pixel_sigma^2 (poses fixed; inf if singular).
+  double depth_m = std::numeric_limits<double>::quiet_NaN();
+  double depth_sigma_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct KeyframeReport {
@@ -127,6 +137,7 @@ class Smoother {
   void reset_window(const std::string& why);
   int slot(std::uint64_t kf) const { return static_cast<int>(kf - first_id_); }
   LandmarkLinearization linearize_landmark(Landmark& l) const;
+  MapPoint export_point(std::uint64_t id, const Landmark& l) const;
 
   BeParams params_;
   bool stereo_;
