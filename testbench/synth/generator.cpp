@@ -55,7 +55,8 @@ Generator::Generator(const GeneratorOptions& options)
                     ? options.duration_s
                     : std::min(options.duration_s,
                                static_cast<const SplineTrajectory&>(*motion_).duration())),
-      start_ns_(options.path.empty() ? options.start_ns : options.path.front().t_ns),
+      start_ns_(options.path.empty() ? options.start_ns
+                                     : static_cast<const SplineTrajectory&>(*motion_).start_ns()),
       scene_(std::make_unique<Scene>(Scene::generate(
           options.seed, preset_,
           options.path.empty()

@@ -82,10 +82,11 @@ SplineTrajectory::SplineTrajectory(const Trajectory& poses, const std::string& s
   }
   duration_ = static_cast<double>(poses.back().t_ns - start_ns_) * 1e-9;
   segments_ = static_cast<int>(std::ceil(duration_ / options.knot_s - 1e-9));
-  if (segments_ < 2) {
+  margin_ = std::max(2 * options.knot_s, 3 * options.smoothing_s);
+  if (segments_ < 2 || duration_ <= 2 * margin_ + options.knot_s) {
     std::ostringstream os;
-    os << source << ": the poses span " << duration_ << " s, less than two knots ("
-       << 2 * options.knot_s << " s)";
+    os << source << ": the poses span " << duration_ << " s, less than two knots and the "
+       << margin_ << " s margins at each end (" << 2 * margin_ + options.knot_s << " s)";
     throw std::invalid_argument(os.str());
   }
 
@@ -94,7 +95,7 @@ SplineTrajectory::SplineTrajectory(const Trajectory& poses, const std::string& s
   std::vector<Eigen::Vector3d> yp(static_cast<std::size_t>(m));
   std::vector<Eigen::Matrix3d> yr(static_cast<std::size_t>(m));
   for (int j = -1; j <= segments_ + 1; ++j) {
-    const double t = std::clamp(j * options.knot_s, 0.0, duration_);
+    const double t = j * options.knot_s;
     yp[static_cast<std::size_t>(j + 1)] = knot_position(poses, t);
     yr[static_cast<std::size_t>(j + 1)] = knot_rotation(poses, t);
   }
@@ -125,18 +126,20 @@ SplineTrajectory::SplineTrajectory(const Trajectory& poses, const std::string& s
        << "); the rotation changes too fast between knots";
     throw std::invalid_argument(os.str());
   }
-  lo_ = hi_ = at(0).p_w_b;
-  for (double t = 0; t <= duration_; t += 0.01) {
-    const Eigen::Vector3d p = at(t).p_w_b;
+  lo_ = hi_ = spline_at(margin_).p_w_b;
+  for (double t = margin_; t <= duration_ - margin_; t += 0.01) {
+    const Eigen::Vector3d p = spline_at(t).p_w_b;
     lo_ = lo_.cwiseMin(p);
     hi_ = hi_.cwiseMax(p);
   }
 }
 
-Eigen::Vector3d SplineTrajectory::knot_position(const Trajectory& poses, double t) const {
+Eigen::Vector3d SplineTrajectory::knot_position(const Trajectory& poses, double t_knot) const {
   const auto tau = [&](std::size_t k) {
     return static_cast<double>(poses[k].t_ns - start_ns_) * 1e-9;
   };
+  // Knots beyond the poses' span extrapolate the fit at the span's end linearly.
+  const double t = std::clamp(t_knot, 0.0, duration_), ext = t_knot - t;
   const double s = options_.smoothing_s;
   if (s > 0) {
     double S0 = 0, S1 = 0, S2 = 0;
@@ -152,22 +155,19 @@ Eigen::Vector3d SplineTrajectory::knot_position(const Trajectory& poses, double 
       Y1 += w * d * poses[k].p;
     }
     const double det = S0 * S2 - S1 * S1;
-    if (S0 > 0 && det > 1e-12 * S0 * S0 * s * s) return (S2 * Y0 - S1 * Y1) / det;
+    if (S0 > 0 && det > 1e-12 * S0 * S0 * s * s)
+      return (S2 * Y0 - S1 * Y1) / det + ext * (S0 * Y1 - S1 * Y0) / det;
   }
-  const auto it = std::lower_bound(poses.begin(), poses.end(), t, [&](const Pose& p, double x) {
-    return static_cast<double>(p.t_ns - start_ns_) * 1e-9 < x;
-  });
-  if (it == poses.begin()) return poses.front().p;
-  if (it == poses.end()) return poses.back().p;
-  const auto k = static_cast<std::size_t>(it - poses.begin());
-  const double a = (t - tau(k - 1)) / (tau(k) - tau(k - 1));
+  const std::size_t k = std::clamp<std::size_t>(first_at(poses, t), 1, poses.size() - 1);
+  const double a = (t_knot - tau(k - 1)) / (tau(k) - tau(k - 1));
   return poses[k - 1].p + a * (poses[k].p - poses[k - 1].p);
 }
 
-Eigen::Matrix3d SplineTrajectory::knot_rotation(const Trajectory& poses, double t) const {
+Eigen::Matrix3d SplineTrajectory::knot_rotation(const Trajectory& poses, double t_knot) const {
   const auto tau = [&](std::size_t k) {
     return static_cast<double>(poses[k].t_ns - start_ns_) * 1e-9;
   };
+  const double t = std::clamp(t_knot, 0.0, duration_), ext = t_knot - t;
   const auto it = std::lower_bound(poses.begin(), poses.end(), t, [&](const Pose& p, double x) {
     return static_cast<double>(p.t_ns - start_ns_) * 1e-9 < x;
   });
@@ -191,13 +191,13 @@ Eigen::Matrix3d SplineTrajectory::knot_rotation(const Trajectory& poses, double 
       Y1 += w * d * y;
     }
     const double det = S0 * S2 - S1 * S1;
-    if (S0 > 0 && det > 1e-12 * S0 * S0 * s * s) return R0 * exp_so3((S2 * Y0 - S1 * Y1) / det);
+    if (S0 > 0 && det > 1e-12 * S0 * S0 * s * s)
+      return R0 * exp_so3((S2 * Y0 - S1 * Y1) / det + ext * (S0 * Y1 - S1 * Y0) / det);
   }
-  if (it == poses.begin()) return poses.front().q.toRotationMatrix();
-  if (it == poses.end()) return poses.back().q.toRotationMatrix();
-  const auto k = static_cast<std::size_t>(it - poses.begin());
-  const double a = (t - tau(k - 1)) / (tau(k) - tau(k - 1));
-  return poses[k - 1].q.slerp(a, poses[k].q).toRotationMatrix();
+  const std::size_t k = std::clamp<std::size_t>(first_at(poses, t), 1, poses.size() - 1);
+  const double a = (t_knot - tau(k - 1)) / (tau(k) - tau(k - 1));
+  const Eigen::Matrix3d R0 = poses[k - 1].q.toRotationMatrix();
+  return R0 * exp_so3(a * log_so3(R0.transpose() * poses[k].q.toRotationMatrix()));
 }
 
 Eigen::Vector3d SplineTrajectory::position_at_knot(int j) const {
@@ -216,6 +216,14 @@ Eigen::Matrix3d SplineTrajectory::rotation_at_knot(int j) const {
 }
 
 BodyState SplineTrajectory::at(double t) const {
+  BodyState s = spline_at(std::clamp(t, 0.0, duration()) + margin_);
+  s.t = t;
+  return s;
+}
+
+std::int64_t SplineTrajectory::start_ns() const { return start_ns_ + std::llround(margin_ * 1e9); }
+
+BodyState SplineTrajectory::spline_at(double t) const {
   const double dt = options_.knot_s;
   const double tc = std::clamp(t, 0.0, duration_);
   const double x = tc / dt;

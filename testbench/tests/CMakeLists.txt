@@ -6,6 +6,10 @@ navion_add_gtest(NAME navion_dataset_reader_test SOURCES dataset_reader_test.cpp
 navion_add_gtest(NAME navion_synth_camera_test SOURCES synth_camera_test.cpp
   LIBS navion_synth opencv_calib3d LABELS unit)
 navion_add_gtest(NAME navion_synth_imu_test SOURCES synth_imu_test.cpp LIBS navion_synth LABELS unit)
+navion_add_gtest(NAME navion_synth_sensor_test SOURCES synth_sensor_test.cpp LIBS navion_synth
+  LABELS unit)
+navion_add_gtest(NAME navion_synth_spline_test SOURCES synth_spline_test.cpp LIBS navion_synth
+  LABELS unit)
 navion_add_gtest(NAME navion_eval_test SOURCES eval_test.cpp LIBS navion_eval navion_synth LABELS unit)
 # The golden VIO and its front end on generated sequences, against their ground truth.
 navion_add_gtest(NAME golden_vio_e2e_test SOURCES vio_e2e_test.cpp
@@ -21,6 +25,11 @@ navion_add_gtest(NAME navion_synth_generator_test SOURCES synth_generator_test.c
 navion_add_gtest(NAME navion_cli_test SOURCES cli_test.cpp LIBS navion_eval opencv_imgcodecs LABELS e2e)
 target_compile_definitions(navion_cli_test PRIVATE NAVION_CLI="$<TARGET_FILE:navion>")
 add_dependencies(navion_cli_test navion)
+
+navion_add_gtest(NAME navion_synth_trajectory_cli_test SOURCES synth_trajectory_cli_test.cpp
+  LIBS navion_eval navion_synth LABELS e2e)
+target_compile_definitions(navion_synth_trajectory_cli_test PRIVATE NAVION_CLI="$<TARGET_FILE:navion>")
+add_dependencies(navion_synth_trajectory_cli_test navion)
 
 navion_add_gtest(NAME navion_run_test SOURCES run_command_test.cpp LIBS navion_eval opencv_imgcodecs LABELS e2e)
 target_compile_definitions(navion_run_test PRIVATE NAVION_CLI="$<TARGET_FILE:navion>")
@@ -90,3 +99,8 @@ add_dependencies(navion_run_folder_test navion)
 add_subdirectory(hostile)
 navion_add_gtest(NAME navion_chip_top_test SOURCES chip_top_test.cpp
   LIBS navion_chip_pipeline navion_stages navion_run navion_synth LABELS e2e TIMEOUT 600)
+
+# The map navion run writes: golden's exported quality and the filter's rule,
+# on simulated keyframes with planted outliers.
+navion_add_gtest(NAME navion_map_filter_test SOURCES map_filter_test.cpp LIBS navion_run LABELS unit)
+target_include_directories(navion_map_filter_test PRIVATE ${PROJECT_SOURCE_DIR}/golden/be/tests)

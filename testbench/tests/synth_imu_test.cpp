@@ -5,6 +5,7 @@
 
 #include "navion/synth/imu_model.h"
 #include "navion/synth/scene.h"
+#include "navion/synth/trajectory.h"
 
 namespace navion::synth {
 namespace {

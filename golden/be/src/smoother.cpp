@@ -80,37 +80,42 @@ LandmarkLinearization Smoother::linearize_landmark(Landmark& l) const {
 MapPoint Smoother::export_point(std::uint64_t id, const Landmark& l) const {
   MapPoint p{id, l.p_w, l.total};
   const SmartVisionFactor& f = stereo_ ? stereo_factor_.core() : mono_factor_.core();
-  Mat3 info = Mat3::Zero();
-  double sq = 0;
-  int rows = 0;
-  const KeyframeState* last = nullptr;
+  std::vector<const KeyframeState*> xs;
+  std::vector<VisionMeasurement> ms;
   for (const Obs& o : l.obs) {
     const int s = slot(o.kf);
     if (s < 0 || s >= static_cast<int>(states_.size())) continue;
-    const KeyframeState& x = states_[static_cast<std::size_t>(s)];
+    xs.push_back(&states_[static_cast<std::size_t>(s)]);
+    ms.push_back({s, o.z, o.has_right});
+  }
+  if (xs.empty()) return p;
+  // p_w was triangulated at the states of the last linearization; the figures
+  // describe the landmark at the window's current states (refined from p_w).
+  Vec3 q = l.p_w;
+  if (!f.refine(xs, ms, q)) q = l.p_w;
+  Mat3 info = Mat3::Zero();
+  double sq = 0;
+  int rows = 0;
+  for (std::size_t k = 0; k < xs.size(); ++k) {
     Mat36 F;
     Mat3 E;
-    const Vec3 r = f.linearize_observation(x, l.p_w, {s, o.z, o.has_right}, F, E);
-    const int k = o.has_right ? 3 : 2;
-    sq += r.head(k).squaredNorm();
-    rows += k;
-    info += E.topRows(k).transpose() * E.topRows(k);
-    last = &x;
+    const Vec3 r = f.linearize_observation(*xs[k], q, ms[k], F, E);
+    const int n = ms[k].has_right ? 3 : 2;
+    sq += r.head(n).squaredNorm();
+    rows += n;
+    info += E.topRows(n).transpose() * E.topRows(n);
   }
-  if (rows == 0) return p;
   p.reprojection_rms_px = std::sqrt(sq / rows);
-  const Vec3 p_c = f.to_camera(*last, l.p_w);
+  const Vec3 p_c = f.to_camera(*xs.back(), q);
   p.depth_m = p_c.norm();
-  // The ray of the last observing camera, in the world: its centre is where p_c = 0.
-  const Mat3 R_w_c = last->R_w_b * f.camera().R_c_b.transpose();
-  const Vec3 ray = (R_w_c * p_c).normalized();
+  // The ray of the last observing camera, in the world.
+  const Vec3 ray = (xs.back()->R_w_b * f.camera().R_c_b.transpose() * p_c).normalized();
   info /= params_.pixel_sigma * params_.pixel_sigma;
   const Eigen::LDLT<Mat3> ldlt(info);
-  const double var =
-      ldlt.info() == Eigen::Success && ldlt.isPositive() && ldlt.vectorD().minCoeff() > 0
-          ? ray.dot(ldlt.solve(ray))
-          : std::numeric_limits<double>::infinity();
-  p.depth_sigma_m = std::sqrt(std::max(0.0, var));
+  const bool regular =
+      ldlt.info() == Eigen::Success && ldlt.isPositive() && ldlt.vectorD().minCoeff() > 0;
+  p.depth_sigma_m = regular ? std::sqrt(std::max(0.0, ray.dot(ldlt.solve(ray))))
+                            : std::numeric_limits<double>::infinity();
   return p;
 }
 

@@ -34,8 +34,9 @@ struct GeneratorOptions {
   std::int64_t start_ns = 1403636579763555584;  // first stamp (EuRoC MH_01's first image)
   int png_compression = 1;                      // zlib level of the written PNGs
   // Poses to fly instead of the preset's flight (SplineTrajectory): the sequence then
-  // starts at the first pose's stamp and lasts min(duration_s, the poses' span); the
-  // room is fitted around the path (SceneBounds::around).
+  // starts at the spline's start_ns() (the first stamp + its margin) and lasts
+  // min(duration_s, its duration()); the room is fitted around the path
+  // (SceneBounds::around).
   navion::Trajectory path;
   std::string path_source;  // the poses' file, for messages
   SplineOptions spline;

@@ -37,24 +37,31 @@ class SplineTrajectory : public Motion {
   SplineTrajectory(const Trajectory& poses, const std::string& source,
                    const SplineOptions& options = {});
 
-  // t in seconds from the first pose's stamp; clamped to [0, duration()].
+  // The first and last margin() seconds of the poses only pin the spline's ends;
+  // the trajectory flown starts at start_ns() = first stamp + margin() and lasts
+  // duration() = span - 2 margin().
+  // t in seconds from start_ns(); clamped to [0, duration()].
   BodyState at(double t) const override;
-  double duration() const { return duration_; }
-  std::int64_t start_ns() const { return start_ns_; }
+  double duration() const { return duration_ - 2 * margin_; }
+  double margin() const { return margin_; }  // max(2 knot_s, 3 smoothing_s)
+  std::int64_t start_ns() const;
   // Bounding box of the spline's positions (sampled every 10 ms).
   const Eigen::Vector3d& lo() const { return lo_; }
   const Eigen::Vector3d& hi() const { return hi_; }
 
  private:
   std::size_t first_at(const Trajectory& poses, double t) const;  // first pose at or after t
+  // Fitted value at knot time t [s from the first pose], outside the span extrapolated.
   Eigen::Vector3d knot_position(const Trajectory& poses, double t) const;
   Eigen::Matrix3d knot_rotation(const Trajectory& poses, double t) const;
+  BodyState spline_at(double t) const;  // t from the first pose
   Eigen::Vector3d position_at_knot(int j) const;
   Eigen::Matrix3d rotation_at_knot(int j) const;
 
   SplineOptions options_;
-  std::int64_t start_ns_ = 0;
-  double duration_ = 0;
+  std::int64_t start_ns_ = 0;  // the first pose's stamp
+  double duration_ = 0;        // the poses' span
+  double margin_ = 0;
   int segments_ = 0;
   // Control points c_{-1} .. c_{segments+1}, stored from index 0.
   std::vector<Eigen::Vector3d> cp_;

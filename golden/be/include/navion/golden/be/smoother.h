@@ -47,8 +47,9 @@ struct MapPoint {
   std::uint64_t id = 0;
   Vec3 p_w = Vec3::Zero();
   int observations = 0;
-  // Quality at export, from the observations in the window at the window's states
-  // (NaN where the back end does not compute it). Output only: the smoother's
+  // Quality at export (NaN where the back end does not compute it), of the landmark
+  // refined from p_w at the window's current states (p_w itself is the triangulation
+  // of the last linearization, as the chip exports it). Output only: the smoother's
   // estimate does not use them.
   double reprojection_rms_px = std::numeric_limits<double>::quiet_NaN();  // per residual row
   // Distance from the last observing camera, and its standard deviation along that
