@@ -1,7 +1,7 @@
 // Auto-exposure of the cameras over time: the exposure settles on a new level at
 // random instants (a Poisson process of mean interval exposure_interval_s), each
 // level drawn as exp(N(0, exposure_step^2)) and reached with a first-order lag of
-// kSettle (a controller converging over a few frames), times a slow drift
+// kSettle (a controller converging over ten frames), times a slow drift
 // exp(d(t)), d an Ornstein-Uhlenbeck process of std exposure_drift and correlation
 // time kDriftTime. The factor scales the image brightness and the exposure time
 // (motion blur) of both cameras alike.
@@ -16,7 +16,7 @@ namespace navion::synth {
 
 class ExposureModel {
  public:
-  static constexpr double kSettle = 0.1;      // time constant of a step [s]
+  static constexpr double kSettle = 0.5;      // time constant of a step [s]
   static constexpr double kDriftTime = 5.0;   // correlation time of the drift [s]
   static constexpr double kDriftGrid = 0.01;  // the drift is sampled on this grid [s]
 
