@@ -52,7 +52,7 @@ int run_synth(SynthArgs& a) {
     if (!a.duration_given) a.gen.duration_s = std::numeric_limits<double>::max();
   }
   if (!a.imu_yaml.empty())
-    a.gen.imu_noise =
+    a.gen.imu_densities =
         navion::dataset::parse_imu_yaml(navion::dataset::read_text_file(a.imu_yaml), a.imu_yaml);
   const fs::path out = fs::path(a.out).lexically_normal();
   check_replaceable(out);

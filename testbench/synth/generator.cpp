@@ -29,11 +29,11 @@ Calibration synthetic_calibration(const GeneratorOptions& o, const Preset& p) {
   Calibration c = euroc_calibration();
   for (CameraCalibration& cam : c.cameras)
     for (double& d : cam.distortion) d *= p.distortion_scale;
-  if (o.imu_noise) {
-    c.imu.gyroscope_noise_density = o.imu_noise->gyroscope_noise_density;
-    c.imu.gyroscope_random_walk = o.imu_noise->gyroscope_random_walk;
-    c.imu.accelerometer_noise_density = o.imu_noise->accelerometer_noise_density;
-    c.imu.accelerometer_random_walk = o.imu_noise->accelerometer_random_walk;
+  if (o.imu_densities) {
+    c.imu.gyroscope_noise_density = o.imu_densities->gyroscope_noise_density;
+    c.imu.gyroscope_random_walk = o.imu_densities->gyroscope_random_walk;
+    c.imu.accelerometer_noise_density = o.imu_densities->accelerometer_noise_density;
+    c.imu.accelerometer_random_walk = o.imu_densities->accelerometer_random_walk;
   }
   return c;
 }

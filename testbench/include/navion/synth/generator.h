@@ -42,7 +42,7 @@ struct GeneratorOptions {
   SplineOptions spline;
   // IMU noise densities and random walks (a sensor.yaml's) instead of the EuRoC ones;
   // the rate and T_BS stay those of the EuRoC calibration.
-  std::optional<ImuCalibration> imu_noise;
+  std::optional<ImuCalibration> imu_densities;
   // Asked before every frame: true stops write() there (stats.stopped): the
   // folder then holds the frames written so far, a partial sequence that the
   // caller must not mark complete.
