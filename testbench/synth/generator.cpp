@@ -75,13 +75,7 @@ Generator::Generator(const GeneratorOptions& options)
         FixedPattern::generate(options.seed, c, cam.width, cam.height, preset_.fixed_pattern_gain,
                                preset_.fixed_pattern_offset);
   }
-  imu_options_.white_noise = preset_.imu_noise;
-  imu_options_.bias_walk = preset_.imu_bias_walk;
-  Rng rng(hash_combine(options.seed, 0xB1A5));
-  for (int k = 0; k < 3; ++k) {
-    imu_options_.initial_gyro_bias[k] = preset_.gyro_bias_sigma * rng.normal();
-    imu_options_.initial_accel_bias[k] = preset_.accel_bias_sigma * rng.normal();
-  }
+  imu_options_ = synth::imu_options(options.seed, preset_);
 }
 
 Eigen::Isometry3d Generator::T_w_c(int cam, double t) const {

@@ -7,6 +7,18 @@
 
 namespace navion::synth {
 
+ImuSynthOptions imu_options(std::uint64_t seed, const Preset& preset) {
+  ImuSynthOptions o;
+  o.white_noise = preset.imu_noise;
+  o.bias_walk = preset.imu_bias_walk;
+  Rng rng(hash_combine(seed, 0xB1A5));
+  for (int k = 0; k < 3; ++k) {
+    o.initial_gyro_bias[k] = preset.gyro_bias_sigma * rng.normal();
+    o.initial_accel_bias[k] = preset.accel_bias_sigma * rng.normal();
+  }
+  return o;
+}
+
 InertialStreams synthesize_inertial(const Motion& traj, const ImuCalibration& imu,
                                     std::int64_t start_ns, double duration_s, std::uint64_t seed,
                                     const ImuSynthOptions& options) {

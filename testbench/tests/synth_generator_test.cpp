@@ -39,6 +39,10 @@ TEST(SynthGenerator, WritesAReadableEurocFolder) {
   ASSERT_TRUE(gt.has_value());
   EXPECT_LT((gt->p_w_b - b.p_w_b).norm(), 1e-12);
   EXPECT_LT((gt->v_w_b - b.v_w_b).norm(), 1e-12);
+  // The medium preset's turn-on biases start the ground truth's bias columns.
+  EXPECT_FALSE(g.imu_options().initial_gyro_bias.isZero());
+  EXPECT_EQ(s.ground_truth.front().gyro_bias, g.imu_options().initial_gyro_bias);
+  EXPECT_EQ(s.ground_truth.front().accel_bias, g.imu_options().initial_accel_bias);
 }
 
 TEST(SynthGenerator, SameSeedSameBytesOtherSeedOtherScene) {

@@ -239,6 +239,30 @@ TEST(SynthScene, LowAndRepeatedTextureSurfaces) {
   }
 }
 
+// Turn-on biases over 4000 seeds: per-axis std of the preset (3 %), uncorrelated
+// between the axes; off in easy.
+TEST(SynthImu, TurnOnBiasesFollowThePreset) {
+  const Preset p = preset_by_name("difficult");
+  const int n = 4000;
+  Eigen::Vector3d sg = Eigen::Vector3d::Zero(), sa = Eigen::Vector3d::Zero();
+  double cross = 0;
+  for (int seed = 0; seed < n; ++seed) {
+    const ImuSynthOptions o = imu_options(static_cast<std::uint64_t>(seed), p);
+    sg += o.initial_gyro_bias.cwiseAbs2();
+    sa += o.initial_accel_bias.cwiseAbs2();
+    cross += o.initial_gyro_bias.x() * o.initial_gyro_bias.y();
+  }
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(std::sqrt(sg[k] / n) / p.gyro_bias_sigma, 1.0, 0.03) << "gyro axis " << k;
+    EXPECT_NEAR(std::sqrt(sa[k] / n) / p.accel_bias_sigma, 1.0, 0.03) << "accel axis " << k;
+  }
+  EXPECT_LT(std::abs(cross / n) / (p.gyro_bias_sigma * p.gyro_bias_sigma), 4 / std::sqrt(n));
+  std::printf("turn-on bias std: gyro %.5f %.5f %.5f rad/s, accel %.4f %.4f %.4f m/s^2\n",
+              std::sqrt(sg[0] / n), std::sqrt(sg[1] / n), std::sqrt(sg[2] / n),
+              std::sqrt(sa[0] / n), std::sqrt(sa[1] / n), std::sqrt(sa[2] / n));
+  EXPECT_TRUE(imu_options(3, preset_by_name("easy")).initial_gyro_bias.isZero());
+}
+
 struct Hover : Motion {
   BodyState at(double t) const override {
     BodyState s;

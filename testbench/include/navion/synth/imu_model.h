@@ -8,6 +8,7 @@
 
 #include "navion/dataset/types.h"
 #include "navion/synth/motion.h"
+#include "navion/synth/preset.h"
 
 namespace navion::synth {
 
@@ -22,6 +23,10 @@ struct InertialStreams {
   std::vector<ImuSample> imu;
   std::vector<dataset::GroundTruthState> ground_truth;  // same stamps as imu, biases included
 };
+
+// The switches of the preset and its turn-on biases, each axis N(0, gyro_bias_sigma^2)
+// and N(0, accel_bias_sigma^2), drawn from the seed.
+ImuSynthOptions imu_options(std::uint64_t seed, const Preset& preset);
 
 // Samples at start_ns + k / rate_hz for t in [0, duration_s].
 InertialStreams synthesize_inertial(const Motion& traj, const ImuCalibration& imu,
