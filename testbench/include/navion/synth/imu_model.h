@@ -1,4 +1,4 @@
-// IMU and ground truth from a Trajectory: analytic angular rate and specific force plus
+// IMU and ground truth from a Motion: analytic angular rate and specific force plus
 // the EuRoC noise model discretised at the sample rate (white noise sigma_c / sqrt(dt),
 // bias random walk sigma_c * sqrt(dt) per step).
 #pragma once
@@ -7,7 +7,8 @@
 #include <vector>
 
 #include "navion/dataset/types.h"
-#include "navion/synth/trajectory.h"
+#include "navion/synth/motion.h"
+#include "navion/synth/preset.h"
 
 namespace navion::synth {
 
@@ -23,8 +24,12 @@ struct InertialStreams {
   std::vector<dataset::GroundTruthState> ground_truth;  // same stamps as imu, biases included
 };
 
+// The switches of the preset and its turn-on biases, each axis N(0, gyro_bias_sigma^2)
+// and N(0, accel_bias_sigma^2), drawn from the seed.
+ImuSynthOptions imu_options(std::uint64_t seed, const Preset& preset);
+
 // Samples at start_ns + k / rate_hz for t in [0, duration_s].
-InertialStreams synthesize_inertial(const Trajectory& traj, const ImuCalibration& imu,
+InertialStreams synthesize_inertial(const Motion& traj, const ImuCalibration& imu,
                                     std::int64_t start_ns, double duration_s, std::uint64_t seed,
                                     const ImuSynthOptions& options = {});
 
