@@ -204,13 +204,16 @@ CdfgOp classify(llvm::Instruction& inst) {
         for (unsigned a = 0; a < call->arg_size(); ++a) {
           // Arrays were bound to banks by memory lowering (their argument is null now).
           if (llvm::isa<llvm::ConstantPointerNull>(call->getArgOperand(a))) continue;
-          if (!call->getArgOperand(a)->getType()->isIntegerTy())
+          // Integers, and double or float values as their bits (the
+          // callee's port is as wide as the type, as a top's parameter).
+          llvm::Type* t = call->getArgOperand(a)->getType();
+          if (!t->isIntegerTy() && !t->isDoubleTy() && !t->isFloatTy())
             fail(callerLocationOf(&inst),
                  "the call to " + sourceName(callee) + " passes parameter " +
                      std::to_string(a + 1) +
-                     " as a floating-point value or a pointer that is no whole array; a "
-                     "NAVION_NO_INLINE function called outside a dataflow region takes integers "
-                     "and whole arrays");
+                     " as a pointer that is no whole array (or a value of another type); a "
+                     "NAVION_NO_INLINE function called outside a dataflow region takes "
+                     "integers, double and float values, and whole arrays");
         }
         if (!call->getType()->isVoidTy() && !call->getType()->isIntegerTy())
           fail(callerLocationOf(&inst), "the call to " + sourceName(callee) +

@@ -36,6 +36,8 @@ std::string ExprPrinter::bits(const llvm::Value* v, unsigned hi, unsigned lo,
                               const OperandRef& ref) const {
   if (auto* ci = llvm::dyn_cast<llvm::ConstantInt>(v))
     return verilogLiteral(ci->getValue().extractBits(hi - lo + 1, lo));
+  if (auto* cf = llvm::dyn_cast<llvm::ConstantFP>(v))
+    return verilogLiteral(cf->getValueAPF().bitcastToAPInt().extractBits(hi - lo + 1, lo));
   if (llvm::isa<llvm::UndefValue>(v)) return verilogLiteral(llvm::APInt(hi - lo + 1, 0));
   std::string r = ref(v);
   if (valueWidth(v) == 1) return r;

@@ -290,7 +290,17 @@ class FpLowering {
       }
       case llvm::Instruction::Call: {
         auto* ii = llvm::dyn_cast<llvm::IntrinsicInst>(&inst);
-        if (!ii) return;
+        if (!ii) {
+          // A sub-module's double or float argument: its bits, as a value of
+          // the parameter's type (the callee's port is that wide).
+          auto* call = llvm::cast<llvm::CallInst>(&inst);
+          for (unsigned a = 0; a < call->arg_size(); ++a) {
+            llvm::Value* v = call->getArgOperand(a);
+            if (isFp(v->getType()) && !llvm::isa<llvm::Constant>(v))
+              call->setArgOperand(a, b.CreateBitCast(bits(v), v->getType()));
+          }
+          return;
+        }
         if (llvm::isa<llvm::DbgInfoIntrinsic>(ii)) {
           // Debug records of floating-point values carry no hardware.
           if (llvm::any_of(ii->args(), [](const llvm::Use& u) {

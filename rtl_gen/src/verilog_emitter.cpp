@@ -66,6 +66,9 @@ std::vector<std::string> fp64Needs(OpKind k) {
 std::string EmitContext::ref(const llvm::Value* v, int block, int state) {
   if (auto piped = pipelines->pipeRef(v, block, state)) return *piped;
   if (auto* ci = llvm::dyn_cast<llvm::ConstantInt>(v)) return verilogLiteral(ci->getValue());
+  // A double or float constant (a sub-module's argument): its bits.
+  if (auto* cf = llvm::dyn_cast<llvm::ConstantFP>(v))
+    return verilogLiteral(cf->getValueAPF().bitcastToAPInt());
   if (llvm::isa<llvm::UndefValue>(v)) return verilogLiteral(llvm::APInt(valueWidth(v), 0));
   if (auto* arg = llvm::dyn_cast<llvm::Argument>(v)) return argReg.at(arg);
   if (auto* phi = llvm::dyn_cast<llvm::PHINode>(v)) return valueName.at(phi);

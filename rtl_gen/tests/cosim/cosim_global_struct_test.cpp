@@ -81,18 +81,19 @@ TEST(CosimGlobalStruct, FieldsHandedToSubmodulesMatchNativeAndTheModel) {
 struct HandoffModel {
   gh_acc a{}, b{};
   uint8_t parity = 0;
-  static void accumulate(gh_acc& acc, const int32_t in[kGhN]) {
+  static void accumulate(gh_acc& acc, const int32_t in[kGhN], double gain) {
     for (int i = 0; i < kGhN; ++i) {
       acc.sum += in[i];
+      acc.scaled += in[i] * gain;
       acc.last[i] = in[i] ^ int32_t(acc.count);
     }
     ++acc.count;
     acc.flags = uint8_t((acc.flags << 1) | (acc.sum < 0 ? 1 : 0));
   }
-  uint32_t step(const int32_t in[kGhN], int64_t out[4], gh_report& r) {
+  uint32_t step(const int32_t in[kGhN], int64_t out[4], double scaled[2], gh_report& r) {
     parity ^= 1;
-    accumulate(a, in);
-    if (parity) accumulate(b, in);
+    accumulate(a, in, 0.5);
+    if (parity) accumulate(b, in, 0.75);
     r = gh_report{};
     for (int i = 0; i < kGhN; ++i) {
       const int64_t x = in[i];
@@ -104,6 +105,7 @@ struct HandoffModel {
     }
     r.issues = r.large > kGhN / 2 ? 1u : 0u;
     out[0] = a.sum, out[1] = a.count, out[2] = b.sum, out[3] = b.count;
+    scaled[0] = a.scaled, scaled[1] = b.scaled;
     uint32_t h = 2166136261u;
     for (int i = 0; i < kGhN; ++i)
       h = (h ^ uint32_t(a.last[i]) ^ (uint32_t(b.last[i]) << 1)) * 16777619u;
@@ -124,21 +126,29 @@ TEST(CosimGlobalStruct, WholeStructsHandedToSubmodulesMatchNativeAndTheModel) {
   std::mt19937 rng(31);
   std::uniform_int_distribution<int32_t> d(-3000000, 3000000);
   int64_t oc[4], orr[4], om[4];
+  double sc[2], sr[2], sm[2];
   gh_report rc{}, rr{}, rm{};
-  ASSERT_EQ(gs_handoff(0, nullptr, oc, &rc), 0u);
-  ASSERT_EQ(rtl::gs_handoff(0, nullptr, orr, &rr), 0u);
+  ASSERT_EQ(gs_handoff(0, nullptr, oc, sc, &rc), 0u);
+  ASSERT_EQ(rtl::gs_handoff(0, nullptr, orr, sr, &rr), 0u);
   HandoffModel model;
   for (int step = 0; step < 16; ++step) {
     int32_t in[kGhN];
     for (int32_t& x : in) x = step % 3 == 0 ? d(rng) % 2000 : d(rng);
     std::memset(&rr, 0xa5, sizeof rr);
-    const uint32_t hm = model.step(in, om, rm);
-    const uint32_t hc = gs_handoff(1, in, oc, &rc);
-    const uint32_t hr = rtl::gs_handoff(1, in, orr, &rr);
+    const uint32_t hm = model.step(in, om, sm, rm);
+    const uint32_t hc = gs_handoff(1, in, oc, sc, &rc);
+    const uint32_t hr = rtl::gs_handoff(1, in, orr, sr, &rr);
     EXPECT_EQ(hc, hm) << "C simulation against the model, step " << step;
     expectSameReport(rc, rm, "C simulation against the model", step);
     EXPECT_EQ(hr, hc) << "RTL against C simulation, step " << step;
     expectSameReport(rr, rc, "RTL against C simulation", step);
+    for (int k = 0; k < 2; ++k) {
+      EXPECT_EQ(sc[k], sm[k]) << "C simulation against the model, scaled_out[" << k << "], step "
+                              << step;
+      EXPECT_EQ(std::memcmp(&sr[k], &sc[k], sizeof(double)), 0)
+          << "RTL against C simulation, scaled_out[" << k << "], step " << step << ": " << sr[k]
+          << " vs " << sc[k];
+    }
     for (int k = 0; k < 4; ++k) {
       EXPECT_EQ(oc[k], om[k]) << "C simulation against the model, acc_out[" << k << "], step "
                               << step;

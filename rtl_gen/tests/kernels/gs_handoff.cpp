@@ -33,9 +33,10 @@ gh_report summarize(const int32_t in[kGhN]) {
 }  // namespace
 
 // The accumulator updated in place (read and written by the callee).
-NAVION_NO_INLINE static void gh_accumulate(gh_acc& acc, const int32_t in[kGhN]) {
+NAVION_NO_INLINE static void gh_accumulate(gh_acc& acc, const int32_t in[kGhN], double gain) {
   for (int i = 0; i < kGhN; ++i) {
     acc.sum += in[i];
+    acc.scaled += in[i] * gain;
     acc.last[i] = in[i] ^ int32_t(acc.count);
   }
   ++acc.count;
@@ -47,7 +48,8 @@ NAVION_NO_INLINE static void gh_summarize(const int32_t in[kGhN], gh_report& rep
   rep = summarize(in);
 }
 
-uint32_t gs_handoff(int op, const int32_t in[kGhN], int64_t acc_out[4], gh_report* rep_out) {
+uint32_t gs_handoff(int op, const int32_t in[kGhN], int64_t acc_out[4], double scaled_out[2],
+                    gh_report* rep_out) {
   gh_memory& m = g_gh;
   if (op == 0) {
     m.parity = 0;
@@ -57,13 +59,15 @@ uint32_t gs_handoff(int op, const int32_t in[kGhN], int64_t acc_out[4], gh_repor
     return 0;
   }
   m.parity = static_cast<uint8_t>(m.parity ^ 1);
-  gh_accumulate(m.a, in);
-  if (m.parity) gh_accumulate(m.b, in);
+  gh_accumulate(m.a, in, 0.5);
+  if (m.parity) gh_accumulate(m.b, in, 0.25 * (m.parity + 2));
   gh_summarize(in, m.rep);
   acc_out[0] = m.a.sum;
   acc_out[1] = m.a.count;
   acc_out[2] = m.b.sum;
   acc_out[3] = m.b.count;
+  scaled_out[0] = m.a.scaled;
+  scaled_out[1] = m.b.scaled;
   *rep_out = m.rep;
   uint32_t h = 2166136261u;
   for (int i = 0; i < kGhN; ++i)

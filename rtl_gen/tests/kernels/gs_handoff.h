@@ -16,6 +16,7 @@ struct gh_acc {
   uint16_t count;
   int32_t last[kGhN];
   uint8_t flags;
+  double scaled;  // sum of in[i] * gain
 };
 
 // What one step reports (4 bytes of padding before `largest`).
@@ -25,7 +26,10 @@ struct gh_report {
   int64_t largest;
 };
 
-// op 0 resets; op 1 accumulates in[] into the first accumulator, and on
-// every other step into the second too, and reports the step; *acc_out gets both accumulators'
-// sums and counts, *rep_out the report; returns a checksum of the state.
-uint32_t gs_handoff(int op, const int32_t in[kGhN], int64_t acc_out[4], gh_report* rep_out);
+// op 0 resets; op 1 accumulates in[] into the first accumulator (gain
+// 0.5), and on every other step into the second too (gain 0.75, a double
+// handed to the sub-module), and reports the step; acc_out gets both
+// accumulators' sums and counts, scaled_out their scaled sums, *rep_out
+// the report; returns a checksum of the state.
+uint32_t gs_handoff(int op, const int32_t in[kGhN], int64_t acc_out[4], double scaled_out[2],
+                    gh_report* rep_out);
