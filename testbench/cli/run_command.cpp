@@ -43,10 +43,10 @@ struct RunArgs {
   bool mono = false;
   bool force = false;  // --force: write into a non-empty folder that is not a run folder
   std::string vfe;     // --vfe: every VFE stage at once
-  std::vector<std::string> stages;   // --stage STAGE=IMPL, after --vfe
-  std::string chip;                  // --chip csim|rtl: the chip's front end, IFE and BE
-  std::string trace;                 // --trace FILE.fst: the RTL's waveform
-  std::string trace_frames = "0:0";  // --trace-frames A:B
+  std::vector<std::string> stages;    // --stage STAGE=IMPL, after --vfe
+  std::string chip;                   // --chip csim|rtl: the chip's front end, IFE and BE
+  std::string trace;                  // --trace FILE.fst: the RTL's waveform
+  std::string trace_frames = "0:0";   // --trace-frames A:B
   navion::run::MapFilter map_filter;  // --map-max-reprojection, --map-max-depth-ratio
 };
 
