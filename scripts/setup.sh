@@ -15,6 +15,8 @@ PACKAGES=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libsuitesparse-dev
   # plots
   python3-matplotlib
+  # job arrays (navion sweep --slurm; its test starts slurmctld and slurmd on localhost)
+  slurm-wlm
 )
 
 missing=()

@@ -15,6 +15,9 @@ add_subdirectory(eval)
 add_subdirectory(run)
 add_subdirectory(chip)
 include(cli/navion_cli.cmake)
+# After the CLI: their tests need the stages' NAVION_STAGES_RTL_* results.
+add_subdirectory(cyclemodel)
+add_subdirectory(sweep)
 add_subdirectory(tests)
 add_subdirectory(bench)
 # The fuzzers are built with ASan + UBSan of their own (-fsanitize=fuzzer,

@@ -24,6 +24,8 @@
 #include "navion/run/run_vio.h"
 #include "navion/chip/chip_frontend.h"
 #include "navion/chip/chip_pipeline.h"
+#include "navion/cyclemodel/cycle_model.h"
+#include "navion/cyclemodel/workload_stages.h"
 #include "navion/golden/vio/pipeline.h"
 #include "navion/stages/registry.h"
 #include "navion/synth/generator.h"
@@ -183,6 +185,14 @@ navion::golden::vio::VioConfig prepare_config(const RunArgs& a) {
 int run_into(const RunArgs& a, const navion::golden::vio::VioConfig& cfg,
              navion::run::RunFolder& folder);
 
+// The cycle model is of the kernels: every VFE stage but fc in csim or rtl
+// (fc, the frame-buffer compression, is modelled from its calls).
+bool cycle_model_applies(const navion::golden::vio::StageSelection& sel) {
+  for (const char* st : {"ft", "fd", "ur", "sm", "gv", "fc"})
+    if (sel.get(st) == "golden") return false;
+  return true;
+}
+
 int run(const RunArgs& a) {
   const navion::golden::vio::VioConfig cfg = prepare_config(a);
   navion::run::install_interrupt_handlers();
@@ -206,6 +216,14 @@ int run_into(const RunArgs& a, const navion::golden::vio::VioConfig& config,
   using namespace navion;
   golden::vio::VioConfig cfg = config;
   golden::vio::PipelineStages factory = stages::make_pipeline_stages(cfg.stages);
+  // The kernels' workload, call by call, for the cycle model when every VFE
+  // stage runs a kernel (csim or rtl): workload.csv and metrics.json's
+  // "cycle_model".
+  std::shared_ptr<cyclemodel::WorkloadLog> workload;
+  if (a.chip.empty() && cycle_model_applies(cfg.stages)) {
+    workload = std::make_shared<cyclemodel::WorkloadLog>();
+    factory.vfe = cyclemodel::recording_factory(factory.vfe, workload);
+  }
 
   const fs::path data = a.dataset.empty() ? cached_synthetic(a) : fs::path(a.dataset);
   dataset::Sequence seq = dataset::read_sequence(data);
@@ -278,6 +296,13 @@ int run_into(const RunArgs& a, const navion::golden::vio::VioConfig& config,
                    {"total", t.total_ms}};
   j["stages"] = stages_json(cfg.stages, r);
   if (!a.chip.empty()) j["chip"] = a.chip;
+  if (workload) {
+    workload->finish();
+    workload->write_csv(out / "workload.csv");
+    written.push_back("workload.csv");
+    j["cycle_model"] =
+        cyclemodel::prediction_json(cyclemodel::CycleModel::builtin().predict(*workload));
+  }
 
   std::string eval_error;
   if (!seq.ground_truth.empty()) {

@@ -1,0 +1,6 @@
+# Tests of navion sweep: the grid (unit) and the local pool end to end.
+navion_add_gtest(NAME navion_sweep_grid_test SOURCES grid_test.cpp LIBS navion_sweep LABELS unit)
+navion_add_gtest(NAME navion_sweep_local_test SOURCES sweep_local_test.cpp
+  LIBS nlohmann_json::nlohmann_json LABELS e2e TIMEOUT 300)
+target_compile_definitions(navion_sweep_local_test PRIVATE NAVION_CLI="$<TARGET_FILE:navion>")
+add_dependencies(navion_sweep_local_test navion)
