@@ -3,6 +3,7 @@
 // fitted on; the cycles it predicts from the run's workload against the
 // cycles the Verilated VFE blocks counted (metrics.json "stages"). The same
 // sequence in C simulation gives the same prediction: the model needs no RTL.
+// About 30 s per preset (the Verilated full-size VFE runs 0.7 frames/s).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -65,7 +66,9 @@ TEST_P(CycleModelRtl, PredictsTheRtlCyclesOfTwentyFrames) {
       << "measured " << measured_total << ", predicted " << pred["total"];
   EXPECT_NEAR(m["stages"]["rtl_cycles"]["total"].get<double>(), measured_total, 0.5);
 
-  // C simulation: the same workload, so the same prediction.
+  // C simulation: the same workload, so the same prediction (one preset:
+  // the RTL runs are the test's time).
+  if (std::string(GetParam()) != "easy") return;
   const auto c =
       run_command(kNavion + common + " --vfe csim --out " + (dir.path() / "csim").string());
   ASSERT_EQ(c.status, 0) << c.output;

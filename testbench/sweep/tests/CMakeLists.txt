@@ -4,3 +4,8 @@ navion_add_gtest(NAME navion_sweep_local_test SOURCES sweep_local_test.cpp
   LIBS nlohmann_json::nlohmann_json LABELS e2e TIMEOUT 300)
 target_compile_definitions(navion_sweep_local_test PRIVATE NAVION_CLI="$<TARGET_FILE:navion>")
 add_dependencies(navion_sweep_local_test navion)
+# The Slurm path on a single-node Slurm the test starts (skipped without slurm-wlm).
+navion_add_gtest(NAME navion_sweep_slurm_test SOURCES sweep_slurm_test.cpp
+  LIBS nlohmann_json::nlohmann_json LABELS e2e TIMEOUT 400)
+target_compile_definitions(navion_sweep_slurm_test PRIVATE NAVION_CLI="$<TARGET_FILE:navion>")
+add_dependencies(navion_sweep_slurm_test navion)
