@@ -2,7 +2,7 @@
 # $BUILD/testbench/navion. To add a subcommand: write cli/<name>_command.cpp with
 # NAVION_REGISTER_COMMAND(...), add <name> to NAVION_CLI_COMMANDS and its libraries
 # to NAVION_CLI_LIBS.
-set(NAVION_CLI_COMMANDS synth eval info run qor regmap config cycles sweep)
+set(NAVION_CLI_COMMANDS synth eval info run qor regmap config cycles sweep adapt)
 set(NAVION_CLI_LIBS navion_dataset navion_synth navion_eval navion_golden_vio navion_run navion_stages navion_qor
   navion_chip_config navion_chip_frontend navion_chip_pipeline navion_cyclemodel navion_sweep)
 

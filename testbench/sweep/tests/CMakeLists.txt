@@ -9,3 +9,7 @@ navion_add_gtest(NAME navion_sweep_slurm_test SOURCES sweep_slurm_test.cpp
   LIBS nlohmann_json::nlohmann_json LABELS e2e TIMEOUT 400)
 target_compile_definitions(navion_sweep_slurm_test PRIVATE NAVION_CLI="$<TARGET_FILE:navion>")
 add_dependencies(navion_sweep_slurm_test navion)
+navion_add_gtest(NAME navion_adapt_test SOURCES adapt_test.cpp
+  LIBS nlohmann_json::nlohmann_json LABELS e2e TIMEOUT 300)
+target_compile_definitions(navion_adapt_test PRIVATE NAVION_CLI="$<TARGET_FILE:navion>")
+add_dependencies(navion_adapt_test navion)
