@@ -1,5 +1,7 @@
 #include "navion/sweep/adapt.h"
 
+#include "navion/golden/common/yaml_params.h"
+
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -176,8 +178,16 @@ AdaptResult adapt(const DatasetSpec& dataset, const AdaptOptions& a, const Sweep
       if (frozen[i] || at[i] + 1 >= a.search[i].values.size()) continue;
       std::vector<std::size_t> next = at;
       ++next[i];
+      // A move the cross-field rules refuse (keyframe.min_tracked above
+      // keyframe.max_features) waits until another parameter allows it.
+      try {
+        moves.push_back(point_of(a.search, next, o.base_config));
+      } catch (const golden::ParamError& e) {
+        std::cerr << "navion adapt: skipping " << a.search[i].key << "="
+                  << a.search[i].values[next[i]] << " this round: " << e.what() << "\n";
+        continue;
+      }
       which.push_back(i);
-      moves.push_back(point_of(a.search, next, o.base_config));
     }
     if (moves.empty()) break;
     std::cerr << "navion adapt: round " << round << ", " << moves.size() << " moves from "
