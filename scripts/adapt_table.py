@@ -63,6 +63,7 @@ def main():
     fd, tmp = tempfile.mkstemp(dir=os.path.dirname(os.path.abspath(a.doc)))
     with os.fdopen(fd, "w") as f:
         f.write(new)
+    os.chmod(tmp, 0o644)
     os.replace(tmp, a.doc)
     print(f"{a.doc}: adapted table of {len(results)} sequences")
 

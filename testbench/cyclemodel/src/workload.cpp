@@ -13,7 +13,9 @@ const std::vector<Operation>& operations() {
   // at synthesis: 752 x 480 frames, 3 levels, 15 px windows, 200 features).
   static const std::vector<Operation> ops = {
       {"ft.pyramid", "ft", {"calls"}},
-      {"ft.track", "ft", {"calls", "points", "tracked", "correction_px"}},
+      {"ft.track",
+       "ft",
+       {"calls", "points", "tracked", "correction_px", "points_x_max_iterations"}},
       {"fd.detect", "fd", {"calls"}},
       {"fd.select", "fd", {"calls", "existing", "needed", "selected"}},
       {"ur.rectify", "ur", {"calls", "right_frames"}},

@@ -72,7 +72,9 @@ class Recording : public Base {
 
 class TrackRec final : public Recording<vfe::TrackStage> {
  public:
-  using Recording::Recording;
+  TrackRec(std::unique_ptr<vfe::TrackStage> inner, std::shared_ptr<Recorder> rec,
+           int max_iterations)
+      : Recording(std::move(inner), std::move(rec)), max_iterations_(max_iterations) {}
   void new_frame(const cv::Mat& left8) override {
     rec_->log->next_frame();
     rec_->flush_extra();
@@ -93,10 +95,12 @@ class TrackRec final : public Recording<vfe::TrackStage> {
       tracked += 1;
       correction += std::hypot(next[i].x - predicted_[i].x, next[i].y - predicted_[i].y);
     }
-    rec_->add("ft.track", {1, static_cast<double>(prev.size()), tracked, correction}, c);
+    const double points = static_cast<double>(prev.size());
+    rec_->add("ft.track", {1, points, tracked, correction, points * max_iterations_}, c);
   }
 
  private:
+  int max_iterations_;  // ft.max_iterations: the iterations' cap per level
   std::vector<cv::Point2f> predicted_;
 };
 
@@ -187,7 +191,7 @@ golden::vfe::StageFactory recording_factory(golden::vfe::StageFactory inner,
     auto rec = std::make_shared<Recorder>();
     rec->log = log.get();
     rec->extra = s.extra;
-    wrap<TrackRec>(s.ft, rec);
+    if (s.ft) s.ft = std::make_unique<TrackRec>(std::move(s.ft), rec, c.params.ft.max_iterations);
     wrap<DetectRec>(s.fd, rec);
     wrap<RectifyRec>(s.ur, rec);
     wrap<MatchRec>(s.sm, rec);

@@ -11,6 +11,7 @@
 // kept between rounds and invocations).
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 

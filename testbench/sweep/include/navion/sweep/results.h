@@ -4,6 +4,7 @@
 // workload), written as OUT/results.csv and OUT/results.json (atomically).
 #pragma once
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
