@@ -35,7 +35,7 @@ struct SweepArgs {
 
 fs::path self_program() {
   std::error_code ec;
-  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
+  fs::path p = fs::read_symlink("/proc/self/exe", ec);
   if (ec) throw std::runtime_error("cannot find the navion program (/proc/self/exe)");
   return p;
 }
