@@ -35,9 +35,23 @@
 # RTL_SOURCES are compiled by rtl_gen with SOURCES but not into <n>_csim: the
 # tops a top calls whose C simulation comes from other <k>_csim in LIBS.
 # NO_RTL creates <n>_csim only (for a model built only on request).
+# exit, _Exit, quick_exit and abort called by the kernel end the call, not the
+# program: <n>_csim's references to them are renamed to navion_kernel_* (in
+# the archive, after it is built: <cstdlib> undefines macros of those names),
+# which throw navion::kernel_exit (rtl_gen/runtime/navion/kernel_exit.h), as
+# rtl::<function>(...) does when the module ended on such a call.
 include_guard(GLOBAL)
 set(_NAVION_HLS_ROOT ${CMAKE_CURRENT_LIST_DIR}/.. CACHE INTERNAL "repository root seen by navion_add_hls_kernel")
 option(NAVION_RTL_PROFILE "Build every RTL model with the FSM state profile (as PROFILE does)" OFF)
+
+function(_navion_kernel_exit_runtime)
+  if(TARGET navion_kernel_exit)
+    return()
+  endif()
+  add_library(navion_kernel_exit STATIC ${_NAVION_HLS_ROOT}/rtl_gen/runtime/navion/kernel_exit.cpp)
+  target_include_directories(navion_kernel_exit PUBLIC ${_NAVION_HLS_ROOT}/rtl_gen/runtime)
+  set_target_properties(navion_kernel_exit PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()
 
 function(_navion_verilated_runtime)
   if(TARGET navion_verilated)
@@ -105,6 +119,18 @@ function(navion_add_hls_kernel)
   # passes the same flag to its front end).
   target_compile_options(${K_NAME}_csim PRIVATE -ffp-contract=off ${K_CLANG_ARGS})
   set_target_properties(${K_NAME}_csim PROPERTIES C_STANDARD 17 C_STANDARD_REQUIRED ON)
+  # C frames let navion::kernel_exit unwind through them.
+  target_compile_options(${K_NAME}_csim PRIVATE $<$<COMPILE_LANGUAGE:C>:-fexceptions>)
+  _navion_kernel_exit_runtime()
+  target_link_libraries(${K_NAME}_csim PUBLIC navion_kernel_exit)
+  if(NOT CMAKE_OBJCOPY)
+    message(FATAL_ERROR "navion_add_hls_kernel: objcopy is needed to build ${K_NAME}_csim")
+  endif()
+  add_custom_command(TARGET ${K_NAME}_csim POST_BUILD
+    COMMAND ${CMAKE_OBJCOPY} --redefine-sym exit=navion_kernel_exit
+            --redefine-sym _Exit=navion_kernel__Exit --redefine-sym quick_exit=navion_kernel_quick_exit
+            --redefine-sym abort=navion_kernel_abort $<TARGET_FILE:${K_NAME}_csim>
+    VERBATIM)
   if(K_LIBS)
     target_link_libraries(${K_NAME}_csim PUBLIC ${K_LIBS})
   endif()

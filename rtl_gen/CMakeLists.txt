@@ -46,6 +46,7 @@ set(RTL_GEN_STAGES
   pointer_select
   pointer_globals
   write_only_globals
+  kernel_exit
   kernel_compiler
   qor_report
   pass_registry

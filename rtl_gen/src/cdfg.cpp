@@ -6,6 +6,7 @@
 
 #include "diagnostics.h"
 #include "fp_lowering.h"
+#include "kernel_exit.h"
 #include "memory_lowering.h"
 #include "stream_ports.h"
 
@@ -187,6 +188,11 @@ CdfgOp classify(llvm::Instruction& inst) {
         op.kind = OpKind::Store;
         op.bank = int(memoryBankOf(call));
         op.width = memoryStoredValue(call)->getType()->getIntegerBitWidth();
+        return op;
+      }
+      if (kernelExitKind(*call) != KernelExitKind::None) {
+        op.kind = OpKind::Exit;
+        op.width = 0;
         return op;
       }
       if (isStreamRead(call)) {

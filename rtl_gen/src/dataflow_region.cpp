@@ -114,6 +114,11 @@ class RegionEmitter {
             int n = nameUses[base]++;
             in.name = n ? base + "_" + std::to_string(n) : base;
             in.loc = locationOf(&inst);
+            if (in.child->verilog.interface.exits)
+              fail(&inst, "the process " + sourceName(callee) +
+                              " may end the kernel on exit() or abort(), which a process of a "
+                              "dataflow region cannot do; return a status through a stream or "
+                              "an array");
             instances_.push_back(in);
             continue;
           }

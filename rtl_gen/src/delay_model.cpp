@@ -83,6 +83,8 @@ const char* opKindName(OpKind kind) {
       return "stream.write";
     case OpKind::SubCall:
       return "call";
+    case OpKind::Exit:
+      return "exit";
     case OpKind::Phi:
       return "phi";
     case OpKind::Br:
@@ -179,7 +181,8 @@ OpTiming DelayModel::timing(OpKind kind, unsigned width) const {
       return {memoryAddressNs};
     case OpKind::Ret:
     case OpKind::Unreachable:
-      return {0.1};  // register setup of the return value
+    case OpKind::Exit:
+      return {0.1};  // register setup of the return value (the exit status)
     case OpKind::Phi:
     case OpKind::Br:
     case OpKind::Switch:

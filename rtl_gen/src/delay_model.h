@@ -66,6 +66,8 @@ enum class OpKind {
   StreamWrite,
   // a call of a NAVION_NO_INLINE function: start the sub-module, wait for its done
   SubCall,
+  // exit / _Exit / quick_exit / abort (kernel_exit.h): sets exit_kind and exit_status
+  Exit,
   Phi,
   Br,
   Switch,

@@ -13,6 +13,7 @@
 
 #include "diagnostics.h"
 #include "hierarchy.h"
+#include "kernel_exit.h"
 
 namespace rtlgen {
 namespace {
@@ -146,12 +147,8 @@ void checkCalls(llvm::Function& fn) {
       fail(&inst, "heap allocation (" + sourceName(callee) + ") in " + sourceName(&fn) +
                       " is not synthesizable");
     }
-    if (const llvm::StringRef n = callee->getName();
-        n == "exit" || n == "_Exit" || n == "quick_exit" || n == "abort") {
-      fail(&inst, "the call to " + n.str() + "() in " + sourceName(&fn) +
-                      " would end the whole program natively, which a kernel cannot mirror; "
-                      "return a status from the top function instead");
-    }
+    // The end of the kernel with a status (kernel_exit.h).
+    if (kernelExitKind(*call) != KernelExitKind::None) continue;
     if (callee->getName().startswith("__cxa_guard_")) {
       fail(&inst, "a static local variable of " + sourceName(&fn) +
                       " with a run-time initializer is not synthesizable (hardware has no "
@@ -290,6 +287,7 @@ void checkSynthesizable(llvm::Function& top) {
           intr && isIgnorableIntrinsic(intr->getIntrinsicID())) {
         continue;
       }
+      if (kernelExitKind(*call) != KernelExitKind::None) continue;
       if (call->getCalledFunction() &&
           (isRtlGenBuiltin(*call->getCalledFunction()) ||
            call->getCalledFunction()->hasFnAttribute(llvm::Attribute::NoInline)))

@@ -134,6 +134,7 @@ class Analyzer {
           case OpKind::Switch:
           case OpKind::Ret:
           case OpKind::Unreachable:
+          case OpKind::Exit:
             continue;  // wires and control
           default:
             ++ops[{opKindName(op.kind), timingWidth(op)}];

@@ -11,6 +11,7 @@
 
 #include "diagnostics.h"
 #include "emit_context.h"
+#include "kernel_exit.h"
 #include "naming.h"
 #include "pipeline_emitter.h"
 #include "shared_unit_emitter.h"
@@ -100,7 +101,8 @@ class Emitter {
   }
 
   VerilogModule run() {
-    for (const char* n : {"clk", "rst", "start", "done", "idle", "return_value", "state"})
+    for (const char* n : {"clk", "rst", "start", "done", "idle", "return_value", "state",
+                          "exit_kind", "exit_status", "exit_kind_q", "exit_status_q"})
       c_.names.reserve(n);
     c_.names.reserve(c_.o.moduleName);
     c_.names.reserve(c_.o.moduleName + "_q");
@@ -215,6 +217,9 @@ class Emitter {
     for (const ScalarPort& p : scalars_)
       os << ",\n  input  wire " << verilogRange(p.width) << p.name;
     if (returnWidth_) os << ",\n  output wire " << verilogRange(returnWidth_) << "return_value";
+    if (exits_)
+      os << ",\n  output wire [1:0] exit_kind,\n  output wire " << verilogRange(kExitStatusBits)
+         << "exit_status";
     for (const MemoryBank& bank : c_.m.banks) {
       if (bank.kind != MemoryKind::Port) continue;
       os << ",\n  output reg  " << verilogRange(bank.addrWidth) << bank.name
@@ -258,6 +263,7 @@ class Emitter {
     out.interface.states = c_.fsm.numStates;
     out.interface.scalars = scalars_;
     out.interface.returnWidth = returnWidth_;
+    out.interface.exits = exits_;
   }
 
   void emitBody(std::ostream& os, VerilogModule& out) {
@@ -455,6 +461,15 @@ class Emitter {
             wires << "  wire " << verilogRange(op.width) << c_.valueName.at(inst) << " = " << src
                   << ";\n";
           }
+        } else if (op.kind == OpKind::Exit) {
+          if (piped)
+            throw CompileError(callerLocationOf(inst) +
+                               ": internal error: exit() inside a pipelined loop");
+          const auto& call = *llvm::cast<llvm::CallInst>(inst);
+          exits_ = true;
+          regWrites[c_.fsm.firstState[b] + st].push_back(
+              "exit_kind_q <= 2'd" + std::to_string(int(kernelExitKind(call))) +
+              "; exit_status_q <= " + c_.ref(kernelExitStatus(call), int(b), st) + ";");
         } else if (op.kind == OpKind::SubCall) {
           emitSubCall(op, int(b), st, wires, units);
         } else if (isWaitOp(op.kind)) {
@@ -532,6 +547,15 @@ class Emitter {
           }
         }
       }
+    }
+
+    if (exits_) {
+      // How the latest call ended: cleared at start, set by exit()/abort().
+      decl << "  reg [1:0] exit_kind_q;\n  reg " << verilogRange(kExitStatusBits)
+           << "exit_status_q;\n";
+      logic << "  assign exit_kind = exit_kind_q;\n  assign exit_status = exit_status_q;\n";
+      regWrites[0].insert(regWrites[0].begin(), "if (start) exit_kind_q <= 2'd0;");
+      c_.registerBits += 2 + kExitStatusBits;
     }
 
     // Memory access multiplexers.
@@ -717,6 +741,11 @@ class Emitter {
       throw CompileError(callerLocationOf(call) + ": internal error: no module compiled for " +
                          sourceName(call->getCalledFunction()));
     const ModuleInterface& itf = *sub->interface;
+    if (itf.exits)
+      fail(callerLocationOf(call), "the call to " + sourceName(call->getCalledFunction()) +
+                                       " may end the kernel on exit() or abort(), which a "
+                                       "NAVION_NO_INLINE function cannot do; return a status to "
+                                       "the caller and exit there");
     if (!itf.streams.empty())
       fail(callerLocationOf(call), "the call to " + sourceName(call->getCalledFunction()) +
                                        " passes streams; a NAVION_NO_INLINE function called "
@@ -853,6 +882,7 @@ class Emitter {
   SharedUnitEmitter units_;
   std::vector<ScalarPort> scalars_;
   unsigned returnWidth_ = 0;
+  bool exits_ = false;  // the kernel may end on exit()/abort(): exit_kind, exit_status
   // Streams: the ports, the states that wait on them, and what they write.
   struct WaitOp {
     size_t stream;

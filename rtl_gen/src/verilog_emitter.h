@@ -65,6 +65,7 @@ struct ModuleInterface {
   int states = 0;                       // FSM states (S_IDLE = 0 .. S_DONE = states - 1)
   std::vector<StreamPort> streams;      // stream parameters, with their Verilog names
   std::vector<LeafProcess> leaves;      // empty: no dbg_wait port
+  bool exits = false;                   // exit_kind / exit_status ports (kernel_exit.h)
 };
 
 struct ModuleStats {

@@ -24,7 +24,10 @@ WrapperFiles emitWrapper(const CppSignature& sig, const ModuleInterface& itf) {
   if (sig.cLinkage) h << "extern \"C\" {\n";
   for (const std::string& inc : sig.includes) h << inc << "\n";
   if (sig.cLinkage) h << "}\n";
-  h << "#include \"navion/rtl_runtime.h\"\n\n";
+  h << "#include \"navion/rtl_runtime.h\"\n";
+  // The kernel may end on exit()/abort(): rtl::<top> throws navion::kernel_exit.
+  if (itf.exits) h << "#include \"navion/kernel_exit.h\"\n";
+  h << "\n";
   if (sig.cLinkage)
     h << "extern \"C\" " << sig.returnType << " " << sig.name << "(" << params.str() << ");\n\n";
   h << "namespace rtl {\n\n"
@@ -234,7 +237,19 @@ WrapperFiles emitWrapper(const CppSignature& sig, const ModuleInterface& itf) {
       c << "  std::memset(rtl_gen_bytes, 0, sizeof(rtl_gen_bytes));\n";
     }
   }
+  if (itf.exits) {
+    c << "  unsigned char rtl_gen_exit_kind = 0;\n  std::int32_t rtl_gen_exit_status = 0;\n"
+      << "  navion::rtl::get_bits(" << V
+      << "exit_kind, &rtl_gen_exit_kind, sizeof(rtl_gen_exit_kind), 2);\n"
+      << "  navion::rtl::get_bits(" << V
+      << "exit_status, &rtl_gen_exit_status, sizeof(rtl_gen_exit_status), 32);\n";
+  }
   c << "  rtl_gen_m.tick();  // back to idle\n";
+  if (itf.exits) {
+    c << "  // exit() (1) or abort() (2) ended the call, as navion_kernel_exit does natively.\n"
+      << "  if (rtl_gen_exit_kind != 0) throw navion::kernel_exit(rtl_gen_exit_status, "
+         "rtl_gen_exit_kind == 2);\n";
+  }
   if (hasReturn) {
     c << "  " << sig.returnType << " rtl_gen_result;\n"
       << "  std::memcpy(static_cast<void*>(&rtl_gen_result), rtl_gen_bytes, "

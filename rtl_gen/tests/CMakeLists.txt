@@ -89,6 +89,21 @@ navion_rtl_cosim_group(cosim_memory_test KERNELS
 # pointer_globals.h).
 navion_rtl_cosim_group(cosim_pointer_choice_test KERNELS two_array_read pointer_walk_exit read_cursor)
 
+# exit(status), _Exit, quick_exit and abort() as the end of the kernel (a C
+# kernel and a C++ one): navion::kernel_exit from both builds.
+navion_add_hls_kernel(NAME exit_scan TOP exit_scan SOURCES ${K}/exit_scan.c INCLUDES ${K})
+navion_add_hls_kernel(NAME exit_search TOP exit_search SOURCES ${K}/exit_search.cpp INCLUDES ${K}
+  LIBS navion_hls_common)
+if(exit_scan_RTL_AVAILABLE AND exit_search_RTL_AVAILABLE)
+  foreach(k exit_scan exit_search)
+    get_target_property(flist ${k}_rtl NAVION_RTL_FILELIST)
+    add_test(NAME rtl_gen_verilog_${k} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_verilog.sh ${flist} ${k})
+    set_tests_properties(rtl_gen_verilog_${k} PROPERTIES LABELS cosim TIMEOUT 300)
+  endforeach()
+  navion_add_gtest(NAME rtl_gen_cosim_kernel_exit_test SOURCES cosim/cosim_kernel_exit_test.cpp
+    LIBS exit_scan_csim exit_scan_rtl exit_search_csim exit_search_rtl LABELS cosim)
+endif()
+
 # Division and remainder by constants as multiply-high (div_by_constant.h).
 navion_rtl_cosim_group(cosim_div_const_test KERNELS div_const)
 

@@ -63,8 +63,10 @@ check(bad_bound 2 "--max-memory-bits wants a positive whole number, got '-5'"
 check(atomic_top 1 "atomic_top.cpp:5: error: atomic operations \\(std::atomic" ${K} ${DIR}/atomic_top.cpp)
 check(static_local 1 "static_local.cpp:4: error: a static local variable of k with a run-time initializer"
   ${K} ${DIR}/static_local.cpp)
-check(exit_top 1 "exit_top.c:4: error: the call to exit\\(\\) in k would end the whole program natively"
-  ${K} ${DIR}/exit_top.c)
+# exit() is the end of the call (exit_kind / exit_status), but not from a sub-module.
+check(exit_top 0 "" ${K} ${DIR}/exit_top.c)
+check(exit_sub 1 "exit_sub.c:8: error: the call to check may end the kernel on exit\\(\\) or abort\\(\\), which a NAVION_NO_INLINE function cannot do"
+  ${K} ${DIR}/exit_sub.c)
 check(div_zero 1 "div_zero.cpp:2:[0-9]+: error: division by zero" ${K} ${DIR}/div_zero.cpp)
 check(two_definitions 1 "plain_again.cpp: error: 'k\\(int, int\\)' is defined both here and in .*plain.cpp"
   ${K} ${DIR}/plain.cpp ${DIR}/plain_again.cpp)

@@ -27,6 +27,7 @@
 #include "gen_sha256_rtl.h"
 #include "gen_sieve_rtl.h"
 #include "gen_softfloat_rtl.h"
+#include "navion/kernel_exit.h"
 
 namespace {
 
@@ -158,14 +159,29 @@ TEST(CosimGenerality, RiscInterpreterRunsItsProgram) {
     int32_t want = 0;
     for (int32_t i = 0; i < n && 10 * i + 4 <= 4096; ++i) want += i * i + (i ^ seed);
     int32_t steps = 0, wantSteps = 0;
-    const int32_t got = rtl::risc(n, seed, &steps);
-    EXPECT_EQ(risc(n, seed, &wantSteps), got) << "native, n " << n;
-    EXPECT_EQ(steps, wantSteps);
     if (10 * n + 4 <= 4096) {
+      const int32_t got = rtl::risc(n, seed, &steps);
+      EXPECT_EQ(risc(n, seed, &wantSteps), got) << "native, n " << n;
+      EXPECT_EQ(steps, wantSteps);
       EXPECT_EQ(got, want) << "n " << n;
       EXPECT_EQ(steps, 10 * n + 4) << "n " << n;
     } else {
+      // Out of steps: exit(2) from both builds, after *steps is written.
+      int gotStatus = -1, wantStatus = -1;
+      try {
+        rtl::risc(n, seed, &steps);
+      } catch (const navion::kernel_exit& e) {
+        gotStatus = e.aborted() ? -2 : e.status();
+      }
+      try {
+        risc(n, seed, &wantSteps);
+      } catch (const navion::kernel_exit& e) {
+        wantStatus = e.aborted() ? -2 : e.status();
+      }
+      EXPECT_EQ(wantStatus, 2) << "native, n " << n;
+      EXPECT_EQ(gotStatus, 2) << "RTL, n " << n;
       EXPECT_EQ(steps, 4096) << "the step bound, n " << n;
+      EXPECT_EQ(wantSteps, 4096) << "native, n " << n;
     }
   }
 }

@@ -1,5 +1,7 @@
 #include "risc.h"
 
+#include <cstdlib>
+
 // The step bound comes from the build (navion_add_hls_kernel CLANG_ARGS), so
 // that the native and the RTL builds both need it.
 #ifndef RISC_MAX_STEPS
@@ -91,5 +93,8 @@ int32_t risc(int32_t n, int32_t seed, int32_t* steps) {
     pc = next;
   }
   *steps = count;
+  // Out of steps with the program still running: the end of the interpreter
+  // with status 2, as a simulator ends on a hung program.
+  if (pc >= 0 && pc < kProgramSize && kProgram[pc] >> 12 != kHalt) std::exit(2);
   return r[1];
 }
