@@ -47,6 +47,7 @@ set(RTL_GEN_STAGES
   pointer_globals
   write_only_globals
   kernel_exit
+  shared_functions
   kernel_compiler
   qor_report
   pass_registry

@@ -11,6 +11,7 @@
 
 #include "diagnostics.h"
 #include "kernel_compiler.h"
+#include "shared_functions.h"
 #include "stream_ports.h"
 
 namespace rtlgen {
@@ -23,6 +24,9 @@ bool isDataflowRegion(const llvm::Function& fn) {
 
 std::set<const llvm::Function*> noInlineFunctions(const llvm::Module& module) {
   std::set<const llvm::Function*> out;
+  // Kept by --no-inline-min-size (shared_functions.h).
+  for (const llvm::Function& fn : module)
+    if (fn.hasFnAttribute(kKeepSharedAttr)) out.insert(&fn);
   const llvm::GlobalVariable* ann = module.getGlobalVariable("llvm.global.annotations");
   if (!ann || !ann->hasInitializer()) return out;
   const auto* arr = llvm::dyn_cast<llvm::ConstantArray>(ann->getInitializer());

@@ -25,7 +25,8 @@ struct VerilogModule;
 // Whether fn's body starts a dataflow region (before or after inlining).
 bool isDataflowRegion(const llvm::Function& fn);
 
-// Functions annotated navion.no_inline in `module`.
+// Functions annotated navion.no_inline in `module`, and those
+// --no-inline-min-size keeps (shared_functions.h).
 std::set<const llvm::Function*> noInlineFunctions(const llvm::Module& module);
 
 // The functions `top` keeps as modules: its processes when it is a dataflow

@@ -16,6 +16,7 @@
 #include "hierarchy.h"
 #include "naming.h"
 #include "pass_registry.h"
+#include "shared_functions.h"
 #include "top_function.h"
 
 namespace rtlgen {
@@ -63,6 +64,7 @@ KernelResult compileModule(llvm::Module& module, const KernelOptions& given,
                            const PassRunOptions& run) {
   KernelOptions options = given;
   options.top = resolveTopFunction(module, given.top);
+  keepSharedFunctions(module, *findFunction(module, options.top), options.noInlineMinSize);
   std::vector<KernelResult> children = compileChildren(module, options, run);
   const bool region = isDataflowRegion(*findFunction(module, options.top));
   CompileState state = initialState(module, options);

@@ -32,7 +32,7 @@ void usage() {
       << "usage: rtl_gen --name NAME --top FUNCTION --out DIR [--clock-ns NS] [-I DIR]... [-D "
          "MACRO]...\n"
          "               [--depfile FILE] [--emit-ir FILE] [--no-share] [--no-share-registers]\n"
-         "               [--no-share-memories] [--keep-const-mul]\n"
+         "               [--no-share-memories] [--keep-const-mul] [--no-inline-min-size N]\n"
          "               [--fp64-units add=N,mul=N,div=N,sqrt=N] [--dual-port PORT[,PORT]...]\n"
          "               [--fp64-copies N] [--passes=P,P...] [--print-after=P|all]... SOURCE...\n"
          "       rtl_gen --list-passes\n"
@@ -48,6 +48,11 @@ void usage() {
          "               at once share one, of the larger depth)\n"
          "  --keep-const-mul  multiplies by constants stay multipliers (no shift-and-add "
          "lowering)\n"
+         "  --no-inline-min-size  a function of at least N IR instructions called from two or "
+         "more\n"
+         "               sites, with integer parameters and result, is kept as one sub-module "
+         "(as\n"
+         "               NAVION_NO_INLINE) instead of inlined at each call (default 0: off)\n"
          "  --fp64-units  at most N binary64 units of a class; the schedulers keep to it (0: no "
          "limit)\n"
          "  --dual-port  the memory port PORT (its Verilog name, e.g. sys_h) gets a read port and "
@@ -97,10 +102,18 @@ int main(int argc, char** argv) {
   std::vector<std::string> args;
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
-    static const char* const kValued[] = {
-        "--name",     "--top",     "--out",        "--clock-ns",    "--max-memory-bits",
-        "--depfile",  "--emit-ir", "--fp64-units", "--fp64-copies", "--dual-port",
-        "--clang-arg"};
+    static const char* const kValued[] = {"--name",
+                                          "--top",
+                                          "--out",
+                                          "--clock-ns",
+                                          "--max-memory-bits",
+                                          "--depfile",
+                                          "--emit-ir",
+                                          "--fp64-units",
+                                          "--fp64-copies",
+                                          "--dual-port",
+                                          "--clang-arg",
+                                          "--no-inline-min-size"};
     const size_t eq = a.find('=');
     bool split = false;
     if (a.rfind("--", 0) == 0 && eq != std::string::npos)
@@ -175,7 +188,19 @@ int main(int argc, char** argv) {
       ko.shareRegisters = false;
     else if (a == "--no-share-memories")
       ko.shareMemories = false;
-    else if (a == "--keep-const-mul")
+    else if (a == "--no-inline-min-size") {
+      const std::string v = value("a number of IR instructions");
+      char* end = nullptr;
+      errno = 0;
+      const unsigned long n = std::strtoul(v.c_str(), &end, 10);
+      if (v.empty() || v[0] == '-' || !end || *end || errno == ERANGE || n > 1000000) {
+        std::cerr << "rtl_gen: error: --no-inline-min-size wants a number of instructions from 0 "
+                     "to 1000000, got '"
+                  << v << "'\n";
+        return 2;
+      }
+      ko.noInlineMinSize = unsigned(n);
+    } else if (a == "--keep-const-mul")
       ko.lowerConstantMultiplies = false;
     else if (a == "--fp64-units") {
       std::string v = value("a list CLASS=N,... (add, mul, div, sqrt)"), why;

@@ -1,5 +1,6 @@
 #include "verilog_emitter.h"
 
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -471,7 +472,10 @@ class Emitter {
               "exit_kind_q <= 2'd" + std::to_string(int(kernelExitKind(call))) +
               "; exit_status_q <= " + c_.ref(kernelExitStatus(call), int(b), st) + ";");
         } else if (op.kind == OpKind::SubCall) {
-          emitSubCall(op, int(b), st, wires, units);
+          const std::string callee =
+              llvm::cast<llvm::CallInst>(inst)->getCalledFunction()->getName().str();
+          if (!subCalls_.count(callee)) subCallOrder_.push_back(callee);
+          subCalls_[callee].push_back({&op, int(b), st});
         } else if (isWaitOp(op.kind)) {
           auto* call = llvm::cast<llvm::CallInst>(inst);
           const auto* arg = llvm::cast<llvm::Argument>(streamOf(call));
@@ -548,6 +552,9 @@ class Emitter {
         }
       }
     }
+
+    for (const std::string& callee : subCallOrder_)
+      emitSubCalls(subCalls_.at(callee), wires, units);
 
     if (exits_) {
       // How the latest call ended: cleared at start, set by exit()/abort().
@@ -731,60 +738,96 @@ class Emitter {
       os << "\n                  : " << inStateNamed(waits_[k].state) << " ? 16'd" << k + 1;
     os << "\n                  : 16'd0;\n`endif\n";
   }
-  // One instance per call: started in the call's state, which waits for its done.
-  void emitSubCall(const CdfgOp& op, int b, int st, std::ostream& wires, std::ostream& units) {
-    auto* call = llvm::cast<llvm::CallInst>(op.inst);
+  // One instance per called function, shared by its call sites (the FSM is in
+  // one call's state at a time): started in a call's state, which waits for
+  // its done; the arguments, and the banks the callee's ports reach, are
+  // those of the call whose state the FSM is in.
+  struct SubCallSite {
+    const CdfgOp* op;
+    int block;
+    int state;  // within the block
+  };
+  void emitSubCalls(const std::vector<SubCallSite>& sites, std::ostream& wires,
+                    std::ostream& units) {
+    auto* first = llvm::cast<llvm::CallInst>(sites.front().op->inst);
+    llvm::Function* callee = first->getCalledFunction();
     const Submodule* sub = nullptr;
     for (const Submodule& s : c_.o.submodules)
-      if (s.function == call->getCalledFunction()->getName()) sub = &s;
+      if (s.function == callee->getName()) sub = &s;
     if (!sub)
-      throw CompileError(callerLocationOf(call) + ": internal error: no module compiled for " +
-                         sourceName(call->getCalledFunction()));
+      throw CompileError(callerLocationOf(first) + ": internal error: no module compiled for " +
+                         sourceName(callee));
     const ModuleInterface& itf = *sub->interface;
     if (itf.exits)
-      fail(callerLocationOf(call), "the call to " + sourceName(call->getCalledFunction()) +
-                                       " may end the kernel on exit() or abort(), which a "
-                                       "NAVION_NO_INLINE function cannot do; return a status to "
-                                       "the caller and exit there");
+      fail(callerLocationOf(first), "the call to " + sourceName(callee) +
+                                        " may end the kernel on exit() or abort(), which a "
+                                        "NAVION_NO_INLINE function cannot do; return a status to "
+                                        "the caller and exit there");
     if (!itf.streams.empty())
-      fail(callerLocationOf(call), "the call to " + sourceName(call->getCalledFunction()) +
-                                       " passes streams; a NAVION_NO_INLINE function called "
-                                       "outside a dataflow region takes integers and arrays");
-    const int ws = c_.fsm.firstState[size_t(b)] + st;
-    const std::string u =
-        c_.names.unique("call_" + verilogIdentifier(sourceName(call->getCalledFunction()), "f"));
+      fail(callerLocationOf(first), "the call to " + sourceName(callee) +
+                                        " passes streams; a NAVION_NO_INLINE function called "
+                                        "outside a dataflow region takes integers and arrays");
+    std::vector<int> states;  // each site's global state
+    std::string anyCall;
+    for (const SubCallSite& site : sites) {
+      states.push_back(c_.fsm.firstState[size_t(site.block)] + site.state);
+      anyCall += (anyCall.empty() ? "" : " || ") + inStateNamed(states.back());
+    }
+    if (sites.size() > 1) anyCall = "(" + anyCall + ")";
+    // One value per site, chosen by the state the FSM is in.
+    auto bySite = [&](const std::function<std::string(size_t)>& valueAt) {
+      std::string e;
+      for (size_t k = 0; k + 1 < sites.size(); ++k)
+        e += inStateNamed(states[k]) + " ? " + valueAt(k) + " : ";
+      return e + valueAt(sites.size() - 1);
+    };
+    const std::string u = c_.names.unique("call_" + verilogIdentifier(sourceName(callee), "f"));
     for (const char* sfx : {"_busy", "_start", "_done", "_ret"}) c_.names.reserve(u + sfx);
-    waitCond_[ws] = u + "_done";
+    for (int ws : states) waitCond_[ws] = u + "_done";
     wires << "  wire " << u << "_done;\n  reg " << u << "_busy;\n  wire " << u
-          << "_start = " << inStateNamed(ws) << " && !" << u << "_busy;\n";
+          << "_start = " << anyCall << " && !" << u << "_busy;\n";
     c_.registerBits += 1;
     if (itf.returnWidth) {
       wires << "  wire " << verilogRange(itf.returnWidth) << u << "_ret;\n";
-      if (op.width)
-        wires << "  wire " << verilogRange(op.width) << c_.valueName.at(op.inst) << " = " << u
-              << "_ret"
-              << (op.width < itf.returnWidth ? "[" + std::to_string(op.width - 1) + ":0]" : "")
+      for (const SubCallSite& site : sites) {
+        if (!site.op->width) continue;
+        wires << "  wire " << verilogRange(site.op->width) << c_.valueName.at(site.op->inst)
+              << " = " << u << "_ret"
+              << (site.op->width < itf.returnWidth
+                      ? "[" + std::to_string(site.op->width - 1) + ":0]"
+                      : "")
               << ";\n";
+      }
     }
     units << "  always @(posedge clk) begin\n    if (rst) " << u << "_busy <= 1'b0;\n    else if "
-          << inStateNamed(ws) << " " << u << "_busy <= !" << u << "_done;\n  end\n";
+          << anyCall << " " << u << "_busy <= !" << u << "_done;\n  end\n";
     units << "  " << itf.moduleName << " u_" << u << " (.clk(clk), .rst(rst), .start(" << u
           << "_start), .done(" << u
           << "_done),\n    /* verilator lint_off PINCONNECTEMPTY */ "
              ".idle() /* verilator lint_on PINCONNECTEMPTY */";
     for (const ScalarPort& p : itf.scalars)
-      units << ", ." << p.name << "("
-            << c_.bitsOf(call->getArgOperand(unsigned(p.argIndex)), b, st, p.width - 1, 0) << ")";
+      units << ", ." << p.name << "(" << bySite([&](size_t k) {
+        const SubCallSite& site = sites[k];
+        auto* call = llvm::cast<llvm::CallInst>(site.op->inst);
+        return c_.bitsOf(call->getArgOperand(unsigned(p.argIndex)), site.block, site.state,
+                         p.width - 1, 0);
+      }) << ")";
     if (itf.returnWidth) units << ", .return_value(" << u << "_ret)";
-    // Arrays: the callee's port drives the caller's bank during the call.
+    // Arrays: the callee's port drives the bank of the call whose state the FSM is in.
     for (const MemoryBank& p : itf.memoryPorts) {
-      const CallBinding* bind = nullptr;
-      for (const CallBinding& cb : c_.m.calls)
-        if (cb.call == call && cb.argNo == unsigned(p.argIndex)) bind = &cb;
-      if (!bind)
-        throw CompileError(callerLocationOf(call) + ": internal error: no memory bound to port " +
-                           p.name + " of " + sourceName(call->getCalledFunction()));
-      const MemoryBank& bank = c_.m.banks[bind->bank];
+      std::vector<const MemoryBank*> banks;
+      std::vector<unsigned> bankIndex;
+      for (const SubCallSite& site : sites) {
+        auto* call = llvm::cast<llvm::CallInst>(site.op->inst);
+        const CallBinding* bind = nullptr;
+        for (const CallBinding& cb : c_.m.calls)
+          if (cb.call == call && cb.argNo == unsigned(p.argIndex)) bind = &cb;
+        if (!bind)
+          throw CompileError(callerLocationOf(call) + ": internal error: no memory bound to port " +
+                             p.name + " of " + sourceName(callee));
+        banks.push_back(&c_.m.banks[bind->bank]);
+        bankIndex.push_back(bind->bank);
+      }
       const std::string f = c_.names.unique(u + "_" + p.name);
       wires << "  /* verilator lint_off UNUSEDSIGNAL */\n  wire " << verilogRange(p.addrWidth) << f
             << "_addr;\n  wire " << f << "_ce;\n";
@@ -799,10 +842,18 @@ class Emitter {
         units << ", ." << p.name << "_we(" << f << "_we), ." << p.name << "_wdata(" << f
               << "_wdata)";
       if (lanes) units << ", ." << p.name << "_be(" << f << "_be)";
-      if (p.read)
-        units << ", ." << p.name << "_rdata(" << bank.name << "_rdata"
-              << (p.width < bank.width ? "[" + std::to_string(p.width - 1) + ":0]" : "") << ")";
-      forwards_.push_back({bind->bank, ws, f, p.written, lanes, p.width, p.storeBytes});
+      if (p.read) {
+        // Read data comes a cycle after the address, in the same (held) call state.
+        bool oneBank = true;
+        for (const MemoryBank* bank : banks) oneBank = oneBank && bank == banks.front();
+        auto rdataOf = [&](size_t k) {
+          return banks[k]->name + "_rdata" +
+                 (p.width < banks[k]->width ? "[" + std::to_string(p.width - 1) + ":0]" : "");
+        };
+        units << ", ." << p.name << "_rdata(" << (oneBank ? rdataOf(0) : bySite(rdataOf)) << ")";
+      }
+      for (size_t k = 0; k < sites.size(); ++k)
+        forwards_.push_back({bankIndex[k], states[k], f, p.written, lanes, p.width, p.storeBytes});
     }
     if (!itf.leaves.empty())
       units << "\n`ifdef VERILATOR\n    , /* verilator lint_off PINCONNECTEMPTY */ .dbg_wait() /* "
@@ -899,6 +950,8 @@ class Emitter {
     uint64_t storeBytes;  // the port's byte lanes (at most the bank's)
   };
   std::vector<Forward> forwards_;
+  std::map<std::string, std::vector<SubCallSite>> subCalls_;  // callee's LLVM name -> its calls
+  std::vector<std::string> subCallOrder_;                     // callees in order of first call
   std::vector<StreamPort> streams_;
   std::map<int, size_t> streamIndex_;  // argument index -> streams_
   std::vector<WaitOp> waits_;

@@ -117,6 +117,12 @@ navion_rtl_cosim_group(cosim_global_struct_test KERNELS gs_state LIBS navion_hls
 navion_rtl_cosim_group(cosim_dataflow_test KERNELS
   df_pair df_chain df_fork_join df_buffer df_deadlock df_stream_sum df_nested df_sub_calls df_sub_arrays df_sub_lanes
   LIBS navion_hls_common)
+if(TARGET rtl_gen_cosim_dataflow_test)
+  # The sub-module tests count the instances in the generated Verilog.
+  target_compile_definitions(rtl_gen_cosim_dataflow_test PRIVATE
+    DF_SUB_CALLS_V="$<TARGET_PROPERTY:df_sub_calls_rtl,NAVION_RTL_VERILOG>"
+    DF_SUB_ARRAYS_V="$<TARGET_PROPERTY:df_sub_arrays_rtl,NAVION_RTL_VERILOG>")
+endif()
 
 # Double precision through the binary64 library (rtl_gen/lib/fp64).
 navion_rtl_cosim_group(cosim_fp64_test KERNELS fp_matvec fp_newton fp_compare fp_convert fp_imu fp_accum fp_reduce)
@@ -333,6 +339,18 @@ if(gen_available)
   navion_add_gtest(NAME rtl_gen_cosim_generality_test SOURCES cosim/cosim_generality_test.cpp
     LIBS ${gen_libs} nlohmann_json::nlohmann_json LABELS cosim)
   target_compile_definitions(rtl_gen_cosim_generality_test PRIVATE ${gen_defs})
+  # The NTT with functions of 40+ IR instructions called from several sites
+  # kept as sub-modules (powmod), against the inlined build's report.
+  navion_add_hls_kernel(NAME gen_ntt_kept TOP ntt SOURCES ${GEN}/ntt.cpp INCLUDES ${GEN}
+    RTL_GEN_ARGS --no-inline-min-size=40)
+  if(gen_ntt_kept_RTL_AVAILABLE)
+    get_target_property(v gen_ntt_kept_rtl NAVION_RTL_VERILOG)
+    string(REPLACE ".v" ".qor.json" kept_stats ${v})
+    navion_add_gtest(NAME rtl_gen_cosim_shared_functions_test SOURCES cosim/cosim_shared_functions_test.cpp
+      LIBS gen_ntt_kept_csim gen_ntt_kept_rtl nlohmann_json::nlohmann_json LABELS cosim)
+    target_compile_definitions(rtl_gen_cosim_shared_functions_test PRIVATE
+      GEN_NTT_KEPT_STATS="${kept_stats}" GEN_NTT_KEPT_V="${v}" ${gen_defs})
+  endif()
   add_custom_target(rtl_gen_update_generality_table
     COMMAND ${CMAKE_COMMAND} -E env NAVION_GENERALITY_TABLE=${CMAKE_CURRENT_BINARY_DIR}/generality_table.md
             $<TARGET_FILE:rtl_gen_cosim_generality_test>

@@ -22,6 +22,7 @@
 #include "df_sub_arrays_rtl.h"
 #include "df_sub_calls_rtl.h"
 #include "df_sub_lanes_rtl.h"
+#include "file_bits.h"
 
 namespace {
 
@@ -226,6 +227,25 @@ TEST(CosimDataflow, SubmoduleCallsOnTheCallersArrays) {
     ASSERT_EQ(rtl::df_sub_arrays(in.data(), rtl.data()), expect) << "trial " << trial;
     ASSERT_EQ(rtl, csim) << "trial " << trial;
   }
+}
+
+// Instances of `module` in a generated Verilog text.
+int instancesOf(const std::string& verilog, const std::string& module) {
+  int n = 0;
+  for (size_t at = verilog.find("\n  " + module + " u_"); at != std::string::npos;
+       at = verilog.find("\n  " + module + " u_", at + 1))
+    ++n;
+  return n;
+}
+
+TEST(CosimDataflow, OneInstancePerCalledFunction) {
+  // gcd_u32 is called from two sites, sa_prefix and sa_check from two each
+  // (on different banks): one instance each, shared by its calls.
+  const std::string calls = rtlgen_test::text(DF_SUB_CALLS_V);
+  EXPECT_EQ(instancesOf(calls, "df_sub_calls_gcd_u32"), 1) << DF_SUB_CALLS_V;
+  const std::string arrays = rtlgen_test::text(DF_SUB_ARRAYS_V);
+  EXPECT_EQ(instancesOf(arrays, "df_sub_arrays_sa_prefix"), 1) << DF_SUB_ARRAYS_V;
+  EXPECT_EQ(instancesOf(arrays, "df_sub_arrays_sa_check"), 1) << DF_SUB_ARRAYS_V;
 }
 
 TEST(CosimDataflow, SubmoduleWritesTheCallersArrayThroughByteLanes) {
