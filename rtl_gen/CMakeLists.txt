@@ -75,7 +75,8 @@ target_link_libraries(rtl_gen PRIVATE rtl_gen_core)
 
 # One GoogleTest binary per stage test (label unit).
 foreach(stage naming frontend pass_pipeline legality memory_lowering delay_model cdfg scheduler modulo_scheduler verilog_emitter
-              signature wrapper_emitter unit_binding unit_limits mul_by_constant loop_flatten)
+              signature wrapper_emitter unit_binding unit_limits mul_by_constant loop_flatten shared_functions
+              kernel_exit)
   navion_add_gtest(NAME rtl_gen_${stage}_test SOURCES src/${stage}_test.cpp LIBS rtl_gen_core rtl_gen_test_support
                    LABELS unit)
 endforeach()
