@@ -41,39 +41,6 @@ CycleNs chain(CycleNs in, double d, double clock) {
 
 using OpRef = std::pair<int, int>;  // (block, op)
 
-// The II a loop asks for. After a partial unroll LLVM's unroller gives the
-// unrolled loop the follow-up attributes clang wrote for it as one nested
-// node of the new loop ID, so nested nodes are searched too, as are the
-// vectorizer's follow-up attributes.
-std::optional<int> pipelineRequest(const llvm::Loop* loop) {
-  llvm::MDNode* id = loop->getLoopID();
-  if (!id) return std::nullopt;
-  std::function<std::optional<int>(const llvm::MDNode*, int)> find =
-      [&](const llvm::MDNode* node, int depth) -> std::optional<int> {
-    for (unsigned k = 1; k < node->getNumOperands(); ++k) {
-      auto* opt = llvm::dyn_cast_or_null<llvm::MDNode>(node->getOperand(k).get());
-      if (!opt || opt == node || opt->getNumOperands() == 0) continue;
-      auto* name = llvm::dyn_cast_or_null<llvm::MDString>(opt->getOperand(0).get());
-      if (name && name->getString() == "llvm.loop.pipeline.disable") return 0;
-      if (name && name->getString() == "llvm.loop.pipeline.initiationinterval" &&
-          opt->getNumOperands() > 1) {
-        if (auto* c = llvm::mdconst::dyn_extract<llvm::ConstantInt>(opt->getOperand(1)))
-          return int(c->getSExtValue());
-      }
-      if (!name && depth < 2 && opt->isDistinct() && opt->getOperand(0).get() == opt)
-        if (auto r = find(opt, depth + 1)) return r;
-      // vectorize(assume_safety) (NAVION_INDEPENDENT): clang moves the loop's
-      // other attributes into the vectorizer's follow-up loop ID.
-      if (name && name->getString().startswith("llvm.loop.vectorize.followup") && depth < 2)
-        for (unsigned f = 1; f < opt->getNumOperands(); ++f)
-          if (auto* fl = llvm::dyn_cast_or_null<llvm::MDNode>(opt->getOperand(f).get()))
-            if (auto r = find(fl, depth + 1)) return r;
-    }
-    return std::nullopt;
-  };
-  return find(id, 0);
-}
-
 // The access groups of llvm.loop.parallel_accesses in a loop's ID.
 std::set<const llvm::MDNode*> parallelAccessGroups(const llvm::Loop* loop) {
   std::set<const llvm::MDNode*> groups;
@@ -425,6 +392,39 @@ class LoopScheduler {
 };
 
 }  // namespace
+
+// The II a loop asks for. After a partial unroll LLVM's unroller gives the
+// unrolled loop the follow-up attributes clang wrote for it as one nested
+// node of the new loop ID, so nested nodes are searched too, as are the
+// vectorizer's follow-up attributes.
+std::optional<int> pipelineRequest(const llvm::Loop* loop) {
+  llvm::MDNode* id = loop->getLoopID();
+  if (!id) return std::nullopt;
+  std::function<std::optional<int>(const llvm::MDNode*, int)> find =
+      [&](const llvm::MDNode* node, int depth) -> std::optional<int> {
+    for (unsigned k = 1; k < node->getNumOperands(); ++k) {
+      auto* opt = llvm::dyn_cast_or_null<llvm::MDNode>(node->getOperand(k).get());
+      if (!opt || opt == node || opt->getNumOperands() == 0) continue;
+      auto* name = llvm::dyn_cast_or_null<llvm::MDString>(opt->getOperand(0).get());
+      if (name && name->getString() == "llvm.loop.pipeline.disable") return 0;
+      if (name && name->getString() == "llvm.loop.pipeline.initiationinterval" &&
+          opt->getNumOperands() > 1) {
+        if (auto* c = llvm::mdconst::dyn_extract<llvm::ConstantInt>(opt->getOperand(1)))
+          return int(c->getSExtValue());
+      }
+      if (!name && depth < 2 && opt->isDistinct() && opt->getOperand(0).get() == opt)
+        if (auto r = find(opt, depth + 1)) return r;
+      // vectorize(assume_safety) (NAVION_INDEPENDENT): clang moves the loop's
+      // other attributes into the vectorizer's follow-up loop ID.
+      if (name && name->getString().startswith("llvm.loop.vectorize.followup") && depth < 2)
+        for (unsigned f = 1; f < opt->getNumOperands(); ++f)
+          if (auto* fl = llvm::dyn_cast_or_null<llvm::MDNode>(opt->getOperand(f).get()))
+            if (auto r = find(fl, depth + 1)) return r;
+    }
+    return std::nullopt;
+  };
+  return find(id, 0);
+}
 
 int resourceMII(const Cdfg& cdfg, const LoopPipeline& loop, const MemoryMap& memories,
                 std::string* whyOut, const DelayModel& model) {

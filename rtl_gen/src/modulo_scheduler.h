@@ -30,6 +30,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -39,6 +40,7 @@
 #include "memory_lowering.h"
 
 namespace llvm {
+class Loop;
 class MDNode;
 class PHINode;
 }  // namespace llvm
@@ -116,5 +118,9 @@ int resourceMII(const Cdfg& cdfg, const LoopPipeline& loop, const MemoryMap& mem
 
 // file:line: note: ... lines for the report on stderr.
 std::string loopNote(const LoopPipeline& loop);
+
+// The II a loop's metadata asks for (NAVION_PIPELINE(N)); 0 for
+// NAVION_PIPELINE_OFF; none when it asks for nothing.
+std::optional<int> pipelineRequest(const llvm::Loop* loop);
 
 }  // namespace rtlgen

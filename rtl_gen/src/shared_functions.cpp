@@ -3,7 +3,9 @@
 #include <map>
 #include <set>
 
+#include <llvm/Analysis/LoopInfo.h>
 #include <llvm/IR/Constants.h>
+#include <llvm/IR/Dominators.h>
 #include <llvm/IR/Function.h>
 #include <llvm/IR/GlobalVariable.h>
 #include <llvm/IR/InstIterator.h>
@@ -13,6 +15,7 @@
 
 #include "hierarchy.h"
 #include "kernel_exit.h"
+#include "modulo_scheduler.h"
 
 namespace rtlgen {
 
@@ -37,14 +40,15 @@ class Analysis {
  public:
   Analysis(llvm::Module& module) : noInline_(noInlineFunctions(module)) {}
 
-  // The callees of f that are inlined into it (defined, not kept).
-  std::vector<llvm::Function*> inlinedCallees(llvm::Function& f) {
+  // Whether a call of c is inlined (c is defined and not kept).
+  bool inlined(const llvm::Function& c) const { return !c.isDeclaration() && !kept(c, noInline_); }
+
+  // The callees of f that are inlined into it.
+  std::vector<llvm::Function*> inlinedCallees(llvm::Function& f) const {
     std::vector<llvm::Function*> out;
     for (llvm::Instruction& inst : llvm::instructions(f))
       if (auto* call = llvm::dyn_cast<llvm::CallBase>(&inst))
-        if (llvm::Function* c = call->getCalledFunction();
-            c && !c->isDeclaration() && !kept(*c, noInline_))
-          out.push_back(c);
+        if (llvm::Function* c = call->getCalledFunction(); c && inlined(*c)) out.push_back(c);
     return out;
   }
 
@@ -104,22 +108,32 @@ std::vector<llvm::Function*> keepSharedFunctions(llvm::Module& module, llvm::Fun
   std::vector<llvm::Function*> out;
   if (minSize == 0 || isDataflowRegion(top)) return out;
   Analysis an(module);
-  // Call sites in the functions the top reaches through inlined calls.
+  // Call sites in the functions the top reaches through inlined calls; a
+  // call inside a loop marked NAVION_PIPELINE stays inlined (a sub-module's
+  // call would keep the loop from being pipelined).
   std::map<llvm::Function*, unsigned> sites;
+  std::set<llvm::Function*> inPipelinedLoop;
   std::set<llvm::Function*> reached;
   std::vector<llvm::Function*> stack = {&top};
   while (!stack.empty()) {
     llvm::Function* f = stack.back();
     stack.pop_back();
     if (!reached.insert(f).second) continue;
-    for (llvm::Function* c : an.inlinedCallees(*f)) {
+    llvm::DominatorTree dt(*f);
+    llvm::LoopInfo loops(dt);
+    for (llvm::Instruction& inst : llvm::instructions(*f)) {
+      auto* call = llvm::dyn_cast<llvm::CallBase>(&inst);
+      llvm::Function* c = call ? call->getCalledFunction() : nullptr;
+      if (!c || !an.inlined(*c)) continue;
       ++sites[c];
       stack.push_back(c);
+      for (const llvm::Loop* l = loops.getLoopFor(inst.getParent()); l; l = l->getParentLoop())
+        if (pipelineRequest(l).value_or(0) > 0) inPipelinedLoop.insert(c);
     }
   }
   for (llvm::Function& f : module) {
     auto it = sites.find(&f);
-    if (it == sites.end() || it->second < 2 || &f == &top) continue;
+    if (it == sites.end() || it->second < 2 || &f == &top || inPipelinedLoop.count(&f)) continue;
     if (an.size(f) < minSize || !an.qualifies(f)) continue;
     out.push_back(&f);
   }

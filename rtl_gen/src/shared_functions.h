@@ -4,7 +4,8 @@
 // and one instance of the function's module serves every call
 // (verilog_emitter.cpp). Only functions the hierarchy takes as they are
 // qualify: integer parameters and an integer or void result, no mutable
-// global reached, no exit()/abort(), no streams, no dataflow region.
+// global reached, no exit()/abort(), no streams, no dataflow region, and no
+// call inside a loop marked NAVION_PIPELINE.
 #pragma once
 
 #include <string>

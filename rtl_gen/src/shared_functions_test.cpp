@@ -66,6 +66,24 @@ TEST(SharedFunctions, KeepsOnlyLargeIntegerFunctionsOfSeveralCallSites) {
   EXPECT_TRUE(kept(100000).empty());
 }
 
+TEST(SharedFunctions, ACallInAPipelinedLoopStaysInlined) {
+  // A sub-module's call would keep the loop from being pipelined.
+  llvm::LLVMContext context;
+  FrontendOptions fe;
+  fe.sources = {
+      testing::writeSnippet("static unsigned step(unsigned x) {\n"
+                            "  for (int i = 0; i < 4; ++i) x = (x ^ (x >> 7)) * 0x9e3779b1u;\n"
+                            "  return x;\n}\n"
+                            "unsigned top(const unsigned* a, int n) {\n"
+                            "  unsigned s = step(unsigned(n));\n"
+                            "#pragma clang loop pipeline_initiation_interval(1)\n"
+                            "  for (int i = 0; i < n; ++i) s += step(a[i]);\n"
+                            "  return s;\n}\n",
+                            "piped.cpp")};
+  std::unique_ptr<llvm::Module> m = compileToIr(fe, context);
+  EXPECT_TRUE(keepSharedFunctions(*m, *findFunction(*m, "top"), 1).empty());
+}
+
 TEST(SharedFunctions, KeptFunctionIsOneSubmoduleOfTheTop) {
   auto compile = [](unsigned minSize) {
     auto c = std::make_unique<testing::Compiled>();
