@@ -65,7 +65,9 @@ TEST(NavionCli, UnknownSubcommandAndBadNumbersAreNamed) {
   struct Case {
     std::string args, expect;
   } cases[] = {
-      {"frobnicate", "unknown subcommand 'frobnicate' (subcommands: config, eval, info"},
+      {"frobnicate",
+       "unknown subcommand 'frobnicate' (subcommands: adapt, chip-report, config, cycles, eval, "
+       "info"},
       {"run --seed -1 --out " + out, "--seed: '-1' is not an integer in [0, 18446744073709551615]"},
       {"run --seed 1e23 --out " + out, "--seed: '1e23' is not an integer"},
       {"run --seed 18446744073709551616 --out " + out, "--seed: '18446744073709551616' is not"},
