@@ -38,7 +38,9 @@ navion_add_hls_kernel(NAME chip_vfe TOP navion_chip_vfe_top ${_vfe_rtl}
 # (chip_ife.h) and the back end's control (chip_be.h) around the blocks'
 # kernels, on the chip's memories. Its RTL (rtl_gen about two minutes, the
 # Verilated model's compile tens of minutes; with waveforms, `navion run
-# --chip rtl --trace`) only with -DNAVION_CHIP_RTL=ON.
+# --chip rtl --trace`) only with -DNAVION_CHIP_RTL=ON. Every block runs on
+# its own gated clock (rtl_gen --clock-gate): idle blocks do not switch, and
+# the Verilated model evaluates only the blocks at work.
 option(NAVION_CHIP_RTL "Build the whole chip (navion_chip_top) through rtl_gen and Verilator (chip_top_rtl, navion run --chip rtl)" OFF)
 set(_top_rtl NO_RTL)
 if(NAVION_CHIP_RTL)
@@ -48,7 +50,7 @@ navion_add_hls_kernel(NAME chip_top TOP navion_chip_top ${_top_rtl}
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tops/chip_top.cpp
   LIBS navion_chip navion_fc navion_ft navion_fd navion_ur navion_sm navion_gv navion_ife
   navion_be
-  RTL_GEN_ARGS ${_geom_units})
+  RTL_GEN_ARGS ${_geom_units} --clock-gate)
 
 navion_add_hls_kernel(NAME chip_geometry TOP navion_chip_geometry_top
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tops/chip_geometry_top.cpp LIBS navion_chip

@@ -221,7 +221,8 @@ CdfgOp classify(llvm::Instruction& inst) {
                      "NAVION_NO_INLINE function called outside a dataflow region takes "
                      "integers, double and float values, and whole arrays");
         }
-        if (!call->getType()->isVoidTy() && !call->getType()->isIntegerTy())
+        if (!call->getType()->isVoidTy() && !call->getType()->isIntegerTy() &&
+            !call->getType()->isDoubleTy() && !call->getType()->isFloatTy())
           fail(callerLocationOf(&inst), "the call to " + sourceName(callee) +
                                             " returns a value that is not an integer; a "
                                             "NAVION_NO_INLINE function returns integers");
@@ -294,7 +295,10 @@ Cdfg buildCdfg(llvm::Function& top) {
         block.phis.push_back(phi);
         continue;
       }
-      bool fpBits = llvm::isa<llvm::BitCastInst>(inst) && inst.getType()->isFloatingPointTy();
+      // The bits of a double or float: a bitcast's, or a sub-module's result.
+      bool fpBits = (llvm::isa<llvm::BitCastInst>(inst) ||
+                     (llvm::isa<llvm::CallInst>(inst) && !llvm::isa<llvm::IntrinsicInst>(inst))) &&
+                    inst.getType()->isFloatingPointTy();
       if (!inst.getType()->isVoidTy() && !inst.getType()->isIntegerTy() && !fpBits) {
         fail(&inst, std::string("the operation '") + inst.getOpcodeName() +
                         "' produces a value of a type rtl_gen cannot build");

@@ -299,6 +299,11 @@ class FpLowering {
             if (isFp(v->getType()) && !llvm::isa<llvm::Constant>(v))
               call->setArgOperand(a, b.CreateBitCast(bits(v), v->getType()));
           }
+          // Its double or float result: the bits on the callee's return port.
+          if (isFp(call->getType())) {
+            llvm::IRBuilder<> after(call->getNextNode());
+            map_[call] = after.CreateBitCast(call, intOf(call->getType()));
+          }
           return;
         }
         if (llvm::isa<llvm::DbgInfoIntrinsic>(ii)) {

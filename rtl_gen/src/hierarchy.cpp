@@ -1,6 +1,7 @@
 #include "hierarchy.h"
 
 #include <algorithm>
+#include <map>
 
 #include <llvm/IR/Constants.h>
 #include <llvm/IR/Function.h>
@@ -48,6 +49,81 @@ bool isRtlGenBuiltin(const llvm::Function& fn) {
   const llvm::StringRef n = fn.getName();
   return n == "navion_stream_read" || n == "navion_stream_write" || n == "navion_stream_declare" ||
          n == "navion_dataflow_marker";
+}
+
+namespace {
+
+// Whether some instruction may write `v` (a global or an address derived from it).
+bool mayWrite(const llvm::Value* v, int depth = 0) {
+  if (depth > 16) return true;
+  for (const llvm::User* u : v->users()) {
+    if (llvm::isa<llvm::LoadInst>(u)) continue;
+    if (llvm::isa<llvm::GetElementPtrInst>(u) || llvm::isa<llvm::BitCastInst>(u) ||
+        llvm::isa<llvm::ConstantExpr>(u) || llvm::isa<llvm::PHINode>(u) ||
+        llvm::isa<llvm::SelectInst>(u)) {
+      if (mayWrite(u, depth + 1)) return true;
+      continue;
+    }
+    return true;  // a store, a call, a memcpy/memset, a pointer kept somewhere
+  }
+  return false;
+}
+
+void globalsIn(const llvm::Value* v, const llvm::Instruction* at,
+               std::map<const llvm::GlobalVariable*, const llvm::Instruction*>& out) {
+  if (auto* g = llvm::dyn_cast<llvm::GlobalVariable>(v)) {
+    if (!g->isConstant() && mayWrite(g)) out.emplace(g, at);
+    return;
+  }
+  if (auto* c = llvm::dyn_cast<llvm::ConstantExpr>(v))
+    for (const llvm::Use& op : c->operands()) globalsIn(op.get(), at, out);
+}
+
+// The written globals `f` uses, and those of the functions it calls: the
+// inlined ones always, the kept ones when `throughKept`; each with a use.
+void globalsReached(llvm::Function& f, const std::set<const llvm::Function*>& noInline,
+                    bool throughKept, std::set<const llvm::Function*>& visited,
+                    std::map<const llvm::GlobalVariable*, const llvm::Instruction*>& out) {
+  if (!visited.insert(&f).second) return;
+  for (llvm::Instruction& inst : llvm::instructions(f)) {
+    for (const llvm::Use& op : inst.operands()) globalsIn(op.get(), &inst, out);
+    auto* call = llvm::dyn_cast<llvm::CallBase>(&inst);
+    llvm::Function* callee = call ? call->getCalledFunction() : nullptr;
+    if (!callee || callee->isDeclaration() || callee->isIntrinsic()) continue;
+    if (noInline.count(callee) && !throughKept) continue;
+    globalsReached(*callee, noInline, throughKept, visited, out);
+  }
+}
+
+}  // namespace
+
+void checkSharedGlobals(llvm::Function& top, const std::vector<llvm::Function*>& kept) {
+  if (kept.empty()) return;
+  std::set<const llvm::Function*> noInline = noInlineFunctions(*top.getParent());
+  for (llvm::Function* k : kept) noInline.insert(k);
+  std::map<const llvm::GlobalVariable*, const llvm::Function*> owner;
+  {
+    std::set<const llvm::Function*> visited;
+    std::map<const llvm::GlobalVariable*, const llvm::Instruction*> mine;
+    globalsReached(top, noInline, false, visited, mine);
+    for (const auto& [g, at] : mine) owner.emplace(g, &top);
+  }
+  for (llvm::Function* k : kept) {
+    std::set<const llvm::Function*> visited;
+    std::map<const llvm::GlobalVariable*, const llvm::Instruction*> mine;
+    globalsReached(*k, noInline, true, visited, mine);
+    for (const auto& [g, at] : mine) {
+      auto [it, fresh] = owner.emplace(g, k);
+      if (fresh || it->second == k) continue;
+      const std::string other = it->second == &top ? "its caller " + sourceName(&top)
+                                                   : "the sub-module " + sourceName(it->second);
+      throw CompileError(locationOf(at) + ": error: the global '" + sourceName(g) +
+                         "' is used by the NAVION_NO_INLINE function " + sourceName(k) +
+                         " and by " + other +
+                         "; each module would hold its own copy of it, so pass it to " +
+                         sourceName(k) + " as a parameter");
+    }
+  }
 }
 
 std::vector<llvm::Function*> keptCallees(llvm::Module& module, llvm::Function& top) {

@@ -34,6 +34,12 @@ std::set<const llvm::Function*> noInlineFunctions(const llvm::Module& module);
 // calls. In first-call order, each once.
 std::vector<llvm::Function*> keptCallees(llvm::Module& module, llvm::Function& top);
 
+// Throws CompileError when a global variable that some module writes is
+// reached by `top` and by one of `kept` (or by two of `kept`, counting what
+// each reaches through its own sub-modules): each module would hold its own
+// copy of it. Read-only globals may be copied.
+void checkSharedGlobals(llvm::Function& top, const std::vector<llvm::Function*>& kept);
+
 // The function named `name` (LLVM or source name) among the definitions;
 // throws CompileError when there is none or it is overloaded.
 llvm::Function* findFunction(llvm::Module& module, const std::string& name);

@@ -32,7 +32,9 @@ std::vector<KernelResult> compileChildren(llvm::Module& module, const KernelOpti
   std::vector<KernelResult> children;
   llvm::Function* top = findFunction(module, options.top);
   std::set<std::string> used;
-  for (llvm::Function* f : keptCallees(module, *top)) {
+  const std::vector<llvm::Function*> kept = keptCallees(module, *top);
+  checkSharedGlobals(*top, kept);
+  for (llvm::Function* f : kept) {
     KernelOptions co = options;
     std::string base = options.name + "_" + verilogIdentifier(sourceName(f), "process");
     co.name = base;

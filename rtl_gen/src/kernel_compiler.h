@@ -46,8 +46,9 @@ struct KernelOptions {
   uint64_t maxMemoryBits = kDefaultMaxMemoryBits;  // the largest array accepted (memory_lowering.h)
   unsigned noInlineMinSize = 0;  // functions of at least this many IR instructions called from
                                  // several sites kept as sub-modules (0: off; shared_functions.h)
-  bool process = false;          // a module instantiated by its caller (no wrapper; dbg_wait port)
-  std::string processName;       // its name in deadlock reports (the C++ function)
+  bool gateSubmoduleClocks = false;  // sub-module instances on gated clocks (--clock-gate)
+  bool process = false;     // a module instantiated by its caller (no wrapper; dbg_wait port)
+  std::string processName;  // its name in deadlock reports (the C++ function)
 };
 
 // How the pass list runs (rtl_gen --print-after).

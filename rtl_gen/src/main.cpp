@@ -34,7 +34,9 @@ void usage() {
          "               [--depfile FILE] [--emit-ir FILE] [--no-share] [--no-share-registers]\n"
          "               [--no-share-memories] [--keep-const-mul] [--no-inline-min-size N]\n"
          "               [--fp64-units add=N,mul=N,div=N,sqrt=N] [--dual-port PORT[,PORT]...]\n"
-         "               [--fp64-copies N] [--passes=P,P...] [--print-after=P|all]... SOURCE...\n"
+         "               [--fp64-copies N] [--clock-gate] [--passes=P,P...] "
+         "[--print-after=P|all]...\n"
+         "               SOURCE...\n"
          "       rtl_gen --list-passes\n"
          "  --no-share  one operator library unit per operation (no binding of operations to "
          "shared units)\n"
@@ -53,6 +55,13 @@ void usage() {
          "               sites, with integer parameters and result, is kept as one sub-module "
          "(as\n"
          "               NAVION_NO_INLINE) instead of inlined at each call (default 0: off)\n"
+         "  --clock-gate  every sub-module instance (NAVION_NO_INLINE) on its own gated clock, "
+         "running\n"
+         "               while the instance is reset, started or busy (navion_clock_gate.v): the "
+         "same\n"
+         "               cycles and bits, less switching, and a Verilated model that evaluates "
+         "only\n"
+         "               the blocks at work; for ASIC flows (FPGA flows build without it)\n"
          "  --fp64-units  at most N binary64 units of a class; the schedulers keep to it (0: no "
          "limit)\n"
          "  --dual-port  the memory port PORT (its Verilog name, e.g. sys_h) gets a read port and "
@@ -188,6 +197,8 @@ int main(int argc, char** argv) {
       ko.shareRegisters = false;
     else if (a == "--no-share-memories")
       ko.shareMemories = false;
+    else if (a == "--clock-gate")
+      ko.gateSubmoduleClocks = true;
     else if (a == "--no-inline-min-size") {
       const std::string v = value("a number of IR instructions");
       char* end = nullptr;

@@ -418,6 +418,7 @@ const std::vector<Pass>& registry() {
          eo.streams = s.result.streams;
          eo.processName = o.processName;
          eo.waitPort = o.process;
+         eo.gateSubmoduleClocks = o.gateSubmoduleClocks;
          std::string srcs;
          for (const std::string& src : o.sources) {
            std::string base = src.substr(src.find_last_of('/') + 1);

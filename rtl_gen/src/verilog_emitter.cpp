@@ -804,10 +804,24 @@ class Emitter {
     }
     units << "  always @(posedge clk) begin\n    if (rst) " << u << "_busy <= 1'b0;\n    else if "
           << anyCall << " " << u << "_busy <= !" << u << "_done;\n  end\n";
-    units << "  " << itf.moduleName << " u_" << u << " (.clk(clk), .rst(rst), .start(" << u
-          << "_start), .done(" << u
-          << "_done),\n    /* verilator lint_off PINCONNECTEMPTY */ "
-             ".idle() /* verilator lint_on PINCONNECTEMPTY */";
+    std::string clock = "clk", idle =
+                                   "/* verilator lint_off PINCONNECTEMPTY */ .idle() /* "
+                                   "verilator lint_on PINCONNECTEMPTY */";
+    if (c_.o.gateSubmoduleClocks) {
+      // The instance's clock runs while it is reset, started or not idle (done
+      // included: its last edge returns it to idle), so its state and the logic
+      // behind it change only in those cycles, as without the gate.
+      c_.names.reserve(u + "_idle");
+      c_.names.reserve(u + "_gclk");
+      c_.libs.insert("navion_clock_gate");
+      wires << "  wire " << u << "_idle;\n  wire " << u << "_gclk;\n";
+      units << "  navion_clock_gate u_" << u << "_cg (.clk(clk), .en(rst || " << u << "_start || !"
+            << u << "_idle), .gclk(" << u << "_gclk));\n";
+      clock = u + "_gclk";
+      idle = ".idle(" + u + "_idle)";
+    }
+    units << "  " << itf.moduleName << " u_" << u << " (.clk(" << clock << "), .rst(rst), .start("
+          << u << "_start), .done(" << u << "_done),\n    " << idle;
     for (const ScalarPort& p : itf.scalars)
       units << ", ." << p.name << "(" << bySite([&](size_t k) {
         const SubCallSite& site = sites[k];
@@ -816,6 +830,23 @@ class Emitter {
                          p.width - 1, 0);
       }) << ")";
     if (itf.returnWidth) units << ", .return_value(" << u << "_ret)";
+    // One memory per array parameter at each call: two of the callee's ports on
+    // one bank would drive its single port in the same states.
+    for (const SubCallSite& site : sites) {
+      auto* call = llvm::cast<llvm::CallInst>(site.op->inst);
+      std::map<unsigned, unsigned> argOfBank;
+      for (const CallBinding& cb : c_.m.calls) {
+        if (cb.call != call) continue;
+        auto [it, fresh] = argOfBank.emplace(cb.bank, cb.argNo);
+        if (!fresh && it->second != cb.argNo)
+          fail(callerLocationOf(call),
+               "the call to " + sourceName(callee) + " passes one array as parameters " +
+                   std::to_string(std::min(it->second, cb.argNo) + 1) + " and " +
+                   std::to_string(std::max(it->second, cb.argNo) + 1) +
+                   "; a NAVION_NO_INLINE function reaches each array parameter through its own "
+                   "port, so give it distinct arrays (copy one first)");
+      }
+    }
     // Arrays: the callee's port drives the bank of the call whose state the FSM is in.
     for (const MemoryBank& p : itf.memoryPorts) {
       std::vector<const MemoryBank*> banks;

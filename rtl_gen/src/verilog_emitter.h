@@ -103,6 +103,8 @@ struct EmitOptions {
   std::string processName;          // the leaf's name in deadlock reports
   bool waitPort = false;  // give the module a dbg_wait port even without streams (a process)
   std::vector<Submodule> submodules;  // what the top's calls instantiate
+  bool gateSubmoduleClocks =
+      false;  // each sub-module instance on a gated clock (rtl_gen --clock-gate)
 };
 
 // Prints the module from the FSM structure and the register plan (made

@@ -8,6 +8,7 @@
 namespace rtlgen {
 namespace {
 
+using testing::compileError;
 using testing::compileSnippet;
 
 bool has(const std::string& text, const std::string& what) {
@@ -58,6 +59,56 @@ TEST(VerilogEmitter, CountsStatesOfTheFsm) {
   auto c = compileSnippet("int top(int a) { return a + 1; }\n", "top");
   // idle, one state for the body, done
   EXPECT_EQ(c->result.verilog.stats.states, 3);
+}
+
+// One caller array passed as two array parameters of a sub-module would put
+// both of the callee's ports on the array's single port in the same states.
+TEST(VerilogEmitter, OneArrayAsTwoSubmoduleParametersIsAnErrorAtTheCall) {
+  const std::string e = compileError(
+      "__attribute__((noinline, annotate(\"navion.no_inline\"))) void add1(const int in[8], "
+      "int out[8]) {\n"
+      "  for (int i = 0; i < 8; ++i) out[i] = in[i] + 1;\n}\n"
+      "void top(int a[8], int b[8]) {\n  add1(a, b);\n  add1(b, b);\n}\n",
+      "top");
+  EXPECT_NE(e.find("snippet.cpp:6: error: the call to add1 passes one array as parameters 1 and "
+                   "2"),
+            std::string::npos)
+      << e;
+}
+
+// A sub-module's double result comes back as its 64 bits on return_value.
+TEST(VerilogEmitter, SubmoduleReturnsADouble) {
+  auto c = compileSnippet(
+      "__attribute__((noinline, annotate(\"navion.no_inline\"))) double half(double x) {\n"
+      "  return x * 0.5;\n}\n"
+      "double top_half(double a, double* out) {\n  *out = half(a) + 1.0;\n  return 0.0;\n}\n"
+      "void top(double a, double* out) { top_half(a, out); }\n",
+      "top");
+  const std::string& v = c->result.verilog.text;
+  EXPECT_NE(v.find("wire [63:0] call_half_ret;"), std::string::npos) << v;
+  EXPECT_NE(v.find(".return_value(call_half_ret)"), std::string::npos) << v;
+}
+
+// Each module is compiled from its own copy of the IR: a written global used
+// by a sub-module and by its caller would be two memories.
+TEST(VerilogEmitter, AWrittenGlobalOfASubmoduleAndItsCallerIsAnError) {
+  const std::string e = compileError(
+      "static int g_count[4];\n"
+      "__attribute__((noinline, annotate(\"navion.no_inline\"))) int bump(int i) {\n"
+      "  g_count[i & 3] += 1;\n  return g_count[i & 3];\n}\n"
+      "int top(int i) {\n  if (i < 0) { g_count[0] = 0; return 0; }\n  return bump(i);\n}\n",
+      "top");
+  EXPECT_NE(e.find("snippet.cpp:3: error: the global 'g_count' is used by the NAVION_NO_INLINE "
+                   "function bump and by its caller top"),
+            std::string::npos)
+      << e;
+  // A table only read is copied into the module that reads it.
+  EXPECT_EQ(compileError("static const int k_t[4] = {1, 2, 3, 4};\n"
+                         "__attribute__((noinline, annotate(\"navion.no_inline\"))) int get(int "
+                         "i) {\n  return k_t[i & 3];\n}\n"
+                         "int top(int i) { return get(i) + k_t[(i + 1) & 3]; }\n",
+                         "top"),
+            "");
 }
 
 }  // namespace

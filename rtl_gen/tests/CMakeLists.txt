@@ -112,7 +112,26 @@ navion_rtl_cosim_group(cosim_regress_test KERNELS mixed_struct wide_bitint mem_m
 # A global struct of arrays split into one memory per field, its fields
 # (and whole nested structs, field by field) handed to sub-modules
 # (global_struct_split.h).
-navion_rtl_cosim_group(cosim_global_struct_test KERNELS gs_state gs_handoff LIBS navion_hls_common)
+navion_rtl_cosim_group(cosim_global_struct_test KERNELS gs_state gs_handoff gs_window gs_config LIBS navion_hls_common)
+
+# Sub-module instances on gated clocks (rtl_gen --clock-gate): the same
+# kernel body built with and without the gates, the same bits and cycles.
+navion_add_hls_kernel(NAME cg_plain TOP cg_plain SOURCES ${K}/cg_plain.cpp INCLUDES ${K}
+  LIBS navion_hls_common)
+navion_add_hls_kernel(NAME cg_gated TOP cg_gated SOURCES ${K}/cg_gated.cpp INCLUDES ${K}
+  LIBS navion_hls_common RTL_GEN_ARGS --clock-gate)
+if(cg_plain_RTL_AVAILABLE AND cg_gated_RTL_AVAILABLE)
+  foreach(k cg_plain cg_gated)
+    get_target_property(flist ${k}_rtl NAVION_RTL_FILELIST)
+    add_test(NAME rtl_gen_verilog_${k} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_verilog.sh ${flist} ${k})
+    set_tests_properties(rtl_gen_verilog_${k} PROPERTIES LABELS cosim TIMEOUT 300)
+  endforeach()
+  navion_add_gtest(NAME rtl_gen_cosim_clock_gate_test SOURCES cosim/cosim_clock_gate_test.cpp
+    LIBS cg_plain_csim cg_plain_rtl cg_gated_csim cg_gated_rtl LABELS cosim)
+  target_compile_definitions(rtl_gen_cosim_clock_gate_test PRIVATE
+    CG_GATED_V="$<TARGET_PROPERTY:cg_gated_rtl,NAVION_RTL_VERILOG>"
+    CG_PLAIN_V="$<TARGET_PROPERTY:cg_plain_rtl,NAVION_RTL_VERILOG>")
+endif()
 
 # Dataflow regions, stream parameters and the deadlock report.
 navion_rtl_cosim_group(cosim_dataflow_test KERNELS

@@ -11,7 +11,9 @@
 #include <random>
 
 #include "gs_handoff.h"
+#include "gs_config_rtl.h"
 #include "gs_handoff_rtl.h"
+#include "gs_window_rtl.h"
 #include "gs_state.h"
 #include "gs_state_rtl.h"
 
@@ -153,6 +155,66 @@ TEST(CosimGlobalStruct, WholeStructsHandedToSubmodulesMatchNativeAndTheModel) {
       EXPECT_EQ(oc[k], om[k]) << "C simulation against the model, acc_out[" << k << "], step "
                               << step;
       EXPECT_EQ(orr[k], oc[k]) << "RTL against C simulation, acc_out[" << k << "], step " << step;
+    }
+  }
+}
+
+// The chip's IMU window in small (gs_window.h): an accumulator copied whole
+// into a window slot at a variable index by a sub-module, read back by
+// another; every output bit-identical to the native build.
+TEST(CosimGlobalStruct, AccumulatorCopiedIntoAWindowSlotMatchesNative) {
+  std::mt19937 rng(97);
+  std::uniform_real_distribution<double> d(-2.0, 2.0);
+  ASSERT_EQ(gs_window(0, nullptr, nullptr), 0u);
+  ASSERT_EQ(rtl::gs_window(0, nullptr, nullptr), 0u);
+  const int ops[] = {1, 1, 2, 3, 1, 2, 1, 1, 1, 2, 3, 2, 2, 3, 0, 1, 2, 3};
+  int step = 0;
+  for (int op : ops) {
+    double in[4], oc[8] = {}, orr[8] = {};
+    for (double& x : in) x = d(rng);
+    const uint32_t hc = gs_window(op, in, oc);
+    const uint32_t hr = rtl::gs_window(op, in, orr);
+    EXPECT_EQ(hr, hc) << "op " << op << ", step " << step;
+    for (int k = 0; k < 8; ++k)
+      EXPECT_EQ(std::memcmp(&orr[k], &oc[k], sizeof(double)), 0)
+          << "out[" << k << "], op " << op << ", step " << step << ": RTL " << orr[k] << ", native "
+          << oc[k];
+    ++step;
+  }
+}
+
+// The chip's back-end configuration in small (gs_config.h): a camera copied
+// from a pointer, parameters with a nested struct of doubles and ints from
+// register words, read field by field by a sub-module.
+TEST(CosimGlobalStruct, ConfigurationHandedToASubmoduleMatchesNative) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> d(0.5, 3.0);
+  for (int trial = 0; trial < 3; ++trial) {
+    gc_camera cam;
+    for (double& v : cam.R) v = d(rng);
+    for (double& v : cam.t) v = d(rng);
+    cam.f = 400.0 + d(rng);
+    cam.cx = 370.0 + d(rng);
+    cam.cy = 240.0 + d(rng);
+    cam.baseline = 0.11 * d(rng);
+    uint32_t regs[14];
+    for (int k = 0; k < 12; ++k) {
+      const float f = float(d(rng));
+      std::memcpy(&regs[k], &f, sizeof f);
+    }
+    regs[12] = 7u + uint32_t(trial);
+    regs[13] = uint32_t(trial);
+    ASSERT_EQ(gs_config(0, &cam, regs, 0.0, nullptr), 0u);
+    ASSERT_EQ(rtl::gs_config(0, &cam, regs, 0.0, nullptr), 0u);
+    for (int step = 0; step < 3; ++step) {
+      const double x = d(rng);
+      double oc[16] = {}, orr[16] = {};
+      const uint32_t hc = gs_config(1, nullptr, nullptr, x, oc);
+      const uint32_t hr = rtl::gs_config(1, nullptr, nullptr, x, orr);
+      EXPECT_EQ(hr, hc) << "trial " << trial << ", step " << step;
+      for (int k = 0; k < 16; ++k)
+        EXPECT_EQ(std::memcmp(&orr[k], &oc[k], sizeof(double)), 0)
+            << "out[" << k << "], trial " << trial << ": RTL " << orr[k] << ", native " << oc[k];
     }
   }
 }
