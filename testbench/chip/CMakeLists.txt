@@ -31,7 +31,7 @@ else()
   set(_chip_rtl_binding chip_binding_no_rtl.cpp)
 endif()
 add_library(navion_chip_pipeline chip_pipeline.cpp chip_cycles.cpp chip_report.cpp
-  chip_binding_csim.cpp ${_chip_rtl_binding})
+  chip_binding_csim.cpp chip_binding_lockstep.cpp ${_chip_rtl_binding})
 target_include_directories(navion_chip_pipeline PUBLIC ${NAVION_TESTBENCH_INCLUDE})
 target_link_libraries(navion_chip_pipeline PUBLIC navion_chip_frontend chip_top_csim navion_run
   navion_golden_vio nlohmann_json::nlohmann_json)

@@ -55,16 +55,19 @@ struct RunArgs {
 // --trace-frames A:B (frame indices from 0, A <= B) as the chip's options.
 navion::chip::ChipRunOptions chip_options(const RunArgs& a) {
   navion::chip::ChipRunOptions o;
-  if (a.chip == "rtl") {
-    o.binding = navion::chip::chip_rtl_binding();
+  if (a.chip == "rtl" || a.chip == "lockstep") {
+    o.binding =
+        a.chip == "rtl" ? navion::chip::chip_rtl_binding() : navion::chip::chip_lockstep_binding();
     if (!o.binding)
       throw navion::stages::StageError(
-          "--chip rtl: this navion was built without the chip's RTL; configure with "
+          "--chip " + a.chip +
+          ": this navion was built without the chip's RTL; configure with "
           "-DNAVION_CHIP_RTL=ON (the Verilated chip takes tens of minutes to compile)");
   }
   if (a.trace.empty()) return o;
-  if (a.chip != "rtl")
-    throw navion::stages::StageError("--trace writes the RTL's waveform: it needs --chip rtl");
+  if (a.chip != "rtl" && a.chip != "lockstep")
+    throw navion::stages::StageError(
+        "--trace writes the RTL's waveform: it needs --chip rtl or --chip lockstep");
   const std::size_t colon = a.trace_frames.find(':');
   auto number = [&](const std::string& t) {
     if (t.empty() || t.find_first_not_of("0123456789") != std::string::npos || t.size() > 9)
@@ -458,8 +461,10 @@ navion::cli::Action setup_run(CLI::App& app) {
   app.add_option("--chip", a->chip,
                  "Run the chip (navion_chip_top: front end, IFE and BE) configured through its "
                  "registers, golden's initializer on the host; csim: C simulation, rtl: the "
-                 "Verilated RTL (built with -DNAVION_CHIP_RTL=ON)")
-      ->check(CLI::IsMember({"csim", "rtl"}));
+                 "Verilated RTL (built with -DNAVION_CHIP_RTL=ON), lockstep: both on every "
+                 "call, stopping at the first output that differs (named with its call, op, "
+                 "member and byte)")
+      ->check(CLI::IsMember({"csim", "rtl", "lockstep"}));
   app.add_option("--trace", a->trace,
                  "With --chip rtl: write the RTL's waveform (FST) of the frames --trace-frames "
                  "to this file");

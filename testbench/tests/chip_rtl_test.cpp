@@ -19,29 +19,13 @@
 #include "navion/chip/chip_binding.h"
 #include "navion/chip/chip_pipeline.h"
 #include "navion/dataset/reader.h"
+#include "navion/run/run_vio.h"
 #include "navion/synth/generator.h"
+#include "vio_result_compare.h"
 
 namespace {
 
 using namespace navion;
-
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-
-void expect_identical(const Trajectory& a, const Trajectory& b, const char* what) {
-  ASSERT_EQ(a.size(), b.size()) << what;
-  std::size_t differ = 0;
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    EXPECT_EQ(a[k].t_ns, b[k].t_ns) << what << " " << k;
-    bool same = true;
-    for (int c = 0; c < 3; ++c) same = same && same_bits(a[k].p[c], b[k].p[c]);
-    for (int c = 0; c < 4; ++c) same = same && same_bits(a[k].q.coeffs()[c], b[k].q.coeffs()[c]);
-    if (!same && differ++ < 3)
-      ADD_FAILURE() << what << " " << k << ": C-sim p (" << a[k].p.transpose() << "), RTL p ("
-                    << b[k].p.transpose() << ")";
-  }
-  EXPECT_EQ(differ, 0u) << what << ": poses not bit-identical";
-  std::printf("%s: %zu poses, %zu differ\n", what, a.size(), differ);
-}
 
 TEST(ChipRtl, WholeChipRtlIsBitIdenticalToItsCsim) {
   const chip::ChipBinding* rtl = chip::chip_rtl_binding();
@@ -67,34 +51,21 @@ TEST(ChipRtl, WholeChipRtlIsBitIdenticalToItsCsim) {
   ro.binding = rtl;
   chip::ChipCycles cycles;
   const auto t0 = std::chrono::steady_clock::now();
-  const golden::vio::VioResult r = chip::run_chip(seq, cfg, run.words, {}, ro, &cycles);
+  // Progress on stderr: a frame of the RTL takes seconds of simulation.
+  golden::vio::VioConfig rcfg = cfg;
+  rcfg.vio.progress_every = 1;
+  const auto progress = [&](const run::Progress& p) {
+    std::fprintf(stderr, "RTL: frame %zu of %zu, %zu keyframes, %.1f s\n", p.frames_done,
+                 p.frames_total, p.keyframes,
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  };
+  const golden::vio::VioResult r = chip::run_chip(seq, rcfg, run.words, progress, ro, &cycles);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   std::filesystem::remove_all(dir);
   ASSERT_GE(c.frames, static_cast<std::size_t>(seconds * 20) - 1) << "frames of the C simulation";
   ASSERT_GE(c.be_keyframes, 1u) << "no back-end keyframe: lengthen NAVION_CHIP_RTL_SECONDS";
-  EXPECT_EQ(c.frames, r.frames);
-  EXPECT_EQ(c.init_mode, r.init_mode);
-  EXPECT_EQ(c.init_t_ns, r.init_t_ns);
-  EXPECT_EQ(c.vfe_keyframes, r.vfe_keyframes);
-  EXPECT_EQ(c.be_keyframes, r.be_keyframes);
-  EXPECT_EQ(c.vision_factors, r.vision_factors);
-  EXPECT_EQ(c.h_nonzero_blocks, r.h_nonzero_blocks);
-  EXPECT_EQ(c.landmark_status, r.landmark_status);
-  EXPECT_EQ(c.resets, r.resets);
-  EXPECT_EQ(c.damped_solves, r.damped_solves);
-  EXPECT_EQ(c.messages, r.messages);
-  expect_identical(c.keyframes, r.keyframes, "keyframes");
-  expect_identical(c.smoothed_keyframes, r.smoothed_keyframes, "smoothed keyframes");
-  expect_identical(c.tracking, r.tracking, "tracking");
-  ASSERT_EQ(c.map.size(), r.map.size());
-  for (std::size_t k = 0; k < c.map.size(); ++k) {
-    EXPECT_EQ(c.map[k].id, r.map[k].id) << "map point " << k;
-    EXPECT_EQ(c.map[k].observations, r.map[k].observations) << "map point " << k;
-    for (int a = 0; a < 3; ++a)
-      EXPECT_TRUE(same_bits(c.map[k].p_w[a], r.map[k].p_w[a]))
-          << "map point " << k << " axis " << a;
-  }
+  navion::test::expect_same_result(c, r, {0, 0});
   EXPECT_EQ(cycles.frames.size(), r.frames);
   const nlohmann::json j = chip::cycles_json(cycles);
   std::printf("%zu frames, %zu front-end keyframes, %zu back-end keyframes, %zu map points\n",

@@ -34,6 +34,7 @@
 #include "navion/run/run_vio.h"
 #include "navion/stages/registry.h"
 #include "navion/synth/generator.h"
+#include "vio_result_compare.h"
 
 namespace {
 
@@ -65,30 +66,6 @@ ChipSetup make_setup(const std::filesystem::path& dir, double duration,
   return s;
 }
 
-struct Diff {
-  double position = 0, rotation = 0;
-  std::size_t worst = 0;
-};
-
-Diff compare(const Trajectory& a, const Trajectory& b, const char* what) {
-  Diff d;
-  EXPECT_EQ(a.size(), b.size()) << what;
-  for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) {
-    EXPECT_EQ(a[k].t_ns, b[k].t_ns) << what << " " << k;
-    const double dp = (a[k].p - b[k].p).norm();
-    const double dq = std::min((a[k].q.coeffs() - b[k].q.coeffs()).cwiseAbs().maxCoeff(),
-                               (a[k].q.coeffs() + b[k].q.coeffs()).cwiseAbs().maxCoeff());
-    if (dp > d.position) {
-      d.position = dp;
-      d.worst = k;
-    }
-    d.rotation = std::max(d.rotation, dq);
-  }
-  std::printf("%s: %zu poses, largest difference %.3g m (pose %zu), %.3g in a quaternion\n", what,
-              a.size(), d.position, d.worst, d.rotation);
-  return d;
-}
-
 // Both runs on the same settings; the checks of the file's header.
 void expect_same_vio(const ChipSetup& s, std::size_t min_keyframes) {
   golden::vio::VioConfig cfg = s.config;
@@ -99,38 +76,8 @@ void expect_same_vio(const ChipSetup& s, std::size_t min_keyframes) {
       run::run_vio(s.seq, cfg, {}, stages::make_pipeline_stages(cfg.stages));
   const golden::vio::VioResult b = chip::run_chip(s.seq, cfg, s.words);
 
-  EXPECT_EQ(a.init_mode, b.init_mode);
-  EXPECT_EQ(a.init_t_ns, b.init_t_ns);
-  EXPECT_EQ(a.frames, b.frames);
-  EXPECT_EQ(a.vfe_keyframes, b.vfe_keyframes);
-  EXPECT_EQ(a.be_keyframes, b.be_keyframes);
   ASSERT_GE(a.be_keyframes, min_keyframes);
-  EXPECT_EQ(a.vision_factors, b.vision_factors);
-  EXPECT_EQ(a.h_nonzero_blocks, b.h_nonzero_blocks);
-  EXPECT_EQ(a.landmark_status, b.landmark_status);
-  EXPECT_EQ(a.resets, b.resets);
-  EXPECT_EQ(a.damped_solves, b.damped_solves);
-  EXPECT_EQ(a.messages, b.messages);
-  std::printf("%zu keyframes, %zu resets, %zu damped solves, %zu messages\n", a.be_keyframes,
-              a.resets, a.damped_solves, a.messages.size());
-  const Diff kf = compare(a.keyframes, b.keyframes, "keyframes");
-  const Diff sm = compare(a.smoothed_keyframes, b.smoothed_keyframes, "smoothed keyframes");
-  const Diff tr = compare(a.tracking, b.tracking, "tracking");
-  EXPECT_LE(kf.position, 1e-9);
-  EXPECT_LE(kf.rotation, 1e-9);
-  EXPECT_LE(sm.position, 1e-9);
-  EXPECT_LE(sm.rotation, 1e-9);
-  EXPECT_LE(tr.position, 1e-9);
-  EXPECT_LE(tr.rotation, 1e-9);
-  ASSERT_EQ(a.map.size(), b.map.size());
-  double map_worst = 0;
-  for (std::size_t k = 0; k < a.map.size(); ++k) {
-    EXPECT_EQ(a.map[k].id, b.map[k].id) << "map point " << k;
-    EXPECT_EQ(a.map[k].observations, b.map[k].observations) << "map point " << k;
-    map_worst = std::max(map_worst, (a.map[k].p_w - b.map[k].p_w).norm());
-  }
-  std::printf("map: %zu points, largest difference %.3g m\n", a.map.size(), map_worst);
-  EXPECT_LE(map_worst, 1e-6);
+  navion::test::expect_same_result(a, b, {1e-9, 1e-6});
 }
 
 std::filesystem::path temp_dir(const char* name) {

@@ -63,20 +63,10 @@ VioConfig load_vio_config(const std::string& path) {
     throw ParamError(path + ": expected a map of sections");
   VioConfig c;
   YamlReader top(root, path, "");
-  const auto section = [&](const char* name, auto& params) {
+  for_each_section(c, [&](const char* name, auto& params) {
     top.known(name);
     load_fields(params, root[name], path, name);
-  };
-  section("vio", c.vio);
-  section("be", c.be);
-  section("imu", c.imu);
-  section("ft", c.vfe.ft);
-  section("fd", c.vfe.fd);
-  section("ur", c.vfe.ur);
-  section("sm", c.vfe.sm);
-  section("gv", c.vfe.gv);
-  section("keyframe", c.vfe.keyframe);
-  section("stages", c.stages);
+  });
   top.reject_unknown();
   return c;
 }

@@ -8,16 +8,8 @@ namespace navion::golden::vio {
 
 std::vector<FieldInfo> config_fields(const VioConfig& c) {
   std::vector<FieldInfo> rows;
-  field_table(rows, c.vio, "vio");
-  field_table(rows, c.be, "be");
-  field_table(rows, c.imu, "imu");
-  field_table(rows, c.vfe.ft, "ft");
-  field_table(rows, c.vfe.fd, "fd");
-  field_table(rows, c.vfe.ur, "ur");
-  field_table(rows, c.vfe.sm, "sm");
-  field_table(rows, c.vfe.gv, "gv");
-  field_table(rows, c.vfe.keyframe, "keyframe");
-  field_table(rows, c.stages, "stages");
+  for_each_section(c,
+                   [&](const char* name, const auto& params) { field_table(rows, params, name); });
   return rows;
 }
 

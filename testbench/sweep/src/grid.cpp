@@ -38,19 +38,9 @@ void check_key(const std::string& key, const YAML::Node& key_node, const std::st
 // test golden_sweep_grid_test checks that every key of config_fields() is
 // reached.
 void load_sections(golden::vio::VioConfig& c, const YAML::Node& root, const std::string& file) {
-  const auto section = [&](const char* name, auto& params) {
+  golden::vio::for_each_section(c, [&](const char* name, auto& params) {
     if (root[name]) golden::load_fields(params, root[name], file, name);
-  };
-  section("vio", c.vio);
-  section("be", c.be);
-  section("imu", c.imu);
-  section("ft", c.vfe.ft);
-  section("fd", c.vfe.fd);
-  section("ur", c.vfe.ur);
-  section("sm", c.vfe.sm);
-  section("gv", c.vfe.gv);
-  section("keyframe", c.vfe.keyframe);
-  section("stages", c.stages);
+  });
 }
 
 std::pair<std::string, std::string> split_key(const std::string& key) {

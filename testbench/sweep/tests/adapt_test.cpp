@@ -7,19 +7,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../../tests/json_util.h"
 #include "../../tests/test_util.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+using navion::test::read_json;
 using navion::test::run_command;
 
 const std::string kNavion = NAVION_CLI;
-
-nlohmann::json read_json(const fs::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
-}
 
 TEST(Adapt, LooseTargetFindsACheaperConfigurationWithTheErrorOfItsRuns) {
   navion::test::ScratchDir dir("adapt");

@@ -18,20 +18,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../../tests/json_util.h"
 #include "../../tests/test_util.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+using navion::test::read_json;
 using navion::test::run_command;
 using navion::test::ScratchDir;
 
 const std::string kNavion = NAVION_CLI;
-
-nlohmann::json read_json(const fs::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
-}
 
 std::string write(const fs::path& p, const std::string& text) {
   std::ofstream(p) << text;

@@ -16,7 +16,7 @@ struct ChipBinding {
                         const std::uint32_t*, std::int64_t, const std::uint8_t*,
                         const std::uint8_t*, const kernels::chip::chip_init_in*,
                         kernels::chip::chip_frame_out*, kernels::chip::chip_points_out*);
-  const char* implementation;       // "csim" or "rtl"
+  const char* implementation;       // "csim", "rtl" or "lockstep"
   TopFn top;                        // the top itself
   std::uint64_t (*cycles)();        // clock cycles of the latest call; null in C simulation
   bool (*trace_open)(const char*);  // starts an FST waveform; null in C simulation
@@ -30,5 +30,12 @@ const ChipBinding& chip_csim_binding();
 // The RTL; null when this build has no chip RTL (configure with
 // -DNAVION_CHIP_RTL=ON).
 const ChipBinding* chip_rtl_binding();
+
+// The C simulation and the RTL in lockstep: each call runs on both, from the
+// same contents of the outputs, and the first call whose outputs differ ends
+// the run with a std::runtime_error naming the call, the op, and each member
+// of chip_frame_out that differs with its first differing byte. The RTL's results are returned.
+// Null where chip_rtl_binding() is.
+const ChipBinding* chip_lockstep_binding();
 
 }  // namespace navion::chip

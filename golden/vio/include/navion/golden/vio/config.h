@@ -6,8 +6,10 @@
 // format.
 #pragma once
 
+#include <concepts>
 #include <ostream>
 #include <string>
+#include <type_traits>
 
 #include "navion/golden/be/params.h"
 #include "navion/golden/common/yaml_params.h"
@@ -101,6 +103,23 @@ struct VioConfig {
   bool stereo() const { return vfe.keyframe.stereo; }
   bool operator==(const VioConfig&) const = default;
 };
+
+// Calls f(name, section) for each section of a configuration file, in file
+// order: the one list the loader, the reference and the sweep's grid read.
+template <class Config, class F>
+  requires std::same_as<std::remove_const_t<Config>, VioConfig>
+void for_each_section(Config& c, F&& f) {
+  f("vio", c.vio);
+  f("be", c.be);
+  f("imu", c.imu);
+  f("ft", c.vfe.ft);
+  f("fd", c.vfe.fd);
+  f("ur", c.vfe.ur);
+  f("sm", c.vfe.sm);
+  f("gv", c.vfe.gv);
+  f("keyframe", c.vfe.keyframe);
+  f("stages", c.stages);
+}
 
 // Loads a configuration file (see above). A bad field or an unknown key is a
 // ParamError naming the file, the field and the line.
