@@ -78,7 +78,8 @@ function(navion_rtl_cosim_group test)
 endfunction()
 
 navion_rtl_cosim_group(cosim_arith_test KERNELS
-  arith_mix div_rem bitint_widths int64_mac minmax_bits narrow_signed bool_logic fixed_point LIBS navion_hls_common)
+  arith_mix div_rem bitint_widths int64_mac minmax_bits narrow_signed bool_logic fixed_point fixed_bits
+  LIBS navion_hls_common)
 navion_rtl_cosim_group(cosim_control_test KERNELS
   if_else switch_case nested_loops early_exit inlined_calls sort_search sat_clamp)
 navion_rtl_cosim_group(cosim_memory_test KERNELS

@@ -6,7 +6,8 @@ find_library(GMP_LIBRARY gmp REQUIRED)
 
 # The sweeps instantiate every format x mode pair; -O1 -g0 keeps their
 # compile time down and they still run in seconds.
-set(NAVION_TYPE_TESTS conversion arith integer double wide_random api shift bits)
+set(NAVION_TYPE_TESTS conversion arith integer double wide_random api shift bits range normalize fill
+  read)
 foreach(t ${NAVION_TYPE_TESTS})
   navion_add_gtest(NAME types_${t}_test SOURCES ${t}_test.cpp
     LIBS navion_types ${GMPXX_LIBRARY} ${GMP_LIBRARY} LABELS unit)
@@ -15,7 +16,7 @@ foreach(t ${NAVION_TYPE_TESTS})
   # exhaustive sweeps are left to the g++ build to keep compile time down,
   # and the sanitizer build leaves the variants to the other two.
   if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND NOT NAVION_SANITIZE AND
-     t MATCHES "^(integer|wide_random|api|shift|bits)$")
+     t MATCHES "^(integer|wide_random|api|shift|bits|range|normalize|fill|read)$")
     navion_add_gtest(NAME types_${t}_emulated_test SOURCES ${t}_test.cpp
       LIBS navion_types ${GMPXX_LIBRARY} ${GMP_LIBRARY} LABELS unit)
     target_compile_definitions(types_${t}_emulated_test PRIVATE NAVION_TYPES_EMULATE)

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "navion/types/fixed.h"
 
@@ -147,6 +148,31 @@ Fx random_fixed(std::mt19937_64& rng) {
     x.set_slc(k, integer<32, false>(static_cast<std::uint32_t>(rng())));
   }
   return x;
+}
+
+// The raw values a format is checked on: every one up to `all_up_to` bits,
+// else the extremes, 0, +-1 and random ones; each in the format's range.
+template <class Fx>
+std::vector<mpz_class> sample_raws(int all_up_to = 8) {
+  std::vector<mpz_class> v;
+  const mpz_class lo = Fx::sign ? mpz_class(-pow2(Fx::width - 1)) : mpz_class(0);
+  if (Fx::width <= all_up_to) {
+    for (mpz_class r = lo; r < lo + pow2(Fx::width); ++r) v.push_back(r);
+  } else {
+    std::mt19937_64 rng(static_cast<std::uint64_t>(Fx::width) * 31 + Fx::i_width + 1000);
+    v = {lo, lo + pow2(Fx::width) - 1, mpz_class(0), mpz_class(1), mpz_class(-1)};
+    for (int k = 0; k < 60; ++k) v.push_back(raw_of(random_fixed<Fx>(rng)));
+  }
+  for (mpz_class& r : v) r = raw_of(from_raw_mpz<Fx>(r));
+  return v;
+}
+
+// raw read as a W-bit pattern of signedness S: raw modulo 2^W, then signed.
+inline mpz_class wrap_raw(const mpz_class& raw, int W, bool S) {
+  mpz_class m;
+  mpz_fdiv_r_2exp(m.get_mpz_t(), raw.get_mpz_t(), static_cast<mp_bitcnt_t>(W));
+  if (S && m >= pow2(W - 1)) m -= pow2(W);
+  return m;
 }
 
 // Failed cases of a sweep: how many and the first, for one message.

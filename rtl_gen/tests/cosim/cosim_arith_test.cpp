@@ -2,6 +2,8 @@
 // natively compiled kernel on random inputs, bit-exact.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -9,6 +11,7 @@
 #include "bitint_widths_rtl.h"
 #include "bool_logic_rtl.h"
 #include "div_rem_rtl.h"
+#include "fixed_bits_rtl.h"
 #include "fixed_point_rtl.h"
 #include "int64_mac_rtl.h"
 #include "minmax_bits_rtl.h"
@@ -138,6 +141,50 @@ TEST(CosimArith, FixedPoint) {
     ASSERT_EQ(int(yg[size_t(i)].raw()), int(yw[size_t(i)].raw()))
         << "y[" << i << "] x=" << x[size_t(i)].to_double();
     ASSERT_EQ(unsigned(zg[size_t(i)].raw()), unsigned(zw[size_t(i)].raw())) << "z[" << i << "]";
+  }
+}
+
+// range / set_range, normalize at every exponent of its type (so that it
+// also stops at the smallest) and shiftl / shiftr: RTL against the native
+// build, bit for bit.
+TEST(CosimArith, FixedBits) {
+  std::mt19937 rng(9);
+  constexpr int n = 96;
+  std::vector<word16> w(n), sg(n), sw(n);
+  std::vector<q4_12> x(n), mg(n), mw(n);
+  std::vector<exp5> eg(n), ew(n);
+  std::vector<q4_12w> wg(n), ww(n);
+  bool fg[n], fw[n];
+  for (int i = 0; i < n; ++i) {
+    w[size_t(i)] = word16(uint16_t(rng()));
+    // Values of every magnitude, zero among them.
+    const int16_t r = int16_t(int32_t(rng()) >> (rng() % 17));
+    x[size_t(i)] = q4_12::from_raw(static_cast<q4_12::raw_type>(i % 31 == 0 ? 0 : r));
+    // Exponents near the minimum (little room) and anywhere.
+    const int e = i % 2 == 0 ? int(i % 6) - 16 : int(rng() % 32) - 16;
+    eg[size_t(i)] = ew[size_t(i)] = exp5(e);
+  }
+  fixed_bits(w.data(), x.data(), sw.data(), mw.data(), ew.data(), fw, ww.data(), n);
+  rtl::fixed_bits(w.data(), x.data(), sg.data(), mg.data(), eg.data(), fg, wg.data(), n);
+  for (int i = 0; i < n; ++i) {
+    const size_t k = size_t(i);
+    ASSERT_EQ(sg[k].to_int(), sw[k].to_int()) << "swapped[" << i << "] of " << w[k].to_int();
+    ASSERT_EQ(int(mg[k].raw()), int(mw[k].raw())) << "mant[" << i << "] x=" << x[k].to_double();
+    ASSERT_EQ(eg[k].to_int(), ew[k].to_int()) << "expo[" << i << "] x=" << x[k].to_double();
+    ASSERT_EQ(fg[i], fw[i]) << "full[" << i << "]";
+    ASSERT_EQ(wg[k].to_int64(), ww[k].to_int64()) << "widened[" << i << "]";
+    ASSERT_EQ(wg[k].to_double(), ww[k].to_double()) << "widened[" << i << "]";
+  }
+  // Both outcomes of normalize occur: fully normalized, and stopped at -16.
+  EXPECT_GT(std::count(fw, fw + n, true), 10);
+  EXPECT_GT(std::count(fw, fw + n, false), 10);
+  // The native results themselves, against the definitions.
+  for (int i = 0; i < n; ++i) {
+    const size_t k = size_t(i);
+    const unsigned v = unsigned(w[k].to_int());
+    EXPECT_EQ(unsigned(sw[k].to_int()), ((v & 0xffu) << 8) | (v >> 8)) << "swapped[" << i << "]";
+    const double want = x[k].to_double() + std::floor(x[k].to_double() * 64.0) / 64.0;
+    EXPECT_EQ(ww[k].to_double(), want) << "widened[" << i << "]";
   }
 }
 

@@ -4,8 +4,13 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdlib>
+#include <string>
 #include <type_traits>
 #include <utility>
+#if defined(__cpp_exceptions)
+#include <stdexcept>
+#endif
 
 #include "navion/types/modes.h"
 #include "navion/types/quantize.h"
@@ -19,6 +24,11 @@ class integer;
 
 template <int W, int I, bool S = true, q_mode Q = TRN, o_mode O = WRAP>
 class fixed;
+
+// A writable view of bits [Lsb, Msb] of a value (range<Msb, Lsb>() on a
+// non-const value); defined in bit_ops.h.
+template <class Fx, int Msb, int Lsb>
+class range_ref;
 
 namespace detail {
 
@@ -71,6 +81,40 @@ template <int W, int I, bool S, q_mode Q, o_mode O>
 struct is_fixed<fixed<W, I, S, Q, O>> : std::true_type {};
 template <int W, bool S>
 struct is_fixed<integer<W, S>> : std::true_type {};
+
+// Bounds of range<Msb, Lsb>() on a W-bit value, checked where it is used.
+template <int W, int Msb, int Lsb>
+struct range_check {
+  static_assert(Msb >= Lsb, "range<Msb, Lsb>: Msb < Lsb");
+  static_assert(Lsb >= 0, "range<Msb, Lsb>: Lsb is negative");
+  static_assert(Msb < W, "range<Msb, Lsb>: Msb is not below the width");
+  static constexpr int width = imax(Msb - Lsb + 1, 1);
+};
+
+// The value of hex digit c, or -1.
+constexpr int hex_digit(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
+// A character of bit_fill_hex's string that is not a hex digit: an
+// exception where the build has them (std::invalid_argument naming the
+// character and its position), std::abort() where it does not (rtl_gen's
+// front end: abort ends the kernel with its status). Not constexpr, so a
+// call evaluated at compile time with such a string does not compile.
+[[noreturn]] inline void bad_hex_digit(const char* s, long pos) {
+#if defined(__cpp_exceptions)
+  throw std::invalid_argument("bit_fill_hex: character '" + std::string(1, s[pos]) +
+                              "' at position " + std::to_string(pos) + " of \"" + s +
+                              "\" is not a hex digit");
+#else
+  (void)s;
+  (void)pos;
+  std::abort();
+#endif
+}
 
 }  // namespace detail
 
@@ -143,6 +187,82 @@ class fixed {
   // Overwrite bits [lsb, lsb + W2) with the bits of v.
   template <class T, int W2, bool S2, std::enable_if_t<detail::is_index<T>, int> = 0>
   constexpr void set_slc(const T& lsb, const integer<W2, S2>& v);
+
+  // Bits [Lsb, Msb] with bounds checked at compile time (ac_int's
+  // range<Msb, Lsb>()): of a const value, integer<Msb - Lsb + 1, S> (the
+  // bits of slc<Msb - Lsb + 1>(Lsb)); of a non-const value a range_ref that
+  // reads the same and is written by an integer of that width (either
+  // signedness) or by another range of it (a temporary gives the value).
+  // Defined in bit_ops.h.
+  template <int Msb, int Lsb>
+  constexpr integer<detail::range_check<W, Msb, Lsb>::width, S> range() const&;
+  template <int Msb, int Lsb>
+  constexpr range_ref<fixed, Msb, Lsb> range() &;
+  // Overwrite bits [Lsb, Msb] with v, an integer of Msb - Lsb + 1 bits or
+  // a range of that width.
+  template <int Msb, int Lsb, class V>
+  constexpr void set_range(const V& v);
+
+  // The W bits from hex digits (ac_int's bit_fill_hex): the string read as
+  // an unsigned number, an optional "0x" first, its low W bits kept
+  // (missing high bits are 0). A character that is not a hex digit is
+  // rejected (detail::bad_hex_digit).
+  constexpr void bit_fill_hex(const char* s) {
+    using U = detail::raw_t<W, false>;
+    U r = detail::zero<W, false>();
+    const long start = (s[0] == '0' && (s[1] == 'x' || s[1] == 'X')) ? 2 : 0;
+    for (long k = start; s[k] != '\0'; ++k) {
+      const int h = detail::hex_digit(s[k]);
+      if (h < 0) detail::bad_hex_digit(s, k);
+      r = detail::shl<W, false>(r, 4) | detail::cast<W, false>(h);
+    }
+    v_ = detail::cast<W, S>(r);
+  }
+  // The W bits from 32-bit words (ac_int's bit_fill): the first
+  // M = min(ceil(W / 32), N) words, v[0] the most significant when
+  // bigendian, v[M - 1] otherwise; missing high bits are 0. Defined in
+  // bit_ops.h.
+  template <int N>
+  constexpr void bit_fill(const int (&v)[N], bool bigendian = true);
+
+  // Shift left until the sign bit and the next differ (unsigned: until the
+  // MSB is 1) and lower exp by the shift (ac_fixed's normalize): the shift
+  // is leading_sign(), or exp - min(exp's type) when that is smaller, and
+  // then normalize returns false (the value stays denormal at the smallest
+  // exponent). A zero value sets exp to 0 and returns true. Defined in
+  // bit_ops.h.
+  template <int WE, bool SE>
+  constexpr bool normalize(integer<WE, SE>& exp);
+
+  // The raw bits moved N places at compile time (ac_fixed's shiftl<N>()):
+  // W + N bits (at least 1) with the same I, so the value is unchanged for
+  // N >= 0 and loses -N fraction bits (floor) for N < 0. shiftr<N>() is
+  // shiftl<-N>().
+  template <int N>
+  constexpr fixed<detail::imax(W + N, 1), I, S> shiftl() const {
+    constexpr int Wr = detail::imax(W + N, 1);
+    using R = fixed<Wr, I, S>;
+    if constexpr (N >= 0) {
+      return R::from_raw(detail::shl<Wr, S>(detail::cast<Wr, S>(v_), N));
+    } else {
+      return R::from_raw(detail::cast<Wr, S>(detail::shr<W, S>(v_, -N)));
+    }
+  }
+  template <int N>
+  constexpr fixed<detail::imax(W - N, 1), I, S> shiftr() const {
+    return shiftl<-N>();
+  }
+
+  // floor(value) as integer<max(I, 1), S>, where it is exact (ac_fixed's
+  // to_ac_int()). Defined in bit_ops.h.
+  constexpr integer<detail::imax(I, 1), S> to_integer() const;
+
+  // "fixed<W,I,S,Q,O>" with the numbers in decimal, S as true / false and
+  // the modes by their names: "fixed<8,4,true,TRN,WRAP>".
+  static std::string type_name() {
+    return "fixed<" + std::to_string(W) + "," + std::to_string(I) + "," + (S ? "true" : "false") +
+           "," + name(Q) + "," + name(O) + ">";
+  }
 
   template <class T, std::enable_if_t<detail::is_index<T>, int> = 0>
   constexpr bool operator[](const T& k) const {

@@ -51,6 +51,36 @@ class integer : public fixed<W, W, S, TRN, WRAP> {
   // The value wrapped into 64 bits (exact when it fits); to_uint64() is the
   // same bits, so a negative value is sign-extended, as in ac_int.
   constexpr std::int64_t to_int64() const { return base::to_int64(); }
+  // Up to 64 bits, implicit conversion to the C++ type of that signedness,
+  // as ac_int has it: the value, exact.
+  constexpr operator long long() const  // NOLINT: implicit like ac_int
+    requires(W <= 64 && S)
+  {
+    return base::to_int64();
+  }
+  constexpr operator unsigned long long() const  // NOLINT: implicit like ac_int
+    requires(W <= 64 && !S)
+  {
+    return base::to_uint64();
+  }
+
+  // The value times 2^N at compile time, in integer<max(W + N, 1), S>: exact
+  // for N >= 0, floor(value / 2^-N) for N < 0 (ac_int has no shiftl;
+  // ac_fixed's rule on the bits, read as an integer). shiftr<N>() is
+  // shiftl<-N>().
+  template <int N>
+  constexpr integer<detail::imax(W + N, 1), S> shiftl() const {
+    return integer<detail::imax(W + N, 1), S>::from_raw(base::template shiftl<N>().raw());
+  }
+  template <int N>
+  constexpr integer<detail::imax(W - N, 1), S> shiftr() const {
+    return shiftl<-N>();
+  }
+
+  // "integer<W,S>": "integer<8,true>".
+  static std::string type_name() {
+    return "integer<" + std::to_string(W) + "," + (S ? "true" : "false") + ">";
+  }
 
   // Shifts as fixed's, keeping this type.
   template <class T, std::enable_if_t<detail::is_index<T>, int> = 0>
@@ -224,3 +254,5 @@ constexpr void fixed<W, I, S, Q, O>::set_slc(const T& at, const integer<W2, S2>&
 }
 
 }  // namespace navion
+
+#include "navion/types/bit_ops.h"
