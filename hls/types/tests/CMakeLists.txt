@@ -35,6 +35,12 @@ if(NAVION_CLANG_FOR_IR AND NAVION_OPT_FOR_IR)
     NAVION_OPT="${NAVION_OPT_FOR_IR}"
     NAVION_TYPES_INCLUDE="${PROJECT_SOURCE_DIR}/hls/types/include"
     NAVION_IR_KERNEL="${CMAKE_CURRENT_SOURCE_DIR}/ir_width_kernel.cpp")
+  # Compile-time checks: snippets that must not compile, and ones that must.
+  navion_add_gtest(NAME types_static_check_test SOURCES static_check_test.cpp LABELS unit)
+  target_compile_definitions(types_static_check_test PRIVATE
+    NAVION_CLANG="${NAVION_CLANG_FOR_IR}"
+    NAVION_TYPES_INCLUDE="${PROJECT_SOURCE_DIR}/hls/types/include"
+    NAVION_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}")
 endif()
 
 navion_add_benchmark(NAME types_mac_bench SOURCES mac_bench.cpp LIBS navion_types)

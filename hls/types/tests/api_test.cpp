@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <type_traits>
@@ -202,6 +203,34 @@ TEST(Api, ConversionsToCppIntegers) {
   expect_cpp_conversions<4, 66, false>();  // LSB 2^62
   EXPECT_EQ((fixed<8, 4>(-2.5).to_uint64()), static_cast<std::uint64_t>(-3));
   EXPECT_EQ((fixed<8, 4>(-0.5).to_uint()), 0xffffffffu);
+}
+
+// integer<W <= 64> converts implicitly to long long (signed) or unsigned
+// long long (unsigned), as ac_int; wider integers and fixed values do not,
+// and mixed expressions keep the library's own operators.
+static_assert(std::is_convertible_v<integer<64, true>, long long>);
+static_assert(std::is_convertible_v<integer<1, false>, unsigned long long>);
+static_assert(!std::is_convertible_v<integer<65, true>, long long>);
+static_assert(!std::is_convertible_v<integer<65, false>, unsigned long long>);
+static_assert(!std::is_convertible_v<fixed<16, 16, true>, long long>);
+static_assert(std::is_same_v<decltype(integer<8>(1) + 1), integer<33, true>>);
+static_assert(std::is_same_v<decltype(integer<8>(1) * integer<8, false>(1)), integer<16, true>>);
+static_assert(std::is_same_v<decltype(integer<8>(1) < 2.5), bool>);
+
+TEST(Api, IntegersUpTo64BitsConvertToLongLong) {
+  for (int v = -128; v < 128; ++v) {
+    const long long got = integer<8>(v);
+    EXPECT_EQ(got, v);
+    const unsigned long long ugot = integer<8, false>(v);
+    EXPECT_EQ(ugot, static_cast<unsigned long long>(v & 0xff));
+  }
+  const long long lo = integer<64>::min();
+  EXPECT_EQ(lo, std::numeric_limits<long long>::min());
+  const unsigned long long hi = integer<64, false>::max();
+  EXPECT_EQ(hi, std::numeric_limits<unsigned long long>::max());
+  int table[8] = {0, 10, 20, 30, 40, 50, 60, 70};
+  EXPECT_EQ((table[integer<3, false>(6)]), 60);  // an index, as with ac_int
+  EXPECT_EQ((integer<8>(-3) + 1).to_int(), -2);
 }
 
 }  // namespace
