@@ -28,9 +28,13 @@ class range_ref {
   template <class Fx2, int Msb2, int Lsb2>
   constexpr range_ref& operator=(const range_ref<Fx2, Msb2, Lsb2>& o) {
     static_assert(Msb2 - Lsb2 + 1 == width, "range assignment between ranges of different widths");
-    return *this = o.value();
+    x_.set_slc(Lsb, o.value());
+    return *this;
   }
-  constexpr range_ref& operator=(const range_ref& o) { return *this = o.value(); }
+  constexpr range_ref& operator=(const range_ref& o) {
+    x_.set_slc(Lsb, o.value());
+    return *this;
+  }
   range_ref(const range_ref&) = default;
 
  private:
