@@ -106,7 +106,7 @@ class Emitter {
 
   VerilogModule run() {
     for (const char* n : {"clk", "rst", "start", "done", "idle", "return_value", "state",
-                          "exit_kind", "exit_status", "exit_kind_q", "exit_status_q"})
+                          "exit_kind", "exit_status", "exit_kind_q", "exit_status_q", "dbg_busy"})
       c_.names.reserve(n);
     c_.names.reserve(c_.o.moduleName);
     c_.names.reserve(c_.o.moduleName + "_q");
@@ -259,6 +259,12 @@ class Emitter {
         leaf.waits.push_back({p.sourceName, p.dir == StreamDir::In, w.location, p.argIndex});
       }
       out.interface.leaves.push_back(leaf);
+    }
+    if (!busy_.empty()) {
+      // Which gated instances run in this cycle, for the co-simulation's busy
+      // counters (never synthesized).
+      os << "\n`ifdef VERILATOR\n  , output wire [" << busy_.size() - 1 << ":0] dbg_busy\n`endif";
+      out.interface.busyBlocks = busy_;
     }
     // The state register for the co-simulation profile (never synthesized).
     os << "\n`ifdef NAVION_PROFILE\n  , output wire [" << c_.fsm.stateWidth - 1
@@ -817,6 +823,9 @@ class Emitter {
       wires << "  wire " << u << "_idle;\n  wire " << u << "_gclk;\n";
       units << "  navion_clock_gate u_" << u << "_cg (.clk(clk), .en(rst || " << u << "_start || !"
             << u << "_idle), .gclk(" << u << "_gclk));\n";
+      units << "`ifdef VERILATOR\n  assign dbg_busy[" << busy_.size() << "] = " << u
+            << "_start || !" << u << "_idle;\n`endif\n";
+      busy_.push_back(sourceName(callee));
       clock = u + "_gclk";
       idle = ".idle(" + u + "_idle)";
     }
@@ -893,6 +902,9 @@ class Emitter {
     if (!itf.leaves.empty())
       units << "\n`ifdef VERILATOR\n    , /* verilator lint_off PINCONNECTEMPTY */ .dbg_wait() /* "
                "verilator lint_on PINCONNECTEMPTY */\n`endif";
+    if (!itf.busyBlocks.empty())  // a child's own blocks are counted within it, not here
+      units << "\n`ifdef VERILATOR\n    , /* verilator lint_off PINCONNECTEMPTY */ .dbg_busy() /* "
+               "verilator lint_on PINCONNECTEMPTY */\n`endif";
     units << ");\n";
   }
 
@@ -968,7 +980,9 @@ class Emitter {
   SharedUnitEmitter units_;
   std::vector<ScalarPort> scalars_;
   unsigned returnWidth_ = 0;
-  bool exits_ = false;  // the kernel may end on exit()/abort(): exit_kind, exit_status
+  bool exits_ = false;
+  std::vector<std::string> busy_;  // gated instances, by dbg_busy bit  // the kernel may end on
+                                   // exit()/abort(): exit_kind, exit_status
   // Streams: the ports, the states that wait on them, and what they write.
   struct WaitOp {
     size_t stream;

@@ -66,6 +66,9 @@ struct ModuleInterface {
   std::vector<StreamPort> streams;      // stream parameters, with their Verilog names
   std::vector<LeafProcess> leaves;      // empty: no dbg_wait port
   bool exits = false;                   // exit_kind / exit_status ports (kernel_exit.h)
+  // --clock-gate: the sub-module instances in the order of the dbg_busy
+  // port's bits (each its callee's source name); empty: no such port.
+  std::vector<std::string> busyBlocks;
 };
 
 struct ModuleStats {

@@ -72,6 +72,16 @@ int lockstep_top(int op, const std::uint32_t* regs, const kernels::ur::node* map
     NAVION_LOCKSTEP_MEMBER(p);
     NAVION_LOCKSTEP_MEMBER(keyframe_imu);
     NAVION_LOCKSTEP_MEMBER(be);
+    if (std::memcmp(&co->be, &ro->be, sizeof co->be) != 0) {
+      // The first iteration's linearization counts, the usual first clue.
+      std::string lin =
+          " (iteration 0: landmarks by status, vision factors, IMU factors "
+          "skipped: C-sim";
+      for (int k = 0; k < 9; ++k) lin += " " + std::to_string(co->be.it[0].lin[k]);
+      lin += ", RTL";
+      for (int k = 0; k < 9; ++k) lin += " " + std::to_string(ro->be.it[0].lin[k]);
+      diff += lin + ")";
+    }
     NAVION_LOCKSTEP_MEMBER(window);
     NAVION_LOCKSTEP_MEMBER(first_id);
     NAVION_LOCKSTEP_MEMBER(t);
@@ -100,7 +110,8 @@ const ChipBinding* chip_lockstep_binding() {
   const ChipBinding* rtl = chip_rtl_binding();
   if (!rtl) return nullptr;
   static const ChipBinding b{"lockstep",           &lockstep_top,         &lockstep_cycles,
-                             &lockstep_trace_open, &lockstep_trace_close, rtl->qor_path};
+                             &lockstep_trace_open, &lockstep_trace_close, rtl->qor_path,
+                             rtl->busy_blocks,     rtl->busy_names,       rtl->busy_cycles};
   return &b;
 }
 

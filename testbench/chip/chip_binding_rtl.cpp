@@ -9,7 +9,10 @@ const ChipBinding* chip_rtl_binding() {
                              &::rtl::navion_chip_top_cycles,
                              &::rtl::navion_chip_top_trace,
                              &::rtl::navion_chip_top_trace_close,
-                             NAVION_CHIP_TOP_QOR};
+                             NAVION_CHIP_TOP_QOR,
+                             ::rtl::navion_chip_top_busy_blocks,
+                             &::rtl::navion_chip_top_busy_names,
+                             &::rtl::navion_chip_top_busy_cycles};
   return &b;
 }
 

@@ -27,6 +27,29 @@ nlohmann::json stats_json(const CycleStats& s, double clock_hz, const char* rate
   return j;
 }
 
+// Each block's busy cycles over the cycles of the calls of one kind.
+nlohmann::json busy_json(const ChipCycles& c) {
+  nlohmann::json j = nlohmann::json::object();
+  const std::size_t n = c.blocks.size();
+  std::vector<double> busy[3] = {std::vector<double>(n, 0.0), std::vector<double>(n, 0.0),
+                                 std::vector<double>(n, 0.0)};
+  double cycles[3] = {0, 0, 0};
+  for (const ChipCycles::Frame& f : c.frames) {
+    const int kinds[2] = {f.keyframe ? 1 : 0, f.be_keyframe ? 2 : -1};
+    for (int kind : kinds) {
+      if (kind < 0) continue;
+      cycles[kind] += static_cast<double>(f.cycles);
+      for (std::size_t b = 0; b < n && b < f.busy.size(); ++b)
+        busy[kind][b] += static_cast<double>(f.busy[b]);
+    }
+  }
+  const char* names[3] = {"non_keyframe", "keyframe", "be_keyframe"};
+  for (std::size_t b = 0; b < n; ++b)
+    for (int kind = 0; kind < 3; ++kind)
+      j[c.blocks[b]][names[kind]] = cycles[kind] > 0 ? busy[kind][b] / cycles[kind] : 0.0;
+  return j;
+}
+
 }  // namespace
 
 nlohmann::json cycles_json(const ChipCycles& c) {
@@ -44,7 +67,8 @@ nlohmann::json cycles_json(const ChipCycles& c) {
           {"imu", c.imu},
           {"initialize", c.initialize},
           {"finish", c.finish},
-          {"total", total}};
+          {"total", total},
+          {"busy", busy_json(c)}};
 }
 
 }  // namespace navion::chip

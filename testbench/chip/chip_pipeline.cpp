@@ -236,6 +236,8 @@ class ChipPipeline {
     b_.top(kc::kChipOpConfigure, words.data(), maps.data(), &cam, 0, nullptr, nullptr, 0, nullptr,
            nullptr, nullptr, nullptr, nullptr);
     if (cycles_ && b_.cycles) cycles_->configure = b_.cycles();
+    if (cycles_ && b_.busy_names)
+      cycles_->blocks.assign(b_.busy_names(), b_.busy_names() + b_.busy_blocks);
     result_.init_mode = "none";
     stats_.stage = "chip";
     stats_.implementation = b_.implementation;
@@ -299,7 +301,12 @@ class ChipPipeline {
       const std::uint64_t c = b_.cycles();
       stats_.cycles += c;
       stats_.max_cycles = std::max(stats_.max_cycles, c);
-      if (cycles_) cycles_->frames.push_back({t_ns, o.vfe.keyframe != 0, o.be_keyframe != 0, c});
+      if (cycles_) {
+        std::vector<std::uint64_t> busy;
+        if (b_.busy_cycles) busy.assign(b_.busy_cycles(), b_.busy_cycles() + b_.busy_blocks);
+        cycles_->frames.push_back(
+            {t_ns, o.vfe.keyframe != 0, o.be_keyframe != 0, c, std::move(busy)});
+      }
     }
     if (o.status & kc::kChipTimeOrder)
       throw std::logic_error("chip: refused the frame at " + std::to_string(t_ns) + " ns");

@@ -90,9 +90,10 @@ nlohmann::json chip_report(const nlohmann::json& metrics, const nlohmann::json& 
       {"keyframe_over_non_keyframe", kPaperKfRatio},
       {"be_keyframes_per_s_at_83_3MHz", kPaperBeKeyframesPerS},
       {"memory_kB", {{"vfe", kPaperVfeKB}, {"be", kPaperBeKB}, {"total", kPaperTotalKB}}}};
-  r["not_measured"] = {
-      "busy fraction per block (the frame call runs the blocks in sequence; no per-block "
-      "counters yet)"};
+  // Busy fractions per block (the RTL's per-sub-module counters).
+  r["busy"] = cyc.contains("busy") ? cyc["busy"] : nlohmann::json::object();
+  if (r["busy"].empty())
+    r["not_measured"] = {"busy fraction per block (a run without the RTL's busy counters)"};
   return r;
 }
 
@@ -142,6 +143,16 @@ std::string chip_report_markdown(const nlohmann::json& r) {
   row("FSM states", num(r["states"].get<double>(), "%.0f"), "");
   row("rtl_gen critical path [ns]", num(r["critical_path_ns"].get<double>(), "%.2f"),
       "clock " + num(r["clock_ns"].get<double>(), "%.0f") + " ns here");
+  if (r.contains("busy") && !r["busy"].empty()) {
+    // The blocks in sequence or in parallel: the share of each kind of call's
+    // cycles each block was busy.
+    os << "\n| block | busy, non-keyframes | busy, keyframes | busy, back-end keyframes |\n"
+          "|---|---|---|---|\n";
+    for (const auto& [block, f] : r["busy"].items())
+      os << "| " << block << " | " << num(100 * f.value("non_keyframe", 0.0), "%.1f") << " % | "
+         << num(100 * f.value("keyframe", 0.0), "%.1f") << " % | "
+         << num(100 * f.value("be_keyframe", 0.0), "%.1f") << " % |\n";
+  }
   return os.str();
 }
 

@@ -1,7 +1,8 @@
 // navion chip-report's arithmetic (chip_cycles.h, chip_report.h) on a run
 // written here: frame cycles with known mean, nearest-rank p95 and maximum,
 // and a QoR with memories of each block, against values computed by hand;
-// a run without chip cycles (not --chip rtl) is refused by name.
+// per-block busy fractions; a run without chip cycles (not --chip rtl) is
+// refused by name.
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -19,9 +20,10 @@ TEST(ChipReport, FiguresFromCyclesAndQor) {
   // nearest rank is the 19th smallest, 118 k), 4 keyframes, 3 of them
   // through the back end.
   for (int k = 0; k < 20; ++k)
-    c.frames.push_back({k * 50'000'000LL, false, false, 100'000u + 1000u * k});
-  c.frames.push_back({1'000'000'000, true, false, 400'000});
-  for (int k = 0; k < 3; ++k) c.frames.push_back({1'100'000'000LL + k, true, true, 1'000'000u + k});
+    c.frames.push_back({k * 50'000'000LL, false, false, 100'000u + 1000u * k, {}});
+  c.frames.push_back({1'000'000'000, true, false, 400'000, {}});
+  for (int k = 0; k < 3; ++k)
+    c.frames.push_back({1'100'000'000LL + k, true, true, 1'000'000u + k, {}});
   c.configure = 10;
   c.imu = 20;
   c.initialize = 30;
@@ -66,6 +68,28 @@ TEST(ChipReport, FiguresFromCyclesAndQor) {
   EXPECT_NE(md.find("| cycles per non-keyframe (mean / p95 / max) | 109500 / 118000 / 119000 |"),
             std::string::npos)
       << md;
+}
+
+// Busy fractions: each block's busy cycles over the cycles of the calls of
+// one kind (a back-end keyframe counts as a keyframe too).
+TEST(ChipReport, BusyFractionsPerBlockAndKind) {
+  ChipCycles c;
+  c.blocks = {"ft", "be"};
+  c.frames.push_back({0, false, false, 1000, {600, 0}});
+  c.frames.push_back({1, false, false, 3000, {1400, 0}});  // ft: 2000 of 4000
+  c.frames.push_back({2, true, false, 2000, {500, 0}});
+  c.frames.push_back({3, true, true, 8000, {1500, 6000}});  // keyframes: 10000 cycles
+  const nlohmann::json b = navion::chip::cycles_json(c)["busy"];
+  EXPECT_DOUBLE_EQ(b["ft"]["non_keyframe"].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(b["ft"]["keyframe"].get<double>(), 0.2);
+  EXPECT_DOUBLE_EQ(b["ft"]["be_keyframe"].get<double>(), 1500.0 / 8000.0);
+  EXPECT_DOUBLE_EQ(b["be"]["non_keyframe"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(b["be"]["keyframe"].get<double>(), 0.6);
+  EXPECT_DOUBLE_EQ(b["be"]["be_keyframe"].get<double>(), 0.75);
+  // Without blocks (the C simulation): no busy figures.
+  ChipCycles none;
+  none.frames.push_back({0, false, false, 1000, {}});
+  EXPECT_TRUE(navion::chip::cycles_json(none)["busy"].empty());
 }
 
 TEST(ChipReport, ARunWithoutChipCyclesIsRefusedByName) {

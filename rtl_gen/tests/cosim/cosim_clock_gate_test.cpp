@@ -60,6 +60,31 @@ TEST(CosimClockGate, GatedSubmodulesGiveTheSameBitsAndCycles) {
   EXPECT_EQ(calls, 10);
 }
 
+// The busy counters (dbg_busy): each gated instance's cycles between its
+// start and its return to idle. The calls never overlap, so the blocks'
+// cycles add up to at most the call's; a reset calls none of them.
+TEST(CosimClockGate, BusyCountersFollowTheCalls) {
+  ASSERT_EQ(rtl::cg_gated_busy_blocks, 3);
+  const char* const* names = rtl::cg_gated_busy_names();
+  EXPECT_STREQ(names[0], "filter");
+  EXPECT_STREQ(names[1], "histogram");
+  EXPECT_STREQ(names[2], "energy");
+  std::vector<int32_t> in(48, 3), out(48);
+  double e = 0;
+  rtl::cg_gated(0, in.data(), out.data(), &e);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(rtl::cg_gated_busy_cycles()[k], 0u) << names[k];
+  rtl::cg_gated(2, in.data(), out.data(), &e);
+  const uint64_t* busy = rtl::cg_gated_busy_cycles();
+  const uint64_t total = rtl::cg_gated_cycles();
+  std::printf("op 2: %llu cycles; filter %llu, histogram %llu, energy %llu\n",
+              static_cast<unsigned long long>(total), static_cast<unsigned long long>(busy[0]),
+              static_cast<unsigned long long>(busy[1]), static_cast<unsigned long long>(busy[2]));
+  EXPECT_GE(busy[0], 2u * 48u) << "two calls of a 48-iteration loop";
+  EXPECT_GE(busy[1], 48u) << "48 iterations, each calling bucket";
+  EXPECT_GE(busy[2], 48u) << "48 binary64 iterations";
+  EXPECT_LE(busy[0] + busy[1] + busy[2], total);
+}
+
 TEST(CosimClockGate, EverySubmoduleInstanceHasOneGate) {
   const std::string gated = rtlgen_test::text(CG_GATED_V);
   const std::string plain = rtlgen_test::text(CG_PLAIN_V);

@@ -7,7 +7,8 @@
 namespace {
 
 struct gw_memory {
-  gw_interval acc;
+  gw_interval step;  // the last op 1's interval alone
+  gw_interval acc;   // since the last append
   gw_window w;
 };
 
@@ -28,6 +29,7 @@ NAVION_NO_INLINE static int gw_append(gw_window& w, const gw_interval& pim) {
   w.x[n] = pim.delta[0] + pim.cov[4];
   w.imu[n] = pim;
   w.n = n + 1;
+  if (n + 1 == kGwSlots) w.oldest = pim.steps;
   return 1;
 }
 
@@ -40,6 +42,7 @@ NAVION_NO_INLINE static double gw_summarize(const gw_window& w, double out[8]) {
   }
   out[4] = s;
   out[5] = double(w.n);
+  out[6] = double(w.oldest);
   return s;
 }
 
@@ -53,14 +56,20 @@ static void gw_reset(gw_interval& s) {
 uint32_t gs_window(int op, const double in[4], double out[8]) {
   gw_memory& m = g_gw;
   if (op == 0) {
+    gw_reset(m.step);
     gw_reset(m.acc);
     m.w.n = 0;
     m.w.oldest = 0;
     return 0;
   }
   if (op == 1) {
+    // One sub-module, two call sites on two accumulators of the global.
+    gw_reset(m.step);
+    gw_accumulate(m.step, in);
     gw_accumulate(m.acc, in);
-    return uint32_t(m.acc.steps);
+    uint64_t b = 0;
+    std::memcpy(&b, &m.step.cov[4], sizeof b);
+    return uint32_t(m.acc.steps) ^ uint32_t(b >> 7);
   }
   if (op == 2) {
     const int ok = gw_append(m.w, m.acc);

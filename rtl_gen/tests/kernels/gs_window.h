@@ -24,7 +24,8 @@ struct gw_window {
   gw_interval imu[kGwSlots];
 };
 
-// op 0 resets; op 1 accumulates in[0..3] into the interval; op 2 appends
+// op 0 resets; op 1 accumulates in[0..3] into a fresh step interval and
+// into the interval (one sub-module, two call sites); op 2 appends
 // the interval to the window (returns 0 when full) and starts a new one;
 // op 3 writes the window's summary to out[0..7]. Returns a checksum.
 uint32_t gs_window(int op, const double in[4], double out[8]);

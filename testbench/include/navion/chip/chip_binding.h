@@ -22,6 +22,11 @@ struct ChipBinding {
   bool (*trace_open)(const char*);  // starts an FST waveform; null in C simulation
   void (*trace_close)();            // flushes and closes it
   const char* qor_path;             // rtl_gen's QoR of the top; null in C simulation
+  // The chip's blocks (its gated sub-modules) and the cycles each was busy in
+  // the latest call; 0 blocks and null in C simulation.
+  int busy_blocks;
+  const char* const* (*busy_names)();
+  const std::uint64_t* (*busy_cycles)();
 };
 
 // The C simulation.

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -17,7 +18,9 @@ struct ChipCycles {
     bool keyframe;     // the front end's keyframe (FD, UR, SM, RANSAC)
     bool be_keyframe;  // it went through the back end too
     std::uint64_t cycles;
+    std::vector<std::uint64_t> busy;  // cycles each of `blocks` was busy in the call
   };
+  std::vector<std::string> blocks;  // the chip's gated sub-modules (empty: not counted)
   std::vector<Frame> frames;
   std::uint64_t configure = 0, imu = 0, initialize = 0, finish = 0;
 };
@@ -37,7 +40,9 @@ inline constexpr double kBackEndClockHz = 83.3e6;  // the paper's BE clock
 // {...}, "be_keyframe": {...}, "configure", "imu", "initialize", "finish",
 // "total"}: non-keyframes are the frames that only track, keyframes the
 // front end's, be_keyframe those that also ran the back end (the whole
-// frame call: the chip's front end, IFE and BE in sequence).
+// frame call: the chip's front end, IFE and BE in sequence). With blocks,
+// "busy": {block: {"non_keyframe", "keyframe", "be_keyframe"}}, the fraction
+// of those calls' cycles the block was busy.
 nlohmann::json cycles_json(const ChipCycles& c);
 
 }  // namespace navion::chip
