@@ -19,6 +19,7 @@
 #include "navion/golden/vio/config.h"
 #include "navion/common/atomic_file.h"
 #include "navion/run/interrupt.h"
+#include "navion/run/keyframe_log.h"
 #include "navion/run/outputs.h"
 #include "navion/run/run_folder.h"
 #include "navion/run/run_vio.h"
@@ -50,7 +51,23 @@ struct RunArgs {
   std::string trace;                  // --trace FILE.fst: the RTL's waveform
   std::string trace_frames = "0:0";   // --trace-frames A:B
   navion::run::MapFilter map_filter;  // --map-max-reprojection, --map-max-depth-ratio
+  double oracle_pixel_sigma = 0.0;    // --oracle-pixel-sigma: noise of ft=oracle
 };
+
+bool any_oracle(const navion::golden::vio::StageSelection& sel) {
+  bool any = false;
+  navion::golden::vio::StageSelection::fields(
+      sel, [&](const char*, const std::string& v) { any = any || v == "oracle"; });
+  return any;
+}
+
+std::string first_oracle(const navion::golden::vio::StageSelection& sel) {
+  std::string first;
+  navion::golden::vio::StageSelection::fields(sel, [&](const char* st, const std::string& v) {
+    if (first.empty() && v == "oracle") first = st;
+  });
+  return first;
+}
 
 // --trace-frames A:B (frame indices from 0, A <= B) as the chip's options.
 navion::chip::ChipRunOptions chip_options(const RunArgs& a) {
@@ -215,6 +232,18 @@ navion::golden::vio::VioConfig prepare_config(const RunArgs& a) {
     cfg.stages.ife = "csim";
     cfg.stages.be = "csim";
   }
+  // The oracles need the generator's ground truth: only the sequence the run
+  // generates has it.
+  if (any_oracle(cfg.stages) && !a.dataset.empty())
+    throw navion::stages::StageError(
+        navion::oracle::no_truth_error(first_oracle(cfg.stages), a.dataset));
+  navion::golden::vio::StageSelection::fields(
+      cfg.stages, [](const char* stage, const std::string& impl) {
+        if (impl == "oracle" && !navion::stages::available(stage, impl))
+          throw navion::stages::StageError(std::string("stage ") + stage +
+                                           "=oracle: this stage has no oracle (oracles: ft, sm, "
+                                           "imu, init)");
+      });
   return cfg;
 }
 
@@ -225,7 +254,7 @@ int run_into(const RunArgs& a, const navion::golden::vio::VioConfig& cfg,
 // (fc, the frame-buffer compression, is modelled from its calls).
 bool cycle_model_applies(const navion::golden::vio::StageSelection& sel) {
   for (const char* st : {"ft", "fd", "ur", "sm", "gv", "fc"})
-    if (sel.get(st) == "golden") return false;
+    if (sel.get(st) != "csim" && sel.get(st) != "rtl") return false;
   return true;
 }
 
@@ -251,7 +280,31 @@ int run_into(const RunArgs& a, const navion::golden::vio::VioConfig& config,
              navion::run::RunFolder& folder) {
   using namespace navion;
   golden::vio::VioConfig cfg = config;
-  golden::vio::PipelineStages factory = stages::make_pipeline_stages(cfg.stages);
+  const fs::path data = a.dataset.empty() ? cached_synthetic(a) : fs::path(a.dataset);
+  dataset::Sequence seq = dataset::read_sequence(data);
+  // The oracles' ground truth (prepare_config refused them on --dataset).
+  stages::OracleContext oracle_context;
+  oracle_context.dataset = data.string();
+  oracle_context.options.pixel_sigma = a.oracle_pixel_sigma;
+  oracle_context.options.seed = a.seed;
+  if (any_oracle(cfg.stages)) {
+    navion::synth::GeneratorOptions go;
+    go.preset = a.preset;
+    go.duration_s = a.duration_s;
+    go.seed = a.seed;
+    auto truth = std::make_shared<oracle::SyntheticTruth>(go, seq.ground_truth);
+    if (cfg.stages.imu == "oracle") {
+      // The IMU without noise and bias: its true biases are zero.
+      seq.imu = oracle::ideal_imu(*truth, seq.imu);
+      truth->zero_biases();
+      for (dataset::GroundTruthState& g : seq.ground_truth) {
+        g.gyro_bias.setZero();
+        g.accel_bias.setZero();
+      }
+    }
+    oracle_context.truth = truth;
+  }
+  golden::vio::PipelineStages factory = stages::make_pipeline_stages(cfg.stages, &oracle_context);
   // The kernels' workload, call by call, for the cycle model when every VFE
   // stage runs a kernel (csim or rtl): workload.csv and metrics.json's
   // "cycle_model".
@@ -261,8 +314,6 @@ int run_into(const RunArgs& a, const navion::golden::vio::VioConfig& config,
     factory.vfe = cyclemodel::recording_factory(factory.vfe, workload);
   }
 
-  const fs::path data = a.dataset.empty() ? cached_synthetic(a) : fs::path(a.dataset);
-  dataset::Sequence seq = dataset::read_sequence(data);
   if (!seq.ground_truth.empty() && seq.ground_truth.size() < 3)
     throw std::invalid_argument("too_few_ground_truth_poses: " + data.string() + " has " +
                                 std::to_string(seq.ground_truth.size()) +
@@ -370,12 +421,19 @@ int run_into(const RunArgs& a, const navion::golden::vio::VioConfig& config,
   }
 
   std::string eval_error;
+  // keyframes.csv: after the run's alignment when there is one.
+  Eigen::Matrix3d R_align = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d t_align = Eigen::Vector3d::Zero();
+  double s_align = 1.0;
   if (!seq.ground_truth.empty()) {
     const Trajectory gt = eval::from_ground_truth(seq.ground_truth);
     eval::EvalOptions eo;
     eo.alignment = a.mono ? eval::Alignment::kSim3 : eval::Alignment::kSE3;
     try {
       const eval::Metrics m = eval::evaluate(r.keyframes, gt, eo);
+      R_align = m.transform.R;
+      t_align = m.transform.t;
+      s_align = m.transform.s;
       const nlohmann::json mj = eval::to_json(m);
       for (const auto& [k, v] : mj.items()) j[k] = v;
       eval::write_plot(out / "plot.png", m, gt);
@@ -411,6 +469,9 @@ int run_into(const RunArgs& a, const navion::golden::vio::VioConfig& config,
     eval::write_estimate_plot(out / "plot.png", r.keyframes);
     written.push_back("plot.png");
   }
+  j["keyframe_diagnostics"] = run::write_keyframe_log(
+      out / "keyframes.csv", r, run::keyframe_errors(r, seq, R_align, t_align, s_align));
+  written.push_back("keyframes.csv");
   write_file_atomic(out / "metrics.json", j.dump(2) + "\n");
   written.push_back("metrics.json");
   if (!eval_error.empty()) {
@@ -454,7 +515,12 @@ navion::cli::Action setup_run(CLI::App& app) {
   app.add_option(
       "--stage", a->stages,
       "Implementation of one stage, STAGE=IMPL (stages ft fd ur sm gv fc ife be; golden | csim | "
-      "rtl), repeatable, applied after --vfe and the config's stages section");
+      "rtl; oracles from the synthetic sequence's ground truth: ft sm imu init =oracle), "
+      "repeatable, applied after --vfe and the config's stages section");
+  app.add_option("--oracle-pixel-sigma", a->oracle_pixel_sigma,
+                 "Gaussian noise of --stage ft=oracle on each true projection [px per axis]")
+      ->check(navion::cli::number_in(0.0, 100.0, "px"))
+      ->capture_default_str();
   app.add_option("--chip", a->chip,
                  "Run the chip (navion_chip_top: front end, IFE and BE) configured through its "
                  "registers, golden's initializer on the host; csim: C simulation, rtl: the "

@@ -5,7 +5,8 @@ add_library(navion_run
   outputs.cpp
   map_filter.cpp
   run_folder.cpp
-  interrupt.cpp)
+  interrupt.cpp
+  keyframe_log.cpp)
 target_include_directories(navion_run PUBLIC ${NAVION_TESTBENCH_INCLUDE})
 target_link_libraries(navion_run PUBLIC navion_golden_vio navion_dataset
   PRIVATE navion_eval nlohmann_json::nlohmann_json)

@@ -29,8 +29,8 @@ std::string utc_now() {
 
 const std::vector<std::string>& RunFolder::output_files() {
   static const std::vector<std::string> files = {
-      "keyframes.tum", "smoothed_keyframes.tum", "tracking.tum", "map.ply", "metrics.json",
-      "plot.png",      "plot_tracking.png",      "workload.csv"};
+      "keyframes.tum", "smoothed_keyframes.tum", "tracking.tum", "map.ply",      "metrics.json",
+      "plot.png",      "plot_tracking.png",      "workload.csv", "keyframes.csv"};
   return files;
 }
 

@@ -31,7 +31,7 @@ add_library(navion_stages
   src/be_csim.cpp)
 target_include_directories(navion_stages PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(navion_stages PUBLIC navion_golden_vio navion_golden_vfe
+target_link_libraries(navion_stages PUBLIC navion_golden_vio navion_golden_vfe navion_oracle
   PRIVATE ft_pyramid_csim ft_track_csim fc_compress_csim fc_decompress_csim ur_remap_csim navion_ur_grid
           sm_match_csim fd_detect_csim fd_select_csim fd_refine_csim gv_stereo_csim gv_mono_csim opencv_core
           ife_preintegrate_csim navion_be_tops)

@@ -46,6 +46,7 @@ void Smoother::initialize(std::int64_t t_ns, const KeyframeState& x0,
   prior_ = LinearPrior::on_state(first_id_, x, prior_information);
   add_features(first_id_, features);
   report_ = KeyframeReport{};
+  have_H_ = false;
   report_.t_ns = t_ns;
   report_.window = 1;
   report_.landmarks = static_cast<int>(landmarks_.size());
@@ -297,7 +298,22 @@ const KeyframeReport& Smoother::add_keyframe(std::int64_t t_ns, const ife::Prein
   }
   report_.window = static_cast<int>(states_.size());
   report_.landmarks = static_cast<int>(landmarks_.size());
+  have_H_ = !report_.reset && report_.iterations > 0 && H.blocks() == report_.window;
+  if (have_H_) last_H_ = std::move(H);
   return report_;
+}
+
+bool Smoother::pose_covariance(int slot, Eigen::Matrix<double, 6, 6>& covariance) const {
+  if (!have_H_ || slot < 0 || slot >= last_H_.blocks()) return false;
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(last_H_.dense());
+  if (ldlt.info() != Eigen::Success || !ldlt.isPositive() || !(ldlt.vectorD().minCoeff() > 0))
+    return false;
+  Eigen::MatrixXd unit = Eigen::MatrixXd::Zero(last_H_.dim(), kPoseDim);
+  for (int k = 0; k < kPoseDim; ++k) unit(slot * kStateDim + k, k) = 1.0;
+  const Eigen::MatrixXd columns = ldlt.solve(unit);
+  covariance = columns.block<kPoseDim, kPoseDim>(slot * kStateDim, 0);
+  covariance = 0.5 * (covariance + covariance.transpose()).eval();
+  return covariance.allFinite();
 }
 
 void Smoother::marginalize_oldest() {

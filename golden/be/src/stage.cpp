@@ -25,6 +25,9 @@ class GoldenBackEnd final : public BackEnd {
   const KeyframeReport& report() const override { return s_.report(); }
   std::vector<MapPoint> take_finished_points() override { return s_.take_finished_points(); }
   std::vector<MapPoint> active_points() const override { return s_.active_points(); }
+  bool latest_pose_covariance(Eigen::Matrix<double, 6, 6>& covariance) const override {
+    return s_.pose_covariance(static_cast<int>(s_.states().size()) - 1, covariance);
+  }
 
  private:
   Smoother s_;

@@ -81,7 +81,10 @@ const FrameOutput& VisionFrontEnd::process(std::int64_t timestamp_ns, const cv::
     if (stages_.sm) f(*stages_.sm);
     for (const auto& e : stages_.extra) f(*e);
   };
-  for_each_stage([](Stage& st) { st.begin_frame(); });
+  for_each_stage([&](Stage& st) {
+    st.begin_frame();
+    st.set_frame_time(timestamp_ns);
+  });
   stages_.ft->new_frame(left);
   const std::size_t before = tracks_.size();
   // A keyframe when the interval has passed (1 ms of time-stamp jitter

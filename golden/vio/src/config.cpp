@@ -13,7 +13,7 @@ void VioParams::check(const YamlReader& r) const {
 void StageSelection::check(const YamlReader& r) const {
   fields(*this, [&](const char* name, const std::string& v) {
     r.require(valid_implementation(v), name,
-              "must be golden, csim or rtl (got '" + shorten(v) + "')");
+              "must be golden, csim, rtl or oracle (got '" + shorten(v) + "')");
   });
 }
 
@@ -24,10 +24,10 @@ void StageSelection::set(const std::string& stage, const std::string& implementa
   });
   if (!slot)
     throw std::invalid_argument("unknown stage '" + stage +
-                                "' (stages: ft, fd, ur, sm, gv, fc, ife, be)");
+                                "' (stages: ft, fd, ur, sm, gv, fc, ife, be, imu, init)");
   if (!valid_implementation(implementation))
     throw std::invalid_argument("stage '" + stage + "': unknown implementation '" + implementation +
-                                "' (golden, csim or rtl)");
+                                "' (golden, csim, rtl or oracle)");
   *slot = implementation;
 }
 
@@ -38,7 +38,7 @@ const std::string& StageSelection::get(const std::string& stage) const {
   });
   if (!slot)
     throw std::invalid_argument("unknown stage '" + stage +
-                                "' (stages: ft, fd, ur, sm, gv, fc, ife, be)");
+                                "' (stages: ft, fd, ur, sm, gv, fc, ife, be, imu, init)");
   return *slot;
 }
 
@@ -54,6 +54,9 @@ void StageSelection::set_vfe(const std::string& implementation) {
   if (!valid_implementation(implementation))
     throw std::invalid_argument("--vfe: unknown implementation '" + implementation +
                                 "' (golden, csim or rtl)");
+  if (implementation == "oracle")
+    throw std::invalid_argument(
+        "--vfe oracle: the oracles replace single stages (--stage ft=oracle, sm=oracle)");
   for (const char* s : kVfeStages) set(s, implementation);
 }
 

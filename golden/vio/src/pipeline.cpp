@@ -49,7 +49,8 @@ VioPipeline::VioPipeline(const VioConfig& config, const Calibration& calibration
       left_(camera_from_calibration(calibration.cameras[0], calibration.imu)),
       right_(camera_from_calibration(calibration.cameras[1], calibration.imu)),
       T_B_imu_(iso(calibration.imu.T_B_S)),
-      initializer_(config.vio, config.imu.gravity, left_.T_b_c) {
+      initializer_(config.vio, config.imu.gravity, left_.T_b_c),
+      initial_state_(stages.initial_state) {
   if (config.vio.imu_noise_from_dataset) {
     imu_params_.gyro_noise_density = calibration.imu.gyroscope_noise_density;
     imu_params_.gyro_random_walk = calibration.imu.gyroscope_random_walk;
@@ -149,6 +150,16 @@ bool VioPipeline::try_initialize(const vfe::FrameOutput& out, std::span<const Im
     ife_->reset(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
     return false;
   }
+  if (initial_state_) {
+    const std::optional<be::KeyframeState> x = initial_state_(out.timestamp_ns);
+    if (!x) return false;
+    be::BeParams p = config_.be;
+    p.prior_velocity_sigma = std::min(p.prior_velocity_sigma, 0.01);  // the true velocity
+    result_.init_mode = "oracle";
+    start(out.timestamp_ns, *x, be::Smoother::prior_information(p, x->R_w_b),
+          features_for_backend(out));
+    return true;
+  }
   if (mode != "motion") {
     if (const std::optional<be::KeyframeState> x = initializer_.from_rest(imu, out.timestamp_ns)) {
       be::BeParams p = config_.be;
@@ -232,7 +243,7 @@ void VioPipeline::process(std::int64_t t_ns, const cv::Mat& left, const cv::Mat&
     result_.times.vfe_keyframe_ms += vfe_ms;
   }
   if (!initialized()) {
-    if (out.keyframe) try_initialize(out, imu);
+    if (out.keyframe && try_initialize(out, imu)) record(out, nullptr);
     return;
   }
   if (!out.keyframe) {
@@ -284,6 +295,40 @@ void VioPipeline::process(std::int64_t t_ns, const cv::Mat& left, const cv::Mat&
   result_.keyframes.push_back(to_pose(t_ns, x.R_w_b, x.p_w_b));
   result_.tracking.push_back(result_.keyframes.back());
   ife_->reset(x.bg, x.ba);
+  record(out, &rep);
+}
+
+void VioPipeline::record(const vfe::FrameOutput& out, const be::KeyframeReport* report) {
+  KeyframeDiagnostics d;
+  d.t_ns = out.timestamp_ns;
+  d.initialization = report == nullptr || report->reset;
+  d.reset = report != nullptr && report->reset;
+  d.features = static_cast<int>(out.features.size());
+  if (!out.features.empty()) {
+    double sum = 0;
+    d.track_length_min = out.features.front().age;
+    for (const vfe::Observation& o : out.features) {
+      sum += o.age;
+      d.track_length_min = std::min(d.track_length_min, o.age);
+    }
+    d.track_length_mean = sum / static_cast<double>(out.features.size());
+  }
+  if (out.mono.status != vfe::RansacStatus::kTooFewPoints) d.mono_inliers = out.mono.inlier_count;
+  if (out.stereo.status != vfe::RansacStatus::kTooFewPoints)
+    d.stereo_inliers = out.stereo.inlier_count;
+  d.vision_factors = report != nullptr ? report->vision_factors : 0;
+  if (report != nullptr)
+    d.parallax_px = parallax_px(previous_keyframe_, out.features, out.R_ckf_c,
+                                0.5 * (left_.fu + left_.fv), d.continued);
+  const be::KeyframeState& x = backend_->latest();
+  d.R_w_b = x.R_w_b;
+  d.p_w_b = x.p_w_b;
+  d.v_w_b = x.v_w_b;
+  d.bg = x.bg;
+  d.ba = x.ba;
+  d.has_covariance = backend_->latest_pose_covariance(d.pose_covariance);
+  result_.keyframe_log.push_back(d);
+  previous_keyframe_ = out.features;
 }
 
 VioResult VioPipeline::finish() {

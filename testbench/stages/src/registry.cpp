@@ -62,7 +62,15 @@ const std::uint8_t* raster(const cv::Mat& img8, cv::Mat& scratch) {
   return scratch.ptr<std::uint8_t>();
 }
 
+bool has_oracle(const std::string& stage) {
+  return stage == "ft" || stage == "sm" || stage == "imu" || stage == "init";
+}
+
+bool kernel(const std::string& impl) { return impl == "csim" || impl == "rtl"; }
+
 bool available(const std::string& stage, const std::string& impl) {
+  if (impl == "oracle") return has_oracle(stage);
+  if (stage == "imu" || stage == "init") return impl == "golden";
   if (impl == "golden") return is_vfe(stage) || stage == "ife" || stage == "be";
   if (stage == "ife") return impl == "csim" || (impl == "rtl" && kRtlIfe);
   if (stage == "be") return impl == "csim" || (impl == "rtl" && kRtlBe);
@@ -74,8 +82,8 @@ bool available(const std::string& stage, const std::string& impl) {
 
 std::vector<std::string> available_list() {
   std::vector<std::string> out;
-  for (const char* s : {"ft", "fd", "ur", "sm", "gv", "fc", "ife", "be"})
-    for (const char* i : {"golden", "csim", "rtl"})
+  for (const char* s : {"ft", "fd", "ur", "sm", "gv", "fc", "ife", "be", "imu", "init"})
+    for (const char* i : {"golden", "csim", "rtl", "oracle"})
       if (available(s, i)) out.push_back(std::string(s) + "=" + i);
   return out;
 }
@@ -87,12 +95,22 @@ bool all_golden(const golden::vio::StageSelection& sel) {
   return all;
 }
 
-golden::vfe::StageFactory make_vfe_stages(const golden::vio::StageSelection& sel) {
+golden::vfe::StageFactory make_vfe_stages(const golden::vio::StageSelection& sel,
+                                          const OracleContext* oracle) {
   golden::vio::StageSelection::fields(sel, [&](const char* stage, const std::string& impl) {
     if (!golden::vio::StageSelection::valid_implementation(impl))
       throw StageError(std::string("stage ") + stage + ": unknown implementation '" + impl +
-                       "' (golden, csim or rtl)");
+                       "' (golden, csim, rtl or oracle)");
+    if (impl == "oracle" && !has_oracle(stage))
+      throw StageError(std::string("stage ") + stage +
+                       "=oracle: this stage has no oracle (oracles: ft, sm, imu, init)");
+    if (impl == "oracle" && (!oracle || !oracle->truth))
+      throw StageError(
+          oracle::no_truth_error(stage, oracle ? oracle->dataset : std::string("the sequence")));
     if (available(stage, impl)) return;
+    if (std::string(stage) == "imu" || std::string(stage) == "init")
+      throw StageError(std::string("stage ") + stage + "=" + impl +
+                       ": this stage is golden (the sequence's IMU, the initializer) or oracle");
     if (std::string(stage) == "be")
       throw StageError(std::string("stage be=") + impl +
                        ": this navion was built without the BE tops' RTL models; reconfigure with "
@@ -112,18 +130,22 @@ golden::vfe::StageFactory make_vfe_stages(const golden::vio::StageSelection& sel
   for (const char* v : golden::vio::StageSelection::kVfeStages)
     vfe_golden = vfe_golden && sel.get(v) == "golden";
   if (vfe_golden) return {};
-  return [sel](const StageContext& c) {
+  std::shared_ptr<const oracle::SyntheticTruth> truth = oracle ? oracle->truth : nullptr;
+  const oracle::OracleOptions oracle_options = oracle ? oracle->options : oracle::OracleOptions{};
+  return [sel, truth, oracle_options](const StageContext& c) {
     golden::vfe::VfeStages s;
     const bool stereo = c.rectifier != nullptr;
     std::shared_ptr<FrameCompressor> fc;
-    if (stereo && (sel.ur != "golden" || sel.sm != "golden"))
+    if (stereo && (kernel(sel.ur) || kernel(sel.sm)))
       fc = sel.fc == "rtl" ? make_fc_rtl() : sel.fc == "csim" ? make_fc_csim() : make_fc_golden();
     const auto pick = [](const std::string& impl, auto golden, auto csim, auto rtl) {
       return impl == "csim" ? csim() : impl == "rtl" ? rtl() : golden();
     };
-    s.ft = pick(
-        sel.ft, [&] { return golden::vfe::golden_ft(c); }, [&] { return make_ft_csim(c); },
-        [&] { return make_ft_rtl(c); });
+    s.ft = sel.ft == "oracle"
+               ? oracle::make_ft_oracle(truth, c, oracle_options)
+               : pick(
+                     sel.ft, [&] { return golden::vfe::golden_ft(c); },
+                     [&] { return make_ft_csim(c); }, [&] { return make_ft_rtl(c); });
     s.fd = pick(
         sel.fd, [&] { return golden::vfe::golden_fd(c); }, [&] { return make_fd_csim(c); },
         [&] { return make_fd_rtl(c); });
@@ -134,17 +156,21 @@ golden::vfe::StageFactory make_vfe_stages(const golden::vio::StageSelection& sel
       s.ur = pick(
           sel.ur, [&] { return golden::vfe::golden_ur(c); }, [&] { return make_ur_csim(c, fc); },
           [&] { return make_ur_rtl(c, fc); });
-      s.sm = pick(
-          sel.sm, [&] { return golden::vfe::golden_sm(c); }, [&] { return make_sm_csim(c, fc); },
-          [&] { return make_sm_rtl(c, fc); });
+      s.sm = sel.sm == "oracle"
+                 ? oracle::make_sm_oracle(truth, c)
+                 : pick(
+                       sel.sm, [&] { return golden::vfe::golden_sm(c); },
+                       [&] { return make_sm_csim(c, fc); }, [&] { return make_sm_rtl(c, fc); });
     }
     if (fc) s.extra.push_back(fc);
     return s;
   };
 }
 
-golden::vio::PipelineStages make_pipeline_stages(const golden::vio::StageSelection& sel) {
-  golden::vio::PipelineStages s(make_vfe_stages(sel));
+golden::vio::PipelineStages make_pipeline_stages(const golden::vio::StageSelection& sel,
+                                                 const OracleContext* oracle) {
+  golden::vio::PipelineStages s(make_vfe_stages(sel, oracle));
+  if (sel.init == "oracle") s.initial_state = oracle::true_initial_state(oracle->truth);
   if (sel.ife == "csim") s.ife = make_ife_csim;
   if (sel.ife == "rtl") s.ife = make_ife_rtl;
   if (sel.be == "csim") s.be = make_be_csim;

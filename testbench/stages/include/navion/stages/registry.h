@@ -23,6 +23,8 @@
 #include "navion/golden/vfe/stages.h"
 #include "navion/golden/vio/config.h"
 #include "navion/golden/vio/pipeline.h"
+#include "navion/oracle/oracle.h"
+#include "navion/oracle/synthetic_truth.h"
 
 namespace navion::stages {
 
@@ -38,15 +40,28 @@ bool available(const std::string& stage, const std::string& implementation);
 // Every (stage, implementation) pair built in, e.g. for `navion info`.
 std::vector<std::string> available_list();
 
+// What the oracle stages (ft, sm, imu, init =oracle; navion/oracle) are made
+// from: the sequence's ground truth, null when the sequence is not one the
+// run generated (an oracle then is a StageError naming it and `dataset`).
+struct OracleContext {
+  std::shared_ptr<const oracle::SyntheticTruth> truth;
+  std::string dataset;  // the sequence, for the error
+  oracle::OracleOptions options;
+};
+
 // Checks the selection (StageError naming the first stage that cannot run)
 // and returns the factory VisionFrontEnd builds its stages with. The kernel
 // adapters check the VFE parameters against their tops' fixed sizes when the
 // front end is built (StageError naming the parameter).
-golden::vfe::StageFactory make_vfe_stages(const golden::vio::StageSelection& selection);
+golden::vfe::StageFactory make_vfe_stages(const golden::vio::StageSelection& selection,
+                                          const OracleContext* oracle = nullptr);
 
 // make_vfe_stages plus the IFE and BE factories of the selection (null when
-// golden): what VioPipeline / run_vio take.
-golden::vio::PipelineStages make_pipeline_stages(const golden::vio::StageSelection& selection);
+// golden) and the true first state of init=oracle: what VioPipeline /
+// run_vio take. imu=oracle is the caller's: it replaces the sequence's IMU
+// samples (oracle::ideal_imu).
+golden::vio::PipelineStages make_pipeline_stages(const golden::vio::StageSelection& selection,
+                                                 const OracleContext* oracle = nullptr);
 
 // True when every stage of the selection is golden (no factory needed).
 bool all_golden(const golden::vio::StageSelection& selection);

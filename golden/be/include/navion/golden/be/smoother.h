@@ -104,6 +104,13 @@ class Smoother {
   const std::deque<ImuFactor>& imu_factors() const { return imu_; }
   const KeyframeReport& report() const { return report_; }
   std::size_t landmark_count() const { return landmarks_.size(); }
+  // Marginal covariance of the pose [dtheta, dp] (state.h's error state) of
+  // window slot `slot` (0 = oldest): the 6x6 block of H^-1, H the information
+  // matrix of the window's last linearization (prior, IMU and vision
+  // factors, undamped, at the states before that iteration's step). False
+  // when no keyframe was optimized since the window started or was reset, or
+  // H is not positive definite.
+  bool pose_covariance(int slot, Eigen::Matrix<double, 6, 6>& covariance) const;
 
   // Landmarks that left the window since the last call (moved out).
   std::vector<MapPoint> take_finished_points();
@@ -152,6 +159,8 @@ class Smoother {
   std::vector<MapPoint> finished_;
   BlockCholesky cholesky_;
   KeyframeReport report_;
+  BlockSystem last_H_;  // the last linearization's H (pose_covariance)
+  bool have_H_ = false;
 };
 
 }  // namespace navion::golden::be

@@ -38,6 +38,12 @@ class BackEnd {
   virtual std::vector<MapPoint> take_finished_points() = 0;
   // Landmarks of the window with a valid triangulation.
   virtual std::vector<MapPoint> active_points() const = 0;
+  // Marginal covariance of the newest keyframe's pose [dtheta, dp] from the
+  // window's information matrix (Smoother::pose_covariance); false where the
+  // implementation does not compute it.
+  virtual bool latest_pose_covariance(Eigen::Matrix<double, 6, 6>& /*covariance*/) const {
+    return false;
+  }
   const StageStats& stats() const { return stats_; }
 
  protected:

@@ -50,6 +50,10 @@ class Stage {
   // Starts a new frame's cycle count (max_cycles is per frame).
   void begin_frame() { frame_cycles_ = 0; }
   void end_frame() { stats_.max_cycles = std::max(stats_.max_cycles, frame_cycles_); }
+  // The time stamp of the frame being processed, given before any call of
+  // that frame: the kernels do not need it; stages computed from the
+  // sequence's ground truth (testbench/oracle) do.
+  virtual void set_frame_time(std::int64_t /*timestamp_ns*/) {}
 
  protected:
   Stage(const char* stage, const char* implementation) {

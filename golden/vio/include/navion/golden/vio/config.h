@@ -47,22 +47,28 @@ struct VioParams {
   bool operator==(const VioParams&) const = default;
 };
 
-// Implementation of every pipeline stage: golden | csim | rtl. The VFE
-// stages (ft, fd, ur, sm, gv and fc, the frame-buffer compression the
-// kernels' FT, UR and SM read) and the IMU front end (ife) have all three
-// (testbench/stages); the back end (be) is golden or csim (its tops have no
-// RTL yet). Whether an implementation is built into the program is checked
-// where the stages are made (navion::stages::make_vfe_stages,
+// Implementation of every pipeline stage: golden | csim | rtl | oracle. The
+// VFE stages (ft, fd, ur, sm, gv and fc, the frame-buffer compression the
+// kernels' FT, UR and SM read) and the IMU front end (ife) have golden, csim
+// and rtl (testbench/stages); the back end (be) golden, csim and rtl. The
+// oracles (testbench/oracle) replace a stage by the synthetic sequence's
+// ground truth: ft (true projections), sm (true stereo depths), imu (the
+// IMU samples without noise and bias; golden = the sequence's samples) and
+// init (the true first state; golden = the initializer of vio.init). Which
+// implementation is built into the program, and which stage has which, is
+// checked where the stages are made (navion::stages::make_vfe_stages,
 // make_pipeline_stages).
 struct StageSelection {
-  std::string ft = "golden";   // pyramid + feature tracking
-  std::string fd = "golden";   // feature detection (candidate list + selection)
-  std::string ur = "golden";   // undistort and rectify
-  std::string sm = "golden";   // stereo matching
-  std::string gv = "golden";   // geometric verification (RANSAC mono / stereo)
-  std::string fc = "golden";   // frame-buffer compression read by csim/rtl ft, ur, sm
-  std::string ife = "golden";  // IMU preintegration
-  std::string be = "golden";   // back end
+  std::string ft = "golden";    // pyramid + feature tracking
+  std::string fd = "golden";    // feature detection (candidate list + selection)
+  std::string ur = "golden";    // undistort and rectify
+  std::string sm = "golden";    // stereo matching
+  std::string gv = "golden";    // geometric verification (RANSAC mono / stereo)
+  std::string fc = "golden";    // frame-buffer compression read by csim/rtl ft, ur, sm
+  std::string ife = "golden";   // IMU preintegration
+  std::string be = "golden";    // back end
+  std::string imu = "golden";   // the IMU samples: the sequence's (golden) or oracle
+  std::string init = "golden";  // the first state: the initializer (golden) or oracle
 
   template <class S, class V>
   static void fields(S& s, V&& v) {
@@ -74,13 +80,15 @@ struct StageSelection {
     v("fc", s.fc);
     v("ife", s.ife);
     v("be", s.be);
+    v("imu", s.imu);
+    v("init", s.init);
   }
   void check(const YamlReader& r) const;
   bool operator==(const StageSelection&) const = default;
 
   static constexpr const char* kVfeStages[] = {"ft", "fd", "ur", "sm", "gv", "fc"};
   static bool valid_implementation(const std::string& v) {
-    return v == "golden" || v == "csim" || v == "rtl";
+    return v == "golden" || v == "csim" || v == "rtl" || v == "oracle";
   }
   // One stage by name; a std::invalid_argument naming the stage (and the
   // stages there are) or the value (and the values allowed).

@@ -17,7 +17,9 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -35,6 +37,7 @@
 #include "navion/golden/vfe/frontend.h"
 #include "navion/golden/vio/config.h"
 #include "navion/golden/vio/initializer.h"
+#include "navion/golden/vio/keyframe_diagnostics.h"
 
 namespace navion::golden::vio {
 
@@ -80,6 +83,7 @@ struct VioResult {
   std::size_t vfe_frame_keyframes = 0;  // keyframes among `frames` (for cycles per frame)
   std::vector<std::string> messages;    // first vio.max_messages messages
   std::size_t dropped_messages = 0;
+  std::vector<KeyframeDiagnostics> keyframe_log;  // every back-end keyframe, initialization first
 };
 
 // Camera models from the rig calibration (T_B_S of the camera relative to
@@ -94,6 +98,10 @@ struct PipelineStages {
   vfe::FrontEndFactory frontend;  // set: the whole front end (then `vfe` is not used)
   ife::PreintegrationFactory ife;
   be::BackEndFactory be;
+  // Set: the first state at a keyframe time (the true one, testbench/oracle)
+  // instead of the initializer's; used at the first keyframe after the rest
+  // window (init mode "oracle"), nullopt to wait for a later keyframe.
+  std::function<std::optional<be::KeyframeState>(std::int64_t t_ns)> initial_state;
   PipelineStages() = default;
   PipelineStages(vfe::StageFactory v) : vfe(std::move(v)) {}  // NOLINT: the VFE's stages only
 };
@@ -126,6 +134,7 @@ class VioPipeline {
   void start(std::int64_t t_ns, const be::KeyframeState& x, const be::Mat15& prior,
              const std::vector<be::FeatureObservation>& features);
   void message(const std::string& m);
+  void record(const vfe::FrameOutput& out, const be::KeyframeReport* report);
   Pose to_pose(std::int64_t t_ns, const Eigen::Matrix3d& R_w_b, const Eigen::Vector3d& p_w_b) const;
 
   VioConfig config_;
@@ -137,6 +146,8 @@ class VioPipeline {
   be::VisionCamera be_camera_;
   std::unique_ptr<ife::PreintegrationStage> ife_;  // the IMU since the last keyframe
   Initializer initializer_;
+  std::function<std::optional<be::KeyframeState>(std::int64_t)> initial_state_;
+  std::vector<vfe::Observation> previous_keyframe_;  // the last recorded keyframe's tracks
   bool have_prev_ = false;
   std::int64_t prev_t_ns_ = 0;
   std::int64_t first_t_ns_ = 0;
