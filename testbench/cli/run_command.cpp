@@ -52,6 +52,7 @@ struct RunArgs {
   std::string trace_frames = "0:0";   // --trace-frames A:B
   navion::run::MapFilter map_filter;  // --map-max-reprojection, --map-max-depth-ratio
   double oracle_pixel_sigma = 0.0;    // --oracle-pixel-sigma: noise of ft=oracle
+  bool oracle_imu_midpoint = false;   // --oracle-imu-midpoint
 };
 
 bool any_oracle(const navion::golden::vio::StageSelection& sel) {
@@ -234,6 +235,8 @@ navion::golden::vio::VioConfig prepare_config(const RunArgs& a) {
   }
   // The oracles need the generator's ground truth: only the sequence the run
   // generates has it.
+  if (a.oracle_imu_midpoint && cfg.stages.imu != "oracle")
+    throw navion::stages::StageError("--oracle-imu-midpoint needs --stage imu=oracle");
   if (any_oracle(cfg.stages) && !a.dataset.empty())
     throw navion::stages::StageError(
         navion::oracle::no_truth_error(first_oracle(cfg.stages), a.dataset));
@@ -295,7 +298,7 @@ int run_into(const RunArgs& a, const navion::golden::vio::VioConfig& config,
     auto truth = std::make_shared<oracle::SyntheticTruth>(go, seq.ground_truth);
     if (cfg.stages.imu == "oracle") {
       // The IMU without noise and bias: its true biases are zero.
-      seq.imu = oracle::ideal_imu(*truth, seq.imu);
+      seq.imu = oracle::ideal_imu(*truth, seq.imu, a.oracle_imu_midpoint);
       truth->zero_biases();
       for (dataset::GroundTruthState& g : seq.ground_truth) {
         g.gyro_bias.setZero();
@@ -521,6 +524,9 @@ navion::cli::Action setup_run(CLI::App& app) {
                  "Gaussian noise of --stage ft=oracle on each true projection [px per axis]")
       ->check(navion::cli::number_in(0.0, 100.0, "px"))
       ->capture_default_str();
+  app.add_flag("--oracle-imu-midpoint", a->oracle_imu_midpoint,
+               "With --stage imu=oracle: each sample holds the true values at the middle of its "
+               "interval (removes the half-sample lag of the preintegration's zero-order hold)");
   app.add_option("--chip", a->chip,
                  "Run the chip (navion_chip_top: front end, IFE and BE) configured through its "
                  "registers, golden's initializer on the host; csim: C simulation, rtl: the "

@@ -111,3 +111,11 @@ endif()
 # on simulated keyframes with planted outliers.
 navion_add_gtest(NAME navion_map_filter_test SOURCES map_filter_test.cpp LIBS navion_run LABELS unit)
 target_include_directories(navion_map_filter_test PRIVATE ${PROJECT_SOURCE_DIR}/golden/be/tests)
+
+# Oracle stages (testbench/oracle) against the generator's geometry and motion.
+navion_add_gtest(NAME navion_oracle_test SOURCES oracle_test.cpp
+  LIBS navion_stages navion_oracle navion_synth LABELS unit TIMEOUT 300)
+navion_add_gtest(NAME navion_oracle_run_e2e_test SOURCES oracle_run_e2e_test.cpp
+  LIBS nlohmann_json::nlohmann_json LABELS e2e TIMEOUT 300)
+target_compile_definitions(navion_oracle_run_e2e_test PRIVATE NAVION_CLI="$<TARGET_FILE:navion>")
+add_dependencies(navion_oracle_run_e2e_test navion)

@@ -10,3 +10,6 @@ navion_add_gtest(NAME golden_vio_config_reference_test SOURCES config_reference_
   LIBS navion_golden_vio LABELS unit)
 target_compile_definitions(golden_vio_config_reference_test PRIVATE
   NAVION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# parallax_px against the projections of points at known depth.
+navion_add_gtest(NAME golden_vio_keyframe_diagnostics_test SOURCES keyframe_diagnostics_test.cpp
+  LIBS navion_golden_vio LABELS unit)

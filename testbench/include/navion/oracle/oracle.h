@@ -29,8 +29,9 @@
 namespace navion::oracle {
 
 struct OracleOptions {
-  double pixel_sigma = 0.0;  // ft: Gaussian noise added to each true projection, px per axis
-  std::uint64_t seed = 1;    // ft: seed of that noise
+  double pixel_sigma = 0.0;   // ft: Gaussian noise added to each true projection, px per axis
+  std::uint64_t seed = 1;     // ft: seed of that noise
+  bool imu_midpoint = false;  // imu: the true values at the middle of each held interval
 };
 
 std::unique_ptr<golden::vfe::TrackStage> make_ft_oracle(std::shared_ptr<const SyntheticTruth> truth,
@@ -41,8 +42,14 @@ std::unique_ptr<golden::vfe::TrackStage> make_ft_oracle(std::shared_ptr<const Sy
 std::unique_ptr<golden::vfe::MatchStage> make_sm_oracle(std::shared_ptr<const SyntheticTruth> truth,
                                                         const golden::vfe::StageContext& context);
 
-// The ideal IMU at the stamps of `samples`.
-std::vector<ImuSample> ideal_imu(const SyntheticTruth& truth, std::span<const ImuSample> samples);
+// The ideal IMU at the stamps of `samples`. `midpoint`: each sample holds the
+// true values at the middle of its interval to the next sample (the last
+// sample: half the interval before it past its stamp), which removes the
+// half-sample lag of the preintegration's zero-order hold (golden/ife
+// integrate_interval): an attribution of the IMU's discretization, not a
+// model of a real IMU.
+std::vector<ImuSample> ideal_imu(const SyntheticTruth& truth, std::span<const ImuSample> samples,
+                                 bool midpoint = false);
 
 // The true first state at a keyframe time: R_w_b, p_w_b, v_w_b of the IMU in
 // the ground truth's world and the true biases.

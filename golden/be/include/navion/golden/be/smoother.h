@@ -111,6 +111,8 @@ class Smoother {
   // when no keyframe was optimized since the window started or was reset, or
   // H is not positive definite.
   bool pose_covariance(int slot, Eigen::Matrix<double, 6, 6>& covariance) const;
+  // That information matrix H (null when pose_covariance has none).
+  const BlockSystem* last_information() const { return have_H_ ? &last_H_ : nullptr; }
 
   // Landmarks that left the window since the last call (moved out).
   std::vector<MapPoint> take_finished_points();
