@@ -283,6 +283,15 @@ int run_into(const RunArgs& a, const navion::golden::vio::VioConfig& config,
              navion::run::RunFolder& folder) {
   using namespace navion;
   golden::vio::VioConfig cfg = config;
+  // Every stage but the oracles (checked by prepare_config; they are made
+  // from the sequence) is checked before a sequence is generated or read.
+  {
+    golden::vio::StageSelection without_oracles = cfg.stages;
+    golden::vio::StageSelection::fields(without_oracles, [](const char*, std::string& v) {
+      if (v == "oracle") v = "golden";
+    });
+    stages::make_pipeline_stages(without_oracles);
+  }
   const fs::path data = a.dataset.empty() ? cached_synthetic(a) : fs::path(a.dataset);
   dataset::Sequence seq = dataset::read_sequence(data);
   // The oracles' ground truth (prepare_config refused them on --dataset).

@@ -102,7 +102,7 @@ TEST(StageSelection, YamlSectionLoadsAndRejectsBadValuesWithTheLine) {
   const std::string e =
       error_of<golden::ParamError>([&] { golden::vio::load_vio_config(bad.string()); });
   EXPECT_NE(e.find("stages.sm"), std::string::npos) << e;
-  EXPECT_NE(e.find("golden, csim or rtl"), std::string::npos) << e;
+  EXPECT_NE(e.find("golden, csim, rtl or oracle"), std::string::npos) << e;
   EXPECT_NE(e.find(bad.string()), std::string::npos) << e;
 
   const auto unknown = write_yaml("unknown", "stages:\n  ftt: csim\n");

@@ -131,7 +131,7 @@ std::vector<Case> config_file_cases(const fs::path& dir) {
                    "ft:\x00",
                    9),
        1, ""},
-      {"stage verilog", "stages:\n  ft: verilog\n", 1, "must be golden, csim or rtl"},
+      {"stage verilog", "stages:\n  ft: verilog\n", 1, "must be golden, csim, rtl or oracle"},
       {"init sideways", "vio:\n  init: sideways\n", 1, "must be auto, rest or motion"},
       {"even window", "ft:\n  window: 14\n", 1, "must be odd"},
       {"max_depth below min_depth", "sm:\n  min_depth: 5\n  max_depth: 1\n", 1,
