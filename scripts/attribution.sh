@@ -6,10 +6,12 @@
 #
 #   scripts/attribution.sh [--build DIR] [--out DIR] [--cache DIR]
 #                          [--preset difficult] [--seed 1] [--duration 20]
-#                          [--rows "golden ft imu init all"] [--pixel-sigma 0]
+#                          [--rows "golden ft sm imu init all imumid allmid"]
+#                          [--pixel-sigma 0]
 #                          [-- extra navion run options, e.g. --config FILE]
 # Rows: golden (every stage golden), ft, sm, imu, init (that stage =oracle),
-# all (ft, sm, imu and init =oracle).
+# all (ft, sm, imu and init =oracle); imumid, allmid: imu and all with
+# --oracle-imu-midpoint (the IMU without the preintegration's half-sample lag).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(dirname "$here")"
@@ -19,7 +21,7 @@ cache="$root/out/cache"
 preset=difficult
 seed=1
 duration=20
-rows="golden ft imu init all"
+rows="golden ft sm imu init all imumid allmid"
 sigma=0
 extra=()
 while [[ $# -gt 0 ]]; do
@@ -47,7 +49,12 @@ for row in $rows; do
     golden) stages=() ;;
     ft|sm|imu|init) stages=(--stage "$row=oracle") ;;
     all) stages=(--stage ft=oracle --stage sm=oracle --stage imu=oracle --stage init=oracle) ;;
-    *) echo "attribution.sh: unknown row '$row' (golden ft sm imu init all)" >&2; exit 2 ;;
+    imumid) stages=(--stage imu=oracle --oracle-imu-midpoint) ;;
+    allmid)
+      stages=(--stage ft=oracle --stage sm=oracle --stage imu=oracle --stage init=oracle
+        --oracle-imu-midpoint) ;;
+    *) echo "attribution.sh: unknown row '$row' (golden ft sm imu init all imumid allmid)" >&2
+      exit 2 ;;
   esac
   dir="$out/$preset-s$seed-${duration}s/$row"
   echo "attribution.sh: $row -> $dir" >&2

@@ -94,7 +94,10 @@ def main():
     fd, tmp = tempfile.mkstemp(suffix=".png", dir=out_dir)
     os.close(fd)
     try:
-        fig.savefig(tmp, dpi=110)
+        fig.savefig(tmp, dpi=90)
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp's file is private
         os.replace(tmp, a.out)
     except Exception:
         if os.path.exists(tmp):
