@@ -5,7 +5,9 @@
 //    error 0 (1e-9: the true state), the true biases 0 (the IMU oracle has
 //    none), a covariance and a finite NEES on every other row;
 //  - golden on the same sequence: the true biases of the first row are the
-//    ground truth's at its stamp (the sequence's data.csv, 1e-9);
+//    ground truth's at its stamp (the sequence's data.csv, 1e-9); the RMS of
+//    the rows' aligned rotation and translation errors equals the
+//    evaluation's ate_rot_rmse_deg and ate_rmse_m (relative 1e-9);
 //  - an oracle with --dataset is refused, naming the stage and the dataset.
 #include <gtest/gtest.h>
 
@@ -141,6 +143,20 @@ TEST_F(OracleRun, GoldenRowsCarryTheGroundTruthBiases) {
                         "ba_true_x", "ba_true_y", "ba_true_z"};
   for (int k = 0; k < 6; ++k) EXPECT_NEAR(t[0].at(cols[k]), rows[best][11 + k], 1e-9) << cols[k];
   EXPECT_NE(t[0].at("bg_true_x"), 0.0) << "the difficult preset has turn-on biases";
+  double rot = 0, trans = 0;
+  for (const auto& row : t) {
+    rot += row.at("rot_err_deg") * row.at("rot_err_deg");
+    trans += row.at("trans_err_m") * row.at("trans_err_m");
+  }
+  rot = std::sqrt(rot / static_cast<double>(t.size()));
+  trans = std::sqrt(trans / static_cast<double>(t.size()));
+  const double ate_rot = m["ate_rot_rmse_deg"].get<double>(), ate = m["ate_rmse_m"].get<double>();
+  std::printf(
+      "[ measured ] rows: rotation RMS %.6f deg, translation RMS %.6f m; evaluation %.6f "
+      "deg, %.6f m\n",
+      rot, trans, ate_rot, ate);
+  EXPECT_NEAR(rot, ate_rot, 1e-9 * ate_rot);
+  EXPECT_NEAR(trans, ate, 1e-9 * ate);
 }
 
 TEST_F(OracleRun, RefusedOnADatasetNamingStageAndDataset) {
