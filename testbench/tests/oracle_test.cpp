@@ -6,7 +6,8 @@
 //  - sm=oracle: the stereo point is the scene point (1e-6 m), its right pixel
 //    the rectified right projection of that point (1e-3 px);
 //  - imu=oracle: equal to the generator's IMU with noise and biases off, and
-//    to central differences of the motion's poses (1e-5 rad/s, 1e-4 m/s^2);
+//    to central differences of the motion's poses (1e-5 rad/s, 1e-4 m/s^2),
+//    for the presets' flights and for the spline through given poses;
 //  - an oracle on a sequence without its generator is a StageError naming
 //    the stage and the dataset.
 #include <gtest/gtest.h>
@@ -154,48 +155,75 @@ TEST(OracleMatch, GivesTheTrueStereoPoint) {
   EXPECT_LT(worst_px, 1e-3);
 }
 
-TEST(OracleImu, EqualsTheMotionsDerivatives) {
-  for (const char* preset : {"easy", "difficult"}) {
-    const synth::GeneratorOptions o = options(preset, 10.0);
-    const SyntheticTruth truth(o, {});
-    const synth::Generator& g = truth.generator();
-    const Calibration& cal = g.calibration();
-    synth::ImuSynthOptions clean;
-    clean.white_noise = false;
-    clean.bias_walk = false;
-    const synth::InertialStreams ref =
-        synth::synthesize_inertial(g.trajectory(), cal.imu, g.start_ns(), 10.0, o.seed, clean);
-    const synth::InertialStreams noisy = synth::synthesize_inertial(
-        g.trajectory(), cal.imu, g.start_ns(), 10.0, o.seed, g.imu_options());
-    const std::vector<ImuSample> ideal = oracle::ideal_imu(truth, noisy.imu);
-    ASSERT_EQ(ideal.size(), ref.imu.size());
-    double gyro_fd = 0, accel_fd = 0;
-    // Steps: small for the rotation (the flight's phases join with a jump in
-    // angular acceleration, where a central difference errs by O(h)), larger
-    // for the second difference of position (rounding grows as 1/h^2).
-    const double hg = 1e-5, ha = 1e-3;
-    for (std::size_t i = 0; i < ideal.size(); ++i) {
-      EXPECT_EQ(ideal[i], ref.imu[i]) << preset << " sample " << i;
-      // Central differences of the poses.
-      const double t = truth.seconds(ideal[i].t_ns);
-      if (t < ha || t > 10.0 - ha) continue;
-      const auto at = [&](double u) { return g.trajectory().at(u); };
-      const synth::BodyState b = at(t);
-      const Eigen::AngleAxisd d(at(t - hg).R_w_b.transpose() * at(t + hg).R_w_b);
-      const Eigen::Vector3d omega = d.angle() * d.axis() / (2 * hg);
-      const Eigen::Vector3d acc = (at(t + ha).p_w_b - 2 * b.p_w_b + at(t - ha).p_w_b) / (ha * ha);
-      const Eigen::Vector3d f =
-          b.R_w_b.transpose() * (acc + Eigen::Vector3d(0, 0, synth::kGravity));
-      gyro_fd = std::max(gyro_fd, (omega - ideal[i].gyro).norm());
-      accel_fd = std::max(accel_fd, (f - ideal[i].accel).norm());
-    }
-    std::printf(
-        "[ measured ] %s: largest difference to central differences: gyro %.3g rad/s, "
-        "accel %.3g m/s^2\n",
-        preset, gyro_fd, accel_fd);
-    EXPECT_LT(gyro_fd, 1e-5) << preset;
-    EXPECT_LT(accel_fd, 1e-4) << preset;
+// A flight through given poses (the generator's SplineTrajectory): a circle
+// with a yaw swing, poses at 100 Hz.
+synth::GeneratorOptions spline_options() {
+  synth::GeneratorOptions o = options("easy", 6.0);
+  const std::int64_t t0 = 1'403'636'579'763'555'584;
+  for (int k = 0; k <= 800; ++k) {
+    const double t = 0.01 * k;
+    Pose p;
+    p.t_ns = t0 + k * 10'000'000LL;
+    p.p =
+        Eigen::Vector3d(1.2 * std::cos(0.5 * t), 1.0 * std::sin(0.5 * t), 1.2 + 0.2 * std::sin(t));
+    p.q = Eigen::Quaterniond(Eigen::AngleAxisd(0.6 * std::sin(0.7 * t), Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(0.5 * M_PI, Eigen::Vector3d::UnitY()));
+    o.path.push_back(p);
   }
+  o.path_source = "circle";
+  return o;
+}
+
+// ideal_imu against the generator's IMU with noise and biases off (equal)
+// and against central differences of the motion's poses.
+void check_ideal_imu(const std::string& what, const synth::GeneratorOptions& o, double duration,
+                     double ha) {
+  const SyntheticTruth truth(o, {});
+  const synth::Generator& g = truth.generator();
+  const Calibration& cal = g.calibration();
+  synth::ImuSynthOptions clean;
+  clean.white_noise = false;
+  clean.bias_walk = false;
+  const synth::InertialStreams ref =
+      synth::synthesize_inertial(g.trajectory(), cal.imu, g.start_ns(), duration, o.seed, clean);
+  const synth::InertialStreams noisy = synth::synthesize_inertial(
+      g.trajectory(), cal.imu, g.start_ns(), duration, o.seed, g.imu_options());
+  const std::vector<ImuSample> ideal = oracle::ideal_imu(truth, noisy.imu);
+  ASSERT_EQ(ideal.size(), ref.imu.size()) << what;
+  double gyro_fd = 0, accel_fd = 0;
+  // Steps: small for the rotation (pieces of the motion join with a jump in
+  // angular acceleration, where a central difference errs by O(h)), larger
+  // for the second difference of position (rounding grows as 1/h^2).
+  const double hg = 1e-5;
+  for (std::size_t i = 0; i < ideal.size(); ++i) {
+    EXPECT_EQ(ideal[i], ref.imu[i]) << what << " sample " << i;
+    const double t = truth.seconds(ideal[i].t_ns);
+    if (t < ha || t > duration - ha) continue;
+    const auto at = [&](double u) { return g.trajectory().at(u); };
+    const synth::BodyState b = at(t);
+    const Eigen::AngleAxisd d(at(t - hg).R_w_b.transpose() * at(t + hg).R_w_b);
+    const Eigen::Vector3d omega = d.angle() * d.axis() / (2 * hg);
+    const Eigen::Vector3d acc = (at(t + ha).p_w_b - 2 * b.p_w_b + at(t - ha).p_w_b) / (ha * ha);
+    const Eigen::Vector3d f = b.R_w_b.transpose() * (acc + Eigen::Vector3d(0, 0, synth::kGravity));
+    gyro_fd = std::max(gyro_fd, (omega - ideal[i].gyro).norm());
+    accel_fd = std::max(accel_fd, (f - ideal[i].accel).norm());
+  }
+  std::printf(
+      "[ measured ] %s: largest difference to central differences: gyro %.3g rad/s, "
+      "accel %.3g m/s^2\n",
+      what.c_str(), gyro_fd, accel_fd);
+  EXPECT_LT(gyro_fd, 1e-5) << what;
+  EXPECT_LT(accel_fd, 1e-4) << what;
+}
+
+TEST(OracleImu, EqualsTheMotionsDerivatives) {
+  for (const char* preset : {"easy", "difficult"})
+    check_ideal_imu(preset, options(preset, 10.0), 10.0, 1e-3);
+  // The spline's acceleration has a jump in its derivative at every knot: a
+  // smaller step for its second difference.
+  const synth::GeneratorOptions o = spline_options();
+  const SyntheticTruth spline(o, {});
+  check_ideal_imu("spline through poses", o, spline.generator().duration(), 1e-4);
 }
 
 TEST(OracleStages, RefusedWithoutTheGeneratorsTruth) {
