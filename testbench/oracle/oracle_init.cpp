@@ -1,11 +1,13 @@
 // The initialization oracle (oracle.h): the true state at the first keyframe.
+#include <utility>
+
 #include "navion/oracle/oracle.h"
 
 namespace navion::oracle {
 
 std::function<std::optional<golden::be::KeyframeState>(std::int64_t)> true_initial_state(
     std::shared_ptr<const SyntheticTruth> truth) {
-  return [truth](std::int64_t t_ns) -> std::optional<golden::be::KeyframeState> {
+  return [truth = std::move(truth)](std::int64_t t_ns) -> std::optional<golden::be::KeyframeState> {
     const synth::BodyState s = truth->body(t_ns);
     golden::be::KeyframeState x;
     x.t_ns = t_ns;

@@ -29,7 +29,8 @@ TEST(Parallax, ZeroUnderPureRotationAndTheDisplacementUnderTranslation) {
   std::vector<Observation> prev, rotated, moved;
   double expected = 0;
   for (int k = 0; k < 20; ++k) {
-    const Eigen::Vector3d p_kf(0.1 * (k % 5) - 0.2, 0.07 * (k / 5) - 0.1, 2.0 + 0.3 * k);
+    const Eigen::Vector3d p_kf(0.1 * (k % 5) - 0.2, 0.07 * static_cast<double>(k / 5) - 0.1,
+                               2.0 + 0.3 * k);
     prev.push_back(obs(k, p_kf));
     // Seen from the rotated camera, and from the rotated and moved one.
     const Eigen::Vector3d p_r = R_ckf_c.transpose() * p_kf;
