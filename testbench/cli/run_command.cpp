@@ -188,7 +188,8 @@ nlohmann::json stages_json(const navion::golden::vio::StageSelection& sel,
 // "be (rtl): 8 calls, 0.523 M cycles per call (largest 0.702 M): linearize
 // 61.2 %, step 20.1 %, ..." for an RTL IFE or BE stage (a BE call is a keyframe).
 void print_rtl_cycles(const navion::golden::ife::StageStats& s) {
-  if (s.implementation != "rtl" || s.calls == 0) return;
+  // The chip's IFE and BE run inside its frame calls: no cycles of their own.
+  if (s.implementation != "rtl" || s.calls == 0 || s.cycles == 0) return;
   const double calls = static_cast<double>(s.calls);
   std::printf("%s (rtl): %llu calls, %.3f M cycles per call (largest %.3f M)", s.stage.c_str(),
               static_cast<unsigned long long>(s.calls), static_cast<double>(s.cycles) / calls / 1e6,
