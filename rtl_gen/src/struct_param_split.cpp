@@ -79,6 +79,14 @@ llvm::StructType* parameterStruct(llvm::Argument* arg) {
       auto* st = llvm::StructType::getTypeByName(arg->getContext(), kind + qualified);
       if (st && !st->isOpaque() && dl.getTypeAllocSize(st) * 8 >= ct->getSizeInBits()) return st;
     }
+    // A template's instance ("preint<double>" in the debug info) has an IR
+    // name without its arguments ("struct.ns::preint", or "...preint.0" for a
+    // second instance): the struct the parameter's field accesses index, of
+    // the debug type's size.
+    for (const llvm::User* u : arg->users())
+      if (auto* gep = llvm::dyn_cast<llvm::GetElementPtrInst>(u))
+        if (auto* st = llvm::dyn_cast<llvm::StructType>(gep->getSourceElementType()))
+          if (!st->isOpaque() && dl.getTypeAllocSize(st) * 8 == ct->getSizeInBits()) return st;
     return nullptr;
   }
   return nullptr;

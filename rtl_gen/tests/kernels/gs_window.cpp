@@ -20,6 +20,7 @@ NAVION_NO_INLINE static void gw_accumulate(gw_interval& s, const double in[4]) {
   for (int k = 0; k < 4; ++k) s.delta[k] += in[k] * 0.5;
   for (int k = 0; k < 9; ++k) s.cov[k] = s.cov[k] * 0.75 + in[k % 4] * in[(k + 1) % 4];
   s.bias[s.steps % 3] += in[0] - in[3];
+  for (int k = 0; k < 20; ++k) s.wide[k] += in[k % 4] * double(k);
   ++s.steps;
 }
 
@@ -37,7 +38,7 @@ NAVION_NO_INLINE static double gw_summarize(const gw_window& w, double out[8]) {
   double s = 0.0;
   for (int i = 0; i < w.n; ++i) {
     const gw_interval& v = w.imu[i];
-    s += v.cov[8] * 2.0 + v.delta[3] + double(v.steps) + v.bias[2] + w.x[i];
+    s += v.cov[8] * 2.0 + v.delta[3] + double(v.steps) + v.bias[2] + w.x[i] + v.wide[19];
     out[i] = v.cov[i] - v.bias[i % 3];
   }
   out[4] = s;
@@ -50,6 +51,7 @@ static void gw_reset(gw_interval& s) {
   for (int k = 0; k < 3; ++k) s.bias[k] = 0.0;
   for (int k = 0; k < 4; ++k) s.delta[k] = 0.0;
   for (int k = 0; k < 9; ++k) s.cov[k] = 0.0;
+  for (int k = 0; k < 20; ++k) s.wide[k] = 0.0;
   s.steps = 0;
 }
 

@@ -10,12 +10,17 @@
 
 constexpr int kGwSlots = 4;
 
-struct gw_interval {
-  double bias[3];
-  double delta[4];
+// A template, as the chip's ife::preint<double>: its IR name has no
+// template arguments. Large enough (37 words) that its copy stays a loop.
+template <class T>
+struct gw_interval_t {
+  T bias[3];
+  T delta[4];
   int steps;  // 4 bytes of padding after it
-  double cov[9];
+  T cov[9];
+  T wide[20];
 };
+using gw_interval = gw_interval_t<double>;
 
 struct gw_window {
   int n;
