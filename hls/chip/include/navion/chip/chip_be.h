@@ -339,7 +339,7 @@ NAVION_INLINE void be_add_keyframe(be_chip_state& s, const be_config& c, std::in
     detail::marginalize(s, c, r, finished, n_finished);
     r.marginalized = 1;
   }
-  r.predicted = blk_be_predict(s.w, pim, c.prm);
+  r.predicted = blk_be_predict(s.w, pim, c.prm.gravity);
   if (!r.predicted) {
     r.window = s.w.n;
     r.landmarks = s.lms.count;

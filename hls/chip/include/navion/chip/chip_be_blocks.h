@@ -68,14 +68,17 @@ NAVION_NO_INLINE static inline void blk_be_marginalize(be_window& w, be_tracks& 
   w.oldest_row = (w.oldest_row + 1) % be_tracks::kKeyframes;
 }
 
-// navion_be_predict_top: returns 0 when the window is full.
+// navion_be_predict_top: returns 0 when the window is full. It takes
+// gravity alone: rtl_gen hands a struct of a split global to a sub-module
+// field by field only when the callee splits it too, and a callee reading
+// one field of be_params keeps it whole (its port bound to the first field).
 NAVION_NO_INLINE static inline int blk_be_predict(be_window& w, const ife::preint<double>& pim,
-                                                  const be::be_params& prm) {
+                                                  double gravity) {
   if (w.n >= kHorizon || w.n < 1) return 0;
   const int n = w.n;
   const be_state& i = w.x[n - 1];
   double R[9], v[3], p[3];
-  ife::preint_predict(pim, prm.gravity, i.R, i.v, i.p, i.bg, i.ba, R, v, p);
+  ife::preint_predict(pim, gravity, i.R, i.v, i.p, i.bg, i.ba, R, v, p);
   be_state& j = w.x[n];
   for (int k = 0; k < 9; ++k) j.R[k] = R[k];
   for (int k = 0; k < 3; ++k) {
