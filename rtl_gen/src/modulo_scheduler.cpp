@@ -7,6 +7,7 @@
 #include <llvm/ADT/PostOrderIterator.h>
 #include <llvm/Analysis/AssumptionCache.h>
 #include <llvm/Analysis/LoopInfo.h>
+#include <llvm/Analysis/PostDominators.h>
 #include <llvm/Analysis/ScalarEvolution.h>
 #include <llvm/Analysis/TargetLibraryInfo.h>
 #include <llvm/IR/DebugInfoMetadata.h>
@@ -56,18 +57,6 @@ std::set<const llvm::MDNode*> parallelAccessGroups(const llvm::Loop* loop) {
         groups.insert(n);
   }
   return groups;
-}
-
-// Whether an access belongs to one of the loop's parallel access groups (its
-// !llvm.access.group is one group, or a list of groups).
-bool inParallelGroup(const llvm::Instruction* inst, const std::set<const llvm::MDNode*>& groups) {
-  if (groups.empty()) return false;
-  const llvm::MDNode* ag = inst->getMetadata(llvm::LLVMContext::MD_access_group);
-  if (!ag) return false;
-  if (groups.count(ag)) return true;
-  for (const llvm::MDOperand& o : ag->operands())
-    if (auto* n = llvm::dyn_cast_or_null<llvm::MDNode>(o.get()); n && groups.count(n)) return true;
-  return false;
 }
 
 class LoopScheduler {
@@ -168,6 +157,8 @@ class LoopScheduler {
         // Predicate of the block.
         if (b == L_.header) {
           r.predReady[b] = {0, 0};
+        } else if (auto same = L_.samePredicate.find(b); same != L_.samePredicate.end()) {
+          r.predReady[b] = r.predReady.at(same->second);
         } else {
           CycleNs in{0, 0};
           for (const llvm::BasicBlock* pred : llvm::predecessors(block.bb))
@@ -313,9 +304,11 @@ class LoopScheduler {
             const CdfgOp& ox = g_.blocks[x.first].ops[size_t(x.second)];
             const CdfgOp& oy = g_.blocks[y.first].ops[size_t(y.second)];
             if (ox.kind != OpKind::Store && oy.kind != OpKind::Store) continue;
-            if (inParallelGroup(ox.inst, L_.parallelGroups) &&
-                inParallelGroup(oy.inst, L_.parallelGroups))
-              continue;
+            // NAVION_INDEPENDENT promises it for every access of the loop,
+            // also for those LLVM's passes rebuilt without the loop's access
+            // group (SROA splitting an inlined helper's class copy into a
+            // new load and store keeps no !llvm.access.group).
+            if (!L_.parallelGroups.empty()) continue;
             int gap = ox.kind == OpKind::Store && oy.kind != OpKind::Store ? 1 : 0;
             int sx = r.ops[x].state, sy = r.ops[y].state;
             if (ii + sy < sx + gap &&
@@ -522,6 +515,7 @@ std::vector<LoopPipeline> pipelineLoops(const Cdfg& cdfg, const MemoryMap& memor
   std::vector<LoopPipeline> out;
   llvm::Function& fn = *cdfg.function;
   llvm::DominatorTree dt(fn);
+  llvm::PostDominatorTree pdt(fn);
   llvm::LoopInfo li(dt);
   llvm::TargetLibraryInfoImpl tlii(llvm::Triple(fn.getParent()->getTargetTriple()));
   llvm::TargetLibraryInfo tli(tlii);
@@ -605,6 +599,19 @@ std::vector<LoopPipeline> pipelineLoops(const Cdfg& cdfg, const MemoryMap& memor
     }
     for (llvm::BasicBlock* bb : rpo)
       if (loop->contains(bb)) L.blocks.push_back(cdfg.blockIndex.at(bb));
+    // A block runs in an iteration exactly when the highest dominator in the
+    // loop that it post-dominates runs: it takes that block's predicate,
+    // instead of one that waits for every branch between them.
+    for (int b : L.blocks) {
+      if (b == L.header) continue;
+      llvm::BasicBlock* bb = cdfg.blocks[size_t(b)].bb;
+      const llvm::DomTreeNode* node = dt.getNode(bb);
+      int top = -1;
+      for (const llvm::DomTreeNode* up = node ? node->getIDom() : nullptr;
+           up && loop->contains(up->getBlock()); up = up->getIDom())
+        if (pdt.dominates(bb, up->getBlock())) top = cdfg.blockIndex.at(up->getBlock());
+      if (top >= 0) L.samePredicate[b] = top;
+    }
     std::string unsupported;
     std::map<unsigned, std::pair<bool, bool>> access;  // bank -> (read, written)
     for (int b : L.blocks) {

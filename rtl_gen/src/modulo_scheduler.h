@@ -81,11 +81,17 @@ struct LoopPipeline {
   std::vector<Exit> exits;
   std::vector<int> blocks;           // body blocks, topological order, header first
   std::set<unsigned> dualPortBanks;  // internal RAMs given a read and a write port
-  // NAVION_INDEPENDENT (llvm.loop.parallel_accesses): memory accesses of these
-  // access groups carry no dependence from one iteration to the next, so the
-  // store of one iteration and the next iteration's access to the same bank
-  // are not ordered.
+  // NAVION_INDEPENDENT (llvm.loop.parallel_accesses, these access groups): no
+  // memory access of the loop depends on another iteration's, so the store of
+  // one iteration and the next iteration's access to the same bank are not
+  // ordered. The promise covers every access of the loop body, whether or not
+  // it still carries one of the groups (LLVM's passes drop them from the loads
+  // and stores they rebuild).
   std::set<const llvm::MDNode*> parallelGroups;
+  // Body blocks that run in an iteration exactly when a dominating block
+  // does (they post-dominate it): block -> that block (the header included).
+  // They share its predicate; the others' predicates wait for their edges.
+  std::map<int, int> samePredicate;
 
   // Schedule, offsets within one iteration. Ops are in Schedule::blocks
   // (OpSchedule::state / endState are offsets, not states).

@@ -131,6 +131,67 @@ TEST(ModuloScheduler, IndependentLoopDropsTheMemoryRecurrence) {
   EXPECT_EQ(b.iiAchieved, 1) << b.reason;
 }
 
+TEST(ModuloScheduler, IndependentCoversAccessesOfInlinedHelpers) {
+  // A line buffer of a class holding a _BitInt, read and written by an
+  // inlined helper: LLVM rebuilds the class copies as loads and stores
+  // without the loop's access group. The promise still holds for them (the
+  // same entry comes back every 16 iterations, after the pipeline's depth):
+  // II 1 instead of the ordered store-to-load recurrence.
+  const std::string head =
+      "struct base { unsigned _BitInt(15) bits_; };\n"
+      "struct h16 : base { h16() = default;\n"
+      "  constexpr h16(int x) : base{(unsigned _BitInt(15))x} {} };\n"
+      "static inline __attribute__((always_inline)) void step(h16 lb[], int x, h16 in) {\n"
+      "  const h16 a = lb[x];\n"
+      "  lb[x] = h16(int(a.bits_ * a.bits_ * a.bits_ * a.bits_) + int(in.bits_)); }\n"
+      "void top(const unsigned short* in, int n, unsigned short* out) { h16 lb[16];\n"
+      "  for (int k = 0; k < 16; ++k) lb[k] = 0;\n"
+      "#pragma clang loop pipeline_initiation_interval(1)\n";
+  const std::string body =
+      "  for (int i = 0; i < n; ++i) step(lb, i & 15, h16(in[i]));\n"
+      "  for (int k = 0; k < 16; ++k) { h16 p = lb[k]; out[k] = (unsigned short)p.bits_; } }\n";
+  auto ordered = compileSnippet(head + body, "top");
+  auto free = compileSnippet(head + "#pragma clang loop vectorize(assume_safety)\n" + body, "top");
+  const LoopPipeline &a = onlyLoop(*ordered), &b = onlyLoop(*free);
+  EXPECT_GT(a.iiAchieved, 1) << a.reason;
+  EXPECT_NE(a.reason.find("memory recurrence on 'lb'"), std::string::npos) << a.reason;
+  EXPECT_FALSE(b.parallelGroups.empty());
+  EXPECT_EQ(b.iiAchieved, 1) << b.reason;
+}
+
+TEST(ModuloScheduler, AJoinTakesItsDominatorsPredicate) {
+  // Twelve conditional stores in a row (one RAM each), then a guarded region
+  // with a store and the counters: the region's test runs whenever the
+  // iteration does, so its predicate is the header's, and the counters'
+  // recurrence does not wait for the chain of the diamonds' conditions
+  // (without that, II 3: "the next value of 'r' takes 3 cycles").
+  std::string code = "void top(const unsigned char* in, unsigned char* out) {\n";
+  for (int k = 0; k < 12; ++k) code += "  unsigned char a" + std::to_string(k) + "[64];\n";
+  code +=
+      "  unsigned char b[64];\n"
+      "  int c = 0, r = 0;\n"
+      "#pragma clang loop pipeline_initiation_interval(1)\n"
+      "  for (int n = 0; n < 4096; ++n) {\n"
+      "    const int v = in[n];\n";
+  for (int k = 0; k < 12; ++k)
+    code += "    if (((v + c) & " + std::to_string(1 << (k % 8)) + ") && r > " + std::to_string(k) +
+            ") a" + std::to_string(k) + "[c] = (unsigned char)v;\n";
+  code +=
+      "    if (n < 4000) {\n"
+      "      if (c == 7) b[r & 63] = (unsigned char)v;\n"
+      "      ++c;\n"
+      "      if (c == 64) { c = 0; ++r; }\n"
+      "    }\n"
+      "  }\n"
+      "  for (int k = 0; k < 64; ++k) out[k] = (unsigned char)(b[k] + a0[k]";
+  for (int k = 1; k < 12; ++k) code += " + a" + std::to_string(k) + "[k]";
+  code += ");\n}\n";
+  auto compiled = compileSnippet(code, "top");
+  const LoopPipeline& L = onlyLoop(*compiled);
+  EXPECT_FALSE(L.samePredicate.empty());
+  EXPECT_EQ(L.iiAchieved, 1) << L.reason;
+}
+
 TEST(ModuloScheduler, KeepsALargerRequestedII) {
   auto c = compileSnippet(
       "int top(const int* a, int n) { int s = 0;\n#pragma clang loop "

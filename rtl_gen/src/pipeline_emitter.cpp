@@ -81,6 +81,8 @@ std::string PipelineEmitter::timed(const llvm::Value* v, int use) {
 
 std::string PipelineEmitter::predAt(int loop, int block, int use) {
   const LoopPipeline& L = *c_.fsm.pipes[size_t(loop)];
+  if (auto same = L.samePredicate.find(block); same != L.samePredicate.end())
+    block = same->second;  // runs exactly when that block runs
   if (block == L.header) return "";
   return delayed(loop, c_.g.blocks[size_t(block)].bb, pipeNames_[size_t(loop)].preds.at(block),
                  L.predReady.at(block).cycle, use);
@@ -128,9 +130,11 @@ void PipelineEmitter::emitPipelineMerge(std::ostream& wires, int b) {
   std::set<int> from;
   for (const llvm::BasicBlock* p : llvm::predecessors(block.bb)) from.insert(c_.g.blockIndex.at(p));
   int t = L.predReady.at(b).cycle;
-  std::string e;
-  for (int a : from) e += (e.empty() ? "" : " | ") + edgeAt(loop, a, b, t);
-  wires << "  wire " << pipeNames_[size_t(loop)].preds.at(b) << " = " << e << ";\n";
+  if (!L.samePredicate.count(b)) {  // otherwise predAt names the dominator's
+    std::string e;
+    for (int a : from) e += (e.empty() ? "" : " | ") + edgeAt(loop, a, b, t);
+    wires << "  wire " << pipeNames_[size_t(loop)].preds.at(b) << " = " << e << ";\n";
+  }
   for (llvm::Instruction* phiInst : block.phis) {
     auto* phi = llvm::cast<llvm::PHINode>(phiInst);
     int tm = L.phiReady.at(phi).cycle;

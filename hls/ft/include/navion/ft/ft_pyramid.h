@@ -186,12 +186,20 @@ void build_pyramid(const std::uint8_t in[ROWS * COLS], fc::word l0[fc::grid<ROWS
     lkp::step_state s1;
     s1.r = -4;  // the decompressor's first block row comes at n = LAG
     int o1 = 0;
+    // Every memory of the loop is read at least COLS - 3 iterations after
+    // the write it needs (ring: a block row later; cb0..cb2 and the line
+    // buffers: a row later), far more than the pipeline's depth, so no
+    // iteration reads what the next one writes.
   pyramid_pixels:
     NAVION_PIPELINE(1)
+    NAVION_INDEPENDENT
     for (int n = 0; n < NPIX + LAG; ++n) {
       if (n < NPIX) {
         const level p = truncate(pixel(in[n]));
-        cur.set_slc(cx * kLevelBits, p);
+        // Shifted in from the top: after the block's fourth pixel, slot k
+        // holds pixel k, as set_slc(k * kLevelBits) would leave it, without
+        // a variable-position update in the loop's recurrence.
+        cur = quad((cur >> kLevelBits) | (quad(p.to_int64()) << ((kBlock - 1) * kLevelBits)));
         if (cx == kBlock - 1) {
           const auto entry = static_cast<std::uint32_t>(cur.to_int64());
           if (cy == 0) {
