@@ -13,6 +13,8 @@ set(_t ${CMAKE_CURRENT_SOURCE_DIR}/tops)
 navion_add_hls_kernel(NAME ur_remap TOP navion_ur_top SOURCES ${_t}/ur_remap_top.cpp LIBS navion_ur)
 navion_add_hls_kernel(NAME ur_remap_small TOP navion_ur_small_top SOURCES ${_t}/ur_remap_small_top.cpp
   LIBS navion_ur)
+navion_add_hls_kernel(NAME ur_remap_fc_small TOP navion_ur_fc_small_top
+  SOURCES ${_t}/ur_remap_fc_small_top.cpp LIBS navion_ur)
 # The full-size model: built for NAVION_RTL_STAGES (navion's ur=rtl) or on
 # request.
 if(TARGET ur_remap_rtl)

@@ -53,16 +53,18 @@ struct track_memory {
 };
 
 // Everything the front end holds from frame to frame, and its scratch.
+static_assert(tops::kFtWords0 == kWords,
+              "the pyramid's level 0 is the compressed left frame UR reads");
 struct vfe_state {
   // FT pyramids: A and B alternate as previous and current.
   word pyr_a0[tops::kFtWords0], pyr_b0[tops::kFtWords0];
   std::uint8_t pyr_a1[tops::kFtPixels1], pyr_b1[tops::kFtPixels1];
   std::uint8_t pyr_a2[tops::kFtPixels2], pyr_b2[tops::kFtPixels2];
   bool cur_b;  // the current frame's pyramid is B
-  // Frames of a keyframe: compressed raw pair (UR's input), rectified 8-bit
-  // frame (UR's output) and compressed rectified pair (SM's input).
-  word raw_left[kWords], raw_right[kWords];
-  std::uint8_t rect8[kPixels];
+  // Frames of a keyframe: the compressed raw right frame (UR's input; the
+  // left one is the current pyramid's level 0, compressed as FC does) and
+  // the compressed rectified pair (SM's input; UR compresses as it goes).
+  word raw_right[kWords];
   word rect_left[kWords], rect_right[kWords];
   // UR's remap grids (configuration memories, written by the host).
   ur::node map_lx[kUrNodes], map_ly[kUrNodes], map_rx[kUrNodes], map_ry[kUrNodes];
@@ -343,10 +345,12 @@ NAVION_INLINE void vfe_keyframe(vfe_state& s, const vfe_params& p, const std::ui
 
   // Stereo: rectify the pair, triangulate every track, verify the 3D points.
   if (p.stereo) {
-    blk_ur_remap(s.raw_left, s.map_lx, s.map_ly, s.rect8);
-    blk_fc_compress(s.rect8, s.rect_left);
-    blk_ur_remap(s.raw_right, s.map_rx, s.map_ry, s.rect8);
-    blk_fc_compress(s.rect8, s.rect_right);
+    if (s.cur_b) {
+      blk_ur_compress(s.pyr_b0, s.map_lx, s.map_ly, s.rect_left);
+    } else {
+      blk_ur_compress(s.pyr_a0, s.map_lx, s.map_ly, s.rect_left);
+    }
+    blk_ur_compress(s.raw_right, s.map_rx, s.map_ry, s.rect_right);
     vfe_triangulate(s, p, 0);
     if (p.gv_stereo) {
       int m = 0;
@@ -489,7 +493,6 @@ NAVION_INLINE void vfe_frame(vfe_state& s, const vfe_params& p, std::int64_t t_n
       out.detect_ok = nc > 0 ? 1 : 0;
     }
     if (p.stereo) {
-      blk_fc_compress(left, s.raw_left);
       blk_fc_compress(right, s.raw_right);
     }
     vfe_keyframe(s, p, left, out);

@@ -100,11 +100,12 @@ NAVION_NO_INLINE static inline void blk_fc_compress(const std::uint8_t pixels[kP
   compress_frame<kRows, kCols>(pixels, blocks);
 }
 
-NAVION_NO_INLINE static inline void blk_ur_remap(const word src[kWords],
-                                                 const ur::node map_x[kUrNodes],
-                                                 const ur::node map_y[kUrNodes],
-                                                 std::uint8_t out[kPixels]) {
-  undistort_rectify<tops::kUrRows, tops::kUrCols, tops::kUrGrid>(src, map_x, map_y, out);
+// UR and FC in one pass: the rectified frame compressed as it streams out.
+NAVION_NO_INLINE static inline void blk_ur_compress(const word src[kWords],
+                                                    const ur::node map_x[kUrNodes],
+                                                    const ur::node map_y[kUrNodes],
+                                                    word out[kWords]) {
+  undistort_rectify_compress<tops::kUrRows, tops::kUrCols, tops::kUrGrid>(src, map_x, map_y, out);
 }
 
 NAVION_NO_INLINE static inline void blk_sm_match(

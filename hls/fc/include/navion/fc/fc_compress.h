@@ -42,17 +42,18 @@ block_bits:
 
 }  // namespace fc
 
-// Streaming compression: pixels arrive in raster order, one per iteration.
+// Streaming compression: pixels arrive in raster order, one per push.
 // Rows 0..2 of each block row are kept as 5-bit pixels in three line buffers
 // of COLS/4 entries x 20 bits (four pixels per entry: 752 x 3 x 5 = 11,280
 // bits, the paper's 1.4 kB); the four pixels of the current row are gathered
 // in a register, and when the 4th pixel of the 4th row of a block arrives the
-// whole block is encoded and its word written.
-template <int ROWS, int COLS>
-void compress_frame(const std::uint8_t in[ROWS * COLS],
-                    fc::word out[fc::grid<ROWS, COLS>::kBlocks]) {
-  using namespace fc;
-  constexpr int BC = grid<ROWS, COLS>::kBlockCols;
+// whole block is encoded and its word written. A producer that streams a
+// frame (UR) pushes into it from its own loop, so no 8-bit frame is stored.
+namespace fc {
+
+template <int COLS>
+struct compressor {
+  static constexpr int BC = COLS / kBlock;
   // Each entry holds a 20-bit quad in a 32-bit word, so that one store
   // writes it (a _BitInt(20) object is stored as four bytes).
   std::uint32_t lb0[BC];
@@ -63,14 +64,14 @@ void compress_frame(const std::uint8_t in[ROWS * COLS],
   int x = 0;      // column inside the block
   int bc = 0;     // block column
   int c = 0;      // column
-  int addr = 0;   // input address
   int oaddr = 0;  // output block address
-compress_pixels:
-  NAVION_PIPELINE(1)
-  for (int n = 0; n < ROWS * COLS; ++n) {
-    const level p = truncate(pixel(in[addr]));
-    ++addr;
-    cur.set_slc(x * kLevelBits, p);
+
+  // One pixel; the block's word goes to out[] at its fourth row's last pixel.
+  NAVION_INLINE void push(const pixel& in, word out[]) {
+    const level p = truncate(in);
+    // Shifted in from the top: after the block's fourth pixel, slot k holds
+    // pixel k (no variable-position update in the loop's recurrence).
+    cur = quad((cur >> kLevelBits) | (quad(p.to_int64()) << ((kBlock - 1) * kLevelBits)));
     if (x == kBlock - 1) {
       const auto entry = static_cast<std::uint32_t>(cur.to_int64());
       if (y == 0) {
@@ -104,6 +105,18 @@ compress_pixels:
       if (y == kBlock) y = 0;
     }
   }
+};
+
+}  // namespace fc
+
+template <int ROWS, int COLS>
+void compress_frame(const std::uint8_t in[ROWS * COLS],
+                    fc::word out[fc::grid<ROWS, COLS>::kBlocks]) {
+  static_assert(COLS % fc::kBlock == 0, "whole blocks per row");
+  fc::compressor<COLS> comp;
+compress_pixels:
+  NAVION_PIPELINE(1)
+  for (int n = 0; n < ROWS * COLS; ++n) comp.push(fc::pixel(in[n]), out);
 }
 
 }  // namespace navion::kernels

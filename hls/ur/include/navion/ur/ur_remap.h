@@ -27,6 +27,7 @@
 #include <cstdint>
 
 #include "navion/hls_pragmas.h"
+#include "navion/fc/fc_compress.h"
 #include "navion/fc/fc_decompress.h"
 #include "navion/types/fixed.h"
 
@@ -91,13 +92,15 @@ struct band_ref {
 // One pass over the rectified frame. BANDED: the source words come from the
 // band cache, which the same loop fills one word per iteration (one read of
 // the frame port) ahead of the cell row that needs it; otherwise each pixel
-// reads its four block words from the frame port.
-template <int ROWS, int COLS, int G, bool BANDED>
+// reads its four block words from the frame port. COMPRESS: each pixel goes
+// into FC's streaming compressor, which writes `words` (the rectified frame
+// compressed, as compress_frame of `out` would), and `out` is not written.
+template <int ROWS, int COLS, int G, bool BANDED, bool COMPRESS>
 void ur_stream(const fc::word src[fc::grid<ROWS, COLS>::kBlocks],
                const ur::node map_x[ur::grid_dims<ROWS, COLS, G>::kNodes],
                const ur::node map_y[ur::grid_dims<ROWS, COLS, G>::kNodes],
-               std::uint8_t out[ROWS * COLS], const ur::band_ref& band, int fill_row,
-               int fill_addr) {
+               std::uint8_t out[ROWS * COLS], fc::word words[fc::grid<ROWS, COLS>::kBlocks],
+               const ur::band_ref& band, int fill_row, int fill_addr) {
   using namespace ur;
   static_assert(G >= 3, "the node prefetch uses five pixels of a cell");
   constexpr int NC = grid_dims<ROWS, COLS, G>::kCols;
@@ -123,8 +126,8 @@ void ur_stream(const fc::word src[fc::grid<ROWS, COLS>::kBlocks],
   constexpr int BC = fc::grid<ROWS, COLS>::kBlockCols;
   int fill_col = 0;  // fill_row, fill_addr: the next word to load (after the preload)
   int r = 0, c = 0;
-  int row_base = 0;  // node index of the grid row above the current pixel row
-  int oaddr = 0;
+  int row_base = 0;           // node index of the grid row above the current pixel row
+  fc::compressor<COLS> comp;  // COMPRESS only
 ur_pixels:
   NAVION_PIPELINE(1)
   for (int n = 0; n < ROWS * COLS; ++n) {
@@ -282,8 +285,11 @@ ur_pixels:
                           acc(1 << (2 * kSampleFrac - 1)));
       v = static_cast<std::uint8_t>((sum >> (2 * kSampleFrac)).to_int64());
     }
-    out[oaddr] = v;
-    ++oaddr;
+    if constexpr (COMPRESS) {
+      comp.push(fc::pixel(v), words);
+    } else {
+      out[n] = v;
+    }
     ++c;
     if (c == COLS) {
       c = 0;
@@ -304,12 +310,13 @@ ur_pixels:
 // span fewer than kBand. Then the band path (the cache cleared, block rows up
 // to cell row 0's need preloaded, one pixel per clock) or, for maps that bend
 // further (or random maps), the direct path (four frame-port reads per pixel).
-// Both give the same bits.
-template <int ROWS, int COLS, int G>
-void undistort_rectify(const fc::word src[fc::grid<ROWS, COLS>::kBlocks],
-                       const ur::node map_x[ur::grid_dims<ROWS, COLS, G>::kNodes],
-                       const ur::node map_y[ur::grid_dims<ROWS, COLS, G>::kNodes],
-                       std::uint8_t out[ROWS * COLS]) {
+// Both give the same bits. COMPRESS: see ur_stream.
+template <int ROWS, int COLS, int G, bool COMPRESS>
+void undistort_rectify_pass(const fc::word src[fc::grid<ROWS, COLS>::kBlocks],
+                            const ur::node map_x[ur::grid_dims<ROWS, COLS, G>::kNodes],
+                            const ur::node map_y[ur::grid_dims<ROWS, COLS, G>::kNodes],
+                            std::uint8_t out[ROWS * COLS],
+                            fc::word words[fc::grid<ROWS, COLS>::kBlocks]) {
   using namespace ur;
   constexpr int NC = grid_dims<ROWS, COLS, G>::kCols;
   constexpr int NR = ROWS >> G;  // cell rows
@@ -388,12 +395,31 @@ ur_band_scan:
         ++prow;
       }
     }
-    ur_stream<ROWS, COLS, G, true>(src, map_x, map_y, out, band_ref{b00, b01, b10, b11, fill},
-                                   int(fill[0]) + 1, pre);
+    ur_stream<ROWS, COLS, G, true, COMPRESS>(
+        src, map_x, map_y, out, words, band_ref{b00, b01, b10, b11, fill}, int(fill[0]) + 1, pre);
   } else {
-    ur_stream<ROWS, COLS, G, false>(src, map_x, map_y, out,
-                                    band_ref{nullptr, nullptr, nullptr, nullptr, nullptr}, 0, 0);
+    ur_stream<ROWS, COLS, G, false, COMPRESS>(
+        src, map_x, map_y, out, words, band_ref{nullptr, nullptr, nullptr, nullptr, nullptr}, 0, 0);
   }
+}
+
+// The rectified frame as 8-bit pixels.
+template <int ROWS, int COLS, int G>
+void undistort_rectify(const fc::word src[fc::grid<ROWS, COLS>::kBlocks],
+                       const ur::node map_x[ur::grid_dims<ROWS, COLS, G>::kNodes],
+                       const ur::node map_y[ur::grid_dims<ROWS, COLS, G>::kNodes],
+                       std::uint8_t out[ROWS * COLS]) {
+  undistort_rectify_pass<ROWS, COLS, G, false>(src, map_x, map_y, out, nullptr);
+}
+
+// The rectified frame compressed in the same pass (UR and FC fused: no
+// 8-bit frame stored, one pass instead of two).
+template <int ROWS, int COLS, int G>
+void undistort_rectify_compress(const fc::word src[fc::grid<ROWS, COLS>::kBlocks],
+                                const ur::node map_x[ur::grid_dims<ROWS, COLS, G>::kNodes],
+                                const ur::node map_y[ur::grid_dims<ROWS, COLS, G>::kNodes],
+                                fc::word words[fc::grid<ROWS, COLS>::kBlocks]) {
+  undistort_rectify_pass<ROWS, COLS, G, true>(src, map_x, map_y, nullptr, words);
 }
 
 }  // namespace navion::kernels
