@@ -83,6 +83,7 @@ golden::ife::IntegrationReport imu_report(const kernels::ife::interval_report& r
   g.duplicates = r.duplicates;
   g.non_finite = r.non_finite;
   g.largest_hold = static_cast<double>(r.largest_hold_ns) * 1e-9;
+  g.end_holds = r.end_holds;
   return g;
 }
 
@@ -407,13 +408,20 @@ class ChipPipeline {
 
   std::string partial_trace() const { return options_.trace_path + ".partial"; }
 
-  // The samples up to t_ns not sent yet, in blocks.
+  // The samples not sent yet up to the first one at or after t_ns, in
+  // blocks: the IFE interpolates the rates at the frame's time between the
+  // samples around it (golden integrate_interval), so the chip needs that
+  // sample before the frame; a real system waits at most one IMU period for
+  // it. The FIFO keeps it for the next interval.
   void send_imu(std::span<const ImuSample> imu, std::int64_t t_ns) {
     std::int64_t t[kc::kImuBlock];
     std::uint32_t w[kc::kImuWords * kc::kImuBlock];
-    while (next_imu_ < imu.size() && imu[next_imu_].t_ns <= t_ns) {
+    const auto wanted = [&] {
+      return next_imu_ < imu.size() && (next_imu_ == 0 || imu[next_imu_ - 1].t_ns < t_ns);
+    };
+    while (wanted()) {
       int n = 0;
-      while (n < kc::kImuBlock && next_imu_ < imu.size() && imu[next_imu_].t_ns <= t_ns) {
+      while (n < kc::kImuBlock && wanted()) {
         const ImuSample& s = imu[next_imu_++];
         t[n] = s.t_ns;
         for (int c = 0; c < 3; ++c) {

@@ -131,7 +131,7 @@ std::string IntegrationReport::describe() const {
   item(kImuBadInterval, "bad interval (end not after begin)");
   item(kImuNoSamples, "no IMU sample at or before the interval's end");
   std::ostringstream gap;
-  gap << "IMU gap: a sample held " << largest_hold << " s";
+  gap << "IMU gap: " << largest_hold << " s without a sample";
   item(kImuGap, gap.str());
   item(kImuOutOfOrder, std::to_string(out_of_order) + " out-of-order sample(s) skipped");
   item(kImuDuplicate, std::to_string(duplicates) + " duplicate timestamp(s) skipped");
@@ -141,10 +141,19 @@ std::string IntegrationReport::describe() const {
 
 namespace {
 
-// The interval logic of integrate_interval; `hold(h, from, to)` receives
-// every held segment [from, to) of sample h in order.
-template <class Hold>
-IntegrationReport interval(Hold&& hold, double max_gap, std::span<const ImuSample> samples,
+// The rate of the samples a (stamp ta) and b (stamp tb > ta) at ta <= t <= tb,
+// linear between them: a at ta and b at tb exactly.
+Vec3 lerp(const Vec3& a, std::int64_t ta, const Vec3& b, std::int64_t tb, std::int64_t t) {
+  const double span = static_cast<double>(tb - ta);
+  const double wb = static_cast<double>(t - ta) / span;
+  const double wa = static_cast<double>(tb - t) / span;
+  return wa * a + wb * b;
+}
+
+// The interval logic of integrate_interval; `emit(seg)` receives every
+// segment [from, to) in order.
+template <class Emit>
+IntegrationReport interval(Emit&& emit, double max_gap, std::span<const ImuSample> samples,
                            std::int64_t t_begin_ns, std::int64_t t_end_ns) {
   IntegrationReport rep;
   if (t_end_ns <= t_begin_ns) {
@@ -159,16 +168,20 @@ IntegrationReport interval(Hold&& hold, double max_gap, std::span<const ImuSampl
   ImuSample h;
   std::int64_t cursor = t_begin_ns;
 
-  // Integrates [cursor, to) with the sample in force.
-  const auto segment = [&](std::int64_t to) {
-    if (to <= cursor) return;
-    const std::int64_t stale =
-        h.t_ns <= cursor ? to - h.t_ns : std::max(h.t_ns - cursor, to - h.t_ns);
+  const auto staleness = [&](std::int64_t stale) {
     rep.largest_hold = std::max(rep.largest_hold, stale * 1e-9);
     if (stale > max_gap_ns) rep.issues |= kImuGap;
-    hold(h, cursor, to);
+  };
+  const auto use_held = [&] {
     if (!held_used) ++rep.used;
     held_used = true;
+  };
+  // Holds the sample in force over [cursor, to).
+  const auto hold = [&](std::int64_t to) {
+    if (to <= cursor) return;
+    staleness(h.t_ns <= cursor ? to - h.t_ns : std::max(h.t_ns - cursor, to - h.t_ns));
+    emit(IntervalSegment{cursor, to, h.gyro, h.accel, h.gyro, h.accel});
+    use_held();
     cursor = to;
   };
 
@@ -195,6 +208,8 @@ IntegrationReport interval(Hold&& hold, double max_gap, std::span<const ImuSampl
       h = s;
       have = true;
       held_used = false;
+      hold(s.t_ns);  // after the start: held back to it
+      if (s.t_ns >= t_end_ns) break;
       continue;
     }
     if (s.t_ns <= t_begin_ns) {  // a later sample still at or before the start
@@ -202,16 +217,28 @@ IntegrationReport interval(Hold&& hold, double max_gap, std::span<const ImuSampl
       held_used = false;
       continue;
     }
-    segment(std::min(s.t_ns, t_end_ns));
+    // h.t_ns <= cursor < s.t_ns: between h and s, the rates linear in time.
+    const std::int64_t to = std::min(s.t_ns, t_end_ns);
+    staleness(s.t_ns - h.t_ns);
+    emit(IntervalSegment{cursor, to, lerp(h.gyro, h.t_ns, s.gyro, s.t_ns, cursor),
+                         lerp(h.accel, h.t_ns, s.accel, s.t_ns, cursor),
+                         lerp(h.gyro, h.t_ns, s.gyro, s.t_ns, to),
+                         lerp(h.accel, h.t_ns, s.accel, s.t_ns, to)});
+    use_held();
+    cursor = to;
     h = s;
     held_used = false;
+    use_held();
     if (s.t_ns >= t_end_ns) break;
   }
   if (!have) {
     rep.issues |= kImuNoSamples;
     return rep;
   }
-  segment(t_end_ns);
+  if (cursor < t_end_ns) {  // no sample after the end: the last one held to it
+    ++rep.end_holds;
+    hold(t_end_ns);
+  }
   return rep;
 }
 
@@ -219,19 +246,19 @@ IntegrationReport interval(Hold&& hold, double max_gap, std::span<const ImuSampl
 
 IntegrationReport integrate_interval(Preintegration& pim, std::span<const ImuSample> samples,
                                      std::int64_t t_begin_ns, std::int64_t t_end_ns) {
-  return interval([&](const ImuSample& h, std::int64_t from,
-                      std::int64_t to) { pim.integrate(h.gyro, h.accel, (to - from) * 1e-9); },
-                  pim.params().max_gap, samples, t_begin_ns, t_end_ns);
+  return interval(
+      [&](const IntervalSegment& g) {
+        pim.integrate(0.5 * (g.gyro_from + g.gyro_to), 0.5 * (g.accel_from + g.accel_to),
+                      static_cast<double>(g.to_ns - g.from_ns) * 1e-9);
+      },
+      pim.params().max_gap, samples, t_begin_ns, t_end_ns);
 }
 
-IntegrationReport interval_holds(const ImuParams& params, std::span<const ImuSample> samples,
-                                 std::int64_t t_begin_ns, std::int64_t t_end_ns,
-                                 std::vector<HeldSample>& out) {
-  return interval(
-      [&](const ImuSample& h, std::int64_t from, std::int64_t to) {
-        out.push_back({h, from, to});
-      },
-      params.max_gap, samples, t_begin_ns, t_end_ns);
+IntegrationReport interval_segments(const ImuParams& params, std::span<const ImuSample> samples,
+                                    std::int64_t t_begin_ns, std::int64_t t_end_ns,
+                                    std::vector<IntervalSegment>& out) {
+  return interval([&](const IntervalSegment& g) { out.push_back(g); }, params.max_gap, samples,
+                  t_begin_ns, t_end_ns);
 }
 
 void Preintegration::assign(const Vec3& bias_gyro, const Vec3& bias_accel, const Mat3& dR,

@@ -1,7 +1,9 @@
-// integrate_interval: sample selection over a keyframe interval, and every
+// integrate_interval: sample selection over a keyframe interval, the
+// midpoint rule between samples against exact arithmetic, and every
 // degenerate input reported with a clear status.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -25,17 +27,32 @@ std::vector<ImuSample> regular(int n, std::int64_t t0 = 0) {
   return s;
 }
 
-// The same interval integrated by hand: sample k held for dt_k seconds.
-Preintegration by_hand(const std::vector<std::pair<const ImuSample*, double>>& holds) {
+// The same interval integrated by hand: one (gyro, accel, dt) per piece.
+struct Piece {
+  Vec3 gyro, accel;
+  double dt;
+};
+Preintegration by_hand(const std::vector<Piece>& pieces) {
   Preintegration p{ImuParams{}};
-  for (const auto& [s, dt] : holds) p.integrate(s->gyro, s->accel, dt);
+  for (const Piece& q : pieces) p.integrate(q.gyro, q.accel, q.dt);
   return p;
 }
 
-void expect_same(const Preintegration& a, const Preintegration& b) {
-  EXPECT_LT(so3::Log(a.delta_R().transpose() * b.delta_R()).norm(), 1e-14);
-  EXPECT_LT((a.delta_v() - b.delta_v()).norm(), 1e-14);
-  EXPECT_LT((a.delta_p() - b.delta_p()).norm(), 1e-14);
+// The piece between samples a and b: the mean of their rates.
+Piece between(const ImuSample& a, const ImuSample& b) {
+  return {0.5 * (a.gyro + b.gyro), 0.5 * (a.accel + b.accel), (b.t_ns - a.t_ns) * 1e-9};
+}
+
+// The rates at a + f (b - a), 0 <= f <= 1, linear between a and b.
+ImuSample at(const ImuSample& a, const ImuSample& b, double f) {
+  return {a.t_ns + std::llround(f * static_cast<double>(b.t_ns - a.t_ns)),
+          (1 - f) * a.gyro + f * b.gyro, (1 - f) * a.accel + f * b.accel};
+}
+
+void expect_same(const Preintegration& a, const Preintegration& b, double tol = 1e-14) {
+  EXPECT_LT(so3::Log(a.delta_R().transpose() * b.delta_R()).norm(), tol);
+  EXPECT_LT((a.delta_v() - b.delta_v()).norm(), tol);
+  EXPECT_LT((a.delta_p() - b.delta_p()).norm(), tol);
   EXPECT_NEAR(a.delta_t(), b.delta_t(), 1e-15);
 }
 
@@ -45,26 +62,136 @@ TEST(ImuInterval, AlignedInterval) {
   const IntegrationReport r = integrate_interval(pim, s, 10 * kPeriod, 50 * kPeriod);
   EXPECT_TRUE(r.ok()) << r.describe();
   EXPECT_EQ(r.describe(), "ok");
-  EXPECT_EQ(r.used, 40);
+  EXPECT_EQ(r.used, 41);  // samples 10 .. 50: the one at the end closes the last piece
+  EXPECT_EQ(r.end_holds, 0);
   EXPECT_EQ(pim.steps(), 40);
   EXPECT_NEAR(pim.delta_t(), 0.2, 1e-12);
-  std::vector<std::pair<const ImuSample*, double>> h;
-  for (int k = 10; k < 50; ++k) h.push_back({&s[k], 0.005});
+  std::vector<Piece> h;
+  for (int k = 10; k < 50; ++k) h.push_back(between(s[k], s[k + 1]));
   expect_same(pim, by_hand(h));
 }
 
-TEST(ImuInterval, UnalignedIntervalSplitsTheEndSamples) {
+TEST(ImuInterval, UnalignedIntervalInterpolatesItsEnds) {
   const auto s = regular(100);
   Preintegration pim{ImuParams{}};
   // From 2 ms after sample 10 to 3 ms after sample 20.
   const IntegrationReport r =
       integrate_interval(pim, s, 10 * kPeriod + 2 * kMs, 20 * kPeriod + 3 * kMs);
   EXPECT_TRUE(r.ok()) << r.describe();
-  EXPECT_EQ(r.used, 11);
-  std::vector<std::pair<const ImuSample*, double>> h = {{&s[10], 0.003}};
-  for (int k = 11; k < 20; ++k) h.push_back({&s[k], 0.005});
-  h.push_back({&s[20], 0.003});
+  EXPECT_EQ(r.used, 12);  // samples 10 .. 21
+  EXPECT_EQ(r.end_holds, 0);
+  EXPECT_EQ(pim.steps(), 11);
+  std::vector<Piece> h = {between(at(s[10], s[11], 0.4), s[11])};
+  for (int k = 11; k < 20; ++k) h.push_back(between(s[k], s[k + 1]));
+  h.push_back(between(s[20], at(s[20], s[21], 0.6)));
+  // The interpolation weights are computed differently (1 - f, f here).
+  expect_same(pim, by_hand(h), 1e-13);
+}
+
+TEST(ImuInterval, RateLinearInTimeIsIntegratedExactly) {
+  // Rotation about a fixed axis at a rate alpha + beta t, and a specific
+  // force linear in time along it (no rotation of the force): the midpoint
+  // rule is exact for both, at unequal sample spacing and with the
+  // interval's ends between samples. Closed form: angle = alpha T + beta
+  // (te^2 - tb^2) / 2, dv = axis (f0 T + f1 (te^2 - tb^2) / 2).
+  const Vec3 axis = Vec3(1.0, -2.0, 0.5).normalized();
+  const double alpha = 0.7, beta = 3.0, f0 = 1.5, f1 = -4.0;
+  std::vector<ImuSample> s;
+  std::int64_t t = 0;
+  for (int k = 0; k < 60; ++k) {
+    const double ts = static_cast<double>(t) * 1e-9;
+    s.push_back({t, (alpha + beta * ts) * axis, (f0 + f1 * ts) * axis});
+    t += (k % 3 == 0 ? 3 : 7) * kMs;  // unequal spacing
+  }
+  const std::int64_t tb = 11 * kMs + 123, te = 250 * kMs + 4567;
+  Preintegration pim{ImuParams{}};
+  const IntegrationReport r = integrate_interval(pim, s, tb, te);
+  EXPECT_TRUE(r.ok()) << r.describe();
+  const double b = static_cast<double>(tb) * 1e-9, e = static_cast<double>(te) * 1e-9;
+  const double angle = alpha * (e - b) + beta * (e * e - b * b) / 2;
+  const Vec3 phi = so3::Log(pim.delta_R());
+  EXPECT_LT((phi - angle * axis).norm(), 1e-12)
+      << "angle " << phi.norm() << " rad, closed form " << angle << " rad";
+  const Vec3 dv = (f0 * (e - b) + f1 * (e * e - b * b) / 2) * axis;
+  EXPECT_LT((pim.delta_v() - dv).norm(), 1e-12)
+      << "dv " << pim.delta_v().transpose() << ", closed form " << dv.transpose();
+  // The zero-order hold this replaces lags by half a sample: off by about
+  // beta T h / 2, far beyond the tolerance above.
+  Preintegration zoh{ImuParams{}};
+  for (std::size_t k = 0; k + 1 < s.size(); ++k) {
+    const std::int64_t from = std::max(s[k].t_ns, tb), to = std::min(s[k + 1].t_ns, te);
+    if (to > from) zoh.integrate(s[k].gyro, s[k].accel, (to - from) * 1e-9);
+  }
+  EXPECT_GT(std::abs(so3::Log(zoh.delta_R()).norm() - angle), 1e-4);
+}
+
+TEST(ImuInterval, ConstantRatesAsTheHold) {
+  // Constant rates: interpolating changes nothing against holding each
+  // sample (up to the interpolation's rounding).
+  auto s = regular(60);
+  for (ImuSample& x : s) {
+    x.gyro = Vec3(0.3, -1.1, 0.6);
+    x.accel = Vec3(0.5, 0.2, 9.7);
+  }
+  const std::int64_t tb = 10 * kPeriod + 1 * kMs, te = 40 * kPeriod + 4 * kMs;
+  Preintegration pim{ImuParams{}};
+  const IntegrationReport r = integrate_interval(pim, s, tb, te);
+  EXPECT_TRUE(r.ok()) << r.describe();
+  std::vector<Piece> h = {{s[10].gyro, s[10].accel, 0.004}};
+  for (int k = 11; k < 40; ++k) h.push_back({s[k].gyro, s[k].accel, 0.005});
+  h.push_back({s[40].gyro, s[40].accel, 0.004});
+  expect_same(pim, by_hand(h), 1e-13);
+}
+
+TEST(ImuInterval, EndOfDataHoldsTheLastSampleAndCountsIt) {
+  const auto s = regular(30);  // the last sample at 145 ms
+  Preintegration pim{ImuParams{}};
+  const IntegrationReport r = integrate_interval(pim, s, 20 * kPeriod, 29 * kPeriod + 3 * kMs);
+  EXPECT_TRUE(r.ok()) << r.describe();  // not an issue, counted
+  EXPECT_EQ(r.end_holds, 1);
+  EXPECT_EQ(r.used, 10);
+  std::vector<Piece> h;
+  for (int k = 20; k < 29; ++k) h.push_back(between(s[k], s[k + 1]));
+  h.push_back({s[29].gyro, s[29].accel, 0.003});
   expect_same(pim, by_hand(h));
+  // With the sample after the end present, nothing is held.
+  Preintegration all{ImuParams{}};
+  const auto more = regular(31);
+  const IntegrationReport r2 = integrate_interval(all, more, 20 * kPeriod, 29 * kPeriod + 3 * kMs);
+  EXPECT_EQ(r2.end_holds, 0);
+  EXPECT_EQ(r2.used, 11);
+  // A sample exactly at the end needs nothing after it.
+  Preintegration exact{ImuParams{}};
+  const IntegrationReport r3 = integrate_interval(exact, s, 20 * kPeriod, 29 * kPeriod);
+  EXPECT_EQ(r3.end_holds, 0);
+  EXPECT_EQ(exact.steps(), 9);
+}
+
+TEST(ImuInterval, SegmentsAreWhatIsIntegrated) {
+  const auto s = regular(40);
+  std::vector<IntervalSegment> g;
+  const IntegrationReport r =
+      interval_segments(ImuParams{}, s, 3 * kPeriod + 1 * kMs, 30 * kPeriod + 2 * kMs, g);
+  Preintegration pim{ImuParams{}}, ref{ImuParams{}};
+  const IntegrationReport ri =
+      integrate_interval(pim, s, 3 * kPeriod + 1 * kMs, 30 * kPeriod + 2 * kMs);
+  EXPECT_EQ(r.used, ri.used);
+  ASSERT_EQ(g.size(), 28u);
+  EXPECT_EQ(g.front().from_ns, 3 * kPeriod + 1 * kMs);
+  EXPECT_EQ(g.back().to_ns, 30 * kPeriod + 2 * kMs);
+  for (std::size_t k = 0; k < g.size(); ++k) {
+    if (k > 0) {
+      EXPECT_EQ(g[k].from_ns, g[k - 1].to_ns);
+      EXPECT_EQ(g[k].gyro_from, g[k - 1].gyro_to) << "piece " << k;
+    }
+    ref.integrate(0.5 * (g[k].gyro_from + g[k].gyro_to), 0.5 * (g[k].accel_from + g[k].accel_to),
+                  (g[k].to_ns - g[k].from_ns) * 1e-9);
+  }
+  EXPECT_EQ(g[5].gyro_from, s[8].gyro);  // a sample's stamp: its own rates exactly
+  // The same arithmetic: bit-identical.
+  EXPECT_EQ(pim.delta_R(), ref.delta_R());
+  EXPECT_EQ(pim.delta_v(), ref.delta_v());
+  EXPECT_EQ(pim.delta_p(), ref.delta_p());
 }
 
 TEST(ImuInterval, NoSamples) {
@@ -94,7 +221,7 @@ TEST(ImuInterval, BadInterval) {
 
 TEST(ImuInterval, GapIsBridgedAndReported) {
   auto s = regular(100);
-  s.erase(s.begin() + 30, s.begin() + 40);  // 50 ms without data, 55 ms held
+  s.erase(s.begin() + 30, s.begin() + 40);  // 50 ms without data: 55 ms between samples 29 and 40
   Preintegration pim{ImuParams{}};
   const IntegrationReport r = integrate_interval(pim, s, 10 * kPeriod, 60 * kPeriod);
   EXPECT_FALSE(r.ok());
@@ -102,7 +229,7 @@ TEST(ImuInterval, GapIsBridgedAndReported) {
   EXPECT_NEAR(r.largest_hold, 0.055, 1e-12);
   EXPECT_NE(r.describe().find("IMU gap"), std::string::npos) << r.describe();
   EXPECT_NEAR(pim.delta_t(), 0.25, 1e-12);  // the whole interval is still covered
-  EXPECT_EQ(r.used, 40);
+  EXPECT_EQ(r.used, 41);
 }
 
 TEST(ImuInterval, LeadingAndTrailingGaps) {
@@ -111,13 +238,15 @@ TEST(ImuInterval, LeadingAndTrailingGaps) {
   IntegrationReport r =
       integrate_interval(pim, s, 50 * kMs, 150 * kMs);  // starts 50 ms before the data
   EXPECT_EQ(r.issues, kImuGap) << r.describe();
-  EXPECT_NEAR(r.largest_hold, 0.05, 1e-12);
+  EXPECT_NEAR(r.largest_hold, 0.05, 1e-12);  // the first sample held back 50 ms
   EXPECT_NEAR(pim.delta_t(), 0.1, 1e-12);
+  EXPECT_EQ(r.end_holds, 0);
   pim.reset(Vec3::Zero(), Vec3::Zero());
   r = integrate_interval(pim, s, 150 * kMs, 300 * kMs);  // runs 105 ms past the data
   EXPECT_EQ(r.issues, kImuGap) << r.describe();
-  EXPECT_NEAR(r.largest_hold, 0.105, 1e-12);
+  EXPECT_NEAR(r.largest_hold, 0.105, 1e-12);  // the last one held 105 ms
   EXPECT_NEAR(pim.delta_t(), 0.15, 1e-12);
+  EXPECT_EQ(r.end_holds, 1);
 }
 
 TEST(ImuInterval, OutOfOrderDuplicateAndNonFiniteSamplesAreSkipped) {
@@ -152,7 +281,7 @@ TEST(ImuInterval, DuplicatesAloneStillOk) {
   const IntegrationReport r = integrate_interval(pim, s, 0, 25 * kPeriod);
   EXPECT_TRUE(r.ok()) << r.describe();
   EXPECT_EQ(r.issues, kImuDuplicate);
-  EXPECT_EQ(r.used, 25);
+  EXPECT_EQ(r.used, 26);
 }
 
 TEST(ImuInterval, ZeroMotionSamples) {

@@ -1,8 +1,9 @@
 // Preintegration against the analytic trajectory: the closed-form deltas are
 // first confirmed by an RK4 integration of the preintegration ODE at a 10 us
 // step, then the 200 Hz preintegration is compared with them, and its error
-// must shrink in proportion to the sample period (the zero-order-hold
-// scheme is first order).
+// must shrink in proportion to the sample period (integrate() holds each
+// rate over its step: first order); integrate_interval's midpoint rule
+// between samples is measured against the same truth.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -101,6 +102,56 @@ TEST(PreintegrationTruth, MatchesTrajectoryAt200HzAndConvergesFirstOrder) {
                                   << " Hz";
     EXPECT_NEAR(r_vel, 2.0, 0.15) << "velocity error ratio";
     EXPECT_NEAR(r_pos, 2.0, 0.15) << "position error ratio";
+  }
+}
+
+// integrate_interval (rates averaged between samples) on the same motion,
+// the interval's ends between samples.
+Deltas preintegrate_interval(const Trajectory& tr, double ti, double T, double rate) {
+  ImuParams params;
+  params.rate_hz = rate;
+  Preintegration pim(params);
+  const int n = static_cast<int>(std::llround(T * rate)) + 3;
+  const double t0 = ti - 0.3 / rate;  // samples from 0.3 periods before ti
+  const IntegrationReport r = integrate_interval(
+      pim, tr.samples(t0, rate, n), std::llround(ti * 1e9), std::llround((ti + T) * 1e9));
+  EXPECT_TRUE(r.ok()) << r.describe();
+  EXPECT_EQ(r.end_holds, 0);
+  EXPECT_NEAR(pim.delta_t(), T, 1e-12);
+  return Deltas{pim.delta_R(), pim.delta_v(), pim.delta_p()};
+}
+
+TEST(PreintegrationTruth, IntervalBetweenSamplesAgainstTrajectory) {
+  const Trajectory tr;
+  const double ti = 0.3, T = 1.0;
+  const Deltas truth = tr.deltas(ti, ti + T);
+  Errors e[3], hold[3];
+  const double rates[3] = {200, 400, 800};
+  for (int k = 0; k < 3; ++k) {
+    e[k] = errors(truth, preintegrate_interval(tr, ti, T, rates[k]));
+    hold[k] = errors(truth, preintegrate(tr, ti, T, rates[k], Vec3::Zero(), Vec3::Zero()));
+    std::printf(
+        "%4.0f Hz over %.1f s between samples: rot %.3e rad, vel %.3e m/s, pos %.3e m "
+        "(each sample held: rot %.3e, vel %.3e, pos %.3e)\n",
+        rates[k], T, e[k].rot, e[k].vel, e[k].pos, hold[k].rot, hold[k].vel, hold[k].pos);
+  }
+  // Measured at 200 Hz: rot 5.2e-6 rad (held: 9.1e-3), vel 7.6e-3 m/s
+  // (4.0e-2), pos 3.3e-3 m (1.4e-2); limits 1.25x. The rotation, a mean rate
+  // per piece, converges second order; velocity and position, which still
+  // rotate each piece's force by the rotation at its start, first order.
+  EXPECT_LT(e[0].rot, 6.5e-6);
+  EXPECT_LT(e[0].vel, 9.5e-3);
+  EXPECT_LT(e[0].pos, 4.1e-3);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_LT(e[k].rot, hold[k].rot / 100) << rates[k] << " Hz";
+    EXPECT_LT(e[k].vel, hold[k].vel / 4) << rates[k] << " Hz";
+    EXPECT_LT(e[k].pos, hold[k].pos / 4) << rates[k] << " Hz";
+  }
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_NEAR(e[k].rot / e[k + 1].rot, 4.0, 0.3)
+        << "rotation error ratio " << rates[k] << " / " << rates[k + 1] << " Hz";
+    EXPECT_NEAR(e[k].vel / e[k + 1].vel, 2.0, 0.15) << "velocity error ratio";
+    EXPECT_NEAR(e[k].pos / e[k + 1].pos, 2.0, 0.15) << "position error ratio";
   }
 }
 

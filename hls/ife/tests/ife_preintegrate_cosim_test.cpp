@@ -127,6 +127,7 @@ Outcome check(const char* label, const ife_params& p, const double bg[3], const 
   EXPECT_EQ(c.rep.duplicates, r.rep.duplicates) << label;
   EXPECT_EQ(c.rep.non_finite, r.rep.non_finite) << label;
   EXPECT_EQ(c.rep.largest_hold_ns, r.rep.largest_hold_ns) << label;
+  EXPECT_EQ(c.rep.end_holds, r.rep.end_holds) << label;
   const int steps = r.out.steps > 0 ? r.out.steps : 1;
   std::printf("%s: %d samples, %d steps, %llu cycles, %.0f cycles per step (%.1f us at 10 ns)\n",
               label, s.n, r.out.steps, static_cast<unsigned long long>(r.cycles),

@@ -2,7 +2,8 @@
 // integrate_interval on the same single-precision samples (converted to
 // double on both sides): a 0.2 s keyframe interval and a 1 s one at 200 Hz
 // with timestamp jitter, bias points away from zero, the interval bounds
-// between samples; and a sequence with every kind of bad sample.
+// between samples; a sequence with every kind of bad sample; the end of the
+// data (the last sample held).
 // Error measure, per output array: max |kernel - golden| / max |golden|
 // (max norm of the difference relative to the max norm of the golden
 // array); tolerance 1e-9 on every array (dR, dv, dp, the five bias
@@ -110,6 +111,7 @@ void compare(const gi::ImuParams& p, const Samples& s, std::int64_t t0, std::int
   const KRun k = run_kernel(p, s, bg, ba, t0, t1);
   EXPECT_EQ(k.rep.issues, grep.issues) << what << ": golden says " << grep.describe();
   EXPECT_EQ(k.rep.used, grep.used) << what;
+  EXPECT_EQ(k.rep.end_holds, grep.end_holds) << what;
   EXPECT_EQ(k.out.steps, pim.steps()) << what;
   EXPECT_NEAR(k.rep.largest_hold_ns * 1e-9, grep.largest_hold, 1e-15) << what;
   const auto row = [](const Eigen::MatrixXd& m) { return m; };
@@ -159,6 +161,20 @@ TEST(IfePreintegration, WithoutBiasRandomWalk) {
   p.bias_random_walk = false;
   const Samples s = make_samples(48, 3, 0.5);
   compare(p, s, s.t[1], s.t[41], "0.2 s, 9x9 only");
+}
+
+TEST(IfePreintegration, EndOfDataMatchesGolden) {
+  const gi::ImuParams p;
+  const Samples s = make_samples(48, 5, 1.5);
+  // No sample after the end: the last one held to it (golden counts it).
+  compare(p, s, s.t[6] + 777777, s.t[47] + 3000000, "end of data");
+  // A single sample inside the interval: held back to the start and on to the end.
+  const Samples one = make_samples(1, 6, 2.0);
+  compare(p, one, one.t[0] - 4000000, one.t[0] + 1000000, "one sample");
+  gi::Preintegration pim(p);
+  const gi::IntegrationReport r =
+      gi::integrate_interval(pim, to_golden(s), s.t[6] + 777777, s.t[47] + 3000000);
+  EXPECT_EQ(r.end_holds, 1);
 }
 
 TEST(IfePreintegration, BadSamplesFlaggedAsGolden) {

@@ -2,13 +2,16 @@
 // the keyframe interval's IMU, appended frame by frame by the pipeline, as
 // one call of the top.
 //   in   golden's integrate_interval rules decide, per appended frame
-//        interval, which sample is held over which time (interval_holds);
-//        the held segments of the whole keyframe interval become the top's
-//        samples: one sample per segment, stamped with the segment's start
-//        (so the top splits at frame boundaries exactly where golden does),
-//        gyro and accel rounded to float (the top's input width, as the
-//        chip's IMU interface); [t_begin, t_end] = the interval's bounds;
-//        the bias point of the last reset
+//        interval, its pieces and the rates at their ends
+//        (interval_segments); the pieces of the whole keyframe interval
+//        become the top's samples: one sample per piece boundary, stamped
+//        with it and carrying the rates there (so the top, interpolating
+//        between its samples, cuts at frame boundaries exactly where golden
+//        does and takes golden's rates at every end: at a sample's own stamp
+//        the interpolation is that sample), gyro and accel rounded to float
+//        (the top's input width, as the chip's IMU interface);
+//        [t_begin, t_end] = the interval's bounds; the bias point of the
+//        last reset
 //   out  the top's preint (everything golden's Preintegration exposes) ->
 //        Preintegration::assign
 // The top resets its output on every call, so the interval so far is
@@ -40,12 +43,12 @@ class KernelIfe final : public golden::ife::PreintegrationStage {
   void reset(const golden::ife::Vec3& bg, const golden::ife::Vec3& ba) override {
     bg_ = bg;
     ba_ = ba;
-    holds_.clear();
+    segments_.clear();
     have_ = kNone;
   }
   void integrate(std::span<const ImuSample> samples, std::int64_t t_begin_ns,
                  std::int64_t t_end_ns) override {
-    golden::ife::interval_holds(params_, samples, t_begin_ns, t_end_ns, holds_);
+    golden::ife::interval_segments(params_, samples, t_begin_ns, t_end_ns, segments_);
     have_ = kNone;
   }
   const golden::ife::Preintegration& current() override {
@@ -64,30 +67,45 @@ class KernelIfe final : public golden::ife::PreintegrationStage {
   template <class Top>
   void run(Have what) {
     have_ = what;
-    const std::size_t n = holds_.size();
-    if (n == 0) {
+    const std::size_t m = segments_.size();
+    if (m == 0) {
       pim_.reset(bg_, ba_);
       return;
     }
+    const std::size_t n = m + 1;  // every piece's start, and the last one's end
     if (n > static_cast<std::size_t>(tops::kIfeMaxSamples))
       throw StageError("stage ife=" + stats_.implementation + ": " + std::to_string(n) +
                        " IMU samples in one keyframe interval, the top takes at most " +
                        std::to_string(tops::kIfeMaxSamples));
-    for (std::size_t i = 0; i < n; ++i) {
-      const golden::ife::HeldSample& s = holds_[i];
-      if (i > 0 && s.from_ns != holds_[i - 1].to_ns)
-        throw StageError("stage ife=" + stats_.implementation +
-                         ": no IMU sample between t = " + std::to_string(holds_[i - 1].to_ns) +
-                         " ns and " + std::to_string(s.from_ns) + " ns inside a keyframe interval");
-      t_[i] = s.from_ns;
+    const auto put = [&](std::size_t i, std::int64_t t, const golden::ife::Vec3& g,
+                         const golden::ife::Vec3& a) {
+      t_[i] = t;
       for (int c = 0; c < 3; ++c) {
-        g_[3 * i + c] = static_cast<float>(s.h.gyro[c]);
-        a_[3 * i + c] = static_cast<float>(s.h.accel[c]);
+        g_[3 * i + c] = static_cast<float>(g[c]);
+        a_[3 * i + c] = static_cast<float>(a[c]);
       }
+    };
+    for (std::size_t i = 0; i < m; ++i) {
+      const golden::ife::IntervalSegment& s = segments_[i];
+      if (i > 0) {
+        const golden::ife::IntervalSegment& p = segments_[i - 1];
+        if (s.from_ns != p.to_ns)
+          throw StageError("stage ife=" + stats_.implementation +
+                           ": no IMU sample between t = " + std::to_string(p.to_ns) + " ns and " +
+                           std::to_string(s.from_ns) + " ns inside a keyframe interval");
+        if (s.gyro_from != p.gyro_to || s.accel_from != p.accel_to)
+          throw StageError("stage ife=" + stats_.implementation +
+                           ": at t = " + std::to_string(s.from_ns) +
+                           " ns inside a keyframe interval the frame intervals on either side "
+                           "have different IMU rates (one held the last sample: no sample "
+                           "after the frame was given)");
+      }
+      put(i, s.from_ns, s.gyro_from, s.accel_from);
     }
+    put(m, segments_.back().to_ns, segments_.back().gyro_to, segments_.back().accel_to);
     const double bg[3] = {bg_[0], bg_[1], bg_[2]}, ba[3] = {ba_[0], ba_[1], ba_[2]};
     Top::call(&kp_, bg, ba, t_.data(), g_.data(), a_.data(), static_cast<int>(n),
-              holds_.front().from_ns, holds_.back().to_ns, &out_, &rep_);
+              segments_.front().from_ns, segments_.back().to_ns, &out_, &rep_);
     ++stats_.calls;
     const std::uint64_t c = Top::cycles();
     stats_.cycles += c;
@@ -99,7 +117,7 @@ class KernelIfe final : public golden::ife::PreintegrationStage {
   tops::ife_params kp_;
   golden::ife::Preintegration pim_;
   golden::ife::Vec3 bg_ = golden::ife::Vec3::Zero(), ba_ = golden::ife::Vec3::Zero();
-  std::vector<golden::ife::HeldSample> holds_;
+  std::vector<golden::ife::IntervalSegment> segments_;
   Have have_ = kNone;
   std::vector<std::int64_t> t_;
   std::vector<float> g_, a_;

@@ -136,6 +136,7 @@ NAVION_INLINE void ife_frame(ife_state& s, const ife::imu_params& prm, std::int6
   rep.issues = ife::kImuOk;
   rep.used = rep.out_of_order = rep.duplicates = rep.non_finite = 0;
   rep.largest_hold_ns = 0;
+  rep.end_holds = 0;
   if (s.have_prev) {
     ife::preint_reset(s.step, bg, ba);
     blk_ife_interval(s.step, prm, s.t, s.gyro, s.accel, s.count, s.prev_ns, t_ns, s.step_rep);

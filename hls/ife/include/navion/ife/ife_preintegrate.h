@@ -6,9 +6,11 @@
 // 15x15 covariances propagated by eta' = A eta + B n with the discrete noise
 // diag(sg^2/dt, sa^2/dt, sbg^2 dt, sba^2 dt). B is block sparse, so B Q B^T
 // is accumulated from its nonzero 3x3 blocks; A's identity blocks are kept
-// implicit. preintegrate_interval is golden's integrate_interval: zero-order
-// hold over [t_begin, t_end], samples split at the bounds, bad samples
-// skipped with the same flags and counts.
+// implicit. preintegrate_interval is golden's integrate_interval: pieces
+// between samples over [t_begin, t_end], each integrated with the mean of the
+// rates at its ends, linear between the samples around them (midpoint
+// rule), the nearest sample held where none follows; bad samples skipped
+// with the same flags and counts.
 #pragma once
 
 #include <cstdint>
@@ -238,6 +240,7 @@ struct interval_report {
   unsigned issues;
   int used, out_of_order, duplicates, non_finite;
   std::int64_t largest_hold_ns;
+  int end_holds;  // golden's IntegrationReport::end_holds
 };
 
 // Widened to double first (exact; inf and NaN stay so): the hardware has no
@@ -245,6 +248,16 @@ struct interval_report {
 NAVION_INLINE bool finite_f(float x) {
   const double d = static_cast<double>(x);
   return d - d == 0.0;
+}
+
+// The rate at t of the samples (ta, a) and (tb, b), ta <= t <= tb < ta +
+// 2^53 ns: linear between them, a at ta and b at tb exactly (golden's lerp).
+template <class T>
+NAVION_INLINE T lerp_rate(T a, std::int64_t ta, T b, std::int64_t tb, std::int64_t t) {
+  const T span = T(static_cast<double>(tb - ta));
+  const T wb = T(static_cast<double>(t - ta)) / span;
+  const T wa = T(static_cast<double>(tb - t)) / span;
+  return wa * a + wb * b;
 }
 
 // Samples k = 0 .. n-1 in arrival order: t_ns[k], gyro[3k..], accel[3k..]
@@ -255,35 +268,19 @@ interval_report preintegrate_interval(preint<T>& s, const imu_params& prm,
                                       const float gyro[3 * MAX_SAMPLES],
                                       const float accel[3 * MAX_SAMPLES], int n,
                                       std::int64_t t_begin, std::int64_t t_end) {
-  interval_report rep{kImuOk, 0, 0, 0, 0, 0};
+  interval_report rep{kImuOk, 0, 0, 0, 0, 0, 0};
   if (t_end <= t_begin) {
     rep.issues |= kImuBadInterval;
     return rep;
   }
   bool have = false;       // a sample is in force
-  bool held_used = false;  // it has contributed a segment
+  bool held_used = false;  // it has contributed a piece
   bool have_last = false;  // an accepted sample exists (for ordering)
   std::int64_t last_t = 0, cursor = t_begin;
   std::int64_t h_t = 0;
   T hg[3], ha[3];
   for (int c = 0; c < 3; ++c) hg[c] = T(0.0), ha[c] = T(0.0);
 
-  // Integrates [cursor, to) with the sample in force.
-  const auto segment = [&](std::int64_t to) {
-    if (to <= cursor) return;
-    std::int64_t stale;
-    if (h_t <= cursor) {
-      stale = to - h_t;
-    } else {
-      stale = h_t - cursor > to - h_t ? h_t - cursor : to - h_t;
-    }
-    if (stale > rep.largest_hold_ns) rep.largest_hold_ns = stale;
-    if (stale > prm.max_gap_ns) rep.issues |= kImuGap;
-    preint_step(s, prm, hg, ha, T(static_cast<double>(to - cursor)) * T(1e-9));
-    if (!held_used) ++rep.used;
-    held_used = true;
-    cursor = to;
-  };
   const auto hold = [&](int k) {
     h_t = t_ns[k];
     for (int c = 0; c < 3; ++c) {
@@ -293,15 +290,17 @@ interval_report preintegrate_interval(preint<T>& s, const imu_params& prm,
     held_used = false;
   };
 
-  // One pass per sample, then a closing pass integrating up to t_end; the
-  // closing pass shares the loop's segment() call, so the step datapath is
-  // built once.
+  // One pass per sample, then a closing pass integrating up to t_end; each
+  // pass integrates at most one piece [cursor, to), held (the sample in
+  // force) or interpolated between the sample in force and sample k, through
+  // the one preint_step call below, so the step datapath is built once.
   int k = 0;
   bool closing = false;  // no further sample is read
 interval_samples:
   for (;;) {
     const bool sample = !closing && k < n;
     std::int64_t to = t_end, ts = 0;
+    bool interp = false;  // between the sample in force and sample k
     if (sample) {
       bool fin = true;
       for (int c = 0; c < 3; ++c)
@@ -335,23 +334,65 @@ interval_samples:
         hold(k);
         have = true;
         ++k;
-        continue;
-      }
-      if (ts <= t_begin) {  // a later sample still at or before the start
+        if (ts >= t_end) closing = true;
+        if (ts <= t_begin) continue;
+        to = ts;                   // after the start: held back to it
+      } else if (ts <= t_begin) {  // a later sample still at or before the start
         hold(k);
         ++k;
         continue;
+      } else {
+        to = ts < t_end ? ts : t_end;
+        interp = true;
       }
-      to = ts < t_end ? ts : t_end;
     } else if (!have) {
       rep.issues |= kImuNoSamples;
       return rep;
+    } else if (cursor < t_end) {  // no sample after the end: the last one held to it
+      ++rep.end_holds;
     }
-    segment(to);
+    if (to > cursor) {
+      // The rates at the piece's ends, their staleness.
+      T g0[3], a0[3], g1[3], a1[3];
+      std::int64_t stale;
+      if (interp) {
+        stale = ts - h_t;
+        for (int c = 0; c < 3; ++c) {
+          const T gk = T(static_cast<double>(gyro[3 * k + c]));
+          const T ak = T(static_cast<double>(accel[3 * k + c]));
+          g0[c] = lerp_rate(hg[c], h_t, gk, ts, cursor);
+          a0[c] = lerp_rate(ha[c], h_t, ak, ts, cursor);
+          g1[c] = lerp_rate(hg[c], h_t, gk, ts, to);
+          a1[c] = lerp_rate(ha[c], h_t, ak, ts, to);
+        }
+      } else {
+        if (h_t <= cursor) {
+          stale = to - h_t;
+        } else {
+          stale = h_t - cursor > to - h_t ? h_t - cursor : to - h_t;
+        }
+        for (int c = 0; c < 3; ++c) g0[c] = g1[c] = hg[c], a0[c] = a1[c] = ha[c];
+      }
+      if (stale > rep.largest_hold_ns) rep.largest_hold_ns = stale;
+      if (stale > prm.max_gap_ns) rep.issues |= kImuGap;
+      T gm[3], am[3];
+      for (int c = 0; c < 3; ++c) {
+        gm[c] = T(0.5) * (g0[c] + g1[c]);
+        am[c] = T(0.5) * (a0[c] + a1[c]);
+      }
+      preint_step(s, prm, gm, am, T(static_cast<double>(to - cursor)) * T(1e-9));
+      if (!held_used) ++rep.used;
+      held_used = true;
+      cursor = to;
+    }
     if (!sample) return rep;
-    hold(k);
-    if (ts >= t_end) closing = true;
-    ++k;
+    if (interp) {
+      hold(k);
+      ++rep.used;
+      held_used = true;
+      if (ts >= t_end) closing = true;
+      ++k;
+    }
   }
 }
 

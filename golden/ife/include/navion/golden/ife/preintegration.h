@@ -3,8 +3,10 @@
 // Visual-Inertial Odometry" (2015/2017).
 //
 // Measurements (navion::ImuSample; body frame B = IMU frame): gyro w~ = w + b_g + n_g, accel
-// a~ = R_w_b^T (a_w - g_w) + b_a + n_a. Each sample is held constant over its
-// interval dt (zero-order hold). With unbiased w = w~ - b_g, a = a~ - b_a:
+// a~ = R_w_b^T (a_w - g_w) + b_a + n_a. integrate() takes one rate held
+// constant over dt; integrate_interval feeds it the mean of the measurements
+// over each piece between samples (midpoint rule, see there). With unbiased
+// w = w~ - b_g, a = a~ - b_a:
 //   dR_{k+1} = dR_k Exp(w dt)
 //   dv_{k+1} = dv_k + dR_k a dt
 //   dp_{k+1} = dp_k + dv_k dt + 1/2 dR_k a dt^2
@@ -132,7 +134,7 @@ class Preintegration {
 enum ImuIssue : unsigned {
   kImuOk = 0,
   kImuNoSamples = 1u << 0,    // no usable sample at or before the interval's end
-  kImuGap = 1u << 1,          // some held interval exceeded params.max_gap
+  kImuGap = 1u << 1,          // largest_hold of some piece exceeded params.max_gap
   kImuOutOfOrder = 1u << 2,   // a sample older than its predecessor (skipped)
   kImuDuplicate = 1u << 3,    // a sample with its predecessor's timestamp (skipped)
   kImuNonFinite = 1u << 4,    // a sample with NaN or infinite values (skipped)
@@ -145,7 +147,14 @@ struct IntegrationReport {
   int out_of_order = 0;  // skipped samples, by reason
   int duplicates = 0;
   int non_finite = 0;
-  double largest_hold = 0.0;  // longest time one sample was held, s
+  // Longest time without a sample behind a piece, s: the spacing of the two
+  // samples a piece is interpolated between, or how long one sample was held.
+  double largest_hold = 0.0;
+  // 1 when no sample after t_end was given (end of data, or a span cut before
+  // it): the last piece held the last sample up to t_end instead of
+  // interpolating; not an issue (ok() is unchanged), counted so a caller can
+  // tell. Reports of consecutive intervals add up.
+  int end_holds = 0;
   // The deltas are usable: something was integrated over the whole interval,
   // with no sample problem other than skipped duplicates.
   bool ok() const { return (issues & ~static_cast<unsigned>(kImuDuplicate)) == 0; }
@@ -153,24 +162,33 @@ struct IntegrationReport {
   std::string describe() const;
 };
 
-// Integrates [t_begin_ns, t_end_ns] from samples in arrival order: sample k
-// is held from its timestamp to the next accepted one (the sample in force
-// at t_begin is the last one at or before it, else the first one after it,
-// held back to t_begin). Bad samples are skipped and reported; integration
+// Integrates [t_begin_ns, t_end_ns] from samples in arrival order, between
+// samples: the interval is cut at every accepted sample's stamp inside it,
+// and each piece [a, b) is integrated with the mean of the rates at a and b
+// (midpoint rule), each linearly interpolated between the samples around it
+// (the one at or before, the next one after). The ends t_begin and t_end are
+// so interpolated too: the span should hold the last sample at or before
+// t_begin and the first one at or after t_end. Where no sample follows
+// (before the first sample: from t_begin to it; after the last one when no
+// sample at or after t_end is given: to t_end, counted in end_holds) the
+// nearest sample is held. Bad samples are skipped and reported; integration
 // goes on across gaps, which are reported.
 IntegrationReport integrate_interval(Preintegration& pim, std::span<const ImuSample> samples,
                                      std::int64_t t_begin_ns, std::int64_t t_end_ns);
 
-// One segment of integrate_interval: sample h held over [from_ns, to_ns).
-struct HeldSample {
-  ImuSample h;
+// One piece of integrate_interval: [from_ns, to_ns) with the rates at its
+// ends (interpolated, or one sample's when it is held); it integrates their
+// mean over the piece.
+struct IntervalSegment {
   std::int64_t from_ns = 0, to_ns = 0;
+  Vec3 gyro_from = Vec3::Zero(), accel_from = Vec3::Zero();
+  Vec3 gyro_to = Vec3::Zero(), accel_to = Vec3::Zero();
 };
 
-// The segments integrate_interval would integrate (appended to `out`, in
+// The pieces integrate_interval would integrate (appended to `out`, in
 // order), with the same report; nothing is integrated.
-IntegrationReport interval_holds(const ImuParams& params, std::span<const ImuSample> samples,
-                                 std::int64_t t_begin_ns, std::int64_t t_end_ns,
-                                 std::vector<HeldSample>& out);
+IntegrationReport interval_segments(const ImuParams& params, std::span<const ImuSample> samples,
+                                    std::int64_t t_begin_ns, std::int64_t t_end_ns,
+                                    std::vector<IntervalSegment>& out);
 
 }  // namespace navion::golden::ife
