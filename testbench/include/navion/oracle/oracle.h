@@ -44,10 +44,13 @@ std::unique_ptr<golden::vfe::MatchStage> make_sm_oracle(std::shared_ptr<const Sy
 
 // The ideal IMU at the stamps of `samples`. `midpoint`: each sample holds the
 // true values at the middle of its interval to the next sample (the last
-// sample: half the interval before it past its stamp), which removes the
-// half-sample lag of the preintegration's zero-order hold (golden/ife
-// integrate_interval): an attribution of the IMU's discretization, not a
-// model of a real IMU.
+// sample: half the interval before it past its stamp): against a
+// preintegration holding each sample from its stamp to the next (golden/ife
+// integrate_interval before it integrated between samples) it removed the
+// half-sample lag, the attribution that found it; with the rates now
+// interpolated between samples it shifts them by half a sample the other
+// way. An attribution of the IMU's discretization, not a model of a real
+// IMU.
 std::vector<ImuSample> ideal_imu(const SyntheticTruth& truth, std::span<const ImuSample> samples,
                                  bool midpoint = false);
 

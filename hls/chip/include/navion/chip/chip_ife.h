@@ -11,12 +11,14 @@
 //                report the host's "IMU between frames" message;
 //   keyframe     the same interval appended to the preintegration since the
 //                last keyframe (golden integrate_interval frame by frame:
-//                the segments split at the frame times), which the BE takes
+//                the pieces cut at the frame times), which the BE takes
 //                as the IMU factor at the next keyframe and the prediction
 //                of every frame in between.
-// The IFE kernel applies golden's hold rules to the whole FIFO: a sample
-// before the interval is replaced by the next one at or before its start
-// and one after its end closes it, so the FIFO's older and newer samples
+// The IFE kernel applies golden's rules to the whole FIFO: a sample before
+// the interval is replaced by the next one at or before its start and the
+// first one at or after its end closes it (the rates at the frame's time
+// are interpolated between the samples around it: the host pushes the IMU up
+// to that sample before the frame), so the FIFO's older and newer samples
 // do not change the deltas.
 #pragma once
 
