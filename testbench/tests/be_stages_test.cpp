@@ -16,8 +16,9 @@
 //    so far read after every frame: every field of the preintegration
 //    relative to golden's.
 //  - the selection: config section, unknown values, what is not available.
-// Tolerance: 1e-9 relative on every double, positions 1e-6 m; statuses,
-// counts and messages exact.
+// Tolerance: 1e-9 relative on every double (the ife stage 1e-8: the rates
+// interpolated at a frame time reach the top rounded to float), positions
+// 1e-6 m; statuses, counts and messages exact.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -270,7 +271,11 @@ TEST(IfeStage, CsimMatchesGoldenFrameByFrame) {
     worst = std::max(worst, preint_error(k->keyframe(), g->keyframe()));
     EXPECT_GT(k->keyframe().steps(), 40);
   }
-  EXPECT_LE(worst, kTol);
+  // The adapter hands the top golden's rates at every piece boundary in the
+  // top's float inputs; at a frame time they are interpolated, so rounded to
+  // float (relative 6e-8) over the two pieces around it: measured 3.6e-9.
+  constexpr double kIfeTol = 1e-8;
+  EXPECT_LE(worst, kIfeTol);
   EXPECT_EQ(k->stats().calls, static_cast<std::uint64_t>(reads))
       << "one top call per read after new samples";
   std::printf("ife=csim: %d reads over 3 keyframe intervals, worst relative error %.1e\n", reads,
