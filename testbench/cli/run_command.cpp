@@ -539,7 +539,9 @@ navion::cli::Action setup_run(CLI::App& app) {
       ->capture_default_str();
   app.add_flag("--oracle-imu-midpoint", a->oracle_imu_midpoint,
                "With --stage imu=oracle: each sample holds the true values at the middle of its "
-               "interval (removes the half-sample lag of the preintegration's zero-order hold)");
+               "interval (removed the half-sample lag of a preintegration holding each sample "
+               "to the next; against the current one, which integrates between samples, it "
+               "shifts the rates half a sample early)");
   app.add_option("--chip", a->chip,
                  "Run the chip (navion_chip_top: front end, IFE and BE) configured through its "
                  "registers, golden's initializer on the host; csim: C simulation, rtl: the "
