@@ -19,8 +19,9 @@
 //  - keyframe, smoothed and tracking positions within 1e-9 m, orientations
 //    within 1e-9 (quaternion components);
 //  - the same messages (the chip's status words decoded on the host).
-// Three runs: stereo (4 s), every step rejected (window resets, 1.5 s) and
-// mono (2 s); about 28 s of one core in all.
+// Four runs: stereo (4 s), every step rejected (window resets, 1.5 s),
+// mono (2 s) and stereo with the frames between IMU samples (2 s); about
+// 35 s of one core in all.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -112,6 +113,20 @@ TEST(ChipTop, MonoMatchesTheCsimStagePipeline) {
   golden::vio::VioConfig c;
   c.vfe.keyframe.stereo = false;
   const ChipSetup s = make_setup(dir, 2.0, c);
+  expect_same_vio(s, 5);
+  std::filesystem::remove_all(dir);
+}
+
+// Frame times between IMU samples (every stamp moved 1.7 ms later; the
+// generator's frames fall on samples): the IFE interpolates the rates at
+// each frame's time, so the chip needs the first sample after it before the
+// frame, as the stage pipeline has it (measured: with the samples only up
+// to the frame sent, the chip holds the last one and 8 of the 9 keyframes
+// differ, by up to 1.8 mm; with it, 4.2e-10 m).
+TEST(ChipTop, FramesBetweenImuSamplesMatchTheCsimStagePipeline) {
+  const auto dir = temp_dir("navion_chip_top_offset_test");
+  ChipSetup s = make_setup(dir, 2.0);
+  for (ImuSample& m : s.seq.imu) m.t_ns += 1'700'000;
   expect_same_vio(s, 5);
   std::filesystem::remove_all(dir);
 }
