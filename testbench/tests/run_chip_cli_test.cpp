@@ -56,7 +56,13 @@ TEST_F(RunChipCli, ChipCsimRunsAndReportsItself) {
   EXPECT_EQ(a.at("frames"), b.at("frames"));
   const double ea = a.at("normalized_error_pct"), eb = b.at("normalized_error_pct");
   std::printf("normalized error: chip csim %.4f %%, stage pipeline %.4f %%\n", ea, eb);
-  EXPECT_NEAR(ea, eb, 0.01);
+  // Not the same run: the chip takes the IMU as binary32 words, the stage
+  // pipeline's host rotates the predicted features by the gyro in double,
+  // and a flipped rounding moves a track (navion_chip_top_test rounds the
+  // IMU first and matches within 1e-9 m). On this 3 s sequence the keyframes
+  // differ by up to 0.8 mm with the IMU held per sample and up to 2.5 mm with
+  // it integrated between samples (0.0011 and 0.031 points); bound 0.05.
+  EXPECT_NEAR(ea, eb, 0.05);
   EXPECT_TRUE(fs::exists(dir_ / "chip" / "keyframes.tum"));
 }
 
