@@ -153,7 +153,7 @@ struct IntegrationReport {
   // 1 when no sample after t_end was given (end of data, or a span cut before
   // it): the last piece held the last sample up to t_end instead of
   // interpolating; not an issue (ok() is unchanged), counted so a caller can
-  // tell. Reports of consecutive intervals add up.
+  // tell.
   int end_holds = 0;
   // The deltas are usable: something was integrated over the whole interval,
   // with no sample problem other than skipped duplicates.
