@@ -12,6 +12,8 @@ add_library(navion_golden_be
   src/stereo_factor.cpp
   src/mono_factor.cpp
   src/prior_factor.cpp
+  src/zero_velocity_factor.cpp
+  src/zero_motion_factor.cpp
   src/marginalization.cpp
   src/smoother.cpp
   src/stage.cpp)

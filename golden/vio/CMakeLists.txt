@@ -4,7 +4,8 @@ add_library(navion_golden_vio
   src/config_reference.cpp
   src/initializer.cpp
   src/keyframe_diagnostics.cpp
-  src/pipeline.cpp)
+  src/pipeline.cpp
+  src/stationarity.cpp)
 target_include_directories(navion_golden_vio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(navion_golden_vio PUBLIC navion_golden_be navion_golden_vfe navion_golden_ife
   navion_golden_common navion_common)

@@ -46,6 +46,8 @@ void replace_folder(const fs::path& tmp, const fs::path& out) {
 }
 
 int run_synth(SynthArgs& a) {
+  if (!a.trajectory.empty() && a.gen.rest_s >= 0)
+    throw std::runtime_error("--rest applies to the preset's flight, not to --trajectory");
   if (!a.trajectory.empty()) {
     a.gen.path = navion::eval::read_trajectory(a.trajectory);
     a.gen.path_source = a.trajectory;
@@ -59,6 +61,10 @@ int run_synth(SynthArgs& a) {
   navion::synth::Generator gen(a.gen);
   std::cout << "navion synth: preset " << a.gen.preset << ", " << gen.duration() << " s, seed "
             << a.gen.seed;
+  if (a.gen.rest_s >= 0) std::cout << ", " << a.gen.rest_s << " s at rest";
+  if (a.gen.vibration_accel > 0 || a.gen.vibration_gyro > 0)
+    std::cout << ", vibration " << a.gen.vibration_accel << " m/s^2 " << a.gen.vibration_gyro
+              << " rad/s RMS";
   if (!a.trajectory.empty()) std::cout << ", along " << a.trajectory;
   std::cout << " -> " << out.string() << "\n";
   if (!a.trajectory.empty()) {
@@ -102,6 +108,18 @@ navion::cli::Action setup(CLI::App& app) {
       ->each([a](const std::string&) { a->duration_given = true; });
   app.add_option("--seed", a->gen.seed, "Seed of scene, trajectory and noise")
       ->check(navion::cli::unsigned_integer(std::numeric_limits<decltype(a->gen.seed)>::max()))
+      ->capture_default_str();
+  app.add_option("--rest", a->gen.rest_s,
+                 "Time at rest on the ground before the take-off [s] (default: the preset's "
+                 "0.5 s; not with --trajectory)")
+      ->check(navion::cli::number_in(0.0, 3600.0, "s"));
+  app.add_option("--vibration-accel", a->gen.vibration_accel,
+                 "IMU vibration, accelerometer RMS per axis [m/s^2] (25-90 Hz tones)")
+      ->check(navion::cli::number_in(0.0, 100.0, "m/s^2"))
+      ->capture_default_str();
+  app.add_option("--vibration-gyro", a->gen.vibration_gyro,
+                 "IMU vibration, gyroscope RMS per axis [rad/s] (25-90 Hz tones)")
+      ->check(navion::cli::number_in(0.0, 10.0, "rad/s"))
       ->capture_default_str();
   app.add_option("--png-compression", a->gen.png_compression, "zlib level of the PNGs (0-9)")
       ->check(CLI::Range(0, 9))

@@ -39,7 +39,8 @@ Calibration synthetic_calibration(const GeneratorOptions& o, const Preset& p) {
 }
 
 std::unique_ptr<Motion> make_motion(const GeneratorOptions& o, const Preset& p) {
-  if (o.path.empty()) return std::make_unique<Trajectory>(o.seed, p);
+  if (o.path.empty())
+    return std::make_unique<Trajectory>(o.seed, p, o.rest_s < 0 ? Trajectory::kRestEnd : o.rest_s);
   return std::make_unique<SplineTrajectory>(
       o.path, o.path_source.empty() ? "trajectory" : o.path_source, o.spline);
 }
@@ -76,6 +77,8 @@ Generator::Generator(const GeneratorOptions& options)
                                preset_.fixed_pattern_offset);
   }
   imu_options_ = synth::imu_options(options.seed, preset_);
+  imu_options_.vibration_accel = options.vibration_accel;
+  imu_options_.vibration_gyro = options.vibration_gyro;
 }
 
 Eigen::Isometry3d Generator::T_w_c(int cam, double t) const {

@@ -22,6 +22,8 @@ ImuSynthOptions imu_options(std::uint64_t seed, const Preset& preset) {
 InertialStreams synthesize_inertial(const Motion& traj, const ImuCalibration& imu,
                                     std::int64_t start_ns, double duration_s, std::uint64_t seed,
                                     const ImuSynthOptions& options) {
+  if (!(options.vibration_accel >= 0 && options.vibration_gyro >= 0))
+    throw std::invalid_argument("synthesize_inertial: vibration RMS must be >= 0");
   if (!imu.T_B_S.isIdentity(1e-12)) {
     throw std::invalid_argument(
         "synthesize_inertial: the IMU must define the body frame (T_BS = identity)");
@@ -35,6 +37,26 @@ InertialStreams synthesize_inertial(const Motion& traj, const ImuCalibration& im
   Rng rng(hash_combine(seed, 0x1A10));
   auto gauss3 = [&] { return Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()); };
 
+  // Vibration tones: [sensor][axis][tone] frequency (rad/s) and phase.
+  struct Tone {
+    double omega = 0, phase = 0;
+  };
+  Tone tones[2][3][kVibrationTones];
+  Rng vib(hash_combine(seed, 0x51B7));
+  for (auto& sensor : tones)
+    for (auto& axis : sensor)
+      for (Tone& tone : axis) tone = {2 * M_PI * vib.uniform(25.0, 90.0), vib.uniform(0, 2 * M_PI)};
+  // Each tone of amplitude A adds A^2 / 2 to the variance.
+  const double tone_amp = std::sqrt(2.0 / kVibrationTones);
+  const auto vibration = [&](int sensor, double t, double rms) {
+    Eigen::Vector3d v = Eigen::Vector3d::Zero();
+    if (rms == 0) return v;
+    for (int a = 0; a < 3; ++a)
+      for (const Tone& tone : tones[sensor][a])
+        v[a] += rms * tone_amp * std::sin(tone.omega * t + tone.phase);
+    return v;
+  };
+
   InertialStreams out;
   Eigen::Vector3d bg = options.initial_gyro_bias, ba = options.initial_accel_bias;
   const std::int64_t n = static_cast<std::int64_t>(std::floor(duration_s * imu.rate_hz + 1e-9));
@@ -47,6 +69,8 @@ InertialStreams synthesize_inertial(const Motion& traj, const ImuCalibration& im
     m.t_ns = start_ns + k * dt_ns;
     m.gyro = s.omega_b + bg;
     m.accel = s.specific_force_b() + ba;
+    m.gyro += vibration(0, t, options.vibration_gyro);
+    m.accel += vibration(1, t, options.vibration_accel);
     if (options.white_noise) {
       m.gyro += sg * gauss3();
       m.accel += sa * gauss3();

@@ -1,6 +1,8 @@
 #include "navion/synth/trajectory.h"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "navion/synth/random.h"
 
@@ -47,7 +49,10 @@ Eigen::Matrix3d Trajectory::R_drone_imu() {
   return R;
 }
 
-Trajectory::Trajectory(std::uint64_t seed, const Preset& p) {
+Trajectory::Trajectory(std::uint64_t seed, const Preset& p, double rest_s)
+    : shift_(rest_s - kRestEnd) {
+  if (!(rest_s >= 0 && rest_s <= 3600))
+    throw std::invalid_argument("rest time must be in [0, 3600] s");
   Rng rng(hash_combine(seed, 0x7A1EC7));
   start_ = Eigen::Vector3d(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), 0.12);
   yaw0_ = rng.uniform(-M_PI, M_PI);
@@ -70,6 +75,13 @@ Trajectory::Trajectory(std::uint64_t seed, const Preset& p) {
 }
 
 BodyState Trajectory::at(double t) const {
+  // Before kRestEnd the schedule is at rest, so clamping keeps the body still.
+  BodyState s = at_schedule(std::max(0.0, t - shift_));
+  s.t = t;
+  return s;
+}
+
+BodyState Trajectory::at_schedule(double t) const {
   const std::array<double, 4> fly = ramp(t, kFlightStart, kFlightRampEnd);
   const std::array<double, 4> lift = ramp(t, kRestEnd, kTakeoffEnd);
   const double tau = t - kFlightStart;

@@ -14,6 +14,9 @@ navion_add_gtest(NAME navion_eval_test SOURCES eval_test.cpp LIBS navion_eval na
 # The golden VIO and its front end on generated sequences, against their ground truth.
 navion_add_gtest(NAME golden_vio_e2e_test SOURCES vio_e2e_test.cpp
   LIBS navion_run navion_eval navion_synth LABELS e2e TIMEOUT 300)
+# From a static start with IMU vibration, stereo and mono (zero-velocity updates, deferred mono vision).
+navion_add_gtest(NAME golden_vio_rest_start_e2e_test SOURCES rest_start_e2e_test.cpp
+  LIBS navion_run navion_eval navion_synth LABELS e2e TIMEOUT 300)
 navion_add_gtest(NAME golden_vfe_synth_sequence_test SOURCES vfe_synth_sequence_test.cpp
   LIBS navion_golden_vfe navion_synth opencv_core opencv_imgproc opencv_calib3d opencv_video LABELS e2e)
 target_include_directories(golden_vfe_synth_sequence_test PRIVATE ${PROJECT_SOURCE_DIR}/golden/vfe/tests)

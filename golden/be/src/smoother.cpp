@@ -37,12 +37,14 @@ void Smoother::initialize(std::int64_t t_ns, const KeyframeState& x0,
                           const Mat15& prior_information,
                           const std::vector<FeatureObservation>& features) {
   states_.clear();
+  rest_.clear();
   imu_.clear();
   landmarks_.clear();
   first_id_ = 0;
   KeyframeState x = x0;
   x.t_ns = t_ns;
   states_.push_back(x);
+  rest_.push_back(stationary_);
   prior_ = LinearPrior::on_state(first_id_, x, prior_information);
   add_features(first_id_, features);
   report_ = KeyframeReport{};
@@ -59,6 +61,21 @@ void Smoother::add_features(std::uint64_t kf, const std::vector<FeatureObservati
     ++l.total;
     if (static_cast<int>(l.obs.size()) > params_.max_track_age) l.obs.erase(l.obs.begin());
   }
+}
+
+bool Smoother::add_observations(std::uint64_t kf, const std::vector<FeatureObservation>& features) {
+  if (kf < first_id_ || kf >= first_id_ + states_.size()) return false;
+  for (const FeatureObservation& f : features) {
+    Landmark& l = landmarks_[f.id];
+    auto at = std::find_if(l.obs.begin(), l.obs.end(), [&](const Obs& o) { return o.kf >= kf; });
+    if (at != l.obs.end() && at->kf == kf) continue;
+    // Older than the landmark's kept observations: the track age limit keeps the newest.
+    if (at == l.obs.begin() && static_cast<int>(l.obs.size()) >= params_.max_track_age) continue;
+    l.obs.insert(at, {kf, f.z, stereo_ && f.has_right && params_.stereo_right_rows});
+    ++l.total;
+    if (static_cast<int>(l.obs.size()) > params_.max_track_age) l.obs.erase(l.obs.begin());
+  }
+  return true;
 }
 
 LandmarkLinearization Smoother::linearize_landmark(Landmark& l) const {
@@ -160,6 +177,8 @@ double Smoother::linearize(BlockSystem& H, bool only_oldest) {
     cost += 0.5 * rw.squaredNorm();
   }
 
+  cost += linearize_zupt(H, only_oldest);
+
   for (auto& [id, l] : landmarks_) {
     if (only_oldest && (l.obs.empty() || l.obs.front().kf != first_id_)) continue;
     const LandmarkLinearization lin = linearize_landmark(l);
@@ -176,6 +195,45 @@ double Smoother::linearize(BlockSystem& H, bool only_oldest) {
       }
       H.e().segment<6>(lin.slots[a] * kStateDim) += lin.e.segment<6>(ra);
     }
+  }
+  return cost;
+}
+
+double Smoother::linearize_zupt(BlockSystem& H, bool only_oldest) {
+  report_.zupt_factors = 0;
+  if (!zupt_.enabled) return 0;
+  double cost = 0;
+  const int n = static_cast<int>(states_.size());
+  const ZeroVelocityFactor zv(zupt_.velocity_sigma);
+  const ZeroMotionFactor zm(zupt_.rotation_sigma, zupt_.position_sigma);
+  for (int k = 0; k < n; ++k) {
+    if (only_oldest && k > 0) break;
+    if (!rest_[static_cast<std::size_t>(k)]) continue;
+    const KeyframeState& x = states_[static_cast<std::size_t>(k)];
+    Mat3x15 J;
+    const double w = 1.0 / zv.sigma();
+    const Vec3 rw = w * zv.linearize(x, J);
+    const Mat3x15 Jw = w * J;
+    H.block(k, k) += Jw.transpose() * Jw;
+    H.e().segment<kStateDim>(k * kStateDim) -= Jw.transpose() * rw;
+    cost += 0.5 * rw.squaredNorm();
+    ++report_.zupt_factors;
+  }
+  for (int k = 0; k + 1 < n; ++k) {
+    if (only_oldest && k > 0) break;
+    if (!rest_[static_cast<std::size_t>(k)] || !rest_[static_cast<std::size_t>(k) + 1]) continue;
+    Mat6x30 J;
+    const Vec6 s = zm.sqrt_information();
+    const Vec6 rw = s.cwiseProduct(zm.linearize(states_[static_cast<std::size_t>(k)],
+                                                states_[static_cast<std::size_t>(k) + 1], J));
+    const Mat6x30 Jw = s.asDiagonal() * J;
+    const Eigen::Matrix<double, 30, 30> Hl = Jw.transpose() * Jw;
+    H.block(k, k) += Hl.block<15, 15>(0, 0);
+    H.block(k + 1, k) += Hl.block<15, 15>(15, 0);
+    H.block(k + 1, k + 1) += Hl.block<15, 15>(15, 15);
+    H.e().segment<30>(k * kStateDim) -= Jw.transpose() * rw;
+    cost += 0.5 * rw.squaredNorm();
+    ++report_.zupt_factors;
   }
   return cost;
 }
@@ -235,9 +293,12 @@ void Smoother::reset_window(const std::string& why) {
     }
   }
   landmarks_.swap(kept);
+  const bool rest = rest_.back();
   states_.clear();
+  rest_.clear();
   imu_.clear();
   states_.push_back(x);
+  rest_.push_back(rest);
   first_id_ = id;
   BeParams loose = params_;
   loose.prior_velocity_sigma = std::max(params_.prior_velocity_sigma, 0.5);
@@ -268,6 +329,8 @@ const KeyframeReport& Smoother::add_keyframe(std::int64_t t_ns, const ife::Prein
   x.v_w_b = nj.v_w;
   x.p_w_b = nj.p_w;
   states_.push_back(x);
+  rest_.push_back(stationary_);
+  report_.stationary = stationary_;
   imu_.emplace_back(pim);
   add_features(first_id_ + states_.size() - 1, features);
 
@@ -363,6 +426,7 @@ void Smoother::marginalize_oldest() {
     }
   }
   states_.pop_front();
+  rest_.pop_front();
   imu_.pop_front();
   ++first_id_;
 }

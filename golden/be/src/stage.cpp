@@ -25,6 +25,13 @@ class GoldenBackEnd final : public BackEnd {
   const KeyframeReport& report() const override { return s_.report(); }
   std::vector<MapPoint> take_finished_points() override { return s_.take_finished_points(); }
   std::vector<MapPoint> active_points() const override { return s_.active_points(); }
+  bool supports_zupt() const override { return true; }
+  void set_stationary(bool at_rest) override { s_.set_stationary(at_rest); }
+  void set_zupt_params(const ZuptParams& p) override { s_.set_zupt_params(p); }
+  bool add_observations(std::uint64_t kf,
+                        const std::vector<FeatureObservation>& features) override {
+    return s_.add_observations(kf, features);
+  }
   bool latest_pose_covariance(Eigen::Matrix<double, 6, 6>& covariance) const override {
     return s_.pose_covariance(static_cast<int>(s_.states().size()) - 1, covariance);
   }

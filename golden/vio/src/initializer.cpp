@@ -7,6 +7,8 @@
 
 #include <Eigen/Dense>
 
+#include "navion/golden/vio/stationarity.h"
+
 namespace navion::golden::vio {
 
 ImuWindowStats imu_window_stats(std::span<const ImuSample> imu, std::int64_t t0_ns,
@@ -33,8 +35,10 @@ Eigen::Matrix3d gravity_aligned(const Eigen::Vector3d& up_b) {
   return Eigen::Quaterniond::FromTwoVectors(up_b, Eigen::Vector3d::UnitZ()).toRotationMatrix();
 }
 
-Initializer::Initializer(const VioParams& params, double gravity, const Eigen::Isometry3d& T_b_c)
+Initializer::Initializer(const VioParams& params, double gravity, const Eigen::Isometry3d& T_b_c,
+                         const RestParams& rest)
     : params_(params),
+      rest_(rest),
       gravity_(gravity),
       T_b_c_(T_b_c),
       // At most 1e9 s: the cast of a larger window would overflow int64.
@@ -43,10 +47,7 @@ Initializer::Initializer(const VioParams& params, double gravity, const Eigen::I
 std::optional<be::KeyframeState> Initializer::from_rest(std::span<const ImuSample> imu,
                                                         std::int64_t t_ns) const {
   const ImuWindowStats s = imu_window_stats(imu, t_ns - rest_window_ns_, t_ns);
-  const bool rest = s.n >= 5 && s.gyro_std.maxCoeff() < params_.rest_gyro_std &&
-                    s.accel_std.maxCoeff() < params_.rest_accel_std &&
-                    std::abs(s.accel_mean.norm() - gravity_) < 0.5;
-  if (!rest) return std::nullopt;
+  if (!imu_at_rest(s, params_, rest_, gravity_, nullptr)) return std::nullopt;
   be::KeyframeState x;
   x.t_ns = t_ns;
   x.R_w_b = gravity_aligned(s.accel_mean.normalized());

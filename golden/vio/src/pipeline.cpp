@@ -49,8 +49,9 @@ VioPipeline::VioPipeline(const VioConfig& config, const Calibration& calibration
       left_(camera_from_calibration(calibration.cameras[0], calibration.imu)),
       right_(camera_from_calibration(calibration.cameras[1], calibration.imu)),
       T_B_imu_(iso(calibration.imu.T_B_S)),
-      initializer_(config.vio, config.imu.gravity, left_.T_b_c),
-      initial_state_(stages.initial_state) {
+      initializer_(config.vio, config.imu.gravity, left_.T_b_c, config.rest),
+      initial_state_(stages.initial_state),
+      rest_(config.vio, config.rest, config.imu.gravity, 0.5 * (left_.fu + left_.fv)) {
   if (config.vio.imu_noise_from_dataset) {
     imu_params_.gyro_noise_density = calibration.imu.gyroscope_noise_density;
     imu_params_.gyro_random_walk = calibration.imu.gyroscope_random_walk;
@@ -81,6 +82,7 @@ VioPipeline::VioPipeline(const VioConfig& config, const Calibration& calibration
   }
   backend_ = stages.be ? stages.be(config.be, be_camera_, config.stereo())
                        : be::golden_backend(config.be, be_camera_, config.stereo());
+  backend_->set_zupt_params(config.zupt);
   result_.init_mode = "none";
 }
 
@@ -108,10 +110,10 @@ Pose VioPipeline::to_pose(std::int64_t t_ns, const Eigen::Matrix3d& R_w_b,
 }
 
 std::vector<be::FeatureObservation> VioPipeline::features_for_backend(
-    const vfe::FrameOutput& out) const {
+    const std::vector<vfe::Observation>& features) const {
   std::vector<be::FeatureObservation> f;
-  f.reserve(out.features.size());
-  for (const vfe::Observation& o : out.features) {
+  f.reserve(features.size());
+  for (const vfe::Observation& o : features) {
     be::FeatureObservation b;
     b.id = o.id;
     if (config_.stereo()) {
@@ -129,6 +131,8 @@ std::vector<be::FeatureObservation> VioPipeline::features_for_backend(
 void VioPipeline::start(std::int64_t t_ns, const be::KeyframeState& x, const be::Mat15& prior,
                         const std::vector<be::FeatureObservation>& features) {
   backend_->initialize(t_ns, x, prior, features);
+  rest_since_keyframe_ = true;
+  last_keyframe_t_ns_ = t_ns;
   smoothed_next_ = 0;
   pending_.clear();
   ife_->reset(x.bg, x.ba);
@@ -138,6 +142,8 @@ void VioPipeline::start(std::int64_t t_ns, const be::KeyframeState& x, const be:
   std::ostringstream os;
   os << "initialized (" << result_.init_mode << ") at t = " << format_seconds(t_ns) << " s with "
      << features.size() << " features";
+  if (last_keyframe_rest_) os << ", at rest";
+  if (vision_deferred_) os << ", vision waiting for parallax";
   message(os.str());
 }
 
@@ -165,8 +171,21 @@ bool VioPipeline::try_initialize(const vfe::FrameOutput& out, std::span<const Im
       be::BeParams p = config_.be;
       p.prior_velocity_sigma = std::min(p.prior_velocity_sigma, 0.01);  // standing still
       result_.init_mode = "rest";
+      // At rest for the zero-velocity updates when the images agree (a
+      // constant velocity looks like rest to the IMU).
+      last_keyframe_rest_ = config_.rest.detect && rest_.last().at_rest();
+      backend_->set_stationary(last_keyframe_rest_);
+      if (last_keyframe_rest_) ++result_.rest_keyframes;
+      // Mono: no vision factor without parallax; the IMU and the zero-velocity
+      // updates hold the state until the tracks have moved (deferred_features).
+      vision_deferred_ = !config_.stereo() && last_keyframe_rest_;
+      if (vision_deferred_) {
+        anchor_features_ = out.features;
+        anchor_id_ = 0;
+        R_anchor_b_.setIdentity();
+      }
       start(out.timestamp_ns, *x, be::Smoother::prior_information(p, x->R_w_b),
-            features_for_backend(out));
+            vision_deferred_ ? std::vector<be::FeatureObservation>{} : features_for_backend(out));
       return true;
     }
   }
@@ -237,6 +256,17 @@ void VioPipeline::process(std::int64_t t_ns, const cv::Mat& left, const cv::Mat&
   ++result_.frames;
   have_prev_ = true;
   prev_t_ns_ = t_ns;
+  const RestCheck rest = rest_.update(imu, t_ns, out.features, initialized() ? &bg : nullptr);
+  if (!rest.at_rest()) rest_since_keyframe_ = false;
+  R_anchor_b_ = R_anchor_b_ * R_prev_curr;
+  // Mono's anchor: the newest frame at rest whose pose is that of the last
+  // back-end keyframe (at rest, every frame since at rest), with the newest
+  // tracks (the front end replaces them as they age, also at rest).
+  if (vision_deferred_ && initialized() && last_keyframe_rest_ && rest_since_keyframe_) {
+    anchor_features_ = out.features;
+    anchor_id_ = backend_->first_id() + backend_->states().size() - 1;
+    R_anchor_b_.setIdentity();
+  }
 
   if (out.keyframe) {
     ++result_.vfe_keyframes;
@@ -246,7 +276,14 @@ void VioPipeline::process(std::int64_t t_ns, const cv::Mat& left, const cv::Mat&
     if (out.keyframe && try_initialize(out, imu)) record(out, nullptr);
     return;
   }
-  if (!out.keyframe) {
+  // At rest the back end takes a keyframe at most every rest_keyframe_interval:
+  // the others would pile up identical states (tracked only, like frames).
+  const bool at_rest = config_.rest.detect && rest_since_keyframe_;
+  const bool rest_skip =
+      out.keyframe && at_rest && last_keyframe_rest_ &&
+      static_cast<double>(t_ns - last_keyframe_t_ns_) < 1e9 * config_.rest.keyframe_interval;
+  if (rest_skip) ++result_.rest_tracked_keyframes;
+  if (!out.keyframe || rest_skip) {
     const be::KeyframeState& x = backend_->latest();
     const CpuTimer t_pred;
     const ife::NavState n = ife_->current().predict({x.R_w_b, x.v_w_b, x.p_w_b}, x.bg, x.ba);
@@ -261,7 +298,26 @@ void VioPipeline::process(std::int64_t t_ns, const cv::Mat& left, const cv::Mat&
   const CpuTimer t_kf_ife;
   const ife::Preintegration& pim = ife_->keyframe();
   result_.times.ife_ms += t_kf_ife.ms();
-  const be::KeyframeReport& rep = backend_->add_keyframe(t_ns, pim, features_for_backend(out));
+  if (at_rest && !backend_->supports_zupt() && !zupt_reported_) {
+    message("t = " + format_seconds(t_ns) + " s: at rest, but the back end (" +
+            backend_->stats().implementation + ") has no zero-velocity updates");
+    zupt_reported_ = true;
+  }
+  if (at_rest != last_keyframe_rest_)
+    message("t = " + format_seconds(t_ns) +
+            " s: " + (at_rest ? "at rest (zero-velocity updates)" : "moving"));
+  backend_->set_stationary(at_rest);
+  const std::vector<be::FeatureObservation> features =
+      vision_deferred_ ? deferred_features(out, at_rest) : features_for_backend(out);
+  const be::KeyframeReport& rep = backend_->add_keyframe(t_ns, pim, features);
+  result_.rest_keyframes += at_rest;
+  last_keyframe_rest_ = at_rest;
+  last_keyframe_t_ns_ = t_ns;
+  rest_since_keyframe_ = true;
+  if (vision_deferred_ && at_rest) {
+    anchor_features_ = out.features;
+    anchor_id_ = backend_->first_id() + backend_->states().size() - 1;
+  }
   ++result_.be_keyframes;
   result_.vision_factors += static_cast<std::size_t>(rep.vision_factors);
   result_.h_nonzero_blocks += static_cast<std::size_t>(rep.h_nonzero_blocks);
@@ -274,7 +330,7 @@ void VioPipeline::process(std::int64_t t_ns, const cv::Mat& left, const cv::Mat&
   result_.times.be_marginalize_ms += rep.marginalize_ms;
   result_.times.be_retract_ms += rep.retract_ms;
   for (const auto& m : rep.messages) message("t = " + format_seconds(t_ns) + " s: " + m);
-  if (out.status != vfe::FrameStatus::kOk || rep.vision_factors == 0) {
+  if (!vision_deferred_ && (out.status != vfe::FrameStatus::kOk || rep.vision_factors == 0)) {
     std::ostringstream os;
     os << "t = " << format_seconds(t_ns) << " s: keyframe with " << out.features.size()
        << " features (" << vfe::to_string(out.status) << "), " << rep.vision_factors
@@ -296,6 +352,36 @@ void VioPipeline::process(std::int64_t t_ns, const cv::Mat& left, const cv::Mat&
   result_.tracking.push_back(result_.keyframes.back());
   ife_->reset(x.bg, x.ba);
   record(out, &rep);
+}
+
+std::vector<be::FeatureObservation> VioPipeline::deferred_features(const vfe::FrameOutput& out,
+                                                                   bool at_rest) {
+  if (at_rest) return {};
+  // Rotation of the current left camera in the anchor's, from the gyro.
+  const Eigen::Matrix3d R_b_c = left_.T_b_c.linear();
+  const Eigen::Matrix3d R_canchor_c = R_b_c.transpose() * R_anchor_b_ * R_b_c;
+  int common = 0;
+  const double parallax =
+      parallax_px(anchor_features_, out.features, R_canchor_c, 0.5 * (left_.fu + left_.fv), common);
+  // The anchor's tracks lost (the front end replaced them): vision starts
+  // now, its landmarks from this keyframe on.
+  const bool lost = common < config_.rest.mono_min_tracks;
+  if (!lost && !(parallax >= config_.rest.mono_parallax_px)) return {};
+  vision_deferred_ = false;
+  result_.vision_t_ns = out.timestamp_ns;
+  // The anchor's tracks join its keyframe, so the landmarks span the motion
+  // since rest, which the IMU measured from zero velocity: the scale.
+  const bool anchored =
+      !lost && backend_->add_observations(anchor_id_, features_for_backend(anchor_features_));
+  std::ostringstream os;
+  os << "t = " << format_seconds(out.timestamp_ns) << " s: mono vision starts, ";
+  if (lost)
+    os << "only " << common << " tracks left since the last frame at rest";
+  else
+    os << "parallax " << parallax << " px over " << common << " tracks since the last frame at rest"
+       << (anchored ? "" : " (its keyframe left the window: the landmarks start here)");
+  message(os.str());
+  return features_for_backend(out);
 }
 
 void VioPipeline::record(const vfe::FrameOutput& out, const be::KeyframeReport* report) {

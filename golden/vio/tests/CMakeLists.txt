@@ -13,3 +13,6 @@ target_compile_definitions(golden_vio_config_reference_test PRIVATE
 # parallax_px against the projections of points at known depth.
 navion_add_gtest(NAME golden_vio_keyframe_diagnostics_test SOURCES keyframe_diagnostics_test.cpp
   LIBS navion_golden_vio LABELS unit)
+# The stationarity detector on generated IMU samples (rest with vibration, slow motion) and tracks.
+navion_add_gtest(NAME golden_vio_stationarity_test SOURCES stationarity_test.cpp
+  LIBS navion_golden_vio LABELS unit)

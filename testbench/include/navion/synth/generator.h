@@ -33,6 +33,12 @@ struct GeneratorOptions {
   std::uint64_t seed = 1;
   std::int64_t start_ns = 1403636579763555584;  // first stamp (EuRoC MH_01's first image)
   int png_compression = 1;                      // zlib level of the written PNGs
+  // The preset's flight only: time at rest on the ground before the take-off [s]
+  // (Trajectory::kRestEnd when negative), and the IMU's vibration
+  // (ImuSynthOptions::vibration_accel, vibration_gyro; RMS per axis, 0 = off).
+  double rest_s = -1;
+  double vibration_accel = 0.0;  // m/s^2
+  double vibration_gyro = 0.0;   // rad/s
   // Poses to fly instead of the preset's flight (SplineTrajectory): the sequence then
   // starts at the spline's start_ns() (the first stamp + its margin) and lasts
   // min(duration_s, its duration()); the room is fitted around the path

@@ -17,7 +17,15 @@ struct ImuSynthOptions {
   bool bias_walk = true;
   Eigen::Vector3d initial_gyro_bias = Eigen::Vector3d::Zero();
   Eigen::Vector3d initial_accel_bias = Eigen::Vector3d::Zero();
+  // Vibration of the airframe (motors, the ground): per axis a sum of
+  // kVibrationTones sinusoids of 25-90 Hz with phases and frequencies from the
+  // seed, of this RMS; 0 = off. Its displacement (below a micrometre) is left
+  // out of the ground truth and the images.
+  double vibration_accel = 0.0;  // m/s^2 RMS per axis
+  double vibration_gyro = 0.0;   // rad/s RMS per axis
 };
+
+inline constexpr int kVibrationTones = 4;
 
 struct InertialStreams {
   std::vector<ImuSample> imu;

@@ -16,13 +16,15 @@ namespace navion::synth {
 
 class Trajectory : public Motion {
  public:
-  static constexpr double kRestEnd = 0.5;        // on the ground until here [s]
+  static constexpr double kRestEnd = 0.5;        // on the ground until here [s] (default rest)
   static constexpr double kTakeoffEnd = 3.0;     // climbing until here
   static constexpr double kFlightStart = 3.5;    // hover until here
   static constexpr double kFlightRampEnd = 6.5;  // flight amplitude ramps in until here
   static constexpr int kTerms = 3;               // sinusoids per axis
 
-  Trajectory(std::uint64_t seed, const Preset& preset);
+  // `rest_s`: time on the ground before the take-off [s]; the whole schedule
+  // below shifts by rest_s - kRestEnd (the default keeps it as listed).
+  Trajectory(std::uint64_t seed, const Preset& preset, double rest_s = kRestEnd);
 
   BodyState at(double t) const override;
 
@@ -38,6 +40,8 @@ class Trajectory : public Motion {
     // value and first three derivatives of sum amp * sin(omega * tau)
     std::array<double, 4> eval(double tau) const;
   };
+  BodyState at_schedule(double t) const;  // t on the listed schedule
+  double shift_ = 0;                      // rest_s - kRestEnd
   Eigen::Vector3d start_;
   double yaw0_ = 0;
   double hover_z_ = 1.3;

@@ -81,6 +81,26 @@ struct BeParams {
   bool operator==(const BeParams&) const = default;
 };
 
+// Zero-velocity updates on the keyframes the pipeline finds at rest
+// (zero_velocity_factor.h, zero_motion_factor.h): configuration section
+// `zupt`. Golden only: the chip's back end has no such factor yet.
+struct ZuptParams {
+  bool enabled = true;            // add them (false: rest keyframes get no extra factor)
+  double velocity_sigma = 0.01;   // velocity of a rest keyframe, m/s
+  double position_sigma = 0.003;  // position change between consecutive rest keyframes, m
+  double rotation_sigma = 0.002;  // rotation between consecutive rest keyframes, rad
+
+  template <class S, class V>
+  static void fields(S& s, V&& v) {
+    v("enabled", s.enabled);
+    v("velocity_sigma", s.velocity_sigma, Range{1e-9, 100, "m/s"});
+    v("position_sigma", s.position_sigma, Range{1e-9, 100, "m"});
+    v("rotation_sigma", s.rotation_sigma, Range{1e-9, 10, "rad"});
+  }
+  void check(const YamlReader&) const {}
+  bool operator==(const ZuptParams&) const = default;
+};
+
 // Loads a back-end parameter file with one section `be`; every field is
 // optional. A bad field or an unknown key is a ParamError naming the file,
 // the field and the line.

@@ -11,7 +11,9 @@
 // A Cholesky failure, an ill-conditioned H or an implausible step is retried
 // with Levenberg damping; when the retries run out the window is reset to the
 // newest keyframe (IMU-predicted) with a fresh prior. Every such event is a
-// message in the report.
+// message in the report. Keyframes added while the pipeline reports rest
+// (set_stationary) get a zero-velocity factor, and two consecutive ones a
+// zero-motion factor (ZuptParams).
 #pragma once
 
 #include <array>
@@ -31,6 +33,8 @@
 #include "navion/golden/be/smart_factor.h"
 #include "navion/golden/be/state.h"
 #include "navion/golden/be/stereo_factor.h"
+#include "navion/golden/be/zero_motion_factor.h"
+#include "navion/golden/be/zero_velocity_factor.h"
 
 namespace navion::golden::be {
 
@@ -67,6 +71,8 @@ struct KeyframeReport {
   std::array<int, kLandmarkStatusCount>
       landmark_status{};     // by LandmarkStatus (last linearization)
   int h_nonzero_blocks = 0;  // 15x15 blocks of H's lower triangle that factors touched
+  bool stationary = false;   // this keyframe was added at rest
+  int zupt_factors = 0;      // zero-velocity and zero-motion factors in H (last linearization)
   int iterations = 0;
   int damping_retries = 0;
   bool marginalized = false;
@@ -92,6 +98,22 @@ class Smoother {
   // Adds a keyframe; `pim` integrates from the previous keyframe to this one.
   const KeyframeReport& add_keyframe(std::int64_t t_ns, const ife::Preintegration& pim,
                                      const std::vector<FeatureObservation>& features);
+
+  // Observations of keyframe `kf` (an id in the window) given after it was
+  // added: the mono pipeline's deferred vision hands the last rest
+  // keyframe's tracks once there is parallax. Kept in keyframe order; a
+  // landmark that already has an observation at `kf` keeps it. False when
+  // `kf` is not in the window.
+  bool add_observations(std::uint64_t kf, const std::vector<FeatureObservation>& features);
+
+  // Whether the keyframes initialized or added from now on are at rest (the
+  // pipeline's stationarity detector); with zupt.enabled they get the
+  // zero-velocity and zero-motion factors of these sigmas.
+  void set_stationary(bool at_rest) { stationary_ = at_rest; }
+  void set_zupt_params(const ZuptParams& p) { zupt_ = p; }
+  bool stationary() const { return stationary_; }
+  // Per window slot: that keyframe was added at rest.
+  const std::deque<bool>& rest_flags() const { return rest_; }
 
   // Prior information on a first keyframe at orientation R_w_b: roll/pitch
   // and yaw sigmas about the world axes, the rest per axis.
@@ -127,7 +149,10 @@ class Smoother {
   // Marginalizes the oldest keyframe into the prior and drops it.
   void marginalize_oldest();
   // Replaces the window states (tests).
-  void set_states(const std::deque<KeyframeState>& s) { states_ = s; }
+  void set_states(const std::deque<KeyframeState>& s) {
+    states_ = s;
+    rest_.resize(s.size(), false);
+  }
 
  private:
   struct Obs {
@@ -147,6 +172,7 @@ class Smoother {
   void reset_window(const std::string& why);
   int slot(std::uint64_t kf) const { return static_cast<int>(kf - first_id_); }
   LandmarkLinearization linearize_landmark(Landmark& l) const;
+  double linearize_zupt(BlockSystem& H, bool only_oldest);
   MapPoint export_point(std::uint64_t id, const Landmark& l) const;
 
   BeParams params_;
@@ -154,6 +180,9 @@ class Smoother {
   StereoFactor stereo_factor_;
   MonoFactor mono_factor_;
   std::deque<KeyframeState> states_;
+  std::deque<bool> rest_;  // rest_[k]: slot k was added at rest
+  bool stationary_ = false;
+  ZuptParams zupt_;
   std::deque<ImuFactor> imu_;  // imu_[k] links slots k and k + 1
   std::uint64_t first_id_ = 0;
   LinearPrior prior_;

@@ -44,6 +44,19 @@ class BackEnd {
   virtual bool latest_pose_covariance(Eigen::Matrix<double, 6, 6>& /*covariance*/) const {
     return false;
   }
+  // Zero-velocity updates (Smoother::set_stationary): whether this back end
+  // has them, and the rest flag of the keyframes initialized or added from
+  // now on. An implementation without them ignores the flag (the pipeline
+  // says so once).
+  virtual bool supports_zupt() const { return false; }
+  virtual void set_stationary(bool /*at_rest*/) {}
+  virtual void set_zupt_params(const ZuptParams& /*params*/) {}
+  // Smoother::add_observations; false where the implementation has no such
+  // entry (the pipeline then starts the landmarks at the current keyframe).
+  virtual bool add_observations(std::uint64_t /*kf*/,
+                                const std::vector<FeatureObservation>& /*features*/) {
+    return false;
+  }
   const StageStats& stats() const { return stats_; }
 
  protected:

@@ -1,6 +1,7 @@
 // Configuration of the golden VIO pipeline: one YAML file with the sections
 // vio (this module), be (back end), imu (IMU front end), the vision front
-// end's ft, fd, ur, sm, gv, keyframe, and stages (implementation per stage). Every section and
+// end's ft, fd, ur, sm, gv, keyframe, stages (implementation per stage),
+// rest (stationarity) and zupt (the back end's zero-velocity updates). Every section and
 // field is optional; the defaults are the chip's maximum configuration. config/vio.yaml lists the
 // vio section; config/be.yaml, golden/ife/ife.yaml and config/vfe.yaml hold the others in the same
 // format.
@@ -47,6 +48,41 @@ struct VioParams {
   }
   void check(const YamlReader& r) const;
   bool operator==(const VioParams&) const = default;
+};
+
+// Stationarity while running (stationarity.h) and what the pipeline does at
+// rest: the back end's zero-velocity updates (section zupt), the keyframe
+// rule, mono's deferred vision. The IMU thresholds are vio.rest_window,
+// rest_gyro_std and rest_accel_std. Host-side: the chip's control has no
+// such registers yet.
+struct RestParams {
+  bool detect = true;  // detect rest at every frame; rest keyframes get zero-velocity updates
+  double gravity_tolerance =
+      0.5;  // at rest: mean specific force within this of gravity's magnitude, m/s^2
+  double gyro_rate = 0.02;  // running: mean rate within this of the gyro bias estimate, rad/s
+  double flow_px = 1.5;     // median displacement of the tracks over vio.rest_window below
+                            // this, px (undistorted, at the left camera's focal length)
+  int min_tracks = 10;      // fewer tracks common with that window's first frame: not at rest
+  double keyframe_interval =
+      1.0;  // at rest the back end takes a keyframe at most this often, s (others tracked only)
+  double mono_parallax_px =
+      8.0;  // mono from rest: vision enters the back end when the mean rotation-compensated
+            // parallax of the tracks since the last frame at rest reaches this, px
+  int mono_min_tracks = 20;  // ... over at least this many tracks
+
+  template <class S, class V>
+  static void fields(S& s, V&& v) {
+    v("detect", s.detect);
+    v("gravity_tolerance", s.gravity_tolerance, Range{1e-6, 100, "m/s^2"});
+    v("gyro_rate", s.gyro_rate, Range{1e-9, 10, "rad/s"});
+    v("flow_px", s.flow_px, Range{0, 1e3, "px"});
+    v("min_tracks", s.min_tracks, Range{1, 100000, "tracks"});
+    v("keyframe_interval", s.keyframe_interval, Range{0, 3600, "s"});
+    v("mono_parallax_px", s.mono_parallax_px, Range{0, 1e3, "px"});
+    v("mono_min_tracks", s.mono_min_tracks, Range{1, 100000, "tracks"});
+  }
+  void check(const YamlReader&) const {}
+  bool operator==(const RestParams&) const = default;
 };
 
 // Implementation of every pipeline stage: golden | csim | rtl | oracle. The
@@ -108,6 +144,8 @@ struct VioConfig {
   ife::ImuParams imu;
   vfe::VfeParams vfe;  // vfe.keyframe.stereo selects stereo or mono mode
   StageSelection stages;
+  RestParams rest;
+  be::ZuptParams zupt;
   bool stereo() const { return vfe.keyframe.stereo; }
   bool operator==(const VioConfig&) const = default;
 };
@@ -127,6 +165,8 @@ void for_each_section(Config& c, F&& f) {
   f("gv", c.vfe.gv);
   f("keyframe", c.vfe.keyframe);
   f("stages", c.stages);
+  f("rest", c.rest);
+  f("zupt", c.zupt);
 }
 
 // Loads a configuration file (see above). A bad field or an unknown key is a

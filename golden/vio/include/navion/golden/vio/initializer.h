@@ -66,15 +66,18 @@ struct MotionInit {
 class Initializer {
  public:
   // `params` gives the rest window and thresholds, `gravity` its magnitude
-  // (m/s^2), `T_b_c` the left camera in the body (IMU) frame.
-  Initializer(const VioParams& params, double gravity, const Eigen::Isometry3d& T_b_c);
+  // (m/s^2), `T_b_c` the left camera in the body (IMU) frame, `rest` the
+  // gravity tolerance at rest.
+  Initializer(const VioParams& params, double gravity, const Eigen::Isometry3d& T_b_c,
+              const RestParams& rest = {});
 
   // The rest window's length, ns.
   std::int64_t rest_window_ns() const { return rest_window_ns_; }
 
   // From rest over the window ending at t_ns; nullopt when the IMU is not
   // at rest (fewer than 5 samples, a standard deviation at or above its
-  // threshold, or a mean specific force 0.5 m/s^2 or more from gravity).
+  // threshold, or a mean specific force rest.gravity_tolerance or more from
+  // gravity).
   std::optional<be::KeyframeState> from_rest(std::span<const ImuSample> imu,
                                              std::int64_t t_ns) const;
 
@@ -90,6 +93,7 @@ class Initializer {
 
  private:
   VioParams params_;
+  RestParams rest_;
   double gravity_;
   Eigen::Isometry3d T_b_c_;
   std::int64_t rest_window_ns_;

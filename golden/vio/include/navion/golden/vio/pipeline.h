@@ -37,6 +37,7 @@
 #include "navion/golden/vfe/frontend.h"
 #include "navion/golden/vio/config.h"
 #include "navion/golden/vio/initializer.h"
+#include "navion/golden/vio/stationarity.h"
 #include "navion/golden/vio/keyframe_diagnostics.h"
 
 namespace navion::golden::vio {
@@ -73,6 +74,12 @@ struct VioResult {
   std::size_t h_nonzero_blocks = 0;  // summed over keyframes (lower triangle, 15x15 blocks)
   std::string init_mode;             // rest | motion | gravity (mono from motion) | none
   std::int64_t init_t_ns = 0;
+  std::size_t rest_keyframes = 0;  // back-end keyframes added at rest (zero-velocity updates)
+  std::size_t rest_tracked_keyframes =
+      0;  // front-end keyframes at rest the back end did not take (vio.rest_keyframe_interval)
+  // Mono from rest: when the tracks' parallax let vision into the back end
+  // (0: vision from the start or never).
+  std::int64_t vision_t_ns = 0;
   StageTimes times;
   double fps_tracking = 0;              // frames / total CPU time (image loading included)
   double ms_per_keyframe = 0;           // (VFE at keyframes + BE) / back-end keyframes
@@ -129,7 +136,14 @@ class VioPipeline {
   const vfe::FrontEnd& frontend() const { return *vfe_; }
 
  private:
-  std::vector<be::FeatureObservation> features_for_backend(const vfe::FrameOutput& out) const;
+  std::vector<be::FeatureObservation> features_for_backend(
+      const std::vector<vfe::Observation>& features) const;
+  std::vector<be::FeatureObservation> features_for_backend(const vfe::FrameOutput& out) const {
+    return features_for_backend(out.features);
+  }
+  // Mono deferred vision: the features the back end gets at this keyframe
+  // (none until the parallax since the last rest keyframe is enough).
+  std::vector<be::FeatureObservation> deferred_features(const vfe::FrameOutput& out, bool at_rest);
   bool try_initialize(const vfe::FrameOutput& out, std::span<const ImuSample> imu);
   void start(std::int64_t t_ns, const be::KeyframeState& x, const be::Mat15& prior,
              const std::vector<be::FeatureObservation>& features);
@@ -154,6 +168,18 @@ class VioPipeline {
   std::vector<MotionKeyframe> pending_;  // keyframes collected for the initialization from motion
   std::uint64_t smoothed_next_ = 0;      // next keyframe id to record as smoothed
   bool waiting_reported_ = false;
+  // Stationarity (stationarity.h) and the keyframe rule at rest.
+  StationarityDetector rest_;
+  bool rest_since_keyframe_ = true;  // every frame since the last back-end keyframe at rest
+  bool last_keyframe_rest_ = false;  // the last back-end keyframe was at rest
+  std::int64_t last_keyframe_t_ns_ = 0;
+  bool zupt_reported_ = false;
+  // Mono from rest: vision waits for parallax since the anchor, the last
+  // back-end keyframe at rest (its tracks, its id, the body's rotation since).
+  bool vision_deferred_ = false;
+  std::vector<vfe::Observation> anchor_features_;
+  std::uint64_t anchor_id_ = 0;
+  Eigen::Matrix3d R_anchor_b_ = Eigen::Matrix3d::Identity();
   VioResult result_;
 };
 
