@@ -47,6 +47,8 @@ class BeStagesE2e : public ::testing::Test {
   static void compare(bool stereo) {
     golden::vio::VioConfig cfg;
     cfg.vfe.keyframe.stereo = stereo;
+    // The BE kernels have no zero-velocity factor yet (golden only).
+    cfg.rest.detect = false;
     const golden::vio::VioResult g = run::run_vio(*seq_, cfg);
     golden::vio::VioConfig kc = cfg;
     kc.stages.set_from_assignment("be=csim");

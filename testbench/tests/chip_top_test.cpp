@@ -69,6 +69,8 @@ ChipSetup make_setup(const std::filesystem::path& dir, double duration,
 // Both runs on the same settings; the checks of the file's header.
 void expect_same_vio(const ChipSetup& s, std::size_t min_keyframes) {
   golden::vio::VioConfig cfg = s.config;
+  // The chip's control has no stationarity detection yet (golden only).
+  cfg.rest.detect = false;
   cfg.stages.set_vfe("csim");
   cfg.stages.ife = "csim";
   cfg.stages.be = "csim";
