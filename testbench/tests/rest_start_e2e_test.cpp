@@ -3,7 +3,7 @@
 // 0.01 rad/s RMS per axis, 25-90 Hz), run through the golden VIO in stereo
 // and mono. Against the generator's ground truth: initialized from rest,
 // zero-velocity updates and at most one back-end keyframe per
-// rest.keyframe_interval while still, the state held at rest, mono vision
+// rest.keyframe_interval (1 s here) while still, the state held at rest, mono vision
 // deferred until the take-off's parallax, no reset, the error bounds below.
 #include <gtest/gtest.h>
 
@@ -85,6 +85,14 @@ class RestStartE2e : public ::testing::Test {
     return kf;
   }
 
+  // The defaults with the keyframe rule at rest on (one back-end keyframe a second).
+  static golden::vio::VioConfig config(bool stereo) {
+    golden::vio::VioConfig c;
+    c.vfe.keyframe.stereo = stereo;
+    c.rest.keyframe_interval = 1.0;
+    return c;
+  }
+
   static std::filesystem::path dir_;
   static std::int64_t start_ns_;
 };
@@ -93,7 +101,7 @@ std::int64_t RestStartE2e::start_ns_ = 0;
 
 TEST_F(RestStartE2e, Stereo) {
   const dataset::Sequence seq = dataset::read_sequence(dir_);
-  const golden::vio::VioResult r = run::run_vio(seq, golden::vio::VioConfig{});
+  const golden::vio::VioResult r = run::run_vio(seq, config(true));
   const eval::Metrics kf = check(r, seq, eval::Alignment::kSE3);
   EXPECT_LT(kf.normalized_error_pct, kStereoBoundPct);
   EXPECT_EQ(r.vision_t_ns, 0) << "stereo has vision from the start";
@@ -101,9 +109,7 @@ TEST_F(RestStartE2e, Stereo) {
 
 TEST_F(RestStartE2e, MonoDefersVisionUntilParallax) {
   const dataset::Sequence seq = dataset::read_sequence(dir_);
-  golden::vio::VioConfig cfg;
-  cfg.vfe.keyframe.stereo = false;
-  const golden::vio::VioResult r = run::run_vio(seq, cfg);
+  const golden::vio::VioResult r = run::run_vio(seq, config(false));
   const eval::Metrics kf = check(r, seq, eval::Alignment::kSim3);
   EXPECT_LT(kf.normalized_error_pct, kMonoBoundPct);
   EXPECT_NEAR(kf.transform.s, 1.0, kMonoScaleError) << "metric scale from the IMU";

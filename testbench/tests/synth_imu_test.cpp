@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
+#include "navion/common/calibration.h"
 #include "navion/synth/imu_model.h"
 #include "navion/synth/scene.h"
 #include "navion/synth/trajectory.h"
@@ -31,6 +33,55 @@ TEST(SynthTrajectory, AnalyticDerivativesMatchNumerical) {
     EXPECT_LT(ea, 1e-5) << name << ": acceleration vs dv/dt";
     EXPECT_LT(ew, 1e-5) << name << ": angular rate vs dR/dt";
   }
+}
+
+// --rest: still on the ground until rest_s, then the default schedule
+// shifted by rest_s - kRestEnd.
+TEST(SynthTrajectory, LongerRestShiftsTheSchedule) {
+  const Preset p = preset_by_name("medium");
+  const Trajectory base(7, p), rest(7, p, 2.0);
+  const BodyState s0 = rest.at(0.0);
+  for (double t = 0.0; t <= 2.0; t += 0.05) {
+    const BodyState s = rest.at(t);
+    EXPECT_EQ((s.p_w_b - s0.p_w_b).norm(), 0.0) << "moved at " << t << " s";
+    EXPECT_EQ(s.v_w_b.norm() + s.a_w_b.norm() + s.omega_b.norm(), 0.0) << "at " << t << " s";
+  }
+  EXPECT_GT(rest.at(2.5).v_w_b.norm(), 1e-3) << "the take-off starts at 2 s";
+  for (double t = 0.5; t < 20; t += 0.37) {
+    const BodyState a = base.at(t), b = rest.at(t + 1.5);
+    EXPECT_LT((a.p_w_b - b.p_w_b).norm() + (a.R_w_b - b.R_w_b).norm(), 1e-12) << "at " << t << " s";
+  }
+  EXPECT_THROW(Trajectory(7, p, -1.0), std::invalid_argument);
+}
+
+// Vibration: the tones add zero-mean signals of the requested RMS per axis.
+TEST(SynthImu, VibrationHasTheRequestedRms) {
+  const Trajectory traj(3, preset_by_name("easy"), 10.0);
+  const ImuCalibration imu = navion::euroc_calibration().imu;
+  ImuSynthOptions quiet;
+  quiet.white_noise = quiet.bias_walk = false;
+  ImuSynthOptions shaking = quiet;
+  shaking.vibration_accel = 0.1;
+  shaking.vibration_gyro = 0.01;
+  const InertialStreams a = synthesize_inertial(traj, imu, 0, 8.0, 3, quiet);
+  const InertialStreams b = synthesize_inertial(traj, imu, 0, 8.0, 3, shaking);
+  ASSERT_EQ(a.imu.size(), b.imu.size());
+  Eigen::Vector3d ma = Eigen::Vector3d::Zero(), mg = ma, sa = ma, sg = ma;
+  for (std::size_t k = 0; k < a.imu.size(); ++k) {
+    const Eigen::Vector3d da = b.imu[k].accel - a.imu[k].accel, dg = b.imu[k].gyro - a.imu[k].gyro;
+    ma += da;
+    mg += dg;
+    sa += da.cwiseAbs2();
+    sg += dg.cwiseAbs2();
+  }
+  const double n = static_cast<double>(a.imu.size());
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(std::sqrt(sa[i] / n), 0.1, 0.01) << "accel RMS, axis " << i;
+    EXPECT_NEAR(std::sqrt(sg[i] / n), 0.01, 0.001) << "gyro RMS, axis " << i;
+    EXPECT_LT(std::abs(ma[i] / n), 0.005) << "accel mean, axis " << i;
+    EXPECT_LT(std::abs(mg[i] / n), 0.0005) << "gyro mean, axis " << i;
+  }
+  EXPECT_EQ(a.ground_truth.back().p_w_b, b.ground_truth.back().p_w_b) << "ground truth unchanged";
 }
 
 TEST(SynthTrajectory, StartsAtRestAndStaysInsideTheRoom) {

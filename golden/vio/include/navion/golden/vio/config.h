@@ -63,8 +63,8 @@ struct RestParams {
   double flow_px = 1.5;     // median displacement of the tracks over vio.rest_window below
                             // this, px (undistorted, at the left camera's focal length)
   int min_tracks = 10;      // fewer tracks common with that window's first frame: not at rest
-  double keyframe_interval =
-      1.0;  // at rest the back end takes a keyframe at most this often, s (others tracked only)
+  double keyframe_interval = 0.0;  // at rest the back end takes a keyframe at most this often, s
+                                   // (others tracked only); 0 = every front-end keyframe
   double mono_parallax_px =
       8.0;  // mono from rest: vision enters the back end when the mean rotation-compensated
             // parallax of the tracks since the last frame at rest reaches this, px
