@@ -17,6 +17,7 @@
 #include "navion/fc/fc_tops.h"
 #include "navion/test/test_images.h"
 #include "navion/ur/ur_tops.h"
+#include "ur_test_grids.h"
 #include "ur_remap_small_rtl.h"
 
 namespace {
@@ -52,16 +53,8 @@ double check(const cv::Mat& frame, const std::vector<node>& x, const std::vector
 }  // namespace
 
 TEST(CosimUr, LensGridBitExact) {
-  std::vector<node> x, y;
-  for (int k = 0; k < kNodes; ++k) {
-    const int col = k % kNodeCols, row = k / kNodeCols;
-    const double u = col * 8.0, v = row * 8.0;
-    const double du = (u - 64) / 64, dv = (v - 48) / 64, r2 = du * du + dv * dv;
-    const double s = 1 - 0.2 * r2;
-    x.push_back(navion::kernels::ur::to_node(64 + du * 64 * s + 0.3));
-    y.push_back(navion::kernels::ur::to_node(48 + dv * 64 * s - 0.2));
-  }
-  EXPECT_LT(check(navion::test::textured_frame(kRows, kCols, 51), x, y, "lens grid"), 1.2);
+  const navion::test::ur_grid g = navion::test::ur_lens_grid();
+  EXPECT_LT(check(navion::test::textured_frame(kRows, kCols, 51), g.x, g.y, "lens grid"), 1.2);
 }
 
 TEST(CosimUr, ShearedGridBitExact) {
@@ -78,11 +71,6 @@ TEST(CosimUr, ShearedGridBitExact) {
 }
 
 TEST(CosimUr, RandomGridBitExact) {
-  cv::RNG rng(9);
-  std::vector<node> x, y;
-  for (int k = 0; k < kNodes; ++k) {
-    x.push_back(navion::kernels::ur::to_node(rng.uniform(-10.0, kCols + 10.0)));
-    y.push_back(navion::kernels::ur::to_node(rng.uniform(-10.0, kRows + 10.0)));
-  }
-  EXPECT_GE(check(navion::test::noise_frame(kRows, kCols, 52), x, y, "random grid"), 4.0);
+  const navion::test::ur_grid g = navion::test::ur_random_grid(9);
+  EXPECT_GE(check(navion::test::noise_frame(kRows, kCols, 52), g.x, g.y, "random grid"), 4.0);
 }

@@ -15,6 +15,7 @@
 #include "navion/fc/fc_compress.h"
 #include "navion/test/test_images.h"
 #include "navion/ur/ur_tops.h"
+#include "ur_test_grids.h"
 #include "ur_remap_fc_small_rtl.h"
 
 namespace {
@@ -24,8 +25,6 @@ using navion::kernels::ur::node;
 constexpr int kRows = navion::tops::kUrSmallRows;
 constexpr int kCols = navion::tops::kUrSmallCols;
 constexpr int kWords = navion::tops::kUrSmallWords;
-constexpr int kNodes = navion::tops::kUrSmallNodes;
-constexpr int kNodeCols = navion::tops::ur_small_dims::kCols;
 
 double check(const cv::Mat& frame, const std::vector<node>& x, const std::vector<node>& y,
              const char* what) {
@@ -59,24 +58,11 @@ double check(const cv::Mat& frame, const std::vector<node>& x, const std::vector
 }  // namespace
 
 TEST(CosimUrFc, LensGridBitExact) {
-  std::vector<node> x, y;
-  for (int k = 0; k < kNodes; ++k) {
-    const int col = k % kNodeCols, row = k / kNodeCols;
-    const double u = col * 8.0, v = row * 8.0;
-    const double du = (u - 64) / 64, dv = (v - 48) / 64, r2 = du * du + dv * dv;
-    const double s = 1 - 0.2 * r2;
-    x.push_back(navion::kernels::ur::to_node(64 + du * 64 * s + 0.3));
-    y.push_back(navion::kernels::ur::to_node(48 + dv * 64 * s - 0.2));
-  }
-  EXPECT_LT(check(navion::test::textured_frame(kRows, kCols, 61), x, y, "lens grid"), 1.2);
+  const navion::test::ur_grid g = navion::test::ur_lens_grid();
+  EXPECT_LT(check(navion::test::textured_frame(kRows, kCols, 61), g.x, g.y, "lens grid"), 1.2);
 }
 
 TEST(CosimUrFc, RandomGridBitExact) {
-  cv::RNG rng(19);
-  std::vector<node> x, y;
-  for (int k = 0; k < kNodes; ++k) {
-    x.push_back(navion::kernels::ur::to_node(rng.uniform(-10.0, kCols + 10.0)));
-    y.push_back(navion::kernels::ur::to_node(rng.uniform(-10.0, kRows + 10.0)));
-  }
-  EXPECT_GE(check(navion::test::noise_frame(kRows, kCols, 62), x, y, "random grid"), 4.0);
+  const navion::test::ur_grid g = navion::test::ur_random_grid(19);
+  EXPECT_GE(check(navion::test::noise_frame(kRows, kCols, 62), g.x, g.y, "random grid"), 4.0);
 }
