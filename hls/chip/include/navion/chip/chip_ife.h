@@ -6,7 +6,7 @@
 //                last sample at or before it is kept (the one in force at
 //                the next frame interval's start) with the later ones;
 //   frame step   the interval from the previous frame to this one, at the
-//                newest state's biases: its rotation is the VFE's
+//                newest state's biases, rotation only: its rotation is the VFE's
 //                R_bprev_bcurr (identity when no sample was used), its
 //                report the host's "IMU between frames" message;
 //   keyframe     the same interval appended to the preintegration since the
@@ -54,8 +54,9 @@ NAVION_NO_INLINE static inline void blk_ife_interval(chip_preint& s, const ife::
                                                      const float gyro[3 * kImuFifo],
                                                      const float accel[3 * kImuFifo], int n,
                                                      std::int64_t t_begin, std::int64_t t_end,
-                                                     ife::interval_report& rep) {
-  rep = ife::preintegrate_interval<double, kImuFifo>(s, prm, t, gyro, accel, n, t_begin, t_end);
+                                                     bool full, ife::interval_report& rep) {
+  rep =
+      ife::preintegrate_interval<double, kImuFifo>(s, prm, t, gyro, accel, n, t_begin, t_end, full);
 }
 
 NAVION_NO_INLINE static inline void blk_ife_predict(const chip_preint& s, double gravity,
@@ -141,11 +142,12 @@ NAVION_INLINE void ife_frame(ife_state& s, const ife::imu_params& prm, std::int6
   rep.end_holds = 0;
   if (s.have_prev) {
     ife::preint_reset(s.step, bg, ba);
-    blk_ife_interval(s.step, prm, s.t, s.gyro, s.accel, s.count, s.prev_ns, t_ns, s.step_rep);
+    blk_ife_interval(s.step, prm, s.t, s.gyro, s.accel, s.count, s.prev_ns, t_ns, false,
+                     s.step_rep);
     rep = s.step_rep;
     if (rep.used > 0)
       for (int k = 0; k < 9; ++k) R[k] = s.step.dR[k];
-    blk_ife_interval(s.keyframe, prm, s.t, s.gyro, s.accel, s.count, s.prev_ns, t_ns,
+    blk_ife_interval(s.keyframe, prm, s.t, s.gyro, s.accel, s.count, s.prev_ns, t_ns, true,
                      s.keyframe_rep);
   }
   // Keep the last sample at or before the frame and the later ones.

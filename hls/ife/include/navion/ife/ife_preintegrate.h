@@ -70,64 +70,110 @@ void preint_reset(preint<T>& s, const T bg[3], const T ba[3]) {
 //   (0,3) -Jr dt, (1,4) -dR dt, (2,4) -1/2 dR dt^2   (bias blocks: D = 15)
 // and B Q B^T has the blocks Jr Jr^T qg dt^2 (0,0), dR dR^T qa (dt^2, dt^3/2,
 // dt^4/4) on (1,1), (1,2)/(2,1), (2,2), and qbg, qba on (3,3), (4,4).
+//
+// Every entry is golden's sum: 0 + the terms of the nonzero blocks in block
+// order, then the noise on the lower triangle, mirrored. The loops run term
+// by term over a whole block row (AP = A P) or block column (A P A^T) at a
+// time, so that the pipelined inner loop updates a different entry in each
+// iteration (no chain of dependent adds): the same operations in the same
+// order as one sum per entry, hence the same bits.
 template <class T, int D>
 void propagate_covariance(T* P, const m3<T> Ablk[5][5], const bool Anz[5][5], const m3<T>& JrJrT,
                           const m3<T>& dRdRT, T qg, T qa, T qbg, T qba, T dt) {
   constexpr int NB = D / 3;
-  T AP[D * D];
+  T AP[D * D], Q[D * D];
+  // AP's block row br: for each term (bk, kk), AP(3 br + rr, c) += A(rr, kk) P(3 bk + kk, c).
 cov_ap:
-  for (int r = 0; r < D; ++r) {
-    const int br = r / 3, rr = r % 3;
-    for (int c = 0; c < D; ++c) {
-      T s = T(0.0);
-      for (int bk = 0; bk < NB; ++bk) {
-        if (!Anz[br][bk]) continue;
-        const m3<T>& A = Ablk[br][bk];
-        for (int kk = 0; kk < 3; ++kk) s = s + A(rr, kk) * P[(3 * bk + kk) * D + c];
+  for (int br = 0; br < NB; ++br) {
+    bool first = true;
+    for (int bk = 0; bk < NB; ++bk) {
+      if (!Anz[br][bk]) continue;
+      for (int kk = 0; kk < 3; ++kk) {
+        const T a0 = Ablk[br][bk](0, kk), a1 = Ablk[br][bk](1, kk), a2 = Ablk[br][bk](2, kk);
+        const int row = (3 * bk + kk) * D;
+        int rr = 0, c = 0;
+      cov_ap_terms:
+        NAVION_PIPELINE(1)
+        NAVION_INDEPENDENT  // entry 3 br D + i of AP: one per iteration
+            for (int i = 0; i < 3 * D; ++i) {
+          const T a = rr == 0 ? a0 : rr == 1 ? a1 : a2;
+          const int o = 3 * br * D + i;
+          const T prev = first ? T(0.0) : AP[o];
+          AP[o] = prev + a * P[row + c];
+          if (++c == D) c = 0, ++rr;
+        }
+        first = false;
       }
-      AP[r * D + c] = s;
     }
   }
+  // Q's block column bc, lower triangle: for each term (bk, kk),
+  // Q(r, 3 bc + cc) += AP(r, 3 bk + kk) A(cc, kk), r >= 3 bc + cc.
 cov_apat:
-  for (int r = 0; r < D; ++r) {
-    for (int c = 0; c <= r; ++c) {
-      const int bc = c / 3, cc = c % 3;
-      T s = T(0.0);
-      for (int bk = 0; bk < NB; ++bk) {
-        if (!Anz[bc][bk]) continue;
-        const m3<T>& A = Ablk[bc][bk];
-        for (int kk = 0; kk < 3; ++kk) s = s + AP[r * D + 3 * bk + kk] * A(cc, kk);
+  for (int bc = 0; bc < NB; ++bc) {
+    bool first = true;
+    for (int bk = 0; bk < NB; ++bk) {
+      if (!Anz[bc][bk]) continue;
+      for (int kk = 0; kk < 3; ++kk) {
+        const T a0 = Ablk[bc][bk](0, kk), a1 = Ablk[bc][bk](1, kk), a2 = Ablk[bc][bk](2, kk);
+        int r = 3 * bc, cc = 0;
+      cov_apat_terms:
+        NAVION_PIPELINE(1)
+        NAVION_INDEPENDENT  // entry (r, 3 bc + cc) of Q: one per iteration
+            for (int i = 0; i < 3 * (D - 3 * bc); ++i) {
+          const T a = cc == 0 ? a0 : cc == 1 ? a1 : a2;
+          const int c = 3 * bc + cc;
+          if (c <= r) {
+            const int o = r * D + c;
+            const T prev = first ? T(0.0) : Q[o];
+            Q[o] = prev + AP[r * D + 3 * bk + kk] * a;
+          }
+          if (++cc == 3) cc = 0, ++r;
+        }
+        first = false;
       }
-      P[r * D + c] = s;
     }
   }
   const T dt2 = dt * dt;
   const T gq = qg * dt2, a11 = qa * dt2, a12 = T(0.5) * qa * dt2 * dt,
           a22 = T(0.25) * qa * dt2 * dt2;
-cov_noise:
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c <= r; ++c) {
-      P[r * D + c] = P[r * D + c] + gq * JrJrT(r, c);
-      P[(3 + r) * D + 3 + c] = P[(3 + r) * D + 3 + c] + a11 * dRdRT(r, c);
-      P[(6 + r) * D + 6 + c] = P[(6 + r) * D + 6 + c] + a22 * dRdRT(r, c);
+  // P = Q + B Q B^T on the lower triangle, each upper entry the lower one's.
+  int r = 0, c = 0;
+cov_noise_mirror:
+  NAVION_PIPELINE(1)
+  for (int i = 0; i < D * D; ++i) {
+    const int hi = r >= c ? r : c, lo = r >= c ? c : r;
+    const int bh = hi / 3, bl = lo / 3, ih = hi % 3, il = lo % 3;
+    const T jj = JrJrT(ih, il), rr = dRdRT(ih, il);
+    T w = T(0.0);
+    bool noisy = true;
+    if (bh == 0 && bl == 0) {
+      w = gq * jj;
+    } else if (bh == 1 && bl == 1) {
+      w = a11 * rr;
+    } else if (bh == 2 && bl == 2) {
+      w = a22 * rr;
+    } else if (bh == 2 && bl == 1) {
+      w = a12 * rr;
+    } else if (D == 15 && bh == 3 && bl == 3 && ih == il) {
+      w = qbg;
+    } else if (D == 15 && bh == 4 && bl == 4 && ih == il) {
+      w = qba;
+    } else {
+      noisy = false;
     }
-    for (int c = 0; c < 3; ++c) P[(6 + r) * D + 3 + c] = P[(6 + r) * D + 3 + c] + a12 * dRdRT(r, c);
+    const T q = Q[hi * D + lo];
+    P[i] = noisy ? q + w : q;
+    if (++c == D) c = 0, ++r;
   }
-  if constexpr (D == 15) {
-    for (int k = 0; k < 3; ++k) {
-      P[(9 + k) * D + 9 + k] = P[(9 + k) * D + 9 + k] + qbg;
-      P[(12 + k) * D + 12 + k] = P[(12 + k) * D + 12 + k] + qba;
-    }
-  }
-cov_mirror:
-  for (int r = 0; r < D; ++r)
-    for (int c = r + 1; c < D; ++c) P[r * D + c] = P[c * D + r];
 }
 
 // Integrates one sample (gyro, accel: bias-uncorrected measurements) held
-// for dt > 0 seconds.
+// for dt > 0 seconds. With full false only the rotation dR, dt_sum and steps
+// advance (the same bits as a full step's); dv, dp, the bias Jacobians and
+// the covariances keep their values.
 template <class T>
-void preint_step(preint<T>& s, const imu_params& prm, const T gyro[3], const T accel[3], T dt) {
+void preint_step(preint<T>& s, const imu_params& prm, const T gyro[3], const T accel[3], T dt,
+                 bool full = true) {
   v3<T> w, a, phi;
   for (int k = 0; k < 3; ++k) {
     w.a[k] = gyro[k] - s.bg[k];
@@ -138,6 +184,13 @@ void preint_step(preint<T>& s, const imu_params& prm, const T gyro[3], const T a
   so3k::exp_and_right_jacobian(phi, Ek, Jr);
   m3<T> dR;
   for (int k = 0; k < 9; ++k) dR.a[k] = s.dR[k];
+  if (!full) {
+    const m3<T> dR_next = so3k::mul(dR, Ek);
+    for (int k = 0; k < 9; ++k) s.dR[k] = dR_next.a[k];
+    s.dt_sum = s.dt_sum + dt;
+    ++s.steps;
+    return;
+  }
   const m3<T> dR_ahat = so3k::mul(dR, so3k::hat(a));
   const T dt2 = dt * dt;
 
@@ -262,12 +315,14 @@ NAVION_INLINE T lerp_rate(T a, std::int64_t ta, T b, std::int64_t tb, std::int64
 
 // Samples k = 0 .. n-1 in arrival order: t_ns[k], gyro[3k..], accel[3k..]
 // (float, rad/s and m/s^2). s must be reset by the caller (bias point).
+// full false integrates the rotation only (preint_step), with the same
+// report.
 template <class T, int MAX_SAMPLES>
 interval_report preintegrate_interval(preint<T>& s, const imu_params& prm,
                                       const std::int64_t t_ns[MAX_SAMPLES],
                                       const float gyro[3 * MAX_SAMPLES],
                                       const float accel[3 * MAX_SAMPLES], int n,
-                                      std::int64_t t_begin, std::int64_t t_end) {
+                                      std::int64_t t_begin, std::int64_t t_end, bool full = true) {
   interval_report rep{kImuOk, 0, 0, 0, 0, 0, 0};
   if (t_end <= t_begin) {
     rep.issues |= kImuBadInterval;
@@ -380,7 +435,7 @@ interval_samples:
         gm[c] = T(0.5) * (g0[c] + g1[c]);
         am[c] = T(0.5) * (a0[c] + a1[c]);
       }
-      preint_step(s, prm, gm, am, T(static_cast<double>(to - cursor)) * T(1e-9));
+      preint_step(s, prm, gm, am, T(static_cast<double>(to - cursor)) * T(1e-9), full);
       if (!held_used) ++rep.used;
       held_used = true;
       cursor = to;
