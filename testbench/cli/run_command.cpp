@@ -396,6 +396,15 @@ int run_into(const RunArgs& a, const navion::golden::vio::VioConfig& config,
   j["ms_per_keyframe"] = r.ms_per_keyframe;
   j["init_mode"] = r.init_mode;
   j["resets"] = r.resets;
+  j["rest"] = {{"detect", cfg.rest.detect},
+               {"frames_at_rest", r.rest_frames},
+               {"keyframes_at_rest", r.rest_keyframes},
+               {"tracked_keyframes_at_rest", r.rest_tracked_keyframes},
+               {"vision_start_s",
+                r.vision_t_ns > 0 && !seq.frames.empty()
+                    ? nlohmann::json(1e-9 * static_cast<double>(r.vision_t_ns -
+                                                                seq.frames.front().timestamp_ns))
+                    : nlohmann::json(nullptr)}};
   j["map_points"] = ms.kept;
   j["map_filter"] = {{"total", ms.total},
                      {"kept", ms.kept},

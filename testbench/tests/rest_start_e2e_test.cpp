@@ -4,7 +4,9 @@
 // and mono. Against the generator's ground truth: initialized from rest,
 // zero-velocity updates and at most one back-end keyframe per
 // rest.keyframe_interval (1 s here) while still, the state held at rest, mono vision
-// deferred until the take-off's parallax, no reset, the error bounds below.
+// deferred until the take-off's parallax, no reset, the error bounds below;
+// the frames found at rest at least half of those on the ground and at most
+// those until 0.3 s after the take-off.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -64,6 +66,15 @@ class RestStartE2e : public ::testing::Test {
       if (static_cast<double>(p.t_ns - start_ns_) * 1e-9 < kRest - 0.1) ++still;
     EXPECT_LE(still, 4) << "back-end keyframes during the first " << kRest << " s";
     EXPECT_GE(r.rest_keyframes, 2u);
+    // Frames found at rest: most of those on the ground, none long after the take-off.
+    std::size_t on_ground = 0, until_lag = 0;
+    for (const auto& f : seq.frames) {
+      const double t = static_cast<double>(f.timestamp_ns - start_ns_) * 1e-9;
+      on_ground += t < kRest;
+      until_lag += t < kRest + 0.3;
+    }
+    EXPECT_GE(r.rest_frames, on_ground / 2) << on_ground << " frames on the ground";
+    EXPECT_LE(r.rest_frames, until_lag) << until_lag << " frames until 0.3 s after the take-off";
     EXPECT_GT(r.rest_tracked_keyframes, 0u);
     // The state is held: the keyframes at rest stay where the first one is.
     const Pose& first = r.keyframes.front();

@@ -258,6 +258,7 @@ void VioPipeline::process(std::int64_t t_ns, const cv::Mat& left, const cv::Mat&
   prev_t_ns_ = t_ns;
   const RestCheck rest = rest_.update(imu, t_ns, out.features, initialized() ? &bg : nullptr);
   if (!rest.at_rest()) rest_since_keyframe_ = false;
+  if (config_.rest.detect && rest.at_rest()) ++result_.rest_frames;
   R_anchor_b_ = R_anchor_b_ * R_prev_curr;
   // Mono's anchor: the newest frame at rest whose pose is that of the last
   // back-end keyframe (at rest, every frame since at rest), with the newest

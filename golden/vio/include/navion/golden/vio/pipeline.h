@@ -74,6 +74,7 @@ struct VioResult {
   std::size_t h_nonzero_blocks = 0;  // summed over keyframes (lower triangle, 15x15 blocks)
   std::string init_mode;             // rest | motion | gravity (mono from motion) | none
   std::int64_t init_t_ns = 0;
+  std::size_t rest_frames = 0;     // frames the stationarity detector found at rest (rest.detect)
   std::size_t rest_keyframes = 0;  // back-end keyframes added at rest (zero-velocity updates)
   std::size_t rest_tracked_keyframes =
       0;  // front-end keyframes at rest the back end did not take (vio.rest_keyframe_interval)
