@@ -78,6 +78,7 @@ class Lowering {
     removeWriteOnlyGlobals(top_);
     splitMultiArrayAccesses(top_);
     fieldBases_ = splitStructParams(top_);
+    for (auto& [base, fb] : fieldBases_) structFieldBases_.insert(base);
     for (auto& [base, fb] : partitionParams(top_))
       fieldBases_[base] = fb;  // banks of partitioned parameters
     collectAccesses();
@@ -231,7 +232,10 @@ class Lowering {
           const FieldEntry* e = nullptr;
           for (const FieldEntry& x : entries)
             if (x.offset == b.residue) e = &x;
-          const bool perField = b.residue == b.fieldOffset;
+          // A callee that holds the struct as one memory of words (it reads a
+          // single field, or its fields are of one size) addresses every field
+          // through one port: no one field's array can serve it.
+          const bool perField = b.structField && b.residue == b.fieldOffset;
           const bool oneStruct =
               (b.stride == 0 || b.stride >= spanEnd) && e && e->bytes >= b.storeBytes;
           if (!e || b.dualPort || !(perField || oneStruct)) {
@@ -244,7 +248,11 @@ class Lowering {
                            std::to_string(b.residue) +
                            (b.stride ? " every " + std::to_string(b.stride) + " bytes" : "") +
                            ", while the caller holds it as one array per field (at bytes " + held +
-                           "); a sub-module takes whole arrays of one word");
+                           "); a sub-module takes whole arrays of one word" +
+                           (b.structField ? ""
+                                          : " (the callee keeps the struct as one memory: it "
+                                            "reads one field, or fields of one size; hand it "
+                                            "the fields it reads instead)"));
           }
           accesses_.push_back(
               {call, e->global, llvm::IntegerType::get(ctx_, b.width), nullptr, &b, a});
@@ -517,6 +525,7 @@ class Lowering {
           bank.argIndex = int(arg->getArgNo());
         bank.residue = r + (fb != fieldBases_.end() ? fb->second.offset : 0);
         bank.fieldOffset = fb != fieldBases_.end() ? fb->second.offset : 0;
+        bank.structField = structFieldBases_.count(obj) != 0;
         bank.stride =
             fb != fieldBases_.end() && fb->second.hostStride ? fb->second.hostStride : info.stride;
         bank.width = ty->getIntegerBitWidth();
@@ -813,6 +822,7 @@ class Lowering {
   std::map<std::pair<const llvm::Value*, uint64_t>, unsigned> bankOf_;
   std::set<const llvm::Value*> laneObjects_;
   std::map<const llvm::Value*, FieldBase> fieldBases_;
+  std::set<const llvm::Value*> structFieldBases_;  // fieldBases_ of split struct parameters
   MemoryMap map_;
   const CalleePorts& callees_;
   uint64_t maxBits_;

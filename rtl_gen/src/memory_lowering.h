@@ -43,6 +43,7 @@ struct MemoryBank {
   int argIndex = -1;         // the top function's parameter (ports)
   uint64_t residue = 0;      // byte offset of this bank inside one stride
   uint64_t fieldOffset = 0;  // a struct parameter's field: its byte offset in the pointee
+  bool structField = false;  // a port of one field of a split struct parameter (fieldOffset)
   uint64_t stride = 0;       // bytes from one word to the next (0: a single word)
   unsigned width = 0;        // bits per word
   uint64_t storeBytes = 0;   // bytes one word occupies in host memory

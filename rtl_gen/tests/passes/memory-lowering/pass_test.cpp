@@ -3,7 +3,8 @@
 // Accesses through a choice of arrays are split per array; a pointer walk's
 // exit offset with known-zero low bits indexes whole elements; write-only
 // globals get no RAM; an array above --max-memory-bits is an error at its
-// declaration.
+// declaration. A global struct split per field is handed to a sub-module
+// field by field, and refused where the callee holds it as one memory.
 #include "pass_test_support.h"
 
 namespace rtlgen::passtest {
@@ -85,6 +86,30 @@ TEST(MemoryLoweringPass, ArrayAboveTheBoundIsAnErrorAtItsDeclaration) {
   auto ok = stateBefore("memory-lowering", "big.cpp", "big", wide);
   runAlone(*ok, "memory-lowering");
   EXPECT_EQ(ok->state.result.memories.totalBits(), 512u);
+}
+
+TEST(MemoryLoweringPass, SplitStructHandedToASubModuleFieldByField) {
+  auto f = load("memory-lowering", "struct_field_calls.cpp", "struct_field_pair");
+  KernelResult r = compileModule(*f->module, f->options);
+  const std::string& v = r.verilog.text;
+  EXPECT_NE(v.find(".p_gravity_rdata(g_sw_prm_gravity_rdata)"), std::string::npos) << v;
+  EXPECT_NE(v.find(".p_iterations_rdata(g_sw_prm_iterations_rdata)"), std::string::npos) << v;
+}
+
+TEST(MemoryLoweringPass, SplitStructRefusedWhereTheCalleeReadsWords) {
+  auto f = load("memory-lowering", "struct_field_calls.cpp", "struct_field_one");
+  try {
+    KernelResult r = compileModule(*f->module, f->options);
+    FAIL() << "accepted; the call binds:\n" << r.verilog.text;
+  } catch (const CompileError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("struct_field_calls.cpp:51: error: the call to sw_one hands over parameter 1, "
+                     "which the callee reads as a memory of 64-bit words at byte 0 every 8 bytes, "
+                     "while the caller holds it as one array per field (at bytes 0, 8, 16, 24)"),
+              std::string::npos)
+        << m;
+    EXPECT_NE(m.find("hand it the fields it reads instead"), std::string::npos) << m;
+  }
 }
 
 }  // namespace
