@@ -183,6 +183,26 @@ TEST(LkPyramid, StepMatchesGoldenBlurRounded) {
               worst, worst2);
 }
 
+// The top builds every level in one pass over the frame: level 1 is the
+// step of the decompressed level 0, level 2 the step of level 1, as passes
+// one level at a time give them (pyramid_down, checked against golden
+// above), on a textured and a noise frame.
+TEST(LkPyramid, OnePassEqualsLevelByLevel) {
+  for (const cv::Mat& raw : {navion::test::textured_frame(kRows, kCols, 5),
+                             navion::test::noise_frame(kRows, kCols, 9)}) {
+    const Pyramid p = kernel_pyramid(raw);
+    const cv::Mat l0 = decompressed(p);
+    std::vector<std::uint8_t> half(p.l1.size()), quarter(p.l2.size());
+    navion::kernels::pyramid_down<kRows, kCols>(l0.ptr<std::uint8_t>(), half.data());
+    navion::kernels::pyramid_down<kRows / 2, kCols / 2>(half.data(), quarter.data());
+    int bad1 = 0, bad2 = 0;
+    for (std::size_t i = 0; i < half.size(); ++i) bad1 += half[i] != p.l1[i];
+    for (std::size_t i = 0; i < quarter.size(); ++i) bad2 += quarter[i] != p.l2[i];
+    EXPECT_EQ(bad1, 0) << "level-1 pixels differing of " << half.size();
+    EXPECT_EQ(bad2, 0) << "level-2 pixels differing of " << quarter.size();
+  }
+}
+
 TEST(LkPyramid, SmallFramesAndOddBorders) {
   // 8 x 12 random frames: every pixel is near a border.
   for (int seed = 0; seed < 20; ++seed) {

@@ -55,34 +55,32 @@ struct step_state {
   int r = 0, c = 0;
 };
 
-// One input pixel of a pyramid step of a ROWS x COLS level; returns whether
-// an output pixel (the next in raster order) leaves, in `out`.
+// The sums of one input pixel of a pyramid step of a ROWS x COLS level, with
+// the shift register n0..n4 (columns c-4 .. c after the pixel) at row r,
+// column c: the horizontal sum of an even column, and when en the line
+// buffers' shift and the vertical sum of an even row; returns whether an
+// output pixel (the next in raster order) leaves, in `out`.
 template <int ROWS, int COLS>
-NAVION_INLINE bool step_pixel(step_state& st, hsum lb0[], hsum lb1[], hsum lb2[], hsum lb3[],
-                              const pixel& in, pixel& out) {
+NAVION_INLINE bool step_sums(const pixel& n0, const pixel& n1, const pixel& n2, const pixel& n3,
+                             const pixel& n4, int r, int c, bool en, hsum lb0[], hsum lb1[],
+                             hsum lb2[], hsum lb3[], pixel& out) {
   constexpr int HC = COLS / 2;
-  st.s0 = st.s1;
-  st.s1 = st.s2;
-  st.s2 = st.s3;
-  st.s3 = st.s4;
-  st.s4 = in;
-  const int r = st.r, c = st.c;
   // Horizontal sum of an even column, left and right borders reflected.
   bool h_valid = false;
   hsum hv = 0;
   int xh = 0;
   if ((c & 1) == 0 && c >= 2) {
     const bool left = (c == 2);  // x = 0: columns -2, -1 read 2, 1
-    hv = hsum(binomial5(left ? st.s4 : st.s0, left ? st.s3 : st.s1, st.s2, st.s3, st.s4));
+    hv = hsum(binomial5(left ? n4 : n0, left ? n3 : n1, n2, n3, n4));
     xh = (c - 2) >> 1;
     h_valid = true;
   } else if (c == COLS - 1) {  // x = COLS - 2: column COLS reads COLS - 2
-    hv = hsum(binomial5(st.s1, st.s2, st.s3, st.s4, st.s3));
+    hv = hsum(binomial5(n1, n2, n3, n4, n3));
     xh = HC - 1;
     h_valid = true;
   }
   bool o_valid = false;
-  if (h_valid) {
+  if (en && h_valid) {
     const hsum v0 = r >= 4 ? lb0[xh] : hsum(0);
     const hsum v1 = r >= 3 ? lb1[xh] : hsum(0);
     const hsum v2 = r >= 2 ? lb2[xh] : hsum(0);
@@ -105,11 +103,48 @@ NAVION_INLINE bool step_pixel(step_state& st, hsum lb0[], hsum lb1[], hsum lb2[]
     const vsum rounded = vsum(sum + 128);
     out = pixel(rounded >> 8);
   }
+  return o_valid;
+}
+
+// One input pixel of a pyramid step of a ROWS x COLS level; returns whether
+// an output pixel (the next in raster order) leaves, in `out`.
+template <int ROWS, int COLS>
+NAVION_INLINE bool step_pixel(step_state& st, hsum lb0[], hsum lb1[], hsum lb2[], hsum lb3[],
+                              const pixel& in, pixel& out) {
+  st.s0 = st.s1;
+  st.s1 = st.s2;
+  st.s2 = st.s3;
+  st.s3 = st.s4;
+  st.s4 = in;
+  const bool o_valid = step_sums<ROWS, COLS>(st.s0, st.s1, st.s2, st.s3, st.s4, st.r, st.c, true,
+                                             lb0, lb1, lb2, lb3, out);
   ++st.c;
   if (st.c == COLS) {
     st.c = 0;
     ++st.r;
   }
+  return o_valid;
+}
+
+// step_pixel with an enable: when en is false the state, the line buffers
+// and the output stay as they are (no input pixel this iteration). The state
+// is committed through selects, the column wrap taken from c itself (no
+// adder before the compare), so that a step fed only in some iterations
+// (level 2 from level 1's outputs) keeps a one-cycle recurrence.
+template <int ROWS, int COLS>
+NAVION_INLINE bool step_pixel_en(step_state& st, hsum lb0[], hsum lb1[], hsum lb2[], hsum lb3[],
+                                 const pixel& in, bool en, pixel& out) {
+  const pixel n0 = st.s1, n1 = st.s2, n2 = st.s3, n3 = st.s4, n4 = in;
+  const int r = st.r, c = st.c;
+  const bool o_valid = step_sums<ROWS, COLS>(n0, n1, n2, n3, n4, r, c, en, lb0, lb1, lb2, lb3, out);
+  const bool wrap = c == COLS - 1;
+  st.s0 = en ? n0 : st.s0;
+  st.s1 = en ? n1 : st.s1;
+  st.s2 = en ? n2 : st.s2;
+  st.s3 = en ? n3 : st.s3;
+  st.s4 = en ? n4 : st.s4;
+  st.c = en ? (wrap ? 0 : c + 1) : c;
+  st.r = en && wrap ? r + 1 : r;
   return o_valid;
 }
 
@@ -152,8 +187,13 @@ pyr_pixels:
 // level-1 step in every iteration (during the first LAG iterations zeros of
 // rows -4 .. -1, which the step neither outputs nor keeps: its row counter
 // starts at -4 and rows 0 .. 3 overwrite every line-buffer entry before a
-// read). ROWS * COLS + LAG iterations; no decompressed frame is stored. The
-// level-2 step then streams level 1 (a quarter of the pixels).
+// read). Each level-1 pixel, one iteration after it leaves (held in a
+// register, so that the level-2 step's counters do not wait for the
+// level-1 step's decision in the same cycle), feeds the level-2 step
+// (LEVELS 3): its input is level 1 in raster order, as a second pass over
+// l1 would stream it, so its outputs are the same. ROWS * COLS + LAG
+// iterations (one more for level 2's last input) for every level; no
+// decompressed frame is stored.
 template <int ROWS, int COLS, int LEVELS>
 void build_pyramid(const std::uint8_t in[ROWS * COLS], fc::word l0[fc::grid<ROWS, COLS>::kBlocks],
                    std::uint8_t l1[(ROWS / 2) * (COLS / 2)],
@@ -186,14 +226,33 @@ void build_pyramid(const std::uint8_t in[ROWS * COLS], fc::word l0[fc::grid<ROWS
     lkp::step_state s1;
     s1.r = -4;  // the decompressor's first block row comes at n = LAG
     int o1 = 0;
+    constexpr int HC2 = COLS / 4;
+    hsum b0[HC2];
+    hsum b1[HC2];
+    hsum b2[HC2];
+    hsum b3[HC2];
+    lkp::step_state s2;
+    int o2 = 0;
+    bool v1q = false;  // a level-1 pixel left in the previous iteration
+    pixel q1q = 0;     // that pixel
+    constexpr int N = NPIX + LAG + (LEVELS > 2 ? 1 : 0);
     // Every memory of the loop is read at least COLS - 3 iterations after
     // the write it needs (ring: a block row later; cb0..cb2 and the line
-    // buffers: a row later), far more than the pipeline's depth, so no
-    // iteration reads what the next one writes.
+    // buffers: a row later of their level), far more than the pipeline's
+    // depth, so no iteration reads what the next one writes.
   pyramid_pixels:
     NAVION_PIPELINE(1)
     NAVION_INDEPENDENT
-    for (int n = 0; n < NPIX + LAG; ++n) {
+    for (int n = 0; n < N; ++n) {
+      if constexpr (LEVELS > 2) {
+        pixel q2 = 0;
+        if (lkp::step_pixel_en<ROWS / 2, COLS / 2>(s2, b0, b1, b2, b3, q1q, v1q, q2)) {
+          l2[o2] = static_cast<std::uint8_t>(q2.to_int64());
+          ++o2;
+        }
+      }
+      bool v1 = false;
+      pixel q1 = 0;
       if (n < NPIX) {
         const level p = truncate(pixel(in[n]));
         // Shifted in from the top: after the block's fourth pixel, slot k
@@ -237,13 +296,13 @@ void build_pyramid(const std::uint8_t in[ROWS * COLS], fc::word l0[fc::grid<ROWS
           }
         }
       }
-      {
+      if (n < NPIX + LAG) {
         const pixel d =
             n >= LAG ? pixel(expand(decode_level(word(ring[dring + dbc]), dy, dx))) : pixel(0);
-        pixel q1 = 0;
         if (lkp::step_pixel<ROWS, COLS>(s1, a0, a1, a2, a3, d, q1)) {
           l1[o1] = static_cast<std::uint8_t>(q1.to_int64());
           ++o1;
+          v1 = true;
         }
         ++dx;
         ++dc;
@@ -261,8 +320,9 @@ void build_pyramid(const std::uint8_t in[ROWS * COLS], fc::word l0[fc::grid<ROWS
           }
         }
       }
+      v1q = v1;
+      q1q = q1;
     }
-    if constexpr (LEVELS > 2) pyramid_down<ROWS / 2, COLS / 2>(l1, l2);
   }
 }
 
