@@ -68,6 +68,7 @@ Generator::Generator(const GeneratorOptions& options)
   if (!(options.duration_s > 0)) throw std::invalid_argument("duration must be positive");
   if (!(preset_.distortion_scale >= 0))
     throw std::invalid_argument("distortion_scale must be >= 0");
+  if (!(preset_.illumination > 0)) throw std::invalid_argument("illumination must be > 0");
   for (int c = 0; c < 2; ++c) {
     const CameraCalibration& cam = calibration_.cameras[static_cast<std::size_t>(c)];
     renderers_[static_cast<std::size_t>(c)] =
@@ -94,7 +95,8 @@ RenderSettings Generator::settings(int cam, double t, std::uint64_t frame_index)
   const double slow = 1.0 + preset_.light_change * std::sin(2 * M_PI * t / 17.0 + 0.7);
   const double flick = 1.0 + preset_.flicker * std::sin(2 * M_PI * 4.3 * t);
   const double exposure = exposure_.factor(t);
-  r.gain = slow * flick * exposure * (cam == 1 ? preset_.stereo_gain_ratio : 1.0);
+  r.gain =
+      preset_.illumination * slow * flick * exposure * (cam == 1 ? preset_.stereo_gain_ratio : 1.0);
   r.exposure_s = preset_.exposure_s * exposure;
   r.noise_sigma = preset_.noise_sigma;
   r.shot_noise = preset_.shot_noise;

@@ -43,6 +43,7 @@ Preset preset_by_name(const std::string& name) {
     p.exposure_step = 0.12;
     p.exposure_interval_s = 4.0;
     p.exposure_drift = 0.05;
+    p.illumination = 0.55;
     p.low_texture_surfaces = 2;
     p.repeated_texture_surfaces = 1;
     p.gyro_bias_sigma = 0.003;
@@ -68,6 +69,7 @@ Preset preset_by_name(const std::string& name) {
     p.exposure_step = 0.2;
     p.exposure_interval_s = 2.5;
     p.exposure_drift = 0.1;
+    p.illumination = 0.55;
     p.low_texture_surfaces = 3;
     p.repeated_texture_surfaces = 2;
     p.gyro_bias_sigma = 0.005;
