@@ -186,6 +186,10 @@ namespace {
 constexpr int kRows = navion::tops::kSmRows;
 constexpr int kCols = navion::tops::kSmCols;
 constexpr int kN = navion::tops::kSmFeatures;
+// DarkDifficultPairsAgainstUncompressedGolden: the share of golden's valid
+// features the kernel keeps within 1 px on the compressed pair (measured
+// value in docs/kernels/stereo_match.md, the bound a few points below it).
+constexpr int kDarkKeptPercent = 75;
 
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0;
@@ -201,7 +205,13 @@ cv::Mat round_trip(const cv::Mat& img, std::vector<word>& words) {
   return dec;
 }
 
-void run(const char* preset, int frame, bool subpixel) {
+// What run() measured against golden on the uncompressed rectified pair.
+struct Uncompressed {
+  int golden_valid = 0;  // golden valid on the uncompressed pair
+  int kept = 0;          // of those, valid in the kernel within 1 px of golden's disparity
+};
+
+Uncompressed run(const char* preset, int frame, bool subpixel) {
   const auto seq = navion::test::render_sequence(preset, frame, 1);
   gv::UrParams ur{};
   const gv::StereoRectifier rect(seq.cam0, seq.cam1, ur);
@@ -215,7 +225,9 @@ void run(const char* preset, int frame, bool subpixel) {
   det.detect(lr, cand);
   const std::vector<cv::Point2f> pts = det.select(lr, cand, {}, kN);
   const int n = static_cast<int>(pts.size());
-  ASSERT_GE(n, 150);
+  Uncompressed u;
+  EXPECT_GE(n, 150);
+  if (n < 150) return u;
 
   gv::SmParams sp{};
   sp.subpixel = subpixel;
@@ -240,6 +252,13 @@ void run(const char* preset, int frame, bool subpixel) {
     // Golden on the kernel's own (8-bit-fraction) position.
     const gv::StereoPoint g =
         gold.match(ld, rd, Eigen::Vector2d(x[i].to_double(), y[i].to_double()));
+    const gv::StereoPoint gu =
+        gold.match(lr, rr, Eigen::Vector2d(x[i].to_double(), y[i].to_double()));
+    if (gu.status == gv::StereoStatus::kValid) {
+      ++u.golden_valid;
+      u.kept +=
+          st[i] == navion::kernels::sm::kValid && std::abs(d[i].to_double() - gu.disparity) <= 1.0;
+    }
     agree += st[i] == static_cast<std::uint8_t>(g.status);
     valid += g.status == gv::StereoStatus::kValid;
     if (st[i] != navion::kernels::sm::kValid || g.status != gv::StereoStatus::kValid) continue;
@@ -258,12 +277,14 @@ void run(const char* preset, int frame, bool subpixel) {
   std::printf(
       "[ measured ] %s frame %d (subpixel %d): %d features, %d valid in golden, %d valid in both; "
       "max |disparity - golden| %.4f px; status agreement %.2f %%; against golden on the "
-      "uncompressed pair: median %.3f px, 95th %.3f px\n",
+      "uncompressed pair: median %.3f px, 95th %.3f px; of its %d valid, %d valid in the kernel "
+      "within 1 px\n",
       preset, frame, int(subpixel), n, valid, both, worst, 100.0 * agree / n,
-      percentile(raw_diff, 0.5), percentile(raw_diff, 0.95));
+      percentile(raw_diff, 0.5), percentile(raw_diff, 0.95), u.golden_valid, u.kept);
   EXPECT_EQ(within, both) << "disparities within 0.25 px of golden";
   EXPECT_GE(agree, n * 98 / 100) << "status agreement";
   EXPECT_GE(both, valid * 9 / 10) << "valid in both";
+  return u;
 }
 
 }  // namespace
@@ -271,6 +292,28 @@ void run(const char* preset, int frame, bool subpixel) {
 TEST(StereoMatch, MatchesGoldenOnRenderedPair) { run("easy", 12, true); }
 
 TEST(StereoMatch, MatchesGoldenWithoutSubpixel) { run("medium", 30, false); }
+
+// The hard case of issue 26 (item 5): dim, blurred, low-contrast pairs of
+// the difficult preset (illumination 0.55, 8 ms exposure, fixed-pattern and
+// read noise). On the pixels it reads the kernel
+// decides as golden does (run()'s checks); against golden on the
+// uncompressed rectified pair the frame buffers' coding costs matches
+// (docs/kernels/stereo_match.md, "Dark images"): of golden's valid features,
+// those the kernel also finds within 1 px of golden's disparity, summed over
+// three frames.
+TEST(StereoMatch, DarkDifficultPairsAgainstUncompressedGolden) {
+  Uncompressed sum;
+  for (const int frame : {20, 40, 60}) {
+    const Uncompressed u = run("difficult", frame, true);
+    sum.golden_valid += u.golden_valid;
+    sum.kept += u.kept;
+  }
+  std::printf(
+      "[ measured ] dark difficult pairs: %d of golden's %d valid kept within 1 px (%.1f %%)\n",
+      sum.kept, sum.golden_valid, 100.0 * sum.kept / std::max(1, sum.golden_valid));
+  ASSERT_GE(sum.golden_valid, 400);
+  EXPECT_GE(sum.kept, sum.golden_valid * kDarkKeptPercent / 100);
+}
 
 TEST(StereoMatch, BordersAndFlatTemplates) {
   // A flat left frame is low texture everywhere; features near the edges

@@ -30,8 +30,8 @@ struct Preset {
   double exposure_interval_s = 4.0;   // mean time between auto-exposure steps
   double exposure_drift = 0.0;        // std of the slow log gain drift between steps
   double distortion_scale = 1.0;      // lens distortion relative to EuRoC's cam0/cam1
-  double illumination = 1.0;     // scene light relative to easy's (< 1: a dim hall, as EuRoC's)
-  int low_texture_surfaces = 0;  // room faces or objects painted almost plain
+  double illumination = 1.0;          // scene light relative to easy's (< 1: a dim room)
+  int low_texture_surfaces = 0;       // room faces or objects painted almost plain
   int repeated_texture_surfaces = 0;  // room faces or objects with a periodic brick pattern
   double gyro_bias_sigma = 0.0;       // turn-on gyroscope bias, std per axis [rad/s]
   double accel_bias_sigma = 0.0;      // turn-on accelerometer bias, std per axis [m/s^2]
