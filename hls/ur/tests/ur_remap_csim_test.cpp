@@ -26,12 +26,19 @@ namespace {
 
 constexpr int kRows = navion::tops::kUrRows;
 constexpr int kCols = navion::tops::kUrCols;
+// MatchesGoldenRemapOnDimDifficultPair: mean |kernel - golden remap of the
+// uncompressed frame| in grey levels (measured value in the test's output,
+// the bound above it).
+constexpr double kDimRawMeanError = 5.5;
 
-void compare(const cv::Mat& raw, const navion::golden::PinholeRadtan& cam,
-             const gv::RemapTable& table, const Eigen::Matrix3d& R, const Eigen::Matrix3d& K,
-             const char* what) {
+// Returns the mean absolute difference of the kernel's output from golden's
+// remap of the uncompressed raw frame (the coding's cost).
+double compare(const cv::Mat& raw, const navion::golden::PinholeRadtan& cam,
+               const gv::RemapTable& table, const Eigen::Matrix3d& R, const Eigen::Matrix3d& K,
+               const char* what) {
   const navion::test::UrGrid grid = navion::test::ur_grid(cam, R, K, navion::tops::kUrGrid);
-  ASSERT_EQ(static_cast<int>(grid.x.size()), navion::tops::kUrNodes);
+  EXPECT_EQ(static_cast<int>(grid.x.size()), navion::tops::kUrNodes);
+  if (static_cast<int>(grid.x.size()) != navion::tops::kUrNodes) return 0;
   // The grid's bilinear map against golden's full table.
   double map_err = 0;
   for (int r = 0; r < kRows; ++r)
@@ -66,14 +73,22 @@ void compare(const cv::Mat& raw, const navion::golden::PinholeRadtan& cam,
   }
   const double mean = sum / (kRows * kCols);
   const double frac2 = static_cast<double>(over2) / (kRows * kCols);
+  cv::Mat exact;
+  gv::remap_bilinear(raw, table, exact);
+  double sum_raw = 0;
+  for (int i = 0; i < kRows * kCols; ++i)
+    sum_raw += std::abs(int(out.data[i]) - int(exact.data[i]));
+  const double mean_raw = sum_raw / (kRows * kCols);
   std::printf(
       "[ measured ] %s: grid map max error %.4f px; output vs golden remap: mean |error| %.4f, "
-      "max %d, %.4f %% of pixels off by more than 2 grey levels\n",
-      what, map_err, mean, worst, 100 * frac2);
+      "max %d, %.4f %% of pixels off by more than 2 grey levels; vs golden remap of the "
+      "uncompressed frame: mean |error| %.3f\n",
+      what, map_err, mean, worst, 100 * frac2, mean_raw);
   EXPECT_LE(map_err, 0.05) << what << ": remap grid against golden's map, px";
   EXPECT_LT(mean, 0.25) << what << ": mean absolute pixel error";
   EXPECT_LE(frac2, 1e-3) << what << ": fraction of pixels off by more than 2";
   EXPECT_LE(worst, 8) << what << ": maximum pixel error";
+  return mean_raw;
 }
 
 }  // namespace
@@ -84,6 +99,24 @@ TEST(UndistortRectify, MatchesGoldenRemapOnRenderedStereoPair) {
   const gv::StereoRectification& s = rect.rectification();
   compare(seq.left[0], seq.cam0, rect.left_table(), s.R_rl_c0, s.K_left, "left");
   compare(seq.right[0], seq.cam1, rect.right_table(), s.R_rr_c1, s.K_right, "right");
+}
+
+// The hard case of issue 26 (item 5): a dim difficult pair (illumination
+// 0.55, blur, noise). On the decompressed frame the kernel's remap is
+// golden's within compare()'s tolerances, as on the easy pair; against
+// golden's remap of the uncompressed frame the coding costs a few grey
+// levels per pixel (docs/kernels/stereo_match.md, "Dark images"), bound
+// kDimRawMeanError.
+TEST(UndistortRectify, MatchesGoldenRemapOnDimDifficultPair) {
+  const auto seq = navion::test::render_sequence("difficult", 40, 1);
+  const gv::StereoRectifier rect(seq.cam0, seq.cam1, gv::UrParams{});
+  const gv::StereoRectification& s = rect.rectification();
+  const double l =
+      compare(seq.left[0], seq.cam0, rect.left_table(), s.R_rl_c0, s.K_left, "dim difficult, left");
+  const double r = compare(seq.right[0], seq.cam1, rect.right_table(), s.R_rr_c1, s.K_right,
+                           "dim difficult, right");
+  EXPECT_LT(l, kDimRawMeanError) << "left: mean |error| against the uncompressed frame's remap";
+  EXPECT_LT(r, kDimRawMeanError) << "right: mean |error| against the uncompressed frame's remap";
 }
 
 TEST(UndistortRectify, IdentityGridCopiesTheFrame) {
