@@ -24,10 +24,10 @@ const std::string kNavion = NAVION_CLI;
 
 // Totals within 5 % (the target; difficult within 8 %: since the preset
 // gained its plain and brick surfaces and auto-exposure the model predicts
-// it low at this seed, and since the FT pyramid runs at II 1 the tracking,
-// the part of FT the model follows least well, is two thirds of FT: 6.8 %
-// low, FT 10.1 % low; refitting with a second difficult flight moved the
-// error onto easy); a block within
+// it low at this seed, and since the FT pyramid builds all its levels in
+// one pass at II 1 the tracking, the part of FT the model follows least
+// well, is about 70 % of FT: about 7 % low; refitting with a second
+// difficult flight moved the error onto easy); a block within
 // 15 % when it is at least 5 % of the total (the smaller ones are
 // reported).
 constexpr double kTotalTolerancePct = 5.0;
