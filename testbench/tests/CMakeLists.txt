@@ -34,7 +34,8 @@ navion_add_gtest(NAME navion_synth_trajectory_cli_test SOURCES synth_trajectory_
 target_compile_definitions(navion_synth_trajectory_cli_test PRIVATE NAVION_CLI="$<TARGET_FILE:navion>")
 add_dependencies(navion_synth_trajectory_cli_test navion)
 
-navion_add_gtest(NAME navion_run_test SOURCES run_command_test.cpp LIBS navion_eval opencv_imgcodecs LABELS e2e)
+navion_add_gtest(NAME navion_run_test SOURCES run_command_test.cpp LIBS navion_eval navion_synth opencv_imgcodecs
+  LABELS e2e)
 target_compile_definitions(navion_run_test PRIVATE NAVION_CLI="$<TARGET_FILE:navion>")
 add_dependencies(navion_run_test navion)
 
@@ -96,7 +97,7 @@ target_compile_definitions(navion_run_chip_cli_test PRIVATE NAVION_CLI="$<TARGET
 add_dependencies(navion_run_chip_cli_test navion)
 # run.json: killed runs never look complete, no mixing, write failures exit non-zero.
 navion_add_gtest(NAME navion_run_folder_test SOURCES run_folder_test.cpp LABELS e2e TIMEOUT 120)
-target_link_libraries(navion_run_folder_test PRIVATE navion_run nlohmann_json::nlohmann_json)
+target_link_libraries(navion_run_folder_test PRIVATE navion_run navion_synth nlohmann_json::nlohmann_json)
 target_compile_definitions(navion_run_folder_test PRIVATE NAVION_CLI="$<TARGET_FILE:navion>")
 add_dependencies(navion_run_folder_test navion)
 add_subdirectory(hostile)

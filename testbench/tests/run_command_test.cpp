@@ -12,6 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "navion/eval/trajectory.h"
+#include "navion/synth/generator.h"
 #include "test_util.h"
 
 namespace {
@@ -28,7 +29,9 @@ TEST(NavionRun, DefaultSyntheticSequenceIsCachedAndAccurate) {
   const std::string cache = (dir.path() / "cache").string();
   const std::string out = (dir.path() / "out").string();
   ASSERT_EQ(run("run --duration 6 --cache " + cache + " --out " + out), 0);
-  const std::filesystem::path seq = std::filesystem::path(cache) / "synth2-easy-6s-seed1";
+  const std::filesystem::path seq =
+      std::filesystem::path(cache) /
+      ("synth" + std::to_string(navion::synth::kGeneratorVersion) + "-easy-6s-seed1");
   ASSERT_TRUE(std::filesystem::exists(seq / ".complete"));
   const auto stamp = std::filesystem::last_write_time(seq / ".complete");
 

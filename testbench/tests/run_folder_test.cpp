@@ -19,9 +19,15 @@
 #include <unistd.h>
 
 #include "navion/run/run_folder.h"
+#include "navion/synth/generator.h"
 #include "test_util.h"
 
 namespace {
+
+// The cache folder navion run gives a generated sequence (name without the version).
+std::string cached(const std::string& name) {
+  return "synth" + std::to_string(navion::synth::kGeneratorVersion) + "-" + name;
+}
 
 namespace fs = std::filesystem;
 using navion::test::run_command;
@@ -150,7 +156,7 @@ TEST(RunFolder, EarlierRunFilesDoNotSurviveAndForeignFoldersNeedForce) {
   // The same sequence without ground truth: no evaluation, the plot shows the
   // estimate alone; the earlier run's evaluated plot.png must not survive.
   const fs::path nogt = dir.path() / "nogt";
-  fs::copy(fs::path(cache) / "synth2-easy-1s-seed1", nogt, fs::copy_options::recursive);
+  fs::copy(fs::path(cache) / cached("easy-1s-seed1"), nogt, fs::copy_options::recursive);
   fs::remove_all(nogt / "mav0" / "state_groundtruth_estimate0");
   const auto r =
       run_command(navion() + " run --dataset " + nogt.string() + " --out " + out.string());
@@ -200,7 +206,7 @@ TEST(RunFolder, WriteFailureExitsNonZeroAndSaysNoWrote) {
   EXPECT_EQ(check_folder(out), "failed");
 
   // navion eval: metrics.json, aligned_est.tum and plot.png, the plot fails.
-  const std::string gt = (fs::path(cache) / "synth2-easy-1s-seed1" / "mav0" /
+  const std::string gt = (fs::path(cache) / cached("easy-1s-seed1") / "mav0" /
                           "state_groundtruth_estimate0" / "data.csv")
                              .string();
   const fs::path eout = dir.path() / "eval";

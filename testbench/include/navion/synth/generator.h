@@ -25,7 +25,7 @@
 namespace navion::synth {
 
 // Bumped whenever the same options give other data (cached sequences are keyed by it).
-inline constexpr int kGeneratorVersion = 2;
+inline constexpr int kGeneratorVersion = 3;
 
 struct GeneratorOptions {
   std::string preset = "easy";
