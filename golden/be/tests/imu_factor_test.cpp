@@ -18,8 +18,8 @@ TEST(ImuFactor, ResidualVanishesOnTheTrueTrajectory) {
   test::SimOptions o;
   o.bg = Vec3(0.01, -0.02, 0.005);
   o.ba = Vec3(0.1, -0.05, 0.2);
-  // Fine sampling, so that the zero-order hold of the preintegration is
-  // below the bounds (at 200 Hz it leaves ~5e-4 m/s over 0.2 s).
+  // Fine sampling, so that the preintegration's discretization error (the
+  // midpoint rule between samples) is well below the bounds.
   o.imu_rate = 4000.0;
   test::SimWorld w(o);
   for (int kf = 1; kf <= 5; ++kf) {

@@ -231,8 +231,8 @@ TEST(InitializerFromMotion, RecoversGravityVelocityAndPosition) {
   EXPECT_TRUE(m.message.empty());
   EXPECT_EQ(m.state->t_ns, c.keyframes.back().t_ns);
   const MotionErrors e = errors(c, m);
-  // Exact stereo points; what is left is the zero-order hold of the 1 kHz
-  // IMU over 1 s of motion at up to ~2 rad/s and ~3 m/s^2 (the rotation
+  // Exact stereo points; what is left is the preintegration's discretization
+  // of the 1 kHz IMU (the midpoint rule between samples) over 1 s of motion at up to ~2 rad/s and ~3 m/s^2 (the rotation
   // between keyframes is the gyro's, so it reaches the translations too).
   EXPECT_LT(e.gravity_b0, 0.05) << "m/s^2";
   EXPECT_LT(e.tilt, 0.002) << "rad";
