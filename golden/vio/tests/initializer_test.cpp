@@ -232,8 +232,8 @@ TEST(InitializerFromMotion, RecoversGravityVelocityAndPosition) {
   EXPECT_EQ(m.state->t_ns, c.keyframes.back().t_ns);
   const MotionErrors e = errors(c, m);
   // Exact stereo points; what is left is the preintegration's discretization
-  // of the 1 kHz IMU (the midpoint rule between samples) over 1 s of motion at up to ~2 rad/s and ~3 m/s^2 (the rotation
-  // between keyframes is the gyro's, so it reaches the translations too).
+  // of the 1 kHz IMU (the midpoint rule between samples) over 1 s of motion at up to ~2 rad/s and
+  // ~3 m/s^2 (the rotation between keyframes is the gyro's, so it reaches the translations too).
   EXPECT_LT(e.gravity_b0, 0.05) << "m/s^2";
   EXPECT_LT(e.tilt, 0.002) << "rad";
   EXPECT_LT(e.velocity, 0.01) << "m/s";
